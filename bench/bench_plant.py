@@ -1,0 +1,77 @@
+"""Plant real-time factor at 1 kHz physics (RK4, ESCs, ADXL335 noise, turbulence on).
+
+Three ways of calling it:
+  - batch:      advance(10 s) in one call (the kernel alone);
+  - per-tick:   400 calls per simulated second, 2 or 3 steps each, with adc_counts() every
+                call: how a firmware backend drives it;
+  - per-step:   1,000 calls per simulated second, one step each, with adc_counts().
+Prints medians of 7 runs. Wall-clock time is read here only, never in the SIL.
+"""
+from __future__ import annotations
+
+import json
+import statistics
+import sys
+import time
+
+from sil.airframe import load_airframe
+from sil.plant import Plant, PlantConfig
+from sil.simparams import SimParams
+
+SIM_SECONDS = 10.0
+
+
+def make() -> Plant:
+    p = Plant(load_airframe(), PlantConfig(seed=1, params=SimParams(SIM_WIND_SPD=3.0, SIM_WIND_TURB=1.0)))
+    p.set_pulses([940] * 6)
+    p.advance(1.2)
+    p.set_pulses([1330] * 6)
+    return p
+
+
+def run_batch(p: Plant) -> None:
+    p.advance(SIM_SECONDS)
+
+
+def run_per_tick(p: Plant) -> None:
+    steps = p.steps_for(SIM_SECONDS)
+    done, k = 0, 0
+    while done < steps:
+        n = 3 if k % 2 == 0 else 2          # 2.5 ms control period at 1 ms physics
+        p.advance_steps(n)
+        p.adc_counts()
+        done += n
+        k += 1
+
+
+def run_per_step(p: Plant) -> None:
+    for _ in range(p.steps_for(SIM_SECONDS)):
+        p.advance_steps(1)
+        p.adc_counts()
+
+
+def measure(fn, repeats: int = 7) -> dict:
+    make().advance(0.01)   # compile / load the numba cache
+    times = []
+    for _ in range(repeats):
+        p = make()
+        t0 = time.perf_counter()
+        fn(p)
+        times.append(time.perf_counter() - t0)
+    med = statistics.median(times)
+    return {"median_s": med, "us_per_step": med / (SIM_SECONDS * 1000) * 1e6, "rtf": SIM_SECONDS / med}
+
+
+def main() -> int:
+    results = {name: measure(fn) for name, fn in
+               (("batch", run_batch), ("per-tick", run_per_tick), ("per-step", run_per_step))}
+    for name, r in results.items():
+        print(f"plant {name:9s}: {r['us_per_step']:6.2f} us/step  real-time factor {r['rtf']:7.0f}x  "
+              f"(median of 7, {SIM_SECONDS:g} s simulated)")
+    if "--json" in sys.argv:
+        print(json.dumps(results))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""hexsil's simulator: the plant, the XBee link model, firmware backends and the runner."""
