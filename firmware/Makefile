@@ -1,0 +1,72 @@
+# hexsil firmware. One source, two boards:
+#   make avr        build/avr/hexsil.elf .hex .map + size report; fails over budget
+#   make host       build/host/hexsil-fw, the lockstep process the plant drives
+#   make host-asan  the same with AddressSanitizer and UBSan
+#   make flash PORT=/dev/ttyUSB0 PROGRAMMER=avrisp2   avrdude -p c128
+# Warnings are errors on both compilers. No dynamic allocation: the link fails the check.
+
+FLASH_BUDGET ?= 32768
+RAM_BUDGET   ?= 2048
+PROGRAMMER   ?= avrisp2
+PORT         ?= usb
+
+SRC      := $(wildcard src/*.c)
+AVR_SRC  := $(SRC) $(wildcard hal/avr/*.c)
+HOST_SRC := $(SRC) $(wildcard hal/host/*.c)
+HDRS     := $(wildcard src/*.h src/generated/*.h hal/*.h hal/*/*.h ../protocol/*.h ../protocol/generated/c/*.h ../protocol/generated/c/hexsil/*.h)
+
+INCLUDES := -I. -Isrc -isystem ../protocol/generated/c
+WARN     := -Wall -Wextra -Werror -Wshadow -Wpointer-arith -Wstrict-prototypes -Wmissing-prototypes -Wundef
+
+AVR_CC    := avr-gcc
+AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL -Os -std=gnu11 -ffunction-sections -fdata-sections \
+             $(WARN) $(INCLUDES)
+HOST_CC    ?= cc
+HOST_FLAGS := -O2 -g -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(INCLUDES)
+ASAN_FLAGS := -O1 -g -std=c11 -D_POSIX_C_SOURCE=200809L -fsanitize=address,undefined -fno-sanitize-recover=all \
+              -fno-omit-frame-pointer $(WARN) $(INCLUDES)
+
+B := build
+
+.PHONY: all avr host host-asan flash clean size
+all: avr host
+
+avr: $(B)/avr/hexsil.hex size
+
+$(B)/avr/hexsil.elf: $(AVR_SRC) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(AVR_CC) $(AVR_FLAGS) -Wl,--gc-sections -Wl,-Map,$(B)/avr/hexsil.map -o $@ $(AVR_SRC)
+	@if avr-nm $@ | grep -qwE 'malloc|free|calloc|realloc'; then echo "error: dynamic allocation linked in" >&2; rm -f $@; exit 1; fi
+
+$(B)/avr/hexsil.hex: $(B)/avr/hexsil.elf
+	avr-objcopy -O ihex -R .eeprom $< $@
+
+size: $(B)/avr/hexsil.elf
+	@avr-size -A $< > $(B)/avr/size.txt
+	@avr-size $< | tee $(B)/avr/size-summary.txt
+	@set -e; text=$$(awk '$$1==".text"{print $$2}' $(B)/avr/size.txt); \
+	 data=$$(awk '$$1==".data"{print $$2}' $(B)/avr/size.txt); \
+	 bss=$$(awk '$$1==".bss"{print $$2}' $(B)/avr/size.txt); \
+	 flash=$$((text + data)); ram=$$((data + bss)); \
+	 echo "flash $$flash B of $(FLASH_BUDGET) budget (128 KB part); static RAM $$ram B of $(RAM_BUDGET) budget (4 KB part)"; \
+	 echo "flash=$$flash ram=$$ram" > $(B)/avr/budget.txt; \
+	 if [ $$flash -gt $(FLASH_BUDGET) ]; then echo "error: flash over budget" >&2; exit 1; fi; \
+	 if [ $$ram -gt $(RAM_BUDGET) ]; then echo "error: static RAM over budget" >&2; exit 1; fi
+
+host: $(B)/host/hexsil-fw
+host-asan: $(B)/host-asan/hexsil-fw
+
+$(B)/host/hexsil-fw: $(HOST_SRC) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(HOST_FLAGS) -o $@ $(HOST_SRC)
+	@if nm -u $@ | grep -qwE 'malloc|calloc|realloc'; then echo "error: dynamic allocation linked in" >&2; rm -f $@; exit 1; fi
+
+$(B)/host-asan/hexsil-fw: $(HOST_SRC) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(ASAN_FLAGS) -o $@ $(HOST_SRC)
+
+flash: $(B)/avr/hexsil.hex
+	avrdude -p c128 -c $(PROGRAMMER) -P $(PORT) -U flash:w:$<:i
+
+clean:
+	rm -rf $(B)

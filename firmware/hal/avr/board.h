@@ -1,0 +1,16 @@
+/* AT90CAN128 board facts shared by the hal/avr files. */
+#ifndef BOARD_H
+#define BOARD_H
+
+#include <avr/io.h>
+
+#define BOARD_F_CPU 16000000UL
+/* Timer1 and Timer3 at clk/8: 0.5 us per count; TOP = 4999 gives 2.5 ms (400 Hz) */
+#define BOARD_PWM_TOP 4999U
+
+void board_clock_init(void);
+void board_pwm_init(void);
+void board_adc_init(void);
+void board_uart_init(uint32_t baud);
+
+#endif

@@ -1,0 +1,38 @@
+/* The one door to hardware. Portable code in src/ includes this and nothing board-specific.
+ * Two boards stand behind it: hal/avr (the AT90CAN128) and hal/host (a process that speaks
+ * the lockstep protocol of protocol/lockstep.md with the plant). */
+#ifndef HAL_H
+#define HAL_H
+
+#include <stdint.h>
+
+#define HAL_MOTORS 6
+#define HAL_ADC_CHANNELS 8
+
+void hal_init(void);
+
+/* Microseconds since start; wraps after 2^32 us. Compare with (int32_t)(a - b). */
+uint32_t hal_micros(void);
+
+/* Six ESC pulse widths in 0.5 us steps (940 us = 1880), 400 Hz frames, m1..m6. */
+void hal_pwm_write(const uint16_t pulse_halfus[HAL_MOTORS]);
+
+/* 10-bit ADC conversion of one channel. */
+uint16_t hal_adc_read(uint8_t channel);
+
+/* The radio UART (XBee). Both never block: read returns what is there, write what fits. */
+uint16_t hal_uart_read(uint8_t *buf, uint16_t max);
+uint16_t hal_uart_write(const uint8_t *buf, uint16_t len);
+uint16_t hal_uart_tx_free(void);
+uint32_t hal_uart_baud(void);
+
+/* 0 = quasi-* (X), 1 = * (+). */
+uint8_t hal_frame_mode(void);
+
+void hal_watchdog_kick(void);
+
+/* Idle until something may need doing: an interrupt on the board; on the host, the next
+ * lockstep frame. wake_us is the next time the firmware must run. */
+void hal_wait(uint32_t wake_us);
+
+#endif

@@ -1,0 +1,108 @@
+#include "app.h"
+#include "arming.h"
+#include "attitude.h"
+#include "failsafe.h"
+#include "hal/hal.h"
+#include "input.h"
+#include "link.h"
+#include "mixer.h"
+#include "telemetry.h"
+#include "../../protocol/generated/c/hexsil_keys.h"
+#include <string.h>
+
+static fc_t fc;
+
+fc_t *app_state(void) { return &fc; }
+
+void app_init(void)
+{
+    memset(&fc, 0, sizeof fc);
+    fc.now_us = hal_micros();
+    fc.next_tick_us = fc.now_us;
+    fc.frame_mode = hal_frame_mode();
+    arming_lock(&fc);
+    link_init(&fc);
+    telemetry_init(&fc, hal_uart_baud());
+    for (uint8_t i = 0; i < 6; i++) fc.pulse_halfus[i] = FW_PULSE_START_HALFUS;
+    hal_pwm_write(fc.pulse_halfus);
+}
+
+static void read_sensors(fc_t *f)
+{
+    for (uint8_t a = 0; a < 3; a++) {
+        f->adc_raw[a] = hal_adc_read(a);
+        f->acc_x16[a] = (int32_t)f->adc_raw[a] * 16 - FW_ACC_ZERO_COUNT_X16;
+    }
+    attitude_from_accel(f->acc_x16, &f->roll_acc_q24, &f->pitch_acc_q24);
+}
+
+static void set_all(fc_t *f, uint16_t halfus, uint16_t rpm)
+{
+    for (uint8_t i = 0; i < 6; i++) {
+        f->pulse_halfus[i] = halfus;
+        f->rpm_cmd[i] = rpm;
+    }
+}
+
+void app_control_tick(fc_t *f)
+{
+    read_sensors(f);
+    failsafe_step(f);
+    arming_step(f);
+    switch (f->phase) {
+    case PHASE_LOCKED:
+    case PHASE_ESC_START:
+        f->collective_rpm = 0;
+        set_all(f, FW_PULSE_START_HALFUS, 0);
+        attitude_reset(f);
+        break;
+    case PHASE_STANDBY:
+        f->collective_rpm = FW_IDLE_RPM;
+        set_all(f, FW_PULSE_STANDBY_HALFUS, FW_IDLE_RPM);
+        attitude_reset(f);
+        break;
+    case PHASE_TAKEOFF:
+        f->collective_rpm = FW_HOVER_RPM;
+        set_all(f, FW_PULSE_TAKEOFF_HALFUS, FW_TAKEOFF_RPM);
+        attitude_reset(f);
+        break;
+    default: { /* flying */
+        int32_t c = FW_HOVER_RPM;
+        if (f->failsafe == FS_DESCENDING) c -= FW_DESCENT_DELTA_RPM;
+        else c += (int32_t)FW_CLIMB_DELTA_RPM * f->in_axis[IN_Z] / 1000;
+        f->collective_rpm = (uint16_t)c;
+        attitude_step(f);
+        int16_t u[3] = {f->att[AX_ROLL].u_rpm, f->att[AX_PITCH].u_rpm, f->att[AX_YAW].u_rpm};
+        mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
+        for (uint8_t i = 0; i < 6; i++) f->pulse_halfus[i] = mixer_pulse_for_rpm(f->rpm_cmd[i]);
+        break;
+    }
+    }
+    hal_pwm_write(f->pulse_halfus);
+    telemetry_tick(f);
+    f->ticks++;
+}
+
+void app_poll(void)
+{
+    uint8_t buf[32];
+    uint16_t n;
+    fc.now_us = hal_micros();
+    while ((n = hal_uart_read(buf, sizeof buf)) > 0)
+        for (uint16_t i = 0; i < n; i++) link_rx_byte(&fc, buf[i]);
+    input_poll(&fc);
+    while (TIME_AFTER(fc.now_us, fc.next_tick_us)) {
+        app_control_tick(&fc);
+        fc.next_tick_us += FW_CONTROL_DT_US;
+    }
+}
+
+uint32_t app_next_wake_us(void)
+{
+    /* a pending raw keypad byte needs a look once its quiet time is over */
+    if (fc.raw_pending) {
+        uint32_t t = fc.raw_pending_us + KEY_RAW_QUIET_MS * 1000UL;
+        if (!TIME_AFTER(t, fc.next_tick_us)) return t;
+    }
+    return fc.next_tick_us;
+}

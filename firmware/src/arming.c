@@ -1,0 +1,53 @@
+#include "arming.h"
+#include "mavlink_cfg.h"
+
+static void enter(fc_t *fc, uint8_t phase)
+{
+    fc->phase = phase;
+    fc->phase_since_us = fc->now_us;
+}
+
+void arming_lock(fc_t *fc)
+{
+    enter(fc, PHASE_LOCKED);
+}
+
+uint8_t arming_request(fc_t *fc, uint8_t unlock)
+{
+    if (!unlock) {
+        arming_lock(fc);
+        if (fc->failsafe == FS_DESCENDING) fc->failsafe = FS_NONE;
+        return MAV_RESULT_ACCEPTED;
+    }
+    if (fc->phase != PHASE_LOCKED) return MAV_RESULT_ACCEPTED; /* already unlocked */
+    if (fc->in_axis[IN_Z] > 0) {                                /* collective not at minimum */
+        fc->unlock_refusals++;
+        return MAV_RESULT_DENIED;
+    }
+    fc->failsafe = FS_NONE;
+    enter(fc, PHASE_ESC_START);
+    return MAV_RESULT_ACCEPTED;
+}
+
+void arming_toggle(fc_t *fc)
+{
+    (void)arming_request(fc, fc->phase == PHASE_LOCKED);
+}
+
+void arming_step(fc_t *fc)
+{
+    uint32_t in_phase_ms = (fc->now_us - fc->phase_since_us) / 1000UL;
+    switch (fc->phase) {
+    case PHASE_ESC_START:
+        if (in_phase_ms >= FW_ESC_START_MS) enter(fc, PHASE_STANDBY);
+        break;
+    case PHASE_STANDBY:
+        if (fc->in_axis[IN_Z] > 0) enter(fc, PHASE_TAKEOFF); /* first ascend */
+        break;
+    case PHASE_TAKEOFF:
+        if (in_phase_ms >= FW_TAKEOFF_MS) enter(fc, PHASE_FLYING);
+        break;
+    default:
+        break;
+    }
+}

@@ -1,0 +1,71 @@
+/* The flight controller's whole state, in one static struct owned by app.c. Every module
+ * takes a pointer to it, so the host tests can drive each piece through the same code. */
+#ifndef FC_H
+#define FC_H
+
+#include <stdint.h>
+#include "generated/fw_config.h"
+
+enum { AX_ROLL = 0, AX_PITCH = 1, AX_YAW = 2 };
+enum { IN_X = 0, IN_Y = 1, IN_Z = 2, IN_R = 3 };
+
+enum { PHASE_LOCKED, PHASE_ESC_START, PHASE_STANDBY, PHASE_TAKEOFF, PHASE_FLYING };
+enum { FS_NONE, FS_DESCENDING, FS_LOCKED };
+
+typedef struct {
+    int32_t angle_q24;   /* attitude estimate (roll, pitch); unused for yaw */
+    int32_t rate_q24;    /* rate estimate, rad/s */
+    int32_t u_eff_q8;    /* differential rpm as the motors have followed it (lag model) */
+    int16_t u_rpm;       /* differential rpm commanded this tick */
+} axis_state_t;
+
+typedef struct {
+    /* time */
+    uint32_t now_us;
+    uint32_t next_tick_us;
+    uint32_t ticks;
+    uint8_t frame_mode;
+
+    /* pilot input, as MANUAL_CONTROL axes -1000..1000 */
+    int16_t in_axis[4];
+    uint32_t in_until_us;     /* the held axes expire here */
+    uint16_t keys;            /* active keys, bit k-1 for key k */
+    uint8_t raw_pending;      /* a raw keypad byte waiting for its quiet time */
+    uint32_t raw_pending_us;
+    uint32_t last_rx_us;
+    uint8_t rx_seen;
+
+    /* link */
+    uint32_t link_rx_us;      /* last valid frame from a ground station, or raw key */
+    uint8_t link_ever;
+    uint16_t parse_errors;
+    uint16_t rx_frames;
+    uint16_t tx_dropped;
+    uint8_t gcs_sysid, gcs_compid;
+    uint8_t ack_pending;
+    uint16_t ack_command;
+    uint8_t ack_result;
+
+    /* arming and failsafe */
+    uint8_t phase;
+    uint32_t phase_since_us;
+    uint8_t failsafe;
+    uint32_t failsafe_since_us;
+    uint16_t touchdown_ticks;
+    uint8_t unlock_refusals;
+
+    /* attitude */
+    axis_state_t att[3];
+    int32_t roll_acc_q24, pitch_acc_q24;
+    int32_t acc_x16[3];       /* accelerometer, counts x16 around the zero-g count */
+    uint16_t adc_raw[3];
+
+    /* outputs */
+    uint16_t collective_rpm;
+    uint16_t rpm_cmd[6];
+    uint16_t pulse_halfus[6];
+} fc_t;
+
+#define TIME_AFTER(a, b) ((int32_t)((a) - (b)) >= 0)
+
+#endif

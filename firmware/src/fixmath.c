@@ -1,0 +1,54 @@
+#include "fixmath.h"
+
+/* atan(2^-i) in Q24 radians */
+static const int32_t atan_table[24] = {
+    13176795, 7778716, 4110060, 2086331, 1047214, 524117, 262123, 131069,
+    65536, 32768, 16384, 8192, 4096, 2048, 1024, 512, 256, 128, 64, 32, 16, 8, 4, 2,
+};
+
+#define Q24_PI 52707179L
+
+int32_t fix_atan2(int32_t y, int32_t x)
+{
+    int32_t angle = 0;
+    if (x == 0 && y == 0) return 0;
+    /* scale up small inputs for precision; inputs are ADC-sized, far below 2^20 */
+    while (x < (1L << 20) && x > -(1L << 20) && y < (1L << 20) && y > -(1L << 20)) {
+        x *= 2;
+        y *= 2;
+    }
+    if (x < 0) { /* rotate into the right half plane */
+        x = -x;
+        y = -y;
+        angle = (y > 0) ? -Q24_PI : Q24_PI; /* y was negated */
+        if (y == 0) angle = Q24_PI;
+    }
+    for (uint8_t i = 0; i < 24; i++) {
+        int32_t xs = x >> i, ys = y >> i;
+        if (y > 0) {
+            x += ys; y -= xs; angle += atan_table[i];
+        } else {
+            x -= ys; y += xs; angle -= atan_table[i];
+        }
+    }
+    if (angle > Q24_PI) angle -= 2 * Q24_PI;
+    if (angle <= -Q24_PI) angle += 2 * Q24_PI;
+    return angle;
+}
+
+uint32_t fix_isqrt(uint32_t v)
+{
+    uint32_t r = 0, bit = 1UL << 30;
+    while (bit > v) bit >>= 2;
+    while (bit) {
+        if (v >= r + bit) { v -= r + bit; r = (r >> 1) + bit; }
+        else r >>= 1;
+        bit >>= 2;
+    }
+    return r;
+}
+
+int32_t fix_clamp(int32_t v, int32_t lo, int32_t hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}

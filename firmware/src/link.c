@@ -1,0 +1,71 @@
+#include "link.h"
+#include "arming.h"
+#include "input.h"
+#include "mavlink_cfg.h"
+
+void link_init(fc_t *fc)
+{
+    (void)fc;
+    mavlink_reset_channel_status(MAVLINK_COMM_0);
+}
+
+static void on_command_long(fc_t *fc, const mavlink_message_t *msg)
+{
+    mavlink_command_long_t cmd;
+    mavlink_msg_command_long_decode(msg, &cmd);
+    if (cmd.target_system != FC_SYSID && cmd.target_system != 0) return;
+    uint8_t result = MAV_RESULT_UNSUPPORTED;
+    if (cmd.command == MAV_CMD_COMPONENT_ARM_DISARM) {
+        if (cmd.param1 == 1.0f) result = arming_request(fc, 1);
+        else if (cmd.param1 == 0.0f) result = arming_request(fc, 0);
+        else result = MAV_RESULT_DENIED;
+    }
+    /* everything else (MAVProxy's REQUEST_MESSAGE, SET_MESSAGE_INTERVAL, ...) is answered
+     * UNSUPPORTED, so a ground station stops waiting instead of retrying */
+    fc->ack_pending = 1;
+    fc->ack_command = cmd.command;
+    fc->ack_result = result;
+    fc->gcs_sysid = msg->sysid;
+    fc->gcs_compid = msg->compid;
+}
+
+static void on_frame(fc_t *fc, const mavlink_message_t *msg)
+{
+    if (msg->sysid == FC_SYSID) return; /* our own echo, or another craft with our id */
+    fc->rx_frames++;
+    fc->link_rx_us = fc->now_us;
+    fc->link_ever = 1;
+    switch (msg->msgid) {
+    case MAVLINK_MSG_ID_MANUAL_CONTROL: {
+        mavlink_manual_control_t mc;
+        mavlink_msg_manual_control_decode(msg, &mc);
+        if (mc.target == FC_SYSID || mc.target == 0)
+            input_manual_control(fc, mc.x, mc.y, mc.z, mc.r);
+        break;
+    }
+    case MAVLINK_MSG_ID_COMMAND_LONG:
+        on_command_long(fc, msg);
+        break;
+    default:
+        break; /* HEARTBEAT keeps the link alive; the rest is ignored harmlessly */
+    }
+}
+
+void link_rx_byte(fc_t *fc, uint8_t byte)
+{
+    mavlink_status_t *chan = mavlink_get_channel_status(MAVLINK_COMM_0);
+    uint8_t idle = chan->parse_state <= MAVLINK_PARSE_STATE_IDLE;
+    input_rx_byte_seen(fc);
+    if (idle && byte != MAVLINK_STX && byte != MAVLINK_STX_MAVLINK1) {
+        input_idle_byte(fc, byte);
+        if (!(byte >= '1' && byte <= '9')) fc->parse_errors++;
+    } else {
+        /* NULL outputs: the frame stays in the channel's own buffer (saves 300 B of RAM) */
+        uint8_t errors_before = chan->parse_error;
+        if (mavlink_parse_char(MAVLINK_COMM_0, byte, NULL, NULL) == MAVLINK_FRAMING_OK)
+            on_frame(fc, mavlink_get_channel_buffer(MAVLINK_COMM_0));
+        fc->parse_errors = (uint16_t)(fc->parse_errors + (uint8_t)(chan->parse_error - errors_before));
+    }
+    fc->last_rx_us = fc->now_us;
+    fc->rx_seen = 1;
+}

@@ -1,0 +1,14 @@
+/* The same main loop on the board and on the host: only the HAL behind it differs. */
+#include "app.h"
+#include "hal/hal.h"
+
+int main(void)
+{
+    hal_init();
+    app_init();
+    for (;;) {
+        app_poll();
+        hal_watchdog_kick();
+        hal_wait(app_next_wake_us());
+    }
+}

@@ -1,0 +1,39 @@
+#include "mixer.h"
+#include "generated/fw_config.h"
+
+static const int8_t patterns[2][3][6] = {FW_X_PATTERN, FW_PLUS_PATTERN};
+static const uint16_t curve_rpm[FW_CURVE_N] = FW_CURVE_RPM;
+static const uint16_t curve_halfus[FW_CURVE_N] = FW_CURVE_HALFUS;
+
+int8_t mixer_pattern(uint8_t frame_mode, uint8_t axis, uint8_t motor)
+{
+    return patterns[frame_mode ? 1 : 0][axis][motor];
+}
+
+void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint16_t rpm[6])
+{
+    const int8_t (*p)[6] = patterns[frame_mode ? 1 : 0];
+    for (uint8_t i = 0; i < 6; i++) {
+        int32_t w2 = 2 * (int32_t)collective;
+        for (uint8_t a = 0; a < 3; a++) w2 += (int32_t)p[a][i] * u[a];
+        int32_t w = w2 / 2;
+        if (w < FW_IDLE_RPM) w = FW_IDLE_RPM;
+        if (w > FW_MAX_RPM) w = FW_MAX_RPM;
+        rpm[i] = (uint16_t)w;
+    }
+}
+
+uint16_t mixer_pulse_for_rpm(uint16_t rpm)
+{
+    if (rpm <= curve_rpm[0]) return curve_halfus[0];
+    for (uint8_t k = 0; k + 1 < FW_CURVE_N; k++) {
+        if (rpm <= curve_rpm[k + 1]) {
+            int32_t dr = (int32_t)curve_rpm[k + 1] - curve_rpm[k];
+            int32_t dh = (int32_t)curve_halfus[k + 1] - curve_halfus[k];
+            /* round to the nearest 0.5 us step */
+            int32_t h = curve_halfus[k] + (((int32_t)rpm - curve_rpm[k]) * dh + dr / 2) / dr;
+            return (uint16_t)h;
+        }
+    }
+    return curve_halfus[FW_CURVE_N - 1];
+}

@@ -1,0 +1,142 @@
+#include "telemetry.h"
+#include "hal/hal.h"
+#include "mavlink_cfg.h"
+
+enum { T_HEARTBEAT, T_ATTITUDE, T_ROTORS, T_STATE, T_SYS_STATUS, T_RAW_IMU, T_SERVO, T_COUNT };
+
+#define TICKS_PER_S (1000000UL / FW_CONTROL_DT_US)
+
+/* full-rate periods in control ticks, and the worst-case frame length in bytes */
+static const uint16_t base_period[T_COUNT] = {
+    TICKS_PER_S, TICKS_PER_S / 10, TICKS_PER_S / 10, TICKS_PER_S / 5, TICKS_PER_S, TICKS_PER_S / 5, TICKS_PER_S / 5};
+static const uint8_t frame_len[T_COUNT] = {
+    MAVLINK_MSG_ID_HEARTBEAT_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_ATTITUDE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_HEXSIL_ROTORS_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_HEXSIL_STATE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_SYS_STATUS_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_RAW_IMU_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+};
+
+static uint16_t period[T_COUNT];
+static uint16_t countdown[T_COUNT];
+static uint8_t due[T_COUNT];
+static uint8_t divisor = 1;
+static uint32_t budget_per_tick_x;   /* bytes x TICKS_PER_S added per tick */
+static uint32_t credit_x;            /* bytes x TICKS_PER_S */
+static uint8_t txbuf[MAVLINK_MAX_PACKET_LEN];
+
+uint8_t telemetry_rate_divisor(void) { return divisor; }
+
+void telemetry_init(fc_t *fc, uint32_t baud)
+{
+    (void)fc;
+    uint32_t budget = baud / 10UL * FW_TX_BUDGET_PERCENT / 100UL; /* bytes per second */
+    uint32_t hb = (uint32_t)frame_len[T_HEARTBEAT];
+    uint32_t demand = 0;
+    for (uint8_t i = 1; i < T_COUNT; i++) demand += (uint32_t)frame_len[i] * (TICKS_PER_S / base_period[i]);
+    divisor = 1;
+    while (budget > hb && demand / divisor > budget - hb && divisor < 100) divisor++;
+    for (uint8_t i = 0; i < T_COUNT; i++) {
+        period[i] = (uint16_t)(i == T_HEARTBEAT ? base_period[i] : base_period[i] * divisor);
+        countdown[i] = (uint16_t)(1 + i); /* stagger the first sends */
+        due[i] = 0;
+    }
+    budget_per_tick_x = budget;
+    credit_x = 0;
+}
+
+static uint16_t pack(fc_t *fc, uint8_t which, mavlink_message_t *m)
+{
+    uint32_t ms = fc->ticks * (FW_CONTROL_DT_US / 100) / 10;
+    switch (which) {
+    case T_HEARTBEAT: {
+        uint8_t armed = fc->phase != PHASE_LOCKED;
+        uint8_t status = fc->failsafe == FS_DESCENDING ? MAV_STATE_CRITICAL
+                       : fc->phase == PHASE_FLYING ? MAV_STATE_ACTIVE : MAV_STATE_STANDBY;
+        mavlink_msg_heartbeat_pack(FC_SYSID, FC_COMPID, m, MAV_TYPE_HEXAROTOR, MAV_AUTOPILOT_GENERIC,
+                                   (uint8_t)(MAV_MODE_FLAG_CUSTOM_MODE_ENABLED | MAV_MODE_FLAG_MANUAL_INPUT_ENABLED |
+                                             (armed ? MAV_MODE_FLAG_SAFETY_ARMED : 0)),
+                                   fc->phase, status);
+        break;
+    }
+    case T_ATTITUDE: {
+        const float s = 1.0f / 16777216.0f;
+        mavlink_msg_attitude_pack(FC_SYSID, FC_COMPID, m, ms,
+                                  (float)fc->att[AX_ROLL].angle_q24 * s, (float)fc->att[AX_PITCH].angle_q24 * s,
+                                  (float)fc->att[AX_YAW].angle_q24 * s, (float)fc->att[AX_ROLL].rate_q24 * s,
+                                  (float)fc->att[AX_PITCH].rate_q24 * s, (float)fc->att[AX_YAW].rate_q24 * s);
+        break;
+    }
+    case T_ROTORS: {
+        uint16_t us[6];
+        for (uint8_t i = 0; i < 6; i++) us[i] = (uint16_t)(fc->pulse_halfus[i] / 2);
+        mavlink_msg_hexsil_rotors_pack(FC_SYSID, FC_COMPID, m, ms, fc->rpm_cmd, us);
+        break;
+    }
+    case T_STATE: {
+        /* Q24 rad -> centidegrees: x * 18000 / pi / 2^24 */
+        int32_t k = 5730; /* 18000/pi, x1 */
+        mavlink_msg_hexsil_state_pack(FC_SYSID, FC_COMPID, m, ms, fc->collective_rpm,
+            (int16_t)(((int64_t)fc->att[AX_ROLL].angle_q24 * k) >> 24), (int16_t)(((int64_t)fc->att[AX_PITCH].angle_q24 * k) >> 24),
+            (int16_t)(((int64_t)fc->roll_acc_q24 * k) >> 24), (int16_t)(((int64_t)fc->pitch_acc_q24 * k) >> 24),
+            fc->keys, (uint16_t)(fc->link_ever ? ((fc->now_us - fc->link_rx_us) / 1000UL > 65535UL ? 65535U : (fc->now_us - fc->link_rx_us) / 1000UL) : 65535U),
+            fc->parse_errors, fc->rx_frames, fc->tx_dropped, fc->phase, fc->failsafe, fc->frame_mode);
+        break;
+    }
+    case T_SYS_STATUS: {
+        uint32_t acc = MAV_SYS_STATUS_SENSOR_3D_ACCEL;
+        mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, acc, acc, acc, 0, UINT16_MAX, -1, -1, 0,
+                                    fc->parse_errors, 0, 0, 0, 0, 0, 0, 0);
+        break;
+    }
+    case T_RAW_IMU:
+        mavlink_msg_raw_imu_pack(FC_SYSID, FC_COMPID, m, (uint64_t)ms * 1000ULL, (int16_t)fc->adc_raw[0],
+                                 (int16_t)fc->adc_raw[1], (int16_t)fc->adc_raw[2], 0, 0, 0, 0, 0, 0, 0, 0);
+        break;
+    default: {
+        uint16_t us[6];
+        for (uint8_t i = 0; i < 6; i++) us[i] = (uint16_t)(fc->pulse_halfus[i] / 2);
+        mavlink_msg_servo_output_raw_pack(FC_SYSID, FC_COMPID, m, (uint32_t)(ms * 1000UL), 0, us[0], us[1], us[2],
+                                          us[3], us[4], us[5], 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+        break;
+    }
+    }
+    return mavlink_msg_to_send_buffer(txbuf, m);
+}
+
+static uint8_t send(uint16_t len)
+{
+    if ((uint32_t)len * TICKS_PER_S > credit_x || hal_uart_tx_free() < len) return 0;
+    credit_x -= (uint32_t)len * TICKS_PER_S;
+    hal_uart_write(txbuf, len);
+    return 1;
+}
+
+void telemetry_tick(fc_t *fc)
+{
+    static mavlink_message_t m;
+    credit_x += budget_per_tick_x;
+    uint32_t cap = 2UL * MAVLINK_MAX_PACKET_LEN * TICKS_PER_S;
+    if (credit_x > cap) credit_x = cap;
+    if (fc->ack_pending) {
+        mavlink_msg_command_ack_pack(FC_SYSID, FC_COMPID, &m, fc->ack_command, fc->ack_result, 0, 0,
+                                     fc->gcs_sysid, fc->gcs_compid);
+        if (send(mavlink_msg_to_send_buffer(txbuf, &m))) fc->ack_pending = 0;
+    }
+    for (uint8_t i = 0; i < T_COUNT; i++) {
+        if (--countdown[i] == 0) {
+            countdown[i] = period[i];
+            if (due[i]) fc->tx_dropped++; /* still unsent from last time: skip one */
+            due[i] = 1;
+        }
+    }
+    for (uint8_t i = 0; i < T_COUNT; i++) {
+        if (!due[i]) continue;
+        if ((uint32_t)frame_len[i] * TICKS_PER_S > credit_x) break; /* keep priority order */
+        uint16_t len = pack(fc, i, &m);
+        if (!send(len)) break;
+        due[i] = 0;
+    }
+}

@@ -1,0 +1,626 @@
+#pragma once
+// MESSAGE HEXSIL_STATE PACKING
+
+#include <stdint.h>
+
+#define MAVLINK_MSG_ID_HEXSIL_STATE 42901
+
+
+typedef struct __mavlink_hexsil_state_t {
+ uint32_t time_boot_ms; /*< [ms] Firmware time.*/
+ uint16_t collective_rpm; /*< [rpm] Collective rotor speed.*/
+ int16_t roll_est_cdeg; /*< [cdeg] Roll estimate.*/
+ int16_t pitch_est_cdeg; /*< [cdeg] Pitch estimate.*/
+ int16_t roll_acc_cdeg; /*< [cdeg] Roll seen by the accelerometer alone.*/
+ int16_t pitch_acc_cdeg; /*< [cdeg] Pitch seen by the accelerometer alone.*/
+ uint16_t keys; /*<  Active motion keys: bit k-1 for key k.*/
+ uint16_t link_age_ms; /*< [ms] Time since the last valid command or heartbeat.*/
+ uint16_t parse_errors; /*<  Bytes or frames dropped by the parser.*/
+ uint16_t rx_frames; /*<  Valid frames received.*/
+ uint16_t tx_dropped; /*<  Telemetry messages skipped for lack of bandwidth.*/
+ uint8_t phase; /*<  Arming phase.*/
+ uint8_t failsafe; /*<  Failsafe state.*/
+ uint8_t frame_mode; /*<  0 quasi-* (X), 1 * (+).*/
+} mavlink_hexsil_state_t;
+
+#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 27
+#define MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN 27
+#define MAVLINK_MSG_ID_42901_LEN 27
+#define MAVLINK_MSG_ID_42901_MIN_LEN 27
+
+#define MAVLINK_MSG_ID_HEXSIL_STATE_CRC 139
+#define MAVLINK_MSG_ID_42901_CRC 139
+
+
+
+#if MAVLINK_COMMAND_24BIT
+#define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
+    42901, \
+    "HEXSIL_STATE", \
+    14, \
+    {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
+         { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 4, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
+         { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 6, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
+         { "pitch_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 8, offsetof(mavlink_hexsil_state_t, pitch_est_cdeg) }, \
+         { "roll_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 10, offsetof(mavlink_hexsil_state_t, roll_acc_cdeg) }, \
+         { "pitch_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 12, offsetof(mavlink_hexsil_state_t, pitch_acc_cdeg) }, \
+         { "keys", NULL, MAVLINK_TYPE_UINT16_T, 0, 14, offsetof(mavlink_hexsil_state_t, keys) }, \
+         { "link_age_ms", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, link_age_ms) }, \
+         { "parse_errors", NULL, MAVLINK_TYPE_UINT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, parse_errors) }, \
+         { "rx_frames", NULL, MAVLINK_TYPE_UINT16_T, 0, 20, offsetof(mavlink_hexsil_state_t, rx_frames) }, \
+         { "tx_dropped", NULL, MAVLINK_TYPE_UINT16_T, 0, 22, offsetof(mavlink_hexsil_state_t, tx_dropped) }, \
+         { "phase", NULL, MAVLINK_TYPE_UINT8_T, 0, 24, offsetof(mavlink_hexsil_state_t, phase) }, \
+         { "failsafe", NULL, MAVLINK_TYPE_UINT8_T, 0, 25, offsetof(mavlink_hexsil_state_t, failsafe) }, \
+         { "frame_mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 26, offsetof(mavlink_hexsil_state_t, frame_mode) }, \
+         } \
+}
+#else
+#define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
+    "HEXSIL_STATE", \
+    14, \
+    {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
+         { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 4, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
+         { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 6, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
+         { "pitch_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 8, offsetof(mavlink_hexsil_state_t, pitch_est_cdeg) }, \
+         { "roll_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 10, offsetof(mavlink_hexsil_state_t, roll_acc_cdeg) }, \
+         { "pitch_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 12, offsetof(mavlink_hexsil_state_t, pitch_acc_cdeg) }, \
+         { "keys", NULL, MAVLINK_TYPE_UINT16_T, 0, 14, offsetof(mavlink_hexsil_state_t, keys) }, \
+         { "link_age_ms", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, link_age_ms) }, \
+         { "parse_errors", NULL, MAVLINK_TYPE_UINT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, parse_errors) }, \
+         { "rx_frames", NULL, MAVLINK_TYPE_UINT16_T, 0, 20, offsetof(mavlink_hexsil_state_t, rx_frames) }, \
+         { "tx_dropped", NULL, MAVLINK_TYPE_UINT16_T, 0, 22, offsetof(mavlink_hexsil_state_t, tx_dropped) }, \
+         { "phase", NULL, MAVLINK_TYPE_UINT8_T, 0, 24, offsetof(mavlink_hexsil_state_t, phase) }, \
+         { "failsafe", NULL, MAVLINK_TYPE_UINT8_T, 0, 25, offsetof(mavlink_hexsil_state_t, failsafe) }, \
+         { "frame_mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 26, offsetof(mavlink_hexsil_state_t, frame_mode) }, \
+         } \
+}
+#endif
+
+/**
+ * @brief Pack a hexsil_state message
+ * @param system_id ID of this system
+ * @param component_id ID of this component (e.g. 200 for IMU)
+ * @param msg The MAVLink message to compress the data into
+ *
+ * @param time_boot_ms [ms] Firmware time.
+ * @param collective_rpm [rpm] Collective rotor speed.
+ * @param roll_est_cdeg [cdeg] Roll estimate.
+ * @param pitch_est_cdeg [cdeg] Pitch estimate.
+ * @param roll_acc_cdeg [cdeg] Roll seen by the accelerometer alone.
+ * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
+ * @param keys  Active motion keys: bit k-1 for key k.
+ * @param link_age_ms [ms] Time since the last valid command or heartbeat.
+ * @param parse_errors  Bytes or frames dropped by the parser.
+ * @param rx_frames  Valid frames received.
+ * @param tx_dropped  Telemetry messages skipped for lack of bandwidth.
+ * @param phase  Arming phase.
+ * @param failsafe  Failsafe state.
+ * @param frame_mode  0 quasi-* (X), 1 * (+).
+ * @return length of the message in bytes (excluding serial stream start sign)
+ */
+static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint16_t parse_errors, uint16_t rx_frames, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
+{
+#if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
+    char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
+    _mav_put_uint32_t(buf, 0, time_boot_ms);
+    _mav_put_uint16_t(buf, 4, collective_rpm);
+    _mav_put_int16_t(buf, 6, roll_est_cdeg);
+    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 14, keys);
+    _mav_put_uint16_t(buf, 16, link_age_ms);
+    _mav_put_uint16_t(buf, 18, parse_errors);
+    _mav_put_uint16_t(buf, 20, rx_frames);
+    _mav_put_uint16_t(buf, 22, tx_dropped);
+    _mav_put_uint8_t(buf, 24, phase);
+    _mav_put_uint8_t(buf, 25, failsafe);
+    _mav_put_uint8_t(buf, 26, frame_mode);
+
+        memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
+#else
+    mavlink_hexsil_state_t packet;
+    packet.time_boot_ms = time_boot_ms;
+    packet.collective_rpm = collective_rpm;
+    packet.roll_est_cdeg = roll_est_cdeg;
+    packet.pitch_est_cdeg = pitch_est_cdeg;
+    packet.roll_acc_cdeg = roll_acc_cdeg;
+    packet.pitch_acc_cdeg = pitch_acc_cdeg;
+    packet.keys = keys;
+    packet.link_age_ms = link_age_ms;
+    packet.parse_errors = parse_errors;
+    packet.rx_frames = rx_frames;
+    packet.tx_dropped = tx_dropped;
+    packet.phase = phase;
+    packet.failsafe = failsafe;
+    packet.frame_mode = frame_mode;
+
+        memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
+#endif
+
+    msg->msgid = MAVLINK_MSG_ID_HEXSIL_STATE;
+    return mavlink_finalize_message(msg, system_id, component_id, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
+}
+
+/**
+ * @brief Pack a hexsil_state message
+ * @param system_id ID of this system
+ * @param component_id ID of this component (e.g. 200 for IMU)
+ * @param status MAVLink status structure
+ * @param msg The MAVLink message to compress the data into
+ *
+ * @param time_boot_ms [ms] Firmware time.
+ * @param collective_rpm [rpm] Collective rotor speed.
+ * @param roll_est_cdeg [cdeg] Roll estimate.
+ * @param pitch_est_cdeg [cdeg] Pitch estimate.
+ * @param roll_acc_cdeg [cdeg] Roll seen by the accelerometer alone.
+ * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
+ * @param keys  Active motion keys: bit k-1 for key k.
+ * @param link_age_ms [ms] Time since the last valid command or heartbeat.
+ * @param parse_errors  Bytes or frames dropped by the parser.
+ * @param rx_frames  Valid frames received.
+ * @param tx_dropped  Telemetry messages skipped for lack of bandwidth.
+ * @param phase  Arming phase.
+ * @param failsafe  Failsafe state.
+ * @param frame_mode  0 quasi-* (X), 1 * (+).
+ * @return length of the message in bytes (excluding serial stream start sign)
+ */
+static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint16_t parse_errors, uint16_t rx_frames, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
+{
+#if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
+    char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
+    _mav_put_uint32_t(buf, 0, time_boot_ms);
+    _mav_put_uint16_t(buf, 4, collective_rpm);
+    _mav_put_int16_t(buf, 6, roll_est_cdeg);
+    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 14, keys);
+    _mav_put_uint16_t(buf, 16, link_age_ms);
+    _mav_put_uint16_t(buf, 18, parse_errors);
+    _mav_put_uint16_t(buf, 20, rx_frames);
+    _mav_put_uint16_t(buf, 22, tx_dropped);
+    _mav_put_uint8_t(buf, 24, phase);
+    _mav_put_uint8_t(buf, 25, failsafe);
+    _mav_put_uint8_t(buf, 26, frame_mode);
+
+        memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
+#else
+    mavlink_hexsil_state_t packet;
+    packet.time_boot_ms = time_boot_ms;
+    packet.collective_rpm = collective_rpm;
+    packet.roll_est_cdeg = roll_est_cdeg;
+    packet.pitch_est_cdeg = pitch_est_cdeg;
+    packet.roll_acc_cdeg = roll_acc_cdeg;
+    packet.pitch_acc_cdeg = pitch_acc_cdeg;
+    packet.keys = keys;
+    packet.link_age_ms = link_age_ms;
+    packet.parse_errors = parse_errors;
+    packet.rx_frames = rx_frames;
+    packet.tx_dropped = tx_dropped;
+    packet.phase = phase;
+    packet.failsafe = failsafe;
+    packet.frame_mode = frame_mode;
+
+        memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
+#endif
+
+    msg->msgid = MAVLINK_MSG_ID_HEXSIL_STATE;
+#if MAVLINK_CRC_EXTRA
+    return mavlink_finalize_message_buffer(msg, system_id, component_id, _status, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
+#else
+    return mavlink_finalize_message_buffer(msg, system_id, component_id, _status, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
+#endif
+}
+
+/**
+ * @brief Pack a hexsil_state message on a channel
+ * @param system_id ID of this system
+ * @param component_id ID of this component (e.g. 200 for IMU)
+ * @param chan The MAVLink channel this message will be sent over
+ * @param msg The MAVLink message to compress the data into
+ * @param time_boot_ms [ms] Firmware time.
+ * @param collective_rpm [rpm] Collective rotor speed.
+ * @param roll_est_cdeg [cdeg] Roll estimate.
+ * @param pitch_est_cdeg [cdeg] Pitch estimate.
+ * @param roll_acc_cdeg [cdeg] Roll seen by the accelerometer alone.
+ * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
+ * @param keys  Active motion keys: bit k-1 for key k.
+ * @param link_age_ms [ms] Time since the last valid command or heartbeat.
+ * @param parse_errors  Bytes or frames dropped by the parser.
+ * @param rx_frames  Valid frames received.
+ * @param tx_dropped  Telemetry messages skipped for lack of bandwidth.
+ * @param phase  Arming phase.
+ * @param failsafe  Failsafe state.
+ * @param frame_mode  0 quasi-* (X), 1 * (+).
+ * @return length of the message in bytes (excluding serial stream start sign)
+ */
+static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
+                               mavlink_message_t* msg,
+                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint16_t parse_errors,uint16_t rx_frames,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode)
+{
+#if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
+    char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
+    _mav_put_uint32_t(buf, 0, time_boot_ms);
+    _mav_put_uint16_t(buf, 4, collective_rpm);
+    _mav_put_int16_t(buf, 6, roll_est_cdeg);
+    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 14, keys);
+    _mav_put_uint16_t(buf, 16, link_age_ms);
+    _mav_put_uint16_t(buf, 18, parse_errors);
+    _mav_put_uint16_t(buf, 20, rx_frames);
+    _mav_put_uint16_t(buf, 22, tx_dropped);
+    _mav_put_uint8_t(buf, 24, phase);
+    _mav_put_uint8_t(buf, 25, failsafe);
+    _mav_put_uint8_t(buf, 26, frame_mode);
+
+        memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
+#else
+    mavlink_hexsil_state_t packet;
+    packet.time_boot_ms = time_boot_ms;
+    packet.collective_rpm = collective_rpm;
+    packet.roll_est_cdeg = roll_est_cdeg;
+    packet.pitch_est_cdeg = pitch_est_cdeg;
+    packet.roll_acc_cdeg = roll_acc_cdeg;
+    packet.pitch_acc_cdeg = pitch_acc_cdeg;
+    packet.keys = keys;
+    packet.link_age_ms = link_age_ms;
+    packet.parse_errors = parse_errors;
+    packet.rx_frames = rx_frames;
+    packet.tx_dropped = tx_dropped;
+    packet.phase = phase;
+    packet.failsafe = failsafe;
+    packet.frame_mode = frame_mode;
+
+        memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
+#endif
+
+    msg->msgid = MAVLINK_MSG_ID_HEXSIL_STATE;
+    return mavlink_finalize_message_chan(msg, system_id, component_id, chan, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
+}
+
+/**
+ * @brief Encode a hexsil_state struct
+ *
+ * @param system_id ID of this system
+ * @param component_id ID of this component (e.g. 200 for IMU)
+ * @param msg The MAVLink message to compress the data into
+ * @param hexsil_state C-struct to read the message contents from
+ */
+static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
+{
+    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_frames, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
+}
+
+/**
+ * @brief Encode a hexsil_state struct on a channel
+ *
+ * @param system_id ID of this system
+ * @param component_id ID of this component (e.g. 200 for IMU)
+ * @param chan The MAVLink channel this message will be sent over
+ * @param msg The MAVLink message to compress the data into
+ * @param hexsil_state C-struct to read the message contents from
+ */
+static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
+{
+    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_frames, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
+}
+
+/**
+ * @brief Encode a hexsil_state struct with provided status structure
+ *
+ * @param system_id ID of this system
+ * @param component_id ID of this component (e.g. 200 for IMU)
+ * @param status MAVLink status structure
+ * @param msg The MAVLink message to compress the data into
+ * @param hexsil_state C-struct to read the message contents from
+ */
+static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
+{
+    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_frames, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
+}
+
+/**
+ * @brief Send a hexsil_state message
+ * @param chan MAVLink channel to send the message
+ *
+ * @param time_boot_ms [ms] Firmware time.
+ * @param collective_rpm [rpm] Collective rotor speed.
+ * @param roll_est_cdeg [cdeg] Roll estimate.
+ * @param pitch_est_cdeg [cdeg] Pitch estimate.
+ * @param roll_acc_cdeg [cdeg] Roll seen by the accelerometer alone.
+ * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
+ * @param keys  Active motion keys: bit k-1 for key k.
+ * @param link_age_ms [ms] Time since the last valid command or heartbeat.
+ * @param parse_errors  Bytes or frames dropped by the parser.
+ * @param rx_frames  Valid frames received.
+ * @param tx_dropped  Telemetry messages skipped for lack of bandwidth.
+ * @param phase  Arming phase.
+ * @param failsafe  Failsafe state.
+ * @param frame_mode  0 quasi-* (X), 1 * (+).
+ */
+#ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
+
+static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint16_t parse_errors, uint16_t rx_frames, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
+{
+#if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
+    char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
+    _mav_put_uint32_t(buf, 0, time_boot_ms);
+    _mav_put_uint16_t(buf, 4, collective_rpm);
+    _mav_put_int16_t(buf, 6, roll_est_cdeg);
+    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 14, keys);
+    _mav_put_uint16_t(buf, 16, link_age_ms);
+    _mav_put_uint16_t(buf, 18, parse_errors);
+    _mav_put_uint16_t(buf, 20, rx_frames);
+    _mav_put_uint16_t(buf, 22, tx_dropped);
+    _mav_put_uint8_t(buf, 24, phase);
+    _mav_put_uint8_t(buf, 25, failsafe);
+    _mav_put_uint8_t(buf, 26, frame_mode);
+
+    _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
+#else
+    mavlink_hexsil_state_t packet;
+    packet.time_boot_ms = time_boot_ms;
+    packet.collective_rpm = collective_rpm;
+    packet.roll_est_cdeg = roll_est_cdeg;
+    packet.pitch_est_cdeg = pitch_est_cdeg;
+    packet.roll_acc_cdeg = roll_acc_cdeg;
+    packet.pitch_acc_cdeg = pitch_acc_cdeg;
+    packet.keys = keys;
+    packet.link_age_ms = link_age_ms;
+    packet.parse_errors = parse_errors;
+    packet.rx_frames = rx_frames;
+    packet.tx_dropped = tx_dropped;
+    packet.phase = phase;
+    packet.failsafe = failsafe;
+    packet.frame_mode = frame_mode;
+
+    _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)&packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
+#endif
+}
+
+/**
+ * @brief Send a hexsil_state message
+ * @param chan MAVLink channel to send the message
+ * @param struct The MAVLink struct to serialize
+ */
+static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, const mavlink_hexsil_state_t* hexsil_state)
+{
+#if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
+    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_frames, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
+#else
+    _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)hexsil_state, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
+#endif
+}
+
+#if MAVLINK_MSG_ID_HEXSIL_STATE_LEN <= MAVLINK_MAX_PAYLOAD_LEN
+/*
+  This variant of _send() can be used to save stack space by reusing
+  memory from the receive buffer.  The caller provides a
+  mavlink_message_t which is the size of a full mavlink message. This
+  is usually the receive buffer for the channel, and allows a reply to an
+  incoming message with minimum stack space usage.
+ */
+static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint16_t parse_errors, uint16_t rx_frames, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
+{
+#if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
+    char *buf = (char *)msgbuf;
+    _mav_put_uint32_t(buf, 0, time_boot_ms);
+    _mav_put_uint16_t(buf, 4, collective_rpm);
+    _mav_put_int16_t(buf, 6, roll_est_cdeg);
+    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 14, keys);
+    _mav_put_uint16_t(buf, 16, link_age_ms);
+    _mav_put_uint16_t(buf, 18, parse_errors);
+    _mav_put_uint16_t(buf, 20, rx_frames);
+    _mav_put_uint16_t(buf, 22, tx_dropped);
+    _mav_put_uint8_t(buf, 24, phase);
+    _mav_put_uint8_t(buf, 25, failsafe);
+    _mav_put_uint8_t(buf, 26, frame_mode);
+
+    _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
+#else
+    mavlink_hexsil_state_t *packet = (mavlink_hexsil_state_t *)msgbuf;
+    packet->time_boot_ms = time_boot_ms;
+    packet->collective_rpm = collective_rpm;
+    packet->roll_est_cdeg = roll_est_cdeg;
+    packet->pitch_est_cdeg = pitch_est_cdeg;
+    packet->roll_acc_cdeg = roll_acc_cdeg;
+    packet->pitch_acc_cdeg = pitch_acc_cdeg;
+    packet->keys = keys;
+    packet->link_age_ms = link_age_ms;
+    packet->parse_errors = parse_errors;
+    packet->rx_frames = rx_frames;
+    packet->tx_dropped = tx_dropped;
+    packet->phase = phase;
+    packet->failsafe = failsafe;
+    packet->frame_mode = frame_mode;
+
+    _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
+#endif
+}
+#endif
+
+#endif
+
+// MESSAGE HEXSIL_STATE UNPACKING
+
+
+/**
+ * @brief Get field time_boot_ms from hexsil_state message
+ *
+ * @return [ms] Firmware time.
+ */
+static inline uint32_t mavlink_msg_hexsil_state_get_time_boot_ms(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint32_t(msg,  0);
+}
+
+/**
+ * @brief Get field collective_rpm from hexsil_state message
+ *
+ * @return [rpm] Collective rotor speed.
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_collective_rpm(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  4);
+}
+
+/**
+ * @brief Get field roll_est_cdeg from hexsil_state message
+ *
+ * @return [cdeg] Roll estimate.
+ */
+static inline int16_t mavlink_msg_hexsil_state_get_roll_est_cdeg(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_int16_t(msg,  6);
+}
+
+/**
+ * @brief Get field pitch_est_cdeg from hexsil_state message
+ *
+ * @return [cdeg] Pitch estimate.
+ */
+static inline int16_t mavlink_msg_hexsil_state_get_pitch_est_cdeg(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_int16_t(msg,  8);
+}
+
+/**
+ * @brief Get field roll_acc_cdeg from hexsil_state message
+ *
+ * @return [cdeg] Roll seen by the accelerometer alone.
+ */
+static inline int16_t mavlink_msg_hexsil_state_get_roll_acc_cdeg(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_int16_t(msg,  10);
+}
+
+/**
+ * @brief Get field pitch_acc_cdeg from hexsil_state message
+ *
+ * @return [cdeg] Pitch seen by the accelerometer alone.
+ */
+static inline int16_t mavlink_msg_hexsil_state_get_pitch_acc_cdeg(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_int16_t(msg,  12);
+}
+
+/**
+ * @brief Get field keys from hexsil_state message
+ *
+ * @return  Active motion keys: bit k-1 for key k.
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_keys(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  14);
+}
+
+/**
+ * @brief Get field link_age_ms from hexsil_state message
+ *
+ * @return [ms] Time since the last valid command or heartbeat.
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_link_age_ms(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  16);
+}
+
+/**
+ * @brief Get field parse_errors from hexsil_state message
+ *
+ * @return  Bytes or frames dropped by the parser.
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_parse_errors(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  18);
+}
+
+/**
+ * @brief Get field rx_frames from hexsil_state message
+ *
+ * @return  Valid frames received.
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_rx_frames(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  20);
+}
+
+/**
+ * @brief Get field tx_dropped from hexsil_state message
+ *
+ * @return  Telemetry messages skipped for lack of bandwidth.
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_tx_dropped(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  22);
+}
+
+/**
+ * @brief Get field phase from hexsil_state message
+ *
+ * @return  Arming phase.
+ */
+static inline uint8_t mavlink_msg_hexsil_state_get_phase(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  24);
+}
+
+/**
+ * @brief Get field failsafe from hexsil_state message
+ *
+ * @return  Failsafe state.
+ */
+static inline uint8_t mavlink_msg_hexsil_state_get_failsafe(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  25);
+}
+
+/**
+ * @brief Get field frame_mode from hexsil_state message
+ *
+ * @return  0 quasi-* (X), 1 * (+).
+ */
+static inline uint8_t mavlink_msg_hexsil_state_get_frame_mode(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  26);
+}
+
+/**
+ * @brief Decode a hexsil_state message into a struct
+ *
+ * @param msg The message to decode
+ * @param hexsil_state C-struct to decode the message contents into
+ */
+static inline void mavlink_msg_hexsil_state_decode(const mavlink_message_t* msg, mavlink_hexsil_state_t* hexsil_state)
+{
+#if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
+    hexsil_state->time_boot_ms = mavlink_msg_hexsil_state_get_time_boot_ms(msg);
+    hexsil_state->collective_rpm = mavlink_msg_hexsil_state_get_collective_rpm(msg);
+    hexsil_state->roll_est_cdeg = mavlink_msg_hexsil_state_get_roll_est_cdeg(msg);
+    hexsil_state->pitch_est_cdeg = mavlink_msg_hexsil_state_get_pitch_est_cdeg(msg);
+    hexsil_state->roll_acc_cdeg = mavlink_msg_hexsil_state_get_roll_acc_cdeg(msg);
+    hexsil_state->pitch_acc_cdeg = mavlink_msg_hexsil_state_get_pitch_acc_cdeg(msg);
+    hexsil_state->keys = mavlink_msg_hexsil_state_get_keys(msg);
+    hexsil_state->link_age_ms = mavlink_msg_hexsil_state_get_link_age_ms(msg);
+    hexsil_state->parse_errors = mavlink_msg_hexsil_state_get_parse_errors(msg);
+    hexsil_state->rx_frames = mavlink_msg_hexsil_state_get_rx_frames(msg);
+    hexsil_state->tx_dropped = mavlink_msg_hexsil_state_get_tx_dropped(msg);
+    hexsil_state->phase = mavlink_msg_hexsil_state_get_phase(msg);
+    hexsil_state->failsafe = mavlink_msg_hexsil_state_get_failsafe(msg);
+    hexsil_state->frame_mode = mavlink_msg_hexsil_state_get_frame_mode(msg);
+#else
+        uint8_t len = msg->len < MAVLINK_MSG_ID_HEXSIL_STATE_LEN? msg->len : MAVLINK_MSG_ID_HEXSIL_STATE_LEN;
+        memset(hexsil_state, 0, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
+    memcpy(hexsil_state, _MAV_PAYLOAD(msg), len);
+#endif
+}
