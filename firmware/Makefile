@@ -70,3 +70,11 @@ flash: $(B)/avr/hexsil.hex
 
 clean:
 	rm -rf $(B)
+
+# The portable pieces with no HAL calls, as a shared library for ctypes tests.
+LIB_SRC := src/fixmath.c src/attitude.c src/mixer.c
+lib: $(B)/lib/libhexsil_core.so
+$(B)/lib/libhexsil_core.so: $(LIB_SRC) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(LIB_SRC)
+.PHONY: lib

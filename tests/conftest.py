@@ -15,3 +15,36 @@ def quiet_airframe(airframe):
     """Table 1 with a noise-free ADXL335, for exact datasheet arithmetic."""
     s = dataclasses.replace(airframe.adxl335, noise_density_ug_rthz=(0.0, 0.0, 0.0))
     return dataclasses.replace(airframe, adxl335=s)
+
+
+import subprocess
+from pathlib import Path
+
+from sil.lockstep import build_host
+
+FIRMWARE = Path(__file__).resolve().parents[1] / "firmware"
+
+
+@pytest.fixture(scope="session")
+def host_binary():
+    return build_host(asan=False)
+
+
+@pytest.fixture(scope="session")
+def asan_binary():
+    return build_host(asan=True)
+
+
+@pytest.fixture(scope="session", params=["host", "asan"])
+def fw_binary(request):
+    """Every firmware-logic test runs on the plain host build and on the ASan/UBSan build."""
+    return build_host(asan=request.param == "asan")
+
+
+@pytest.fixture
+def harness(fw_binary):
+    from tests.fw_harness import Harness
+    h = Harness(str(fw_binary))
+    yield h
+    status = h.close()
+    assert status == 0, f"firmware exited with status {status}"

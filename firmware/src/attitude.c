@@ -49,7 +49,7 @@ static int16_t pd(const axis_gains_t *g, int32_t err_q24, int32_t rate_q24)
 static void propagate(const axis_gains_t *g, axis_state_t *s, uint16_t collective)
 {
     /* motors follow the command with the first-order lag the airframe declares */
-    s->u_eff_q8 += fix_mul_shift(((int32_t)s->u_rpm << 8) - s->u_eff_q8, FW_LAG_K_Q16, 16);
+    s->u_eff_q8 += fix_mul_shift((int32_t)s->u_rpm * 256 - s->u_eff_q8, FW_LAG_K_Q16, 16);
     int64_t d_rate = ((int64_t)collective * s->u_eff_q8 * g->g_q40) >> 24;
     s->rate_q24 += (int32_t)d_rate;
     s->angle_q24 += fix_mul_shift(s->rate_q24, DT_Q24, 24);

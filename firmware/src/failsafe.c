@@ -4,7 +4,7 @@
 
 static uint8_t link_lost(const fc_t *fc)
 {
-    return !fc->link_ever || TIME_AFTER(fc->now_us, fc->link_rx_us + FW_LINK_TIMEOUT_MS * 1000UL);
+    return fc->link_ever && TIME_AFTER(fc->now_us, fc->link_rx_us + FW_LINK_TIMEOUT_MS * 1000UL);
 }
 
 static uint8_t on_the_ground(const fc_t *fc)

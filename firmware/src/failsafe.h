@@ -4,7 +4,10 @@
  *  - lock once the accelerometer says it is on the ground (|f_z| above what the thrust
  *    alone explains, for FW_TOUCHDOWN_MS), or after FW_FS_LOCK_TIMEOUT_MS regardless;
  *  - link loss before flying (ESC start, standby, takeoff) locks at once;
- *  - the link coming back ends the descent and gives control back to the pilot. */
+ *  - the link coming back ends the descent and gives control back to the pilot.
+ * The link is the MAVLink one: it arms once a ground station's frame has been received.
+ * The paper's keypad sends nothing between presses, so its silence cannot mean link loss;
+ * a craft flown from raw keypad bytes alone has no link-loss failsafe. */
 #ifndef FAILSAFE_H
 #define FAILSAFE_H
 

@@ -73,9 +73,7 @@ void input_poll(fc_t *fc)
     if (fc->raw_pending && TIME_AFTER(fc->now_us, fc->raw_pending_us + KEY_RAW_QUIET_MS * 1000UL)) {
         uint8_t key = (uint8_t)(fc->raw_pending - '0');
         fc->raw_pending = 0;
-        fc->link_rx_us = fc->now_us;
-        fc->link_ever = 1;
-        input_key_press(fc, key);
+        input_key_press(fc, key); /* a keypad has no keepalive: it does not feed the link timer */
     }
     if (TIME_AFTER(fc->now_us, fc->in_until_us)) input_clear(fc);
 }

@@ -71,7 +71,7 @@ static void reply(uint16_t type, uint64_t wake, const uint8_t *data, uint16_t n)
     put64(out + 20, wake);
     for (int i = 0; i < HAL_MOTORS; i++) put16(out + 28 + 2 * i, pwm[i]);
     put16(out + 40, n);
-    memcpy(out + LOCKSTEP_REPLY_HEADER, data, n);
+    if (n) memcpy(out + LOCKSTEP_REPLY_HEADER, data, n);
     write_exact(out, LOCKSTEP_REPLY_HEADER + (size_t)n);
 }
 

@@ -1,0 +1,183 @@
+"""The plant side of the lockstep protocol (protocol/lockstep.md), and the host-build backend.
+
+`FirmwareProcess` starts the host-built firmware, shakes hands, and steps it. Every failure of
+the firmware (it died, it hung, it broke protocol) raises `FirmwareError` with the exit status
+and the last lines it wrote to stderr, so the SIL reports it and never hangs.
+
+The one wall-clock read in the SIL is here: a liveness timeout on the pipe. It decides only
+whether the firmware is hung, never what the flight does.
+"""
+from __future__ import annotations
+
+import os
+import select
+import struct
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+MAGIC = 0x534C5848
+VERSION = 1
+HELLO, STEP, BYE = 1, 2, 3
+HELLO_ACK, STEP_ACK, ERROR = 0x81, 0x82, 0x8F
+ADC_CHANNELS = 8
+MAX_BYTES = 1024
+REQ = struct.Struct("<IHHIQ8HH")      # 38 bytes
+REPLY = struct.Struct("<IHHIQQ6HH")   # 42 bytes
+EXIT_VERSION, EXIT_SEQUENCE, EXIT_IO = 2, 3, 4
+
+FIRMWARE_DIR = Path(__file__).resolve().parents[1] / "firmware"
+HOST_BINARY = FIRMWARE_DIR / "build" / "host" / "hexsil-fw"
+ASAN_BINARY = FIRMWARE_DIR / "build" / "host-asan" / "hexsil-fw"
+
+
+class FirmwareError(RuntimeError):
+    """The firmware process died, hung or broke the protocol."""
+
+    def __init__(self, what: str, status: int | None = None, stderr: str = "") -> None:
+        tail = "\n".join(stderr.strip().splitlines()[-10:])
+        msg = what + (f" (exit status {status})" if status is not None else "")
+        if tail:
+            msg += f"; its last output:\n{tail}"
+        super().__init__(msg)
+        self.status = status
+        self.stderr = stderr
+
+
+@dataclass(frozen=True)
+class StepReply:
+    time_us: int
+    wake_us: int
+    pulse_halfus: tuple[int, ...]
+    tx: bytes
+
+    @property
+    def pulse_us(self) -> tuple[float, ...]:
+        return tuple(p / 2.0 for p in self.pulse_halfus)
+
+
+def build_host(asan: bool = False) -> Path:
+    """Build the host firmware with make (quietly); returns the binary's path."""
+    target = "host-asan" if asan else "host"
+    r = subprocess.run(["make", "-s", "-C", str(FIRMWARE_DIR), target], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise FirmwareError(f"make {target} failed", r.returncode, r.stdout + r.stderr)
+    return ASAN_BINARY if asan else HOST_BINARY
+
+
+def encode_request(kind: int, seq: int, time_us: int, adc: Sequence[int], data: bytes = b"") -> bytes:
+    if len(data) > MAX_BYTES:
+        raise ValueError(f"at most {MAX_BYTES} bytes per request, got {len(data)}")
+    adc8 = (list(adc) + [0] * ADC_CHANNELS)[:ADC_CHANNELS]
+    return REQ.pack(MAGIC, VERSION, kind, seq, time_us, *adc8, len(data)) + data
+
+
+class FirmwareProcess:
+    """One craft's firmware as a child process, stepped in lockstep."""
+
+    def __init__(self, binary: Path | str = HOST_BINARY, *, baud: int = 57600, frame: str = "x",
+                 timeout_s: float = 5.0, env: dict | None = None) -> None:
+        self.binary = Path(binary)
+        if not self.binary.exists():
+            raise FirmwareError(f"firmware binary {self.binary} not found; run make -C firmware host")
+        self.timeout_s = timeout_s
+        self.proc = subprocess.Popen([str(self.binary)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE, bufsize=0, env=env)
+        self._stderr = b""
+        self.seq = 0
+        self.time_us = 0
+        self.wake_us = 0
+        self.last = StepReply(0, 0, (0,) * 6, b"")
+        hello = f"baud={baud} frame={frame}".encode()
+        self._send(encode_request(HELLO, 0, 0, [0] * ADC_CHANNELS, hello))
+        r = self._receive(HELLO_ACK)
+        self.wake_us = r.wake_us
+
+    # --- low level -----------------------------------------------------------------------
+    def _drain_stderr(self) -> str:
+        err = self.proc.stderr
+        if err is not None:
+            try:
+                while select.select([err], [], [], 0)[0]:
+                    chunk = os.read(err.fileno(), 65536)
+                    if not chunk:
+                        break
+                    self._stderr += chunk
+            except (OSError, ValueError):
+                pass
+        return self._stderr.decode(errors="replace")
+
+    def _fail(self, what: str) -> FirmwareError:
+        try:
+            status = self.proc.wait(timeout=1.0)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            status = self.proc.wait()
+        return FirmwareError(what, status, self._drain_stderr())
+
+    def _send(self, data: bytes) -> None:
+        try:
+            self.proc.stdin.write(data)
+        except (BrokenPipeError, OSError):
+            raise self._fail("firmware process died") from None
+
+    def _read_exact(self, n: int) -> bytes:
+        out = b""
+        fd = self.proc.stdout.fileno()
+        while len(out) < n:
+            ready = select.select([fd], [], [], self.timeout_s)[0]
+            if not ready:
+                self.proc.kill()
+                raise self._fail(f"firmware hung: no reply within {self.timeout_s:g} s")
+            chunk = os.read(fd, n - len(out))
+            if not chunk:
+                raise self._fail("firmware process died")
+            out += chunk
+        return out
+
+    def _receive(self, expect: int) -> StepReply:
+        head = self._read_exact(REPLY.size)
+        magic, version, kind, seq, t, wake, *rest = REPLY.unpack(head)
+        pulses, n = tuple(rest[:6]), rest[6]
+        data = self._read_exact(n) if n else b""
+        if magic != MAGIC or version != VERSION:
+            raise self._fail(f"firmware broke protocol: magic {magic:#x} version {version}")
+        if kind == ERROR:
+            raise self._fail(f"firmware reported a protocol error: {data.decode(errors='replace')}")
+        if kind != expect or seq != self.seq:
+            raise self._fail(f"firmware broke protocol: reply type {kind:#x} seq {seq}, expected {expect:#x} seq {self.seq}")
+        return StepReply(t, wake, pulses, data)
+
+    # --- the API ---------------------------------------------------------------------------
+    def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply:
+        """Run the firmware up to time_us with these ADC counts and received UART bytes."""
+        self.seq += 1
+        self._send(encode_request(STEP, self.seq, time_us, adc, rx))
+        r = self._receive(STEP_ACK)
+        self.time_us, self.wake_us, self.last = time_us, r.wake_us, r
+        return r
+
+    def close(self) -> int:
+        """Say BYE and wait; returns the exit status."""
+        if self.proc.poll() is None:
+            try:
+                self.proc.stdin.write(encode_request(BYE, self.seq + 1, self.time_us, [0] * ADC_CHANNELS))
+                self.proc.stdin.close()
+            except OSError:
+                pass
+            try:
+                self.proc.wait(timeout=self.timeout_s)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        for f in (self.proc.stdout, self.proc.stderr):
+            if f is not None:
+                f.close()
+        return self.proc.returncode
+
+    def __enter__(self) -> "FirmwareProcess":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
