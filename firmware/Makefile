@@ -78,3 +78,11 @@ $(B)/lib/libhexsil_core.so: $(LIB_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
 	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(LIB_SRC)
 .PHONY: lib
+
+# Host cost of one control step (a benchmark; figures in the README).
+bench: $(B)/bench/bench_step
+	$(B)/bench/bench_step
+$(B)/bench/bench_step: bench/bench_step.c $(filter-out src/main.c,$(SRC)) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(HOST_FLAGS) -o $@ bench/bench_step.c $(filter-out src/main.c,$(SRC))
+.PHONY: bench

@@ -12,12 +12,20 @@ from sil.lockstep import FirmwareProcess
 LEVEL_SEAT = (512, 512, 409)   # ADXL335 at rest, level: 0 g, 0 g, -1 g (3.3 V, AREF 3.3 V)
 
 
+def level_seat(h: "Harness") -> tuple:
+    """Level and at rest. 0 g is exactly 512.0 counts, a count boundary, so the real part's
+    noise dithers x and y between 511 and 512; so does this, deterministically."""
+    d = (h.t_us // h.dt_us) % 2
+    return (511 + d, 512 - d, 409)
+
+
 def in_flight(h: "Harness") -> tuple:
     """Free flight: the ADXL335 reads thrust over mass on z, whatever the tilt."""
     st = h.last("HEXSIL_STATE")
     c = st.collective_rpm if st and st.phase == 4 else 4985
     g = 6 * 2.3e-7 * c * c / 3.5 / 9.80665
-    return (512, 512, int((1.65 - 0.33 * g) * 1024 / 3.3))
+    d = (h.t_us // h.dt_us) % 2
+    return (511 + d, 512 - d, int((1.65 - 0.33 * g) * 1024 / 3.3))
 
 
 @dataclass
@@ -32,7 +40,7 @@ class Harness:
     baud: int = 57600
     frame: str = "x"
     dt_us: int = 1000
-    adc: Callable[["Harness"], tuple] = lambda h: LEVEL_SEAT
+    adc: Callable[["Harness"], tuple] = level_seat
     t_us: int = 0
     rx: list[Received] = field(default_factory=list)
     pulses: list[tuple[int, tuple]] = field(default_factory=list)

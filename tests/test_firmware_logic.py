@@ -3,7 +3,7 @@ every test here runs on both builds)."""
 import pytest
 
 from protocol.mav import mavlink
-from tests.fw_harness import LEVEL_SEAT, Harness, in_flight
+from tests.fw_harness import Harness, in_flight, level_seat
 
 HOVER = 4985
 START, STANDBY, TAKEOFF = 940.0, 1144.0, 1608.0
@@ -79,7 +79,15 @@ def test_each_key_gives_the_papers_pattern(harness, key):
     h.hold({key}, 0.12)
     rot = h.messages("HEXSIL_ROTORS", since)[0]
     offsets = tuple(r - HOVER for r in rot.rpm_cmd)
-    assert offsets == PATTERNS[key]
+    if key in (3, 4):
+        # m2 against m5 as the paper says, saturated at its 256 rpm; on top, the yaw loop
+        # cancels the yaw torque this pattern makes (c_Q (w5^2 - w2^2), docs/plant.md): a
+        # few rpm on the yaw pattern (m1, m3, m5 against m2, m4, m6), opposing the roll's yaw
+        yaw = offsets[0]
+        assert 0 < abs(yaw) <= 20 and (yaw > 0) == (key == 3)
+        assert offsets == tuple(p + yaw * s for p, s in zip(PATTERNS[key], (1, -1, 1, -1, 1, -1)))
+    else:
+        assert offsets == PATTERNS[key]
     # pulses follow the rpm through the ESC curve: faster motor, longer pulse
     order = sorted(range(6), key=lambda i: rot.rpm_cmd[i])
     assert [rot.pulse_us[i] for i in order] == sorted(rot.pulse_us)
@@ -93,9 +101,10 @@ def test_released_key_returns_to_level_hover(harness, key):
     assert h.last("HEXSIL_ROTORS").rpm_cmd != (HOVER,) * 6
     h.idle(4.0)
     rot = h.last("HEXSIL_ROTORS")
-    assert all(abs(r - HOVER) <= 1 for r in rot.rpm_cmd)
     att = h.last("ATTITUDE")
-    assert max(abs(att.roll), abs(att.pitch)) < 0.01 and abs(att.yawspeed) < 0.01
+    assert max(abs(att.roll), abs(att.pitch)) < 0.1 * 3.1416 / 180 and abs(att.yawspeed) < 0.01
+    # what is left is the PD's answer to that last tenth of a degree: Kp x 0.1 deg ~ 4 rpm
+    assert all(abs(r - HOVER) <= 5 for r in rot.rpm_cmd)
 
 
 def test_held_key_expires_after_the_hold_timeout(harness):
@@ -146,7 +155,7 @@ def test_raw_key_bytes_inside_a_burst_are_not_keys(harness):
 def test_link_loss_failsafe_descends_then_locks_on_touchdown(fw_binary):
     # accelerometer: in flight it reads what the thrust gives; on the ground, 1 g
     state = {"ground": False}
-    h = Harness(str(fw_binary), adc=lambda h: LEVEL_SEAT if state["ground"] else in_flight(h))
+    h = Harness(str(fw_binary), adc=lambda h: level_seat(h) if state["ground"] else in_flight(h))
     try:
         h.fly()
         t_lost = h.last_send_us

@@ -117,6 +117,13 @@ def gen_fw_config(out: Path) -> None:
     d["FW_CURVE_N"] = len(pts)
     curve_rpm = ", ".join(str(round(r)) for r, _ in pts)
     curve_halfus = ", ".join(str(round(2 * u)) for _, u in pts)
+    # per-segment slopes in Q16, so the firmware interpolates with a multiply, not a divide
+    hs = [round(2 * u) for _, u in pts]
+    rs = [round(r) for r, _ in pts]
+    d["FW_CURVE_RPM_PER_HALFUS_Q16"] = "{ " + ", ".join(
+        str(round((rs[k + 1] - rs[k]) / (hs[k + 1] - hs[k]) * 65536)) for k in range(len(pts) - 1)) + " }"
+    d["FW_CURVE_HALFUS_PER_RPM_Q16"] = "{ " + ", ".join(
+        str(round((hs[k + 1] - hs[k]) / (rs[k + 1] - rs[k]) * 65536)) for k in range(len(pts) - 1)) + " }"
     d["FW_TAKEOFF_RPM"] = round(float(__import__("numpy").interp(pul["takeoff_us"], us, rpm)))
     d["FW_IDLE_RPM"] = round(float(__import__("numpy").interp(pul["standby_us"], us, rpm)))
     # attitude reference model and PD gains, per frame mode and axis
@@ -130,13 +137,21 @@ def gen_fw_config(out: Path) -> None:
         for i, axis in enumerate(AXES):
             g = _pattern_gain(afg, pats[axis], i, inertia[i], dt)          # rad/s per tick per rpm^2
             b = g * hover / dt                                                # rad/s^2 per rpm at hover
-            d[f"FW_{tag}_G_{axis.upper()}_Q40"] = round(g * Q24 * (1 << 16))  # Q24 rate per rpm^2, <<16
             d[f"FW_{tag}_KP_{axis.upper()}"] = round(wn * wn / b * 256)       # rpm per rad, Q8
             d[f"FW_{tag}_KD_{axis.upper()}"] = round(2 * zeta * wn / b * 256) # rpm per rad/s, Q8
             pat_rows.append("{" + ", ".join(str(v) for v in pats[axis]) + "}")
         blocks.append(f"#define FW_{tag}_PATTERN {{ {', '.join(pat_rows)} }}")
+        # the attitude model's torque table: rate change per tick (Q24 rad/s, scaled 2^20)
+        # per (collective rpm x differential rpm) of each motor: 2 A_ai / I_a * dt
+        A = mixing_matrix(afg)
+        rows = []
+        for i in range(3):
+            rows.append("{" + ", ".join(str(round(2 * A[1 + i][m] / inertia[i] * dt * Q24 * (1 << 20)))
+                                        for m in range(6)) + "}")
+        blocks.append(f"#define FW_{tag}_TORQUE_Q44 {{ {', '.join(rows)} }}")
     d["FW_LAG_K_Q16"] = round((1 - math.exp(-dt / af.motor.time_constant_s)) * 65536)
     d["FW_ACC_K_Q16"] = round(mo["accel_correction_per_s"] * dt * 65536)
+    d["FW_ACC_REST_K_Q16"] = round((1 - math.exp(-dt / mo["accel_rest_time_constant_s"])) * 65536)
     d["FW_ACC_ZERO_COUNT_X16"] = round(zero_count * 16)
     d["FW_ACC_COUNTS_PER_G_X16"] = round(counts_per_g * 16)
     # touchdown: predicted |f_z| in counts x16 = collective^2 * K >> 32

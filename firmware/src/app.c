@@ -31,7 +31,8 @@ static void read_sensors(fc_t *f)
 {
     for (uint8_t a = 0; a < 3; a++) {
         f->adc_raw[a] = hal_adc_read(a);
-        f->acc_x16[a] = (int32_t)f->adc_raw[a] * 16 - FW_ACC_ZERO_COUNT_X16;
+        /* a count stands for [n, n+1): take its middle, or 0 g (exactly 512.0) reads -0.5 */
+        f->acc_x16[a] = (int32_t)f->adc_raw[a] * 16 + 8 - FW_ACC_ZERO_COUNT_X16;
     }
     attitude_from_accel(f->acc_x16, &f->roll_acc_q24, &f->pitch_acc_q24);
 }
@@ -71,10 +72,11 @@ void app_control_tick(fc_t *f)
         if (f->failsafe == FS_DESCENDING) c -= FW_DESCENT_DELTA_RPM;
         else c += (int32_t)FW_CLIMB_DELTA_RPM * f->in_axis[IN_Z] / 1000;
         f->collective_rpm = (uint16_t)c;
-        attitude_step(f);
+        attitude_control(f);
         int16_t u[3] = {f->att[AX_ROLL].u_rpm, f->att[AX_PITCH].u_rpm, f->att[AX_YAW].u_rpm};
         mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
         for (uint8_t i = 0; i < 6; i++) f->pulse_halfus[i] = mixer_pulse_for_rpm(f->rpm_cmd[i]);
+        attitude_propagate(f);
         break;
     }
     }

@@ -1,21 +1,23 @@
 #include "attitude.h"
 #include "fixmath.h"
+#include "mixer.h"
 
 #define DT_Q24 ((int32_t)(((int64_t)FW_CONTROL_DT_US << 24) / 1000000))
 
 typedef struct {
-    int32_t g_q40, kp_q8, kd_q8;
+    int32_t kp_q8, kd_q8;
     int16_t delta_max;
 } axis_gains_t;
 
 static const axis_gains_t gains[2][3] = {
-    {{FW_X_G_ROLL_Q40, FW_X_KP_ROLL, FW_X_KD_ROLL, FW_DELTA_MAX_ROLL},
-     {FW_X_G_PITCH_Q40, FW_X_KP_PITCH, FW_X_KD_PITCH, FW_DELTA_MAX_PITCH},
-     {FW_X_G_YAW_Q40, FW_X_KP_YAW, FW_X_KD_YAW, FW_DELTA_MAX_YAW}},
-    {{FW_PLUS_G_ROLL_Q40, FW_PLUS_KP_ROLL, FW_PLUS_KD_ROLL, FW_DELTA_MAX_ROLL},
-     {FW_PLUS_G_PITCH_Q40, FW_PLUS_KP_PITCH, FW_PLUS_KD_PITCH, FW_DELTA_MAX_PITCH},
-     {FW_PLUS_G_YAW_Q40, FW_PLUS_KP_YAW, FW_PLUS_KD_YAW, FW_DELTA_MAX_YAW}},
+    {{FW_X_KP_ROLL, FW_X_KD_ROLL, FW_DELTA_MAX_ROLL},
+     {FW_X_KP_PITCH, FW_X_KD_PITCH, FW_DELTA_MAX_PITCH},
+     {FW_X_KP_YAW, FW_X_KD_YAW, FW_DELTA_MAX_YAW}},
+    {{FW_PLUS_KP_ROLL, FW_PLUS_KD_ROLL, FW_DELTA_MAX_ROLL},
+     {FW_PLUS_KP_PITCH, FW_PLUS_KD_PITCH, FW_DELTA_MAX_PITCH},
+     {FW_PLUS_KP_YAW, FW_PLUS_KD_YAW, FW_DELTA_MAX_YAW}},
 };
+static const int32_t torque_q44[2][3][6] = {FW_X_TORQUE_Q44, FW_PLUS_TORQUE_Q44};
 
 void attitude_from_accel(const int32_t acc_x16[3], int32_t *roll_q24, int32_t *pitch_q24)
 {
@@ -30,11 +32,13 @@ void attitude_reset(fc_t *fc)
 {
     for (uint8_t a = 0; a < 3; a++) {
         fc->att[a].rate_q24 = 0;
-        fc->att[a].u_eff_q8 = 0;
         fc->att[a].u_rpm = 0;
     }
-    fc->att[AX_ROLL].angle_q24 = fc->roll_acc_q24;
-    fc->att[AX_PITCH].angle_q24 = fc->pitch_acc_q24;
+    for (uint8_t i = 0; i < 6; i++) fc->motor_d_q4[i] = 0;
+    /* not flying: the craft is at rest, so the accelerometer sees gravity; follow it with a
+     * short filter (one sample alone is +-1 count, about 0.5 degree) */
+    fc->att[AX_ROLL].angle_q24 += fix_mul_shift(fc->roll_acc_q24 - fc->att[AX_ROLL].angle_q24, FW_ACC_REST_K_Q16, 16);
+    fc->att[AX_PITCH].angle_q24 += fix_mul_shift(fc->pitch_acc_q24 - fc->att[AX_PITCH].angle_q24, FW_ACC_REST_K_Q16, 16);
     fc->att[AX_YAW].angle_q24 = 0;
 }
 
@@ -46,31 +50,38 @@ static int16_t pd(const axis_gains_t *g, int32_t err_q24, int32_t rate_q24)
     return (int16_t)u;
 }
 
-static void propagate(const axis_gains_t *g, axis_state_t *s, uint16_t collective)
-{
-    /* motors follow the command with the first-order lag the airframe declares */
-    s->u_eff_q8 += fix_mul_shift((int32_t)s->u_rpm * 256 - s->u_eff_q8, FW_LAG_K_Q16, 16);
-    int64_t d_rate = ((int64_t)collective * s->u_eff_q8 * g->g_q40) >> 24;
-    s->rate_q24 += (int32_t)d_rate;
-    s->angle_q24 += fix_mul_shift(s->rate_q24, DT_Q24, 24);
-}
-
-void attitude_step(fc_t *fc)
+void attitude_control(fc_t *fc)
 {
     const axis_gains_t *g = gains[fc->frame_mode ? 1 : 0];
-    /* targets: keys held -> tilt (forward = nose down), released -> level, yaw rate 0 */
-    int32_t roll_t = (int32_t)(((int64_t)FW_TILT_TARGET_Q24 * fc->in_axis[IN_Y]) / 1000);
-    int32_t pitch_t = (int32_t)(-((int64_t)FW_TILT_TARGET_Q24 * fc->in_axis[IN_X]) / 1000);
-    int32_t yaw_rate_t = (int32_t)(((int64_t)FW_YAW_RATE_TARGET_Q24 * fc->in_axis[IN_R]) / 1000);
-
+    /* targets: keys held -> tilt (forward = nose down), released -> level, yaw rate 0.
+     * (per unit of stick, so an int32 multiply: no 64-bit divide on the AVR) */
+    int32_t roll_t = (FW_TILT_TARGET_Q24 / 1000) * fc->in_axis[IN_Y];
+    int32_t pitch_t = -(FW_TILT_TARGET_Q24 / 1000) * fc->in_axis[IN_X];
+    int32_t yaw_rate_t = (FW_YAW_RATE_TARGET_Q24 / 1000) * fc->in_axis[IN_R];
     axis_state_t *r = &fc->att[AX_ROLL], *p = &fc->att[AX_PITCH], *y = &fc->att[AX_YAW];
-    /* the accelerometer's view corrects the model where it can see gravity */
-    r->angle_q24 += fix_mul_shift(fc->roll_acc_q24 - r->angle_q24, FW_ACC_K_Q16, 16);
-    p->angle_q24 += fix_mul_shift(fc->pitch_acc_q24 - p->angle_q24, FW_ACC_K_Q16, 16);
-
     r->u_rpm = pd(&g[AX_ROLL], roll_t - r->angle_q24, r->rate_q24);
     p->u_rpm = pd(&g[AX_PITCH], pitch_t - p->angle_q24, p->rate_q24);
     y->u_rpm = pd(&g[AX_YAW], 0, y->rate_q24 - yaw_rate_t);
+}
 
-    for (uint8_t a = 0; a < 3; a++) propagate(&g[a], &fc->att[a], fc->collective_rpm);
+void attitude_propagate(fc_t *fc)
+{
+    const int32_t (*k)[6] = torque_q44[fc->frame_mode ? 1 : 0];
+    int32_t c = fc->collective_rpm;
+    /* each motor follows the speed its quantised pulse settles at, with the motor lag */
+    for (uint8_t i = 0; i < 6; i++) {
+        int32_t target_q4 = ((int32_t)mixer_rpm_for_pulse(fc->pulse_halfus[i]) - c) * 16;
+        /* |difference| < 2^18 and the gain < 2^13: an int32 product is enough */
+        fc->motor_d_q4[i] += ((target_q4 - fc->motor_d_q4[i]) * FW_LAG_K_Q16) >> 16;
+    }
+    for (uint8_t a = 0; a < 3; a++) {
+        int32_t s = 0; /* |k| < 2^15, |d| < 2^16: six terms fit in 32 bits */
+        for (uint8_t i = 0; i < 6; i++) s += k[a][i] * fc->motor_d_q4[i];
+        axis_state_t *st = &fc->att[a];
+        st->rate_q24 += (int32_t)(((int64_t)s * c) >> 24);
+        st->angle_q24 += fix_mul_shift(st->rate_q24, DT_Q24, 24);
+    }
+    /* the accelerometer's view corrects the model where it can see gravity */
+    fc->att[AX_ROLL].angle_q24 += fix_mul_shift(fc->roll_acc_q24 - fc->att[AX_ROLL].angle_q24, FW_ACC_K_Q16, 16);
+    fc->att[AX_PITCH].angle_q24 += fix_mul_shift(fc->pitch_acc_q24 - fc->att[AX_PITCH].angle_q24, FW_ACC_K_Q16, 16);
 }

@@ -13,10 +13,9 @@ enum { PHASE_LOCKED, PHASE_ESC_START, PHASE_STANDBY, PHASE_TAKEOFF, PHASE_FLYING
 enum { FS_NONE, FS_DESCENDING, FS_LOCKED };
 
 typedef struct {
-    int32_t angle_q24;   /* attitude estimate (roll, pitch); unused for yaw */
+    int32_t angle_q24;   /* attitude estimate, rad (yaw: relative to where flight began) */
     int32_t rate_q24;    /* rate estimate, rad/s */
-    int32_t u_eff_q8;    /* differential rpm as the motors have followed it (lag model) */
-    int16_t u_rpm;       /* differential rpm commanded this tick */
+    int16_t u_rpm;       /* differential rpm the PD asks for this tick */
 } axis_state_t;
 
 typedef struct {
@@ -56,6 +55,7 @@ typedef struct {
 
     /* attitude */
     axis_state_t att[3];
+    int32_t motor_d_q4[6];    /* each motor's speed above the collective, as it has followed (lag) */
     int32_t roll_acc_q24, pitch_acc_q24;
     int32_t acc_x16[3];       /* accelerometer, counts x16 around the zero-g count */
     uint16_t adc_raw[3];

@@ -23,17 +23,25 @@ void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint
     }
 }
 
+static const int32_t rpm_per_halfus_q16[FW_CURVE_N - 1] = FW_CURVE_RPM_PER_HALFUS_Q16;
+static const int32_t halfus_per_rpm_q16[FW_CURVE_N - 1] = FW_CURVE_HALFUS_PER_RPM_Q16;
+
+/* Piecewise-linear interpolation with the generator's Q16 slopes: a multiply per call, no
+ * divide (an int32 divide costs ~650 cycles on the AVR), rounded to nearest. */
 uint16_t mixer_pulse_for_rpm(uint16_t rpm)
 {
     if (rpm <= curve_rpm[0]) return curve_halfus[0];
-    for (uint8_t k = 0; k + 1 < FW_CURVE_N; k++) {
-        if (rpm <= curve_rpm[k + 1]) {
-            int32_t dr = (int32_t)curve_rpm[k + 1] - curve_rpm[k];
-            int32_t dh = (int32_t)curve_halfus[k + 1] - curve_halfus[k];
-            /* round to the nearest 0.5 us step */
-            int32_t h = curve_halfus[k] + (((int32_t)rpm - curve_rpm[k]) * dh + dr / 2) / dr;
-            return (uint16_t)h;
-        }
-    }
+    for (uint8_t k = 0; k + 1 < FW_CURVE_N; k++)
+        if (rpm <= curve_rpm[k + 1])
+            return (uint16_t)(curve_halfus[k] + (((int32_t)(rpm - curve_rpm[k]) * halfus_per_rpm_q16[k] + 32768) >> 16));
     return curve_halfus[FW_CURVE_N - 1];
+}
+
+uint16_t mixer_rpm_for_pulse(uint16_t halfus)
+{
+    if (halfus <= curve_halfus[0]) return curve_rpm[0];
+    for (uint8_t k = 0; k + 1 < FW_CURVE_N; k++)
+        if (halfus <= curve_halfus[k + 1])
+            return (uint16_t)(curve_rpm[k] + (((int32_t)(halfus - curve_halfus[k]) * rpm_per_halfus_q16[k] + 32768) >> 16));
+    return curve_rpm[FW_CURVE_N - 1];
 }

@@ -1,0 +1,54 @@
+/* Host cost of one 400 Hz control step, flying, with telemetry: links the portable src/
+ * (not main.c) against a do-nothing HAL. Wall-clock time is read here, in a benchmark only. */
+#define _POSIX_C_SOURCE 200809L
+#include "app.h"
+#include "arming.h"
+#include "hal/hal.h"
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+static uint32_t fake_us;
+static volatile uint16_t sink;
+void hal_init(void) {}
+uint32_t hal_micros(void) { return fake_us; }
+void hal_pwm_write(const uint16_t p[HAL_MOTORS]) { sink = p[0]; }
+uint16_t hal_adc_read(uint8_t ch) { return ch == 2 ? 409 : 512; }
+uint16_t hal_uart_read(uint8_t *buf, uint16_t max) { (void)buf; (void)max; return 0; }
+uint16_t hal_uart_write(const uint8_t *buf, uint16_t len) { sink = buf[0]; return len; }
+uint16_t hal_uart_tx_free(void) { return 255; }
+uint32_t hal_uart_baud(void) { return 57600; }
+uint8_t hal_frame_mode(void) { return 0; }
+void hal_watchdog_kick(void) {}
+void hal_wait(uint32_t wake_us) { (void)wake_us; }
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int main(void)
+{
+    app_init();
+    fc_t *fc = app_state();
+    fc->phase = PHASE_FLYING;
+    fc->link_ever = 0;
+    enum { N = 200000, RUNS = 7 };
+    double ns[RUNS];
+    for (int r = 0; r < RUNS; r++) {
+        struct timespec a, b;
+        clock_gettime(CLOCK_MONOTONIC, &a);
+        for (int i = 0; i < N; i++) {
+            fake_us += 2500;
+            fc->now_us = fake_us;
+            fc->in_axis[1] = (int16_t)((i / 400) % 2 ? 1000 : 0); /* a key every other second */
+            app_control_tick(fc);
+        }
+        clock_gettime(CLOCK_MONOTONIC, &b);
+        ns[r] = ((double)(b.tv_sec - a.tv_sec) * 1e9 + (double)(b.tv_nsec - a.tv_nsec)) / N;
+    }
+    qsort(ns, RUNS, sizeof ns[0], cmp);
+    printf("firmware host control step: %.0f ns median of %d runs x %d steps (flying, telemetry on)\n", ns[RUNS / 2], RUNS, N);
+    return 0;
+}
