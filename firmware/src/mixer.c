@@ -27,21 +27,16 @@ static const int32_t rpm_per_halfus_q16[FW_CURVE_N - 1] = FW_CURVE_RPM_PER_HALFU
 static const int32_t halfus_per_rpm_q16[FW_CURVE_N - 1] = FW_CURVE_HALFUS_PER_RPM_Q16;
 
 /* Piecewise-linear interpolation with the generator's Q16 slopes: a multiply per call, no
- * divide (an int32 divide costs ~650 cycles on the AVR), rounded to nearest. */
-uint16_t mixer_pulse_for_rpm(uint16_t rpm)
+ * divide (an int32 divide costs ~650 cycles on the AVR), rounded to nearest, clamped. */
+static uint16_t interp(uint16_t x, const uint16_t *xs, const uint16_t *ys, const int32_t *slope_q16)
 {
-    if (rpm <= curve_rpm[0]) return curve_halfus[0];
+    if (x <= xs[0]) return ys[0];
     for (uint8_t k = 0; k + 1 < FW_CURVE_N; k++)
-        if (rpm <= curve_rpm[k + 1])
-            return (uint16_t)(curve_halfus[k] + (((int32_t)(rpm - curve_rpm[k]) * halfus_per_rpm_q16[k] + 32768) >> 16));
-    return curve_halfus[FW_CURVE_N - 1];
+        if (x <= xs[k + 1])
+            return (uint16_t)(ys[k] + (((int32_t)(x - xs[k]) * slope_q16[k] + 32768) >> 16));
+    return ys[FW_CURVE_N - 1];
 }
 
-uint16_t mixer_rpm_for_pulse(uint16_t halfus)
-{
-    if (halfus <= curve_halfus[0]) return curve_rpm[0];
-    for (uint8_t k = 0; k + 1 < FW_CURVE_N; k++)
-        if (halfus <= curve_halfus[k + 1])
-            return (uint16_t)(curve_rpm[k] + (((int32_t)(halfus - curve_halfus[k]) * rpm_per_halfus_q16[k] + 32768) >> 16));
-    return curve_rpm[FW_CURVE_N - 1];
-}
+uint16_t mixer_pulse_for_rpm(uint16_t rpm) { return interp(rpm, curve_rpm, curve_halfus, halfus_per_rpm_q16); }
+
+uint16_t mixer_rpm_for_pulse(uint16_t halfus) { return interp(halfus, curve_halfus, curve_rpm, rpm_per_halfus_q16); }
