@@ -71,6 +71,14 @@ flash: $(B)/avr/hexsil.hex
 clean:
 	rm -rf $(B)
 
+# The whole firmware as a shared library: the SIL's fast in-process backend (ctypes).
+INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/lib/hal_lib.c
+inproc: $(B)/lib/libhexsil_fw.so
+$(B)/lib/libhexsil_fw.so: $(INPROC_SRC) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(INPROC_SRC)
+.PHONY: inproc
+
 # The portable pieces with no HAL calls, as a shared library for ctypes tests.
 LIB_SRC := src/fixmath.c src/attitude.c src/mixer.c
 lib: $(B)/lib/libhexsil_core.so

@@ -1047,5 +1047,21 @@
       <field type="uint8_t" name="failsafe" enum="HEXSIL_FAILSAFE">Failsafe state.</field>
       <field type="uint8_t" name="frame_mode">0 quasi-* (X), 1 * (+).</field>
     </message>
+    <message id="42902" name="HEXSIL_TRUTH">
+      <description>Simulator truth (never on the radio link): the plant's true state, for the 3D view and analysis.</description>
+      <field type="uint64_t" name="time_usec" units="us">Simulated time.</field>
+      <field type="float[4]" name="q">Attitude quaternion w, x, y, z (body FRD to world NED).</field>
+      <field type="float" name="x" units="m">Position north.</field>
+      <field type="float" name="y" units="m">Position east.</field>
+      <field type="float" name="z" units="m">Position down.</field>
+      <field type="float" name="vx" units="m/s">Velocity north.</field>
+      <field type="float" name="vy" units="m/s">Velocity east.</field>
+      <field type="float" name="vz" units="m/s">Velocity down.</field>
+      <field type="float" name="rollspeed" units="rad/s">Body rate p.</field>
+      <field type="float" name="pitchspeed" units="rad/s">Body rate q.</field>
+      <field type="float" name="yawspeed" units="rad/s">Body rate r.</field>
+      <field type="uint16_t[6]" name="rpm" units="rpm">True rotor speeds m1..m6.</field>
+      <field type="uint8_t" name="on_ground">1 while resting on the ground.</field>
+    </message>
   </messages>
 </mavlink>

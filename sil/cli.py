@@ -10,6 +10,7 @@ from .airframe import DEFAULT_AIRFRAME, AirframeError, list_airframes, load_airf
 from .plant import MOUNTS, PlantConfig
 from .schedule import BUILTIN, ScheduleError, load_schedule
 from .simparams import SimParams
+from .lockstep import FirmwareError
 
 
 def _add_plant_options(p: argparse.ArgumentParser) -> None:
@@ -63,9 +64,17 @@ def main(argv: list[str] | None = None) -> int:
     f.add_argument("--plot", action="store_true", help="also write fly.png")
     f.add_argument("--no-paper-compat", action="store_true", help="skip the 12.25 kg paper-compatible replay")
     f.set_defaults(func=cmd_fly)
+    from .sim_cli import add_sim_options, cmd_sim
+    sm = sub.add_parser("sim", help="plant + firmware + virtual XBee link; a pty for a ground station")
+    _add_plant_options(sm)
+    add_sim_options(sm)
+    sm.set_defaults(func=lambda a: cmd_sim(a, _plant_setup))
     args = ap.parse_args(argv)
     try:
         return args.func(args)
+    except FirmwareError as exc:
+        print(f"hexsil: firmware failed: {exc}", file=sys.stderr)
+        return 3
     except (AirframeError, ScheduleError, ValueError) as exc:
         print(f"hexsil: error: {exc}", file=sys.stderr)
         return 2

@@ -29,7 +29,8 @@ A_TURB = 3            # 3: turbulence velocity, NED, m/s
 A_SENS = 6            # 3: ADXL335 filtered output, g (sensor axes)
 A_SF = 9              # 3: true specific force, body FRD, m/s^2
 A_FRAME_IDX = 12      # index of the last ESC frame processed
-A_LEN = 13
+A_COUNTS = 13         # 3: ADC counts of the sensor's three outputs, as the AVR would read them now
+A_LEN = 16
 
 # --- parameters (float64[P_LEN]) -------------------------------------------------------------
 P_DT, P_DT_NS, P_FRAME_NS = 0, 1, 2
@@ -47,7 +48,8 @@ P_SENS_SIGMA = 39                                # 3: white noise per step befor
 P_SENS_BIAS = 42                                 # 3: g
 P_SENS_FS = 45                                   # full scale, g
 P_G0 = 46                                        # standard gravity, for the sensor's "g"
-P_LEN = 47
+P_VS, P_VREF, P_ADC_FULL = 47, 48, 49            # supply, ADC reference (V), 2^bits
+P_LEN = 50
 
 MOUNT_FREE, MOUNT_SEAT, MOUNT_RIG_X, MOUNT_RIG_Y, MOUNT_RIG_Z = 0, 1, 2, 3, 4
 
@@ -274,4 +276,13 @@ def run(nsteps, X, ESC, AUX, STEP, RNG, P, POS, SPIN, CURVE_US, CURVE_RPM, MIS, 
             fs = P[P_SENS_FS]
             m = min(max(m, -fs), fs)
             AUX[A_SENS + a] = alpha * AUX[A_SENS + a] + (1.0 - alpha) * m
+            AUX[A_COUNTS + a] = adc_counts(AUX[A_SENS + a], P)
         STEP[0] = k + 1
+
+
+@njit(cache=True)
+def adc_counts(accel_g, P):
+    """Ratiometric output V = Vs/2 + 0.1 Vs a; the AVR's ADC = floor(V 2^bits / Vref), clamped."""
+    v = P[P_VS] * (0.5 + 0.1 * accel_g)
+    n = math.floor(v * P[P_ADC_FULL] / P[P_VREF])
+    return min(max(n, 0.0), P[P_ADC_FULL] - 1.0)

@@ -85,6 +85,10 @@ class FirmwareProcess:
         self.proc = subprocess.Popen([str(self.binary)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      stderr=subprocess.PIPE, bufsize=0, env=env)
         self._stderr = b""
+        self._buf = bytearray()
+        self._fd = self.proc.stdout.fileno()
+        self._poll = select.poll()
+        self._poll.register(self._fd, select.POLLIN)
         self.seq = 0
         self.time_us = 0
         self.wake_us = 0
@@ -122,25 +126,25 @@ class FirmwareProcess:
         except (BrokenPipeError, OSError):
             raise self._fail("firmware process died") from None
 
-    def _read_exact(self, n: int) -> bytes:
-        out = b""
-        fd = self.proc.stdout.fileno()
-        while len(out) < n:
-            ready = select.select([fd], [], [], self.timeout_s)[0]
-            if not ready:
+    def _read_some(self, need: int) -> None:
+        """Read until the buffer holds `need` bytes; waits at most timeout_s for each read."""
+        fd = self._fd
+        while len(self._buf) < need:
+            if not self._poll.poll(self.timeout_s * 1000):
                 self.proc.kill()
                 raise self._fail(f"firmware hung: no reply within {self.timeout_s:g} s")
-            chunk = os.read(fd, n - len(out))
+            chunk = os.read(fd, 65536)
             if not chunk:
                 raise self._fail("firmware process died")
-            out += chunk
-        return out
+            self._buf += chunk
 
     def _receive(self, expect: int) -> StepReply:
-        head = self._read_exact(REPLY.size)
-        magic, version, kind, seq, t, wake, *rest = REPLY.unpack(head)
+        self._read_some(REPLY.size)
+        magic, version, kind, seq, t, wake, *rest = REPLY.unpack_from(self._buf)
         pulses, n = tuple(rest[:6]), rest[6]
-        data = self._read_exact(n) if n else b""
+        self._read_some(REPLY.size + n)
+        data = bytes(self._buf[REPLY.size:REPLY.size + n])
+        del self._buf[:REPLY.size + n]
         if magic != MAGIC or version != VERSION:
             raise self._fail(f"firmware broke protocol: magic {magic:#x} version {version}")
         if kind == ERROR:
@@ -153,7 +157,9 @@ class FirmwareProcess:
     def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply:
         """Run the firmware up to time_us with these ADC counts and received UART bytes."""
         self.seq += 1
-        self._send(encode_request(STEP, self.seq, time_us, adc, rx))
+        if len(rx) > MAX_BYTES:
+            raise ValueError(f"at most {MAX_BYTES} bytes per request, got {len(rx)}")
+        self._send(REQ.pack(MAGIC, VERSION, STEP, self.seq, time_us, adc[0], adc[1], adc[2], 0, 0, 0, 0, 0, len(rx)) + rx)
         r = self._receive(STEP_ACK)
         self.time_us, self.wake_us, self.last = time_us, r.wake_us, r
         return r

@@ -109,25 +109,20 @@ class Plant:
         P[K.P_TIMEOUT_S] = af.esc.signal_timeout_s
         P[K.P_DRAG_LIN:K.P_DRAG_LIN + 3] = af.aero.drag_linear_N_per_mps
         P[K.P_DRAG_QUAD:K.P_DRAG_QUAD + 3] = af.aero.drag_quadratic_N_per_mps2
-        P[K.P_WIND:K.P_WIND + 3] = sp.wind_ned()
-        P[K.P_TURB_SIGMA] = sp.SIM_WIND_TURB
-        P[K.P_TURB_TC] = sp.SIM_WIND_TURB_TC
-        P[K.P_THRUST_MUL:K.P_THRUST_MUL + 6] = sp.thrust_multipliers()
         P[K.P_MOUNT] = MOUNTS[config.mount]
         s = af.adxl335
         P[K.P_SENS_ALPHA] = math.exp(-2 * math.pi * s.bandwidth_hz * P[K.P_DT])
         P[K.P_SENS_SIGMA:K.P_SENS_SIGMA + 3] = [d * 1e-6 * math.sqrt(0.5 / P[K.P_DT]) for d in s.noise_density_ug_rthz]
-        g0 = adxl335.STANDARD_G
-        P[K.P_SENS_BIAS:K.P_SENS_BIAS + 3] = [b + fb / g0 for b, fb in zip(
-            s.bias_g, (sp.SIM_ACC1_BIAS_X, sp.SIM_ACC1_BIAS_Y, sp.SIM_ACC1_BIAS_Z))]
         P[K.P_SENS_FS] = s.full_scale_g
-        P[K.P_G0] = g0
+        P[K.P_G0] = adxl335.STANDARD_G
+        P[K.P_VS], P[K.P_VREF], P[K.P_ADC_FULL] = s.supply_v, s.adc_vref_v, float(1 << s.adc_bits)
         self._P = P
         self._POS = rotor_positions(af)
         self._SPIN = spin_signs(af)
         self._CURVE_US = np.array(af.esc.curve_us, dtype=float)
         self._CURVE_RPM = np.array(af.esc.curve_rpm, dtype=float)
-        self._MIS = adxl335.misalignment_matrix(s, (sp.SIM_ACC1_SCAL_X, sp.SIM_ACC1_SCAL_Y, sp.SIM_ACC1_SCAL_Z))
+        self.params = sp
+        self._apply_params(sp)
 
         self._X = np.zeros(K.X_LEN)
         self._X[K.X_POS:K.X_POS + 3] = config.initial_position_ned
@@ -148,11 +143,35 @@ class Plant:
         self._stuck: list[int | None] = [None, None, None]
         # prime the sensor filter with the initial specific force so it starts settled
         self._AUX[K.A_SENS:K.A_SENS + 3] = self._initial_sensor_g()
+        for a in range(3):
+            self._AUX[K.A_COUNTS + a] = K.adc_counts(self._AUX[K.A_SENS + a], self._P)
+
+    def _apply_params(self, sp: SimParams) -> None:
+        P, s, g0 = self._P, self.airframe.adxl335, adxl335.STANDARD_G
+        P[K.P_WIND:K.P_WIND + 3] = sp.wind_ned()
+        P[K.P_TURB_SIGMA] = sp.SIM_WIND_TURB
+        P[K.P_TURB_TC] = sp.SIM_WIND_TURB_TC
+        P[K.P_THRUST_MUL:K.P_THRUST_MUL + 6] = sp.thrust_multipliers()
+        P[K.P_SENS_BIAS:K.P_SENS_BIAS + 3] = [b + fb / g0 for b, fb in zip(
+            s.bias_g, (sp.SIM_ACC1_BIAS_X, sp.SIM_ACC1_BIAS_Y, sp.SIM_ACC1_BIAS_Z))]
+        self._MIS = adxl335.misalignment_matrix(s, (sp.SIM_ACC1_SCAL_X, sp.SIM_ACC1_SCAL_Y, sp.SIM_ACC1_SCAL_Z))
+
+    def set_params(self, sp: SimParams) -> None:
+        """Change environment and fault parameters mid-flight (a scenario's fault injection)."""
+        if not sp.SIM_ACC1_STUCK:
+            self._stuck = [None, None, None]
+        self.params = sp
+        self._apply_params(sp)
 
     # --- inputs ------------------------------------------------------------------------------
     def set_pulses(self, pulses_us: Sequence[float]) -> None:
         """Six ESC pulse widths in us (400 Hz frames). NaN or 0 means no pulse; never raises."""
         self._P[K.P_DIRECT_RPM] = 0.0
+        try:
+            self._inputs[:] = pulses_us            # the common case: six numbers
+            return
+        except (TypeError, ValueError):
+            pass
         for i in range(6):
             try:
                 self._inputs[i] = float(pulses_us[i])
@@ -198,8 +217,11 @@ class Plant:
 
     def adc_counts(self) -> tuple[int, int, int]:
         """ADC counts on the three accelerometer channels, as the firmware reads them now."""
+        sp = self.params
+        c = self._AUX
+        if not sp.SIM_ACC1_RND and not sp.SIM_ACC1_STUCK:     # the fast path: the kernel's counts
+            return (int(c[K.A_COUNTS]), int(c[K.A_COUNTS + 1]), int(c[K.A_COUNTS + 2]))
         s = self.airframe.adxl335
-        sp = self.config.params
         out = []
         for a in range(3):
             g = self._AUX[K.A_SENS + a]

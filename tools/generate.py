@@ -151,6 +151,7 @@ def gen_fw_config(out: Path) -> None:
         blocks.append(f"#define FW_{tag}_TORQUE_Q44 {{ {', '.join(rows)} }}")
     d["FW_LAG_K_Q16"] = round((1 - math.exp(-dt / af.motor.time_constant_s)) * 65536)
     d["FW_ACC_K_Q16"] = round(mo["accel_correction_per_s"] * dt * 65536)
+    d["FW_ACC_GATE_Q24"] = round(math.radians(mo["accel_gate_deg"]) * Q24)
     d["FW_ACC_REST_K_Q16"] = round((1 - math.exp(-dt / mo["accel_rest_time_constant_s"])) * 65536)
     d["FW_ACC_ZERO_COUNT_X16"] = round(zero_count * 16)
     d["FW_ACC_COUNTS_PER_G_X16"] = round(counts_per_g * 16)

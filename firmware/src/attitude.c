@@ -64,6 +64,17 @@ void attitude_control(fc_t *fc)
     y->u_rpm = pd(&g[AX_YAW], 0, y->rate_q24 - yaw_rate_t);
 }
 
+/* Innovation gate: a correction only while the accelerometer agrees with the model to within
+ * FW_ACC_GATE_Q24. On the seat the model is close and the accelerometer sees gravity, so it
+ * corrects; in free flight a held tilt reads as level (thrust, not gravity), the innovation is
+ * the whole tilt, and it is ignored instead of dragging the estimate off. */
+static void correct(axis_state_t *st, int32_t acc_q24)
+{
+    int32_t innovation = acc_q24 - st->angle_q24;
+    if (innovation > FW_ACC_GATE_Q24 || innovation < -FW_ACC_GATE_Q24) return;
+    st->angle_q24 += fix_mul_shift(innovation, FW_ACC_K_Q16, 16);
+}
+
 void attitude_propagate(fc_t *fc)
 {
     const int32_t (*k)[6] = torque_q44[fc->frame_mode ? 1 : 0];
@@ -82,6 +93,6 @@ void attitude_propagate(fc_t *fc)
         st->angle_q24 += fix_mul_shift(st->rate_q24, DT_Q24, 24);
     }
     /* the accelerometer's view corrects the model where it can see gravity */
-    fc->att[AX_ROLL].angle_q24 += fix_mul_shift(fc->roll_acc_q24 - fc->att[AX_ROLL].angle_q24, FW_ACC_K_Q16, 16);
-    fc->att[AX_PITCH].angle_q24 += fix_mul_shift(fc->pitch_acc_q24 - fc->att[AX_PITCH].angle_q24, FW_ACC_K_Q16, 16);
+    correct(&fc->att[AX_ROLL], fc->roll_acc_q24);
+    correct(&fc->att[AX_PITCH], fc->pitch_acc_q24);
 }

@@ -1035,6 +1035,7 @@ MAVLINK_MSG_ID_COMMAND_ACK = 77
 MAVLINK_MSG_ID_RADIO_STATUS = 109
 MAVLINK_MSG_ID_HEXSIL_ROTORS = 42900
 MAVLINK_MSG_ID_HEXSIL_STATE = 42901
+MAVLINK_MSG_ID_HEXSIL_TRUTH = 42902
 
 
 class MAVLink_heartbeat_message(MAVLink_message):
@@ -1587,6 +1588,57 @@ class MAVLink_hexsil_state_message(MAVLink_message):
 setattr(MAVLink_hexsil_state_message, "name", mavlink_msg_deprecated_name_property())
 
 
+class MAVLink_hexsil_truth_message(MAVLink_message):
+    """
+    Simulator truth (never on the radio link): the plant's true state,
+    for the 3D view and analysis.
+    """
+
+    id = MAVLINK_MSG_ID_HEXSIL_TRUTH
+    msgname = "HEXSIL_TRUTH"
+    fieldnames = ["time_usec", "q", "x", "y", "z", "vx", "vy", "vz", "rollspeed", "pitchspeed", "yawspeed", "rpm", "on_ground"]
+    ordered_fieldnames = ["time_usec", "q", "x", "y", "z", "vx", "vy", "vz", "rollspeed", "pitchspeed", "yawspeed", "rpm", "on_ground"]
+    fieldtypes = ["uint64_t", "float", "float", "float", "float", "float", "float", "float", "float", "float", "float", "uint16_t", "uint8_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"time_usec": "us", "x": "m", "y": "m", "z": "m", "vx": "m/s", "vy": "m/s", "vz": "m/s", "rollspeed": "rad/s", "pitchspeed": "rad/s", "yawspeed": "rad/s", "rpm": "rpm"}
+    native_format = bytearray(b"<QffffffffffHB")
+    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
+    lengths = [1, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 6, 1]
+    array_lengths = [0, 4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 6, 0]
+    crc_extra = 250
+    unpacker = struct.Struct("<Q4ffffffffff6HB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int):
+        MAVLink_message.__init__(self, MAVLink_hexsil_truth_message.id, MAVLink_hexsil_truth_message.msgname)
+        self._fieldnames = MAVLink_hexsil_truth_message.fieldnames
+        self._instance_field = MAVLink_hexsil_truth_message.instance_field
+        self._instance_offset = MAVLink_hexsil_truth_message.instance_offset
+        self.time_usec = time_usec
+        self.q = q
+        self.x = x
+        self.y = y
+        self.z = z
+        self.vx = vx
+        self.vy = vy
+        self.vz = vz
+        self.rollspeed = rollspeed
+        self.pitchspeed = pitchspeed
+        self.yawspeed = yawspeed
+        self.rpm = rpm
+        self.on_ground = on_ground
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_usec, self.q[0], self.q[1], self.q[2], self.q[3], self.x, self.y, self.z, self.vx, self.vy, self.vz, self.rollspeed, self.pitchspeed, self.yawspeed, self.rpm[0], self.rpm[1], self.rpm[2], self.rpm[3], self.rpm[4], self.rpm[5], self.on_ground), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_hexsil_truth_message, "name", mavlink_msg_deprecated_name_property())
+
+
 mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_HEARTBEAT: MAVLink_heartbeat_message,
     MAVLINK_MSG_ID_SYS_STATUS: MAVLink_sys_status_message,
@@ -1599,6 +1651,7 @@ mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_RADIO_STATUS: MAVLink_radio_status_message,
     MAVLINK_MSG_ID_HEXSIL_ROTORS: MAVLink_hexsil_rotors_message,
     MAVLINK_MSG_ID_HEXSIL_STATE: MAVLink_hexsil_state_message,
+    MAVLINK_MSG_ID_HEXSIL_TRUTH: MAVLink_hexsil_truth_message,
 }
 
 
@@ -2462,3 +2515,47 @@ class MAVLink(object):
 
         """
         self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_frames, tx_dropped, phase, failsafe, frame_mode), force_mavlink1=force_mavlink1)
+
+    def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int) -> MAVLink_hexsil_truth_message:
+        """
+        Simulator truth (never on the radio link): the plant's true state, for
+        the 3D view and analysis.
+
+        time_usec                 : Simulated time. [us] (type:uint64_t)
+        q                         : Attitude quaternion w, x, y, z (body FRD to world NED). (type:float)
+        x                         : Position north. [m] (type:float)
+        y                         : Position east. [m] (type:float)
+        z                         : Position down. [m] (type:float)
+        vx                        : Velocity north. [m/s] (type:float)
+        vy                        : Velocity east. [m/s] (type:float)
+        vz                        : Velocity down. [m/s] (type:float)
+        rollspeed                 : Body rate p. [rad/s] (type:float)
+        pitchspeed                : Body rate q. [rad/s] (type:float)
+        yawspeed                  : Body rate r. [rad/s] (type:float)
+        rpm                       : True rotor speeds m1..m6. [rpm] (type:uint16_t)
+        on_ground                 : 1 while resting on the ground. (type:uint8_t)
+
+        """
+        return MAVLink_hexsil_truth_message(time_usec, q, x, y, z, vx, vy, vz, rollspeed, pitchspeed, yawspeed, rpm, on_ground)
+
+    def hexsil_truth_send(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int, force_mavlink1: bool = False) -> None:
+        """
+        Simulator truth (never on the radio link): the plant's true state, for
+        the 3D view and analysis.
+
+        time_usec                 : Simulated time. [us] (type:uint64_t)
+        q                         : Attitude quaternion w, x, y, z (body FRD to world NED). (type:float)
+        x                         : Position north. [m] (type:float)
+        y                         : Position east. [m] (type:float)
+        z                         : Position down. [m] (type:float)
+        vx                        : Velocity north. [m/s] (type:float)
+        vy                        : Velocity east. [m/s] (type:float)
+        vz                        : Velocity down. [m/s] (type:float)
+        rollspeed                 : Body rate p. [rad/s] (type:float)
+        pitchspeed                : Body rate q. [rad/s] (type:float)
+        yawspeed                  : Body rate r. [rad/s] (type:float)
+        rpm                       : True rotor speeds m1..m6. [rpm] (type:uint16_t)
+        on_ground                 : 1 while resting on the ground. (type:uint8_t)
+
+        """
+        self.send(self.hexsil_truth_encode(time_usec, q, x, y, z, vx, vy, vz, rollspeed, pitchspeed, yawspeed, rpm, on_ground), force_mavlink1=force_mavlink1)

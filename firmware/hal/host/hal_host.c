@@ -1,7 +1,8 @@
-/* The host board: a process driven by the plant over the lockstep protocol on stdin/stdout.
- * Time, ADC values and received bytes come in each frame; PWM and sent bytes go back. The
- * UART shifts bytes out at the configured baud, in simulated time, as the real one does. */
+/* The host board as a process: the plant drives it over the lockstep protocol
+ * (protocol/lockstep.md) on stdin/stdout. Only the framing lives here; the board itself
+ * is host_board.c, shared with the in-process library. */
 #include "hal/hal.h"
+#include "host_board.h"
 #include "../../../protocol/lockstep.h"
 #include "../../src/generated/fw_config.h"
 #include <stdio.h>
@@ -9,22 +10,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#define RX_CAP 4096
-#define TX_CAP 256 /* as the AVR build's TX ring */
-
-static uint64_t now_us;
-static uint16_t adc[LOCKSTEP_ADC_CHANNELS];
-static uint16_t pwm[HAL_MOTORS];
-static uint8_t rx[RX_CAP];
-static uint16_t rx_len, rx_pos;
-static uint8_t tx[TX_CAP];
-static uint16_t tx_len;
-static uint32_t baud = FW_DEFAULT_BAUD;
-static uint8_t frame_mode = FW_DEFAULT_FRAME_MODE;
 static uint32_t seq;
 static uint8_t reply_due;
-static uint64_t tx_credit_bits; /* bit times available to the UART shifter */
-static uint64_t last_time_us;
 
 static void die(int status, const char *why)
 {
@@ -63,11 +50,12 @@ static uint64_t get64(const uint8_t *p) { return get32(p) | ((uint64_t)get32(p +
 static void reply(uint16_t type, uint64_t wake, const uint8_t *data, uint16_t n)
 {
     static uint8_t out[LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES];
+    const uint16_t *pwm = host_board_pwm();
     put32(out, LOCKSTEP_MAGIC);
     put16(out + 4, LOCKSTEP_VERSION);
     put16(out + 6, type);
     put32(out + 8, seq);
-    put64(out + 12, now_us);
+    put64(out + 12, host_board_time());
     put64(out + 20, wake);
     for (int i = 0; i < HAL_MOTORS; i++) put16(out + 28 + 2 * i, pwm[i]);
     put16(out + 40, n);
@@ -84,6 +72,8 @@ static void error_reply(int status, const char *why)
 static void parse_hello(const uint8_t *p, uint16_t n)
 {
     char text[256];
+    uint32_t baud = FW_DEFAULT_BAUD;
+    uint8_t frame = FW_DEFAULT_FRAME_MODE;
     size_t len = n < sizeof text - 1 ? n : sizeof text - 1;
     memcpy(text, p, len);
     text[len] = 0;
@@ -93,17 +83,19 @@ static void parse_hello(const uint8_t *p, uint16_t n)
             if (b < 1200 || b > 1000000) error_reply(LOCKSTEP_EXIT_VERSION, "HELLO: baud out of range 1200..1000000");
             baud = (uint32_t)b;
         } else if (strcmp(tok, "frame=x") == 0) {
-            frame_mode = 0;
+            frame = 0;
         } else if (strcmp(tok, "frame=plus") == 0) {
-            frame_mode = 1;
+            frame = 1;
         } /* unknown keys are ignored: newer plants may say more */
     }
+    host_board_configure(baud, frame);
 }
 
-/* Read one request; returns its type. */
+/* Read one request and hand its contents to the board; returns its type. */
 static uint16_t next_request(void)
 {
     uint8_t h[LOCKSTEP_REQ_HEADER];
+    static uint8_t payload[LOCKSTEP_MAX_BYTES];
     read_exact(h, sizeof h);
     if (get32(h) != LOCKSTEP_MAGIC) error_reply(LOCKSTEP_EXIT_VERSION, "bad magic: not a lockstep frame");
     if (get16(h + 4) != LOCKSTEP_VERSION) error_reply(LOCKSTEP_EXIT_VERSION, "lockstep version mismatch: firmware speaks 1");
@@ -112,87 +104,42 @@ static uint16_t next_request(void)
     uint64_t t = get64(h + 12);
     uint16_t n = get16(h + 36);
     if (n > LOCKSTEP_MAX_BYTES) error_reply(LOCKSTEP_EXIT_SEQUENCE, "request payload too long");
-    uint8_t payload[LOCKSTEP_MAX_BYTES];
     read_exact(payload, n);
+    uint16_t adc[HOST_ADC_CHANNELS];
+    for (int i = 0; i < HOST_ADC_CHANNELS; i++) adc[i] = get16(h + 20 + 2 * i);
     if (type == LOCKSTEP_BYE) exit(0);
     if (type == LOCKSTEP_HELLO) {
         if (s != 0) error_reply(LOCKSTEP_EXIT_SEQUENCE, "HELLO must have seq 0");
         seq = 0;
         parse_hello(payload, n);
+        host_board_input(t, adc, NULL, 0);
     } else if (type == LOCKSTEP_STEP) {
         if (s != seq + 1) {
             seq = s;
             error_reply(LOCKSTEP_EXIT_SEQUENCE, "frame lost or repeated (seq gap)");
         }
         seq = s;
-        if (t < now_us) error_reply(LOCKSTEP_EXIT_SEQUENCE, "time went back");
-        if ((size_t)rx_len + n > RX_CAP) n = (uint16_t)(RX_CAP - rx_len); /* UART overrun: drop */
-        memcpy(rx + rx_len, payload, n);
-        rx_len = (uint16_t)(rx_len + n);
+        if (t < host_board_time()) error_reply(LOCKSTEP_EXIT_SEQUENCE, "time went back");
+        host_board_input(t, adc, payload, n);
     } else {
         error_reply(LOCKSTEP_EXIT_SEQUENCE, "unknown request type");
     }
-    now_us = t;
-    for (int i = 0; i < LOCKSTEP_ADC_CHANNELS; i++) adc[i] = get16(h + 20 + 2 * i);
     return type;
 }
 
 void hal_init(void)
 {
     if (next_request() != LOCKSTEP_HELLO) error_reply(LOCKSTEP_EXIT_SEQUENCE, "first request must be HELLO");
-    last_time_us = now_us;
-    reply(LOCKSTEP_HELLO_ACK, now_us, NULL, 0);
+    reply(LOCKSTEP_HELLO_ACK, host_board_time(), NULL, 0);
 }
-
-uint32_t hal_micros(void) { return (uint32_t)now_us; }
-
-void hal_pwm_write(const uint16_t pulse_halfus[HAL_MOTORS]) { memcpy(pwm, pulse_halfus, sizeof pwm); }
-
-uint16_t hal_adc_read(uint8_t channel) { return channel < LOCKSTEP_ADC_CHANNELS ? adc[channel] : 0; }
-
-uint16_t hal_uart_read(uint8_t *buf, uint16_t max)
-{
-    uint16_t n = (uint16_t)(rx_len - rx_pos);
-    if (n > max) n = max;
-    memcpy(buf, rx + rx_pos, n);
-    rx_pos = (uint16_t)(rx_pos + n);
-    if (rx_pos == rx_len) rx_pos = rx_len = 0;
-    return n;
-}
-
-uint16_t hal_uart_tx_free(void) { return (uint16_t)(TX_CAP - tx_len); }
-
-uint16_t hal_uart_write(const uint8_t *buf, uint16_t len)
-{
-    uint16_t n = len < hal_uart_tx_free() ? len : hal_uart_tx_free();
-    memcpy(tx + tx_len, buf, n);
-    tx_len = (uint16_t)(tx_len + n);
-    return n;
-}
-
-uint32_t hal_uart_baud(void) { return baud; }
-uint8_t hal_frame_mode(void) { return frame_mode; }
-void hal_watchdog_kick(void) {}
 
 void hal_wait(uint32_t wake_us)
 {
-    /* shift out what the UART has had time to send since the last frame (10 bits a byte) */
-    tx_credit_bits += (now_us - last_time_us) * baud;
-    last_time_us = now_us;
-    uint64_t can = tx_credit_bits / 10000000ULL;
-    uint16_t n = (uint16_t)(can < tx_len ? can : tx_len);
-    if (tx_len == 0) tx_credit_bits = 0; /* an idle line banks no credit */
-    else tx_credit_bits -= (uint64_t)n * 10000000ULL;
-    uint64_t wake = (now_us & ~0xFFFFFFFFULL) | wake_us;
-    if (wake < now_us) wake += 1ULL << 32;
-    if (n < tx_len) { /* bytes still queued: come back when the next has shifted out */
-        uint64_t next = now_us + (10000000ULL - tx_credit_bits + baud - 1) / baud;
-        if (next < wake) wake = next;
-    }
     if (reply_due) { /* answer the STEP we ran to; the very first wait has none */
+        static uint8_t tx[LOCKSTEP_MAX_BYTES];
+        uint64_t wake;
+        uint16_t n = host_board_output(wake_us, tx, sizeof tx, &wake);
         reply(LOCKSTEP_STEP_ACK, wake, tx, n);
-        memmove(tx, tx + n, (size_t)(tx_len - n));
-        tx_len = (uint16_t)(tx_len - n);
     }
     next_request();
     reply_due = 1;

@@ -1,0 +1,21 @@
+/* The simulated board behind both host HALs (the lockstep process and the in-process
+ * library): ADC values, UART rings and the TX shifter, all in simulated time. One
+ * implementation, so both backends fly bit for bit the same. */
+#ifndef HOST_BOARD_H
+#define HOST_BOARD_H
+
+#include <stdint.h>
+
+#define HOST_ADC_CHANNELS 8
+
+void host_board_configure(uint32_t baud, uint8_t frame_mode);
+/* A new simulated time with its ADC values and received bytes (returns bytes accepted). */
+uint16_t host_board_input(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n);
+/* After the firmware ran: the bytes the UART has shifted out by now (at most max), and the
+ * firmware's wake-up time widened to 64 bits. Bytes still in the shifter wait for the next
+ * exchange (at most one control period): the link re-times them at the baud anyway. */
+uint16_t host_board_output(uint32_t app_wake_us, uint8_t *tx, uint16_t max, uint64_t *wake_us);
+uint64_t host_board_time(void);
+const uint16_t *host_board_pwm(void);
+
+#endif

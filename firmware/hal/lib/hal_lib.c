@@ -1,0 +1,35 @@
+/* The host board as a shared library, for the SIL's fast in-process backend: the same
+ * board (host_board.c) and the same portable code as the lockstep process, called directly. */
+#include "hal/hal.h"
+#include "../host/host_board.h"
+#include "../../src/app.h"
+
+void hal_init(void) {}
+void hal_wait(uint32_t wake_us) { (void)wake_us; }
+
+/* Exported: start (or restart) the firmware. */
+void fw_start(uint32_t baud, uint8_t frame_mode);
+/* Exported: one lockstep STEP. Returns the wake-up time; fills pwm[6] and tx (n_tx). */
+uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
+                 uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
+
+void fw_start(uint32_t baud, uint8_t frame_mode)
+{
+    static const uint16_t zero[HOST_ADC_CHANNELS];
+    host_board_configure(baud, frame_mode);
+    host_board_input(0, zero, 0, 0);
+    app_init();
+}
+
+uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
+                 uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx)
+{
+    uint64_t wake;
+    host_board_input(time_us, adc, rx, n_rx);
+    app_poll();
+    hal_watchdog_kick();
+    *n_tx = host_board_output(app_next_wake_us(), tx, tx_max, &wake);
+    const uint16_t *p = host_board_pwm();
+    for (int i = 0; i < HAL_MOTORS; i++) pwm[i] = p[i];
+    return wake;
+}

@@ -1,0 +1,85 @@
+"""Firmware backends: the same lockstep step, three ways to host the firmware.
+
+- "process": the host build as a child process over pipes (sil.lockstep.FirmwareProcess);
+- "inproc":  the same C code as a shared library called through ctypes, for fast batches;
+- (later) "simavr": the real AVR ELF in simavr, speaking the same protocol.
+The first two share hal/host/host_board.c, so they fly bit for bit the same.
+"""
+from __future__ import annotations
+
+import ctypes
+import subprocess
+from pathlib import Path
+from typing import Protocol, Sequence
+
+from .lockstep import FIRMWARE_DIR, FirmwareError, FirmwareProcess, StepReply, build_host
+
+INPROC_LIB = FIRMWARE_DIR / "build" / "lib" / "libhexsil_fw.so"
+BACKENDS = ("process", "inproc")
+
+
+class Backend(Protocol):
+    wake_us: int
+
+    def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply: ...
+    def close(self) -> int: ...
+
+
+def build_inproc() -> Path:
+    r = subprocess.run(["make", "-s", "-C", str(FIRMWARE_DIR), "inproc"], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise FirmwareError("make inproc failed", r.returncode, r.stdout + r.stderr)
+    return INPROC_LIB
+
+
+class InProcessBackend:
+    """The firmware as a library in this process. Its state is global C state, so only one
+    can be open at a time; start() resets it completely."""
+
+    _open = False
+    _lib: ctypes.CDLL | None = None
+
+    def __init__(self, *, baud: int = 57600, frame: str = "x", lib: Path = INPROC_LIB) -> None:
+        if InProcessBackend._open:
+            raise FirmwareError("only one in-process firmware can run at a time; use the process backend")
+        if InProcessBackend._lib is None:
+            if not lib.exists():
+                raise FirmwareError(f"{lib} not found; run make -C firmware inproc")
+            so = ctypes.CDLL(str(lib))
+            so.fw_start.argtypes = [ctypes.c_uint32, ctypes.c_uint8]
+            so.fw_step.restype = ctypes.c_uint64
+            so.fw_step.argtypes = [ctypes.c_uint64, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_uint16,
+                                   ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint16, ctypes.c_void_p]
+            InProcessBackend._lib = so
+        InProcessBackend._open = True
+        self._so = InProcessBackend._lib
+        self._adc = (ctypes.c_uint16 * 8)()
+        self._pwm = (ctypes.c_uint16 * 6)()
+        self._tx = (ctypes.c_uint8 * 1024)()
+        self._ntx = ctypes.c_uint16()
+        self._so.fw_start(baud, 0 if frame == "x" else 1)
+        self.wake_us = 0
+        self.time_us = 0
+
+    def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply:
+        if time_us < self.time_us:
+            raise FirmwareError("time went back")
+        a = self._adc
+        a[0], a[1], a[2] = adc[0], adc[1], adc[2]
+        wake = self._so.fw_step(time_us, self._adc, rx, len(rx), self._pwm, self._tx, 1024, ctypes.byref(self._ntx))
+        n = self._ntx.value
+        self.time_us, self.wake_us = time_us, wake
+        return StepReply(time_us, wake, tuple(self._pwm), bytes(self._tx[:n]) if n else b"")
+
+    def close(self) -> int:
+        InProcessBackend._open = False
+        return 0
+
+
+def open_backend(kind: str, *, baud: int, frame: str, asan: bool = False) -> Backend:
+    if kind == "process":
+        return FirmwareProcess(build_host(asan=asan), baud=baud, frame=frame)
+    if kind == "inproc":
+        build_inproc()
+        return InProcessBackend(baud=baud, frame=frame)
+    raise ValueError(f"backend {kind!r} unknown; choose one of {', '.join(BACKENDS)}")

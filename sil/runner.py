@@ -1,0 +1,174 @@
+"""The SIL: plant, firmware backend, XBee link, and the ground side (a pty, a scripted ground
+station, or both), in lockstep on simulated time.
+
+The plant owns time. Physics advances in fixed steps straight to the next event: the
+firmware's wake-up, a byte due out of the link, the scripted ground station's next send, a
+truth sample. There the firmware gets the ADC counts and the bytes that reached it and
+answers with six pulses and what it sent. Pacing to wall time is an option of this loop only
+(`pacing`: 0 = as fast as possible, 1.0 = real time); it decides when to sleep, never what
+happens, so every pacing flies the same flight.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+from .airframe import DEFAULT_AIRFRAME, load_airframe
+from .backends import BACKENDS, open_backend
+from .gcs_script import ScriptedGcs
+from .lockstep import StepReply
+from .plant import Plant, PlantConfig, Truth
+from .pty_port import PtyPort
+from .simparams import SimParams
+from .truth import TruthPublisher
+from .xbee import LinkConfig, XBeeLink
+
+NS = 1_000_000_000
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    airframe: str = DEFAULT_AIRFRAME
+    frame: str | None = None              # "x" or "plus"; default: the airframe's
+    mount: str = "free"
+    seed: int = 0
+    dt: float = 0.001
+    params: SimParams = field(default_factory=SimParams)
+    link: LinkConfig = field(default_factory=LinkConfig)
+    backend: str = "process"
+    asan: bool = False
+    pacing: float = 0.0                   # 0: as fast as possible; 1.0: real time
+    truth_port: int | None = None         # UDP port on 127.0.0.1 for HEXSIL_TRUTH
+    truth_hz: float = 50.0
+    pty_link: str | None = None           # symlink for the ground-side pty; None: no pty
+    max_step_s: float = 0.005             # with a pty: look at it at least this often (simulated)
+
+    def __post_init__(self) -> None:
+        if self.backend not in BACKENDS:
+            raise ValueError(f"backend {self.backend!r} unknown; choose one of {', '.join(BACKENDS)}")
+        if self.frame not in (None, "x", "plus"):
+            raise ValueError(f"frame {self.frame!r} unknown; choose x or plus")
+        if self.pacing < 0:
+            raise ValueError("pacing must be >= 0 (0 = as fast as possible)")
+
+
+class Sim:
+    """One craft's SIL. Use as a context manager; run(seconds) advances simulated time."""
+
+    def __init__(self, cfg: SimConfig = SimConfig(), gcs: ScriptedGcs | None = None) -> None:
+        self.cfg = cfg
+        af = load_airframe(cfg.airframe)
+        if cfg.frame:
+            af = af.with_geometry("hexa_x" if cfg.frame == "x" else "hexa_plus")
+        self.airframe = af
+        frame = "x" if af.frame.geometry == "hexa_x" else "plus"
+        self.plant = Plant(af, PlantConfig(dt=cfg.dt, mount=cfg.mount, seed=cfg.seed, params=cfg.params))
+        self.dt_ns = self.plant.dt_ns
+        if self.dt_ns % 1000:
+            raise ValueError("dt must be a whole number of microseconds (the firmware's clock)")
+        self.link = XBeeLink(replace(cfg.link, seed=cfg.link.seed or cfg.seed))
+        self.gcs = gcs
+        self.pty: PtyPort | None = None
+        self.truth: TruthPublisher | None = None
+        self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=frame, asan=cfg.asan)
+        try:
+            if cfg.pty_link is not None:
+                self.pty = PtyPort(cfg.pty_link or None)
+            if cfg.truth_port:
+                self.truth = TruthPublisher(cfg.truth_port)
+        except Exception:
+            self.close()
+            raise
+        self.last_reply = StepReply(0, 0, (1880,) * 6, b"")
+        self.exchanges = 0
+        self._next_truth = 0
+        self._truth_period = round(NS / cfg.truth_hz)
+        self._wall0: float | None = None
+        self._sim0 = 0
+        self.observers: list = []          # callables (sim) run after every exchange
+
+    # --- lifecycle -----------------------------------------------------------------------
+    def close(self) -> int:
+        status = 0
+        if getattr(self, "fw", None) is not None:
+            status = self.fw.close()
+            self.fw = None
+        if self.pty is not None:
+            self.pty.close()
+            self.pty = None
+        if self.truth is not None:
+            self.truth.close()
+            self.truth = None
+        return status
+
+    def __enter__(self) -> "Sim":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    @property
+    def t_ns(self) -> int:
+        return self.plant.time_ns
+
+    def truth_state(self) -> Truth:
+        return self.plant.truth()
+
+    # --- the loop ------------------------------------------------------------------------
+    def _next_event(self, t: int, end: int) -> int:
+        # link bytes wait for these events: the firmware takes input only at its wake-ups, and
+        # the ground side is looked at every max_step_s (pty) or at the script's own events
+        ev = [end, self.fw.wake_us * 1000]
+        if self.gcs is not None:
+            ev.append(self.gcs.next_event_ns())
+        if self.truth is not None:
+            ev.append(self._next_truth)
+        if self.pty is not None or self.cfg.pacing > 0:
+            ev.append(t + round(self.cfg.max_step_s * NS))
+        nxt = min(ev)
+        # whole physics steps, at least one
+        steps = max(1, -(-(nxt - t) // self.dt_ns))
+        return t + steps * self.dt_ns
+
+    def _pace(self, t: int) -> None:
+        if self.cfg.pacing <= 0:
+            return
+        if self._wall0 is None:
+            self._wall0, self._sim0 = time.monotonic(), t
+        ahead = (t - self._sim0) / NS / self.cfg.pacing - (time.monotonic() - self._wall0)
+        if ahead > 0:
+            time.sleep(ahead)
+
+    def run(self, seconds: float) -> None:
+        end = self.t_ns + round(seconds * NS)
+        plant, link = self.plant, self.link
+        while self.t_ns < end:
+            t = self.t_ns
+            target = min(self._next_event(t, end), end if end > t else t + self.dt_ns)
+            plant.advance_steps(max(1, (target - t) // self.dt_ns))
+            t = self.t_ns
+            if self.gcs is not None:
+                link.up.push(self.gcs.poll(t), t)
+            if self.pty is not None:
+                link.up.push(self.pty.read(), t)
+            if t >= self.fw.wake_us * 1000:
+                rx = link.up.pop_due(t)
+                adc = plant.adc_counts()
+                r = self.fw.step(t // 1000, adc, rx)
+                plant.set_pulses(r.pulse_us)
+                link.down.push(r.tx, t)
+                self.last_reply = r
+                self.exchanges += 1
+                for obs in self.observers:
+                    obs(self)
+            down = link.down.pop_due(t)
+            if down:
+                if self.pty is not None:
+                    self.pty.write(down)
+                if self.gcs is not None:
+                    self.gcs.feed(down, t)
+            if self.truth is not None and t >= self._next_truth:
+                self.truth.publish(plant.truth())
+                self._next_truth = t + self._truth_period
+            self._pace(t)
