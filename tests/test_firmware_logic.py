@@ -79,13 +79,27 @@ def test_each_key_gives_the_papers_pattern(harness, key):
     h.hold({key}, 0.12)
     rot = h.messages("HEXSIL_ROTORS", since)[0]
     offsets = tuple(r - HOVER for r in rot.rpm_cmd)
+    # all six drop together by sum(d^2) / 12c, which keeps the thrust (sum of squares): -54 rpm
+    # for the yaw pattern, -1 or -2 for pitch and roll (docs/firmware.md)
+    comp = round(offsets[0] - PATTERNS[key][0]) if key not in (3, 4) else None
+    if key in (7, 8):
+        assert comp == 0
+    elif key in (1, 2, 5, 6):
+        d = PATTERNS[key]
+        assert comp == -((sum(x * x for x in d) + 6 * HOVER) // (12 * HOVER))
+        offsets = tuple(o - comp for o in offsets)
+        w = [HOVER + comp + x for x in d]
+        assert abs(sum(v * v for v in w) / (6 * HOVER ** 2) - 1) < 2 / HOVER   # thrust kept, to 1 rpm
     if key in (3, 4):
         # m2 against m5 as the paper says, saturated at its 256 rpm; on top, the yaw loop
         # cancels the yaw torque this pattern makes (c_Q (w5^2 - w2^2), docs/plant.md): a
         # few rpm on the yaw pattern (m1, m3, m5 against m2, m4, m6), opposing the roll's yaw
-        yaw = offsets[0]
+        rest = [o - p for o, p in zip(offsets, PATTERNS[key])]       # yaw pattern plus a common shift
+        yaw = (rest[0] - rest[3]) // 2
+        shift = rest[0] - yaw
         assert 0 < abs(yaw) <= 20 and (yaw > 0) == (key == 3)
-        assert offsets == tuple(p + yaw * s for p, s in zip(PATTERNS[key], (1, -1, 1, -1, 1, -1)))
+        assert -4 <= shift <= 0
+        assert rest == [shift + yaw * s for s in (1, -1, 1, -1, 1, -1)]
     else:
         assert offsets == PATTERNS[key]
     # pulses follow the rpm through the ESC curve: faster motor, longer pulse

@@ -91,13 +91,18 @@ def test_mixer_round_trip_through_the_geometry(core, airframe, mode, geometry):
         c = int(rng.integers(3000, 9000))
         u = [int(v) for v in rng.integers(-250, 250, 3)]
         rpm = _mix(core, mode, c, u)
-        # unmix: rpm = c + pattern^T u, so u comes back by least squares, to integer rounding
-        u_back, *_ = np.linalg.lstsq(pattern.T, rpm - c, rcond=None)
+        # unmix: rpm = c' + pattern^T u with c' = c - sum(d^2) / 12c, so u and c' come back by
+        # least squares, to integer rounding; and the thrust (sum of squares) is the collective's
+        M = np.hstack([pattern.T, np.ones((6, 1))])
+        sol, *_ = np.linalg.lstsq(M, rpm, rcond=None)
+        u_back, c_back = sol[:3], sol[3]
         assert np.abs(u_back - u).max() <= 1.0
-        assert rpm.mean() == pytest.approx(c, abs=1.0)
+        d = pattern.T @ np.array(u, dtype=float)
+        assert c_back == pytest.approx(c - (d @ d) / (12 * c), abs=1.0)
+        assert (rpm ** 2).sum() == pytest.approx(6 * c ** 2, rel=2e-3)
         # and the torques the geometry gives point where u asked, to first order in u / c
-        J = A[1:] @ np.diag(2.0 * c * np.ones(6)) @ pattern.T
-        tau = A[1:] @ (rpm ** 2 - c ** 2)
+        J = A[1:] @ np.diag(2.0 * c_back * np.ones(6)) @ pattern.T
+        tau = A[1:] @ (rpm ** 2 - c_back ** 2)
         np.testing.assert_allclose(tau, J @ u_back, atol=0.05 * np.abs(J @ u_back).max() + 1e-9)
     # single-axis commands give torque on that axis only
     for a in range(3):

@@ -4,6 +4,8 @@
 static const int8_t patterns[2][3][6] = {FW_X_PATTERN, FW_PLUS_PATTERN};
 static const uint16_t curve_rpm[FW_CURVE_N] = FW_CURVE_RPM;
 static const uint16_t curve_halfus[FW_CURVE_N] = FW_CURVE_HALFUS;
+static const int32_t rpm_per_halfus_q16[FW_CURVE_N - 1] = FW_CURVE_RPM_PER_HALFUS_Q16;
+static const int32_t halfus_per_rpm_q16[FW_CURVE_N - 1] = FW_CURVE_HALFUS_PER_RPM_Q16;
 
 int8_t mixer_pattern(uint8_t frame_mode, uint8_t axis, uint8_t motor)
 {
@@ -13,18 +15,24 @@ int8_t mixer_pattern(uint8_t frame_mode, uint8_t axis, uint8_t motor)
 void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint16_t rpm[6])
 {
     const int8_t (*p)[6] = patterns[frame_mode ? 1 : 0];
+    int32_t d[6], sum_d2 = 0;
     for (uint8_t i = 0; i < 6; i++) {
-        int32_t w2 = 2 * (int32_t)collective;
-        for (uint8_t a = 0; a < 3; a++) w2 += (int32_t)p[a][i] * u[a];
-        int32_t w = w2 / 2;
+        int32_t d2 = 0;
+        for (uint8_t a = 0; a < 3; a++) d2 += (int32_t)p[a][i] * u[a];
+        d[i] = d2 / 2;
+        sum_d2 += d[i] * d[i];
+    }
+    /* Thrust goes with the sum of squares: sum (c' + d_i)^2 = 6 c^2 needs c' = c - sum d_i^2 / 12c
+     * (the differentials cancel to first order). Without this, yaw at +-735 rpm would climb. */
+    int32_t c = collective;
+    if (c > 0) c -= (sum_d2 + 6 * c) / (12 * c);
+    for (uint8_t i = 0; i < 6; i++) {
+        int32_t w = c + d[i];
         if (w < FW_IDLE_RPM) w = FW_IDLE_RPM;
         if (w > FW_MAX_RPM) w = FW_MAX_RPM;
         rpm[i] = (uint16_t)w;
     }
 }
-
-static const int32_t rpm_per_halfus_q16[FW_CURVE_N - 1] = FW_CURVE_RPM_PER_HALFUS_Q16;
-static const int32_t halfus_per_rpm_q16[FW_CURVE_N - 1] = FW_CURVE_HALFUS_PER_RPM_Q16;
 
 /* Piecewise-linear interpolation with the generator's Q16 slopes: a multiply per call, no
  * divide (an int32 divide costs ~650 cycles on the AVR), rounded to nearest, clamped. */
