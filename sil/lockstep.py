@@ -142,11 +142,11 @@ class FirmwareProcess:
         self._read_some(REPLY.size)
         magic, version, kind, seq, t, wake, *rest = REPLY.unpack_from(self._buf)
         pulses, n = tuple(rest[:6]), rest[6]
+        if magic != MAGIC or version != VERSION or n > MAX_BYTES:
+            raise self._fail(f"firmware broke protocol: magic {magic:#x} version {version} length {n}")
         self._read_some(REPLY.size + n)
         data = bytes(self._buf[REPLY.size:REPLY.size + n])
         del self._buf[:REPLY.size + n]
-        if magic != MAGIC or version != VERSION:
-            raise self._fail(f"firmware broke protocol: magic {magic:#x} version {version}")
         if kind == ERROR:
             raise self._fail(f"firmware reported a protocol error: {data.decode(errors='replace')}")
         if kind != expect or seq != self.seq:

@@ -58,7 +58,9 @@ class ApiParser:
     def feed(self, data: bytes) -> list[bytes]:
         out = []
         for b in data:
-            if b == START:
+            # mode 2 escapes 0x7E, so one always starts a frame (and resynchronises); mode 1
+            # does not, so inside a frame the length decides and 0x7E is just data
+            if b == START and (self.mode == 2 or not self._in_frame):
                 if self._in_frame and self._buf:
                     self.bad_frames += 1          # a new frame began inside the last one
                 self._buf.clear()

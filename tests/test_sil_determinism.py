@@ -1,0 +1,58 @@
+"""The same scenario and seed: the same flight, bit for bit, across runs, pacings and backends."""
+import numpy as np
+import pytest
+
+from sil.gcs_script import ScriptedGcs
+from sil.runner import Sim, SimConfig
+from sil.simparams import SimParams
+from sil.xbee import LinkConfig
+
+# noise, turbulence and a lossy, corrupting link: everything random is seeded
+NOISY = dict(seed=7, params=SimParams(SIM_WIND_SPD=2.0, SIM_WIND_TURB=0.5),
+             link=LinkConfig(loss=0.002, corrupt=0.002))
+
+
+def flight(backend: str, pacing: float) -> tuple[list[bytes], list[tuple]]:
+    g = ScriptedGcs()
+    g.unlock(0.5)
+    g.hold({7}, 2.5, 0.05)
+    g.hold({5, 4}, 4.0, 0.8)
+    g.hold({2}, 5.0, 0.5)
+    states, pulses = [], []
+    with Sim(SimConfig(backend=backend, pacing=pacing, **NOISY), g) as sim:
+        sim.observers.append(lambda s: pulses.append(s.last_reply.pulse_halfus))
+        for _ in range(14):
+            sim.run(0.5)
+            states.append(sim.plant.state_vector().tobytes())
+    return states, pulses
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return flight("process", 0.0)
+
+
+def test_two_runs_are_bit_identical(reference):
+    assert flight("process", 0.0) == reference
+    states, pulses = reference
+    assert len(set(pulses)) > 50                      # it really flew: many different outputs
+    final = np.frombuffer(states[-1])
+    assert -final[2] > 1.0
+
+
+def test_pacing_does_not_change_the_flight(reference):
+    assert flight("process", 20.0) == reference       # 7 s simulated in ~0.35 s of wall time
+
+
+def test_both_backends_fly_the_same(reference):
+    assert flight("inproc", 0.0) == reference
+
+
+def test_another_seed_flies_differently(reference):
+    g = ScriptedGcs()
+    g.unlock(0.5)
+    g.hold({7}, 2.5, 0.05)
+    with Sim(SimConfig(backend="inproc", **{**NOISY, "seed": 8}), g) as sim:
+        sim.run(7.0)
+        other = sim.plant.state_vector().tobytes()
+    assert other != reference[0][-1]

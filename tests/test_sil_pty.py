@@ -1,0 +1,138 @@
+"""End to end through the real pty: `hexsil sim` as a process, pymavlink as the ground station,
+the truth channel for what the craft really did."""
+import math
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from protocol import keys as K
+from protocol.mav import install_dialect
+from tests.sil_process import HEXSIL, SilProcess
+
+PACING = 2.0   # simulated seconds per wall second
+
+
+class Pilot:
+    """A wall-clock ground station, as a person would run one (heartbeats at 5 Hz wall)."""
+
+    def __init__(self, sil: SilProcess) -> None:
+        install_dialect()
+        from pymavlink import mavutil
+        self.sil = sil
+        self.m = mavutil.mavlink_connection(str(sil.pty), baud=57600, dialect="hexsil",
+                                            source_system=255, source_component=190)
+        self._last_hb = 0.0
+
+    def pump(self, seconds: float, keys: set[int] | None = None) -> None:
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            now = time.monotonic()
+            if now - self._last_hb > 0.2:
+                self.m.mav.heartbeat_send(6, 8, 0, 0, 4)
+                self._last_hb = now
+            if keys:
+                self.m.mav.send(K.manual_control(keys))
+            while self.m.recv_match(blocking=False) is not None:
+                pass
+            self.sil.poll_truth()
+            time.sleep(0.05)
+
+    def wait(self, kind: str, cond=lambda m: True, timeout: float = 10.0):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            self.pump(0.0)
+            m = self.m.recv_match(type=kind, blocking=True, timeout=0.1)
+            if m is not None and cond(m):
+                return m
+        raise AssertionError(f"no {kind} within {timeout} s")
+
+    def truth(self):
+        self.sil.poll_truth()
+        t = self.sil.truth
+        w, x, y, z = t.q
+        yaw = math.degrees(math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
+        pitch = math.degrees(math.asin(max(-1, min(1, 2 * (w * y - z * x)))))
+        roll = math.degrees(math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)))
+        return dict(x=t.x, y=t.y, alt=-t.z, vz=t.vz, roll=roll, pitch=pitch, yaw=yaw, rpm=t.rpm)
+
+
+@pytest.fixture
+def sil(tmp_path):
+    s = SilProcess(tmp_path, "--backend", "process", pacing=PACING)
+    yield s
+    status, out = s.stop()
+    assert status == 0, out
+
+
+def test_a_flight_through_the_pty(sil):
+    p = Pilot(sil)
+    hb = p.wait("HEARTBEAT", lambda m: m.type == 13)           # MAV_TYPE_HEXAROTOR
+    assert hb.base_mode & 128 == 0
+    p.m.mav.send(K.arm_command(True))
+    assert p.wait("COMMAND_ACK").result == 0
+    p.wait("HEARTBEAT", lambda m: m.base_mode & 128)
+    p.pump(1.0)                                                # ESC start, then standby
+    p.pump(0.05, {7})                                          # first ascend: takeoff
+    p.pump(0.8, {8})                                           # brake the takeoff climb
+    p.pump(1.0)
+    t0 = p.truth()
+    assert t0["alt"] > 1.0 and abs(t0["vz"]) < 0.6, t0
+    # forward: nose down, +x, losing height
+    p.pump(0.75, {5})
+    mid = p.truth()
+    assert mid["pitch"] < -5
+    p.pump(2.0)
+    t1 = p.truth()
+    assert t1["x"] - t0["x"] > 2.0 and abs(t1["y"] - t0["y"]) < 1.0
+    assert t1["vz"] - t0["vz"] > 0.05                          # sinking faster than before
+    assert abs(t1["pitch"]) < 2.0                              # level again
+    # tilt right: +y
+    p.pump(0.75, {4})
+    assert p.truth()["roll"] > 5
+    p.pump(2.0)
+    t2 = p.truth()
+    assert t2["y"] - t1["y"] > 2.0 and abs(t2["roll"]) < 2.0
+    # rotate right: clockwise, holding height
+    vz_before = t2["vz"]
+    p.pump(1.0, {2})
+    p.pump(1.0)
+    t3 = p.truth()
+    turned = (t3["yaw"] - t2["yaw"] + 180) % 360 - 180
+    assert turned > 30
+    assert abs(t3["vz"] - vz_before) < 0.2
+    # lock: back to the start pulse
+    p.m.mav.send(K.arm_command(False))
+    p.wait("HEARTBEAT", lambda m: not m.base_mode & 128)
+    servo = p.wait("SERVO_OUTPUT_RAW", lambda m: m.servo1_raw == 940)
+    assert (servo.servo1_raw, servo.servo6_raw) == (940, 940)
+    p.m.close()
+
+
+def test_ctrl_c_leaves_nothing_behind(tmp_path):
+    s = SilProcess(tmp_path, "--backend", "process")
+    kids = s.children()
+    assert kids, "the firmware runs as a child process"
+    status, out = s.stop()
+    assert status == 0, out
+    assert "stopped at t=" in out
+    assert not s.pty.exists() and not s.pty.is_symlink()
+    for pid in kids:
+        assert not os.path.exists(f"/proc/{pid}") or open(f"/proc/{pid}/stat").read().split()[2] == "Z"
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["--baud", "1234"], "baud 1234 is not an XBee rate"),
+    (["--link-loss", "2"], "link loss = 2.0 is out of range [0, 1]"),
+    (["--link-outage", "soon"], "want START:DURATION"),
+    (["--mount", "table"], "invalid choice: 'table'"),
+    (["--param", "SIM_WIND_SPD=-4"], "SIM_WIND_SPD = -4 is out of range"),
+    (["--scenario", "nope"], "no such scenario"),
+])
+def test_bad_options_get_a_clear_error(args, needle):
+    r = subprocess.run(HEXSIL + ["sim", "--no-pty", "--duration", "0.1", *args], capture_output=True, text=True,
+                       timeout=60)
+    assert r.returncode == 2
+    assert needle in r.stderr
