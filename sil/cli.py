@@ -69,6 +69,14 @@ def main(argv: list[str] | None = None) -> int:
     _add_plant_options(sm)
     add_sim_options(sm)
     sm.set_defaults(func=lambda a: cmd_sim(a, _plant_setup))
+    from groundstation.cli import add_gs_options, cmd_gs
+    g = sub.add_parser("gs", help="the Textual ground station on a serial port (XBee dongle or the SIL's pty)")
+    add_gs_options(g)
+    g.set_defaults(func=cmd_gs)
+    from .run_cli import add_run_options, cmd_run
+    r = sub.add_parser("run", help="the main job: SIL and ground station together (headless without a terminal)")
+    add_run_options(r)
+    r.set_defaults(func=cmd_run)
     args = ap.parse_args(argv)
     try:
         return args.func(args)

@@ -23,12 +23,14 @@ def free_udp_port() -> int:
 
 
 class SilProcess:
-    def __init__(self, tmp: Path, *args: str, pacing: float = 1.0) -> None:
+    def __init__(self, tmp: Path, *args: str, pacing: float = 1.0, listen_truth: bool = True) -> None:
         self.pty = tmp / "xbee0"
         self.truth_port = free_udp_port()
-        self.truth_sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.truth_sock.bind(("127.0.0.1", self.truth_port))
-        self.truth_sock.setblocking(False)
+        self.truth_sock = None
+        if listen_truth:           # else the ground station under test listens itself
+            self.truth_sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            self.truth_sock.bind(("127.0.0.1", self.truth_port))
+            self.truth_sock.setblocking(False)
         self._dec = Decoder()
         self.truth = None
         cmd = HEXSIL + ["sim", "--pty", str(self.pty), "--pacing", str(pacing),
@@ -68,5 +70,6 @@ class SilProcess:
         except subprocess.TimeoutExpired:
             self.proc.kill()
             out, _ = self.proc.communicate()
-        self.truth_sock.close()
+        if self.truth_sock is not None:
+            self.truth_sock.close()
         return self.proc.returncode, "".join(self.banner) + (out or "")

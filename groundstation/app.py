@@ -1,0 +1,100 @@
+"""The Textual ground station (the paper's MATLAB window, sec. 5 Fig. 20, in a terminal):
+the 3D view, the six rotor speeds, commands and connection, flight status and attitude."""
+from __future__ import annotations
+
+import math
+
+from textual.app import App, ComposeResult
+from textual.binding import Binding
+from textual.containers import Vertical
+from textual.css.query import NoMatches
+from textual.screen import ModalScreen
+from textual.widgets import Footer, Static
+
+from .config import GsConfig
+from .link import RadioLink
+from .widgets.panels import AttitudePanel, HelpPanel, LinkPanel, RotorPanel, StatusPanel
+from .widgets.view3d import CraftView, quat_from_euler
+
+# digits always; familiar aliases beside them
+KEY_ALIASES = {"1": 1, "2": 2, "3": 3, "4": 4, "5": 5, "6": 6, "7": 7, "8": 8, "9": 9,
+               "a": 1, "d": 2, "left": 3, "right": 4, "up": 5, "down": 6, "w": 7, "s": 8, "space": 9}
+
+
+class ConfirmQuit(ModalScreen[bool]):
+    BINDINGS = [Binding("y", "answer(True)", "yes"), Binding("n,escape", "answer(False)", "no")]
+
+    def compose(self) -> ComposeResult:
+        with Vertical(id="confirm-box"):
+            yield Static("[b]The craft is UNLOCKED.[/b]\nQuit anyway? It keeps its last command\n"
+                         "until its link-loss failsafe acts.   [b]y[/b] / [b]n[/b]")
+
+    def action_answer(self, yes: bool) -> None:
+        self.dismiss(yes)
+
+
+class GroundStation(App):
+    CSS_PATH = "gs.tcss"
+    TITLE = "hexsil ground station"
+    BINDINGS = [Binding("q", "quit_checked", "quit"), Binding("ctrl+c", "quit_checked", "quit", priority=True),
+                Binding("question_mark", "toggle_help", "help")]
+
+    def __init__(self, cfg: GsConfig, link: RadioLink | None = None) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.link = link or RadioLink(cfg)
+        self.frames = 0
+
+    def compose(self) -> ComposeResult:
+        yield CraftView(id="view3d")
+        yield StatusPanel(id="status")
+        yield LinkPanel(self.cfg.port, self.cfg.baud, id="link")
+        yield RotorPanel(id="rotors")
+        yield AttitudePanel(id="attitude")
+        yield HelpPanel(id="help")
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self.link.start()
+        self.set_interval(1 / 25, self.refresh_panels)
+
+    def on_unmount(self) -> None:
+        self.link.stop()
+
+    def refresh_panels(self) -> None:
+        try:
+            self._refresh_panels()
+        except NoMatches:          # shutting down: the panels are already gone
+            pass
+
+    def _refresh_panels(self) -> None:
+        s = self.link.snapshot()
+        t = s.truth
+        if t is not None and s.connected:
+            q, pos, src = tuple(t.q), (t.x, t.y, t.z), "truth channel"
+        else:
+            q, pos, src = quat_from_euler(s.roll, s.pitch, s.yaw), None, "telemetry attitude only"
+        self.query_one(CraftView).draw(q, pos, s.trail, src)
+        self.query_one(RotorPanel).show(s)
+        self.query_one(LinkPanel).show(s)
+        self.query_one(StatusPanel).show(s)
+        self.query_one(AttitudePanel).show(s)
+        self.frames += 1
+
+    def on_key(self, event) -> None:
+        code = KEY_ALIASES.get(event.key)
+        if code is not None and not isinstance(self.screen, ConfirmQuit):
+            self.link.press(code)
+            event.stop()
+
+    def action_toggle_help(self) -> None:
+        helpw = self.query_one(HelpPanel)
+        helpw.display = not helpw.display
+
+    def action_quit_checked(self) -> None:
+        if isinstance(self.screen, ConfirmQuit):
+            return
+        if self.link.snapshot().armed:
+            self.push_screen(ConfirmQuit(), lambda yes: self.exit() if yes else None)
+        else:
+            self.exit()

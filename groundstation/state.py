@@ -1,0 +1,43 @@
+"""What the ground station knows, as one snapshot the UI draws from."""
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field
+
+PHASES = {0: "LOCKED", 1: "ESC START", 2: "STANDBY", 3: "TAKEOFF", 4: "FLYING"}
+FAILSAFES = {0: "none", 1: "DESCENDING (link lost)", 2: "LOCKED by failsafe"}
+RESULTS = {0: "ACCEPTED", 1: "TEMPORARILY REJECTED", 2: "DENIED", 3: "UNSUPPORTED", 4: "FAILED"}
+
+
+@dataclass
+class Snapshot:
+    connected: bool = False
+    port_error: str = ""
+    link_lost: bool = True
+    heartbeat_age: float | None = None
+    packets_per_s: float = 0.0
+    rx_errors: int = 0
+    fc_parse_errors: int = 0
+    quality: float = 0.0                 # % of the vehicle's messages that arrived (sequence numbers)
+    armed: bool = False
+    phase: int | None = None
+    failsafe: int = 0
+    last_ack: str = ""
+    roll: float = 0.0                    # rad, telemetry
+    pitch: float = 0.0
+    yaw: float = 0.0
+    rpm: tuple[int, ...] = (0,) * 6
+    pulse_us: tuple[int, ...] = (0,) * 6
+    truth: object | None = None          # HEXSIL_TRUTH
+    truth_age: float | None = None
+    commands: deque = field(default_factory=lambda: deque(maxlen=8))
+    history: deque = field(default_factory=lambda: deque(maxlen=240))   # (t, roll, pitch, alt)
+    trail: deque = field(default_factory=lambda: deque(maxlen=400))     # (n, e, alt)
+
+    @property
+    def altitude(self) -> float | None:
+        return -self.truth.z if self.truth is not None else None
+
+    @property
+    def phase_name(self) -> str:
+        return PHASES.get(self.phase, "unknown") if self.phase is not None else "no data"

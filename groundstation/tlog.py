@@ -1,0 +1,27 @@
+"""Telemetry logs in MAVProxy's .tlog format: each message as an 8-byte big-endian timestamp
+(us since the epoch) and its raw bytes, both directions, flushed as written."""
+from __future__ import annotations
+
+import struct
+import time
+from pathlib import Path
+
+
+class TlogWriter:
+    def __init__(self, path: Path) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.path = path
+        self._fh = open(path, "ab", buffering=0)      # unbuffered: every write reaches the file
+        self.records = 0
+
+    def write(self, raw: bytes, t: float | None = None) -> None:
+        if self._fh is None:
+            return
+        stamp = int((time.time() if t is None else t) * 1e6)
+        self._fh.write(struct.pack(">Q", stamp) + raw)
+        self.records += 1
+
+    def close(self) -> None:
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
