@@ -71,9 +71,10 @@ class CraftView(Canvas):
         def line(a, b, style):
             by_style.setdefault(style, []).append((*a, *b))
 
-        for k in range(-3, 4):                              # ground grid, 1 m squares
-            line(to_screen(k, -3, 0), to_screen(k, 3, 0), "grey35")
-            line(to_screen(-3, k, 0), to_screen(3, k, 0), "grey35")
+        step = next(v for v in (0.5, 1, 2, 5, 10, 20, 50, 100) if v * 6 >= span)   # ground grid
+        for k in range(-2, 3):
+            line(to_screen(k * step, -2 * step, 0), to_screen(k * step, 2 * step, 0), "grey35")
+            line(to_screen(-2 * step, k * step, 0), to_screen(2 * step, k * step, 0), "grey35")
         hub = to_screen(0, 0, alt)
         line(to_screen(0, 0, 0), hub, "yellow")             # the pole: elevation
         pts = [to_screen(tn, te, ta) for tn, te, ta in list(trail)[-200:]]
@@ -99,4 +100,4 @@ class CraftView(Canvas):
             self.reset(refresh=False)
             for style, segs in by_style.items():
                 self.draw_hires_lines(segs, style=style)
-            self.write_text(1, 0, f"[b]3D view [/b]({source})   altitude {alt:5.1f} m")
+            self.write_text(1, 0, f"[b]3D view [/b]({source})   altitude {alt:5.1f} m   grid {step:g} m")
