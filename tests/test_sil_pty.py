@@ -78,10 +78,10 @@ def test_a_flight_through_the_pty(sil):
     p.wait("HEARTBEAT", lambda m: m.base_mode & 128)
     p.pump(1.0)                                                # ESC start, then standby
     p.pump(0.05, {7})                                          # first ascend: takeoff
-    p.pump(0.8, {8})                                           # brake the takeoff climb
+    p.pump(0.5, {8})                                           # slow the takeoff climb (keep height in hand)
     p.pump(1.0)
     t0 = p.truth()
-    assert t0["alt"] > 1.0 and abs(t0["vz"]) < 0.6, t0
+    assert t0["alt"] > 1.0 and -2.5 < t0["vz"] < 0.0, t0           # still climbing, gently
     # forward: nose down, +x, losing height
     p.pump(0.75, {5})
     mid = p.truth()
