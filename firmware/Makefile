@@ -22,8 +22,8 @@ AVR_CC    := avr-gcc
 AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL -Os -std=gnu11 -ffunction-sections -fdata-sections \
              $(WARN) $(INCLUDES)
 HOST_CC    ?= cc
-HOST_FLAGS := -O2 -g -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(INCLUDES)
-ASAN_FLAGS := -O1 -g -std=c11 -D_POSIX_C_SOURCE=200809L -fsanitize=address,undefined -fno-sanitize-recover=all \
+HOST_FLAGS := -O2 -g -std=c11 -D_GNU_SOURCE $(WARN) $(INCLUDES)
+ASAN_FLAGS := -O1 -g -std=c11 -D_GNU_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=all \
               -fno-omit-frame-pointer $(WARN) $(INCLUDES)
 
 B := build
@@ -78,6 +78,13 @@ $(B)/lib/libhexsil_fw.so: $(INPROC_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
 	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(INPROC_SRC)
 .PHONY: inproc
+
+# The plant's side of the shared-memory lockstep transport (ctypes, and the compiled loop).
+plantside: $(B)/lib/libhexsil_plantside.so
+$(B)/lib/libhexsil_plantside.so: hal/host/shm_plant.c $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(HOST_FLAGS) -D_GNU_SOURCE -shared -fPIC -o $@ hal/host/shm_plant.c
+.PHONY: plantside
 
 # The portable pieces with no HAL calls, as a shared library for ctypes tests.
 LIB_SRC := src/fixmath.c src/attitude.c src/mixer.c

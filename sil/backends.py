@@ -58,6 +58,7 @@ class InProcessBackend:
         self._tx = (ctypes.c_uint8 * 1024)()
         self._ntx = ctypes.c_uint16()
         self._so.fw_start(baud, 0 if frame == "x" else 1)
+        self.c_step = _raw_step(self._so)        # for the compiled loop (sil/fastloop.py)
         self.wake_us = 0
         self.time_us = 0
 
@@ -74,6 +75,17 @@ class InProcessBackend:
     def close(self) -> int:
         InProcessBackend._open = False
         return 0
+
+
+def _raw_step(so: ctypes.CDLL):
+    """fw_step with every pointer as void* (what numba can pass), cached per library."""
+    if not hasattr(so, "_hexsil_raw_step"):
+        fn = so["fw_step"]                       # a new function object, not the cached one
+        fn.restype = ctypes.c_uint64
+        fn.argtypes = [ctypes.c_uint64, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint16,
+                       ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint16, ctypes.c_void_p]
+        so._hexsil_raw_step = fn
+    return so._hexsil_raw_step
 
 
 def open_backend(kind: str, *, baud: int, frame: str, asan: bool = False) -> Backend:

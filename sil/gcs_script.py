@@ -29,9 +29,10 @@ class ScriptedGcs:
         self._silent: list[tuple[int, int]] = []
         self._next_hb = 0
         self._next_mc = 1 << 62
-        self.messages: list[tuple[int, object]] = []
-        self.last: dict[str, object] = {}
-        self.first_seen: dict[str, int] = {}
+        self._messages: list[tuple[int, object]] = []
+        self._last: dict[str, object] = {}
+        self._first_seen: dict[str, int] = {}
+        self._undecoded: list[tuple[int, bytes]] = []
         if self.api_mode:
             from . import xbee_api
             self._api_parser = xbee_api.ApiParser(self.api_mode)
@@ -107,12 +108,33 @@ class ScriptedGcs:
         return bytes(out)
 
     def feed(self, data: bytes, t: int) -> None:
-        """Telemetry that reached the ground station by t."""
-        if self.api_mode and data:
-            from . import xbee_api
-            data = b"".join(xbee_api.payload_of(f) or b"" for f in self._api_parser.feed(data))
-        for m in self.dec.feed(data):
-            kind = m.get_type()
-            self.messages.append((t, m))
-            self.last[kind] = m
-            self.first_seen.setdefault(kind, t)
+        """Telemetry that reached the ground station by t (decoded when first looked at)."""
+        if data:
+            self._undecoded.append((t, data))
+
+    def _decode(self) -> None:
+        pending, self._undecoded = self._undecoded, []
+        for t, data in pending:
+            if self.api_mode:
+                from . import xbee_api
+                data = b"".join(xbee_api.payload_of(f) or b"" for f in self._api_parser.feed(data))
+            for m in self.dec.feed(data):
+                kind = m.get_type()
+                self._messages.append((t, m))
+                self._last[kind] = m
+                self._first_seen.setdefault(kind, t)
+
+    @property
+    def messages(self) -> list[tuple[int, object]]:
+        self._decode()
+        return self._messages
+
+    @property
+    def last(self) -> dict[str, object]:
+        self._decode()
+        return self._last
+
+    @property
+    def first_seen(self) -> dict[str, int]:
+        self._decode()
+        return self._first_seen

@@ -193,12 +193,24 @@ def _level_keep_yaw(q):
 
 
 @njit(cache=True)
+def workspace():
+    """Scratch arrays for run_with: allocate once, step many times."""
+    return np.empty((5, X_LEN)), np.empty((3, 3)), np.empty((3, 6))
+
+
+@njit(cache=True)
 def run(nsteps, X, ESC, AUX, STEP, RNG, P, POS, SPIN, CURVE_US, CURVE_RPM, MIS, inputs):
     """Advance the plant by nsteps fixed RK4 steps with the given six inputs held."""
+    K4, R, V = workspace()
+    run_with(nsteps, X, ESC, AUX, STEP, RNG, P, POS, SPIN, CURVE_US, CURVE_RPM, MIS, inputs, K4, R, V)
+
+
+@njit(cache=True)
+def run_with(nsteps, X, ESC, AUX, STEP, RNG, P, POS, SPIN, CURVE_US, CURVE_RPM, MIS, inputs, K4, R, V):
+    """run() with caller-owned scratch arrays (the compiled SIL loop calls this 400 times a second)."""
     dt = P[P_DT]
-    k1 = np.empty(X_LEN); k2 = np.empty(X_LEN); k3 = np.empty(X_LEN); k4 = np.empty(X_LEN)
-    xt = np.empty(X_LEN)
-    R = np.empty((3, 3)); F = np.empty(3); wind = np.empty(3); target = np.empty(6)
+    k1, k2, k3, k4, xt = K4[0], K4[1], K4[2], K4[3], K4[4]
+    F, wind, target = V[0, :3], V[1, :3], V[2]
     g0 = P[P_G0]
     turb_a = math.exp(-dt / P[P_TURB_TC]) if P[P_TURB_TC] > 0 else 0.0
     turb_b = P[P_TURB_SIGMA] * math.sqrt(max(0.0, 1.0 - turb_a * turb_a))

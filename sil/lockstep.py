@@ -9,6 +9,8 @@ whether the firmware is hung, never what the flight does.
 """
 from __future__ import annotations
 
+import ctypes
+import mmap
 import os
 import select
 import struct
@@ -16,6 +18,8 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
+
+import numpy as np
 
 MAGIC = 0x534C5848
 VERSION = 1
@@ -28,6 +32,9 @@ REPLY = struct.Struct("<IHHIQQ6HH")   # 42 bytes
 EXIT_VERSION, EXIT_SEQUENCE, EXIT_IO = 2, 3, 4
 
 FIRMWARE_DIR = Path(__file__).resolve().parents[1] / "firmware"
+PLANTSIDE_LIB = FIRMWARE_DIR / "build" / "lib" / "libhexsil_plantside.so"
+SHM_ENV = "HEXSIL_LOCKSTEP_SHM_FD"
+SHM_SIZE = 4096 * 2
 HOST_BINARY = FIRMWARE_DIR / "build" / "host" / "hexsil-fw"
 ASAN_BINARY = FIRMWARE_DIR / "build" / "host-asan" / "hexsil-fw"
 
@@ -58,9 +65,9 @@ class StepReply:
 
 
 def build_host(asan: bool = False) -> Path:
-    """Build the host firmware with make (quietly); returns the binary's path."""
+    """Build the host firmware (and the plant side of its mailbox) with make; returns the binary."""
     target = "host-asan" if asan else "host"
-    r = subprocess.run(["make", "-s", "-C", str(FIRMWARE_DIR), target], capture_output=True, text=True)
+    r = subprocess.run(["make", "-s", "-C", str(FIRMWARE_DIR), target, "plantside"], capture_output=True, text=True)
     if r.returncode != 0:
         raise FirmwareError(f"make {target} failed", r.returncode, r.stdout + r.stderr)
     return ASAN_BINARY if asan else HOST_BINARY
@@ -73,17 +80,72 @@ def encode_request(kind: int, seq: int, time_us: int, adc: Sequence[int], data: 
     return REQ.pack(MAGIC, VERSION, kind, seq, time_us, *adc8, len(data)) + data
 
 
+_PLANTSIDE: ctypes.CDLL | None = None
+
+
+def _plantside() -> ctypes.CDLL:
+    global _PLANTSIDE
+    if _PLANTSIDE is None:
+        if not PLANTSIDE_LIB.exists():
+            raise FirmwareError(f"{PLANTSIDE_LIB} not found; run make -C firmware plantside")
+        so = ctypes.CDLL(str(PLANTSIDE_LIB))
+        so.shm_ctx_size.restype = ctypes.c_uint32
+        so.shm_init.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_double]
+        so.shm_exchange.restype = ctypes.c_int
+        so.shm_exchange.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_uint32, ctypes.c_void_p, ctypes.c_uint32]
+        so.shm_post.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_uint32]
+        so.shm_select.argtypes = [ctypes.c_void_p]
+        so.shm_error.argtypes = [ctypes.c_void_p]
+        so.shm_proto_seq.restype = ctypes.c_uint32
+        so.shm_proto_seq.argtypes = [ctypes.c_void_p]
+        step = so["shm_step"]
+        step.restype = ctypes.c_uint64
+        step.argtypes = [ctypes.c_uint64, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint16,
+                         ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint16, ctypes.c_void_p]
+        so.hexsil_step = step
+        _PLANTSIDE = so
+    return _PLANTSIDE
+
+
 class FirmwareProcess:
-    """One craft's firmware as a child process, stepped in lockstep."""
+    """One craft's firmware as a child process, stepped in lockstep.
+
+    transport "shm" (the default) passes the lockstep frames through a shared mailbox with
+    spin-then-futex waits (~1 us a round trip); "pipe" sends the same frames over the child's
+    stdin/stdout (~30-100 us on this VM). Both are the protocol of protocol/lockstep.md."""
 
     def __init__(self, binary: Path | str = HOST_BINARY, *, baud: int = 57600, frame: str = "x",
-                 timeout_s: float = 5.0, env: dict | None = None) -> None:
+                 timeout_s: float = 5.0, env: dict | None = None, transport: str = "shm") -> None:
         self.binary = Path(binary)
         if not self.binary.exists():
             raise FirmwareError(f"firmware binary {self.binary} not found; run make -C firmware host")
+        if transport not in ("shm", "pipe"):
+            raise ValueError(f"transport {transport!r}: choose shm or pipe")
         self.timeout_s = timeout_s
+        self.transport = transport
+        env = dict(os.environ if env is None else env)
+        pass_fds: tuple[int, ...] = ()
+        self._mm = None
+        if transport == "shm":
+            self._memfd = os.memfd_create("hexsil-lockstep")
+            os.ftruncate(self._memfd, SHM_SIZE)
+            self._mm = mmap.mmap(self._memfd, SHM_SIZE)
+            env[SHM_ENV] = str(self._memfd)
+            pass_fds = (self._memfd,)
         self.proc = subprocess.Popen([str(self.binary)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, bufsize=0, env=env)
+                                     stderr=subprocess.PIPE, bufsize=0, env=env, pass_fds=pass_fds)
+        if transport == "shm":
+            so = _plantside()
+            self._so = so
+            self._ctx = ctypes.create_string_buffer(so.shm_ctx_size())
+            self._box_addr = ctypes.addressof(ctypes.c_char.from_buffer(self._mm))
+            so.shm_init(self._ctx, self._box_addr, self.proc.stdout.fileno(), timeout_s)
+            self.c_step = so.hexsil_step
+            self._adc = np.zeros(8, dtype=np.uint16)
+            self._pwm = np.zeros(6, dtype=np.uint16)
+            self._tx = np.zeros(MAX_BYTES, dtype=np.uint8)
+            self._ntx = np.zeros(1, dtype=np.uint16)
+            self._rep = ctypes.create_string_buffer(REPLY.size + MAX_BYTES)
         self._stderr = b""
         self._buf = bytearray()
         self._fd = self.proc.stdout.fileno()
@@ -94,9 +156,29 @@ class FirmwareProcess:
         self.wake_us = 0
         self.last = StepReply(0, 0, (0,) * 6, b"")
         hello = f"baud={baud} frame={frame}".encode()
-        self._send(encode_request(HELLO, 0, 0, [0] * ADC_CHANNELS, hello))
+        req = encode_request(HELLO, 0, 0, [0] * ADC_CHANNELS, hello)
+        if transport == "shm":
+            n = self._so.shm_exchange(self._ctx, req, len(req), self._rep, len(self._rep))
+            if n < 0:
+                raise self._shm_failure()
+            self._buf = bytearray(self._rep.raw[:n])
+        else:
+            self._send(req)
         r = self._receive(HELLO_ACK)
         self.wake_us = r.wake_us
+
+    def select(self) -> None:
+        """Make this process the one shm_step (the compiled loop's step) talks to."""
+        self._so.shm_select(self._ctx)
+
+    def _shm_failure(self) -> FirmwareError:
+        code = self._so.shm_error(self._ctx)
+        if code == 2:
+            self.proc.kill()
+            return self._fail(f"firmware hung: no reply within {self.timeout_s:g} s")
+        if code == 1:
+            return self._fail("firmware process died")
+        return self._fail("firmware broke protocol (or reported an error)")
 
     # --- low level -----------------------------------------------------------------------
     def _drain_stderr(self) -> str:
@@ -156,9 +238,23 @@ class FirmwareProcess:
     # --- the API ---------------------------------------------------------------------------
     def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply:
         """Run the firmware up to time_us with these ADC counts and received UART bytes."""
-        self.seq += 1
         if len(rx) > MAX_BYTES:
             raise ValueError(f"at most {MAX_BYTES} bytes per request, got {len(rx)}")
+        if self.transport == "shm":
+            a = self._adc
+            a[0], a[1], a[2] = adc[0], adc[1], adc[2]
+            rxa = np.frombuffer(rx, dtype=np.uint8) if rx else self._tx[:0]
+            self._so.shm_select(self._ctx)
+            wake = self.c_step(time_us, a.ctypes.data, rxa.ctypes.data, len(rx), self._pwm.ctypes.data,
+                               self._tx.ctypes.data, MAX_BYTES, self._ntx.ctypes.data)
+            if wake == 0xFFFFFFFFFFFFFFFF:
+                raise self._shm_failure()
+            self.seq = self._so.shm_proto_seq(self._ctx)
+            n = int(self._ntx[0])
+            r = StepReply(time_us, wake, tuple(int(v) for v in self._pwm), self._tx[:n].tobytes())
+            self.time_us, self.wake_us, self.last = time_us, wake, r
+            return r
+        self.seq += 1
         self._send(REQ.pack(MAGIC, VERSION, STEP, self.seq, time_us, adc[0], adc[1], adc[2], 0, 0, 0, 0, 0, len(rx)) + rx)
         r = self._receive(STEP_ACK)
         self.time_us, self.wake_us, self.last = time_us, r.wake_us, r
@@ -167,8 +263,12 @@ class FirmwareProcess:
     def close(self) -> int:
         """Say BYE and wait; returns the exit status."""
         if self.proc.poll() is None:
+            bye = encode_request(BYE, self.seq + 1, self.time_us, [0] * ADC_CHANNELS)
             try:
-                self.proc.stdin.write(encode_request(BYE, self.seq + 1, self.time_us, [0] * ADC_CHANNELS))
+                if self.transport == "shm":
+                    self._so.shm_post(self._ctx, bye, len(bye))
+                else:
+                    self.proc.stdin.write(bye)
                 self.proc.stdin.close()
             except OSError:
                 pass
@@ -180,6 +280,10 @@ class FirmwareProcess:
         for f in (self.proc.stdout, self.proc.stderr):
             if f is not None:
                 f.close()
+        if self._mm is not None:
+            self._mm.close()
+            os.close(self._memfd)
+            self._mm = None
         return self.proc.returncode
 
     def __enter__(self) -> "FirmwareProcess":

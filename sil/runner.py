@@ -10,9 +10,12 @@ happens, so every pacing flies the same flight.
 """
 from __future__ import annotations
 
+import ctypes
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+
+import numpy as np
 
 from .airframe import DEFAULT_AIRFRAME, load_airframe
 from .backends import BACKENDS, open_backend
@@ -43,6 +46,7 @@ class SimConfig:
     truth_hz: float = 50.0
     pty_link: str | None = None           # symlink for the ground-side pty; None: no pty
     max_step_s: float = 0.005             # with a pty: look at it at least this often (simulated)
+    fast: bool = True                     # the compiled inner loop where the backend allows it
 
     def __post_init__(self) -> None:
         if self.backend not in BACKENDS:
@@ -86,7 +90,13 @@ class Sim:
         self._truth_period = round(NS / cfg.truth_hz)
         self._wall0: float | None = None
         self._sim0 = 0
-        self.observers: list = []          # callables (sim) run after every exchange
+        self.observers: list = []          # callables (sim) run after every exchange (Python loop)
+        self._rx_carry_t = np.zeros(0, dtype=np.int64)
+        self._rx_carry = b""
+        self._fast = None
+        if cfg.fast and getattr(self.fw, "c_step", None) is not None:
+            self._fast = _fast_loop_for(self.fw.c_step)
+            self._fb = _FastBuffers()
 
     # --- lifecycle -----------------------------------------------------------------------
     def close(self) -> int:
@@ -116,10 +126,10 @@ class Sim:
         return self.plant.truth()
 
     # --- the loop ------------------------------------------------------------------------
-    def _next_event(self, t: int, end: int) -> int:
+    def _next_event(self, t: int, end: int, with_firmware: bool = True) -> int:
         # link bytes wait for these events: the firmware takes input only at its wake-ups, and
         # the ground side is looked at every max_step_s (pty) or at the script's own events
-        ev = [end, self.fw.wake_us * 1000]
+        ev = [end, self.fw.wake_us * 1000] if with_firmware else [end]
         if self.gcs is not None:
             ev.append(self.gcs.next_event_ns())
         if self.truth is not None:
@@ -142,33 +152,108 @@ class Sim:
 
     def run(self, seconds: float) -> None:
         end = self.t_ns + round(seconds * NS)
-        plant, link = self.plant, self.link
         while self.t_ns < end:
             t = self.t_ns
-            target = min(self._next_event(t, end), end if end > t else t + self.dt_ns)
-            plant.advance_steps(max(1, (target - t) // self.dt_ns))
-            t = self.t_ns
-            if self.gcs is not None:
-                link.up.push(self.gcs.poll(t), t)
+            if self._fast is not None and not self.observers:
+                boundary = min(self._next_event(t, end, with_firmware=False), end)
+                self._run_fast(boundary)
+            else:
+                target = min(self._next_event(t, end), end)
+                self.plant.advance_steps(max(1, (target - t) // self.dt_ns))
+            self._iterate(self.t_ns)
+
+    def _iterate(self, t: int) -> None:
+        """Everything at one event time, after physics has reached it."""
+        plant, link = self.plant, self.link
+        if self.gcs is not None:
+            link.up.push(self.gcs.poll(t), t)
+        if self.pty is not None:
+            link.up.push(self.pty.read(), t)
+        if t >= self.fw.wake_us * 1000:
+            rx = self._rx_carry + link.up.pop_due(t)
+            self._rx_carry = b""
+            adc = plant.adc_counts()
+            r = self.fw.step(t // 1000, adc, rx)
+            plant.set_pulses(r.pulse_us)
+            link.down.push(r.tx, t)
+            self.last_reply = r
+            self.exchanges += 1
+            for obs in self.observers:
+                obs(self)
+        down = link.down.pop_due(t)
+        if down:
             if self.pty is not None:
-                link.up.push(self.pty.read(), t)
-            if t >= self.fw.wake_us * 1000:
-                rx = link.up.pop_due(t)
-                adc = plant.adc_counts()
-                r = self.fw.step(t // 1000, adc, rx)
-                plant.set_pulses(r.pulse_us)
-                link.down.push(r.tx, t)
-                self.last_reply = r
-                self.exchanges += 1
-                for obs in self.observers:
-                    obs(self)
-            down = link.down.pop_due(t)
-            if down:
-                if self.pty is not None:
-                    self.pty.write(down)
-                if self.gcs is not None:
-                    self.gcs.feed(down, t)
-            if self.truth is not None and t >= self._next_truth:
-                self.truth.publish(plant.truth())
-                self._next_truth = t + self._truth_period
-            self._pace(t)
+                self.pty.write(down)
+            if self.gcs is not None:
+                self.gcs.feed(down, t)
+        if self.truth is not None and t >= self._next_truth:
+            self.truth.publish(plant.truth())
+            self._next_truth = t + self._truth_period
+        self._pace(t)
+
+    def _run_fast(self, boundary: int) -> None:
+        """Physics and firmware exchanges in compiled code, up to (and advanced to) the boundary."""
+        p, fb = self.plant, self._fb
+        up_t, up_b = self.link.up.pop_due_timed(boundary)
+        if self._rx_carry:
+            up_t = np.concatenate([self._rx_carry_t, up_t])
+            up_b = self._rx_carry + up_b
+        up_arr = np.frombuffer(up_b, dtype=np.uint8) if up_b else np.zeros(0, dtype=np.uint8)
+        fb.wake[0] = self.fw.wake_us * 1000
+        fb.up_pos[0] = 0
+        while True:
+            fb.down_n[0] = 0
+            fb.exchanges[0] = 0
+            status = self._fast(boundary, self.dt_ns, p._X, p._ESC, p._AUX, p._STEP, p._RNG, p._P, p._POS,
+                                p._SPIN, p._CURVE_US, p._CURVE_RPM, p._MIS, p._inputs, fb.wake, up_t, up_arr,
+                                fb.up_pos, fb.adc, fb.rx, fb.pwm, fb.tx, fb.ntx, fb.down_t, fb.down_b,
+                                fb.down_n, fb.exchanges)
+            self._flush_downlink(fb)
+            if fb.exchanges[0]:
+                self.exchanges += int(fb.exchanges[0])
+                self.fw.wake_us = int(fb.wake[0]) // 1000
+                self.last_reply = StepReply(int(p.time_ns // 1000), self.fw.wake_us, tuple(int(v) for v in fb.pwm), b"")
+            if status == 0:
+                break
+        k = int(fb.up_pos[0])
+        self._rx_carry_t, self._rx_carry = up_t[k:], bytes(up_b[k:])
+
+    def _flush_downlink(self, fb: "_FastBuffers") -> None:
+        n = int(fb.down_n[0])
+        if not n:
+            return
+        times, data = fb.down_t[:n], fb.down_b[:n].tobytes()
+        cuts = np.flatnonzero(np.diff(times)) + 1
+        start = 0
+        for stop in list(cuts) + [n]:
+            self.link.down.push(data[start:stop], int(times[start]))
+            start = stop
+
+
+class _FastBuffers:
+    """Arrays the compiled loop reads and writes, allocated once per Sim."""
+
+    def __init__(self) -> None:
+        self.wake = np.zeros(1, dtype=np.int64)
+        self.up_pos = np.zeros(1, dtype=np.int64)
+        self.adc = np.zeros(8, dtype=np.uint16)
+        self.rx = np.zeros(1024, dtype=np.uint8)
+        self.pwm = np.zeros(6, dtype=np.uint16)
+        self.tx = np.zeros(1024, dtype=np.uint8)
+        self.ntx = np.zeros(1, dtype=np.uint16)
+        self.down_t = np.zeros(65536, dtype=np.int64)
+        self.down_b = np.zeros(65536, dtype=np.uint8)
+        self.down_n = np.zeros(1, dtype=np.int64)
+        self.exchanges = np.zeros(1, dtype=np.int64)
+
+
+_FAST_LOOPS: dict[int, object] = {}
+
+
+def _fast_loop_for(c_step) -> object:
+    """One compiled loop per C step function per process (compiling takes a second or two)."""
+    key = ctypes.cast(c_step, ctypes.c_void_p).value
+    if key not in _FAST_LOOPS:
+        from .fastloop import make_fast_loop
+        _FAST_LOOPS[key] = make_fast_loop(c_step)
+    return _FAST_LOOPS[key]

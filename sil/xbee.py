@@ -158,23 +158,36 @@ class Hop:
             self._out_free = start + len(out) * self.bt
             self._out.append((start, out))
 
-    def pop_due(self, t_ns: int) -> bytes:
-        """Bytes the receiver's UART has delivered by t."""
+    def _take_due(self, t_ns: int):
+        """Chunks (first byte's completion time, bytes) the receiver's UART has finished by t."""
         self._land(t_ns)
-        got = bytearray()
         while self._out:
             start, data = self._out[0]
             n = min(len(data), max(0, (t_ns - start) // self.bt))
             if n == 0:
                 break
-            got += data[:n]
             if n == len(data):
                 self._out.popleft()
             else:
                 self._out[0] = (start + n * self.bt, data[n:])
+            self.stats.bytes_out += n
+            yield start + self.bt, data[:n]
+            if n < len(data):
                 break
-        self.stats.bytes_out += len(got)
-        return bytes(got)
+
+    def pop_due(self, t_ns: int) -> bytes:
+        """Bytes the receiver's UART has delivered by t."""
+        return b"".join(chunk for _, chunk in self._take_due(t_ns))
+
+    def pop_due_timed(self, t_ns: int) -> tuple[np.ndarray, bytes]:
+        """The same bytes, with the time each one finished arriving (for the compiled loop)."""
+        times, data = [], []
+        for first, chunk in self._take_due(t_ns):
+            times.append(first + self.bt * np.arange(len(chunk), dtype=np.int64))
+            data.append(chunk)
+        if not data:
+            return np.zeros(0, dtype=np.int64), b""
+        return np.concatenate(times), b"".join(data)
 
     def next_event_ns(self) -> int | None:
         """The next time this hop will have a byte for the receiver (None: nothing in flight)."""

@@ -42,7 +42,7 @@ def test_a_firmware_that_talks_garbage_is_reported(tmp_path):
                     "sys.stdout.buffer.write(b'NOT A LOCKSTEP FRAME AT ALL, SORRY!!!!!!!!!')\nsys.stdout.flush()\n")
     fake.chmod(0o755)
     with pytest.raises(L.FirmwareError) as exc:
-        L.FirmwareProcess(fake)
+        L.FirmwareProcess(fake, transport="pipe")
     assert "broke protocol" in str(exc.value)
     assert "about to misbehave" in str(exc.value)
 

@@ -56,3 +56,28 @@ def test_another_seed_flies_differently(reference):
         sim.run(7.0)
         other = sim.plant.state_vector().tobytes()
     assert other != reference[0][-1]
+
+
+def _final_state(backend: str, fast: bool, transport: str = "shm") -> bytes:
+    g = ScriptedGcs()
+    g.unlock(0.5)
+    g.hold({7}, 2.5, 0.05)
+    g.hold({5, 4}, 4.0, 0.8)
+    g.hold({2}, 5.0, 0.5)
+    cfg = SimConfig(backend=backend, fast=fast, **NOISY)
+    with Sim(cfg, g) as sim:
+        if backend == "process" and transport == "pipe":
+            from sil.lockstep import FirmwareProcess, build_host
+            sim.fw.close()
+            sim.fw = FirmwareProcess(build_host(), transport="pipe")
+            sim._fast = None
+        sim.run(7.0)
+        assert g.last["HEXSIL_STATE"].phase == 4
+        return sim.plant.state_vector().tobytes()
+
+
+def test_the_compiled_loop_flies_what_the_python_loop_flies(reference):
+    want = reference[0][13]                               # the state at 7.0 s
+    assert _final_state("inproc", fast=True) == want
+    assert _final_state("process", fast=True) == want     # through the shared-memory mailbox
+    assert _final_state("process", fast=False, transport="pipe") == want

@@ -5,13 +5,19 @@
 #include "host_board.h"
 #include "../../../protocol/lockstep.h"
 #include "../../src/generated/fw_config.h"
+#include "shm_wait.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 static uint32_t seq;
 static uint8_t reply_due;
+/* transport: stdin/stdout frames, or the shared-memory mailbox when the plant hands one over */
+static shm_mailbox_t *box;
+static uint32_t box_seen;
+static pid_t parent;
 
 static void die(int status, const char *why)
 {
@@ -47,6 +53,34 @@ static uint16_t get16(const uint8_t *p) { return (uint16_t)(p[0] | (p[1] << 8));
 static uint32_t get32(const uint8_t *p) { return get16(p) | ((uint32_t)get16(p + 2) << 16); }
 static uint64_t get64(const uint8_t *p) { return get32(p) | ((uint64_t)get32(p + 4) << 32); }
 
+static void send_frame(const uint8_t *frame, size_t len)
+{
+    if (box == NULL) {
+        write_exact(frame, len);
+        return;
+    }
+    memcpy(box->rep, frame, len);
+    box->rep_len = (uint32_t)len;
+    shm_store(&box->rep_seq, box_seen);
+    if (shm_load(&box->plant_sleeping)) shm_futex_wake(&box->rep_seq);
+}
+
+/* Wait for the next request in the mailbox; returns it (header and payload). */
+static const uint8_t *wait_box(void)
+{
+    for (long i = 0;; i++) {
+        uint32_t s = shm_load(&box->req_seq);
+        if (s != box_seen) {
+            box_seen = s;
+            return box->req;
+        }
+        if (i > SHM_FW_SPIN) {
+            shm_futex_nap(&box->req_seq, s, &box->fw_sleeping);
+            if (getppid() != parent) exit(0); /* the plant went away */
+        }
+    }
+}
+
 static void reply(uint16_t type, uint64_t wake, const uint8_t *data, uint16_t n)
 {
     static uint8_t out[LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES];
@@ -60,7 +94,7 @@ static void reply(uint16_t type, uint64_t wake, const uint8_t *data, uint16_t n)
     for (int i = 0; i < HAL_MOTORS; i++) put16(out + 28 + 2 * i, pwm[i]);
     put16(out + 40, n);
     if (n) memcpy(out + LOCKSTEP_REPLY_HEADER, data, n);
-    write_exact(out, LOCKSTEP_REPLY_HEADER + (size_t)n);
+    send_frame(out, LOCKSTEP_REPLY_HEADER + (size_t)n);
 }
 
 static void error_reply(int status, const char *why)
@@ -94,9 +128,15 @@ static void parse_hello(const uint8_t *p, uint16_t n)
 /* Read one request and hand its contents to the board; returns its type. */
 static uint16_t next_request(void)
 {
-    uint8_t h[LOCKSTEP_REQ_HEADER];
-    static uint8_t payload[LOCKSTEP_MAX_BYTES];
-    read_exact(h, sizeof h);
+    static uint8_t hbuf[LOCKSTEP_REQ_HEADER];
+    static uint8_t pbuf[LOCKSTEP_MAX_BYTES];
+    const uint8_t *h = hbuf, *payload = pbuf;
+    if (box != NULL) {
+        h = wait_box();
+        payload = h + LOCKSTEP_REQ_HEADER;
+    } else {
+        read_exact(hbuf, sizeof hbuf);
+    }
     if (get32(h) != LOCKSTEP_MAGIC) error_reply(LOCKSTEP_EXIT_VERSION, "bad magic: not a lockstep frame");
     if (get16(h + 4) != LOCKSTEP_VERSION) error_reply(LOCKSTEP_EXIT_VERSION, "lockstep version mismatch: firmware speaks 1");
     uint16_t type = get16(h + 6);
@@ -104,7 +144,7 @@ static uint16_t next_request(void)
     uint64_t t = get64(h + 12);
     uint16_t n = get16(h + 36);
     if (n > LOCKSTEP_MAX_BYTES) error_reply(LOCKSTEP_EXIT_SEQUENCE, "request payload too long");
-    read_exact(payload, n);
+    if (box == NULL) read_exact(pbuf, n);
     uint16_t adc[HOST_ADC_CHANNELS];
     for (int i = 0; i < HOST_ADC_CHANNELS; i++) adc[i] = get16(h + 20 + 2 * i);
     if (type == LOCKSTEP_BYE) exit(0);
@@ -129,6 +169,14 @@ static uint16_t next_request(void)
 
 void hal_init(void)
 {
+    const char *fd = getenv(SHM_MAILBOX_ENV);
+    if (fd != NULL) {
+        void *m = mmap(NULL, sizeof(shm_mailbox_t), PROT_READ | PROT_WRITE, MAP_SHARED, atoi(fd), 0);
+        if (m == MAP_FAILED) die(LOCKSTEP_EXIT_IO, "cannot map the lockstep mailbox");
+        box = (shm_mailbox_t *)m;
+        box_seen = 0; /* the mailbox starts zeroed: the first request is 1, maybe already there */
+        parent = getppid();
+    }
     if (next_request() != LOCKSTEP_HELLO) error_reply(LOCKSTEP_EXIT_SEQUENCE, "first request must be HELLO");
     reply(LOCKSTEP_HELLO_ACK, host_board_time(), NULL, 0);
 }

@@ -1,0 +1,132 @@
+/* The plant's side of the shared-memory lockstep transport, as a small library the SIL calls
+ * through ctypes and from its compiled loop. step() has the in-process fw_step's signature,
+ * so the compiled loop drives a firmware process exactly as it drives the library. */
+#include "shm_wait.h"
+#include <poll.h>
+#include <string.h>
+
+typedef struct {
+    shm_mailbox_t *box;
+    int alive_fd;       /* the child's stdout: POLLHUP when it dies */
+    uint32_t seq;        /* mailbox exchanges */
+    uint32_t proto_seq;  /* the lockstep frame counter: HELLO 0, then STEPs 1, 2, ... */
+    double timeout_s;
+    int error;          /* 0 ok, 1 died, 2 hung, 3 broke protocol */
+} shm_ctx_t;
+
+static shm_ctx_t *current;
+
+/* Exported API */
+void shm_select(shm_ctx_t *ctx);
+int shm_exchange(shm_ctx_t *ctx, const uint8_t *req, uint32_t len, uint8_t *rep, uint32_t max);
+uint64_t shm_step(uint64_t time_us, const uint16_t adc[8], const uint8_t *rx, uint16_t n_rx, uint16_t pwm[6],
+                  uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
+int shm_error(shm_ctx_t *ctx);
+uint32_t shm_proto_seq(shm_ctx_t *ctx);
+uint32_t shm_ctx_size(void);
+void shm_init(shm_ctx_t *ctx, void *box, int alive_fd, double timeout_s);
+void shm_post(shm_ctx_t *ctx, const uint8_t *req, uint32_t len);
+
+uint32_t shm_ctx_size(void) { return sizeof(shm_ctx_t); }
+
+void shm_init(shm_ctx_t *ctx, void *box, int alive_fd, double timeout_s)
+{
+    memset(ctx, 0, sizeof *ctx);
+    ctx->box = (shm_mailbox_t *)box;
+    ctx->alive_fd = alive_fd;
+    ctx->timeout_s = timeout_s;
+}
+
+void shm_select(shm_ctx_t *ctx) { current = ctx; }
+int shm_error(shm_ctx_t *ctx) { return ctx->error; }
+uint32_t shm_proto_seq(shm_ctx_t *ctx) { return ctx->proto_seq; }
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static int child_dead(int fd)
+{
+    struct pollfd p = {fd, POLLIN, 0};
+    return poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR));
+}
+
+/* Publish a request that gets no reply (BYE). */
+void shm_post(shm_ctx_t *ctx, const uint8_t *req, uint32_t len)
+{
+    shm_mailbox_t *b = ctx->box;
+    memcpy(b->req, req, len);
+    b->req_len = len;
+    shm_store(&b->req_seq, ++ctx->seq);
+    shm_futex_wake(&b->req_seq);
+}
+
+/* Publish a request and wait for its reply; returns the reply's length, or -1 (ctx->error). */
+int shm_exchange(shm_ctx_t *ctx, const uint8_t *req, uint32_t len, uint8_t *rep, uint32_t max)
+{
+    shm_mailbox_t *b = ctx->box;
+    uint32_t seq = ++ctx->seq;
+    memcpy(b->req, req, len);
+    b->req_len = len;
+    shm_store(&b->req_seq, seq);
+    if (shm_load(&b->fw_sleeping)) shm_futex_wake(&b->req_seq);
+    for (long i = 0; i < SHM_PLANT_SPIN; i++)
+        if (shm_load(&b->rep_seq) == seq) goto got;
+    double deadline = now_s() + ctx->timeout_s;
+    while (shm_load(&b->rep_seq) != seq) {
+        uint32_t old = shm_load(&b->rep_seq);
+        if (old == seq) break;
+        shm_futex_nap(&b->rep_seq, old, &b->plant_sleeping);
+        if (shm_load(&b->rep_seq) == seq) break;
+        if (child_dead(ctx->alive_fd)) { ctx->error = 1; return -1; }
+        if (now_s() > deadline) { ctx->error = 2; return -1; }
+    }
+got:
+    if (b->rep_len > max) { ctx->error = 3; return -1; }
+    memcpy(rep, b->rep, b->rep_len);
+    return (int)b->rep_len;
+}
+
+static void put16(uint8_t *p, uint16_t v) { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); }
+static void put32(uint8_t *p, uint32_t v) { put16(p, (uint16_t)v); put16(p + 2, (uint16_t)(v >> 16)); }
+static void put64(uint8_t *p, uint64_t v) { put32(p, (uint32_t)v); put32(p + 4, (uint32_t)(v >> 32)); }
+static uint16_t get16(const uint8_t *p) { return (uint16_t)(p[0] | (p[1] << 8)); }
+static uint32_t get32(const uint8_t *p) { return get16(p) | ((uint32_t)get16(p + 2) << 16); }
+static uint64_t get64(const uint8_t *p) { return get32(p) | ((uint64_t)get32(p + 4) << 32); }
+
+/* One STEP for the current context (shm_select); UINT64_MAX on failure (see shm_error). */
+uint64_t shm_step(uint64_t time_us, const uint16_t adc[8], const uint8_t *rx, uint16_t n_rx, uint16_t pwm[6],
+                  uint8_t *tx, uint16_t tx_max, uint16_t *n_tx)
+{
+    static uint8_t req[LOCKSTEP_REQ_HEADER + LOCKSTEP_MAX_BYTES];
+    static uint8_t rep[LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES];
+    shm_ctx_t *ctx = current;
+    if (n_rx > LOCKSTEP_MAX_BYTES) n_rx = LOCKSTEP_MAX_BYTES;
+    uint32_t seq = ++ctx->proto_seq;
+    put32(req, LOCKSTEP_MAGIC);
+    put16(req + 4, LOCKSTEP_VERSION);
+    put16(req + 6, LOCKSTEP_STEP);
+    put32(req + 8, seq);
+    put64(req + 12, time_us);
+    for (int i = 0; i < 8; i++) put16(req + 20 + 2 * i, adc[i]);
+    put16(req + 36, n_rx);
+    if (n_rx) memcpy(req + LOCKSTEP_REQ_HEADER, rx, n_rx);
+    int n = shm_exchange(ctx, req, LOCKSTEP_REQ_HEADER + n_rx, rep, sizeof rep);
+    if (n < LOCKSTEP_REPLY_HEADER) {
+        if (n >= 0) ctx->error = 3;
+        return UINT64_MAX;
+    }
+    uint16_t ntx = get16(rep + 40);
+    if (get32(rep) != LOCKSTEP_MAGIC || get16(rep + 4) != LOCKSTEP_VERSION || get16(rep + 6) != LOCKSTEP_STEP_ACK ||
+        get32(rep + 8) != seq || ntx > tx_max || LOCKSTEP_REPLY_HEADER + ntx > n) {
+        ctx->error = 3;
+        return UINT64_MAX;
+    }
+    for (int i = 0; i < 6; i++) pwm[i] = get16(rep + 28 + 2 * i);
+    if (ntx) memcpy(tx, rep + LOCKSTEP_REPLY_HEADER, ntx);
+    *n_tx = ntx;
+    return get64(rep + 20);
+}
