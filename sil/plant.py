@@ -258,9 +258,15 @@ class Plant:
         return self._X.copy()
 
     def _initial_sensor_g(self) -> np.ndarray:
+        """The ADXL335 filter starts settled on the initial specific force."""
         q = self._X[K.X_QUAT:K.X_QUAT + 4]
         R = np.empty((3, 3))
         K.rotation(q, R)
-        sf = -R[2, :] * self.airframe.body.gravity_mps2
+        if self.config.mount == "free" and not self._AUX[K.A_ON_GROUND]:
+            F = np.empty(3)                          # in the air: thrust and drag over mass
+            K.body_force(self._X, self._P, self._P[K.P_WIND:K.P_WIND + 3], R, F)
+            sf = F / self.airframe.body.mass_kg
+        else:                                        # at rest: a = 0, so f = R^T (0, 0, -g)
+            sf = -R[2, :] * self.airframe.body.gravity_mps2
         g = self._MIS @ (sf / adxl335.STANDARD_G) + self._P[K.P_SENS_BIAS:K.P_SENS_BIAS + 3]
         return np.clip(g, -self._P[K.P_SENS_FS], self._P[K.P_SENS_FS])

@@ -10,7 +10,6 @@ link costs little even at 115200 baud. Nothing here reads a clock: time is passe
 """
 from __future__ import annotations
 
-import math
 from collections import deque
 from dataclasses import dataclass, field
 
@@ -213,11 +212,3 @@ class XBeeLink:
 
     def in_outage(self, t_s: float) -> bool:
         return any(s <= t_s < s + d for s, d in self.cfg.outages)
-
-
-def paced_bytes_per_s(cfg: LinkConfig) -> float:
-    return cfg.baud / 10.0
-
-
-def ms(x: float) -> int:
-    return int(math.floor(x * 1e6))

@@ -17,12 +17,7 @@ def quiet_airframe(airframe):
     return dataclasses.replace(airframe, adxl335=s)
 
 
-import subprocess
-from pathlib import Path
-
 from sil.lockstep import build_host
-
-FIRMWARE = Path(__file__).resolve().parents[1] / "firmware"
 
 
 @pytest.fixture(scope="session")

@@ -53,3 +53,11 @@ def test_host_builds_warning_free_with_werror():
         assert "warning" not in (r.stdout + r.stderr).lower()
     mk = (FW / "Makefile").read_text()
     assert "-Werror" in mk and "-fsanitize=address,undefined" in mk
+
+
+def test_flash_target_runs_avrdude_for_the_at90can128():
+    r = make("-n", "flash", "PORT=/dev/ttyUSB7", "PROGRAMMER=avrisp2")
+    assert r.returncode == 0
+    assert "avrdude -p c128 -c avrisp2 -P /dev/ttyUSB7 -U flash:w:build/avr/hexsil.hex:i" in r.stdout
+    parts = subprocess.run(["avrdude", "-p", "?"], capture_output=True, text=True)
+    assert re.search(r"c128\s+=\s+AT90CAN128", parts.stdout + parts.stderr)

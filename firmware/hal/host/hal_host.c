@@ -5,6 +5,7 @@
 #include "host_board.h"
 #include "../../../protocol/lockstep.h"
 #include "../../src/generated/fw_config.h"
+#include "le_codec.h"
 #include "shm_wait.h"
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,12 +47,6 @@ static void write_exact(const uint8_t *p, size_t n)
     }
 }
 
-static void put16(uint8_t *p, uint16_t v) { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); }
-static void put32(uint8_t *p, uint32_t v) { put16(p, (uint16_t)v); put16(p + 2, (uint16_t)(v >> 16)); }
-static void put64(uint8_t *p, uint64_t v) { put32(p, (uint32_t)v); put32(p + 4, (uint32_t)(v >> 32)); }
-static uint16_t get16(const uint8_t *p) { return (uint16_t)(p[0] | (p[1] << 8)); }
-static uint32_t get32(const uint8_t *p) { return get16(p) | ((uint32_t)get16(p + 2) << 16); }
-static uint64_t get64(const uint8_t *p) { return get32(p) | ((uint64_t)get32(p + 4) << 32); }
 
 static void send_frame(const uint8_t *frame, size_t len)
 {

@@ -1,6 +1,7 @@
 /* The plant's side of the shared-memory lockstep transport, as a small library the SIL calls
  * through ctypes and from its compiled loop. step() has the in-process fw_step's signature,
  * so the compiled loop drives a firmware process exactly as it drives the library. */
+#include "le_codec.h"
 #include "shm_wait.h"
 #include <poll.h>
 #include <string.h>
@@ -90,12 +91,6 @@ got:
     return (int)b->rep_len;
 }
 
-static void put16(uint8_t *p, uint16_t v) { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); }
-static void put32(uint8_t *p, uint32_t v) { put16(p, (uint16_t)v); put16(p + 2, (uint16_t)(v >> 16)); }
-static void put64(uint8_t *p, uint64_t v) { put32(p, (uint32_t)v); put32(p + 4, (uint32_t)(v >> 32)); }
-static uint16_t get16(const uint8_t *p) { return (uint16_t)(p[0] | (p[1] << 8)); }
-static uint32_t get32(const uint8_t *p) { return get16(p) | ((uint32_t)get16(p + 2) << 16); }
-static uint64_t get64(const uint8_t *p) { return get32(p) | ((uint64_t)get32(p + 4) << 32); }
 
 /* One STEP for the current context (shm_select); UINT64_MAX on failure (see shm_error). */
 uint64_t shm_step(uint64_t time_us, const uint16_t adc[8], const uint8_t *rx, uint16_t n_rx, uint16_t pwm[6],
