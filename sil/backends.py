@@ -72,6 +72,9 @@ class InProcessBackend:
         self.time_us, self.wake_us = time_us, wake
         return StepReply(time_us, wake, tuple(self._pwm), bytes(self._tx[:n]) if n else b"")
 
+    def failure(self) -> FirmwareError:
+        return FirmwareError("the in-process firmware failed")
+
     def close(self) -> int:
         InProcessBackend._open = False
         return 0

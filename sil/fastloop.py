@@ -15,7 +15,8 @@ from numba import njit
 
 from . import kernel as K
 
-STOPPED_AT_BOUNDARY, DOWNLINK_FULL = 0, 1
+STOPPED_AT_BOUNDARY, DOWNLINK_FULL, FIRMWARE_FAILED = 0, 1, 2
+STEP_FAILED = np.uint64(0xFFFFFFFFFFFFFFFF)
 
 
 def make_fast_loop(step_fn):
@@ -43,6 +44,8 @@ def make_fast_loop(step_fn):
                     adc[a] = np.uint16(AUX[K.A_COUNTS + a])
                 w = step_fn(np.uint64(t // 1000), adc.ctypes.data, rx.ctypes.data, np.uint16(n),
                             pwm.ctypes.data, tx.ctypes.data, np.uint16(1024), ntx.ctypes.data)
+                if w == STEP_FAILED:
+                    return FIRMWARE_FAILED             # died, hung or broke protocol: Python reports it
                 for i in range(6):
                     inputs[i] = pwm[i] * 0.5
                 P[K.P_DIRECT_RPM] = 0.0

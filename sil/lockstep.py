@@ -171,6 +171,10 @@ class FirmwareProcess:
         """Make this process the one shm_step (the compiled loop's step) talks to."""
         self._so.shm_select(self._ctx)
 
+    def failure(self) -> FirmwareError:
+        """What went wrong, after shm_step returned its failure value (the compiled loop)."""
+        return self._shm_failure()
+
     def _shm_failure(self) -> FirmwareError:
         code = self._so.shm_error(self._ctx)
         if code == 2:

@@ -201,6 +201,8 @@ class Sim:
         up_arr = np.frombuffer(up_b, dtype=np.uint8) if up_b else np.zeros(0, dtype=np.uint8)
         fb.wake[0] = self.fw.wake_us * 1000
         fb.up_pos[0] = 0
+        if hasattr(self.fw, "select"):
+            self.fw.select()                      # shm_step talks to this firmware process
         while True:
             fb.down_n[0] = 0
             fb.exchanges[0] = 0
@@ -213,6 +215,8 @@ class Sim:
                 self.exchanges += int(fb.exchanges[0])
                 self.fw.wake_us = int(fb.wake[0]) // 1000
                 self.last_reply = StepReply(int(p.time_ns // 1000), self.fw.wake_us, tuple(int(v) for v in fb.pwm), b"")
+            if status == 2:
+                raise self.fw.failure()
             if status == 0:
                 break
         k = int(fb.up_pos[0])

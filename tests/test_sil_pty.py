@@ -141,3 +141,13 @@ def test_bad_options_get_a_clear_error(args, needle):
                        timeout=60)
     assert r.returncode == 2
     assert needle in r.stderr
+
+
+@pytest.mark.parametrize("backend", ["process", "inproc"])
+def test_hexsil_sim_runs_headless_for_a_duration(backend):
+    """The compiled loop's very first exchange (no ground station, no Python step before it)."""
+    r = subprocess.run(HEXSIL + ["sim", "--no-pty", "--truth-port", "0", "--pacing", "0", "--duration", "2",
+                                 "--backend", backend], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "stopped at t=2.00 s" in r.stdout
+    assert "800 firmware exchanges" in r.stdout or "801 firmware exchanges" in r.stdout

@@ -99,6 +99,7 @@ uint64_t shm_step(uint64_t time_us, const uint16_t adc[8], const uint8_t *rx, ui
     static uint8_t req[LOCKSTEP_REQ_HEADER + LOCKSTEP_MAX_BYTES];
     static uint8_t rep[LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES];
     shm_ctx_t *ctx = current;
+    if (ctx == NULL) return UINT64_MAX; /* nobody selected a firmware process */
     if (n_rx > LOCKSTEP_MAX_BYTES) n_rx = LOCKSTEP_MAX_BYTES;
     uint32_t seq = ++ctx->proto_seq;
     put32(req, LOCKSTEP_MAGIC);
