@@ -94,6 +94,16 @@ $(B)/lib/libhexsil_core.so: $(LIB_SRC) $(HDRS) Makefile
 	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(LIB_SRC)
 .PHONY: lib
 
+# AVR cycles of one control step, measured in simavr (ATmega1281 core: same CPU core as the
+# AT90CAN128; the benchmark touches no peripheral but USART0 and Timer1).
+avr-bench: $(B)/bench/avr_step.elf
+	simavr -m atmega1281 -f 16000000 $< 2>&1 | grep "avr control step" | sed 's/\x1b\[[0-9;]*m//g'
+$(B)/bench/avr_step.elf: bench/avr_step.c $(filter-out src/main.c,$(SRC)) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	avr-gcc -mmcu=atmega1281 -DF_CPU=16000000UL -Os -std=gnu11 -ffunction-sections -fdata-sections $(WARN) \
+	  $(INCLUDES) -Wl,--gc-sections -o $@ bench/avr_step.c $(filter-out src/main.c,$(SRC))
+.PHONY: avr-bench
+
 # Host cost of one control step (a benchmark; figures in the README).
 bench: $(B)/bench/bench_step
 	$(B)/bench/bench_step

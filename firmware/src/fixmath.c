@@ -1,9 +1,12 @@
 #include "fixmath.h"
 
-/* atan(2^-i) in Q24 radians */
-static const int32_t atan_table[24] = {
+/* atan(2^-i) in Q24 radians. 16 steps leave an error under 4e-5 rad, well below what a
+ * 10-bit accelerometer count resolves (~0.01 rad); each step costs two variable-length
+ * shifts on the AVR, so more would only burn cycles (measured in bench/avr_step.c). */
+#define CORDIC_STEPS 16
+static const int32_t atan_table[CORDIC_STEPS] = {
     13176795, 7778716, 4110060, 2086331, 1047214, 524117, 262123, 131069,
-    65536, 32768, 16384, 8192, 4096, 2048, 1024, 512, 256, 128, 64, 32, 16, 8, 4, 2,
+    65536, 32768, 16384, 8192, 4096, 2048, 1024, 512,
 };
 
 #define Q24_PI 52707179L
@@ -23,7 +26,7 @@ int32_t fix_atan2(int32_t y, int32_t x)
         angle = (y > 0) ? -Q24_PI : Q24_PI; /* y was negated */
         if (y == 0) angle = Q24_PI;
     }
-    for (uint8_t i = 0; i < 24; i++) {
+    for (uint8_t i = 0; i < CORDIC_STEPS; i++) {
         int32_t xs = x >> i, ys = y >> i;
         if (y > 0) {
             x += ys; y -= xs; angle += atan_table[i];

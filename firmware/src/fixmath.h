@@ -6,7 +6,7 @@
 
 #define Q24_ONE ((int32_t)1 << 24)
 
-/* atan2(y, x) in Q24 radians (-pi..pi], by 24-step CORDIC. |error| < 2e-6 rad. */
+/* atan2(y, x) in Q24 radians (-pi..pi], by 16-step CORDIC. |error| < 4e-5 rad. */
 int32_t fix_atan2(int32_t y, int32_t x);
 /* floor(sqrt(v)) */
 uint32_t fix_isqrt(uint32_t v);

@@ -18,8 +18,8 @@ void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint
     int32_t d[6], sum_d2 = 0;
     for (uint8_t i = 0; i < 6; i++) {
         int32_t d2 = 0;
-        for (uint8_t a = 0; a < 3; a++) d2 += (int32_t)p[a][i] * u[a];
-        d[i] = d2 / 2;
+        for (uint8_t a = 0; a < 3; a++) d2 += (int16_t)p[a][i] * u[a]; /* 16x16: |u| < 1000 */
+        d[i] = d2 >> 1;      /* the patterns are in halves; a shift, not a ~650-cycle divide */
         sum_d2 += d[i] * d[i];
     }
     /* Thrust goes with the sum of squares: sum (c' + d_i)^2 = 6 c^2 needs c' = c - sum d_i^2 / 12c
