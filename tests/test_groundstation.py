@@ -87,7 +87,8 @@ async def test_quitting_while_unlocked_asks_first(sil, tmp_path):
         await pilot.pause(0.2)
         await pilot.press("y")
         await pilot.pause(0.2)
-    assert app.return_code == 0 or app.return_code is None
+        assert app._exit, "y quits"
+    assert app.return_code == 0
 
 
 async def test_link_lost_when_the_pty_closes_and_back_when_it_returns(tmp_path):
@@ -117,7 +118,7 @@ async def test_tlog_holds_the_whole_run(sil, tmp_path):
         assert await wait_for(pilot, lambda: app.link.snapshot().armed)
         await pilot.press("9")
         assert await wait_for(pilot, lambda: not app.link.snapshot().armed)
-        records = app.link.tlog.records
+    records = app.link.tlog.records          # the app has stopped its link: the log is closed
     from protocol.mav import install_dialect
     install_dialect()
     from pymavlink import mavutil
