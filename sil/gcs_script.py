@@ -31,7 +31,6 @@ class ScriptedGcs:
         self._next_mc = 1 << 62
         self._messages: list[tuple[int, object]] = []
         self._last: dict[str, object] = {}
-        self._first_seen: dict[str, int] = {}
         self._undecoded: list[tuple[int, bytes]] = []
         if self.api_mode:
             from . import xbee_api
@@ -122,7 +121,6 @@ class ScriptedGcs:
                 kind = m.get_type()
                 self._messages.append((t, m))
                 self._last[kind] = m
-                self._first_seen.setdefault(kind, t)
 
     @property
     def messages(self) -> list[tuple[int, object]]:
@@ -134,7 +132,3 @@ class ScriptedGcs:
         self._decode()
         return self._last
 
-    @property
-    def first_seen(self) -> dict[str, int]:
-        self._decode()
-        return self._first_seen

@@ -35,6 +35,8 @@ FIRMWARE_DIR = Path(__file__).resolve().parents[1] / "firmware"
 PLANTSIDE_LIB = FIRMWARE_DIR / "build" / "lib" / "libhexsil_plantside.so"
 SHM_ENV = "HEXSIL_LOCKSTEP_SHM_FD"
 SHM_SIZE = 4096 * 2
+SHM_FW_SPIN_OFFSET = 24            # shm_mailbox_t.fw_spin
+SHM_FW_SPIN = 400_000              # spins before the firmware naps, when the plant runs flat out
 HOST_BINARY = FIRMWARE_DIR / "build" / "host" / "hexsil-fw"
 ASAN_BINARY = FIRMWARE_DIR / "build" / "host-asan" / "hexsil-fw"
 
@@ -130,6 +132,7 @@ class FirmwareProcess:
             self._memfd = os.memfd_create("hexsil-lockstep")
             os.ftruncate(self._memfd, SHM_SIZE)
             self._mm = mmap.mmap(self._memfd, SHM_SIZE)
+            self.set_spin(SHM_FW_SPIN)
             env[SHM_ENV] = str(self._memfd)
             pass_fds = (self._memfd,)
         self.proc = subprocess.Popen([str(self.binary)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
@@ -166,6 +169,12 @@ class FirmwareProcess:
             self._send(req)
         r = self._receive(HELLO_ACK)
         self.wake_us = r.wake_us
+
+    def set_spin(self, spins: int) -> None:
+        """How long the firmware spins for the next request before it naps (shm transport).
+        Flat out, spinning saves a ~50 us wake-up per exchange; paced, it would only burn a core."""
+        if self._mm is not None:
+            self._mm[SHM_FW_SPIN_OFFSET:SHM_FW_SPIN_OFFSET + 4] = int(spins).to_bytes(4, "little")
 
     def select(self) -> None:
         """Make this process the one shm_step (the compiled loop's step) talks to."""

@@ -76,6 +76,8 @@ class Sim:
         self.pty: PtyPort | None = None
         self.truth: TruthPublisher | None = None
         self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=frame, asan=cfg.asan)
+        if cfg.pacing > 0 and hasattr(self.fw, "set_spin"):
+            self.fw.set_spin(0)                # paced: the firmware sleeps between exchanges
         try:
             if cfg.pty_link is not None:
                 self.pty = PtyPort(cfg.pty_link or None)

@@ -9,12 +9,10 @@ from protocol import keys as K
 from protocol.mav import Decoder, Encoder, mavlink
 from sil.lockstep import FirmwareProcess
 
-LEVEL_SEAT = (512, 512, 409)   # ADXL335 at rest, level: 0 g, 0 g, -1 g (3.3 V, AREF 3.3 V)
-
-
 def level_seat(h: "Harness") -> tuple:
-    """Level and at rest. 0 g is exactly 512.0 counts, a count boundary, so the real part's
-    noise dithers x and y between 511 and 512; so does this, deterministically."""
+    """Level and at rest: 0 g, 0 g, -1 g (409 counts at 3.3 V and AREF 3.3 V). 0 g is exactly
+    512.0 counts, a count boundary, so the real part's noise dithers x and y between 511 and
+    512; so does this, deterministically."""
     d = (h.t_us // h.dt_us) % 2
     return (511 + d, 512 - d, 409)
 

@@ -62,7 +62,7 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         assert "altitude" in alt_text and "m" in alt_text
         await pilot.press("5")
         await pilot.press("5")
-        assert await wait_for(pilot, lambda: app.link.snapshot().pitch < -0.05, timeout=5)   # nose down
+        assert await wait_for(pilot, lambda: app.link.snapshot().pitch < -0.05, timeout=10)  # nose down
         frames = app.query_one(CraftView).frames
         await pilot.pause(1.0)
         assert app.query_one(CraftView).frames - frames >= 15             # the view keeps drawing

@@ -69,7 +69,7 @@ static const uint8_t *wait_box(void)
             box_seen = s;
             return box->req;
         }
-        if (i > SHM_FW_SPIN) {
+        if (i >= (long)shm_load(&box->fw_spin)) { /* a paced plant asks for none: it sleeps anyway */
             shm_futex_nap(&box->req_seq, s, &box->fw_sleeping);
             if (getppid() != parent) exit(0); /* the plant went away */
         }
