@@ -65,8 +65,9 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         assert await wait_for(pilot, lambda: app.link.snapshot().pitch < -0.05, timeout=10)  # nose down
         frames = app.query_one(CraftView).frames
         await pilot.pause(1.0)
-        assert app.query_one(CraftView).frames - frames >= 15             # the view keeps drawing
-        assert app.link.snapshot().trail, "the 3D view leaves a trail"
+        assert app.query_one(CraftView).frames > frames                   # the view keeps drawing
+        trail = app.link.snapshot().trail                                 # (the rate is a benchmark:
+        assert len(trail) > 10 and trail[-1][2] > trail[0][2] + 1.0       #  bench/bench_gs.py)
         await pilot.press("9")                                            # lock before leaving
         assert await wait_for(pilot, lambda: not app.link.snapshot().armed)
 
