@@ -55,9 +55,13 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         assert await wait_for(pilot, lambda: app.link.snapshot().altitude > 1.0)
         s1 = app.link.snapshot()
         assert min(s1.rpm) > 4000 and min(s1.truth.rpm) > 4000           # rotor speeds up
-        rotors = text(app, RotorPanel)
-        assert "m1" in rotors and str(s1.rpm[0]) in rotors
-        assert "FLYING" in text(app, StatusPanel)
+        # the panel shows what the link knows (give it a frame to catch up with the newest value)
+        assert await wait_for(pilot, lambda: "m1 " in text(app, RotorPanel)
+                              and str(app.link.snapshot().rpm[0]) in text(app, RotorPanel))
+        import re
+        shown = [int(v) for v in re.findall(r"m\d \S+\s+(\d+)", text(app, RotorPanel))]
+        assert len(shown) == 6 and min(shown) > 4000
+        assert await wait_for(pilot, lambda: "FLYING" in text(app, StatusPanel))
         alt_text = text(app, AttitudePanel)
         assert "altitude" in alt_text and "m" in alt_text
         await pilot.press("5")
