@@ -1,8 +1,5 @@
-"""ADXL335 output stage and the AT90CAN128 ADC: datasheet arithmetic, shared by plant and tests.
-
-The part is ratiometric: 0 g sits at Vs/2 and the sensitivity is 0.1 Vs per g (300 mV/g at 3 V).
-The AVR's 10-bit ADC gives ADC = floor(Vin * 1024 / Vref), clamped to 0..1023.
-"""
+"""ADXL335 constants and axis errors. The output stage and the ADC conversion are in the
+kernel (sil/kernel.py adc_counts): 0 g at Vs/2, 0.1 Vs per g, ADC = floor(V 1024 / Vref)."""
 from __future__ import annotations
 
 import math
@@ -12,26 +9,6 @@ import numpy as np
 from .airframe import Adxl335
 
 STANDARD_G = 9.80665  # the sensor's "g"
-
-
-def volts(cfg: Adxl335, accel_g: float) -> float:
-    """Output voltage for an acceleration in g (no saturation: see the plant for that)."""
-    return cfg.supply_v / 2.0 + 0.1 * cfg.supply_v * accel_g
-
-
-def counts_from_volts(cfg: Adxl335, v: float) -> int:
-    full = 1 << cfg.adc_bits
-    return int(min(max(math.floor(v * full / cfg.adc_vref_v), 0), full - 1))
-
-
-def counts(cfg: Adxl335, accel_g: float) -> int:
-    return counts_from_volts(cfg, volts(cfg, accel_g))
-
-
-def g_from_counts(cfg: Adxl335, n: float) -> float:
-    """Inverse for analysis (mid-step of the count): what the firmware estimates."""
-    v = (n + 0.5) * cfg.adc_vref_v / (1 << cfg.adc_bits)
-    return (v - cfg.supply_v / 2.0) / (0.1 * cfg.supply_v)
 
 
 def misalignment_matrix(cfg: Adxl335, extra_scale: tuple[float, float, float]) -> np.ndarray:

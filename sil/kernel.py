@@ -1,7 +1,8 @@
 """The physics hot loop, compiled with numba: ESCs, motors, 6-DOF rigid body, ground, ADXL335.
 
 Why numba: one RK4 step of this model is a few hundred flops. As plain numpy it costs
-~100 us (about 1 us per small-array call); compiled it costs about 1 us, which is what the
+tens of microseconds (about 1 us per small-array call); compiled it costs about 1 us
+(bench/bench_plant.py), which is what the
 300x real-time target needs. All state lives in flat float64 arrays owned by sil.plant.Plant,
 so one call advances many steps with no Python in between. No wall clock, no global RNG:
 randomness comes from a splitmix64 stream whose state is part of the plant state.

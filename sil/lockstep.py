@@ -114,7 +114,7 @@ class FirmwareProcess:
 
     transport "shm" (the default) passes the lockstep frames through a shared mailbox with
     spin-then-futex waits (~1 us a round trip); "pipe" sends the same frames over the child's
-    stdin/stdout (~30-100 us on this VM). Both are the protocol of protocol/lockstep.md."""
+    stdin/stdout (~50 us from Python; bench/bench_lockstep.py). Both are the protocol of protocol/lockstep.md."""
 
     def __init__(self, binary: Path | str = HOST_BINARY, *, baud: int = 57600, frame: str = "x",
                  timeout_s: float = 5.0, env: dict | None = None, transport: str = "shm") -> None:
@@ -268,7 +268,7 @@ class FirmwareProcess:
             self.time_us, self.wake_us, self.last = time_us, wake, r
             return r
         self.seq += 1
-        self._send(REQ.pack(MAGIC, VERSION, STEP, self.seq, time_us, adc[0], adc[1], adc[2], 0, 0, 0, 0, 0, len(rx)) + rx)
+        self._send(encode_request(STEP, self.seq, time_us, adc, rx))
         r = self._receive(STEP_ACK)
         self.time_us, self.wake_us, self.last = time_us, r.wake_us, r
         return r

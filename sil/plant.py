@@ -221,13 +221,12 @@ class Plant:
         c = self._AUX
         if not sp.SIM_ACC1_RND and not sp.SIM_ACC1_STUCK:     # the fast path: the kernel's counts
             return (int(c[K.A_COUNTS]), int(c[K.A_COUNTS + 1]), int(c[K.A_COUNTS + 2]))
-        s = self.airframe.adxl335
         out = []
         for a in range(3):
             g = self._AUX[K.A_SENS + a]
             if sp.SIM_ACC1_RND > 0.0:
                 g += sp.SIM_ACC1_RND / adxl335.STANDARD_G * self._read_rng.standard_normal()
-            n = adxl335.counts(s, g)
+            n = int(K.adc_counts(g, self._P))      # the kernel's conversion, with the read noise
             if (sp.SIM_ACC1_STUCK >> a) & 1:
                 if self._stuck[a] is None:
                     self._stuck[a] = n

@@ -188,17 +188,6 @@ class Hop:
             return np.zeros(0, dtype=np.int64), b""
         return np.concatenate(times), b"".join(data)
 
-    def next_event_ns(self) -> int | None:
-        """The next time this hop will have a byte for the receiver (None: nothing in flight)."""
-        times = []
-        if self._out:
-            times.append(self._out[0][0] + self.bt)
-        if self._air:
-            times.append(max(self._air[0][0], self._out_free) + self.bt)
-        if self._pending:
-            times.append(self._pending_last + self.cfg.ro_chars * self.bt)
-        return min(times) if times else None
-
 
 @dataclass
 class XBeeLink:
@@ -209,6 +198,3 @@ class XBeeLink:
         up_rng, down_rng = (np.random.default_rng(s) for s in np.random.SeedSequence(self.cfg.seed).spawn(2))
         self.up = Hop(self.cfg, up_rng, src_api=self.cfg.ground_api, dst_api=self.cfg.air_api)
         self.down = Hop(self.cfg, down_rng, src_api=self.cfg.air_api, dst_api=self.cfg.ground_api)
-
-    def in_outage(self, t_s: float) -> bool:
-        return any(s <= t_s < s + d for s, d in self.cfg.outages)

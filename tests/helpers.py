@@ -33,7 +33,3 @@ def angular_momentum_world(af, truth) -> np.ndarray:
                   [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
                   [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
     return R @ (np.array(af.body.inertia_kgm2) * np.array(truth.rates_body))
-
-
-def deg(rad: float) -> float:
-    return math.degrees(rad)

@@ -35,11 +35,14 @@ def test_level_on_the_seat_reads_minus_one_g_on_z(quiet_airframe):
     assert p.adc_counts() == (512, 512, datasheet_counts(-G_IN_G))   # 512, 512, 409
 
 
-def test_counts_of_the_vref_variant():
-    from sil.airframe import load_airframe
-    s = dataclasses.replace(load_airframe().adxl335, adc_vref_v=5.0)   # ADC on a 5 V AVCC
-    assert adxl335.counts(s, 0.0) == datasheet_counts(0.0, vref=5.0) == 337
-    assert adxl335.counts(s, 1.0) == datasheet_counts(1.0, vref=5.0) == 405   # 0.33 V/g = 67.6 counts/g
+def test_counts_of_the_vref_variant(quiet_airframe):
+    s = dataclasses.replace(quiet_airframe.adxl335, adc_vref_v=5.0)     # ADC on a 5 V AVCC
+    af = dataclasses.replace(quiet_airframe, adxl335=s)
+    p = Plant(af, PlantConfig(mount="seat", initial_euler_deg=(0.0, 90.0, 0.0)))   # nose up: x reads +1 g
+    p.advance(0.1)
+    x, y, z = p.adc_counts()
+    assert y == datasheet_counts(0.0, vref=5.0) == 337
+    assert x == datasheet_counts(G_IN_G, vref=5.0) == 405               # 0.33 V/g = 67.6 counts/g
 
 
 @pytest.mark.parametrize("roll_deg,pitch_deg", [(0, 0), (20, 0), (0, -25), (15, 15)])

@@ -20,10 +20,7 @@ uint8_t arming_request(fc_t *fc, uint8_t unlock)
         return MAV_RESULT_ACCEPTED;
     }
     if (fc->phase != PHASE_LOCKED) return MAV_RESULT_ACCEPTED; /* already unlocked */
-    if (fc->in_axis[IN_Z] > 0) {                                /* collective not at minimum */
-        fc->unlock_refusals++;
-        return MAV_RESULT_DENIED;
-    }
+    if (fc->in_axis[IN_Z] > 0) return MAV_RESULT_DENIED;       /* collective not at minimum */
     fc->failsafe = FS_NONE;
     enter(fc, PHASE_ESC_START);
     return MAV_RESULT_ACCEPTED;

@@ -51,7 +51,6 @@ typedef struct {
     uint8_t failsafe;
     uint32_t failsafe_since_us;
     uint16_t touchdown_ticks;
-    uint8_t unlock_refusals;
 
     /* attitude */
     axis_state_t att[3];
