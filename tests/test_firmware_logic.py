@@ -1,5 +1,8 @@
 """The firmware's logic through the host build and the lockstep protocol (and under ASan/UBSan:
 every test here runs on both builds)."""
+import tomllib
+from pathlib import Path
+
 import pytest
 
 from protocol.mav import mavlink
@@ -7,6 +10,9 @@ from tests.fw_harness import Harness, in_flight, level_seat
 
 HOVER = 4985
 START, STANDBY, TAKEOFF = 940.0, 1144.0, 1608.0
+_FS = tomllib.loads((Path(__file__).resolve().parents[1] / "firmware" / "config.toml").read_text())["failsafe"]
+LINK_TIMEOUT_US = _FS["link_timeout_ms"] * 1000           # the one constant (5 s, ArduPilot's FS_GCS_TIMEOUT)
+FS_LOCK_TIMEOUT_US = _FS["lock_timeout_ms"] * 1000
 
 
 def all_at(h: Harness, us: float) -> bool:
@@ -173,14 +179,14 @@ def test_link_loss_failsafe_descends_then_locks_on_touchdown(fw_binary):
     try:
         h.fly()
         t_lost = h.last_send_us
-        h.run((t_lost + 1.4e6 - h.t_us) / 1e6)   # silence, under the 1.5 s timeout
+        h.run((t_lost + LINK_TIMEOUT_US - 0.1e6 - h.t_us) / 1e6)   # silence, just under the timeout
         assert h.last("HEXSIL_STATE").failsafe == mavlink.HEXSIL_FAILSAFE_NONE
         h.run(0.3)
         st = h.last("HEXSIL_STATE")
         assert st.failsafe == mavlink.HEXSIL_FAILSAFE_DESCENDING
         assert st.collective_rpm == HOVER - 80
         first_fs = min(r.t_us for r in h.rx if r.msg.get_type() == "HEXSIL_STATE" and r.msg.failsafe == 1)
-        assert 1.5e6 <= first_fs - t_lost <= 1.5e6 + 200e3 + 2500   # state message at 5 Hz
+        assert LINK_TIMEOUT_US <= first_fs - t_lost <= LINK_TIMEOUT_US + 200e3 + 2500   # state message at 5 Hz
         assert not all_at(h, START)
         state["ground"] = True
         t_ground = h.t_us
@@ -197,12 +203,13 @@ def test_failsafe_locks_after_its_timeout_without_touchdown(fw_binary):
     try:
         h.fly()
         t_lost = h.last_send_us
-        h.run((t_lost + 21.3e6 - h.t_us) / 1e6)
+        expect = LINK_TIMEOUT_US + FS_LOCK_TIMEOUT_US
+        h.run((t_lost + expect - 0.2e6 - h.t_us) / 1e6)
         assert not all_at(h, START)
         h.run(1.0)
         assert all_at(h, START)
         locked = next(t for t, p in h.pulses if t > t_lost and p == (1880,) * 6)
-        assert 21.5e6 - 5e3 <= locked - t_lost <= 21.5e6 + 210e3
+        assert expect - 5e3 <= locked - t_lost <= expect + 210e3
     finally:
         assert h.close() == 0
 
@@ -211,7 +218,7 @@ def test_link_back_ends_the_failsafe(fw_binary):
     h = Harness(str(fw_binary), adc=in_flight)
     try:
         h.fly()
-        h.run(1.5)
+        h.run(LINK_TIMEOUT_US / 1e6 + 0.3)
         assert h.last("HEXSIL_STATE").failsafe == mavlink.HEXSIL_FAILSAFE_DESCENDING
         h.idle(0.5)
         st = h.last("HEXSIL_STATE")

@@ -11,6 +11,7 @@ tests/test_generated.py regenerates into a temporary folder and fails on any dif
 from __future__ import annotations
 
 import math
+import re
 import shutil
 import sys
 import tempfile
@@ -34,6 +35,8 @@ PATTERNS = {
 }
 AXES = ("roll", "pitch", "yaw")
 Q24 = 1 << 24
+GENERATED_DIRS = ("protocol/generated", "firmware/src/generated")
+GENERATOR_STAMP = "protocol/generated/GENERATOR"   # which pymavlink wrote the MAVLink code
 
 
 def gen_mavlink(out: Path) -> None:
@@ -49,6 +52,25 @@ def gen_mavlink(out: Path) -> None:
     opts = mavgen.Opts(str(py_out), wire_protocol="2.0", language="Python3", validate=True)
     if not mavgen.mavgen(opts, [xml]):
         raise SystemExit("mavgen Python failed")
+    _strip_build_date(c_out / "hexsil" / "version.h")
+    (out / GENERATOR_STAMP).write_text(f"{generator_version()}\n")
+
+
+def generator_version() -> str:
+    """What generated the MAVLink code: the drift test compares it with what is installed."""
+    from importlib.metadata import version
+    return f"pymavlink {version('pymavlink')}"
+
+
+def _strip_build_date(version_h: Path) -> None:
+    """mavgen stamps the day of generation into version.h; a fixed value makes two days' output
+    byte-identical (nothing in the firmware reads it)."""
+    text = version_h.read_text()
+    fixed, n = re.subn(r'#define MAVLINK_BUILD_DATE "[^"]*"',
+                       '#define MAVLINK_BUILD_DATE "reproducible (tools/generate.py)"', text)
+    if n != 1:
+        raise SystemExit(f"{version_h}: MAVLINK_BUILD_DATE not found; has mavgen changed?")
+    version_h.write_text(fixed)
 
 
 def gen_keys(out: Path) -> None:
@@ -181,7 +203,6 @@ def generate(out: Path) -> None:
     gen_fw_config(out)
 
 
-GENERATED_DIRS = ("protocol/generated", "firmware/src/generated")
 
 
 def main() -> int:
