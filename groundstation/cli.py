@@ -6,16 +6,18 @@ import sys
 import time
 from pathlib import Path
 
+from sil.options import DURATION, UDP_PORT, baud_arg
+
 from .config import GsConfig
 
 
 def add_gs_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--port", default="/tmp/hexsil/xbee0", help="serial port: /dev/ttyUSB0 or the SIL's pty")
-    p.add_argument("--baud", type=int, default=57600)
-    p.add_argument("--truth-port", type=int, default=14660, help="the SIL's truth channel (0: none)")
+    p.add_argument("--baud", type=baud_arg, default=57600, help="the dongle's UART rate (XBee BD)")
+    p.add_argument("--truth-port", type=UDP_PORT.arg, default=14660, help="the SIL's truth channel (0: none)")
     p.add_argument("--tlog", type=Path, help="telemetry log (default out/gs/<time>.tlog)")
     p.add_argument("--api-mode", type=int, choices=[0, 1, 2], default=0, help="the dongle's XBee API mode")
-    p.add_argument("--duration", type=float, default=0.0, help="headless: stop after this many seconds")
+    p.add_argument("--duration", type=DURATION.arg, default=0.0, help="headless: stop after this many seconds")
 
 
 def gs_config(args: argparse.Namespace) -> GsConfig:

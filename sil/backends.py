@@ -12,6 +12,7 @@ import subprocess
 from pathlib import Path
 from typing import Protocol, Sequence
 
+from .reply_check import check_reply
 from .lockstep import FIRMWARE_DIR, FirmwareError, FirmwareProcess, StepReply, build_host
 
 INPROC_LIB = FIRMWARE_DIR / "build" / "lib" / "libhexsil_fw.so"
@@ -69,11 +70,17 @@ class InProcessBackend:
         a[0], a[1], a[2] = adc[0], adc[1], adc[2]
         wake = self._so.fw_step(time_us, self._adc, rx, len(rx), self._pwm, self._tx, 1024, ctypes.byref(self._ntx))
         n = self._ntx.value
+        bad = check_reply(time_us, wake, self._pwm, n, 1024)
+        if bad:
+            raise FirmwareError(bad)
         self.time_us, self.wake_us = time_us, wake
         return StepReply(time_us, wake, tuple(self._pwm), bytes(self._tx[:n]) if n else b"")
 
     def failure(self) -> FirmwareError:
         return FirmwareError("the in-process firmware failed")
+
+    def broke_protocol(self, message: str) -> FirmwareError:
+        return FirmwareError(message)
 
     def close(self) -> int:
         InProcessBackend._open = False

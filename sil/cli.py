@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import argparse
+import os
+import signal
 import sys
 from dataclasses import replace
 from pathlib import Path
@@ -11,6 +13,7 @@ from .plant import MOUNTS, PlantConfig
 from .schedule import BUILTIN, ScheduleError, load_schedule
 from .simparams import SimParams
 from .lockstep import FirmwareError
+from .options import DT, SEED
 
 
 def _add_plant_options(p: argparse.ArgumentParser) -> None:
@@ -18,8 +21,8 @@ def _add_plant_options(p: argparse.ArgumentParser) -> None:
                    help=f"bundled name ({', '.join(list_airframes())}) or a .toml path")
     p.add_argument("--frame", choices=["x", "plus"], help="quasi-* (x) or * (plus); default: the airframe's")
     p.add_argument("--mount", choices=list(MOUNTS), default="free")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--dt", type=float, default=0.001, help="physics step, s (default 0.001 = 1 kHz)")
+    p.add_argument("--seed", type=SEED.arg, default=0, help="seed of every random stream (same seed, same flight)")
+    p.add_argument("--dt", type=DT.arg, default=0.001, help="physics step, s (default 0.001 = 1 kHz)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help=f"environment/fault parameter, e.g. SIM_WIND_SPD=3 ({len(SimParams.names())} known)")
 
@@ -80,11 +83,16 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     try:
         return args.func(args)
+    except BrokenPipeError:
+        # the reader went away (`| head`): say nothing more, as cat and grep do
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 128 + signal.SIGPIPE
     except FirmwareError as exc:
         print(f"hexsil: firmware failed: {exc}", file=sys.stderr)
         return 3
     except (AirframeError, ScheduleError, ValueError) as exc:
-        print(f"hexsil: error: {exc}", file=sys.stderr)
+        print(f"hexsil {args.cmd}: error: {exc}", file=sys.stderr)
         return 2
 
 

@@ -14,8 +14,9 @@ import numpy as np
 from numba import njit
 
 from . import kernel as K
+from .reply_check import reply_fault
 
-STOPPED_AT_BOUNDARY, DOWNLINK_FULL, FIRMWARE_FAILED = 0, 1, 2
+STOPPED_AT_BOUNDARY, DOWNLINK_FULL, FIRMWARE_FAILED, FIRMWARE_BROKE_PROTOCOL = 0, 1, 2, 3
 STEP_FAILED = np.uint64(0xFFFFFFFFFFFFFFFF)
 
 
@@ -24,7 +25,7 @@ def make_fast_loop(step_fn):
 
     @njit(cache=False)
     def fast_loop(stop_ns, dt_ns, X, ESC, AUX, STEP, RNG, P, POS, SPIN, CU, CR, MIS, inputs,
-                  wake_ns, up_t, up_b, up_pos, adc, rx, pwm, tx, ntx, down_t, down_b, down_n, exchanges):
+                  wake_ns, up_t, up_b, up_pos, adc, rx, pwm, tx, ntx, down_t, down_b, down_n, exchanges, fault):
         K4, R, V = K.workspace()
         while True:
             t = STEP[0] * dt_ns
@@ -46,6 +47,10 @@ def make_fast_loop(step_fn):
                             pwm.ctypes.data, tx.ctypes.data, np.uint16(1024), ntx.ctypes.data)
                 if w == STEP_FAILED:
                     return FIRMWARE_FAILED             # died, hung or broke protocol: Python reports it
+                f = reply_fault(np.uint64(t // 1000), w, pwm, ntx[0], np.uint16(1024))
+                if f != 0:                             # never trust it: Python names the field
+                    fault[0], fault[1], fault[2] = f, np.uint64(t // 1000), w
+                    return FIRMWARE_BROKE_PROTOCOL
                 for i in range(6):
                     inputs[i] = pwm[i] * 0.5
                 P[K.P_DIRECT_RPM] = 0.0

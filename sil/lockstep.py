@@ -21,6 +21,8 @@ from typing import Sequence
 
 import numpy as np
 
+from .reply_check import check_reply
+
 MAGIC = 0x534C5848
 VERSION = 1
 HELLO, STEP, BYE = 1, 2, 3
@@ -37,6 +39,10 @@ SHM_ENV = "HEXSIL_LOCKSTEP_SHM_FD"
 SHM_SIZE = 4096 * 2
 SHM_FW_SPIN_OFFSET = 24            # shm_mailbox_t.fw_spin
 SHM_FW_SPIN = 400_000              # spins before the firmware naps, when the plant runs flat out
+# what shm_step found wrong in a reply (shm_plant.c, shm_bad_field)
+SHM_BAD_FIELDS = {1: "magic or version", 2: "reply type", 3: "seq (a frame lost or repeated)",
+                  4: "time_us is not the request's", 5: "n_tx (more bytes than the plant has room for)",
+                  6: "reply shorter than its header", 7: "an ERROR reply"}
 HOST_BINARY = FIRMWARE_DIR / "build" / "host" / "hexsil-fw"
 ASAN_BINARY = FIRMWARE_DIR / "build" / "host-asan" / "hexsil-fw"
 
@@ -98,6 +104,7 @@ def _plantside() -> ctypes.CDLL:
         so.shm_post.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_uint32]
         so.shm_select.argtypes = [ctypes.c_void_p]
         so.shm_error.argtypes = [ctypes.c_void_p]
+        so.shm_bad_field.argtypes = [ctypes.c_void_p]
         so.shm_proto_seq.restype = ctypes.c_uint32
         so.shm_proto_seq.argtypes = [ctypes.c_void_p]
         step = so["shm_step"]
@@ -184,6 +191,10 @@ class FirmwareProcess:
         """What went wrong, after shm_step returned its failure value (the compiled loop)."""
         return self._shm_failure()
 
+    def broke_protocol(self, message: str) -> FirmwareError:
+        """A reply that the compiled loop found invalid (sil/reply_check.py), as a FirmwareError."""
+        return self._fail(message)
+
     def _shm_failure(self) -> FirmwareError:
         code = self._so.shm_error(self._ctx)
         if code == 2:
@@ -191,7 +202,8 @@ class FirmwareProcess:
             return self._fail(f"firmware hung: no reply within {self.timeout_s:g} s")
         if code == 1:
             return self._fail("firmware process died")
-        return self._fail("firmware broke protocol (or reported an error)")
+        field = SHM_BAD_FIELDS.get(self._so.shm_bad_field(self._ctx), "its frame")
+        return self._fail(f"firmware broke protocol: {field}")
 
     # --- low level -----------------------------------------------------------------------
     def _drain_stderr(self) -> str:
@@ -246,6 +258,12 @@ class FirmwareProcess:
             raise self._fail(f"firmware reported a protocol error: {data.decode(errors='replace')}")
         if kind != expect or seq != self.seq:
             raise self._fail(f"firmware broke protocol: reply type {kind:#x} seq {seq}, expected {expect:#x} seq {self.seq}")
+        if expect == STEP_ACK:
+            if t != self.time_us:
+                raise self._fail(f"firmware broke protocol: time_us = {t}; want {self.time_us}, the request's")
+            bad = check_reply(t, wake, pulses, n, MAX_BYTES)
+            if bad:
+                raise self._fail(bad)
         return StepReply(t, wake, pulses, data)
 
     # --- the API ---------------------------------------------------------------------------
@@ -264,13 +282,17 @@ class FirmwareProcess:
                 raise self._shm_failure()
             self.seq = self._so.shm_proto_seq(self._ctx)
             n = int(self._ntx[0])
+            bad = check_reply(time_us, wake, self._pwm, n, MAX_BYTES)
+            if bad:
+                raise self._fail(bad)
             r = StepReply(time_us, wake, tuple(int(v) for v in self._pwm), self._tx[:n].tobytes())
             self.time_us, self.wake_us, self.last = time_us, wake, r
             return r
         self.seq += 1
+        self.time_us = time_us
         self._send(encode_request(STEP, self.seq, time_us, adc, rx))
         r = self._receive(STEP_ACK)
-        self.time_us, self.wake_us, self.last = time_us, r.wake_us, r
+        self.wake_us, self.last = r.wake_us, r
         return r
 
     def close(self) -> int:

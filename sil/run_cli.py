@@ -10,11 +10,13 @@ import sys
 import time
 from pathlib import Path
 
+from .options import UDP_PORT, baud_arg
+
 
 def add_run_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--pty", default="/tmp/hexsil/xbee0")
-    p.add_argument("--baud", type=int, default=57600)
-    p.add_argument("--truth-port", type=int, default=14660)
+    p.add_argument("--pty", default="/tmp/hexsil/xbee0", help="symlink for the ground-side serial port")
+    p.add_argument("--baud", type=baud_arg, default=57600, help="XBee UART rate")
+    p.add_argument("--truth-port", type=UDP_PORT.arg, default=14660, help="UDP port for HEXSIL_TRUTH (0: off)")
     p.add_argument("--headless", action="store_true", help="run headless even with a terminal")
 
 

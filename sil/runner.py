@@ -20,7 +20,10 @@ import numpy as np
 from .airframe import DEFAULT_AIRFRAME, load_airframe
 from .backends import BACKENDS, open_backend
 from .gcs_script import ScriptedGcs
+from .fastloop import FIRMWARE_BROKE_PROTOCOL, FIRMWARE_FAILED, STOPPED_AT_BOUNDARY
 from .lockstep import StepReply
+from .reply_check import describe
+from .options import DT, PACING, SEED, UDP_PORT, Range
 from .plant import Plant, PlantConfig, Truth
 from .pty_port import PtyPort
 from .simparams import SimParams
@@ -28,6 +31,8 @@ from .truth import TruthPublisher
 from .xbee import LinkConfig, XBeeLink
 
 NS = 1_000_000_000
+TRUTH_HZ = Range(1.0, 1000.0, "Hz")
+MAX_STEP = Range(1e-4, 1.0, "s")
 
 
 @dataclass(frozen=True)
@@ -53,8 +58,13 @@ class SimConfig:
             raise ValueError(f"backend {self.backend!r} unknown; choose one of {', '.join(BACKENDS)}")
         if self.frame not in (None, "x", "plus"):
             raise ValueError(f"frame {self.frame!r} unknown; choose x or plus")
-        if self.pacing < 0:
-            raise ValueError("pacing must be >= 0 (0 = as fast as possible)")
+        PACING.check("pacing", self.pacing)
+        SEED.check("seed", self.seed)
+        DT.check("dt", self.dt)
+        if self.truth_port is not None:
+            UDP_PORT.check("truth_port", self.truth_port)
+        TRUTH_HZ.check("truth_hz", self.truth_hz)
+        MAX_STEP.check("max_step_s", self.max_step_s)
 
 
 class Sim:
@@ -211,15 +221,18 @@ class Sim:
             status = self._fast(boundary, self.dt_ns, p._X, p._ESC, p._AUX, p._STEP, p._RNG, p._P, p._POS,
                                 p._SPIN, p._CURVE_US, p._CURVE_RPM, p._MIS, p._inputs, fb.wake, up_t, up_arr,
                                 fb.up_pos, fb.adc, fb.rx, fb.pwm, fb.tx, fb.ntx, fb.down_t, fb.down_b,
-                                fb.down_n, fb.exchanges)
+                                fb.down_n, fb.exchanges, fb.fault)
             self._flush_downlink(fb)
             if fb.exchanges[0]:
                 self.exchanges += int(fb.exchanges[0])
                 self.fw.wake_us = int(fb.wake[0]) // 1000
                 self.last_reply = StepReply(int(p.time_ns // 1000), self.fw.wake_us, tuple(int(v) for v in fb.pwm), b"")
-            if status == 2:
+            if status == FIRMWARE_FAILED:
                 raise self.fw.failure()
-            if status == 0:
+            if status == FIRMWARE_BROKE_PROTOCOL:
+                code, t_us, w_us = (int(v) for v in fb.fault)
+                raise self.fw.broke_protocol(describe(code, t_us, w_us, fb.pwm, int(fb.ntx[0]), len(fb.tx)))
+            if status == STOPPED_AT_BOUNDARY:
                 break
         k = int(fb.up_pos[0])
         self._rx_carry_t, self._rx_carry = up_t[k:], bytes(up_b[k:])
@@ -251,6 +264,7 @@ class _FastBuffers:
         self.down_b = np.zeros(65536, dtype=np.uint8)
         self.down_n = np.zeros(1, dtype=np.int64)
         self.exchanges = np.zeros(1, dtype=np.int64)
+        self.fault = np.zeros(3, dtype=np.uint64)          # a bad reply: code, time_us, wake_us
 
 
 _FAST_LOOPS: dict[int, object] = {}

@@ -30,6 +30,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .simparams import SimParams
+
 SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
 EVENTS = ("unlock", "lock", "hold", "raw", "param", "silence", "outage")
 
@@ -105,7 +107,12 @@ def evaluate(expr: str, names: dict[str, float]) -> bool | float:
         tree = ast.parse(expr, mode="eval")
     except SyntaxError as exc:
         raise ScenarioError(f"check {expr!r}: {exc.msg}") from None
-    return ev(tree)
+    try:
+        return ev(tree)
+    except (ArithmeticError, ValueError, TypeError) as exc:
+        if isinstance(exc, ScenarioError):
+            raise
+        raise ScenarioError(f"check {expr!r} cannot be evaluated: {exc}") from None
 
 
 def load_scenario(name_or_path: str | Path) -> Scenario:
@@ -119,32 +126,57 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: no such scenario (bundled: {have})") from None
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"{path}: not valid TOML: {exc}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"{path}: cannot be read ({getattr(exc, 'strerror', None) or exc})") from None
     src = str(path)
     dur = data.get("duration_s")
     if not isinstance(dur, (int, float)) or not 0 < dur <= 3600:
         raise ScenarioError(f"{src}: duration_s must be a number in (0, 3600], got {dur!r}")
+    if not isinstance(data.get("event", []), list) or not isinstance(data.get("check", []), list):
+        raise ScenarioError(f"{src}: event and check must be arrays of tables ([[event]], [[check]])")
+    if not isinstance(data.get("sim", {}), dict):
+        raise ScenarioError(f"{src}: sim must be a table ([sim])")
     events = []
     for i, e in enumerate(data.get("event", [])):
         where = f"{src}: event[{i}]"
+        if not isinstance(e, dict):
+            raise ScenarioError(f"{where} is {e!r}: want a table ([[event]])")
         t, do = e.get("t"), e.get("do")
         if not isinstance(t, (int, float)) or not 0 <= t <= dur:
             raise ScenarioError(f"{where}.t must be a time in [0, {dur}] s, got {t!r}")
         if do not in EVENTS:
             raise ScenarioError(f"{where}.do is {do!r}; allowed: {', '.join(EVENTS)}")
-        keys = tuple(e.get("keys", ()))
-        if do == "hold" and (not keys or not all(isinstance(k, int) and 1 <= k <= 8 for k in keys)):
-            raise ScenarioError(f"{where}.keys must list motion keys 1..8")
+        keys = e.get("keys", [])
+        if not isinstance(keys, list) or (do == "hold" and (
+                not keys or not all(isinstance(k, int) and not isinstance(k, bool) and 1 <= k <= 8 for k in keys))):
+            raise ScenarioError(f"{where}.keys is {keys!r}: want a list of motion keys 1..8")
         for_s = e.get("for_s", 0.0)
-        if do in ("hold", "silence", "outage") and not (isinstance(for_s, (int, float)) and for_s > 0):
-            raise ScenarioError(f"{where}.for_s must be a positive duration")
+        if not isinstance(for_s, (int, float)) or isinstance(for_s, bool) or not math.isfinite(for_s) or (
+                do in ("hold", "silence", "outage") and not for_s > 0) or for_s < 0:
+            raise ScenarioError(f"{where}.for_s is {for_s!r}: want a positive duration in s")
         data_ = e.get("data", "")
-        params = tuple(e.get("set", ()))
-        events.append(Event(float(t), do, keys, float(for_s), data_.encode() if isinstance(data_, str) else b"", params))
+        if not isinstance(data_, str) or (do == "raw" and not data_):
+            raise ScenarioError(f"{where}.data is {data_!r}: want a non-empty string (the bytes to send)")
+        params = e.get("set", [])
+        if not isinstance(params, list) or not all(isinstance(x, str) for x in params) or (do == "param" and not params):
+            raise ScenarioError(f"{where}.set is {params!r}: want a list of \"NAME=VALUE\" strings")
+        if params:
+            try:
+                SimParams().with_pairs(params)
+            except ValueError as exc:
+                raise ScenarioError(f"{where}.set: {exc}") from None
+        events.append(Event(float(t), do, tuple(keys), float(for_s), data_.encode(), tuple(params)))
     checks = []
     for i, c in enumerate(data.get("check", [])):
+        if not isinstance(c, dict):
+            raise ScenarioError(f"{src}: check[{i}] is {c!r}: want a table ([[check]])")
         t, expect = c.get("t"), c.get("expect")
         if not isinstance(t, (int, float)) or not 0 <= t <= dur or not isinstance(expect, str):
             raise ScenarioError(f"{src}: check[{i}] needs t in [0, {dur}] and an expect string")
+        try:
+            ast.parse(expect, mode="eval")
+        except SyntaxError as exc:
+            raise ScenarioError(f"{src}: check[{i}].expect {expect!r}: {exc.msg}") from None
         checks.append(Check(float(t), expect))
     return Scenario(str(data.get("name", path.stem)), float(dur), tuple(events), tuple(checks),
                     dict(data.get("sim", {})), str(data.get("description", "")))

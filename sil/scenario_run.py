@@ -5,6 +5,7 @@ import math
 from dataclasses import dataclass, field, replace
 
 from .gcs_script import ScriptedGcs
+from .options import check_baud
 from .runner import Sim, SimConfig
 from .scenario import Scenario, ScenarioError, evaluate
 
@@ -64,9 +65,12 @@ def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_d
     over = {k: v for k, v in sc.sim.items() if k != "baud"}
     link = base.link
     if "baud" in sc.sim:
-        link = replace(link, baud=int(sc.sim["baud"]))
+        link = replace(link, baud=check_baud(f"scenario {sc.name}: [sim] baud", sc.sim["baud"]))
     outages = tuple(link.outages) + tuple((e.t, e.for_s) for e in sc.events if e.do == "outage")
-    cfg = replace(base, pty_link=None, **over, link=replace(link, outages=outages))
+    try:
+        cfg = replace(base, pty_link=None, **over, link=replace(link, outages=outages))
+    except (TypeError, ValueError) as exc:
+        raise ScenarioError(f"scenario {sc.name}: [sim]: {exc}") from None
     gcs = ScriptedGcs(api_mode=cfg.link.ground_api)
     param_events = []
     for e in sc.events:
@@ -99,5 +103,9 @@ def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_d
                 result.samples.append(now)
             for c in sc.checks:
                 if round(c.t * NS) == stop:
-                    result.checks.append(CheckResult(c.t, c.expect, bool(evaluate(c.expect, now)), now))
+                    try:
+                        ok = bool(evaluate(c.expect, now))
+                    except ScenarioError as exc:
+                        raise ScenarioError(f"scenario {sc.name}: at t = {c.t:g} s: {exc}") from None
+                    result.checks.append(CheckResult(c.t, c.expect, ok, now))
     return result

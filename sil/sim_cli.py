@@ -12,7 +12,8 @@ from .scenario import ScenarioError, load_scenario
 from .scenario_run import run_scenario
 from .simparams import SimParams
 from .truth import DEFAULT_PORT
-from .xbee import LinkConfig
+from .options import DURATION, LATENCY_MS, PACING, PROBABILITY, UDP_PORT, baud_arg
+from .xbee import OUTAGE_DURATION, OUTAGE_START, LinkConfig
 
 DEFAULT_PTY = "/tmp/hexsil/xbee0"
 
@@ -20,27 +21,30 @@ DEFAULT_PTY = "/tmp/hexsil/xbee0"
 def _outage(text: str) -> tuple[float, float]:
     try:
         start, dur = (float(v) for v in text.split(":"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"outage {text!r}: want START:DURATION in seconds, e.g. 10:3") from None
-    return start, dur
+        return OUTAGE_START.check("start", start), OUTAGE_DURATION.check("duration", dur)
+    except ValueError as exc:
+        why = f" ({exc})" if "want" in str(exc) else ""
+        raise argparse.ArgumentTypeError(f"{text!r}: want START:DURATION in seconds, e.g. 10:3{why}") from None
 
 
 def add_sim_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--backend", choices=BACKENDS, default="process",
                    help="process: the host build over pipes; inproc: the same code as a library (fast)")
     p.add_argument("--asan", action="store_true", help="run the AddressSanitizer/UBSan firmware build")
-    p.add_argument("--pacing", type=float, default=1.0, help="1.0 real time (default), 0 as fast as possible")
-    p.add_argument("--baud", type=int, default=57600, help="XBee UART rate (9600 is the module's default)")
-    p.add_argument("--link-latency-ms", type=float, default=8.0)
-    p.add_argument("--link-loss", type=float, default=0.0, help="per-byte loss probability")
-    p.add_argument("--link-corrupt", type=float, default=0.0, help="per-byte bit-flip probability")
+    p.add_argument("--pacing", type=PACING.arg, default=1.0, help="1.0 real time (default), 0 as fast as possible")
+    p.add_argument("--baud", type=baud_arg, default=57600, help="XBee UART rate (9600 is the module's default)")
+    p.add_argument("--link-latency-ms", type=LATENCY_MS.arg, default=8.0, help="radio latency per packet, each way")
+    p.add_argument("--link-loss", type=PROBABILITY.arg, default=0.0, help="per-byte loss probability")
+    p.add_argument("--link-corrupt", type=PROBABILITY.arg, default=0.0, help="per-byte bit-flip probability")
     p.add_argument("--link-outage", type=_outage, action="append", default=[], metavar="START:DURATION")
     p.add_argument("--ground-api", type=int, choices=[0, 1, 2], default=0,
                    help="XBee API mode on the ground station's side (0 transparent)")
     p.add_argument("--pty", default=DEFAULT_PTY, help=f"symlink for the ground-side serial port ({DEFAULT_PTY})")
     p.add_argument("--no-pty", action="store_true", help="headless: no serial port for a ground station")
-    p.add_argument("--truth-port", type=int, default=DEFAULT_PORT, help="UDP port on 127.0.0.1 for HEXSIL_TRUTH (0: off)")
-    p.add_argument("--duration", type=float, default=0.0, help="stop after this much simulated time (0: run until Ctrl-C)")
+    p.add_argument("--truth-port", type=UDP_PORT.arg, default=DEFAULT_PORT,
+                   help="UDP port on 127.0.0.1 for HEXSIL_TRUTH (0: off)")
+    p.add_argument("--duration", type=DURATION.arg, default=0.0,
+                   help="stop after this much simulated time (0: run until Ctrl-C)")
     p.add_argument("--scenario", help="run a scenario file (or a bundled name) headless and report its checks")
 
 

@@ -16,8 +16,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import xbee_api
+from .options import LATENCY_MS, PROBABILITY, SEED, Range, check_baud
 
 AIR_BITRATE = 250_000     # 2.4 GHz 802.15.4
+OUTAGE_START = Range(0.0, 1e6, "s")
+OUTAGE_DURATION = Range(1e-6, 1e6, "s")
+RO_CHARS = Range(0, 255, "character times", integer=True)
 
 
 @dataclass(frozen=True)
@@ -33,21 +37,19 @@ class LinkConfig:
     seed: int = 0
 
     def __post_init__(self) -> None:
-        if self.baud not in (1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200, 230400):
-            raise ValueError(f"baud {self.baud} is not an XBee rate (1200..230400)")
-        for name in ("loss", "corrupt"):
-            v = getattr(self, name)
-            if not 0.0 <= v <= 1.0:
-                raise ValueError(f"link {name} = {v} is out of range [0, 1]")
-        if self.latency_ms < 0 or self.latency_ms > 5000:
-            raise ValueError(f"link latency {self.latency_ms} ms is out of range [0, 5000]")
+        check_baud("link baud", self.baud)
+        PROBABILITY.check("link loss", self.loss)
+        PROBABILITY.check("link corrupt", self.corrupt)
+        LATENCY_MS.check("link latency_ms", self.latency_ms)
         if self.ground_api not in (0, 1, 2):
-            raise ValueError("ground API mode must be 0 (transparent), 1 or 2")
+            raise ValueError(f"link ground_api = {self.ground_api!r}: want 0 (transparent), 1 or 2")
         if self.air_api != 0:
             raise ValueError("the firmware speaks transparent mode: air-side API mode is not supported")
         for start, dur in self.outages:
-            if start < 0 or dur <= 0:
-                raise ValueError(f"outage ({start}, {dur}): start must be >= 0 and duration > 0")
+            OUTAGE_START.check("link outage start", start)
+            OUTAGE_DURATION.check("link outage duration", dur)
+        RO_CHARS.check("link ro_chars", self.ro_chars)
+        SEED.check("link seed", self.seed)
 
     @property
     def byte_ns(self) -> int:

@@ -13,6 +13,7 @@ typedef struct {
     uint32_t proto_seq;  /* the lockstep frame counter: HELLO 0, then STEPs 1, 2, ... */
     double timeout_s;
     int error;          /* 0 ok, 1 died, 2 hung, 3 broke protocol */
+    int bad_field;      /* with error 3: what was wrong (sil/lockstep.py SHM_BAD_FIELDS) */
 } shm_ctx_t;
 
 static shm_ctx_t *current;
@@ -23,6 +24,7 @@ int shm_exchange(shm_ctx_t *ctx, const uint8_t *req, uint32_t len, uint8_t *rep,
 uint64_t shm_step(uint64_t time_us, const uint16_t adc[8], const uint8_t *rx, uint16_t n_rx, uint16_t pwm[6],
                   uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
 int shm_error(shm_ctx_t *ctx);
+int shm_bad_field(shm_ctx_t *ctx);
 uint32_t shm_proto_seq(shm_ctx_t *ctx);
 uint32_t shm_ctx_size(void);
 void shm_init(shm_ctx_t *ctx, void *box, int alive_fd, double timeout_s);
@@ -40,6 +42,14 @@ void shm_init(shm_ctx_t *ctx, void *box, int alive_fd, double timeout_s)
 
 void shm_select(shm_ctx_t *ctx) { current = ctx; }
 int shm_error(shm_ctx_t *ctx) { return ctx->error; }
+int shm_bad_field(shm_ctx_t *ctx) { return ctx->bad_field; }
+
+static uint64_t broke(shm_ctx_t *ctx, int field)
+{
+    ctx->error = 3;
+    ctx->bad_field = field;
+    return UINT64_MAX;
+}
 uint32_t shm_proto_seq(shm_ctx_t *ctx) { return ctx->proto_seq; }
 
 static double now_s(void)
@@ -86,7 +96,7 @@ int shm_exchange(shm_ctx_t *ctx, const uint8_t *req, uint32_t len, uint8_t *rep,
         if (now_s() > deadline) { ctx->error = 2; return -1; }
     }
 got:
-    if (b->rep_len > max) { ctx->error = 3; return -1; }
+    if (b->rep_len > max) { ctx->error = 3; ctx->bad_field = 5; return -1; }
     memcpy(rep, b->rep, b->rep_len);
     return (int)b->rep_len;
 }
@@ -111,16 +121,15 @@ uint64_t shm_step(uint64_t time_us, const uint16_t adc[8], const uint8_t *rx, ui
     put16(req + 36, n_rx);
     if (n_rx) memcpy(req + LOCKSTEP_REQ_HEADER, rx, n_rx);
     int n = shm_exchange(ctx, req, LOCKSTEP_REQ_HEADER + n_rx, rep, sizeof rep);
-    if (n < LOCKSTEP_REPLY_HEADER) {
-        if (n >= 0) ctx->error = 3;
-        return UINT64_MAX;
-    }
+    if (n < 0) return UINT64_MAX;
+    if (n < LOCKSTEP_REPLY_HEADER) return broke(ctx, 6);
     uint16_t ntx = get16(rep + 40);
-    if (get32(rep) != LOCKSTEP_MAGIC || get16(rep + 4) != LOCKSTEP_VERSION || get16(rep + 6) != LOCKSTEP_STEP_ACK ||
-        get32(rep + 8) != seq || ntx > tx_max || LOCKSTEP_REPLY_HEADER + ntx > n) {
-        ctx->error = 3;
-        return UINT64_MAX;
-    }
+    if (get32(rep) != LOCKSTEP_MAGIC || get16(rep + 4) != LOCKSTEP_VERSION) return broke(ctx, 1);
+    if (get16(rep + 6) == LOCKSTEP_ERROR) return broke(ctx, 7);
+    if (get16(rep + 6) != LOCKSTEP_STEP_ACK) return broke(ctx, 2);
+    if (get32(rep + 8) != seq) return broke(ctx, 3);
+    if (get64(rep + 12) != time_us) return broke(ctx, 4);
+    if (ntx > tx_max || LOCKSTEP_REPLY_HEADER + ntx > n) return broke(ctx, 5);
     for (int i = 0; i < 6; i++) pwm[i] = get16(rep + 28 + 2 * i);
     if (ntx) memcpy(tx, rep + LOCKSTEP_REPLY_HEADER, ntx);
     *n_tx = ntx;
