@@ -57,7 +57,10 @@ def names(sim: Sim, gcs: ScriptedGcs) -> dict:
     return d
 
 
-def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_dt: float = 0.0) -> ScenarioResult:
+def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_dt: float = 0.0,
+                 observers=()) -> ScenarioResult:
+    """Fly the scenario and judge its checks. `observers` are called (with the Sim) after every
+    firmware exchange; they switch the run to the Python loop, which flies the same flight."""
     fields_ = {f for f in SimConfig.__dataclass_fields__}
     unknown = set(sc.sim) - fields_ - {"baud"}
     if unknown:
@@ -92,6 +95,7 @@ def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_d
     if sample_dt > 0:
         stops = sorted(set(stops) | set(range(0, round(sc.duration_s * NS) + 1, round(sample_dt * NS))))
     with Sim(cfg, gcs) as sim:
+        sim.observers.extend(observers)
         for stop in stops:
             if stop > sim.t_ns:
                 sim.run((stop - sim.t_ns) / NS)
