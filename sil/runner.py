@@ -153,14 +153,24 @@ class Sim:
         steps = max(1, -(-(nxt - t) // self.dt_ns))
         return t + steps * self.dt_ns
 
+    # Paced and behind wall time by more than this (a stall: a compile, a loaded machine), the
+    # reference slips instead of the loop bursting to catch up: a burst would squeeze seconds of
+    # simulated time into a moment of wall time, and a wall-clock ground station's heartbeats
+    # would then land seconds apart for the firmware (ArduPilot SITL caps its sleep debt alike).
+    MAX_LAG_S = 0.1
+
     def _pace(self, t: int) -> None:
+        """Sleep until wall time catches up with simulated time; decides when, never what."""
         if self.cfg.pacing <= 0:
             return
+        now = time.monotonic()
         if self._wall0 is None:
-            self._wall0, self._sim0 = time.monotonic(), t
-        ahead = (t - self._sim0) / NS / self.cfg.pacing - (time.monotonic() - self._wall0)
+            self._wall0, self._sim0 = now, t
+        ahead = (t - self._sim0) / NS / self.cfg.pacing - (now - self._wall0)
         if ahead > 0:
             time.sleep(ahead)
+        elif ahead < -self.MAX_LAG_S:
+            self._wall0 += -self.MAX_LAG_S - ahead      # slip: at most MAX_LAG_S left to catch up
 
     def run(self, seconds: float) -> None:
         end = self.t_ns + round(seconds * NS)
@@ -210,7 +220,9 @@ class Sim:
         if self._rx_carry:
             up_t = np.concatenate([self._rx_carry_t, up_t])
             up_b = self._rx_carry + up_b
-        up_arr = np.frombuffer(up_b, dtype=np.uint8) if up_b else np.zeros(0, dtype=np.uint8)
+        # writable, always: a read-only array is another numba signature, and a second compile
+        # in the first second of a paced run is a stall the pacing then has to absorb
+        up_arr = np.frombuffer(bytearray(up_b), dtype=np.uint8) if up_b else np.zeros(0, dtype=np.uint8)
         fb.wake[0] = self.fw.wake_us * 1000
         fb.up_pos[0] = 0
         if hasattr(self.fw, "select"):

@@ -41,6 +41,7 @@ ROWS = [
     ("dt", ["sim", "--dt", "0"], "argument --dt: 0: want a number in [1e-05, 0.01] s"),
     ("mount", ["sim", "--mount", "roof"], "argument --mount: invalid choice: 'roof'"),
     ("param-name", SIM + ["--param", "SIM_NOPE=1"], "unknown parameter 'SIM_NOPE=1'"),
+    ("param-negative", SIM + ["--param", "SIM_WIND_SPD=-4"], "parameter SIM_WIND_SPD = -4 is out of range [0, 50] m/s"),
     ("param-nan", SIM + ["--param", "SIM_WIND_SPD=nan"], "parameter SIM_WIND_SPD = nan is out of range [0, 50] m/s"),
     ("airframe", SIM + ["--airframe", "nope"], "nope"),
     ("scenario-missing", SIM + ["--scenario", "nope"], "no such scenario (bundled: failsafe_outage"),

@@ -1,4 +1,5 @@
 """The Textual ground station against a real SIL over the pty (pytest-asyncio, run_test, Pilot)."""
+import math
 import subprocess
 import sys
 import time
@@ -64,9 +65,14 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         assert await wait_for(pilot, lambda: "FLYING" in text(app, StatusPanel))
         alt_text = text(app, AttitudePanel)
         assert "altitude" in alt_text and "m" in alt_text
+        t_key = app.link.snapshot().history[-1][0]                       # firmware time, s
         await pilot.press("5")
         await pilot.press("5")
-        assert await wait_for(pilot, lambda: app.link.snapshot().pitch < -0.05, timeout=10)  # nose down
+        # nose down while the key holds (0.6 s of wall time): under load a press alone can take
+        # longer than that (Textual waits for the app to go idle), so look at what the telemetry
+        # recorded after the press, not at the attitude of the moment the wait happens to start
+        assert await wait_for(pilot, lambda: any(t > t_key and pitch < -math.degrees(0.05)
+                                                 for t, _, pitch, _ in app.link.snapshot().history))
         frames = app.query_one(CraftView).frames
         await pilot.pause(1.0)
         assert app.query_one(CraftView).frames > frames                   # the view keeps drawing

@@ -20,7 +20,7 @@ def flight(backend: str, pacing: float) -> tuple[list[bytes], list[tuple]]:
     g.hold({2}, 5.0, 0.5)
     states, pulses = [], []
     with Sim(SimConfig(backend=backend, pacing=pacing, **NOISY), g) as sim:
-        sim.observers.append(lambda s: pulses.append(s.last_reply.pulse_halfus))
+        sim.observers.append(lambda s: pulses.append((s.last_reply.pulse_halfus, s.last_reply.tx)))  # + telemetry
         for _ in range(14):
             sim.run(0.5)
             states.append(sim.plant.state_vector().tobytes())
@@ -81,3 +81,10 @@ def test_the_compiled_loop_flies_what_the_python_loop_flies(reference):
     assert _final_state("inproc", fast=True) == want
     assert _final_state("process", fast=True) == want     # through the shared-memory mailbox
     assert _final_state("process", fast=False, transport="pipe") == want
+
+
+def test_a_restarted_in_process_firmware_sends_what_a_fresh_one_sends(reference):
+    """The library's second start is a cold boot too: the MAVLink send sequence included
+    (telemetry.c's copy of the channel status once carried over, shifting every byte after)."""
+    first = flight("inproc", 0.0)
+    assert flight("inproc", 0.0) == first == reference

@@ -16,7 +16,11 @@ PACING = 2.0   # simulated seconds per wall second
 
 
 class Pilot:
-    """A wall-clock ground station, as a person would run one (heartbeats at 5 Hz wall)."""
+    """A wall-clock ground station, as a person would run one (heartbeats at 5 Hz wall), that
+    holds its keys for spans of simulated time (the truth channel's clock): a loaded machine
+    slows the SIL, and a wall-clock hold would then be a shorter one for the craft."""
+
+    STALL_S = 10.0     # wall seconds without simulated time advancing: the SIL has stopped
 
     def __init__(self, sil: SilProcess) -> None:
         install_dialect()
@@ -27,9 +31,16 @@ class Pilot:
         self._last_hb = 0.0
         self.samples: list[dict] = []
 
+    def sim_time(self) -> float | None:
+        t = self.sil.poll_truth()
+        return None if t is None else t.time_usec / 1e6
+
     def pump(self, seconds: float, keys: set[int] | None = None) -> None:
-        end = time.monotonic() + seconds
-        while time.monotonic() < end:
+        """Heartbeats (and `keys`, every 50 ms wall) until `seconds` of simulated time have passed;
+        0: one round."""
+        start = self.sim_time()
+        seen, seen_at = start, time.monotonic()
+        while True:
             now = time.monotonic()
             if now - self._last_hb > 0.2:
                 self.m.mav.heartbeat_send(6, 8, 0, 0, 4)
@@ -38,8 +49,17 @@ class Pilot:
                 self.m.mav.send(K.manual_control(keys))
             while self.m.recv_match(blocking=False) is not None:
                 pass
-            if self.sil.poll_truth() is not None:
+            t = self.sim_time()
+            if t is not None:
                 self.samples.append(self.truth())
+                if start is None:
+                    start = t
+            if seconds <= 0 or (start is not None and t - start >= seconds):
+                return
+            if t != seen:
+                seen, seen_at = t, now
+            elif now - seen_at > self.STALL_S:
+                raise AssertionError(f"simulated time stuck at {t} s for {self.STALL_S} s of wall time")
             time.sleep(0.05)
 
     def wait(self, kind: str, cond=lambda m: True, timeout: float = 10.0):
@@ -76,33 +96,34 @@ def test_a_flight_through_the_pty(sil):
     p.m.mav.send(K.arm_command(True))
     assert p.wait("COMMAND_ACK").result == 0
     p.wait("HEARTBEAT", lambda m: m.base_mode & 128)
-    p.pump(1.0)                                                # ESC start, then standby
-    p.pump(0.05, {7})                                          # first ascend: takeoff
-    p.pump(0.5, {8})                                           # slow the takeoff climb (keep height in hand)
-    p.pump(1.0)
+    # durations in simulated seconds
+    p.pump(2.0)                                                # ESC start, then standby
+    p.pump(0.1, {7})                                           # first ascend: takeoff
+    p.pump(1.0, {8})                                           # slow the takeoff climb (keep height in hand)
+    p.pump(2.0)
     t0 = p.truth()
     assert t0["alt"] > 1.0 and -2.5 < t0["vz"] < 0.0, t0           # still climbing, gently
     # forward: nose down, +x, losing height
-    p.pump(0.75, {5})
+    p.pump(1.5, {5})
     mid = p.truth()
     assert mid["pitch"] < -5
-    p.pump(2.0)
+    p.pump(4.0)
     t1 = p.truth()
-    # wall-clock keys: the hold is 1.5 s simulated give or take the pacing jitter
+    # the hold is 1.5 s simulated, give or take a poll (50 ms wall) and the 0.3 s key timeout
     assert t1["x"] - t0["x"] > 1.0 and abs(t1["y"] - t0["y"]) < 0.5 * (t1["x"] - t0["x"])
     assert t1["vz"] - t0["vz"] > 0.05                          # sinking faster than before
     assert abs(t1["pitch"]) < 2.0                              # level again
     # tilt right: +y
-    p.pump(0.75, {4})
+    p.pump(1.5, {4})
     assert p.truth()["roll"] > 5
-    p.pump(2.0)
+    p.pump(4.0)
     t2 = p.truth()
     assert t2["y"] - t1["y"] > 1.0 and abs(t2["roll"]) < 2.0
     # rotate right: clockwise, holding height
     vz_before = t2["vz"]
     p.samples.clear()
-    p.pump(1.0, {2})
-    p.pump(1.0)
+    p.pump(2.0, {2})
+    p.pump(2.0)
     t3 = p.truth()
     yaws = [x["yaw"] for x in p.samples]
     turned = sum((b - a + 180) % 360 - 180 for a, b in zip(yaws, yaws[1:]))   # unwrapped
@@ -126,21 +147,6 @@ def test_ctrl_c_leaves_nothing_behind(tmp_path):
     assert not s.pty.exists() and not s.pty.is_symlink()
     for pid in kids:
         assert not os.path.exists(f"/proc/{pid}") or open(f"/proc/{pid}/stat").read().split()[2] == "Z"
-
-
-@pytest.mark.parametrize("args,needle", [
-    (["--baud", "1234"], "baud 1234 is not an XBee rate"),
-    (["--link-loss", "2"], "link loss = 2.0 is out of range [0, 1]"),
-    (["--link-outage", "soon"], "want START:DURATION"),
-    (["--mount", "table"], "invalid choice: 'table'"),
-    (["--param", "SIM_WIND_SPD=-4"], "SIM_WIND_SPD = -4 is out of range"),
-    (["--scenario", "nope"], "no such scenario"),
-])
-def test_bad_options_get_a_clear_error(args, needle):
-    r = subprocess.run(HEXSIL + ["sim", "--no-pty", "--duration", "0.1", *args], capture_output=True, text=True,
-                       timeout=60)
-    assert r.returncode == 2
-    assert needle in r.stderr
 
 
 @pytest.mark.parametrize("backend", ["process", "inproc"])

@@ -3,9 +3,16 @@
 #include "input.h"
 #include "mavlink_cfg.h"
 
+#include <string.h>
+
 void link_init(fc_t *fc)
 {
     (void)fc;
+    /* all of it: a restarted in-process firmware must parse exactly as a freshly booted one
+     * (on the AVR this is what .bss already holds). mavlink_get_channel_status is static
+     * inline with a static inside: this file's copy parses, telemetry.c's copy sends. */
+    memset(mavlink_get_channel_status(MAVLINK_COMM_0), 0, sizeof(mavlink_status_t));
+    memset(mavlink_get_channel_buffer(MAVLINK_COMM_0), 0, sizeof(mavlink_message_t));
     mavlink_reset_channel_status(MAVLINK_COMM_0);
 }
 

@@ -1,4 +1,6 @@
 #include "telemetry.h"
+
+#include <string.h>
 #include "hal/hal.h"
 #include "mavlink_cfg.h"
 
@@ -32,6 +34,9 @@ uint8_t telemetry_rate_divisor(void) { return divisor; }
 void telemetry_init(fc_t *fc, uint32_t baud)
 {
     (void)fc;
+    /* this file's copy of the channel status holds the send sequence (see link_init): a
+     * restarted in-process firmware starts at 0, as a freshly booted one does */
+    memset(mavlink_get_channel_status(MAVLINK_COMM_0), 0, sizeof(mavlink_status_t));
     uint32_t budget = baud / 10UL * FW_TX_BUDGET_PERCENT / 100UL; /* bytes per second */
     uint32_t hb = (uint32_t)frame_len[T_HEARTBEAT];
     uint32_t demand = 0;

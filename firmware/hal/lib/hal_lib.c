@@ -19,6 +19,10 @@ void fw_start(uint32_t baud, uint8_t frame_mode)
     host_board_configure(baud, frame_mode);
     host_board_input(0, zero, 0, 0);
     app_init();
+    /* main.c's first pass, before it first waits: the lockstep process runs it at time 0 with
+     * the ADC still at zero, so the library must too, or the two send different telemetry */
+    app_poll();
+    hal_watchdog_kick();
 }
 
 uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
