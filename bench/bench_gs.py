@@ -12,9 +12,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from groundstation.app import GroundStation  # noqa: E402
-from groundstation.config import GsConfig  # noqa: E402
-from tests.sil_process import SilProcess  # noqa: E402
+from hexsil.groundstation.app import GroundStation  # noqa: E402
+from hexsil.groundstation.config import GsConfig  # noqa: E402
+from tests.support.sil_process import SilProcess  # noqa: E402
 
 
 async def measure(seconds: float = 10.0) -> tuple[float, float]:

@@ -16,7 +16,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from sil.lockstep import FirmwareProcess, build_host  # noqa: E402
+from hexsil.sil.backends import FirmwareProcess, build_host  # noqa: E402
 
 N = 20000
 
@@ -47,7 +47,7 @@ def step_us(transport: str) -> float:
 
 
 def paced_firmware_cpu() -> float:
-    sim = subprocess.Popen([sys.executable, "-m", "sil.cli", "sim", "--no-pty", "--truth-port", "0", "--pacing", "1",
+    sim = subprocess.Popen([sys.executable, "-m", "hexsil", "sim", "--no-pty", "--truth-port", "0", "--pacing", "1",
                             "--duration", "8"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                            cwd=Path(__file__).resolve().parents[1])
     time.sleep(4.0)

@@ -14,9 +14,9 @@ import statistics
 import sys
 import time
 
-from sil.airframe import load_airframe
-from sil.plant import Plant, PlantConfig
-from sil.simparams import SimParams
+from hexsil.sil.airframe import load_airframe
+from hexsil.sil.plant import Plant, PlantConfig
+from hexsil.sil.plant.simparams import SimParams
 
 SIM_SECONDS = 10.0
 

@@ -10,9 +10,9 @@ import statistics
 import sys
 import time
 
-from sil.gcs_script import ScriptedGcs
-from sil.runner import Sim, SimConfig
-from sil.xbee import LinkConfig
+from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+from hexsil.sil.runner import Sim, SimConfig
+from hexsil.sil.link.xbee import LinkConfig
 
 SIM_S = 20.0
 

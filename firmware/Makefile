@@ -26,7 +26,7 @@ HOST_FLAGS := -O2 -g -std=c11 -D_GNU_SOURCE $(WARN) $(INCLUDES)
 ASAN_FLAGS := -O1 -g -std=c11 -D_GNU_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=all \
               -fno-omit-frame-pointer $(WARN) $(INCLUDES)
 
-B := build
+B ?= build
 
 .PHONY: all avr host host-asan flash clean size
 all: avr host

@@ -11,10 +11,10 @@ from textual.css.query import NoMatches
 from textual.screen import ModalScreen
 from textual.widgets import Footer, Static
 
-from .config import GsConfig
-from .link import RadioLink
-from .widgets.panels import AttitudePanel, HelpPanel, LinkPanel, RotorPanel, StatusPanel
-from .widgets.view3d import CraftView, quat_from_euler
+from hexsil.groundstation.config import GsConfig
+from hexsil.groundstation.link import RadioLink
+from hexsil.groundstation.widgets.panels import AttitudePanel, HelpPanel, LinkPanel, RotorPanel, StatusPanel
+from hexsil.groundstation.widgets.view3d import CraftView, quat_from_euler
 
 # digits always; familiar aliases beside them
 KEY_ALIASES = {"1": 1, "2": 2, "3": 3, "4": 4, "5": 5, "6": 6, "7": 7, "8": 8, "9": 9,
@@ -46,7 +46,7 @@ class GroundStation(App):
         self.frames = 0
 
     def compose(self) -> ComposeResult:
-        yield CraftView(id="view3d")
+        yield CraftView(self.cfg.airframe, self.cfg.frame, id="view3d")
         yield StatusPanel(id="status")
         yield LinkPanel(self.cfg.port, self.cfg.baud, id="link")
         yield RotorPanel(id="rotors")

@@ -17,13 +17,13 @@ from pathlib import Path
 
 import serial
 
-from protocol import keys as K
-from protocol.mav import GCS_COMPID, GCS_SYSID, Decoder, Encoder, mavlink
-from sil import xbee_api
+from hexsil.protocol import keys as K
+from hexsil.protocol.mav import GCS_COMPID, GCS_SYSID, Decoder, Encoder, mavlink
+from hexsil.protocol import xbee_api
 
-from .config import GsConfig
-from .state import RESULTS, Snapshot
-from .tlog import TlogWriter
+from hexsil.groundstation.config import GsConfig
+from hexsil.groundstation.state import RESULTS, Snapshot
+from hexsil.groundstation.tlog import TlogWriter
 
 
 class RadioLink:

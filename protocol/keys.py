@@ -5,7 +5,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from protocol.mav import FC_COMPID, FC_SYSID, mavlink
+from hexsil.protocol.mav import FC_COMPID, FC_SYSID, mavlink
 
 _DATA = tomllib.loads((Path(__file__).parent / "keys.toml").read_text())
 HOLD_TIMEOUT_MS: int = _DATA["hold_timeout_ms"]

@@ -6,7 +6,7 @@ import sys
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from protocol.generated import hexsil_mavlink as mavlink  # noqa: E402
+from hexsil.protocol.generated import hexsil_mavlink as mavlink  # noqa: E402
 
 DIALECT = "hexsil"
 GCS_SYSID, GCS_COMPID = 255, 190          # MAVProxy's usual ids

@@ -1,1 +1,3 @@
-"""hexsil's simulator: the plant, the XBee link model, firmware backends and the runner."""
+"""hexsil.sil, the simulator: one sub-package per role, imported one way (docs/architecture.md):
+airframe <- plant <- runner <- scenarios / openloop, with link and backends used by the runner.
+Kept empty on purpose: importing hexsil.sil.airframe must not pull in numba."""

@@ -2,7 +2,7 @@ import dataclasses
 
 import pytest
 
-from sil.airframe import load_airframe
+from hexsil.sil.airframe import load_airframe
 
 
 @pytest.fixture(scope="session")
@@ -17,7 +17,7 @@ def quiet_airframe(airframe):
     return dataclasses.replace(airframe, adxl335=s)
 
 
-from sil.lockstep import build_host
+from hexsil.sil.backends import build_host
 
 
 @pytest.fixture(scope="session")
@@ -38,7 +38,7 @@ def fw_binary(request):
 
 @pytest.fixture
 def harness(fw_binary):
-    from tests.fw_harness import Harness
+    from tests.support.fw_harness import Harness
     h = Harness(str(fw_binary))
     yield h
     status = h.close()

@@ -7,7 +7,7 @@ from textual.app import ComposeResult
 from textual.containers import Vertical
 from textual.widgets import Sparkline, Static
 
-from ..state import FAILSAFES, Snapshot
+from hexsil.groundstation.state import FAILSAFES, Snapshot
 
 BAR = "█"
 

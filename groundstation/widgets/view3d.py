@@ -6,8 +6,8 @@ import math
 
 from textual_hires_canvas import Canvas
 
-from sil.airframe import load_airframe
-from sil.geometry import rotor_positions, spin_signs
+from hexsil.sil.airframe import load_airframe
+from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
 
 COS30, SIN30 = math.cos(math.radians(30)), math.sin(math.radians(30))
 
@@ -37,9 +37,11 @@ def quat_from_euler(roll: float, pitch: float, yaw: float):
 class CraftView(Canvas):
     """Draws from (quaternion, position NED or None, trail) on every refresh."""
 
-    def __init__(self, **kw) -> None:
+    def __init__(self, airframe: str = "paper_table1", frame: str | None = None, **kw) -> None:
         super().__init__(60, 20, **kw)
-        af = load_airframe()
+        af = load_airframe(airframe)          # the frame that flies, not the default one
+        if frame:
+            af = af.with_geometry("hexa_x" if frame == "x" else "hexa_plus")
         self.arms = [tuple(p) for p in rotor_positions(af)]
         self.spins = list(spin_signs(af))
         self.frames = 0

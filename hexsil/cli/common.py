@@ -1,0 +1,80 @@
+"""Option groups that several commands share, and what they become: the plant's and the SIL's
+configuration. `hexsil run` takes every option of `hexsil sim`, because both call these."""
+from __future__ import annotations
+
+import argparse
+
+from hexsil import defaults
+from hexsil.ranges import DT, DURATION, LATENCY_MS, PACING, PROBABILITY, SEED, UDP_PORT, baud_arg
+
+
+def add_plant_options(p: argparse.ArgumentParser) -> None:
+    from hexsil.sil.airframe import DEFAULT_AIRFRAME, list_airframes
+    from hexsil.sil.plant import MOUNTS, SimParams
+    p.add_argument("--airframe", default=DEFAULT_AIRFRAME,
+                   help=f"bundled name ({', '.join(list_airframes())}) or a .toml path")
+    p.add_argument("--frame", choices=["x", "plus"], help="quasi-* (x) or * (plus); default: the airframe's")
+    p.add_argument("--mount", choices=list(MOUNTS), default="free",
+                   help="free flight, the paper's lab seat (Fig. 16), or a one-axis rig")
+    p.add_argument("--seed", type=SEED.arg, default=0, help="seed of every random stream (same seed, same flight)")
+    p.add_argument("--dt", type=DT.arg, default=0.001, help="physics step, s (default 0.001 = 1 kHz)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help=f"environment/fault parameter, e.g. SIM_WIND_SPD=3 ({len(SimParams.names())} known)")
+
+
+def plant_setup(args: argparse.Namespace):
+    """The airframe (with the frame option applied) and the plant's configuration."""
+    from hexsil.sil.airframe import load_airframe
+    from hexsil.sil.plant import PlantConfig, SimParams
+    af = load_airframe(args.airframe)
+    if args.frame:
+        af = af.with_geometry("hexa_x" if args.frame == "x" else "hexa_plus")
+    cfg = PlantConfig(dt=args.dt, mount=args.mount, seed=args.seed, params=SimParams().with_pairs(args.param))
+    return af, cfg
+
+
+def _outage(text: str) -> tuple[float, float]:
+    from hexsil.sil.link.xbee import OUTAGE_DURATION, OUTAGE_START
+    try:
+        start, dur = (float(v) for v in text.split(":"))
+        return OUTAGE_START.check("start", start), OUTAGE_DURATION.check("duration", dur)
+    except ValueError as exc:
+        why = f" ({exc})" if "want" in str(exc) else ""
+        raise argparse.ArgumentTypeError(f"{text!r}: want START:DURATION in seconds, e.g. 10:3{why}") from None
+
+
+def add_sim_options(p: argparse.ArgumentParser) -> None:
+    from hexsil.sil.backends import BACKENDS
+    add_plant_options(p)
+    p.add_argument("--backend", choices=BACKENDS, default="process",
+                   help="process: the host build as a process; inproc: the same code as a library (fast)")
+    p.add_argument("--asan", action="store_true", help="run the AddressSanitizer/UBSan firmware build")
+    p.add_argument("--pacing", type=PACING.arg, default=1.0, help="1.0 real time (default), 0 as fast as possible")
+    p.add_argument("--baud", type=baud_arg, default=defaults.BAUD, help="XBee UART rate (9600 is the module's default)")
+    p.add_argument("--link-latency-ms", type=LATENCY_MS.arg, default=8.0, help="radio latency per packet, each way")
+    p.add_argument("--link-loss", type=PROBABILITY.arg, default=0.0, help="per-byte loss probability")
+    p.add_argument("--link-corrupt", type=PROBABILITY.arg, default=0.0, help="per-byte bit-flip probability")
+    p.add_argument("--link-outage", type=_outage, action="append", default=[], metavar="START:DURATION",
+                   help="a radio outage in simulated seconds (repeatable)")
+    p.add_argument("--ground-api", type=int, choices=[0, 1, 2], default=0,
+                   help="XBee API mode on the ground station's side (0 transparent)")
+    p.add_argument("--pty", default=defaults.PTY_PATH,
+                   help=f"symlink for the ground-side serial port ({defaults.PTY_PATH})")
+    p.add_argument("--no-pty", action="store_true", help="headless: no serial port for a ground station")
+    p.add_argument("--truth-port", type=UDP_PORT.arg, default=defaults.TRUTH_PORT,
+                   help="UDP port on 127.0.0.1 for HEXSIL_TRUTH (0: off)")
+    p.add_argument("--duration", type=DURATION.arg, default=0.0,
+                   help="stop after this much simulated time (0: run until Ctrl-C)")
+    p.add_argument("--scenario", help="run a scenario file (or a bundled name) headless and report its checks")
+
+
+def sim_config(args: argparse.Namespace):
+    from hexsil.sil.link import LinkConfig
+    from hexsil.sil.runner import SimConfig
+    _, pcfg = plant_setup(args)                 # checks the airframe and the parameters now
+    link = LinkConfig(baud=args.baud, latency_ms=args.link_latency_ms, loss=args.link_loss,
+                      corrupt=args.link_corrupt, outages=tuple(args.link_outage), ground_api=args.ground_api,
+                      seed=args.seed)
+    return SimConfig(airframe=args.airframe, frame=args.frame, mount=args.mount, seed=args.seed, dt=args.dt,
+                     params=pcfg.params, link=link, backend=args.backend, asan=args.asan, pacing=args.pacing,
+                     truth_port=args.truth_port or None, pty_link=None if args.no_pty else args.pty)

@@ -1,0 +1,53 @@
+"""`hexsil run`: the main job. The SIL and the ground station together; every option of
+`hexsil sim` works here too. With no terminal it says so and runs headless: the paper's sec. 5.1
+takeoff through the real firmware and the link, then the plant's sec. 5.1 replay with its plot."""
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+from .common import add_sim_options, plant_setup, sim_config
+from .gs import add_gs_only_options
+
+NAME = "run"
+HELP = "the main job: SIL and ground station together (headless without a terminal)"
+SIM_LOG = Path("out/run/sim.log")
+
+
+def add_options(p: argparse.ArgumentParser) -> None:
+    add_sim_options(p)
+    add_gs_only_options(p)
+    p.add_argument("--headless", action="store_true", help="run headless even with a terminal")
+
+
+def _headless(args: argparse.Namespace) -> int:
+    from hexsil.sil.openloop import fly_with_paper_compat, load_schedule
+    from hexsil.sil.scenarios import load_scenario, run_scenario
+    print("hexsil run: no terminal here (CI or a pipe), so no ground station window: running headless.",
+          flush=True)
+    print("  1) the paper's sec. 5.1 takeoff, flown by the real firmware over the XBee link model:", flush=True)
+    cfg = replace(sim_config(args), pacing=0.0, pty_link=None, truth_port=None)
+    result = run_scenario(load_scenario(args.scenario or "paper_5_1_takeoff"), base=cfg)
+    print(result.report(), flush=True)
+    print("  2) the plant alone, the paper's sec. 5.1 schedule (Table 1 mass and the paper's 12.25 kg):",
+          flush=True)
+    af, pcfg = plant_setup(args)
+    print(fly_with_paper_compat(af, pcfg, load_schedule("paper-5.1"), Path("out/fly"), plot_png=True), flush=True)
+    return 0 if result.passed else 1
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.headless or not sys.stdout.isatty() or not sys.stdin.isatty():
+        return _headless(args)
+    from hexsil.groundstation.app import GroundStation
+    from hexsil.groundstation.config import GsConfig
+    from hexsil.sil.runner import SilChild
+    cfg = sim_config(args)
+    if cfg.pty_link is None:
+        raise ValueError("--no-pty: the ground station needs the pty; use `hexsil sim --no-pty` for a headless SIL")
+    with SilChild(cfg, SIM_LOG) as child:                # the SIL in its own process, logging to SIM_LOG
+        GroundStation(GsConfig(port=child.port, baud=cfg.link.baud, truth_port=cfg.truth_port, tlog=args.tlog,
+                               api_mode=cfg.link.ground_api, airframe=cfg.airframe, frame=cfg.frame)).run()
+    return 0

@@ -1,0 +1,26 @@
+"""`hexsil sim`: plant, firmware and the virtual XBee link, with a pty for a ground station;
+or, with --scenario, one scenario headless with its checks."""
+from __future__ import annotations
+
+import argparse
+
+from .common import add_sim_options, sim_config
+
+NAME = "sim"
+HELP = "plant + firmware + virtual XBee link; a pty for a ground station"
+
+
+def add_options(p: argparse.ArgumentParser) -> None:
+    add_sim_options(p)
+
+
+def run(args: argparse.Namespace) -> int:
+    cfg = sim_config(args)
+    if args.scenario:
+        from hexsil.sil.scenarios import load_scenario, run_scenario
+        result = run_scenario(load_scenario(args.scenario), base=cfg)
+        print(result.report())
+        return 0 if result.passed else 1
+    from hexsil.sil.runner import serve
+    serve(cfg, duration_s=args.duration)
+    return 0

@@ -1,0 +1,6 @@
+"""The radio link: the XBee S2C model in simulated time (xbee.py) and the ground-side dongle
+as a pty (pty_port.py)."""
+from .pty_port import PortError, PtyPort
+from .xbee import LinkConfig, XBeeLink
+
+__all__ = ["LinkConfig", "XBeeLink", "PortError", "PtyPort"]

@@ -1,0 +1,273 @@
+"""The plant API the firmware backends call once per tick.
+
+    plant = Plant(load_airframe(), PlantConfig(seed=1))
+    plant.set_pulses([940] * 6)      # six ESC pulse widths, us
+    plant.advance_steps(1)           # or plant.advance(0.01): a whole number of physics steps
+    plant.adc_counts()               # ADXL335 x, y, z as the AT90CAN128 ADC reads them
+    plant.truth()                    # true state, for analysis and the truth channel
+
+Time is the integer step count times dt: nothing here reads a wall clock.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from hexsil.sil.plant import adxl335
+
+from hexsil.sil.plant import kernel as K
+from hexsil.sil.airframe import Airframe
+from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
+from hexsil.sil.plant.simparams import SimParams
+
+MOUNTS = {"free": K.MOUNT_FREE, "seat": K.MOUNT_SEAT, "rig-roll": K.MOUNT_RIG_X,
+          "rig-pitch": K.MOUNT_RIG_Y, "rig-yaw": K.MOUNT_RIG_Z}
+
+
+@dataclass(frozen=True)
+class PlantConfig:
+    dt: float = 0.001                  # physics step, s (1 kHz)
+    mount: str = "free"                # free | seat (paper Fig. 16) | rig-roll | rig-pitch | rig-yaw
+    seed: int = 0
+    params: SimParams = field(default_factory=SimParams)
+    initial_position_ned: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    initial_euler_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)   # roll, pitch, yaw
+    initial_rates: tuple[float, float, float] = (0.0, 0.0, 0.0)       # body p, q, r, rad/s
+    initial_rpm: tuple[float, ...] = (0.0,) * 6
+    ideal_motors: bool = False         # with set_rpm: rotor speeds jump to the command (paper's model)
+
+    def __post_init__(self) -> None:
+        if self.mount not in MOUNTS:
+            raise ValueError(f"mount {self.mount!r} unknown; choose one of {', '.join(MOUNTS)}")
+        if not (1e-6 <= self.dt <= 0.01):
+            raise ValueError(f"dt = {self.dt} s is out of range [1e-06, 0.01]")
+        if round(self.dt * 1e9) != self.dt * 1e9 and abs(round(self.dt * 1e9) - self.dt * 1e9) > 1e-6:
+            raise ValueError(f"dt = {self.dt} s must be a whole number of nanoseconds")
+
+
+@dataclass(frozen=True)
+class Truth:
+    t: float
+    position_ned: tuple[float, float, float]
+    velocity_ned: tuple[float, float, float]
+    quaternion: tuple[float, float, float, float]
+    euler_rad: tuple[float, float, float]          # roll, pitch, yaw (ZYX)
+    rates_body: tuple[float, float, float]
+    rpm: tuple[float, ...]
+    specific_force_body: tuple[float, float, float]
+    on_ground: bool
+    touchdown_speed: float                         # last touchdown's downward speed, m/s
+    touchdowns: int
+    esc_armed: tuple[bool, ...]
+
+    @property
+    def altitude(self) -> float:
+        return -self.position_ned[2]
+
+
+def euler_from_quaternion(q: Sequence[float]) -> tuple[float, float, float]:
+    w, x, y, z = q
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
+def quaternion_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return np.array([cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
+                     cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy])
+
+
+class Plant:
+    """Six ESCs and motors, the rigid body, its mount and the ADXL335, in fixed steps."""
+
+    def __init__(self, airframe: Airframe, config: PlantConfig = PlantConfig()) -> None:
+        self.airframe = airframe
+        self.config = config
+        af, sp = airframe, config.params
+        self.dt_ns = int(round(config.dt * 1e9))
+        frame_ns = int(round(1e9 / af.esc.frame_hz))
+        P = np.zeros(K.P_LEN)
+        P[K.P_DT] = self.dt_ns * 1e-9
+        P[K.P_DT_NS] = self.dt_ns
+        P[K.P_FRAME_NS] = frame_ns
+        P[K.P_MASS] = af.body.mass_kg
+        P[K.P_G] = af.body.gravity_mps2
+        P[K.P_IXX:K.P_IZZ + 1] = af.body.inertia_kgm2
+        P[K.P_CT] = af.rotor.thrust_coeff_N_per_rpm2
+        P[K.P_CQ] = af.rotor.torque_coeff_Nm_per_rpm2
+        P[K.P_JR] = af.rotor.inertia_kgm2
+        P[K.P_TAU] = af.motor.time_constant_s
+        P[K.P_MAXRPM] = af.motor.max_rpm
+        P[K.P_VALID_LO], P[K.P_VALID_HI] = af.esc.valid_pulse_us
+        P[K.P_START_LO], P[K.P_START_HI] = af.esc.start_pulse_us
+        P[K.P_ARM_S] = af.esc.arm_time_s
+        P[K.P_TIMEOUT_S] = af.esc.signal_timeout_s
+        P[K.P_DRAG_LIN:K.P_DRAG_LIN + 3] = af.aero.drag_linear_N_per_mps
+        P[K.P_DRAG_QUAD:K.P_DRAG_QUAD + 3] = af.aero.drag_quadratic_N_per_mps2
+        P[K.P_MOUNT] = MOUNTS[config.mount]
+        s = af.adxl335
+        P[K.P_SENS_ALPHA] = math.exp(-2 * math.pi * s.bandwidth_hz * P[K.P_DT])
+        P[K.P_SENS_SIGMA:K.P_SENS_SIGMA + 3] = [d * 1e-6 * math.sqrt(0.5 / P[K.P_DT]) for d in s.noise_density_ug_rthz]
+        P[K.P_SENS_FS] = s.full_scale_g
+        P[K.P_G0] = adxl335.STANDARD_G
+        P[K.P_VS], P[K.P_VREF], P[K.P_ADC_FULL] = s.supply_v, s.adc_vref_v, float(1 << s.adc_bits)
+        self._P = P
+        self._POS = rotor_positions(af)
+        self._SPIN = spin_signs(af)
+        self._CURVE_US = np.array(af.esc.curve_us, dtype=float)
+        self._CURVE_RPM = np.array(af.esc.curve_rpm, dtype=float)
+        self.params = sp
+        self._apply_params(sp)
+
+        self._X = np.zeros(K.X_LEN)
+        self._X[K.X_POS:K.X_POS + 3] = config.initial_position_ned
+        self._X[K.X_QUAT:K.X_QUAT + 4] = quaternion_from_euler(*(math.radians(a) for a in config.initial_euler_deg))
+        self._X[K.X_RATE:K.X_RATE + 3] = config.initial_rates
+        self._X[K.X_RPM:K.X_RPM + 6] = config.initial_rpm
+        self._ESC = np.zeros((6, K.E_LEN))
+        self._AUX = np.zeros(K.A_LEN)
+        self._AUX[K.A_FRAME_IDX] = -1.0
+        self._AUX[K.A_ON_GROUND] = 1.0 if (config.mount == "free" and self._X[K.X_POS + 2] >= 0.0) else 0.0
+        self._STEP = np.zeros(1, dtype=np.int64)
+        ss = np.random.SeedSequence(config.seed)
+        kernel_seed, read_seed = ss.spawn(2)
+        self._RNG = np.array([kernel_seed.generate_state(1, dtype=np.uint64)[0]], dtype=np.uint64)
+        self._read_rng = np.random.default_rng(read_seed)
+        self._inputs = np.zeros(6)
+        self._P[K.P_DIRECT_RPM] = 0.0
+        self._stuck: list[int | None] = [None, None, None]
+        # prime the sensor filter with the initial specific force so it starts settled
+        self._AUX[K.A_SENS:K.A_SENS + 3] = self._initial_sensor_g()
+        for a in range(3):
+            self._AUX[K.A_COUNTS + a] = K.adc_counts(self._AUX[K.A_SENS + a], self._P)
+
+    def _apply_params(self, sp: SimParams) -> None:
+        P, s, g0 = self._P, self.airframe.adxl335, adxl335.STANDARD_G
+        P[K.P_WIND:K.P_WIND + 3] = sp.wind_ned()
+        P[K.P_TURB_SIGMA] = sp.SIM_WIND_TURB
+        P[K.P_TURB_TC] = sp.SIM_WIND_TURB_TC
+        P[K.P_THRUST_MUL:K.P_THRUST_MUL + 6] = sp.thrust_multipliers()
+        P[K.P_SENS_BIAS:K.P_SENS_BIAS + 3] = [b + fb / g0 for b, fb in zip(
+            s.bias_g, (sp.SIM_ACC1_BIAS_X, sp.SIM_ACC1_BIAS_Y, sp.SIM_ACC1_BIAS_Z))]
+        self._MIS = adxl335.misalignment_matrix(s, (sp.SIM_ACC1_SCAL_X, sp.SIM_ACC1_SCAL_Y, sp.SIM_ACC1_SCAL_Z))
+
+    def set_params(self, sp: SimParams) -> None:
+        """Change environment and fault parameters mid-flight (a scenario's fault injection)."""
+        if not sp.SIM_ACC1_STUCK:
+            self._stuck = [None, None, None]
+        self.params = sp
+        self._apply_params(sp)
+
+    # --- inputs ------------------------------------------------------------------------------
+    def set_pulses(self, pulses_us: Sequence[float]) -> None:
+        """Six ESC pulse widths in us (400 Hz frames). NaN or 0 means no pulse; never raises."""
+        self._P[K.P_DIRECT_RPM] = 0.0
+        try:
+            self._inputs[:] = pulses_us            # the common case: six numbers
+            return
+        except (TypeError, ValueError):
+            pass
+        for i in range(6):
+            try:
+                self._inputs[i] = float(pulses_us[i])
+            except (TypeError, ValueError, IndexError):
+                self._inputs[i] = math.nan
+
+    def set_rpm(self, rpm: Sequence[float]) -> None:
+        """Bypass the ESCs and command six rotor speeds directly (open-loop replays)."""
+        self._P[K.P_DIRECT_RPM] = 2.0 if self.config.ideal_motors else 1.0
+        self._inputs[:] = [float(v) for v in rpm]
+
+    # --- time ----------------------------------------------------------------------------------
+    @property
+    def step_count(self) -> int:
+        return int(self._STEP[0])
+
+    @property
+    def time_ns(self) -> int:
+        return self.step_count * self.dt_ns
+
+    @property
+    def time(self) -> float:
+        return self.time_ns * 1e-9
+
+    def steps_for(self, duration_s: float) -> int:
+        n = duration_s * 1e9 / self.dt_ns
+        if abs(n - round(n)) > 1e-6:
+            raise ValueError(f"{duration_s} s is not a whole number of {self.dt_ns * 1e-9} s steps")
+        return int(round(n))
+
+    def advance(self, duration_s: float) -> None:
+        self.advance_steps(self.steps_for(duration_s))
+
+    def advance_steps(self, n: int) -> None:
+        if n > 0:
+            K.run(n, self._X, self._ESC, self._AUX, self._STEP, self._RNG, self._P, self._POS,
+                  self._SPIN, self._CURVE_US, self._CURVE_RPM, self._MIS, self._inputs)
+
+    # --- outputs -------------------------------------------------------------------------------
+    def accel_g(self) -> np.ndarray:
+        """The ADXL335's filtered output on its three axes, in g (before the ADC)."""
+        return self._AUX[K.A_SENS:K.A_SENS + 3].copy()
+
+    def adc_counts(self) -> tuple[int, int, int]:
+        """ADC counts on the three accelerometer channels, as the firmware reads them now."""
+        sp = self.params
+        c = self._AUX
+        if not sp.SIM_ACC1_RND and not sp.SIM_ACC1_STUCK:     # the fast path: the kernel's counts
+            return (int(c[K.A_COUNTS]), int(c[K.A_COUNTS + 1]), int(c[K.A_COUNTS + 2]))
+        out = []
+        for a in range(3):
+            g = self._AUX[K.A_SENS + a]
+            if sp.SIM_ACC1_RND > 0.0:
+                g += sp.SIM_ACC1_RND / adxl335.STANDARD_G * self._read_rng.standard_normal()
+            n = int(K.adc_counts(g, self._P))      # the kernel's conversion, with the read noise
+            if (sp.SIM_ACC1_STUCK >> a) & 1:
+                if self._stuck[a] is None:
+                    self._stuck[a] = n
+                n = self._stuck[a]
+            out.append(n)
+        return (out[0], out[1], out[2])
+
+    def truth(self) -> Truth:
+        X, A = self._X, self._AUX
+        q = tuple(float(v) for v in X[K.X_QUAT:K.X_QUAT + 4])
+        return Truth(
+            t=self.time,
+            position_ned=tuple(float(v) for v in X[K.X_POS:K.X_POS + 3]),
+            velocity_ned=tuple(float(v) for v in X[K.X_VEL:K.X_VEL + 3]),
+            quaternion=q,
+            euler_rad=euler_from_quaternion(q),
+            rates_body=tuple(float(v) for v in X[K.X_RATE:K.X_RATE + 3]),
+            rpm=tuple(float(v) for v in X[K.X_RPM:K.X_RPM + 6]),
+            specific_force_body=tuple(float(v) for v in A[K.A_SF:K.A_SF + 3]),
+            on_ground=bool(A[K.A_ON_GROUND]),
+            touchdown_speed=float(A[K.A_TOUCH_SPEED]),
+            touchdowns=int(A[K.A_TOUCH_COUNT]),
+            esc_armed=tuple(bool(v) for v in self._ESC[:, K.E_ARMED]),
+        )
+
+    def state_vector(self) -> np.ndarray:
+        """A copy of the raw state (pos, vel, quat, rates, rpm), for bit-exact comparisons."""
+        return self._X.copy()
+
+    def _initial_sensor_g(self) -> np.ndarray:
+        """The ADXL335 filter starts settled on the initial specific force."""
+        q = self._X[K.X_QUAT:K.X_QUAT + 4]
+        R = np.empty((3, 3))
+        K.rotation(q, R)
+        if self.config.mount == "free" and not self._AUX[K.A_ON_GROUND]:
+            F = np.empty(3)                          # in the air: thrust and drag over mass
+            K.body_force(self._X, self._P, self._P[K.P_WIND:K.P_WIND + 3], R, F)
+            sf = F / self.airframe.body.mass_kg
+        else:                                        # at rest: a = 0, so f = R^T (0, 0, -g)
+            sf = -R[2, :] * self.airframe.body.gravity_mps2
+        g = self._MIS @ (sf / adxl335.STANDARD_G) + self._P[K.P_SENS_BIAS:K.P_SENS_BIAS + 3]
+        return np.clip(g, -self._P[K.P_SENS_FS], self._P[K.P_SENS_FS])

@@ -1,0 +1,94 @@
+"""Serving the SIL to a ground station: `serve` runs one Sim in real time (or as paced) until
+Ctrl-C, SIGTERM or a simulated duration; `SilChild` runs `serve` in a child process for
+`hexsil run`, so the ground station's UI and the SIL never share an interpreter."""
+from __future__ import annotations
+
+import multiprocessing
+import signal
+import sys
+from pathlib import Path
+
+from .sim import Sim, SimConfig
+
+READY = "ground-side XBee port: "
+
+
+class SilStartError(RuntimeError):
+    """The SIL's child process did not come up; the message carries its log's tail."""
+
+
+def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
+    """Run the SIL, printing where to connect, until stopped; the pty and its lock go with it."""
+    stop = {"now": False}
+
+    def on_signal(signum, frame):
+        stop["now"] = True
+
+    old = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        with Sim(cfg) as sim:
+            where = sim.pty.path if sim.pty else "(no pty)"
+            say(f"hexsil sim: {sim.airframe.name} ({sim.airframe.frame.geometry}), mount {cfg.mount}, "
+                f"backend {cfg.backend}, {cfg.link.baud} baud, pacing {cfg.pacing:g}")
+            say(READY + where)
+            if cfg.truth_port:
+                say(f"truth channel: udp 127.0.0.1:{cfg.truth_port} (HEXSIL_TRUTH)")
+            say("fly it with: hexsil gs --port " + where + f" --baud {cfg.link.baud}   (Ctrl-C stops)")
+            while not stop["now"]:
+                if duration_s and sim.t_ns >= duration_s * 1e9:
+                    break
+                sim.run(0.05)
+            tr = sim.truth_state()
+            say(f"stopped at t={tr.t:.2f} s: altitude {tr.altitude:.2f} m, {sim.exchanges} firmware exchanges")
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def _child(cfg: SimConfig, log: str, conn) -> None:
+    with open(log, "w", buffering=1) as fh:
+        sys.stdout = sys.stderr = fh
+
+        def say(line: str) -> None:
+            print(line, flush=True)
+            if line.startswith(READY):
+                conn.send(line[len(READY):])
+        try:
+            serve(cfg, say=say)
+        except Exception as exc:                      # reported in the log and to the parent
+            print(f"hexsil sim: {exc}", flush=True)
+            conn.send(None)
+            raise SystemExit(2 if isinstance(exc, ValueError) else 3)
+
+
+class SilChild:
+    """The SIL in a child process (a plain function, spawned: no argv re-entry)."""
+
+    def __init__(self, cfg: SimConfig, log: Path, start_timeout_s: float = 120.0) -> None:
+        log.parent.mkdir(parents=True, exist_ok=True)
+        self.log = log
+        ctx = multiprocessing.get_context("spawn")
+        parent, child = ctx.Pipe(duplex=False)
+        self.proc = ctx.Process(target=_child, args=(cfg, str(log), child), name="hexsil-sim", daemon=True)
+        self.proc.start()
+        child.close()
+        port = parent.recv() if parent.poll(start_timeout_s) else None
+        if port is None:
+            self.close()
+            raise SilStartError(f"the SIL did not start; its log {log}:\n" + log.read_text()[-2000:])
+        self.port = port
+
+    def close(self) -> int | None:
+        if self.proc.is_alive():
+            self.proc.terminate()                     # SIGTERM: serve() stops and cleans up
+            self.proc.join(10)
+            if self.proc.is_alive():
+                self.proc.kill()
+                self.proc.join()
+        return self.proc.exitcode
+
+    def __enter__(self) -> "SilChild":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

@@ -1,0 +1,291 @@
+"""The SIL: plant, firmware backend, XBee link, and the ground side (a pty, a scripted ground
+station, or both), in lockstep on simulated time.
+
+The plant owns time. Physics advances in fixed steps straight to the next event: the
+firmware's wake-up, a byte due out of the link, the scripted ground station's next send, a
+truth sample. There the firmware gets the ADC counts and the bytes that reached it and
+answers with six pulses and what it sent. Pacing to wall time is an option of this loop only
+(`pacing`: 0 = as fast as possible, 1.0 = real time); it decides when to sleep, never what
+happens, so every pacing flies the same flight.
+"""
+from __future__ import annotations
+
+import ctypes
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
+from hexsil.sil.backends import BACKENDS, open_backend
+from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+from hexsil.sil.runner.fastloop import FIRMWARE_BROKE_PROTOCOL, FIRMWARE_FAILED, STOPPED_AT_BOUNDARY
+from hexsil.sil.backends.process import StepReply
+from hexsil.sil.backends.reply_check import describe
+from hexsil.ranges import DT, PACING, SEED, UDP_PORT, Range
+from hexsil.sil.plant import Plant, PlantConfig, Truth
+from hexsil.sil.link.pty_port import PtyPort
+from hexsil.sil.plant.simparams import SimParams
+from hexsil.sil.plant.truth import TruthPublisher
+from hexsil.sil.link.xbee import LinkConfig, XBeeLink
+
+NS = 1_000_000_000
+TRUTH_HZ = Range(1.0, 1000.0, "Hz")
+MAX_STEP = Range(1e-4, 1.0, "s")
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    airframe: str = DEFAULT_AIRFRAME
+    frame: str | None = None              # "x" or "plus"; default: the airframe's
+    mount: str = "free"
+    seed: int = 0
+    dt: float = 0.001
+    params: SimParams = field(default_factory=SimParams)
+    link: LinkConfig = field(default_factory=LinkConfig)
+    backend: str = "process"
+    asan: bool = False
+    pacing: float = 0.0                   # 0: as fast as possible; 1.0: real time
+    truth_port: int | None = None         # UDP port on 127.0.0.1 for HEXSIL_TRUTH
+    truth_hz: float = 50.0
+    pty_link: str | None = None           # symlink for the ground-side pty; None: no pty
+    max_step_s: float = 0.005             # with a pty: look at it at least this often (simulated)
+    fast: bool = True                     # the compiled inner loop where the backend allows it
+
+    def __post_init__(self) -> None:
+        if self.backend not in BACKENDS:
+            raise ValueError(f"backend {self.backend!r} unknown; choose one of {', '.join(BACKENDS)}")
+        if self.frame not in (None, "x", "plus"):
+            raise ValueError(f"frame {self.frame!r} unknown; choose x or plus")
+        PACING.check("pacing", self.pacing)
+        SEED.check("seed", self.seed)
+        DT.check("dt", self.dt)
+        if self.truth_port is not None:
+            UDP_PORT.check("truth_port", self.truth_port)
+        TRUTH_HZ.check("truth_hz", self.truth_hz)
+        MAX_STEP.check("max_step_s", self.max_step_s)
+
+
+class Sim:
+    """One craft's SIL. Use as a context manager; run(seconds) advances simulated time."""
+
+    def __init__(self, cfg: SimConfig = SimConfig(), gcs: ScriptedGcs | None = None) -> None:
+        self.cfg = cfg
+        af = load_airframe(cfg.airframe)
+        if cfg.frame:
+            af = af.with_geometry("hexa_x" if cfg.frame == "x" else "hexa_plus")
+        self.airframe = af
+        frame = "x" if af.frame.geometry == "hexa_x" else "plus"
+        self.plant = Plant(af, PlantConfig(dt=cfg.dt, mount=cfg.mount, seed=cfg.seed, params=cfg.params))
+        self.dt_ns = self.plant.dt_ns
+        if self.dt_ns % 1000:
+            raise ValueError("dt must be a whole number of microseconds (the firmware's clock)")
+        self.link = XBeeLink(replace(cfg.link, seed=cfg.link.seed or cfg.seed))
+        self.gcs = gcs
+        self.pty: PtyPort | None = None
+        self.truth: TruthPublisher | None = None
+        self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=frame, asan=cfg.asan)
+        if cfg.pacing > 0 and hasattr(self.fw, "set_spin"):
+            self.fw.set_spin(0)                # paced: the firmware sleeps between exchanges
+        try:
+            if cfg.pty_link is not None:
+                self.pty = PtyPort(cfg.pty_link or None)
+            if cfg.truth_port:
+                self.truth = TruthPublisher(cfg.truth_port)
+        except Exception:
+            self.close()
+            raise
+        self.last_reply = StepReply(0, 0, (1880,) * 6, b"")
+        self.exchanges = 0
+        self._next_truth = 0
+        self._truth_period = round(NS / cfg.truth_hz)
+        self._wall0: float | None = None
+        self._sim0 = 0
+        self.observers: list = []          # callables (sim) run after every exchange (Python loop)
+        self._rx_carry_t = np.zeros(0, dtype=np.int64)
+        self._rx_carry = b""
+        self._fast = None
+        if cfg.fast and getattr(self.fw, "c_step", None) is not None:
+            self._fast = _fast_loop_for(self.fw.c_step)
+            self._fb = _FastBuffers()
+
+    # --- lifecycle -----------------------------------------------------------------------
+    def close(self) -> int:
+        status = 0
+        if getattr(self, "fw", None) is not None:
+            status = self.fw.close()
+            self.fw = None
+        if self.pty is not None:
+            self.pty.close()
+            self.pty = None
+        if self.truth is not None:
+            self.truth.close()
+            self.truth = None
+        return status
+
+    def __enter__(self) -> "Sim":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    @property
+    def t_ns(self) -> int:
+        return self.plant.time_ns
+
+    def truth_state(self) -> Truth:
+        return self.plant.truth()
+
+    # --- the loop ------------------------------------------------------------------------
+    def _next_event(self, t: int, end: int, with_firmware: bool = True) -> int:
+        # link bytes wait for these events: the firmware takes input only at its wake-ups, and
+        # the ground side is looked at every max_step_s (pty) or at the script's own events
+        ev = [end, self.fw.wake_us * 1000] if with_firmware else [end]
+        if self.gcs is not None:
+            ev.append(self.gcs.next_event_ns())
+        if self.truth is not None:
+            ev.append(self._next_truth)
+        if self.pty is not None or self.cfg.pacing > 0:
+            ev.append(t + round(self.cfg.max_step_s * NS))
+        nxt = min(ev)
+        # whole physics steps, at least one
+        steps = max(1, -(-(nxt - t) // self.dt_ns))
+        return t + steps * self.dt_ns
+
+    # Paced and behind wall time by more than this (a stall: a compile, a loaded machine), the
+    # reference slips instead of the loop bursting to catch up: a burst would squeeze seconds of
+    # simulated time into a moment of wall time, and a wall-clock ground station's heartbeats
+    # would then land seconds apart for the firmware (ArduPilot SITL caps its sleep debt alike).
+    MAX_LAG_S = 0.1
+
+    def _pace(self, t: int) -> None:
+        """Sleep until wall time catches up with simulated time; decides when, never what."""
+        if self.cfg.pacing <= 0:
+            return
+        now = time.monotonic()
+        if self._wall0 is None:
+            self._wall0, self._sim0 = now, t
+        ahead = (t - self._sim0) / NS / self.cfg.pacing - (now - self._wall0)
+        if ahead > 0:
+            time.sleep(ahead)
+        elif ahead < -self.MAX_LAG_S:
+            self._wall0 += -self.MAX_LAG_S - ahead      # slip: at most MAX_LAG_S left to catch up
+
+    def run(self, seconds: float) -> None:
+        end = self.t_ns + round(seconds * NS)
+        while self.t_ns < end:
+            t = self.t_ns
+            if self._fast is not None and not self.observers:
+                boundary = min(self._next_event(t, end, with_firmware=False), end)
+                self._run_fast(boundary)
+            else:
+                target = min(self._next_event(t, end), end)
+                self.plant.advance_steps(max(1, (target - t) // self.dt_ns))
+            self._iterate(self.t_ns)
+
+    def _iterate(self, t: int) -> None:
+        """Everything at one event time, after physics has reached it."""
+        plant, link = self.plant, self.link
+        if self.gcs is not None:
+            link.up.push(self.gcs.poll(t), t)
+        if self.pty is not None:
+            link.up.push(self.pty.read(), t)
+        if t >= self.fw.wake_us * 1000:
+            rx = self._rx_carry + link.up.pop_due(t)
+            self._rx_carry = b""
+            adc = plant.adc_counts()
+            r = self.fw.step(t // 1000, adc, rx)
+            plant.set_pulses(r.pulse_us)
+            link.down.push(r.tx, t)
+            self.last_reply = r
+            self.exchanges += 1
+            for obs in self.observers:
+                obs(self)
+        down = link.down.pop_due(t)
+        if down:
+            if self.pty is not None:
+                self.pty.write(down)
+            if self.gcs is not None:
+                self.gcs.feed(down, t)
+        if self.truth is not None and t >= self._next_truth:
+            self.truth.publish(plant.truth())
+            self._next_truth = t + self._truth_period
+        self._pace(t)
+
+    def _run_fast(self, boundary: int) -> None:
+        """Physics and firmware exchanges in compiled code, up to (and advanced to) the boundary."""
+        p, fb = self.plant, self._fb
+        up_t, up_b = self.link.up.pop_due_timed(boundary)
+        if self._rx_carry:
+            up_t = np.concatenate([self._rx_carry_t, up_t])
+            up_b = self._rx_carry + up_b
+        # writable, always: a read-only array is another numba signature, and a second compile
+        # in the first second of a paced run is a stall the pacing then has to absorb
+        up_arr = np.frombuffer(bytearray(up_b), dtype=np.uint8) if up_b else np.zeros(0, dtype=np.uint8)
+        fb.wake[0] = self.fw.wake_us * 1000
+        fb.up_pos[0] = 0
+        if hasattr(self.fw, "select"):
+            self.fw.select()                      # shm_step talks to this firmware process
+        while True:
+            fb.down_n[0] = 0
+            fb.exchanges[0] = 0
+            status = self._fast(boundary, self.dt_ns, p._X, p._ESC, p._AUX, p._STEP, p._RNG, p._P, p._POS,
+                                p._SPIN, p._CURVE_US, p._CURVE_RPM, p._MIS, p._inputs, fb.wake, up_t, up_arr,
+                                fb.up_pos, fb.adc, fb.rx, fb.pwm, fb.tx, fb.ntx, fb.down_t, fb.down_b,
+                                fb.down_n, fb.exchanges, fb.fault)
+            self._flush_downlink(fb)
+            if fb.exchanges[0]:
+                self.exchanges += int(fb.exchanges[0])
+                self.fw.wake_us = int(fb.wake[0]) // 1000
+                self.last_reply = StepReply(int(p.time_ns // 1000), self.fw.wake_us, tuple(int(v) for v in fb.pwm), b"")
+            if status == FIRMWARE_FAILED:
+                raise self.fw.failure()
+            if status == FIRMWARE_BROKE_PROTOCOL:
+                code, t_us, w_us = (int(v) for v in fb.fault)
+                raise self.fw.broke_protocol(describe(code, t_us, w_us, fb.pwm, int(fb.ntx[0]), len(fb.tx)))
+            if status == STOPPED_AT_BOUNDARY:
+                break
+        k = int(fb.up_pos[0])
+        self._rx_carry_t, self._rx_carry = up_t[k:], bytes(up_b[k:])
+
+    def _flush_downlink(self, fb: "_FastBuffers") -> None:
+        n = int(fb.down_n[0])
+        if not n:
+            return
+        times, data = fb.down_t[:n], fb.down_b[:n].tobytes()
+        cuts = np.flatnonzero(np.diff(times)) + 1
+        start = 0
+        for stop in list(cuts) + [n]:
+            self.link.down.push(data[start:stop], int(times[start]))
+            start = stop
+
+
+class _FastBuffers:
+    """Arrays the compiled loop reads and writes, allocated once per Sim."""
+
+    def __init__(self) -> None:
+        self.wake = np.zeros(1, dtype=np.int64)
+        self.up_pos = np.zeros(1, dtype=np.int64)
+        self.adc = np.zeros(8, dtype=np.uint16)
+        self.rx = np.zeros(1024, dtype=np.uint8)
+        self.pwm = np.zeros(6, dtype=np.uint16)
+        self.tx = np.zeros(1024, dtype=np.uint8)
+        self.ntx = np.zeros(1, dtype=np.uint16)
+        self.down_t = np.zeros(65536, dtype=np.int64)
+        self.down_b = np.zeros(65536, dtype=np.uint8)
+        self.down_n = np.zeros(1, dtype=np.int64)
+        self.exchanges = np.zeros(1, dtype=np.int64)
+        self.fault = np.zeros(3, dtype=np.uint64)          # a bad reply: code, time_us, wake_us
+
+
+_FAST_LOOPS: dict[int, object] = {}
+
+
+def _fast_loop_for(c_step) -> object:
+    """One compiled loop per C step function per process (compiling takes a second or two)."""
+    key = ctypes.cast(c_step, ctypes.c_void_p).value
+    if key not in _FAST_LOOPS:
+        from hexsil.sil.runner.fastloop import make_fast_loop
+        _FAST_LOOPS[key] = make_fast_loop(c_step)
+    return _FAST_LOOPS[key]

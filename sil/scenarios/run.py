@@ -1,0 +1,115 @@
+"""Running a scenario on the SIL and judging its checks."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+from hexsil.ranges import check_baud
+from hexsil.sil.runner import Sim, SimConfig
+from hexsil.sil.scenarios.scenario import Scenario, ScenarioError, evaluate
+
+NS = 1_000_000_000
+
+
+@dataclass
+class CheckResult:
+    t: float
+    expect: str
+    passed: bool
+    values: dict
+
+
+@dataclass
+class ScenarioResult:
+    scenario: Scenario
+    checks: list[CheckResult] = field(default_factory=list)
+    samples: list[dict] = field(default_factory=list)
+    gcs: ScriptedGcs | None = None
+
+    @property
+    def passed(self) -> bool:
+        return all(c.passed for c in self.checks)
+
+    def report(self) -> str:
+        lines = [f"scenario {self.scenario.name}: {'PASS' if self.passed else 'FAIL'}"]
+        for c in self.checks:
+            v = c.values
+            lines.append(f"  t={c.t:6.2f}  {'ok  ' if c.passed else 'FAIL'}  {c.expect}   "
+                         f"(alt {v['alt']:.2f} vz {v['vz']:.2f} x {v['x']:.2f} y {v['y']:.2f} roll {v['roll_deg']:.1f} "
+                         f"pitch {v['pitch_deg']:.1f} yaw {v['yaw_deg']:.1f} phase {v['phase']})")
+        return "\n".join(lines)
+
+
+def names(sim: Sim, gcs: ScriptedGcs) -> dict:
+    tr = sim.truth_state()
+    x, y, z = tr.position_ned
+    roll, pitch, yaw = (math.degrees(a) for a in tr.euler_rad)
+    st = gcs.last.get("HEXSIL_STATE")
+    hb = gcs.last.get("HEARTBEAT")
+    d = dict(t=tr.t, x=x, y=y, z=z, alt=-z, vx=tr.velocity_ned[0], vy=tr.velocity_ned[1], vz=tr.velocity_ned[2],
+             roll_deg=roll, pitch_deg=pitch, yaw_deg=yaw, p=tr.rates_body[0], q=tr.rates_body[1], r=tr.rates_body[2],
+             on_ground=int(tr.on_ground), touchdowns=tr.touchdowns, touchdown_speed=tr.touchdown_speed,
+             phase=st.phase if st else -1, failsafe=st.failsafe if st else -1,
+             armed=int(bool(hb.base_mode & 128)) if hb else 0)
+    for i, w in enumerate(tr.rpm):
+        d[f"rpm{i + 1}"] = w
+    return d
+
+
+def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_dt: float = 0.0,
+                 observers=()) -> ScenarioResult:
+    """Fly the scenario and judge its checks. `observers` are called (with the Sim) after every
+    firmware exchange; they switch the run to the Python loop, which flies the same flight."""
+    fields_ = {f for f in SimConfig.__dataclass_fields__}
+    unknown = set(sc.sim) - fields_ - {"baud"}
+    if unknown:
+        raise ScenarioError(f"scenario {sc.name}: unknown [sim] settings {sorted(unknown)}")
+    over = {k: v for k, v in sc.sim.items() if k != "baud"}
+    link = base.link
+    if "baud" in sc.sim:
+        link = replace(link, baud=check_baud(f"scenario {sc.name}: [sim] baud", sc.sim["baud"]))
+    outages = tuple(link.outages) + tuple((e.t, e.for_s) for e in sc.events if e.do == "outage")
+    try:
+        cfg = replace(base, pty_link=None, **over, link=replace(link, outages=outages))
+    except (TypeError, ValueError) as exc:
+        raise ScenarioError(f"scenario {sc.name}: [sim]: {exc}") from None
+    gcs = ScriptedGcs(api_mode=cfg.link.ground_api)
+    param_events = []
+    for e in sc.events:
+        if e.do == "unlock":
+            gcs.unlock(e.t)
+        elif e.do == "lock":
+            gcs.lock(e.t)
+        elif e.do == "hold":
+            gcs.hold(set(e.keys), e.t, e.for_s)
+        elif e.do == "raw":
+            gcs.raw(e.t, e.data)
+        elif e.do == "silence":
+            gcs.silence(e.t, e.for_s)
+        elif e.do == "param":
+            param_events.append(e)
+    result = ScenarioResult(sc, gcs=gcs)
+    stops = sorted({round(c.t * NS) for c in sc.checks} | {round(e.t * NS) for e in param_events}
+                   | {round(sc.duration_s * NS)})
+    if sample_dt > 0:
+        stops = sorted(set(stops) | set(range(0, round(sc.duration_s * NS) + 1, round(sample_dt * NS))))
+    with Sim(cfg, gcs) as sim:
+        sim.observers.extend(observers)
+        for stop in stops:
+            if stop > sim.t_ns:
+                sim.run((stop - sim.t_ns) / NS)
+            for e in param_events:
+                if round(e.t * NS) == stop:
+                    sim.plant.set_params(sim.plant.params.with_pairs(list(e.params)))
+            now = names(sim, gcs)
+            if sample_dt > 0:
+                result.samples.append(now)
+            for c in sc.checks:
+                if round(c.t * NS) == stop:
+                    try:
+                        ok = bool(evaluate(c.expect, now))
+                    except ScenarioError as exc:
+                        raise ScenarioError(f"scenario {sc.name}: at t = {c.t:g} s: {exc}") from None
+                    result.checks.append(CheckResult(c.t, c.expect, ok, now))
+    return result

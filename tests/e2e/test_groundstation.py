@@ -1,0 +1,180 @@
+"""The Textual ground station against a real SIL over the pty (pytest-asyncio, run_test, Pilot)."""
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from hexsil.groundstation.app import ConfirmQuit, GroundStation
+from hexsil.groundstation.config import GsConfig
+from hexsil.groundstation.widgets.panels import AttitudePanel, LinkPanel, RotorPanel, StatusPanel
+from hexsil.groundstation.widgets.view3d import CraftView
+from tests.support.sil_process import SilProcess
+
+PACING = 2.0
+
+
+def text(app, widget_type) -> str:
+    w = app.query_one(widget_type)
+    return str(w.render()) if not isinstance(w, AttitudePanel) else str(w.query_one("#att-text").render())
+
+
+async def wait_for(pilot, cond, timeout: float = 10.0, step: float = 0.1):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if cond():
+            return True
+        await pilot.pause(step)
+    return cond()
+
+
+@pytest.fixture
+def sil(tmp_path):
+    s = SilProcess(tmp_path, "--backend", "process", pacing=PACING, listen_truth=False)
+    yield s
+    s.stop()
+
+
+def gs_for(sil, tmp_path) -> GroundStation:
+    return GroundStation(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, tlog=tmp_path / "run.tlog"))
+
+
+async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
+    app = gs_for(sil, tmp_path)
+    async with app.run_test(size=(150, 45)) as pilot:
+        assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel) and "LOCKED" in text(app, StatusPanel))
+        assert "UNLOCKED" not in text(app, StatusPanel)
+        await pilot.press("9")
+        assert await wait_for(pilot, lambda: "UNLOCKED" in text(app, StatusPanel))
+        assert "COMMAND_ACK 400: ACCEPTED" in text(app, StatusPanel)
+        assert await wait_for(pilot, lambda: "STANDBY" in text(app, StatusPanel))
+        s0 = app.link.snapshot()
+        assert s0.altitude is not None and s0.altitude < 0.01 and max(s0.rpm) <= 1500
+        await pilot.press("7")
+        assert await wait_for(pilot, lambda: app.link.snapshot().altitude > 1.0)
+        s1 = app.link.snapshot()
+        assert min(s1.rpm) > 4000 and min(s1.truth.rpm) > 4000           # rotor speeds up
+        # the panel shows what the link knows (give it a frame to catch up with the newest value)
+        assert await wait_for(pilot, lambda: "m1 " in text(app, RotorPanel)
+                              and str(app.link.snapshot().rpm[0]) in text(app, RotorPanel))
+        import re
+        shown = [int(v) for v in re.findall(r"m\d \S+\s+(\d+)", text(app, RotorPanel))]
+        assert len(shown) == 6 and min(shown) > 4000
+        assert await wait_for(pilot, lambda: "FLYING" in text(app, StatusPanel))
+        alt_text = text(app, AttitudePanel)
+        assert "altitude" in alt_text and "m" in alt_text
+        t_key = app.link.snapshot().history[-1][0]                       # firmware time, s
+        await pilot.press("5")
+        await pilot.press("5")
+        # nose down while the key holds (0.6 s of wall time): under load a press alone can take
+        # longer than that (Textual waits for the app to go idle), so look at what the telemetry
+        # recorded after the press, not at the attitude of the moment the wait happens to start
+        assert await wait_for(pilot, lambda: any(t > t_key and pitch < -math.degrees(0.05)
+                                                 for t, _, pitch, _ in app.link.snapshot().history))
+        frames = app.query_one(CraftView).frames
+        await pilot.pause(1.0)
+        assert app.query_one(CraftView).frames > frames                   # the view keeps drawing
+        trail = app.link.snapshot().trail                                 # (the rate is a benchmark:
+        assert len(trail) > 10 and trail[-1][2] > trail[0][2] + 1.0       #  bench/bench_gs.py)
+        await pilot.press("9")                                            # lock before leaving
+        assert await wait_for(pilot, lambda: not app.link.snapshot().armed)
+
+
+async def test_quitting_while_unlocked_asks_first(sil, tmp_path):
+    app = gs_for(sil, tmp_path)
+    async with app.run_test(size=(150, 45)) as pilot:
+        assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel))
+        await pilot.press("9")
+        assert await wait_for(pilot, lambda: app.link.snapshot().armed)
+        await pilot.press("q")
+        await pilot.pause(0.2)
+        assert isinstance(app.screen, ConfirmQuit)
+        await pilot.press("n")
+        await pilot.pause(0.2)
+        assert not isinstance(app.screen, ConfirmQuit) and app.is_running
+        await pilot.press("q")
+        await pilot.pause(0.2)
+        await pilot.press("y")
+        await pilot.pause(0.2)
+        assert app._exit, "y quits"
+    assert app.return_code == 0
+
+
+async def test_link_lost_when_the_pty_closes_and_back_when_it_returns(tmp_path):
+    first = SilProcess(tmp_path, "--backend", "process", pacing=1.0, listen_truth=False)
+    app = GroundStation(GsConfig(port=str(first.pty), truth_port=first.truth_port, tlog=tmp_path / "run.tlog"))
+    second = None
+    try:
+        async with app.run_test(size=(150, 45)) as pilot:
+            assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel))
+            first.stop()                                                  # the port vanishes
+            assert await wait_for(pilot, lambda: "link lost" in text(app, LinkPanel), timeout=8)
+            assert app.is_running                                         # and the UI keeps going
+            second = SilProcess(tmp_path, "--backend", "process", pacing=1.0, listen_truth=False)
+            assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel)
+                                  and app.link.snapshot().heartbeat_age < 2.0, timeout=15)
+    finally:
+        first.stop()
+        if second is not None:
+            second.stop()
+
+
+async def test_tlog_holds_the_whole_run(sil, tmp_path):
+    app = gs_for(sil, tmp_path)
+    async with app.run_test(size=(150, 45)) as pilot:
+        assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel))
+        await pilot.press("9")
+        assert await wait_for(pilot, lambda: app.link.snapshot().armed)
+        await pilot.press("9")
+        assert await wait_for(pilot, lambda: not app.link.snapshot().armed)
+    records = app.link.tlog.records          # the app has stopped its link: the log is closed
+    from hexsil.protocol.mav import install_dialect
+    install_dialect()
+    from pymavlink import mavutil
+    log = mavutil.mavlink_connection(str(tmp_path / "run.tlog"), dialect="hexsil")
+    kinds, stamps = {}, []
+    while (m := log.recv_match()) is not None:
+        kinds.setdefault(m.get_type(), 0)
+        kinds[m.get_type()] += 1
+        stamps.append(m._timestamp)
+    assert sum(kinds.values()) == records                                # every record reads back
+    assert kinds["COMMAND_LONG"] == 2 and kinds["COMMAND_ACK"] == 2     # what we sent, what came back
+    assert kinds["HEARTBEAT"] > 4 and kinds["ATTITUDE"] > 10 and kinds["HEXSIL_ROTORS"] > 10
+    assert stamps == sorted(stamps)
+    dump = subprocess.run([sys.executable, str(Path(sys.executable).parent / "mavlogdump.py"), "--types",
+                           "HEARTBEAT,COMMAND_LONG", str(tmp_path / "run.tlog")], capture_output=True, text=True)
+    assert dump.returncode == 0 and dump.stdout.count("COMMAND_LONG") == 2
+
+
+async def test_screenshot_shows_every_panel(sil, tmp_path):
+    app = gs_for(sil, tmp_path)
+    async with app.run_test(size=(150, 45)) as pilot:
+        assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel))
+        await pilot.press("9")
+        assert await wait_for(pilot, lambda: "STANDBY" in text(app, StatusPanel))
+        await pilot.press("7")
+        assert await wait_for(pilot, lambda: app.link.snapshot().altitude > 2.0)
+        path = app.save_screenshot(filename="gs.svg", path=str(tmp_path))
+    svg = Path(path).read_text()
+    for needle in ("3D view", "truth channel", "Flight status", "UNLOCKED", "FLYING", "Link", "connected",
+                   "Commands sent", "Rotors", "m6", "Attitude", "altitude", "Keys", "unlock"):
+        assert needle.replace(" ", "&#160;") in svg or needle in svg, needle
+    assert svg.count("⠀") + sum(svg.count(chr(c)) for c in range(0x2801, 0x2900)) > 50   # braille drawing
+
+
+async def test_a_port_that_does_not_exist_is_shown_not_fatal(tmp_path):
+    app = GroundStation(GsConfig(port=str(tmp_path / "nothing"), truth_port=None, tlog=tmp_path / "x.tlog"))
+    async with app.run_test(size=(150, 45)) as pilot:
+        assert await wait_for(pilot, lambda: "link lost" in text(app, LinkPanel) and "retrying" in text(app, LinkPanel))
+        assert "telemetry attitude only" in str(app.query_one(CraftView).render_line(0))
+
+
+def test_no_terminal_runs_headless_and_says_so(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "hexsil", "gs", "--port", str(tmp_path / "none"), "--truth-port", "0",
+                        "--duration", "1.5", "--tlog", str(tmp_path / "h.tlog")], capture_output=True, text=True,
+                       timeout=30)
+    assert r.returncode == 0
+    assert "no terminal, so no user interface" in r.stdout
+    assert "link lost" in r.stdout

@@ -1,0 +1,124 @@
+"""The fixed-point estimator against a float reference, and the mixer round trip (ctypes)."""
+import ctypes
+import math
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hexsil.sil.airframe.geometry import mixing_matrix
+
+FW = Path(__file__).resolve().parents[2] / "firmware"
+Q24 = 1 << 24
+BOUND_RAD = 4e-5     # stated bound of the CORDIC atan2 on accelerometer-sized inputs
+
+
+@pytest.fixture(scope="module")
+def core():
+    subprocess.run(["make", "-s", "-C", str(FW), "lib"], check=True)
+    lib = ctypes.CDLL(str(FW / "build" / "lib" / "libhexsil_core.so"))
+    lib.fix_atan2.restype = ctypes.c_int32
+    lib.fix_atan2.argtypes = [ctypes.c_int32, ctypes.c_int32]
+    lib.fix_isqrt.restype = ctypes.c_uint32
+    lib.fix_isqrt.argtypes = [ctypes.c_uint32]
+    lib.attitude_from_accel.argtypes = [ctypes.POINTER(ctypes.c_int32 * 3), ctypes.POINTER(ctypes.c_int32),
+                                        ctypes.POINTER(ctypes.c_int32)]
+    lib.mixer_mix.argtypes = [ctypes.c_uint8, ctypes.c_uint16, ctypes.POINTER(ctypes.c_int16 * 3),
+                              ctypes.POINTER(ctypes.c_uint16 * 6)]
+    lib.mixer_pulse_for_rpm.restype = ctypes.c_uint16
+    lib.mixer_pulse_for_rpm.argtypes = [ctypes.c_uint16]
+    lib.mixer_pattern.restype = ctypes.c_int8
+    lib.mixer_pattern.argtypes = [ctypes.c_uint8, ctypes.c_uint8, ctypes.c_uint8]
+    return lib
+
+
+def test_atan2_matches_float_everywhere(core):
+    rng = np.random.default_rng(5)
+    worst = 0.0
+    pts = [(0, 1), (1, 0), (0, -1), (-1, 0), (-1, -1), (1, -1), (-1, 1), (-5, -1638), (3, -1638)]
+    pts += [tuple(int(v) for v in rng.integers(-8000, 8000, 2)) for _ in range(20000)]
+    for y, x in pts:
+        if x == 0 and y == 0:
+            continue
+        got = core.fix_atan2(y, x) / Q24
+        err = abs((got - math.atan2(y, x) + math.pi) % (2 * math.pi) - math.pi)
+        worst = max(worst, err)
+    assert worst < BOUND_RAD
+
+
+def test_isqrt_is_floor_sqrt(core):
+    for v in list(range(0, 5000)) + [2**31 - 1, 2**32 - 1, 67108864, 67108863]:
+        assert core.fix_isqrt(v) == math.isqrt(v)
+
+
+def test_tilt_estimate_matches_float_reference(core):
+    """Roll and pitch from the counts, over the ADXL335's whole range of static tilts."""
+    worst = 0.0
+    for roll_deg in range(-80, 81, 5):
+        for pitch_deg in range(-80, 81, 5):
+            r, p = math.radians(roll_deg), math.radians(pitch_deg)
+            f = (math.sin(p), -math.cos(p) * math.sin(r), -math.cos(p) * math.cos(r))   # g
+            counts = [math.floor((1.65 + 0.33 * a) * 1024 / 3.3) for a in f]
+            x16 = [c * 16 - 8192 for c in counts]
+            acc = (ctypes.c_int32 * 3)(*x16)
+            ro, po = ctypes.c_int32(), ctypes.c_int32()
+            core.attitude_from_accel(ctypes.byref(acc), ctypes.byref(ro), ctypes.byref(po))
+            ay, az, ax = x16[1], x16[2], x16[0]
+            ref_r = math.atan2(-ay, -az)
+            ref_p = math.atan2(ax, math.floor(math.sqrt(ay * ay + az * az)))
+            worst = max(worst, abs(ro.value / Q24 - ref_r), abs(po.value / Q24 - ref_p))
+            # and against the true angle, within what 10-bit counts allow (~1 count in 102)
+            if abs(roll_deg) <= 60 and abs(pitch_deg) <= 60:
+                assert abs(po.value / Q24 - p) < 0.0098 / math.cos(p) + 0.003
+    assert worst < BOUND_RAD
+
+
+def _mix(core, mode, collective, u):
+    uu = (ctypes.c_int16 * 3)(*u)
+    out = (ctypes.c_uint16 * 6)()
+    core.mixer_mix(mode, collective, ctypes.byref(uu), ctypes.byref(out))
+    return np.array(out[:], dtype=float)
+
+
+@pytest.mark.parametrize("mode,geometry", [(0, "hexa_x"), (1, "hexa_plus")])
+def test_mixer_round_trip_through_the_geometry(core, airframe, mode, geometry):
+    """mix(u) -> rpm -> torques from the geometry -> u again; each axis only moves its own."""
+    A = mixing_matrix(airframe.with_geometry(geometry))
+    pattern = np.array([[core.mixer_pattern(mode, a, i) / 2 for i in range(6)] for a in range(3)])
+    rng = np.random.default_rng(mode)
+    for _ in range(200):
+        c = int(rng.integers(3000, 9000))
+        u = [int(v) for v in rng.integers(-250, 250, 3)]
+        rpm = _mix(core, mode, c, u)
+        # unmix: rpm = c' + pattern^T u with c' = c - sum(d^2) / 12c, so u and c' come back by
+        # least squares, to integer rounding; and the thrust (sum of squares) is the collective's
+        M = np.hstack([pattern.T, np.ones((6, 1))])
+        sol, *_ = np.linalg.lstsq(M, rpm, rcond=None)
+        u_back, c_back = sol[:3], sol[3]
+        assert np.abs(u_back - u).max() <= 1.0
+        d = pattern.T @ np.array(u, dtype=float)
+        assert c_back == pytest.approx(c - (d @ d) / (12 * c), abs=1.0)
+        assert (rpm ** 2).sum() == pytest.approx(6 * c ** 2, rel=2e-3)
+        # and the torques the geometry gives point where u asked, to first order in u / c
+        J = A[1:] @ np.diag(2.0 * c_back * np.ones(6)) @ pattern.T
+        tau = A[1:] @ (rpm ** 2 - c_back ** 2)
+        np.testing.assert_allclose(tau, J @ u_back, atol=0.05 * np.abs(J @ u_back).max() + 1e-9)
+    # single-axis commands give torque on that axis only
+    for a in range(3):
+        u = [0, 0, 0]
+        u[a] = 200
+        tau = A[1:] @ _mix(core, mode, 6000, u) ** 2
+        others = [b for b in range(3) if b != a]
+        if not (mode == 0 and a == 0):   # X roll (m2 vs m5) also yaws: the paper's pattern (docs/plant.md)
+            assert np.all(np.abs(tau[others]) < 1e-3 * abs(tau[a]))
+        assert tau[a] > 0
+
+
+def test_pulse_for_rpm_inverts_the_esc_curve(core, airframe):
+    us, rpm = airframe.esc.curve_us, airframe.esc.curve_rpm
+    for w in range(1500, 12500, 7):
+        half = core.mixer_pulse_for_rpm(w)
+        assert abs(np.interp(half / 2, us, rpm) - w) <= 0.5 * 19.5 + 1     # within half a 0.5 us step
+    assert core.mixer_pulse_for_rpm(10538) == 3216                       # 1608 us
+    assert core.mixer_pulse_for_rpm(1500) == 2288                        # 1144 us

@@ -1,0 +1,112 @@
+"""Drives the host-built firmware through the lockstep protocol, as a ground station would
+talk to it, with synthetic accelerometer counts (no plant): for firmware-logic tests."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+from hexsil.protocol import keys as K
+from hexsil.protocol.mav import Decoder, Encoder, mavlink
+from hexsil.sil.backends.process import FirmwareProcess
+
+def level_seat(h: "Harness") -> tuple:
+    """Level and at rest: 0 g, 0 g, -1 g (409 counts at 3.3 V and AREF 3.3 V). 0 g is exactly
+    512.0 counts, a count boundary, so the real part's noise dithers x and y between 511 and
+    512; so does this, deterministically."""
+    d = (h.t_us // h.dt_us) % 2
+    return (511 + d, 512 - d, 409)
+
+
+def in_flight(h: "Harness") -> tuple:
+    """Free flight: the ADXL335 reads thrust over mass on z, whatever the tilt."""
+    st = h.last("HEXSIL_STATE")
+    c = st.collective_rpm if st and st.phase == 4 else 4985
+    g = 6 * 2.3e-7 * c * c / 3.5 / 9.80665
+    d = (h.t_us // h.dt_us) % 2
+    return (511 + d, 512 - d, int((1.65 - 0.33 * g) * 1024 / 3.3))
+
+
+@dataclass
+class Received:
+    t_us: int
+    msg: object
+
+
+@dataclass
+class Harness:
+    binary: str
+    baud: int = 57600
+    frame: str = "x"
+    dt_us: int = 1000
+    adc: Callable[["Harness"], tuple] = level_seat
+    t_us: int = 0
+    rx: list[Received] = field(default_factory=list)
+    pulses: list[tuple[int, tuple]] = field(default_factory=list)
+    tx_bytes: int = 0
+    last_send_us: int = 0
+
+    def __post_init__(self) -> None:
+        self.fw = FirmwareProcess(self.binary, baud=self.baud, frame=self.frame)
+        self.enc = Encoder()
+        self.dec = Decoder()
+        self._outbox = b""
+        self.last_pulse = (1880,) * 6
+
+    def close(self) -> int:
+        return self.fw.close()
+
+    # --- time -------------------------------------------------------------------------
+    def step(self) -> None:
+        self.t_us += self.dt_us
+        data, self._outbox = self._outbox[:1024], self._outbox[1024:]
+        r = self.fw.step(self.t_us, self.adc(self), data)
+        self.last_pulse = r.pulse_halfus
+        self.pulses.append((self.t_us, r.pulse_halfus))
+        self.tx_bytes += len(r.tx)
+        for m in self.dec.feed(r.tx):
+            self.rx.append(Received(self.t_us, m))
+
+    def run(self, seconds: float, every: Callable[["Harness"], None] | None = None, period_s: float = 0.05) -> None:
+        steps = round(seconds * 1e6 / self.dt_us)
+        per = max(1, round(period_s * 1e6 / self.dt_us))
+        for i in range(steps):
+            if every is not None and i % per == 0:
+                every(self)
+            self.step()
+
+    # --- ground station ---------------------------------------------------------------------
+    def send(self, msg_or_bytes) -> None:
+        self.last_send_us = self.t_us
+        self._outbox += msg_or_bytes if isinstance(msg_or_bytes, bytes) else self.enc.pack(msg_or_bytes)
+
+    def heartbeat(self) -> None:
+        self.send(mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_GCS, mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 0, 3))
+
+    def unlock(self, unlock: bool = True) -> None:
+        self.send(K.arm_command(unlock))
+
+    def hold(self, codes: set[int], seconds: float) -> None:
+        """Hold motion keys: MANUAL_CONTROL at 20 Hz, as the ground station does."""
+        self.run(seconds, every=lambda h: h.send(K.manual_control(codes)), period_s=0.05)
+
+    def idle(self, seconds: float) -> None:
+        """No keys, link alive: heartbeats at 1 Hz."""
+        self.run(seconds, every=lambda h: h.heartbeat(), period_s=1.0)
+
+    # --- what came back -----------------------------------------------------------------
+    def messages(self, kind: str, since_us: int = 0) -> list:
+        return [r.msg for r in self.rx if r.msg.get_type() == kind and r.t_us >= since_us]
+
+    def last(self, kind: str):
+        ms = self.messages(kind)
+        return ms[-1] if ms else None
+
+    def pulse_us(self) -> tuple[float, ...]:
+        return tuple(p / 2 for p in self.last_pulse)
+
+    def fly(self) -> None:
+        """Unlock, wait out the ESC start, take off with a short ascend, settle flying."""
+        self.unlock()
+        self.idle(1.6)
+        self.hold({7}, 0.05)
+        self.idle(0.3)

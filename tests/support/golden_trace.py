@@ -1,0 +1,68 @@
+"""Golden traces: every bundled scenario on every backend, recorded exchange by exchange, so a
+change that must not change behaviour (a refactoring) is proven not to, bit for bit.
+
+    .venv/bin/python -m tests.golden_trace          # (re)write tests/golden/*.npz
+
+A trace holds, for each firmware exchange: its time, the six pulses and the bytes the firmware
+sent (all telemetry); the plant's full state vector every 20th exchange, and a SHA-256 over the
+state after every exchange. tests/test_golden.py replays and compares.
+"""
+from __future__ import annotations
+
+import hashlib
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from hexsil.sil.backends import BACKENDS
+from hexsil.sil.runner import SimConfig
+from hexsil.sil.scenarios.scenario import SCENARIO_DIR, load_scenario
+from hexsil.sil.scenarios.run import run_scenario
+
+GOLDEN_DIR = Path(__file__).resolve().parents[1] / "golden"
+STATE_EVERY = 20
+
+
+def scenarios() -> list[str]:
+    return sorted(p.stem for p in SCENARIO_DIR.glob("*.toml"))
+
+
+def record(name: str, backend: str) -> dict[str, np.ndarray]:
+    t, pwm, ntx, tx, states = [], [], [], [], []
+    digest = hashlib.sha256()
+
+    def observe(sim) -> None:
+        r = sim.last_reply
+        t.append(sim.t_ns)
+        pwm.append(r.pulse_halfus)
+        ntx.append(len(r.tx))
+        tx.append(r.tx)
+        x = sim.plant.state_vector()
+        digest.update(x.tobytes())
+        if len(t) % STATE_EVERY == 1:
+            states.append(x.copy())
+
+    result = run_scenario(load_scenario(name), base=SimConfig(backend=backend, pacing=0.0), observers=[observe])
+    return {"t_ns": np.array(t, dtype=np.int64), "pwm_halfus": np.array(pwm, dtype=np.uint16),
+            "n_tx": np.array(ntx, dtype=np.uint16), "tx": np.frombuffer(b"".join(tx), dtype=np.uint8),
+            "state_every_20": np.array(states), "state_sha256": np.frombuffer(digest.digest(), dtype=np.uint8),
+            "checks_passed": np.array([c.passed for c in result.checks])}
+
+
+def path_for(name: str, backend: str) -> Path:
+    return GOLDEN_DIR / f"{name}.{backend}.npz"
+
+
+def main() -> int:
+    GOLDEN_DIR.mkdir(exist_ok=True)
+    for name in scenarios():
+        for backend in BACKENDS:
+            trace = record(name, backend)
+            np.savez_compressed(path_for(name, backend), **trace)
+            print(f"{path_for(name, backend).name}: {len(trace['t_ns'])} exchanges, {len(trace['tx'])} telemetry bytes")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,35 @@
+"""Small shared helpers for the plant tests."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from hexsil.sil.plant import Plant, PlantConfig
+
+BASE_RPM = 9340.0  # the paper's base speed for secs. 5.2-5.4
+
+
+def airborne(af, rpm, *, alt=50.0, **cfg) -> Plant:
+    """A plant in free flight at `alt` with its rotors already at `rpm` (direct rpm command)."""
+    rpm = tuple(rpm) if hasattr(rpm, "__len__") else (rpm,) * 6
+    p = Plant(af, PlantConfig(initial_position_ned=(0.0, 0.0, -alt), initial_rpm=rpm, **cfg))
+    p.set_rpm(rpm)
+    return p
+
+
+def torque_from_plant(af, rpm) -> np.ndarray:
+    """Body torque the plant applies at these rotor speeds: I * (dw/dt) at rest, on the seat."""
+    p = Plant(af, PlantConfig(mount="seat", initial_rpm=tuple(rpm), dt=1e-5))
+    p.set_rpm(rpm)
+    p.advance_steps(1)
+    rates = np.array(p.truth().rates_body)
+    return np.array(af.body.inertia_kgm2) * rates / 1e-5
+
+
+def angular_momentum_world(af, truth) -> np.ndarray:
+    w, x, y, z = truth.quaternion
+    R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                  [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                  [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    return R @ (np.array(af.body.inertia_kgm2) * np.array(truth.rates_body))
