@@ -29,7 +29,7 @@ def script() -> ScriptedGcs:
 def rtf(backend: str, runs: int = 5) -> float:
     walls = []
     for _ in range(runs):
-        with Sim(SimConfig(backend=backend), script()) as sim:
+        with Sim(SimConfig.of(backend=backend), script()) as sim:
             t0 = time.perf_counter()
             sim.run(SIM_S)
             walls.append(time.perf_counter() - t0)
@@ -51,7 +51,7 @@ def latency_ms(baud: int, trials: int = 20) -> tuple[float, float, float]:
             p = sim.last_reply.pulse_halfus
             if "t" not in seen and sim.t_ns >= t_key * 1e9 and p[2] > p[0]:
                 seen["t"] = sim.t_ns / 1e9
-        with Sim(SimConfig(backend="inproc", link=LinkConfig(baud=baud)), g) as sim:
+        with Sim(SimConfig.of(backend="inproc", link=LinkConfig(baud=baud)), g) as sim:
             sim.observers.append(watch)
             sim.run(t_key + 0.5)
         lat.append((seen["t"] - t_key) * 1e3)

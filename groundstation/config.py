@@ -5,6 +5,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from hexsil import defaults
+from hexsil.protocol.gcs import HEARTBEAT_HZ, MANUAL_HZ
 
 
 @dataclass(frozen=True)
@@ -17,6 +18,6 @@ class GsConfig:
     airframe: str = "paper_table1"      # what the 3D view draws: the airframe that flies
     frame: str | None = None            # "x" or "plus"; default: the airframe's
     key_hold_s: float = 0.6             # a motion key stays active this long after a press (or repeat)
-    heartbeat_hz: float = 1.0
-    manual_hz: float = 20.0
+    heartbeat_hz: float = HEARTBEAT_HZ
+    manual_hz: float = MANUAL_HZ
     link_lost_s: float = 3.0            # no vehicle heartbeat for this long: "link lost"

@@ -18,6 +18,7 @@ from pathlib import Path
 import serial
 
 from hexsil.protocol import keys as K
+from hexsil.protocol.gcs import GcsPacer, gcs_heartbeat
 from hexsil.protocol.mav import GCS_COMPID, GCS_SYSID, Decoder, Encoder, mavlink
 from hexsil.protocol import xbee_api
 
@@ -53,8 +54,8 @@ class RadioLink:
                 self.truth_note = f"truth port {cfg.truth_port} unavailable ({exc.strerror})"
         tlog = cfg.tlog or Path("out/gs") / time.strftime("%Y%m%d-%H%M%S.tlog")
         self.tlog = TlogWriter(Path(tlog))
-        self._last_hb_sent = -math.inf
-        self._last_mc_sent = -math.inf
+        self._pacer = GcsPacer(1.0, cfg.heartbeat_hz, cfg.manual_hz)   # on the link clock, seconds
+        self._last_now = -math.inf
         self._last_hb_rx: float | None = None
         self._rx_times: list[float] = []
         self._seq_expected: int | None = None
@@ -87,18 +88,24 @@ class RadioLink:
         return s
 
     def press(self, code: int) -> None:
-        """A key from the keyboard: 9 toggles the lock; motion keys become active for a while."""
+        """A key from the keyboard: 9 unlocks or locks (the app asks first in flight); motion
+        keys become active for a while."""
         k = K.KEYS[code]
         if k.wire == "arm_toggle":
-            unlock = not self.snapshot().armed
-            self._queue(K.arm_command(unlock), f"9 {'unlock' if unlock else 'lock'}: COMMAND_LONG 400 param1={int(unlock)}")
+            self.arm(not self.snapshot().armed)
             return
         with self._lock:
             new = code not in self._active
             self._active[code] = time.monotonic() + self.cfg.key_hold_s
             if new:
                 self._snap.commands.append(f"{code} {k.name}: MANUAL_CONTROL {k.axis}={k.sign * K.FULL_SCALE:+d}")
-        self._last_mc_sent = -math.inf          # send at once
+        self._pacer.manual_now()                # send at once
+
+    def arm(self, unlock: bool, force: bool = False) -> None:
+        """COMMAND_LONG 400: unlock, lock, or (force) lock in flight: the motors stop, it falls."""
+        what = "unlock" if unlock else "FORCED lock" if force else "lock"
+        note = f"9 {what}: COMMAND_LONG 400 param1={int(unlock)}" + (f" param2={K.FORCE_CODE}" if force else "")
+        self._queue(K.arm_command(unlock, force=force), note)
 
     def active_keys(self) -> set[int]:
         now = time.monotonic()
@@ -138,16 +145,14 @@ class RadioLink:
 
     def _periodic(self) -> None:
         now = self._link_clock()
-        if now < self._last_hb_sent:                      # clocks switched: start over
-            self._last_hb_sent = self._last_mc_sent = -math.inf
-        if now - self._last_hb_sent >= 1.0 / self.cfg.heartbeat_hz:
-            self._last_hb_sent = now
-            hb = mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_GCS, mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 0, 4)
+        if now < self._last_now:                          # clocks switched: start over
+            self._pacer.reset()
+        self._last_now = now
+        if self._pacer.heartbeat_due(now):
             with self._lock:
-                self._outbox.append(self._enc.pack(hb))
+                self._outbox.append(self._enc.pack(gcs_heartbeat()))
         keys = self.active_keys()
-        if keys and now - self._last_mc_sent >= 1.0 / self.cfg.manual_hz:
-            self._last_mc_sent = now
+        if self._pacer.manual_due(now, bool(keys)):
             with self._lock:
                 self._outbox.append(self._enc.pack(K.manual_control(keys)))
 
@@ -190,9 +195,10 @@ class RadioLink:
         elif kind == "HEXSIL_ROTORS":
             s.rpm, s.pulse_us = tuple(m.rpm_cmd), tuple(m.pulse_us)
         elif kind == "HEXSIL_STATE":
-            s.phase, s.failsafe, s.fc_parse_errors = m.phase, m.failsafe, m.parse_errors
+            s.phase, s.failsafe, s.fc_parse_errors, s.landed = m.phase, m.failsafe, m.parse_errors, bool(m.landed)
         elif kind == "COMMAND_ACK":
             s.last_ack = f"COMMAND_ACK {m.command}: {RESULTS.get(m.result, m.result)}"
+            s.ack_seq, s.ack_command, s.ack_result = s.ack_seq + 1, m.command, m.result
             s.commands.append(s.last_ack)
 
     def _read_port(self) -> None:

@@ -23,6 +23,10 @@ class Snapshot:
     phase: int | None = None
     failsafe: int = 0
     last_ack: str = ""
+    ack_seq: int = 0                     # COMMAND_ACKs heard so far
+    ack_command: int | None = None
+    ack_result: int | None = None
+    landed: bool = True                  # HEXSIL_STATE.landed: touchdown detected
     roll: float = 0.0                    # rad, telemetry
     pitch: float = 0.0
     yaw: float = 0.0
@@ -37,6 +41,11 @@ class Snapshot:
     @property
     def altitude(self) -> float | None:
         return -self.truth.z if self.truth is not None else None
+
+    @property
+    def in_flight(self) -> bool:
+        """Flying or taking off, and not on the ground: the craft refuses a plain lock."""
+        return self.phase in (3, 4) and not self.landed
 
     @property
     def phase_name(self) -> str:

@@ -1,4 +1,4 @@
-"""Defaults every part shares (DESIGN.md's endpoints and link): defined here once."""
+"""Defaults every part shares (the design's endpoints and link): defined here once."""
 from __future__ import annotations
 
 PTY_PATH = "/tmp/hexsil/xbee0"        # the ground-side XBee dongle's stand-in

@@ -1040,8 +1040,11 @@
       <field type="int16_t" name="pitch_acc_cdeg" units="cdeg">Pitch seen by the accelerometer alone.</field>
       <field type="uint16_t" name="keys">Active motion keys: bit k-1 for key k.</field>
       <field type="uint16_t" name="link_age_ms" units="ms">Time since the last valid command or heartbeat.</field>
-      <field type="uint16_t" name="parse_errors">Bytes or frames dropped by the parser.</field>
-      <field type="uint16_t" name="rx_frames">Valid frames received.</field>
+      <field type="uint32_t" name="parse_errors">Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.</field>
+      <field type="uint32_t" name="rx_noise">Bytes outside any frame that are no keypad digit.</field>
+      <field type="uint32_t" name="rx_frames">Valid frames received.</field>
+      <field type="uint16_t" name="lock_refusals">Locks refused in flight (no force code, no touchdown).</field>
+      <field type="uint8_t" name="landed">1: touchdown detected (the lock is allowed).</field>
       <field type="uint16_t" name="tx_dropped">Telemetry messages skipped for lack of bandwidth.</field>
       <field type="uint8_t" name="phase" enum="HEXSIL_PHASE">Arming phase.</field>
       <field type="uint8_t" name="failsafe" enum="HEXSIL_FAILSAFE">Failsafe state.</field>

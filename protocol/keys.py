@@ -9,8 +9,7 @@ from hexsil.protocol.mav import FC_COMPID, FC_SYSID, mavlink
 
 _DATA = tomllib.loads((Path(__file__).parent / "keys.toml").read_text())
 HOLD_TIMEOUT_MS: int = _DATA["hold_timeout_ms"]
-RAW_PRESS_MS: int = _DATA["raw_press_ms"]
-RAW_QUIET_MS: int = _DATA["raw_quiet_ms"]
+RAW: dict[str, int] = dict(_DATA["raw"])      # the keypad runs' wire format (firmware/src/input.h)
 FULL_SCALE: int = _DATA["axis_full_scale"]
 
 
@@ -47,6 +46,17 @@ def manual_control(active: set[int], target: int = FC_SYSID):
     return mavlink.MAVLink_manual_control_message(target, axes["x"], axes["y"], axes["z"], axes["r"], buttons)
 
 
-def arm_command(unlock: bool, target: int = FC_SYSID):
+def raw_run(key: int, duration_s: float, gap_s: float = 0.05) -> list[tuple[float, bytes]]:
+    """A held keypad key as the remote sends it: (time offset, byte) every `gap_s` for `duration_s`."""
+    n = max(1, int(round(duration_s / gap_s)) + 1)
+    return [(i * gap_s, str(key).encode()) for i in range(n)]
+
+
+FORCE_CODE = 21196     # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight (ArduPilot's)
+
+
+def arm_command(unlock: bool, target: int = FC_SYSID, force: bool = False):
+    """Unlock (param1 1) or lock (0); a lock in flight is refused unless `force`d."""
     return mavlink.MAVLink_command_long_message(target, FC_COMPID, mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 0,
-                                               1.0 if unlock else 0.0, 0, 0, 0, 0, 0, 0)
+                                               1.0 if unlock else 0.0, float(FORCE_CODE) if force else 0.0,
+                                               0, 0, 0, 0, 0)

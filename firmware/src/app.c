@@ -2,6 +2,7 @@
 #include "arming.h"
 #include "attitude.h"
 #include "failsafe.h"
+#include "touchdown.h"
 #include "hal/hal.h"
 #include "input.h"
 #include "link.h"
@@ -48,6 +49,7 @@ static void set_all(fc_t *f, uint16_t halfus, uint16_t rpm)
 void app_control_tick(fc_t *f)
 {
     read_sensors(f);
+    touchdown_step(f);
     failsafe_step(f);
     arming_step(f);
     switch (f->phase) {

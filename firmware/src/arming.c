@@ -12,9 +12,18 @@ void arming_lock(fc_t *fc)
     enter(fc, PHASE_LOCKED);
 }
 
-uint8_t arming_request(fc_t *fc, uint8_t unlock)
+uint8_t arming_in_flight(const fc_t *fc)
+{
+    return (fc->phase == PHASE_FLYING || fc->phase == PHASE_TAKEOFF) && !fc->landed;
+}
+
+uint8_t arming_request(fc_t *fc, uint8_t unlock, uint8_t force)
 {
     if (!unlock) {
+        if (arming_in_flight(fc) && !force) {
+            fc->lock_refusals++;
+            return MAV_RESULT_DENIED; /* a lone command must not drop the craft */
+        }
         arming_lock(fc);
         if (fc->failsafe == FS_DESCENDING) fc->failsafe = FS_NONE;
         return MAV_RESULT_ACCEPTED;
@@ -24,11 +33,6 @@ uint8_t arming_request(fc_t *fc, uint8_t unlock)
     fc->failsafe = FS_NONE;
     enter(fc, PHASE_ESC_START);
     return MAV_RESULT_ACCEPTED;
-}
-
-void arming_toggle(fc_t *fc)
-{
-    (void)arming_request(fc, fc->phase == PHASE_LOCKED);
 }
 
 void arming_step(fc_t *fc)

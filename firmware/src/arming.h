@@ -1,13 +1,20 @@
-/* Unlock, ESC start, standby, takeoff, flying, lock (paper sec. 5.1). */
+/* Unlock, ESC start, standby, takeoff, flying, lock (paper sec. 5.1), with ArduPilot's rules:
+ *  - unlock is refused while the collective input is above minimum;
+ *  - lock is refused while the craft flies (takeoff or flying) unless touchdown is detected
+ *    (fc->landed) or the request is forced: COMMAND_LONG param2 = ARMING_FORCE_CODE, or the
+ *    keypad's emergency stop ('9' held for KEY_RAW_ESTOP_RUN_MS). */
 #ifndef ARMING_H
 #define ARMING_H
 
 #include "fc.h"
 
-/* Returns a MAV_RESULT: unlock is refused while the collective input is above minimum. */
-uint8_t arming_request(fc_t *fc, uint8_t unlock);
-void arming_toggle(fc_t *fc);
+#define ARMING_FORCE_CODE 21196 /* MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight */
+
+/* Returns a MAV_RESULT (ACCEPTED or DENIED). */
+uint8_t arming_request(fc_t *fc, uint8_t unlock, uint8_t force);
 void arming_lock(fc_t *fc);
 void arming_step(fc_t *fc);
+/* Flying, for the lock rule: the motors hold it in the air. */
+uint8_t arming_in_flight(const fc_t *fc);
 
 #endif

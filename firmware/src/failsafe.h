@@ -1,13 +1,16 @@
-/* Link-loss failsafe, timed in simulated time:
- *  - no valid command, heartbeat or raw key for FW_LINK_TIMEOUT_MS while flying: level the
- *    craft (keys released) and fly the collective FW_DESCENT_DELTA_RPM below hover;
- *  - lock once the accelerometer says it is on the ground (|f_z| above what the thrust
- *    alone explains, for FW_TOUCHDOWN_MS), or after FW_FS_LOCK_TIMEOUT_MS regardless;
- *  - link loss before flying (ESC start, standby, takeoff) locks at once;
- *  - the link coming back ends the descent and gives control back to the pilot.
- * The link is the MAVLink one: it arms once a ground station's frame has been received.
- * The paper's keypad sends nothing between presses, so its silence cannot mean link loss;
- * a craft flown from raw keypad bytes alone has no link-loss failsafe. */
+/* The ground-link failsafe, as a state machine (ArduPilot's GCS failsafe), in simulated time:
+ *
+ *   NONE --link lost, flying--------------> DESCENDING   level (keys released), collective
+ *   NONE --link lost, motors on the ground-> LOCKED        FW_DESCENT_DELTA_RPM below hover
+ *   DESCENDING --link back----------------> NONE          the pilot has control again
+ *   DESCENDING --touchdown (fc->landed)---> LOCKED        motors stop only on the ground
+ *   LOCKED --unlocked again---------------> NONE
+ *
+ * "Link lost": no valid MAVLink frame for FW_LINK_TIMEOUT_MS (the one constant, 5 s; to become
+ * the parameter FS_GCS_TIMEOUT). It arms once a ground station's frame has been received: the
+ * paper's keypad sends nothing between key runs, so its silence cannot mean link loss, and a
+ * craft flown from raw keypad bytes alone has no link-loss failsafe. No timer ever stops the
+ * motors in the air: a descent that never touches down goes on descending. */
 #ifndef FAILSAFE_H
 #define FAILSAFE_H
 

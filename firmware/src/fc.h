@@ -33,12 +33,17 @@ typedef struct {
     uint32_t raw_pending_us;
     uint32_t last_rx_us;
     uint8_t rx_seen;
+    uint8_t run_key;          /* the keypad run (input.h): its digit 1..9, 0 none */
+    uint8_t run_acted;        /* a '9' run: 0 not yet, 1 toggled, 2 emergency stop */
+    uint16_t run_count;
+    uint32_t run_start_us, run_last_us;
 
     /* link */
     uint32_t link_rx_us;      /* last valid frame from a ground station, or raw key */
     uint8_t link_ever;
-    uint16_t parse_errors;
-    uint16_t rx_frames;
+    uint32_t parse_errors;    /* bad frames: CRC, oversize, cut short (inter-byte timeout) */
+    uint32_t rx_noise;        /* bytes outside any frame that are no keypad digit */
+    uint32_t rx_frames;
     uint16_t tx_dropped;
     uint8_t gcs_sysid, gcs_compid;
     uint8_t ack_pending;
@@ -51,6 +56,8 @@ typedef struct {
     uint8_t failsafe;
     uint32_t failsafe_since_us;
     uint16_t touchdown_ticks;
+    uint8_t landed;           /* touchdown detected (touchdown.h): the lock is allowed */
+    uint16_t lock_refusals;   /* locks refused in flight */
 
     /* attitude */
     axis_state_t att[3];

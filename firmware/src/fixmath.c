@@ -2,7 +2,7 @@
 
 /* atan(2^-i) in Q24 radians. 16 steps leave an error under 4e-5 rad, well below what a
  * 10-bit accelerometer count resolves (~0.01 rad); each step costs two variable-length
- * shifts on the AVR, so more would only burn cycles (measured in bench/avr_step.c). */
+ * shifts on the AVR, so more would only burn cycles (measured in firmware/bench/avr_step.c). */
 #define CORDIC_STEPS 16
 static const int32_t atan_table[CORDIC_STEPS] = {
     13176795, 7778716, 4110060, 2086331, 1047214, 524117, 262123, 131069,

@@ -1,10 +1,4 @@
-/* Held and released keys, in simulated time:
- *  - MANUAL_CONTROL sets the four axes; they stay until KEY_HOLD_TIMEOUT_MS passes without
- *    another one (the ground station resends at 20 Hz while a key is active), then all
- *    return to 0: the key is released.
- *  - A raw keypad byte '1'..'9' that arrives alone (KEY_RAW_QUIET_MS of silence before and
- *    after) counts as a press held for KEY_RAW_PRESS_MS; repeats extend it. Bytes in a burst
- *    (garbage, or a frame) are never keys, so line noise cannot unlock the craft. */
+/* Held and released keys, in simulated time (the rules are in input.h). */
 #include "input.h"
 #include "arming.h"
 #include "../../protocol/generated/c/hexsil_keys.h"
@@ -40,23 +34,62 @@ void input_manual_control(fc_t *fc, int16_t x, int16_t y, int16_t z, int16_t r)
     update_keys(fc);
 }
 
-void input_key_press(fc_t *fc, uint8_t key)
+static void run_end(fc_t *fc)
 {
-    if (key == KEY_UNLOCK_LOCK) {
-        arming_toggle(fc);
-        return;
-    }
-    if (key < 1 || key > 8) return;
+    fc->run_key = 0;
+    fc->run_count = 0;
+}
+
+/* A motion key from a raw run: the axis it moves, until just after the run's next byte is due. */
+static void motion_from_run(fc_t *fc, uint8_t key)
+{
     for (uint8_t a = 0; a < 4; a++) fc->in_axis[a] = 0;
     fc->in_axis[key_axis[key]] = (int16_t)(key_sign[key] * KEY_AXIS_FULL_SCALE);
-    fc->in_until_us = fc->now_us + KEY_RAW_PRESS_MS * 1000UL;
+    fc->in_until_us = fc->now_us + KEY_RAW_GAP_MAX_MS * 1000UL;
     update_keys(fc);
+}
+
+static void lock_key_from_run(fc_t *fc, uint32_t run_ms)
+{
+    if (fc->run_acted == 0 && run_ms >= KEY_RAW_TOGGLE_RUN_MS) {
+        fc->run_acted = 1;
+        (void)arming_request(fc, fc->phase == PHASE_LOCKED, 0); /* refused in flight */
+    }
+    if (fc->run_acted == 1 && run_ms >= KEY_RAW_ESTOP_RUN_MS && arming_in_flight(fc)) {
+        fc->run_acted = 2;
+        (void)arming_request(fc, 0, 1); /* held for seconds: the pilot means it */
+    }
+}
+
+/* A lone digit, confirmed at time t (its quiet time after has passed). */
+static void lone_digit(fc_t *fc, uint8_t key, uint32_t t)
+{
+    uint32_t gap_ms = (t - fc->run_last_us) / 1000UL;
+    uint32_t gap_max = fc->run_count == 1 ? KEY_RAW_FIRST_GAP_MAX_MS : KEY_RAW_GAP_MAX_MS;
+    if (fc->run_key == key && gap_ms >= KEY_RAW_GAP_MIN_MS && gap_ms <= gap_max && fc->run_count < 0xFFFF) {
+        fc->run_count++;
+    } else {
+        fc->run_key = key;
+        fc->run_count = 1;
+        fc->run_start_us = t;
+        fc->run_acted = 0;
+    }
+    fc->run_last_us = t;
+    if (key == KEY_UNLOCK_LOCK) lock_key_from_run(fc, (t - fc->run_start_us) / 1000UL);
+    else if (fc->run_count >= KEY_RAW_MOTION_RUN) motion_from_run(fc, key);
 }
 
 void input_rx_byte_seen(fc_t *fc)
 {
-    if (fc->raw_pending && !TIME_AFTER(fc->now_us, fc->raw_pending_us + KEY_RAW_QUIET_MS * 1000UL))
+    if (fc->raw_pending && !TIME_AFTER(fc->now_us, fc->raw_pending_us + KEY_RAW_QUIET_MS * 1000UL)) {
         fc->raw_pending = 0; /* another byte too soon: it was not a lone keypress */
+        run_end(fc);
+    }
+}
+
+void input_noise(fc_t *fc)
+{
+    run_end(fc);
 }
 
 void input_idle_byte(fc_t *fc, uint8_t byte)
@@ -65,6 +98,8 @@ void input_idle_byte(fc_t *fc, uint8_t byte)
     if (byte >= '1' && byte <= '9' && quiet_before) {
         fc->raw_pending = byte;
         fc->raw_pending_us = fc->now_us;
+    } else {
+        run_end(fc); /* noise, or a digit in a burst */
     }
 }
 
@@ -73,7 +108,7 @@ void input_poll(fc_t *fc)
     if (fc->raw_pending && TIME_AFTER(fc->now_us, fc->raw_pending_us + KEY_RAW_QUIET_MS * 1000UL)) {
         uint8_t key = (uint8_t)(fc->raw_pending - '0');
         fc->raw_pending = 0;
-        input_key_press(fc, key); /* a keypad has no keepalive: it does not feed the link timer */
+        lone_digit(fc, key, fc->raw_pending_us); /* a keypad has no keepalive: no link timer */
     }
     if (TIME_AFTER(fc->now_us, fc->in_until_us)) input_clear(fc);
 }

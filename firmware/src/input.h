@@ -1,17 +1,32 @@
-/* Pilot input: MANUAL_CONTROL axes and the paper's raw keypad bytes, held in simulated time. */
+/* Pilot input: MANUAL_CONTROL axes, and the paper's raw keypad bytes, in simulated time.
+ *
+ * MANUAL_CONTROL sets the four axes; they stay until KEY_HOLD_TIMEOUT_MS passes without
+ * another one (the ground station resends at 20 Hz while a key is active).
+ *
+ * A raw digit '1'..'9' (protocol/keys.toml [raw]) counts only inside a RUN: the same digit,
+ * each byte alone on the line (KEY_RAW_QUIET_MS of silence before and after), the gaps between
+ * them at a keypad's or a terminal's auto-repeat cadence (KEY_RAW_GAP_MIN_MS..GAP_MAX_MS; the
+ * first gap may be as long as a terminal's repeat delay, KEY_RAW_FIRST_GAP_MAX_MS). Another
+ * digit, a noise byte, a bad frame, or a gap out of the window ends the run. So:
+ *  - a lone byte does nothing at all;
+ *  - a motion key acts once its run has KEY_RAW_MOTION_RUN bytes, and stays active while the
+ *    run goes on (until KEY_RAW_GAP_MAX_MS after its last byte);
+ *  - '9' toggles the lock once its run has lasted KEY_RAW_TOGGLE_RUN_MS (in flight the lock is
+ *    refused), and in flight a run of KEY_RAW_ESTOP_RUN_MS is the emergency stop. */
 #ifndef INPUT_H
 #define INPUT_H
 
 #include "fc.h"
 
 void input_manual_control(fc_t *fc, int16_t x, int16_t y, int16_t z, int16_t r);
-/* Every received byte passes here first; returns 1 if it may be part of a MAVLink frame. */
+/* Every received byte passes here first. */
 void input_rx_byte_seen(fc_t *fc);
-/* A byte the MAVLink parser saw while idle: a keypad key if it is '1'..'9' and alone. */
+/* A byte the MAVLink parser saw while idle: maybe a keypad byte. */
 void input_idle_byte(fc_t *fc, uint8_t byte);
+/* Noise on the line (a byte that is neither a digit nor in a good frame, a bad frame): it
+ * ends any keypad run. A good frame (a ground station's heartbeat) does not. */
+void input_noise(fc_t *fc);
 void input_poll(fc_t *fc);
-/* Apply one key (1..9) as a press of KEY_RAW_PRESS_MS. */
-void input_key_press(fc_t *fc, uint8_t key);
 void input_clear(fc_t *fc);
 
 #endif

@@ -23,8 +23,8 @@ static void on_command_long(fc_t *fc, const mavlink_message_t *msg)
     if (cmd.target_system != FC_SYSID && cmd.target_system != 0) return;
     uint8_t result = MAV_RESULT_UNSUPPORTED;
     if (cmd.command == MAV_CMD_COMPONENT_ARM_DISARM) {
-        if (cmd.param1 == 1.0f) result = arming_request(fc, 1);
-        else if (cmd.param1 == 0.0f) result = arming_request(fc, 0);
+        if (cmd.param1 == 1.0f) result = arming_request(fc, 1, 0);
+        else if (cmd.param1 == 0.0f) result = arming_request(fc, 0, cmd.param2 == (float)ARMING_FORCE_CODE);
         else result = MAV_RESULT_DENIED;
     }
     /* everything else (MAVProxy's REQUEST_MESSAGE, SET_MESSAGE_INTERVAL, ...) is answered
@@ -58,20 +58,36 @@ static void on_frame(fc_t *fc, const mavlink_message_t *msg)
     }
 }
 
+/* The parser, fed byte by byte. Counted exactly, once per frame: a bad CRC (or an unknown
+ * message, whose CRC cannot check), a length over what this dialect carries, and a frame cut
+ * short: a half-received frame is dropped when FW_RX_FRAME_TIMEOUT_MS pass between two of its
+ * bytes, so a truncated frame cannot swallow the next one. mavlink_frame_char (not
+ * mavlink_parse_char) tells each outcome apart. */
 void link_rx_byte(fc_t *fc, uint8_t byte)
 {
     mavlink_status_t *chan = mavlink_get_channel_status(MAVLINK_COMM_0);
     uint8_t idle = chan->parse_state <= MAVLINK_PARSE_STATE_IDLE;
+    if (!idle && fc->rx_seen && TIME_AFTER(fc->now_us, fc->last_rx_us + FW_RX_FRAME_TIMEOUT_MS * 1000UL)) {
+        mavlink_reset_channel_status(MAVLINK_COMM_0); /* cut short: start over on this byte */
+        fc->parse_errors++;
+        input_noise(fc);
+        idle = 1;
+    }
     input_rx_byte_seen(fc);
     if (idle && byte != MAVLINK_STX && byte != MAVLINK_STX_MAVLINK1) {
-        input_idle_byte(fc, byte);
-        if (!(byte >= '1' && byte <= '9')) fc->parse_errors++;
+        input_idle_byte(fc, byte); /* a keypad digit, or noise (which ends a keypad run) */
+        if (!(byte >= '1' && byte <= '9')) fc->rx_noise++;
     } else {
+        uint8_t overruns = chan->buffer_overrun;
         /* NULL outputs: the frame stays in the channel's own buffer (saves 300 B of RAM) */
-        uint8_t errors_before = chan->parse_error;
-        if (mavlink_parse_char(MAVLINK_COMM_0, byte, NULL, NULL) == MAVLINK_FRAMING_OK)
+        uint8_t r = mavlink_frame_char(MAVLINK_COMM_0, byte, NULL, NULL);
+        if (r == MAVLINK_FRAMING_OK) {
             on_frame(fc, mavlink_get_channel_buffer(MAVLINK_COMM_0));
-        fc->parse_errors = (uint16_t)(fc->parse_errors + (uint8_t)(chan->parse_error - errors_before));
+        } else if (r == MAVLINK_FRAMING_BAD_CRC || r == MAVLINK_FRAMING_BAD_SIGNATURE ||
+                   chan->buffer_overrun != overruns) { /* bad, unknown, or longer than any message here */
+            fc->parse_errors++;
+            input_noise(fc);
+        }
     }
     fc->last_rx_us = fc->now_us;
     fc->rx_seen = 1;

@@ -1,4 +1,4 @@
-/* MAVLink configured for a 4 KB part (see ../shared/notes/mavlink-xbee.md): one channel,
+/* MAVLink configured for a 4 KB part: one channel,
  * no signing, the lean hexsil dialect only. Include this, never the generated headers. */
 #ifndef MAVLINK_CFG_H
 #define MAVLINK_CFG_H

@@ -87,13 +87,15 @@ static uint16_t pack(fc_t *fc, uint8_t which, mavlink_message_t *m)
             (int16_t)(((int64_t)fc->att[AX_ROLL].angle_q24 * k) >> 24), (int16_t)(((int64_t)fc->att[AX_PITCH].angle_q24 * k) >> 24),
             (int16_t)(((int64_t)fc->roll_acc_q24 * k) >> 24), (int16_t)(((int64_t)fc->pitch_acc_q24 * k) >> 24),
             fc->keys, (uint16_t)(fc->link_ever ? ((fc->now_us - fc->link_rx_us) / 1000UL > 65535UL ? 65535U : (fc->now_us - fc->link_rx_us) / 1000UL) : 65535U),
-            fc->parse_errors, fc->rx_frames, fc->tx_dropped, fc->phase, fc->failsafe, fc->frame_mode);
+            fc->parse_errors, fc->rx_noise, fc->rx_frames, fc->lock_refusals, fc->landed, fc->tx_dropped, fc->phase,
+            fc->failsafe, fc->frame_mode);
         break;
     }
     case T_SYS_STATUS: {
         uint32_t acc = MAV_SYS_STATUS_SENSOR_3D_ACCEL;
         mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, acc, acc, acc, 0, UINT16_MAX, -1, -1, 0,
-                                    fc->parse_errors, 0, 0, 0, 0, 0, 0, 0);
+                                    (uint16_t)(fc->parse_errors > 0xFFFFu ? 0xFFFFu : fc->parse_errors), 0, 0, 0, 0, 0,
+                                    0, 0);
         break;
     }
     case T_RAW_IMU:

@@ -84,7 +84,7 @@ HELP = """[b]Keys [/b](the paper's keypad; aliases)
 3 tilt left (left)    4 tilt right (right)
 5 forward (up)        6 backward (down)
 7 ascend (w)          8 descend (s)
-9 unlock / lock (space)
+9 unlock / lock (asks in flight)
 q or ctrl+c quit      ? this help
 A motion key stays active 0.6 s after a press;
 hold it (key repeat) to keep it active."""

@@ -41,7 +41,7 @@ class CraftView(Canvas):
         super().__init__(60, 20, **kw)
         af = load_airframe(airframe)          # the frame that flies, not the default one
         if frame:
-            af = af.with_geometry("hexa_x" if frame == "x" else "hexa_plus")
+            af = af.with_geometry(frame)
         self.arms = [tuple(p) for p in rotor_positions(af)]
         self.spins = list(spin_signs(af))
         self.frames = 0

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from hexsil import defaults
+from hexsil.protocol.frame_mode import SHORT_NAMES
 from hexsil.ranges import DT, DURATION, LATENCY_MS, PACING, PROBABILITY, SEED, UDP_PORT, baud_arg
 
 
@@ -13,7 +14,7 @@ def add_plant_options(p: argparse.ArgumentParser) -> None:
     from hexsil.sil.plant import MOUNTS, SimParams
     p.add_argument("--airframe", default=DEFAULT_AIRFRAME,
                    help=f"bundled name ({', '.join(list_airframes())}) or a .toml path")
-    p.add_argument("--frame", choices=["x", "plus"], help="quasi-* (x) or * (plus); default: the airframe's")
+    p.add_argument("--frame", choices=SHORT_NAMES, help="quasi-* (x) or * (plus); default: the airframe's")
     p.add_argument("--mount", choices=list(MOUNTS), default="free",
                    help="free flight, the paper's lab seat (Fig. 16), or a one-axis rig")
     p.add_argument("--seed", type=SEED.arg, default=0, help="seed of every random stream (same seed, same flight)")
@@ -28,7 +29,7 @@ def plant_setup(args: argparse.Namespace):
     from hexsil.sil.plant import PlantConfig, SimParams
     af = load_airframe(args.airframe)
     if args.frame:
-        af = af.with_geometry("hexa_x" if args.frame == "x" else "hexa_plus")
+        af = af.with_geometry(args.frame)
     cfg = PlantConfig(dt=args.dt, mount=args.mount, seed=args.seed, params=SimParams().with_pairs(args.param))
     return af, cfg
 
@@ -71,10 +72,10 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
 def sim_config(args: argparse.Namespace):
     from hexsil.sil.link import LinkConfig
     from hexsil.sil.runner import SimConfig
-    _, pcfg = plant_setup(args)                 # checks the airframe and the parameters now
+    _, plant = plant_setup(args)                # checks the airframe and the parameters now
     link = LinkConfig(baud=args.baud, latency_ms=args.link_latency_ms, loss=args.link_loss,
                       corrupt=args.link_corrupt, outages=tuple(args.link_outage), ground_api=args.ground_api,
                       seed=args.seed)
-    return SimConfig(airframe=args.airframe, frame=args.frame, mount=args.mount, seed=args.seed, dt=args.dt,
-                     params=pcfg.params, link=link, backend=args.backend, asan=args.asan, pacing=args.pacing,
-                     truth_port=args.truth_port or None, pty_link=None if args.no_pty else args.pty)
+    return SimConfig(airframe=args.airframe, frame=args.frame, plant=plant, link=link, backend=args.backend,
+                     asan=args.asan, pacing=args.pacing, truth_port=args.truth_port or None,
+                     pty_link=None if args.no_pty else args.pty)

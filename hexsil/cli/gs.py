@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from hexsil import defaults
+from hexsil.protocol.frame_mode import SHORT_NAMES
 from hexsil.ranges import DURATION, UDP_PORT, baud_arg
 
 NAME = "gs"
@@ -25,7 +26,7 @@ def add_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--api-mode", type=int, choices=[0, 1, 2], default=0, help="the dongle's XBee API mode")
     p.add_argument("--duration", type=DURATION.arg, default=0.0, help="headless: stop after this many seconds")
     p.add_argument("--airframe", default=None, help="the airframe the 3D view draws (default: the paper's)")
-    p.add_argument("--frame", choices=["x", "plus"], help="its frame mode (default: the airframe's)")
+    p.add_argument("--frame", choices=SHORT_NAMES, help="its frame mode (default: the airframe's)")
     add_gs_only_options(p)
 
 

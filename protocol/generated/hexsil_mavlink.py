@@ -1544,22 +1544,22 @@ class MAVLink_hexsil_state_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_HEXSIL_STATE
     msgname = "HEXSIL_STATE"
-    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_frames", "tx_dropped", "phase", "failsafe", "frame_mode"]
-    ordered_fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_frames", "tx_dropped", "phase", "failsafe", "frame_mode"]
-    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t"]
+    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode"]
+    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode"]
+    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t"]
     fielddisplays_by_name: Dict[str, str] = {}
     fieldenums_by_name: Dict[str, str] = {"phase": "HEXSIL_PHASE", "failsafe": "HEXSIL_FAILSAFE"}
     fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "collective_rpm": "rpm", "roll_est_cdeg": "cdeg", "pitch_est_cdeg": "cdeg", "roll_acc_cdeg": "cdeg", "pitch_acc_cdeg": "cdeg", "link_age_ms": "ms"}
-    native_format = bytearray(b"<IHhhhhHHHHHBBB")
-    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-    crc_extra = 139
-    unpacker = struct.Struct("<IHhhhhHHHHHBBB")
+    native_format = bytearray(b"<IIIIHhhhhHHHHBBBB")
+    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    crc_extra = 102
+    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBB")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_frames: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int):
+    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int):
         MAVLink_message.__init__(self, MAVLink_hexsil_state_message.id, MAVLink_hexsil_state_message.msgname)
         self._fieldnames = MAVLink_hexsil_state_message.fieldnames
         self._instance_field = MAVLink_hexsil_state_message.instance_field
@@ -1573,14 +1573,17 @@ class MAVLink_hexsil_state_message(MAVLink_message):
         self.keys = keys
         self.link_age_ms = link_age_ms
         self.parse_errors = parse_errors
+        self.rx_noise = rx_noise
         self.rx_frames = rx_frames
+        self.lock_refusals = lock_refusals
+        self.landed = landed
         self.tx_dropped = tx_dropped
         self.phase = phase
         self.failsafe = failsafe
         self.frame_mode = frame_mode
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.parse_errors, self.rx_frames, self.tx_dropped, self.phase, self.failsafe, self.frame_mode), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -2472,7 +2475,7 @@ class MAVLink(object):
         """
         self.send(self.hexsil_rotors_encode(time_boot_ms, rpm_cmd, pulse_us), force_mavlink1=force_mavlink1)
 
-    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_frames: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int) -> MAVLink_hexsil_state_message:
+    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int) -> MAVLink_hexsil_state_message:
         """
         Flight state of the firmware.
 
@@ -2484,17 +2487,20 @@ class MAVLink(object):
         pitch_acc_cdeg            : Pitch seen by the accelerometer alone. [cdeg] (type:int16_t)
         keys                      : Active motion keys: bit k-1 for key k. (type:uint16_t)
         link_age_ms               : Time since the last valid command or heartbeat. [ms] (type:uint16_t)
-        parse_errors              : Bytes or frames dropped by the parser. (type:uint16_t)
-        rx_frames                 : Valid frames received. (type:uint16_t)
+        parse_errors              : Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes. (type:uint32_t)
+        rx_noise                  : Bytes outside any frame that are no keypad digit. (type:uint32_t)
+        rx_frames                 : Valid frames received. (type:uint32_t)
+        lock_refusals             : Locks refused in flight (no force code, no touchdown). (type:uint16_t)
+        landed                    : 1: touchdown detected (the lock is allowed). (type:uint8_t)
         tx_dropped                : Telemetry messages skipped for lack of bandwidth. (type:uint16_t)
         phase                     : Arming phase. (type:uint8_t, values:HEXSIL_PHASE)
         failsafe                  : Failsafe state. (type:uint8_t, values:HEXSIL_FAILSAFE)
         frame_mode                : 0 quasi-* (X), 1 * (+). (type:uint8_t)
 
         """
-        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_frames, tx_dropped, phase, failsafe, frame_mode)
+        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode)
 
-    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_frames: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, force_mavlink1: bool = False) -> None:
+    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, force_mavlink1: bool = False) -> None:
         """
         Flight state of the firmware.
 
@@ -2506,15 +2512,18 @@ class MAVLink(object):
         pitch_acc_cdeg            : Pitch seen by the accelerometer alone. [cdeg] (type:int16_t)
         keys                      : Active motion keys: bit k-1 for key k. (type:uint16_t)
         link_age_ms               : Time since the last valid command or heartbeat. [ms] (type:uint16_t)
-        parse_errors              : Bytes or frames dropped by the parser. (type:uint16_t)
-        rx_frames                 : Valid frames received. (type:uint16_t)
+        parse_errors              : Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes. (type:uint32_t)
+        rx_noise                  : Bytes outside any frame that are no keypad digit. (type:uint32_t)
+        rx_frames                 : Valid frames received. (type:uint32_t)
+        lock_refusals             : Locks refused in flight (no force code, no touchdown). (type:uint16_t)
+        landed                    : 1: touchdown detected (the lock is allowed). (type:uint8_t)
         tx_dropped                : Telemetry messages skipped for lack of bandwidth. (type:uint16_t)
         phase                     : Arming phase. (type:uint8_t, values:HEXSIL_PHASE)
         failsafe                  : Failsafe state. (type:uint8_t, values:HEXSIL_FAILSAFE)
         frame_mode                : 0 quasi-* (X), 1 * (+). (type:uint8_t)
 
         """
-        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_frames, tx_dropped, phase, failsafe, frame_mode), force_mavlink1=force_mavlink1)
+        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode), force_mavlink1=force_mavlink1)
 
     def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int) -> MAVLink_hexsil_truth_message:
         """

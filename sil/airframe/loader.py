@@ -11,6 +11,8 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
+from hexsil.protocol.frame_mode import FrameMode
+
 AIRFRAME_DIR = Path(__file__).parent / "airframes"
 FRAME_DIR = Path(__file__).parent / "frames"
 DEFAULT_AIRFRAME = "paper_table1"
@@ -34,7 +36,7 @@ class Body:
 
 @dataclass(frozen=True)
 class Frame:
-    geometry: str = field(metadata={"choices": ("hexa_x", "hexa_plus")})
+    geometry: str = field(metadata={"choices": tuple(m.value for m in FrameMode)})
     arm_length_m: float = _num(0.01, 5.0, "m")
 
 
@@ -95,6 +97,28 @@ class RotorPlacement:
 
 
 @dataclass(frozen=True)
+class MotionPatterns:
+    """Per-motor factors of a differential, in halves (2 = +1 x delta), for u_roll (+ right wing
+    down), u_pitch (+ nose up) and u_yaw (+ clockwise from above): the paper's patterns
+    (secs. 3.3, 5.2-5.4) for X. The firmware's mixer and gains are generated from them."""
+    roll: tuple[int, ...]
+    pitch: tuple[int, ...]
+    yaw: tuple[int, ...]
+
+    def axis(self, name: str) -> tuple[int, ...]:
+        return getattr(self, name)
+
+
+AXES = ("roll", "pitch", "yaw")
+
+
+@dataclass(frozen=True)
+class FrameGeometry:
+    rotors: tuple[RotorPlacement, ...]
+    patterns: MotionPatterns
+
+
+@dataclass(frozen=True)
 class Airframe:
     name: str
     body: Body
@@ -105,13 +129,21 @@ class Airframe:
     aero: Aero
     adxl335: Adxl335
     rotors: tuple[RotorPlacement, ...]
+    patterns: MotionPatterns
     source: str = ""
 
-    def with_geometry(self, geometry: str) -> "Airframe":
-        """The same airframe flown in another frame mode ("hexa_x" or "hexa_plus")."""
-        frame = replace(self.frame, geometry=geometry)
-        _check_choice(self.source, "frame.geometry", geometry, ("hexa_x", "hexa_plus"))
-        return replace(self, frame=frame, rotors=load_frame(geometry))
+    @property
+    def frame_mode(self) -> FrameMode:
+        return FrameMode(self.frame.geometry)
+
+    def with_geometry(self, mode: "FrameMode | str") -> "Airframe":
+        """The same airframe flown in another frame mode (any spelling: x, plus, hexa_x, ...)."""
+        try:
+            mode = FrameMode.parse(mode)
+        except ValueError as exc:
+            raise AirframeError(f"{self.source}: {exc}") from None
+        geo = load_frame(mode.value)
+        return replace(self, frame=replace(self.frame, geometry=mode.value), rotors=geo.rotors, patterns=geo.patterns)
 
     def with_mass(self, mass_kg: float) -> "Airframe":
         return replace(self, body=replace(self.body, mass_kg=mass_kg))
@@ -174,8 +206,8 @@ def _read_toml(path: Path) -> dict:
         raise AirframeError(f"{path}: not valid TOML: {exc}") from None
 
 
-def load_frame(name: str) -> tuple[RotorPlacement, ...]:
-    """Rotor geometry of a frame mode, from sil/frames/<name>.toml."""
+def load_frame(name: str) -> FrameGeometry:
+    """Rotor geometry and motion patterns of a frame mode, from sil/airframe/frames/<name>.toml."""
     path = FRAME_DIR / f"{name}.toml"
     data = _read_toml(path)
     rotors = data.get("rotors")
@@ -189,7 +221,14 @@ def load_frame(name: str) -> tuple[RotorPlacement, ...]:
         az = _check_number(str(path), f"{where}.azimuth_deg", r.get("azimuth_deg"), -180.0, 360.0, "deg")
         _check_choice(str(path), f"{where}.spin", r.get("spin"), ("cw", "ccw"))
         out.append(RotorPlacement(i + 1, float(az), r["spin"]))
-    return tuple(out)
+    pat = data.get("patterns")
+    if not isinstance(pat, dict) or set(pat) != set(AXES):
+        raise AirframeError(f"{path}: table 'patterns' must give {', '.join(AXES)}")
+    for axis in AXES:
+        v = pat[axis]
+        if not (isinstance(v, list) and len(v) == 6 and all(isinstance(x, int) and -2 <= x <= 2 for x in v)):
+            raise AirframeError(f"{path}: field 'patterns.{axis}' must list 6 whole numbers in [-2, 2], got {v!r}")
+    return FrameGeometry(tuple(out), MotionPatterns(*(tuple(pat[a]) for a in AXES)))
 
 
 def resolve_airframe_path(name_or_path: str | Path) -> Path:
@@ -220,7 +259,8 @@ def load_airframe(name_or_path: str | Path = DEFAULT_AIRFRAME) -> Airframe:
     name = data.get("name", path.stem)
     if not isinstance(name, str):
         raise AirframeError(f"{src}: field 'name' must be a string")
-    return Airframe(name=name, rotors=load_frame(parts["frame"].geometry), source=src, **parts)
+    geo = load_frame(parts["frame"].geometry)
+    return Airframe(name=name, rotors=geo.rotors, patterns=geo.patterns, source=src, **parts)
 
 
 def list_airframes() -> list[str]:

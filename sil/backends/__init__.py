@@ -3,12 +3,18 @@
 - "process": the host build as a child process (process.FirmwareProcess), over a shared-memory
   mailbox or pipes;
 - "inproc":  the same C code as a shared library, called through ctypes (inproc.InProcessBackend);
-- (to come) "avr": the real AT90CAN128 ELF in simavr, speaking the same protocol.
-`open_backend` builds what is needed (build.py) and opens one.
+- (to come) "avr": the real AT90CAN128 ELF in simavr, speaking the same protocol: one more
+  class with the `Backend` API.
+`open_backend` builds what is needed (build.py) and opens one. Beside them: lockstep.py (the
+frames, from the generated layout of protocol/lockstep.toml), transport.py (the process
+backend's shared mailbox and pipes), bindings.py (the ctypes bindings of the two C libraries,
+and the lockstep step's C signature, declared once), reply_check.py (what a reply may say).
 """
 from __future__ import annotations
 
 from typing import Protocol, Sequence
+
+from hexsil.protocol.frame_mode import FrameMode
 
 from .build import build_host, build_inproc
 from .errors import FirmwareError
@@ -19,13 +25,29 @@ BACKENDS = ("process", "inproc")
 
 
 class Backend(Protocol):
-    wake_us: int
+    """What the runner (sil/runner/sim.py) calls on a firmware, whatever hosts it. Where a call
+    means nothing for a backend, it is a no-op (the in-process library has nothing to select
+    and nothing spinning; the pipe transport has no C step)."""
 
-    def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply: ...
-    def close(self) -> int: ...
+    wake_us: int           # the simulated time (us) the firmware next needs to run
+    c_step: object | None  # the C step of the lockstep signature (bindings.STEP_ARGTYPES) the
+                           # compiled loop calls, or None: then the runner steps through step()
+
+    def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply:
+        """Run the firmware up to time_us; its reply, checked (a bad one raises FirmwareError)."""
+    def select(self) -> None:
+        """Make this firmware the one c_step talks to, before the compiled loop runs."""
+    def set_spin(self, spins: int) -> None:
+        """How long the firmware busy-waits for the next request (0 when paced)."""
+    def failure(self) -> FirmwareError:
+        """What went wrong, after c_step returned its failure value."""
+    def broke_protocol(self, message: str) -> FirmwareError:
+        """A reply the compiled loop found invalid, as this backend reports it."""
+    def close(self) -> int:
+        """End the firmware; its exit status."""
 
 
-def open_backend(kind: str, *, baud: int, frame: str, asan: bool = False) -> Backend:
+def open_backend(kind: str, *, baud: int, frame: FrameMode, asan: bool = False) -> Backend:
     if kind == "process":
         return FirmwareProcess(build_host(asan=asan), baud=baud, frame=frame)
     if kind == "inproc":

@@ -1,7 +1,7 @@
 """Building the firmware with the system compilers (make, gcc, avr-gcc), on first use.
 
-The sources sit beside hexsil.protocol: `firmware/` in a checkout, `hexsil/firmware/` in an
-installed wheel (its Makefile finds the generated MAVLink headers at ../protocol either way).
+The sources sit beside hexsil.protocol: `firmware/` in a checkout, the package hexsil.firmware in an
+installed wheel (its Makefile finds the generated MAVLink headers in the protocol folder beside it either way).
 A checkout builds into firmware/build, as `make -C firmware` does by hand; an installed
 package, whose folder may not be writable, builds into the user's cache.
 """

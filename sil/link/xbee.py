@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hexsil.protocol import xbee_api
+from hexsil import defaults
 from hexsil.ranges import LATENCY_MS, PROBABILITY, SEED, Range, check_baud
 
 AIR_BITRATE = 250_000     # 2.4 GHz 802.15.4
@@ -26,7 +27,7 @@ RO_CHARS = Range(0, 255, "character times", integer=True)
 
 @dataclass(frozen=True)
 class LinkConfig:
-    baud: int = 57600                 # both UARTs (XBee BD); 9600 is the module's default
+    baud: int = defaults.BAUD         # both UARTs (XBee BD); 9600 is the module's default
     latency_ms: float = 8.0           # radio processing and MAC, per packet, each way
     loss: float = 0.0                 # probability that a byte is lost on the air
     corrupt: float = 0.0              # probability that a byte arrives with one bit flipped

@@ -2,7 +2,7 @@
 
 By default it flies the paper's sec. 5.1 schedule twice, side by side: with Table 1's mass
 (3.5 kg, our physics) and with the 12.25 kg "paper-compatible" mass that reproduces the
-paper's figures (see docs/paper-model.md for why).
+paper's figures (see docs/plant.md for why).
 """
 from __future__ import annotations
 

@@ -16,11 +16,9 @@ from typing import Sequence
 
 import numpy as np
 
-from hexsil.sil.plant import adxl335
-
-from hexsil.sil.plant import kernel as K
 from hexsil.sil.airframe import Airframe
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
+from hexsil.sil.plant import adxl335, kernel as K, rigid_body
 from hexsil.sil.plant.simparams import SimParams
 
 MOUNTS = {"free": K.MOUNT_FREE, "seat": K.MOUNT_SEAT, "rig-roll": K.MOUNT_RIG_X,
@@ -99,7 +97,7 @@ class Plant:
         P[K.P_FRAME_NS] = frame_ns
         P[K.P_MASS] = af.body.mass_kg
         P[K.P_G] = af.body.gravity_mps2
-        P[K.P_IXX:K.P_IZZ + 1] = af.body.inertia_kgm2
+        P[K.P_IXX], P[K.P_IYY], P[K.P_IZZ] = af.body.inertia_kgm2
         P[K.P_CT] = af.rotor.thrust_coeff_N_per_rpm2
         P[K.P_CQ] = af.rotor.torque_coeff_Nm_per_rpm2
         P[K.P_JR] = af.rotor.inertia_kgm2
@@ -124,6 +122,7 @@ class Plant:
         self._CURVE_US = np.array(af.esc.curve_us, dtype=float)
         self._CURVE_RPM = np.array(af.esc.curve_rpm, dtype=float)
         self.params = sp
+        self._MIS = np.zeros((3, 3))
         self._apply_params(sp)
 
         self._X = np.zeros(K.X_LEN)
@@ -141,12 +140,23 @@ class Plant:
         self._RNG = np.array([kernel_seed.generate_state(1, dtype=np.uint64)[0]], dtype=np.uint64)
         self._read_rng = np.random.default_rng(read_seed)
         self._inputs = np.zeros(6)
-        self._P[K.P_DIRECT_RPM] = 0.0
+        self._MODE = np.array([K.INPUT_PULSES], dtype=np.int64)    # what the inputs are: K.INPUT_*
         self._stuck: list[int | None] = [None, None, None]
         # prime the sensor filter with the initial specific force so it starts settled
         self._AUX[K.A_SENS:K.A_SENS + 3] = self._initial_sensor_g()
         for a in range(3):
-            self._AUX[K.A_COUNTS + a] = K.adc_counts(self._AUX[K.A_SENS + a], self._P)
+            self._AUX[K.A_COUNTS + a] = adxl335.adc_counts(self._AUX[K.A_SENS + a], self._P)
+        # the one handle compiled code takes (kernel.run, the SIL's loop): these same arrays,
+        # shared, so they are only ever changed in place
+        self._state = K.KernelState(X=self._X, ESC=self._ESC, AUX=self._AUX, STEP=self._STEP, RNG=self._RNG,
+                                    MODE=self._MODE, P=self._P, POS=self._POS, SPIN=self._SPIN,
+                                    CURVE_US=self._CURVE_US, CURVE_RPM=self._CURVE_RPM, MIS=self._MIS,
+                                    inputs=self._inputs)
+
+    @property
+    def kernel_state(self) -> K.KernelState:
+        """The plant's arrays as one handle for compiled code (see sil/plant/kernel.py)."""
+        return self._state
 
     def _apply_params(self, sp: SimParams) -> None:
         P, s, g0 = self._P, self.airframe.adxl335, adxl335.STANDARD_G
@@ -156,7 +166,7 @@ class Plant:
         P[K.P_THRUST_MUL:K.P_THRUST_MUL + 6] = sp.thrust_multipliers()
         P[K.P_SENS_BIAS:K.P_SENS_BIAS + 3] = [b + fb / g0 for b, fb in zip(
             s.bias_g, (sp.SIM_ACC1_BIAS_X, sp.SIM_ACC1_BIAS_Y, sp.SIM_ACC1_BIAS_Z))]
-        self._MIS = adxl335.misalignment_matrix(s, (sp.SIM_ACC1_SCAL_X, sp.SIM_ACC1_SCAL_Y, sp.SIM_ACC1_SCAL_Z))
+        self._MIS[:] = adxl335.misalignment_matrix(s, (sp.SIM_ACC1_SCAL_X, sp.SIM_ACC1_SCAL_Y, sp.SIM_ACC1_SCAL_Z))
 
     def set_params(self, sp: SimParams) -> None:
         """Change environment and fault parameters mid-flight (a scenario's fault injection)."""
@@ -168,7 +178,7 @@ class Plant:
     # --- inputs ------------------------------------------------------------------------------
     def set_pulses(self, pulses_us: Sequence[float]) -> None:
         """Six ESC pulse widths in us (400 Hz frames). NaN or 0 means no pulse; never raises."""
-        self._P[K.P_DIRECT_RPM] = 0.0
+        self._MODE[0] = K.INPUT_PULSES
         try:
             self._inputs[:] = pulses_us            # the common case: six numbers
             return
@@ -182,7 +192,7 @@ class Plant:
 
     def set_rpm(self, rpm: Sequence[float]) -> None:
         """Bypass the ESCs and command six rotor speeds directly (open-loop replays)."""
-        self._P[K.P_DIRECT_RPM] = 2.0 if self.config.ideal_motors else 1.0
+        self._MODE[0] = K.INPUT_RPM_IDEAL if self.config.ideal_motors else K.INPUT_RPM
         self._inputs[:] = [float(v) for v in rpm]
 
     # --- time ----------------------------------------------------------------------------------
@@ -209,8 +219,7 @@ class Plant:
 
     def advance_steps(self, n: int) -> None:
         if n > 0:
-            K.run(n, self._X, self._ESC, self._AUX, self._STEP, self._RNG, self._P, self._POS,
-                  self._SPIN, self._CURVE_US, self._CURVE_RPM, self._MIS, self._inputs)
+            K.run(n, self._state)
 
     # --- outputs -------------------------------------------------------------------------------
     def accel_g(self) -> np.ndarray:
@@ -228,7 +237,7 @@ class Plant:
             g = self._AUX[K.A_SENS + a]
             if sp.SIM_ACC1_RND > 0.0:
                 g += sp.SIM_ACC1_RND / adxl335.STANDARD_G * self._read_rng.standard_normal()
-            n = int(K.adc_counts(g, self._P))      # the kernel's conversion, with the read noise
+            n = int(adxl335.adc_counts(g, self._P))      # the kernel's conversion, with the read noise
             if (sp.SIM_ACC1_STUCK >> a) & 1:
                 if self._stuck[a] is None:
                     self._stuck[a] = n
@@ -262,10 +271,10 @@ class Plant:
         """The ADXL335 filter starts settled on the initial specific force."""
         q = self._X[K.X_QUAT:K.X_QUAT + 4]
         R = np.empty((3, 3))
-        K.rotation(q, R)
+        rigid_body.rotation(q, R)
         if self.config.mount == "free" and not self._AUX[K.A_ON_GROUND]:
             F = np.empty(3)                          # in the air: thrust and drag over mass
-            K.body_force(self._X, self._P, self._P[K.P_WIND:K.P_WIND + 3], R, F)
+            rigid_body.body_force(self._X, self._P, self._P[K.P_WIND:K.P_WIND + 3], R, F)
             sf = F / self.airframe.body.mass_kg
         else:                                        # at rest: a = 0, so f = R^T (0, 0, -g)
             sf = -R[2, :] * self.airframe.body.gravity_mps2

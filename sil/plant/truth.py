@@ -7,15 +7,16 @@ from __future__ import annotations
 
 import socket
 
+from hexsil import defaults
+
 from hexsil.protocol.mav import mavlink
 
 from hexsil.sil.plant import Truth
 
-DEFAULT_PORT = 14660
 
 
 class TruthPublisher:
-    def __init__(self, port: int = DEFAULT_PORT, host: str = "127.0.0.1") -> None:
+    def __init__(self, port: int = defaults.TRUTH_PORT, host: str = "127.0.0.1") -> None:
         self.addr = (host, port)
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.sock.setblocking(False)

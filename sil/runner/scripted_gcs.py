@@ -10,15 +10,18 @@ import heapq
 from dataclasses import dataclass, field
 
 from hexsil.protocol import keys as K
-from hexsil.protocol.mav import Decoder, Encoder, mavlink
+from hexsil.protocol.gcs import HEARTBEAT_HZ, MANUAL_HZ, GcsPacer, gcs_heartbeat
+from hexsil.protocol.mav import Decoder, Encoder
+from hexsil.defaults import NS
 
-NS = 1_000_000_000
+NEVER = 1 << 62
+
 
 
 @dataclass
 class ScriptedGcs:
-    heartbeat_hz: float = 1.0
-    manual_hz: float = 20.0
+    heartbeat_hz: float = HEARTBEAT_HZ
+    manual_hz: float = MANUAL_HZ
     api_mode: int = 0                 # wrap what it sends as XBee API frames (ground-side API mode)
 
     def __post_init__(self) -> None:
@@ -27,8 +30,8 @@ class ScriptedGcs:
         self._order = 0
         self._holds: list[tuple[int, int, frozenset[int]]] = []   # (from, to, keys)
         self._silent: list[tuple[int, int]] = []
-        self._next_hb = 0
-        self._next_mc = 1 << 62
+        self.pacer = GcsPacer(NS, self.heartbeat_hz, self.manual_hz)
+        self._next_hold = NEVER                                    # the next hold's start
         self._messages: list[tuple[int, object]] = []
         self._last: dict[str, object] = {}
         self._undecoded: list[tuple[int, bytes]] = []
@@ -53,7 +56,7 @@ class ScriptedGcs:
     def hold(self, keys: set[int], t_s: float, duration_s: float) -> None:
         start = round(t_s * NS)
         self._holds.append((start, round((t_s + duration_s) * NS), frozenset(keys)))
-        self._next_mc = min(self._next_mc, start)
+        self._next_hold = min(self._next_hold, start)
 
     def silence(self, t_s: float, duration_s: float) -> None:
         """The ground station sends nothing for a while (it hangs, or its link is down)."""
@@ -71,7 +74,8 @@ class ScriptedGcs:
         return any(a <= t < b for a, b in self._silent)
 
     def next_event_ns(self) -> int:
-        t = min(self._next_hb, self._next_mc)
+        p = self.pacer
+        t = min(0 if p.next_hb is None else p.next_hb, self._next_hold if p.next_mc is None else p.next_mc)
         return min(t, self._actions[0][0]) if self._actions else t
 
     def _wrap(self, data: bytes) -> bytes:
@@ -92,18 +96,13 @@ class ScriptedGcs:
                 out += self._wrap(self.enc.pack(arg))
             elif kind == "raw":
                 out += arg
-        if t >= self._next_hb:
-            self._next_hb = t + round(NS / self.heartbeat_hz)
-            if not quiet:
-                hb = mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_GCS, mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 0, 4)
-                out += self._wrap(self.enc.pack(hb))
+        if self.pacer.heartbeat_due(t) and not quiet:
+            out += self._wrap(self.enc.pack(gcs_heartbeat()))
         held = self._held(t)
-        if held and t >= self._next_mc:
-            self._next_mc = t + round(NS / self.manual_hz)
-            if not quiet:
-                out += self._wrap(self.enc.pack(K.manual_control(set(held))))
-        elif not held:
-            self._next_mc = min((a for a, _, _ in self._holds if a > t), default=1 << 62)
+        if self.pacer.manual_due(t, bool(held)) and not quiet:
+            out += self._wrap(self.enc.pack(K.manual_control(set(held))))
+        if not held:
+            self._next_hold = min((a for a, _, _ in self._holds if a > t), default=NEVER)
         return bytes(out)
 
     def feed(self, data: bytes, t: int) -> None:

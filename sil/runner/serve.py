@@ -28,7 +28,7 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
     try:
         with Sim(cfg) as sim:
             where = sim.pty.path if sim.pty else "(no pty)"
-            say(f"hexsil sim: {sim.airframe.name} ({sim.airframe.frame.geometry}), mount {cfg.mount}, "
+            say(f"hexsil sim: {sim.airframe.name} ({sim.airframe.frame.geometry}), mount {cfg.plant.mount}, "
                 f"backend {cfg.backend}, {cfg.link.baud} baud, pacing {cfg.pacing:g}")
             say(READY + where)
             if cfg.truth_port:

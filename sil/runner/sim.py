@@ -12,11 +12,12 @@ from __future__ import annotations
 
 import ctypes
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
 
+from hexsil.protocol.frame_mode import FrameMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
 from hexsil.sil.backends import BACKENDS, open_backend
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
@@ -26,24 +27,22 @@ from hexsil.sil.backends.reply_check import describe
 from hexsil.ranges import DT, PACING, SEED, UDP_PORT, Range
 from hexsil.sil.plant import Plant, PlantConfig, Truth
 from hexsil.sil.link.pty_port import PtyPort
-from hexsil.sil.plant.simparams import SimParams
 from hexsil.sil.plant.truth import TruthPublisher
 from hexsil.sil.link.xbee import LinkConfig, XBeeLink
+from hexsil.defaults import NS
 
-NS = 1_000_000_000
 TRUTH_HZ = Range(1.0, 1000.0, "Hz")
 MAX_STEP = Range(1e-4, 1.0, "s")
 
 
 @dataclass(frozen=True)
 class SimConfig:
+    """One SIL run. The plant's and the link's settings are theirs (PlantConfig, LinkConfig),
+    nested, not repeated; `SimConfig.of(...)` takes them flat, as a scenario's [sim] table does."""
     airframe: str = DEFAULT_AIRFRAME
-    frame: str | None = None              # "x" or "plus"; default: the airframe's
-    mount: str = "free"
-    seed: int = 0
-    dt: float = 0.001
-    params: SimParams = field(default_factory=SimParams)
-    link: LinkConfig = field(default_factory=LinkConfig)
+    frame: FrameMode | None = None        # any spelling (x, plus, hexa_x, ...); default: the airframe's
+    plant: PlantConfig = field(default_factory=PlantConfig)    # dt, mount, seed, params, ...
+    link: LinkConfig = field(default_factory=LinkConfig)       # baud, latency, loss, ... (seed 0: the plant's)
     backend: str = "process"
     asan: bool = False
     pacing: float = 0.0                   # 0: as fast as possible; 1.0: real time
@@ -56,15 +55,46 @@ class SimConfig:
     def __post_init__(self) -> None:
         if self.backend not in BACKENDS:
             raise ValueError(f"backend {self.backend!r} unknown; choose one of {', '.join(BACKENDS)}")
-        if self.frame not in (None, "x", "plus"):
-            raise ValueError(f"frame {self.frame!r} unknown; choose x or plus")
+        if self.frame is not None:
+            object.__setattr__(self, "frame", FrameMode.parse(self.frame))
         PACING.check("pacing", self.pacing)
-        SEED.check("seed", self.seed)
-        DT.check("dt", self.dt)
+        SEED.check("seed", self.plant.seed)
+        DT.check("dt", self.plant.dt)
         if self.truth_port is not None:
             UDP_PORT.check("truth_port", self.truth_port)
         TRUTH_HZ.check("truth_hz", self.truth_hz)
         MAX_STEP.check("max_step_s", self.max_step_s)
+
+    @property
+    def seed(self) -> int:
+        return self.plant.seed
+
+    @classmethod
+    def of(cls, **settings) -> "SimConfig":
+        """From flat settings: PlantConfig's and LinkConfig's fields go to them, the rest here."""
+        return cls().with_settings(**settings)
+
+    def with_settings(self, **settings) -> "SimConfig":
+        """These flat settings on top of this configuration (unknown names raise ValueError);
+        a whole `plant=` or `link=` is taken first, then single fields on top."""
+        base = replace(self, **{k: settings.pop(k) for k in ("plant", "link") if k in settings})
+        mine, plant, link = {}, {}, {}
+        for name, value in settings.items():
+            if name in _PLANT_FIELDS:
+                plant[name] = value
+            elif name in _LINK_FIELDS:
+                link[name] = value
+            elif name in _OWN_FIELDS:
+                mine[name] = value
+            else:
+                raise ValueError(f"unknown setting {name!r}; known: {', '.join(sorted(SETTINGS))}")
+        return replace(base, **mine, plant=replace(base.plant, **plant), link=replace(base.link, **link))
+
+
+_PLANT_FIELDS = {f.name for f in fields(PlantConfig)}
+_LINK_FIELDS = {f.name for f in fields(LinkConfig)} - _PLANT_FIELDS          # (seed: the plant's)
+_OWN_FIELDS = {f.name for f in fields(SimConfig)} - {"plant", "link"}
+SETTINGS = _PLANT_FIELDS | _LINK_FIELDS | _OWN_FIELDS                        # flat names SimConfig.of takes
 
 
 class Sim:
@@ -74,10 +104,9 @@ class Sim:
         self.cfg = cfg
         af = load_airframe(cfg.airframe)
         if cfg.frame:
-            af = af.with_geometry("hexa_x" if cfg.frame == "x" else "hexa_plus")
+            af = af.with_geometry(cfg.frame)
         self.airframe = af
-        frame = "x" if af.frame.geometry == "hexa_x" else "plus"
-        self.plant = Plant(af, PlantConfig(dt=cfg.dt, mount=cfg.mount, seed=cfg.seed, params=cfg.params))
+        self.plant = Plant(af, cfg.plant)
         self.dt_ns = self.plant.dt_ns
         if self.dt_ns % 1000:
             raise ValueError("dt must be a whole number of microseconds (the firmware's clock)")
@@ -85,8 +114,8 @@ class Sim:
         self.gcs = gcs
         self.pty: PtyPort | None = None
         self.truth: TruthPublisher | None = None
-        self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=frame, asan=cfg.asan)
-        if cfg.pacing > 0 and hasattr(self.fw, "set_spin"):
+        self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, asan=cfg.asan)
+        if cfg.pacing > 0:
             self.fw.set_spin(0)                # paced: the firmware sleeps between exchanges
         try:
             if cfg.pty_link is not None:
@@ -106,7 +135,7 @@ class Sim:
         self._rx_carry_t = np.zeros(0, dtype=np.int64)
         self._rx_carry = b""
         self._fast = None
-        if cfg.fast and getattr(self.fw, "c_step", None) is not None:
+        if cfg.fast and self.fw.c_step is not None:
             self._fast = _fast_loop_for(self.fw.c_step)
             self._fb = _FastBuffers()
 
@@ -225,15 +254,13 @@ class Sim:
         up_arr = np.frombuffer(bytearray(up_b), dtype=np.uint8) if up_b else np.zeros(0, dtype=np.uint8)
         fb.wake[0] = self.fw.wake_us * 1000
         fb.up_pos[0] = 0
-        if hasattr(self.fw, "select"):
-            self.fw.select()                      # shm_step talks to this firmware process
+        self.fw.select()                          # c_step (shm_step) talks to this firmware process
         while True:
             fb.down_n[0] = 0
             fb.exchanges[0] = 0
-            status = self._fast(boundary, self.dt_ns, p._X, p._ESC, p._AUX, p._STEP, p._RNG, p._P, p._POS,
-                                p._SPIN, p._CURVE_US, p._CURVE_RPM, p._MIS, p._inputs, fb.wake, up_t, up_arr,
-                                fb.up_pos, fb.adc, fb.rx, fb.pwm, fb.tx, fb.ntx, fb.down_t, fb.down_b,
-                                fb.down_n, fb.exchanges, fb.fault)
+            status = self._fast(boundary, self.dt_ns, p.kernel_state, fb.wake, up_t, up_arr, fb.up_pos,
+                                fb.adc, fb.rx, fb.pwm, fb.tx, fb.ntx, fb.down_t, fb.down_b, fb.down_n,
+                                fb.exchanges, fb.fault)
             self._flush_downlink(fb)
             if fb.exchanges[0]:
                 self.exchanges += int(fb.exchanges[0])
@@ -246,6 +273,7 @@ class Sim:
                 raise self.fw.broke_protocol(describe(code, t_us, w_us, fb.pwm, int(fb.ntx[0]), len(fb.tx)))
             if status == STOPPED_AT_BOUNDARY:
                 break
+            # DOWNLINK_FULL: flushed above, so go on
         k = int(fb.up_pos[0])
         self._rx_carry_t, self._rx_carry = up_t[k:], bytes(up_b[k:])
 
@@ -265,15 +293,16 @@ class _FastBuffers:
     """Arrays the compiled loop reads and writes, allocated once per Sim."""
 
     def __init__(self) -> None:
+        from hexsil.sil.runner.fastloop import DOWNLINK_CAP, RX_MAX, TX_MAX     # its sizes, defined there
         self.wake = np.zeros(1, dtype=np.int64)
         self.up_pos = np.zeros(1, dtype=np.int64)
         self.adc = np.zeros(8, dtype=np.uint16)
-        self.rx = np.zeros(1024, dtype=np.uint8)
+        self.rx = np.zeros(RX_MAX, dtype=np.uint8)
         self.pwm = np.zeros(6, dtype=np.uint16)
-        self.tx = np.zeros(1024, dtype=np.uint8)
+        self.tx = np.zeros(TX_MAX, dtype=np.uint8)
         self.ntx = np.zeros(1, dtype=np.uint16)
-        self.down_t = np.zeros(65536, dtype=np.int64)
-        self.down_b = np.zeros(65536, dtype=np.uint8)
+        self.down_t = np.zeros(DOWNLINK_CAP, dtype=np.int64)
+        self.down_b = np.zeros(DOWNLINK_CAP, dtype=np.uint8)
         self.down_n = np.zeros(1, dtype=np.int64)
         self.exchanges = np.zeros(1, dtype=np.int64)
         self.fault = np.zeros(3, dtype=np.uint64)          # a bad reply: code, time_us, wake_us

@@ -7,9 +7,10 @@ from dataclasses import dataclass, field, replace
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
 from hexsil.ranges import check_baud
 from hexsil.sil.runner import Sim, SimConfig
+from hexsil.sil.runner.sim import SETTINGS
 from hexsil.sil.scenarios.scenario import Scenario, ScenarioError, evaluate
+from hexsil.defaults import NS
 
-NS = 1_000_000_000
 
 
 @dataclass
@@ -61,17 +62,15 @@ def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_d
                  observers=()) -> ScenarioResult:
     """Fly the scenario and judge its checks. `observers` are called (with the Sim) after every
     firmware exchange; they switch the run to the Python loop, which flies the same flight."""
-    fields_ = {f for f in SimConfig.__dataclass_fields__}
-    unknown = set(sc.sim) - fields_ - {"baud"}
+    unknown = set(sc.sim) - SETTINGS
     if unknown:
         raise ScenarioError(f"scenario {sc.name}: unknown [sim] settings {sorted(unknown)}")
-    over = {k: v for k, v in sc.sim.items() if k != "baud"}
-    link = base.link
     if "baud" in sc.sim:
-        link = replace(link, baud=check_baud(f"scenario {sc.name}: [sim] baud", sc.sim["baud"]))
-    outages = tuple(link.outages) + tuple((e.t, e.for_s) for e in sc.events if e.do == "outage")
+        check_baud(f"scenario {sc.name}: [sim] baud", sc.sim["baud"])
+    outages = tuple(base.link.outages) + tuple((e.t, e.for_s) for e in sc.events if e.do == "outage")
     try:
-        cfg = replace(base, pty_link=None, **over, link=replace(link, outages=outages))
+        cfg = base.with_settings(**sc.sim, pty_link=None)
+        cfg = replace(cfg, link=replace(cfg.link, outages=outages))
     except (TypeError, ValueError) as exc:
         raise ScenarioError(f"scenario {sc.name}: [sim]: {exc}") from None
     gcs = ScriptedGcs(api_mode=cfg.link.ground_api)

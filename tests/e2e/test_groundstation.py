@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from hexsil.groundstation.app import ConfirmQuit, GroundStation
+from hexsil.groundstation.app import ConfirmLock, ConfirmQuit, GroundStation
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.widgets.panels import AttitudePanel, LinkPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import CraftView
@@ -78,8 +78,16 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         assert app.query_one(CraftView).frames > frames                   # the view keeps drawing
         trail = app.link.snapshot().trail                                 # (the rate is a benchmark:
         assert len(trail) > 10 and trail[-1][2] > trail[0][2] + 1.0       #  bench/bench_gs.py)
-        await pilot.press("9")                                            # lock before leaving
+        await pilot.press("9")                                            # lock in flight: asked first
+        assert await wait_for(pilot, lambda: isinstance(app.screen, ConfirmLock) and not app.screen.force)
+        await pilot.press("y")                                            # sent, and refused by the craft
+        assert await wait_for(pilot, lambda: "COMMAND_ACK 400: DENIED" in text(app, StatusPanel)
+                              or isinstance(app.screen, ConfirmLock))
+        assert await wait_for(pilot, lambda: isinstance(app.screen, ConfirmLock) and app.screen.force)
+        assert app.link.snapshot().armed                                  # nothing stopped yet
+        await pilot.press("y")                                            # the second, explicit yes
         assert await wait_for(pilot, lambda: not app.link.snapshot().armed)
+        assert any("FORCED lock" in c for c in app.link.snapshot().commands)
 
 
 async def test_quitting_while_unlocked_asks_first(sil, tmp_path):

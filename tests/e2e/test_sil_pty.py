@@ -129,8 +129,11 @@ def test_a_flight_through_the_pty(sil):
     turned = sum((b - a + 180) % 360 - 180 for a, b in zip(yaws, yaws[1:]))   # unwrapped
     assert turned > 30, yaws
     assert abs(t3["vz"] - vz_before) < 0.2
-    # lock: back to the start pulse
+    # lock: refused in flight, then forced (the force code): back to the start pulse
     p.m.mav.send(K.arm_command(False))
+    assert p.wait("COMMAND_ACK").result == 2                   # DENIED: the craft is flying
+    p.m.mav.send(K.arm_command(False, force=True))
+    assert p.wait("COMMAND_ACK").result == 0
     p.wait("HEARTBEAT", lambda m: not m.base_mode & 128)
     servo = p.wait("SERVO_OUTPUT_RAW", lambda m: m.servo1_raw == 940)
     assert (servo.servo1_raw, servo.servo6_raw) == (940, 940)

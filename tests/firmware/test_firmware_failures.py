@@ -2,7 +2,6 @@
 output; the SIL never hangs."""
 import os
 import signal
-import struct
 import subprocess
 import sys
 import time
@@ -17,7 +16,7 @@ from hexsil.sil.runner import Sim, SimConfig
 def test_a_killed_firmware_is_reported_with_its_status():
     g = ScriptedGcs()
     g.unlock(0.5)
-    with Sim(SimConfig(backend="process"), g) as sim:
+    with Sim(SimConfig.of(backend="process"), g) as sim:
         sim.run(1.0)
         os.kill(sim.fw.proc.pid, signal.SIGKILL)
         with pytest.raises(L.FirmwareError, match=r"firmware process died \(exit status -9\)"):
@@ -52,7 +51,7 @@ def _raw(host_binary, frames: bytes) -> subprocess.CompletedProcess:
 
 
 def test_version_mismatch_and_lost_frames_exit_with_documented_status(host_binary):
-    bad_version = struct.pack("<IHHIQ8HH", L.MAGIC, 2, L.HELLO, 0, 0, *[0] * 8, 0)
+    bad_version = L.REQ.pack(L.MAGIC, 2, L.HELLO, 0, 0, *[0] * 8, 0)
     r = _raw(host_binary, bad_version)
     assert r.returncode == L.EXIT_VERSION
     assert b"version mismatch" in r.stderr
@@ -61,20 +60,8 @@ def test_version_mismatch_and_lost_frames_exit_with_documented_status(host_binar
     assert r.returncode == L.EXIT_SEQUENCE
     assert b"frame lost or repeated" in r.stderr
     reply = r.stdout[L.REPLY.size:]              # after the HELLO_ACK comes an ERROR reply
-    assert struct.unpack_from("<IHH", reply)[2] == L.ERROR
+    assert L.REPLY.unpack_from(reply)[2] == L.ERROR
     r = _raw(host_binary, hello + L.encode_request(L.STEP, 1, 5000, [0] * 8) + L.encode_request(L.STEP, 2, 4000, [0] * 8))
     assert r.returncode == L.EXIT_SEQUENCE and b"time went back" in r.stderr
     r = _raw(host_binary, hello + L.encode_request(L.BYE, 1, 0, [0] * 8))
     assert r.returncode == 0
-
-
-def test_lockstep_constants_agree_between_c_and_python():
-    from pathlib import Path
-    header = (Path(__file__).resolve().parents[2] / "protocol" / "lockstep.h").read_text()
-    values = dict(line.split()[1:3] for line in header.splitlines() if line.startswith("#define") and len(line.split()) >= 3)
-    assert int(values["LOCKSTEP_MAGIC"].rstrip("UL"), 16) == L.MAGIC
-    for name, py in [("VERSION", L.VERSION), ("HELLO", L.HELLO), ("STEP", L.STEP), ("BYE", L.BYE),
-                     ("HELLO_ACK", L.HELLO_ACK), ("STEP_ACK", L.STEP_ACK), ("ERROR", L.ERROR),
-                     ("MAX_BYTES", L.MAX_BYTES), ("REQ_HEADER", L.REQ.size), ("REPLY_HEADER", L.REPLY.size),
-                     ("EXIT_VERSION", L.EXIT_VERSION), ("EXIT_SEQUENCE", L.EXIT_SEQUENCE)]:
-        assert int(values[f"LOCKSTEP_{name}"], 0) == py, name

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from hexsil.protocol import keys as K
 from hexsil.protocol.mav import mavlink
 from tests.support.fw_harness import Harness, in_flight, level_seat
 
@@ -12,7 +13,6 @@ HOVER = 4985
 START, STANDBY, TAKEOFF = 940.0, 1144.0, 1608.0
 _FS = tomllib.loads((Path(__file__).resolve().parents[2] / "firmware" / "config.toml").read_text())["failsafe"]
 LINK_TIMEOUT_US = _FS["link_timeout_ms"] * 1000           # the one constant (5 s, ArduPilot's FS_GCS_TIMEOUT)
-FS_LOCK_TIMEOUT_US = _FS["lock_timeout_ms"] * 1000
 
 
 def all_at(h: Harness, us: float) -> bool:
@@ -48,7 +48,7 @@ def test_arming_sequence_pulses_and_timing(harness):
     assert 95e3 <= takeoff[-1] - takeoff[0] <= 105e3                 # 1608 us held ~100 ms
     state = h.last("HEXSIL_STATE")
     assert state.phase == mavlink.HEXSIL_PHASE_FLYING
-    h.unlock(False)
+    h.send(K.arm_command(False, force=True))   # in flight a lock needs the force code (test_safety.py)
     h.idle(0.3)
     assert all_at(h, START)
     assert h.last("HEXSIL_STATE").phase == mavlink.HEXSIL_PHASE_LOCKED
@@ -56,7 +56,7 @@ def test_arming_sequence_pulses_and_timing(harness):
 
 def test_unlock_refused_with_collective_up(harness):
     h = harness
-    h.send(__import__("protocol.keys", fromlist=["x"]).manual_control({7}))
+    h.send(K.manual_control({7}))
     h.unlock()
     h.idle(2.0)
     assert h.last("COMMAND_ACK").result == mavlink.MAV_RESULT_DENIED
@@ -130,7 +130,7 @@ def test_released_key_returns_to_level_hover(harness, key):
 def test_held_key_expires_after_the_hold_timeout(harness):
     h = harness
     h.fly()
-    h.send(__import__("protocol.keys", fromlist=["x"]).manual_control({7}))
+    h.send(K.manual_control({7}))
     h.step()
     t0 = h.t_us
     h.run(0.5)          # no more MANUAL_CONTROL: released 300 ms later, in simulated time
@@ -145,29 +145,31 @@ def test_raw_keypad_bytes_fly_it(harness):
     """A plain keypad (or a serial terminal) on the radio: no MAVLink at all."""
     h = harness
     h.run(0.1)
-    h.send(b"9")                      # the paper's keypad: unlock
+    h.keypad(9, 1.1)                  # the paper's keypad: 9 held for a second unlocks
     h.run(1.8)
     assert all_at(h, STANDBY)
-    h.send(b"7")                      # first ascend: takeoff
-    h.run(0.05)
+    h.keypad(7, 0.125)                # a run of three 7s (and its quiet time): first ascend, takeoff
     assert all_at(h, TAKEOFF)
     h.run(0.5)
-    h.send(b"5")                      # forward
-    h.run(0.15)
+    h.keypad(5, 0.2)                  # forward, while held
     rot = h.last("HEXSIL_ROTORS")
     assert rot.rpm_cmd[2] - rot.rpm_cmd[0] == 290
     h.run(1.0)
-    h.send(b"9")                      # lock
-    h.run(0.1)
+    h.keypad(9, 1.2)                  # in flight a 9 run is refused...
+    assert not all_at(h, START)
+    h.keypad(9, 2.0)                  # ...until it has lasted 3 s: the emergency stop
     assert all_at(h, START)
 
 
 def test_raw_key_bytes_inside_a_burst_are_not_keys(harness):
     h = harness
     h.idle(0.1)
-    h.send(b"x9y")                    # not alone on the line
-    h.idle(0.5)
-    h.send(b"99")
+    for _ in range(40):               # 2 s of 9s, each with noise beside it: never a run
+        h.send(b"x9y")
+        h.run(0.05)
+    for _ in range(40):
+        h.send(b"99")
+        h.run(0.05)
     h.idle(0.5)
     assert all(p == (1880,) * 6 for _, p in h.pulses)
 
@@ -194,22 +196,6 @@ def test_link_loss_failsafe_descends_then_locks_on_touchdown(fw_binary):
         locked = [t for t, p in h.pulses if t > t_ground and p == (1880,) * 6]
         assert 300e3 <= locked[0] - t_ground <= 310e3
         assert h.last("HEXSIL_STATE").failsafe == mavlink.HEXSIL_FAILSAFE_LOCKED
-    finally:
-        assert h.close() == 0
-
-
-def test_failsafe_locks_after_its_timeout_without_touchdown(fw_binary):
-    h = Harness(str(fw_binary), adc=in_flight, dt_us=2500)
-    try:
-        h.fly()
-        t_lost = h.last_send_us
-        expect = LINK_TIMEOUT_US + FS_LOCK_TIMEOUT_US
-        h.run((t_lost + expect - 0.2e6 - h.t_us) / 1e6)
-        assert not all_at(h, START)
-        h.run(1.0)
-        assert all_at(h, START)
-        locked = next(t for t, p in h.pulses if t > t_lost and p == (1880,) * 6)
-        assert expect - 5e3 <= locked - t_lost <= expect + 210e3
     finally:
         assert h.close() == 0
 

@@ -90,7 +90,7 @@ def test_the_compiled_loop_stops_on_a_bad_reply(tmp_path, monkeypatch):
     monkeypatch.setattr(InProcessBackend, "_lib", None)
     import hexsil.sil.backends as B
     monkeypatch.setattr(B, "build_inproc", lambda: lib)         # open_backend opens this library
-    with Sim(SimConfig(backend="inproc")) as sim:
+    with Sim(SimConfig.of(backend="inproc")) as sim:
         assert sim._fast is not None                      # the compiled loop is the one under test
         with pytest.raises(L.FirmwareError, match=rf"firmware broke protocol: wake_us = {2 ** 50} at time_us = "):
             sim.run(5.0)

@@ -2,6 +2,7 @@
 import filecmp
 import glob
 import os
+import struct
 import subprocess
 from datetime import date, timedelta
 import importlib.util
@@ -106,3 +107,81 @@ from pathlib import Path
 g.generate(Path(sys.argv[1]))
 print(datetime.date.today())
 """
+
+
+def test_lockstep_layout_is_one_definition_for_c_and_python(tmp_path):
+    """The C header and the Python module generated from protocol/lockstep.toml agree: a C
+    program built against protocol/lockstep.h prints every constant, every header field's
+    offset, the mailbox's offsetof() and sizeof(), and the bytes its pack helpers write, and
+    unpacks what Python packed; all must be what hexsil.protocol.generated.lockstep_layout says."""
+    from hexsil.protocol.generated import lockstep_layout as Y
+    consts = ["MAGIC", "VERSION", "ADC_CHANNELS", "PWM_CHANNELS", "MAX_BYTES", "HELLO", "STEP", "BYE",
+              "HELLO_ACK", "STEP_ACK", "ERROR", "EXIT_VERSION", "EXIT_SEQUENCE", "EXIT_IO", "REQ_HEADER",
+              "REPLY_HEADER", "REQ_FRAME", "REPLY_FRAME", "MAILBOX_MAP_BYTES", "MAILBOX_SIZE",
+              "MAILBOX_PLANT_SPIN", "MAILBOX_FW_SPIN_FLAT_OUT", "PLANTSIDE_DIED", "PLANTSIDE_HUNG", "PLANTSIDE_BROKE"]
+
+    def values(fields, base):            # distinct test values per field element
+        out = []
+        for k, (name, _, code, count) in enumerate(fields):
+            bits = {"B": 8, "H": 16, "I": 32, "Q": 64}[code]
+            out += [(base * 0x9E3779B97F4A7C15 + 977 * k + i) % (1 << bits) for i in range(count)]
+        return out
+
+    def c_fill(var, fields, vals):
+        lines, i = [], 0
+        for name, _, _, count in fields:
+            for j in range(count):
+                lines.append(f"    {var}.{name}{f'[{j}]' if count > 1 else ''} = {vals[i]}ULL;")
+                i += 1
+        return "\n".join(lines)
+
+    def c_dump(var, fields):
+        return "\n".join(f'    for (int i = 0; i < {count}; i++) printf("%llu ", (unsigned long long){var}.{name}[i]);'
+                         if count > 1 else f'    printf("%llu ", (unsigned long long){var}.{name});'
+                         for name, _, _, count in fields)
+
+    req_vals, rep_vals = values(Y.REQ_FIELDS, 1), values(Y.REPLY_FIELDS, 2)
+    req_back, rep_back = values(Y.REQ_FIELDS, 3), values(Y.REPLY_FIELDS, 4)
+    py_req, py_rep = Y.REQ.pack(*req_back), Y.REPLY.pack(*rep_back)
+    src = ["#include <stdio.h>", '#include "lockstep.h"', "",
+           "static void hex(const uint8_t *p, int n) { for (int i = 0; i < n; i++) printf(\"%02x\", p[i]); printf(\"\\n\"); }",
+           "int main(void)", "{"]
+    src += [f'    printf("{c} %llu\\n", (unsigned long long)LOCKSTEP_{c});' for c in consts]
+    src += [f'    printf("REQ.{n} %d\\n", LOCKSTEP_REQ_{n.upper()}_OFFSET);' for n, *_ in Y.REQ_FIELDS]
+    src += [f'    printf("REPLY.{n} %d\\n", LOCKSTEP_REPLY_{n.upper()}_OFFSET);' for n, *_ in Y.REPLY_FIELDS]
+    src += [f'    printf("MAILBOX.{n} %zu\\n", offsetof(lockstep_mailbox_t, {n}));' for n, *_ in Y.MAILBOX_FIELDS]
+    src += ['    printf("MAILBOX.sizeof %zu\\n", sizeof(lockstep_mailbox_t));',
+            '    printf("MAILBOX.env %s\\n", LOCKSTEP_MAILBOX_ENV);',
+            "    lockstep_request_t q; lockstep_reply_t r; uint8_t buf[64];",
+            c_fill("q", Y.REQ_FIELDS, req_vals), "    lockstep_request_pack(buf, &q);",
+            "    printf(\"REQ.bytes \"); hex(buf, LOCKSTEP_REQ_HEADER);",
+            c_fill("r", Y.REPLY_FIELDS, rep_vals), "    lockstep_reply_pack(buf, &r);",
+            "    printf(\"REPLY.bytes \"); hex(buf, LOCKSTEP_REPLY_HEADER);",
+            f"    static const uint8_t py_req[] = {{{', '.join(str(b) for b in py_req)}}};",
+            f"    static const uint8_t py_rep[] = {{{', '.join(str(b) for b in py_rep)}}};",
+            "    lockstep_request_unpack(py_req, &q);", '    printf("REQ.values ");', c_dump("q", Y.REQ_FIELDS),
+            '    printf("\\n");',
+            "    lockstep_reply_unpack(py_rep, &r);", '    printf("REPLY.values ");', c_dump("r", Y.REPLY_FIELDS),
+            '    printf("\\n");', "    return 0;", "}", ""]
+    (tmp_path / "probe.c").write_text("\n".join(src))
+    exe = tmp_path / "probe"
+    subprocess.run(["gcc", "-std=c11", "-Wall", "-Wextra", "-Werror", "-I", str(TOP / "protocol"), "-o", str(exe),
+                    str(tmp_path / "probe.c")], check=True)
+    out = dict(line.split(" ", 1) for line in subprocess.run([str(exe)], capture_output=True, text=True,
+                                                             check=True).stdout.splitlines())
+    for c in consts:
+        assert int(out[c]) == getattr(Y, c), c
+    assert Y.REQ.size == Y.REQ_HEADER and Y.REPLY.size == Y.REPLY_HEADER
+    for tag, fields in (("REQ", Y.REQ_FIELDS), ("REPLY", Y.REPLY_FIELDS), ("MAILBOX", Y.MAILBOX_FIELDS)):
+        for name, offset, code, count in fields:
+            assert int(out[f"{tag}.{name}"]) == offset, f"{tag}.{name}"
+    for struct_, fields in ((Y.REQ, Y.REQ_FIELDS), (Y.REPLY, Y.REPLY_FIELDS)):   # the formats say the same
+        offsets = [o for _, o, _, _ in fields]
+        sizes = [struct.calcsize("<" + str(n) + c) for _, _, c, n in fields]
+        assert offsets == [sum(sizes[:i]) for i in range(len(fields))] and sum(sizes) == struct_.size
+    assert int(out["MAILBOX.sizeof"]) == Y.MAILBOX_SIZE <= Y.MAILBOX_MAP_BYTES
+    assert out["MAILBOX.env"] == Y.MAILBOX_ENV
+    assert bytes.fromhex(out["REQ.bytes"]) == Y.REQ.pack(*req_vals)          # C packs what Python packs
+    assert bytes.fromhex(out["REPLY.bytes"]) == Y.REPLY.pack(*rep_vals)
+    assert [int(v) for v in out["REQ.values"].split()] == req_back           # and unpacks what Python packed
+    assert [int(v) for v in out["REPLY.values"].split()] == rep_back

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from hexsil.sil.plant import adxl335
+from hexsil.sil.plant import adxl335, kernel as K
 from hexsil.sil.airframe.geometry import hover_rpm
 from hexsil.sil.plant import Plant, PlantConfig
 from hexsil.sil.plant.simparams import SimParams
@@ -76,7 +76,7 @@ def test_bandwidth_from_the_filter_capacitor(quiet_airframe):
     assert quiet_airframe.adxl335.bandwidth_hz == pytest.approx(49.74, abs=0.01)   # 0.1 uF
     # a step of specific force: 1 - exp(-2 pi f t) at the output
     p = Plant(quiet_airframe, PlantConfig(mount="rig-pitch", initial_rates=(0, 0, 0)))
-    p._AUX[6:9] = 0.0                                   # pretend the filter starts from 0 g
+    p._AUX[K.A_SENS:K.A_SENS + 3] = 0.0                 # pretend the filter starts from 0 g
     p.advance_steps(3)
     a = p.accel_g()[2]
     final = -G_IN_G
@@ -92,7 +92,7 @@ def test_bias_scale_and_stuck_faults(quiet_airframe):
     assert a[2] == pytest.approx(-1.1 * G_IN_G * math.cos(math.radians(20)), rel=1e-6)
     stuck = p.adc_counts()[1]
     p2 = Plant(quiet_airframe, PlantConfig(mount="seat", params=prm))
-    p._X[6:10] = p2._X[6:10]                           # level it: y would change, but it is stuck
+    p._X[K.X_QUAT:K.X_QUAT + 4] = p2._X[K.X_QUAT:K.X_QUAT + 4]   # level it: y would change, but it is stuck
     p.advance(0.1)
     assert p.adc_counts()[1] == stuck
 

@@ -96,7 +96,7 @@ def test_cli_reports_bad_airframe_cleanly(tmp_path, capsys):
 
 
 def test_the_parameter_table_in_the_docs_is_current():
-    """docs/plant.md quotes sil.simparams.markdown_table(); regenerate it if this fails."""
+    """docs/plant.md quotes hexsil.sil.plant.simparams.markdown_table(); regenerate it if this fails."""
     from pathlib import Path
     from hexsil.sil.plant.simparams import markdown_table
     doc = (Path(__file__).resolve().parents[2] / "docs" / "plant.md").read_text()

@@ -1,4 +1,4 @@
-"""Every bundled scenario on every backend flies exactly its golden trace (tests/golden_trace.py):
+"""Every bundled scenario on every backend flies exactly its golden trace (tests/support/golden_trace.py):
 the same pulses at the same exchanges, the same telemetry bytes, the same plant state."""
 import numpy as np
 import pytest
@@ -11,7 +11,7 @@ from tests.support.golden_trace import path_for, record, scenarios
 @pytest.mark.parametrize("name", scenarios())
 def test_the_flight_matches_its_golden_trace(name, backend):
     path = path_for(name, backend)
-    assert path.exists(), f"no golden trace {path.name}: run .venv/bin/python -m tests.golden_trace"
+    assert path.exists(), f"no golden trace {path.name}: run .venv/bin/python -m tests.support.golden_trace"
     want = dict(np.load(path))
     got = record(name, backend)
     assert set(got) == set(want)

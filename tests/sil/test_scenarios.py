@@ -18,13 +18,13 @@ def test_the_papers_sequences_are_all_there():
 
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_scenario_passes_on_the_process_backend(name):
-    result = run_scenario(load_scenario(name), base=SimConfig(backend="process", pacing=0.0))
+    result = run_scenario(load_scenario(name), base=SimConfig.of(backend="process", pacing=0.0))
     assert result.checks, "a scenario without checks asserts nothing"
     assert result.passed, result.report()
 
 
 def test_pitch_moves_along_x_losing_height_with_magnitudes():
-    r = run_scenario(load_scenario("paper_5_2_pitch"), base=SimConfig(backend="inproc"), sample_dt=0.5)
+    r = run_scenario(load_scenario("paper_5_2_pitch"), base=SimConfig.of(backend="inproc"), sample_dt=0.5)
     s = {round(x["t"], 1): x for x in r.samples}
     before, after = s[9.0], s[14.0]
     assert after["x"] - before["x"] == pytest.approx(10.9, abs=1.0)      # ~10 deg for 1.5 s, then coasting

@@ -19,7 +19,7 @@ def flight(backend: str, pacing: float) -> tuple[list[bytes], list[tuple]]:
     g.hold({5, 4}, 4.0, 0.8)
     g.hold({2}, 5.0, 0.5)
     states, pulses = [], []
-    with Sim(SimConfig(backend=backend, pacing=pacing, **NOISY), g) as sim:
+    with Sim(SimConfig.of(backend=backend, pacing=pacing, **NOISY), g) as sim:
         sim.observers.append(lambda s: pulses.append((s.last_reply.pulse_halfus, s.last_reply.tx)))  # + telemetry
         for _ in range(14):
             sim.run(0.5)
@@ -52,7 +52,7 @@ def test_another_seed_flies_differently(reference):
     g = ScriptedGcs()
     g.unlock(0.5)
     g.hold({7}, 2.5, 0.05)
-    with Sim(SimConfig(backend="inproc", **{**NOISY, "seed": 8}), g) as sim:
+    with Sim(SimConfig.of(backend="inproc", **{**NOISY, "seed": 8}), g) as sim:
         sim.run(7.0)
         other = sim.plant.state_vector().tobytes()
     assert other != reference[0][-1]
@@ -64,7 +64,7 @@ def _final_state(backend: str, fast: bool, transport: str = "shm") -> bytes:
     g.hold({7}, 2.5, 0.05)
     g.hold({5, 4}, 4.0, 0.8)
     g.hold({2}, 5.0, 0.5)
-    cfg = SimConfig(backend=backend, fast=fast, **NOISY)
+    cfg = SimConfig.of(backend=backend, fast=fast, **NOISY)
     with Sim(cfg, g) as sim:
         if backend == "process" and transport == "pipe":
             from hexsil.sil.backends import FirmwareProcess, build_host

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from hexsil.protocol import keys as K
+from hexsil.protocol.gcs import gcs_heartbeat
 from hexsil.protocol.mav import Decoder, Encoder, mavlink
 from hexsil.sil.backends.process import FirmwareProcess
 
@@ -80,7 +81,7 @@ class Harness:
         self._outbox += msg_or_bytes if isinstance(msg_or_bytes, bytes) else self.enc.pack(msg_or_bytes)
 
     def heartbeat(self) -> None:
-        self.send(mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_GCS, mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 0, 3))
+        self.send(gcs_heartbeat())
 
     def unlock(self, unlock: bool = True) -> None:
         self.send(K.arm_command(unlock))
@@ -88,6 +89,20 @@ class Harness:
     def hold(self, codes: set[int], seconds: float) -> None:
         """Hold motion keys: MANUAL_CONTROL at 20 Hz, as the ground station does."""
         self.run(seconds, every=lambda h: h.send(K.manual_control(codes)), period_s=0.05)
+
+    def keypad(self, key: int, seconds: float, gap_s: float = 0.05, heartbeats: bool = False) -> None:
+        """A key held on the paper's keypad: the digit alone on the line every gap_s (a keypad
+        run, protocol/keys.toml [raw]); with `heartbeats`, a ground station's at 1 Hz between."""
+        n = {"i": 0}
+
+        def tick(h):
+            i = n["i"]
+            n["i"] += 1
+            if i % 2 == 0:
+                h.send(str(key).encode())
+            elif heartbeats and (i // 2) % round(1 / gap_s) == 0:
+                h.heartbeat()
+        self.run(seconds, every=tick, period_s=gap_s / 2)
 
     def idle(self, seconds: float) -> None:
         """No keys, link alive: heartbeats at 1 Hz."""

@@ -1,11 +1,11 @@
 """Golden traces: every bundled scenario on every backend, recorded exchange by exchange, so a
 change that must not change behaviour (a refactoring) is proven not to, bit for bit.
 
-    .venv/bin/python -m tests.golden_trace          # (re)write tests/golden/*.npz
+    .venv/bin/python -m tests.support.golden_trace          # (re)write tests/golden/*.npz
 
 A trace holds, for each firmware exchange: its time, the six pulses and the bytes the firmware
 sent (all telemetry); the plant's full state vector every 20th exchange, and a SHA-256 over the
-state after every exchange. tests/test_golden.py replays and compares.
+state after every exchange. tests/sil/test_golden.py replays and compares.
 """
 from __future__ import annotations
 
@@ -43,7 +43,7 @@ def record(name: str, backend: str) -> dict[str, np.ndarray]:
         if len(t) % STATE_EVERY == 1:
             states.append(x.copy())
 
-    result = run_scenario(load_scenario(name), base=SimConfig(backend=backend, pacing=0.0), observers=[observe])
+    result = run_scenario(load_scenario(name), base=SimConfig.of(backend=backend, pacing=0.0), observers=[observe])
     return {"t_ns": np.array(t, dtype=np.int64), "pwm_halfus": np.array(pwm, dtype=np.uint16),
             "n_tx": np.array(ntx, dtype=np.uint16), "tx": np.frombuffer(b"".join(tx), dtype=np.uint8),
             "state_every_20": np.array(states), "state_sha256": np.frombuffer(digest.digest(), dtype=np.uint8),

@@ -5,13 +5,18 @@
 #include "host_board.h"
 #include "../../../protocol/lockstep.h"
 #include "../../src/generated/fw_config.h"
-#include "le_codec.h"
 #include "shm_wait.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
 #include <unistd.h>
+
+_Static_assert(HOST_ADC_CHANNELS == LOCKSTEP_ADC_CHANNELS, "the board's ADC channels are the request's");
+_Static_assert(HAL_MOTORS == LOCKSTEP_PWM_CHANNELS, "the board's PWM outputs are the reply's");
+
+#define STR_(x) #x
+#define STR(x) STR_(x)
 
 static uint32_t seq;
 static uint8_t reply_due;
@@ -78,16 +83,12 @@ static const uint8_t *wait_box(void)
 
 static void reply(uint16_t type, uint64_t wake, const uint8_t *data, uint16_t n)
 {
-    static uint8_t out[LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES];
+    static uint8_t out[LOCKSTEP_REPLY_FRAME];
     const uint16_t *pwm = host_board_pwm();
-    put32(out, LOCKSTEP_MAGIC);
-    put16(out + 4, LOCKSTEP_VERSION);
-    put16(out + 6, type);
-    put32(out + 8, seq);
-    put64(out + 12, host_board_time());
-    put64(out + 20, wake);
-    for (int i = 0; i < HAL_MOTORS; i++) put16(out + 28 + 2 * i, pwm[i]);
-    put16(out + 40, n);
+    lockstep_reply_t r = {.magic = LOCKSTEP_MAGIC, .version = LOCKSTEP_VERSION, .type = type, .seq = seq,
+                          .time_us = host_board_time(), .wake_us = wake, .n = n};
+    for (int i = 0; i < LOCKSTEP_PWM_CHANNELS; i++) r.pulse[i] = pwm[i];
+    lockstep_reply_pack(out, &r);
     if (n) memcpy(out + LOCKSTEP_REPLY_HEADER, data, n);
     send_frame(out, LOCKSTEP_REPLY_HEADER + (size_t)n);
 }
@@ -132,16 +133,17 @@ static uint16_t next_request(void)
     } else {
         read_exact(hbuf, sizeof hbuf);
     }
-    if (get32(h) != LOCKSTEP_MAGIC) error_reply(LOCKSTEP_EXIT_VERSION, "bad magic: not a lockstep frame");
-    if (get16(h + 4) != LOCKSTEP_VERSION) error_reply(LOCKSTEP_EXIT_VERSION, "lockstep version mismatch: firmware speaks 1");
-    uint16_t type = get16(h + 6);
-    uint32_t s = get32(h + 8);
-    uint64_t t = get64(h + 12);
-    uint16_t n = get16(h + 36);
+    lockstep_request_t q;
+    lockstep_request_unpack(h, &q);
+    if (q.magic != LOCKSTEP_MAGIC) error_reply(LOCKSTEP_EXIT_VERSION, "bad magic: not a lockstep frame");
+    if (q.version != LOCKSTEP_VERSION) error_reply(LOCKSTEP_EXIT_VERSION, "lockstep version mismatch: firmware speaks " STR(LOCKSTEP_VERSION));
+    uint16_t type = q.type;
+    uint32_t s = q.seq;
+    uint64_t t = q.time_us;
+    uint16_t n = q.n;
     if (n > LOCKSTEP_MAX_BYTES) error_reply(LOCKSTEP_EXIT_SEQUENCE, "request payload too long");
     if (box == NULL) read_exact(pbuf, n);
-    uint16_t adc[HOST_ADC_CHANNELS];
-    for (int i = 0; i < HOST_ADC_CHANNELS; i++) adc[i] = get16(h + 20 + 2 * i);
+    const uint16_t *adc = q.adc;
     if (type == LOCKSTEP_BYE) exit(0);
     if (type == LOCKSTEP_HELLO) {
         if (s != 0) error_reply(LOCKSTEP_EXIT_SEQUENCE, "HELLO must have seq 0");
@@ -164,7 +166,7 @@ static uint16_t next_request(void)
 
 void hal_init(void)
 {
-    const char *fd = getenv(SHM_MAILBOX_ENV);
+    const char *fd = getenv(LOCKSTEP_MAILBOX_ENV);
     if (fd != NULL) {
         void *m = mmap(NULL, sizeof(shm_mailbox_t), PROT_READ | PROT_WRITE, MAP_SHARED, atoi(fd), 0);
         if (m == MAP_FAILED) die(LOCKSTEP_EXIT_IO, "cannot map the lockstep mailbox");

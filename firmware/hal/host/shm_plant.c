@@ -1,7 +1,6 @@
 /* The plant's side of the shared-memory lockstep transport, as a small library the SIL calls
  * through ctypes and from its compiled loop. step() has the in-process fw_step's signature,
  * so the compiled loop drives a firmware process exactly as it drives the library. */
-#include "le_codec.h"
 #include "shm_wait.h"
 #include <poll.h>
 #include <string.h>
@@ -12,8 +11,8 @@ typedef struct {
     uint32_t seq;        /* mailbox exchanges */
     uint32_t proto_seq;  /* the lockstep frame counter: HELLO 0, then STEPs 1, 2, ... */
     double timeout_s;
-    int error;          /* 0 ok, 1 died, 2 hung, 3 broke protocol */
-    int bad_field;      /* with error 3: what was wrong (sil/lockstep.py SHM_BAD_FIELDS) */
+    int error;          /* 0 ok, else LOCKSTEP_PLANTSIDE_DIED, _HUNG or _BROKE (protocol/lockstep.toml) */
+    int bad_field;      /* with _BROKE: what was wrong, one of LOCKSTEP_PLANTSIDE_BAD_* */
 } shm_ctx_t;
 
 static shm_ctx_t *current;
@@ -21,8 +20,8 @@ static shm_ctx_t *current;
 /* Exported API */
 void shm_select(shm_ctx_t *ctx);
 int shm_exchange(shm_ctx_t *ctx, const uint8_t *req, uint32_t len, uint8_t *rep, uint32_t max);
-uint64_t shm_step(uint64_t time_us, const uint16_t adc[8], const uint8_t *rx, uint16_t n_rx, uint16_t pwm[6],
-                  uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
+uint64_t shm_step(uint64_t time_us, const uint16_t adc[LOCKSTEP_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
+                  uint16_t pwm[LOCKSTEP_PWM_CHANNELS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
 int shm_error(shm_ctx_t *ctx);
 int shm_bad_field(shm_ctx_t *ctx);
 uint32_t shm_proto_seq(shm_ctx_t *ctx);
@@ -46,7 +45,7 @@ int shm_bad_field(shm_ctx_t *ctx) { return ctx->bad_field; }
 
 static uint64_t broke(shm_ctx_t *ctx, int field)
 {
-    ctx->error = 3;
+    ctx->error = LOCKSTEP_PLANTSIDE_BROKE;
     ctx->bad_field = field;
     return UINT64_MAX;
 }
@@ -84,7 +83,7 @@ int shm_exchange(shm_ctx_t *ctx, const uint8_t *req, uint32_t len, uint8_t *rep,
     b->req_len = len;
     shm_store(&b->req_seq, seq);
     if (shm_load(&b->fw_sleeping)) shm_futex_wake(&b->req_seq);
-    for (long i = 0; i < SHM_PLANT_SPIN; i++)
+    for (long i = 0; i < LOCKSTEP_MAILBOX_PLANT_SPIN; i++)
         if (shm_load(&b->rep_seq) == seq) goto got;
     double deadline = now_s() + ctx->timeout_s;
     while (shm_load(&b->rep_seq) != seq) {
@@ -92,46 +91,43 @@ int shm_exchange(shm_ctx_t *ctx, const uint8_t *req, uint32_t len, uint8_t *rep,
         if (old == seq) break;
         shm_futex_nap(&b->rep_seq, old, &b->plant_sleeping);
         if (shm_load(&b->rep_seq) == seq) break;
-        if (child_dead(ctx->alive_fd)) { ctx->error = 1; return -1; }
-        if (now_s() > deadline) { ctx->error = 2; return -1; }
+        if (child_dead(ctx->alive_fd)) { ctx->error = LOCKSTEP_PLANTSIDE_DIED; return -1; }
+        if (now_s() > deadline) { ctx->error = LOCKSTEP_PLANTSIDE_HUNG; return -1; }
     }
 got:
-    if (b->rep_len > max) { ctx->error = 3; ctx->bad_field = 5; return -1; }
+    if (b->rep_len > max) { broke(ctx, LOCKSTEP_PLANTSIDE_BAD_SIZE); return -1; }
     memcpy(rep, b->rep, b->rep_len);
     return (int)b->rep_len;
 }
 
 
 /* One STEP for the current context (shm_select); UINT64_MAX on failure (see shm_error). */
-uint64_t shm_step(uint64_t time_us, const uint16_t adc[8], const uint8_t *rx, uint16_t n_rx, uint16_t pwm[6],
-                  uint8_t *tx, uint16_t tx_max, uint16_t *n_tx)
+uint64_t shm_step(uint64_t time_us, const uint16_t adc[LOCKSTEP_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
+                  uint16_t pwm[LOCKSTEP_PWM_CHANNELS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx)
 {
-    static uint8_t req[LOCKSTEP_REQ_HEADER + LOCKSTEP_MAX_BYTES];
-    static uint8_t rep[LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES];
+    static uint8_t req[LOCKSTEP_REQ_FRAME];
+    static uint8_t rep[LOCKSTEP_REPLY_FRAME];
     shm_ctx_t *ctx = current;
     if (ctx == NULL) return UINT64_MAX; /* nobody selected a firmware process */
     if (n_rx > LOCKSTEP_MAX_BYTES) n_rx = LOCKSTEP_MAX_BYTES;
-    uint32_t seq = ++ctx->proto_seq;
-    put32(req, LOCKSTEP_MAGIC);
-    put16(req + 4, LOCKSTEP_VERSION);
-    put16(req + 6, LOCKSTEP_STEP);
-    put32(req + 8, seq);
-    put64(req + 12, time_us);
-    for (int i = 0; i < 8; i++) put16(req + 20 + 2 * i, adc[i]);
-    put16(req + 36, n_rx);
+    lockstep_request_t q = {.magic = LOCKSTEP_MAGIC, .version = LOCKSTEP_VERSION, .type = LOCKSTEP_STEP,
+                            .seq = ++ctx->proto_seq, .time_us = time_us, .n = n_rx};
+    for (int i = 0; i < LOCKSTEP_ADC_CHANNELS; i++) q.adc[i] = adc[i];
+    lockstep_request_pack(req, &q);
     if (n_rx) memcpy(req + LOCKSTEP_REQ_HEADER, rx, n_rx);
     int n = shm_exchange(ctx, req, LOCKSTEP_REQ_HEADER + n_rx, rep, sizeof rep);
     if (n < 0) return UINT64_MAX;
-    if (n < LOCKSTEP_REPLY_HEADER) return broke(ctx, 6);
-    uint16_t ntx = get16(rep + 40);
-    if (get32(rep) != LOCKSTEP_MAGIC || get16(rep + 4) != LOCKSTEP_VERSION) return broke(ctx, 1);
-    if (get16(rep + 6) == LOCKSTEP_ERROR) return broke(ctx, 7);
-    if (get16(rep + 6) != LOCKSTEP_STEP_ACK) return broke(ctx, 2);
-    if (get32(rep + 8) != seq) return broke(ctx, 3);
-    if (get64(rep + 12) != time_us) return broke(ctx, 4);
-    if (ntx > tx_max || LOCKSTEP_REPLY_HEADER + ntx > n) return broke(ctx, 5);
-    for (int i = 0; i < 6; i++) pwm[i] = get16(rep + 28 + 2 * i);
-    if (ntx) memcpy(tx, rep + LOCKSTEP_REPLY_HEADER, ntx);
-    *n_tx = ntx;
-    return get64(rep + 20);
+    if (n < LOCKSTEP_REPLY_HEADER) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_SHORT);
+    lockstep_reply_t r;
+    lockstep_reply_unpack(rep, &r);
+    if (r.magic != LOCKSTEP_MAGIC || r.version != LOCKSTEP_VERSION) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_MAGIC);
+    if (r.type == LOCKSTEP_ERROR) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_ERROR_REPLY);
+    if (r.type != LOCKSTEP_STEP_ACK) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_TYPE);
+    if (r.seq != q.seq) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_SEQ);
+    if (r.time_us != time_us) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_TIME);
+    if (r.n > tx_max || LOCKSTEP_REPLY_HEADER + r.n > n) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_SIZE);
+    for (int i = 0; i < LOCKSTEP_PWM_CHANNELS; i++) pwm[i] = r.pulse[i];
+    if (r.n) memcpy(tx, rep + LOCKSTEP_REPLY_HEADER, r.n);
+    *n_tx = r.n;
+    return r.wake_us;
 }

@@ -8,6 +8,9 @@
 
 typedef struct __mavlink_hexsil_state_t {
  uint32_t time_boot_ms; /*< [ms] Firmware time.*/
+ uint32_t parse_errors; /*<  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.*/
+ uint32_t rx_noise; /*<  Bytes outside any frame that are no keypad digit.*/
+ uint32_t rx_frames; /*<  Valid frames received.*/
  uint16_t collective_rpm; /*< [rpm] Collective rotor speed.*/
  int16_t roll_est_cdeg; /*< [cdeg] Roll estimate.*/
  int16_t pitch_est_cdeg; /*< [cdeg] Pitch estimate.*/
@@ -15,21 +18,21 @@ typedef struct __mavlink_hexsil_state_t {
  int16_t pitch_acc_cdeg; /*< [cdeg] Pitch seen by the accelerometer alone.*/
  uint16_t keys; /*<  Active motion keys: bit k-1 for key k.*/
  uint16_t link_age_ms; /*< [ms] Time since the last valid command or heartbeat.*/
- uint16_t parse_errors; /*<  Bytes or frames dropped by the parser.*/
- uint16_t rx_frames; /*<  Valid frames received.*/
+ uint16_t lock_refusals; /*<  Locks refused in flight (no force code, no touchdown).*/
  uint16_t tx_dropped; /*<  Telemetry messages skipped for lack of bandwidth.*/
+ uint8_t landed; /*<  1: touchdown detected (the lock is allowed).*/
  uint8_t phase; /*<  Arming phase.*/
  uint8_t failsafe; /*<  Failsafe state.*/
  uint8_t frame_mode; /*<  0 quasi-* (X), 1 * (+).*/
 } mavlink_hexsil_state_t;
 
-#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 27
-#define MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN 27
-#define MAVLINK_MSG_ID_42901_LEN 27
-#define MAVLINK_MSG_ID_42901_MIN_LEN 27
+#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 38
+#define MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN 38
+#define MAVLINK_MSG_ID_42901_LEN 38
+#define MAVLINK_MSG_ID_42901_MIN_LEN 38
 
-#define MAVLINK_MSG_ID_HEXSIL_STATE_CRC 139
-#define MAVLINK_MSG_ID_42901_CRC 139
+#define MAVLINK_MSG_ID_HEXSIL_STATE_CRC 102
+#define MAVLINK_MSG_ID_42901_CRC 102
 
 
 
@@ -37,41 +40,47 @@ typedef struct __mavlink_hexsil_state_t {
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     42901, \
     "HEXSIL_STATE", \
-    14, \
+    17, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
-         { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 4, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
-         { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 6, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
-         { "pitch_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 8, offsetof(mavlink_hexsil_state_t, pitch_est_cdeg) }, \
-         { "roll_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 10, offsetof(mavlink_hexsil_state_t, roll_acc_cdeg) }, \
-         { "pitch_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 12, offsetof(mavlink_hexsil_state_t, pitch_acc_cdeg) }, \
-         { "keys", NULL, MAVLINK_TYPE_UINT16_T, 0, 14, offsetof(mavlink_hexsil_state_t, keys) }, \
-         { "link_age_ms", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, link_age_ms) }, \
-         { "parse_errors", NULL, MAVLINK_TYPE_UINT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, parse_errors) }, \
-         { "rx_frames", NULL, MAVLINK_TYPE_UINT16_T, 0, 20, offsetof(mavlink_hexsil_state_t, rx_frames) }, \
-         { "tx_dropped", NULL, MAVLINK_TYPE_UINT16_T, 0, 22, offsetof(mavlink_hexsil_state_t, tx_dropped) }, \
-         { "phase", NULL, MAVLINK_TYPE_UINT8_T, 0, 24, offsetof(mavlink_hexsil_state_t, phase) }, \
-         { "failsafe", NULL, MAVLINK_TYPE_UINT8_T, 0, 25, offsetof(mavlink_hexsil_state_t, failsafe) }, \
-         { "frame_mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 26, offsetof(mavlink_hexsil_state_t, frame_mode) }, \
+         { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
+         { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
+         { "pitch_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 20, offsetof(mavlink_hexsil_state_t, pitch_est_cdeg) }, \
+         { "roll_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 22, offsetof(mavlink_hexsil_state_t, roll_acc_cdeg) }, \
+         { "pitch_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 24, offsetof(mavlink_hexsil_state_t, pitch_acc_cdeg) }, \
+         { "keys", NULL, MAVLINK_TYPE_UINT16_T, 0, 26, offsetof(mavlink_hexsil_state_t, keys) }, \
+         { "link_age_ms", NULL, MAVLINK_TYPE_UINT16_T, 0, 28, offsetof(mavlink_hexsil_state_t, link_age_ms) }, \
+         { "parse_errors", NULL, MAVLINK_TYPE_UINT32_T, 0, 4, offsetof(mavlink_hexsil_state_t, parse_errors) }, \
+         { "rx_noise", NULL, MAVLINK_TYPE_UINT32_T, 0, 8, offsetof(mavlink_hexsil_state_t, rx_noise) }, \
+         { "rx_frames", NULL, MAVLINK_TYPE_UINT32_T, 0, 12, offsetof(mavlink_hexsil_state_t, rx_frames) }, \
+         { "lock_refusals", NULL, MAVLINK_TYPE_UINT16_T, 0, 30, offsetof(mavlink_hexsil_state_t, lock_refusals) }, \
+         { "landed", NULL, MAVLINK_TYPE_UINT8_T, 0, 34, offsetof(mavlink_hexsil_state_t, landed) }, \
+         { "tx_dropped", NULL, MAVLINK_TYPE_UINT16_T, 0, 32, offsetof(mavlink_hexsil_state_t, tx_dropped) }, \
+         { "phase", NULL, MAVLINK_TYPE_UINT8_T, 0, 35, offsetof(mavlink_hexsil_state_t, phase) }, \
+         { "failsafe", NULL, MAVLINK_TYPE_UINT8_T, 0, 36, offsetof(mavlink_hexsil_state_t, failsafe) }, \
+         { "frame_mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 37, offsetof(mavlink_hexsil_state_t, frame_mode) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     "HEXSIL_STATE", \
-    14, \
+    17, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
-         { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 4, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
-         { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 6, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
-         { "pitch_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 8, offsetof(mavlink_hexsil_state_t, pitch_est_cdeg) }, \
-         { "roll_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 10, offsetof(mavlink_hexsil_state_t, roll_acc_cdeg) }, \
-         { "pitch_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 12, offsetof(mavlink_hexsil_state_t, pitch_acc_cdeg) }, \
-         { "keys", NULL, MAVLINK_TYPE_UINT16_T, 0, 14, offsetof(mavlink_hexsil_state_t, keys) }, \
-         { "link_age_ms", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, link_age_ms) }, \
-         { "parse_errors", NULL, MAVLINK_TYPE_UINT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, parse_errors) }, \
-         { "rx_frames", NULL, MAVLINK_TYPE_UINT16_T, 0, 20, offsetof(mavlink_hexsil_state_t, rx_frames) }, \
-         { "tx_dropped", NULL, MAVLINK_TYPE_UINT16_T, 0, 22, offsetof(mavlink_hexsil_state_t, tx_dropped) }, \
-         { "phase", NULL, MAVLINK_TYPE_UINT8_T, 0, 24, offsetof(mavlink_hexsil_state_t, phase) }, \
-         { "failsafe", NULL, MAVLINK_TYPE_UINT8_T, 0, 25, offsetof(mavlink_hexsil_state_t, failsafe) }, \
-         { "frame_mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 26, offsetof(mavlink_hexsil_state_t, frame_mode) }, \
+         { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
+         { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
+         { "pitch_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 20, offsetof(mavlink_hexsil_state_t, pitch_est_cdeg) }, \
+         { "roll_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 22, offsetof(mavlink_hexsil_state_t, roll_acc_cdeg) }, \
+         { "pitch_acc_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 24, offsetof(mavlink_hexsil_state_t, pitch_acc_cdeg) }, \
+         { "keys", NULL, MAVLINK_TYPE_UINT16_T, 0, 26, offsetof(mavlink_hexsil_state_t, keys) }, \
+         { "link_age_ms", NULL, MAVLINK_TYPE_UINT16_T, 0, 28, offsetof(mavlink_hexsil_state_t, link_age_ms) }, \
+         { "parse_errors", NULL, MAVLINK_TYPE_UINT32_T, 0, 4, offsetof(mavlink_hexsil_state_t, parse_errors) }, \
+         { "rx_noise", NULL, MAVLINK_TYPE_UINT32_T, 0, 8, offsetof(mavlink_hexsil_state_t, rx_noise) }, \
+         { "rx_frames", NULL, MAVLINK_TYPE_UINT32_T, 0, 12, offsetof(mavlink_hexsil_state_t, rx_frames) }, \
+         { "lock_refusals", NULL, MAVLINK_TYPE_UINT16_T, 0, 30, offsetof(mavlink_hexsil_state_t, lock_refusals) }, \
+         { "landed", NULL, MAVLINK_TYPE_UINT8_T, 0, 34, offsetof(mavlink_hexsil_state_t, landed) }, \
+         { "tx_dropped", NULL, MAVLINK_TYPE_UINT16_T, 0, 32, offsetof(mavlink_hexsil_state_t, tx_dropped) }, \
+         { "phase", NULL, MAVLINK_TYPE_UINT8_T, 0, 35, offsetof(mavlink_hexsil_state_t, phase) }, \
+         { "failsafe", NULL, MAVLINK_TYPE_UINT8_T, 0, 36, offsetof(mavlink_hexsil_state_t, failsafe) }, \
+         { "frame_mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 37, offsetof(mavlink_hexsil_state_t, frame_mode) }, \
          } \
 }
 #endif
@@ -90,8 +99,11 @@ typedef struct __mavlink_hexsil_state_t {
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
  * @param link_age_ms [ms] Time since the last valid command or heartbeat.
- * @param parse_errors  Bytes or frames dropped by the parser.
+ * @param parse_errors  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
+ * @param lock_refusals  Locks refused in flight (no force code, no touchdown).
+ * @param landed  1: touchdown detected (the lock is allowed).
  * @param tx_dropped  Telemetry messages skipped for lack of bandwidth.
  * @param phase  Arming phase.
  * @param failsafe  Failsafe state.
@@ -99,29 +111,35 @@ typedef struct __mavlink_hexsil_state_t {
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint16_t parse_errors, uint16_t rx_frames, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
     _mav_put_uint32_t(buf, 0, time_boot_ms);
-    _mav_put_uint16_t(buf, 4, collective_rpm);
-    _mav_put_int16_t(buf, 6, roll_est_cdeg);
-    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
-    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
-    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
-    _mav_put_uint16_t(buf, 14, keys);
-    _mav_put_uint16_t(buf, 16, link_age_ms);
-    _mav_put_uint16_t(buf, 18, parse_errors);
-    _mav_put_uint16_t(buf, 20, rx_frames);
-    _mav_put_uint16_t(buf, 22, tx_dropped);
-    _mav_put_uint8_t(buf, 24, phase);
-    _mav_put_uint8_t(buf, 25, failsafe);
-    _mav_put_uint8_t(buf, 26, frame_mode);
+    _mav_put_uint32_t(buf, 4, parse_errors);
+    _mav_put_uint32_t(buf, 8, rx_noise);
+    _mav_put_uint32_t(buf, 12, rx_frames);
+    _mav_put_uint16_t(buf, 16, collective_rpm);
+    _mav_put_int16_t(buf, 18, roll_est_cdeg);
+    _mav_put_int16_t(buf, 20, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 22, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 24, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 26, keys);
+    _mav_put_uint16_t(buf, 28, link_age_ms);
+    _mav_put_uint16_t(buf, 30, lock_refusals);
+    _mav_put_uint16_t(buf, 32, tx_dropped);
+    _mav_put_uint8_t(buf, 34, landed);
+    _mav_put_uint8_t(buf, 35, phase);
+    _mav_put_uint8_t(buf, 36, failsafe);
+    _mav_put_uint8_t(buf, 37, frame_mode);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
     mavlink_hexsil_state_t packet;
     packet.time_boot_ms = time_boot_ms;
+    packet.parse_errors = parse_errors;
+    packet.rx_noise = rx_noise;
+    packet.rx_frames = rx_frames;
     packet.collective_rpm = collective_rpm;
     packet.roll_est_cdeg = roll_est_cdeg;
     packet.pitch_est_cdeg = pitch_est_cdeg;
@@ -129,9 +147,9 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     packet.pitch_acc_cdeg = pitch_acc_cdeg;
     packet.keys = keys;
     packet.link_age_ms = link_age_ms;
-    packet.parse_errors = parse_errors;
-    packet.rx_frames = rx_frames;
+    packet.lock_refusals = lock_refusals;
     packet.tx_dropped = tx_dropped;
+    packet.landed = landed;
     packet.phase = phase;
     packet.failsafe = failsafe;
     packet.frame_mode = frame_mode;
@@ -158,8 +176,11 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
  * @param link_age_ms [ms] Time since the last valid command or heartbeat.
- * @param parse_errors  Bytes or frames dropped by the parser.
+ * @param parse_errors  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
+ * @param lock_refusals  Locks refused in flight (no force code, no touchdown).
+ * @param landed  1: touchdown detected (the lock is allowed).
  * @param tx_dropped  Telemetry messages skipped for lack of bandwidth.
  * @param phase  Arming phase.
  * @param failsafe  Failsafe state.
@@ -167,29 +188,35 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint16_t parse_errors, uint16_t rx_frames, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
     _mav_put_uint32_t(buf, 0, time_boot_ms);
-    _mav_put_uint16_t(buf, 4, collective_rpm);
-    _mav_put_int16_t(buf, 6, roll_est_cdeg);
-    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
-    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
-    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
-    _mav_put_uint16_t(buf, 14, keys);
-    _mav_put_uint16_t(buf, 16, link_age_ms);
-    _mav_put_uint16_t(buf, 18, parse_errors);
-    _mav_put_uint16_t(buf, 20, rx_frames);
-    _mav_put_uint16_t(buf, 22, tx_dropped);
-    _mav_put_uint8_t(buf, 24, phase);
-    _mav_put_uint8_t(buf, 25, failsafe);
-    _mav_put_uint8_t(buf, 26, frame_mode);
+    _mav_put_uint32_t(buf, 4, parse_errors);
+    _mav_put_uint32_t(buf, 8, rx_noise);
+    _mav_put_uint32_t(buf, 12, rx_frames);
+    _mav_put_uint16_t(buf, 16, collective_rpm);
+    _mav_put_int16_t(buf, 18, roll_est_cdeg);
+    _mav_put_int16_t(buf, 20, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 22, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 24, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 26, keys);
+    _mav_put_uint16_t(buf, 28, link_age_ms);
+    _mav_put_uint16_t(buf, 30, lock_refusals);
+    _mav_put_uint16_t(buf, 32, tx_dropped);
+    _mav_put_uint8_t(buf, 34, landed);
+    _mav_put_uint8_t(buf, 35, phase);
+    _mav_put_uint8_t(buf, 36, failsafe);
+    _mav_put_uint8_t(buf, 37, frame_mode);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
     mavlink_hexsil_state_t packet;
     packet.time_boot_ms = time_boot_ms;
+    packet.parse_errors = parse_errors;
+    packet.rx_noise = rx_noise;
+    packet.rx_frames = rx_frames;
     packet.collective_rpm = collective_rpm;
     packet.roll_est_cdeg = roll_est_cdeg;
     packet.pitch_est_cdeg = pitch_est_cdeg;
@@ -197,9 +224,9 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     packet.pitch_acc_cdeg = pitch_acc_cdeg;
     packet.keys = keys;
     packet.link_age_ms = link_age_ms;
-    packet.parse_errors = parse_errors;
-    packet.rx_frames = rx_frames;
+    packet.lock_refusals = lock_refusals;
     packet.tx_dropped = tx_dropped;
+    packet.landed = landed;
     packet.phase = phase;
     packet.failsafe = failsafe;
     packet.frame_mode = frame_mode;
@@ -229,8 +256,11 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
  * @param link_age_ms [ms] Time since the last valid command or heartbeat.
- * @param parse_errors  Bytes or frames dropped by the parser.
+ * @param parse_errors  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
+ * @param lock_refusals  Locks refused in flight (no force code, no touchdown).
+ * @param landed  1: touchdown detected (the lock is allowed).
  * @param tx_dropped  Telemetry messages skipped for lack of bandwidth.
  * @param phase  Arming phase.
  * @param failsafe  Failsafe state.
@@ -239,29 +269,35 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint16_t parse_errors,uint16_t rx_frames,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode)
+                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
     _mav_put_uint32_t(buf, 0, time_boot_ms);
-    _mav_put_uint16_t(buf, 4, collective_rpm);
-    _mav_put_int16_t(buf, 6, roll_est_cdeg);
-    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
-    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
-    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
-    _mav_put_uint16_t(buf, 14, keys);
-    _mav_put_uint16_t(buf, 16, link_age_ms);
-    _mav_put_uint16_t(buf, 18, parse_errors);
-    _mav_put_uint16_t(buf, 20, rx_frames);
-    _mav_put_uint16_t(buf, 22, tx_dropped);
-    _mav_put_uint8_t(buf, 24, phase);
-    _mav_put_uint8_t(buf, 25, failsafe);
-    _mav_put_uint8_t(buf, 26, frame_mode);
+    _mav_put_uint32_t(buf, 4, parse_errors);
+    _mav_put_uint32_t(buf, 8, rx_noise);
+    _mav_put_uint32_t(buf, 12, rx_frames);
+    _mav_put_uint16_t(buf, 16, collective_rpm);
+    _mav_put_int16_t(buf, 18, roll_est_cdeg);
+    _mav_put_int16_t(buf, 20, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 22, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 24, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 26, keys);
+    _mav_put_uint16_t(buf, 28, link_age_ms);
+    _mav_put_uint16_t(buf, 30, lock_refusals);
+    _mav_put_uint16_t(buf, 32, tx_dropped);
+    _mav_put_uint8_t(buf, 34, landed);
+    _mav_put_uint8_t(buf, 35, phase);
+    _mav_put_uint8_t(buf, 36, failsafe);
+    _mav_put_uint8_t(buf, 37, frame_mode);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
     mavlink_hexsil_state_t packet;
     packet.time_boot_ms = time_boot_ms;
+    packet.parse_errors = parse_errors;
+    packet.rx_noise = rx_noise;
+    packet.rx_frames = rx_frames;
     packet.collective_rpm = collective_rpm;
     packet.roll_est_cdeg = roll_est_cdeg;
     packet.pitch_est_cdeg = pitch_est_cdeg;
@@ -269,9 +305,9 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     packet.pitch_acc_cdeg = pitch_acc_cdeg;
     packet.keys = keys;
     packet.link_age_ms = link_age_ms;
-    packet.parse_errors = parse_errors;
-    packet.rx_frames = rx_frames;
+    packet.lock_refusals = lock_refusals;
     packet.tx_dropped = tx_dropped;
+    packet.landed = landed;
     packet.phase = phase;
     packet.failsafe = failsafe;
     packet.frame_mode = frame_mode;
@@ -293,7 +329,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_frames, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
+    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
 }
 
 /**
@@ -307,7 +343,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_frames, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
+    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
 }
 
 /**
@@ -321,7 +357,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, u
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_frames, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
+    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
 }
 
 /**
@@ -336,8 +372,11 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
  * @param link_age_ms [ms] Time since the last valid command or heartbeat.
- * @param parse_errors  Bytes or frames dropped by the parser.
+ * @param parse_errors  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
+ * @param lock_refusals  Locks refused in flight (no force code, no touchdown).
+ * @param landed  1: touchdown detected (the lock is allowed).
  * @param tx_dropped  Telemetry messages skipped for lack of bandwidth.
  * @param phase  Arming phase.
  * @param failsafe  Failsafe state.
@@ -345,29 +384,35 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint16_t parse_errors, uint16_t rx_frames, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
+static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
     _mav_put_uint32_t(buf, 0, time_boot_ms);
-    _mav_put_uint16_t(buf, 4, collective_rpm);
-    _mav_put_int16_t(buf, 6, roll_est_cdeg);
-    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
-    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
-    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
-    _mav_put_uint16_t(buf, 14, keys);
-    _mav_put_uint16_t(buf, 16, link_age_ms);
-    _mav_put_uint16_t(buf, 18, parse_errors);
-    _mav_put_uint16_t(buf, 20, rx_frames);
-    _mav_put_uint16_t(buf, 22, tx_dropped);
-    _mav_put_uint8_t(buf, 24, phase);
-    _mav_put_uint8_t(buf, 25, failsafe);
-    _mav_put_uint8_t(buf, 26, frame_mode);
+    _mav_put_uint32_t(buf, 4, parse_errors);
+    _mav_put_uint32_t(buf, 8, rx_noise);
+    _mav_put_uint32_t(buf, 12, rx_frames);
+    _mav_put_uint16_t(buf, 16, collective_rpm);
+    _mav_put_int16_t(buf, 18, roll_est_cdeg);
+    _mav_put_int16_t(buf, 20, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 22, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 24, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 26, keys);
+    _mav_put_uint16_t(buf, 28, link_age_ms);
+    _mav_put_uint16_t(buf, 30, lock_refusals);
+    _mav_put_uint16_t(buf, 32, tx_dropped);
+    _mav_put_uint8_t(buf, 34, landed);
+    _mav_put_uint8_t(buf, 35, phase);
+    _mav_put_uint8_t(buf, 36, failsafe);
+    _mav_put_uint8_t(buf, 37, frame_mode);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
     mavlink_hexsil_state_t packet;
     packet.time_boot_ms = time_boot_ms;
+    packet.parse_errors = parse_errors;
+    packet.rx_noise = rx_noise;
+    packet.rx_frames = rx_frames;
     packet.collective_rpm = collective_rpm;
     packet.roll_est_cdeg = roll_est_cdeg;
     packet.pitch_est_cdeg = pitch_est_cdeg;
@@ -375,9 +420,9 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     packet.pitch_acc_cdeg = pitch_acc_cdeg;
     packet.keys = keys;
     packet.link_age_ms = link_age_ms;
-    packet.parse_errors = parse_errors;
-    packet.rx_frames = rx_frames;
+    packet.lock_refusals = lock_refusals;
     packet.tx_dropped = tx_dropped;
+    packet.landed = landed;
     packet.phase = phase;
     packet.failsafe = failsafe;
     packet.frame_mode = frame_mode;
@@ -394,7 +439,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
 static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, const mavlink_hexsil_state_t* hexsil_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_frames, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
+    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)hexsil_state, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -408,29 +453,35 @@ static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, 
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint16_t parse_errors, uint16_t rx_frames, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
+static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
     _mav_put_uint32_t(buf, 0, time_boot_ms);
-    _mav_put_uint16_t(buf, 4, collective_rpm);
-    _mav_put_int16_t(buf, 6, roll_est_cdeg);
-    _mav_put_int16_t(buf, 8, pitch_est_cdeg);
-    _mav_put_int16_t(buf, 10, roll_acc_cdeg);
-    _mav_put_int16_t(buf, 12, pitch_acc_cdeg);
-    _mav_put_uint16_t(buf, 14, keys);
-    _mav_put_uint16_t(buf, 16, link_age_ms);
-    _mav_put_uint16_t(buf, 18, parse_errors);
-    _mav_put_uint16_t(buf, 20, rx_frames);
-    _mav_put_uint16_t(buf, 22, tx_dropped);
-    _mav_put_uint8_t(buf, 24, phase);
-    _mav_put_uint8_t(buf, 25, failsafe);
-    _mav_put_uint8_t(buf, 26, frame_mode);
+    _mav_put_uint32_t(buf, 4, parse_errors);
+    _mav_put_uint32_t(buf, 8, rx_noise);
+    _mav_put_uint32_t(buf, 12, rx_frames);
+    _mav_put_uint16_t(buf, 16, collective_rpm);
+    _mav_put_int16_t(buf, 18, roll_est_cdeg);
+    _mav_put_int16_t(buf, 20, pitch_est_cdeg);
+    _mav_put_int16_t(buf, 22, roll_acc_cdeg);
+    _mav_put_int16_t(buf, 24, pitch_acc_cdeg);
+    _mav_put_uint16_t(buf, 26, keys);
+    _mav_put_uint16_t(buf, 28, link_age_ms);
+    _mav_put_uint16_t(buf, 30, lock_refusals);
+    _mav_put_uint16_t(buf, 32, tx_dropped);
+    _mav_put_uint8_t(buf, 34, landed);
+    _mav_put_uint8_t(buf, 35, phase);
+    _mav_put_uint8_t(buf, 36, failsafe);
+    _mav_put_uint8_t(buf, 37, frame_mode);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
     mavlink_hexsil_state_t *packet = (mavlink_hexsil_state_t *)msgbuf;
     packet->time_boot_ms = time_boot_ms;
+    packet->parse_errors = parse_errors;
+    packet->rx_noise = rx_noise;
+    packet->rx_frames = rx_frames;
     packet->collective_rpm = collective_rpm;
     packet->roll_est_cdeg = roll_est_cdeg;
     packet->pitch_est_cdeg = pitch_est_cdeg;
@@ -438,9 +489,9 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     packet->pitch_acc_cdeg = pitch_acc_cdeg;
     packet->keys = keys;
     packet->link_age_ms = link_age_ms;
-    packet->parse_errors = parse_errors;
-    packet->rx_frames = rx_frames;
+    packet->lock_refusals = lock_refusals;
     packet->tx_dropped = tx_dropped;
+    packet->landed = landed;
     packet->phase = phase;
     packet->failsafe = failsafe;
     packet->frame_mode = frame_mode;
@@ -472,7 +523,7 @@ static inline uint32_t mavlink_msg_hexsil_state_get_time_boot_ms(const mavlink_m
  */
 static inline uint16_t mavlink_msg_hexsil_state_get_collective_rpm(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint16_t(msg,  4);
+    return _MAV_RETURN_uint16_t(msg,  16);
 }
 
 /**
@@ -482,7 +533,7 @@ static inline uint16_t mavlink_msg_hexsil_state_get_collective_rpm(const mavlink
  */
 static inline int16_t mavlink_msg_hexsil_state_get_roll_est_cdeg(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_int16_t(msg,  6);
+    return _MAV_RETURN_int16_t(msg,  18);
 }
 
 /**
@@ -492,7 +543,7 @@ static inline int16_t mavlink_msg_hexsil_state_get_roll_est_cdeg(const mavlink_m
  */
 static inline int16_t mavlink_msg_hexsil_state_get_pitch_est_cdeg(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_int16_t(msg,  8);
+    return _MAV_RETURN_int16_t(msg,  20);
 }
 
 /**
@@ -502,7 +553,7 @@ static inline int16_t mavlink_msg_hexsil_state_get_pitch_est_cdeg(const mavlink_
  */
 static inline int16_t mavlink_msg_hexsil_state_get_roll_acc_cdeg(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_int16_t(msg,  10);
+    return _MAV_RETURN_int16_t(msg,  22);
 }
 
 /**
@@ -512,7 +563,7 @@ static inline int16_t mavlink_msg_hexsil_state_get_roll_acc_cdeg(const mavlink_m
  */
 static inline int16_t mavlink_msg_hexsil_state_get_pitch_acc_cdeg(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_int16_t(msg,  12);
+    return _MAV_RETURN_int16_t(msg,  24);
 }
 
 /**
@@ -522,7 +573,7 @@ static inline int16_t mavlink_msg_hexsil_state_get_pitch_acc_cdeg(const mavlink_
  */
 static inline uint16_t mavlink_msg_hexsil_state_get_keys(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint16_t(msg,  14);
+    return _MAV_RETURN_uint16_t(msg,  26);
 }
 
 /**
@@ -532,17 +583,27 @@ static inline uint16_t mavlink_msg_hexsil_state_get_keys(const mavlink_message_t
  */
 static inline uint16_t mavlink_msg_hexsil_state_get_link_age_ms(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint16_t(msg,  16);
+    return _MAV_RETURN_uint16_t(msg,  28);
 }
 
 /**
  * @brief Get field parse_errors from hexsil_state message
  *
- * @return  Bytes or frames dropped by the parser.
+ * @return  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
  */
-static inline uint16_t mavlink_msg_hexsil_state_get_parse_errors(const mavlink_message_t* msg)
+static inline uint32_t mavlink_msg_hexsil_state_get_parse_errors(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint16_t(msg,  18);
+    return _MAV_RETURN_uint32_t(msg,  4);
+}
+
+/**
+ * @brief Get field rx_noise from hexsil_state message
+ *
+ * @return  Bytes outside any frame that are no keypad digit.
+ */
+static inline uint32_t mavlink_msg_hexsil_state_get_rx_noise(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint32_t(msg,  8);
 }
 
 /**
@@ -550,9 +611,29 @@ static inline uint16_t mavlink_msg_hexsil_state_get_parse_errors(const mavlink_m
  *
  * @return  Valid frames received.
  */
-static inline uint16_t mavlink_msg_hexsil_state_get_rx_frames(const mavlink_message_t* msg)
+static inline uint32_t mavlink_msg_hexsil_state_get_rx_frames(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint16_t(msg,  20);
+    return _MAV_RETURN_uint32_t(msg,  12);
+}
+
+/**
+ * @brief Get field lock_refusals from hexsil_state message
+ *
+ * @return  Locks refused in flight (no force code, no touchdown).
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_lock_refusals(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  30);
+}
+
+/**
+ * @brief Get field landed from hexsil_state message
+ *
+ * @return  1: touchdown detected (the lock is allowed).
+ */
+static inline uint8_t mavlink_msg_hexsil_state_get_landed(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  34);
 }
 
 /**
@@ -562,7 +643,7 @@ static inline uint16_t mavlink_msg_hexsil_state_get_rx_frames(const mavlink_mess
  */
 static inline uint16_t mavlink_msg_hexsil_state_get_tx_dropped(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint16_t(msg,  22);
+    return _MAV_RETURN_uint16_t(msg,  32);
 }
 
 /**
@@ -572,7 +653,7 @@ static inline uint16_t mavlink_msg_hexsil_state_get_tx_dropped(const mavlink_mes
  */
 static inline uint8_t mavlink_msg_hexsil_state_get_phase(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint8_t(msg,  24);
+    return _MAV_RETURN_uint8_t(msg,  35);
 }
 
 /**
@@ -582,7 +663,7 @@ static inline uint8_t mavlink_msg_hexsil_state_get_phase(const mavlink_message_t
  */
 static inline uint8_t mavlink_msg_hexsil_state_get_failsafe(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint8_t(msg,  25);
+    return _MAV_RETURN_uint8_t(msg,  36);
 }
 
 /**
@@ -592,7 +673,7 @@ static inline uint8_t mavlink_msg_hexsil_state_get_failsafe(const mavlink_messag
  */
 static inline uint8_t mavlink_msg_hexsil_state_get_frame_mode(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint8_t(msg,  26);
+    return _MAV_RETURN_uint8_t(msg,  37);
 }
 
 /**
@@ -605,6 +686,9 @@ static inline void mavlink_msg_hexsil_state_decode(const mavlink_message_t* msg,
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     hexsil_state->time_boot_ms = mavlink_msg_hexsil_state_get_time_boot_ms(msg);
+    hexsil_state->parse_errors = mavlink_msg_hexsil_state_get_parse_errors(msg);
+    hexsil_state->rx_noise = mavlink_msg_hexsil_state_get_rx_noise(msg);
+    hexsil_state->rx_frames = mavlink_msg_hexsil_state_get_rx_frames(msg);
     hexsil_state->collective_rpm = mavlink_msg_hexsil_state_get_collective_rpm(msg);
     hexsil_state->roll_est_cdeg = mavlink_msg_hexsil_state_get_roll_est_cdeg(msg);
     hexsil_state->pitch_est_cdeg = mavlink_msg_hexsil_state_get_pitch_est_cdeg(msg);
@@ -612,9 +696,9 @@ static inline void mavlink_msg_hexsil_state_decode(const mavlink_message_t* msg,
     hexsil_state->pitch_acc_cdeg = mavlink_msg_hexsil_state_get_pitch_acc_cdeg(msg);
     hexsil_state->keys = mavlink_msg_hexsil_state_get_keys(msg);
     hexsil_state->link_age_ms = mavlink_msg_hexsil_state_get_link_age_ms(msg);
-    hexsil_state->parse_errors = mavlink_msg_hexsil_state_get_parse_errors(msg);
-    hexsil_state->rx_frames = mavlink_msg_hexsil_state_get_rx_frames(msg);
+    hexsil_state->lock_refusals = mavlink_msg_hexsil_state_get_lock_refusals(msg);
     hexsil_state->tx_dropped = mavlink_msg_hexsil_state_get_tx_dropped(msg);
+    hexsil_state->landed = mavlink_msg_hexsil_state_get_landed(msg);
     hexsil_state->phase = mavlink_msg_hexsil_state_get_phase(msg);
     hexsil_state->failsafe = mavlink_msg_hexsil_state_get_failsafe(msg);
     hexsil_state->frame_mode = mavlink_msg_hexsil_state_get_frame_mode(msg);

@@ -719,11 +719,14 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
         uint16_t i;
     mavlink_hexsil_state_t packet_in = {
-        963497464,17443,17547,17651,17755,17859,17963,18067,18171,18275,18379,77,144,211
+        963497464,963497672,963497880,963498088,18067,18171,18275,18379,18483,18587,18691,18795,18899,235,46,113,180
     };
     mavlink_hexsil_state_t packet1, packet2;
         memset(&packet1, 0, sizeof(packet1));
         packet1.time_boot_ms = packet_in.time_boot_ms;
+        packet1.parse_errors = packet_in.parse_errors;
+        packet1.rx_noise = packet_in.rx_noise;
+        packet1.rx_frames = packet_in.rx_frames;
         packet1.collective_rpm = packet_in.collective_rpm;
         packet1.roll_est_cdeg = packet_in.roll_est_cdeg;
         packet1.pitch_est_cdeg = packet_in.pitch_est_cdeg;
@@ -731,9 +734,9 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         packet1.pitch_acc_cdeg = packet_in.pitch_acc_cdeg;
         packet1.keys = packet_in.keys;
         packet1.link_age_ms = packet_in.link_age_ms;
-        packet1.parse_errors = packet_in.parse_errors;
-        packet1.rx_frames = packet_in.rx_frames;
+        packet1.lock_refusals = packet_in.lock_refusals;
         packet1.tx_dropped = packet_in.tx_dropped;
+        packet1.landed = packet_in.landed;
         packet1.phase = packet_in.phase;
         packet1.failsafe = packet_in.failsafe;
         packet1.frame_mode = packet_in.frame_mode;
@@ -751,12 +754,12 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_frames , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode );
+    mavlink_msg_hexsil_state_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode );
     mavlink_msg_hexsil_state_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_frames , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode );
+    mavlink_msg_hexsil_state_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode );
     mavlink_msg_hexsil_state_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
@@ -769,7 +772,7 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
         
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_frames , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode );
+    mavlink_msg_hexsil_state_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode );
     mavlink_msg_hexsil_state_decode(last_msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 

@@ -1,0 +1,425 @@
+/* libFuzzer harness over the firmware's whole input path, through the in-process library
+ * (hal/lib/hal_lib.c: fw_start, fw_step) on the host board (hal/host/host_board.c):
+ *   UART bytes -> MAVLink parser / raw keypad bytes -> input, arming, failsafe
+ *   -> control ticks -> PWM and telemetry,
+ * with the fuzzer choosing the timing, the ADC values and the bytes.
+ *
+ * Input format (every field is optional at the end of the input: a short read is zero):
+ *   [config]      1 byte: bits 0-3 baud index into XBee rates (mod 9), bit 4 frame mode (+)
+ *   then records, each
+ *   [hdr]         bits 0-5 n = UART bytes that follow (0..63), bit 6 ADC follows,
+ *                 bit 7 long time field
+ *   [time]        short (bit 7 clear): 1 byte, delta = b * 100 us (0..25.5 ms);
+ *                 long (bit 7 set): 2 bytes big-endian v; v & 0x3FFF = A ms (0..16.4 s);
+ *                 bit 14 clear: one fw_step A ms after the previous one;
+ *                 bit 14 set: follow the firmware's own wake-up times (the lockstep cadence)
+ *                 for A ms, the record's bytes delivered at the first of them
+ *   [adc]         if bit 6: x, y, z as 3 x 2 bytes little-endian, masked to 10 bits
+ *                 (otherwise the previous values stay; the first are level, at rest: 512 512 410)
+ *   [data]        n bytes delivered to the UART at that step
+ * fw_start runs once per input, fw_step once per record (or per wake-up, see bit 14).
+ * Simulated time is capped at SIM_CAP_US per input, to keep executions fast.
+ *
+ * Invariants, checked after every fw_step; a broken one prints a line on stderr and aborts:
+ *   I1 every output pulse is 0 or 940..2000 us (1880..4000 half-us);
+ *   I2 locked means all six at 940 us: once a control tick has run in phase LOCKED;
+ *      a lock between two ticks (a disarm frame, say) holds the last pulses until the next
+ *      tick, at most FW_CONTROL_DT_US later, and is not flagged;
+ *   I3 no unlock without an unlock request: the phase leaves LOCKED only in a step whose
+ *      bytes hold a COMMAND_LONG MAV_CMD_COMPONENT_ARM_DISARM param1 = 1 frame with a good
+ *      CRC, or after a possible keypad unlock (below). The frame is looked for at every STX
+ *      of the byte stream, whatever the firmware's parser state (its resync and inter-byte
+ *      timeout are its own business), with any sysid and target: a superset of the frames
+ *      the firmware can accept;
+ *   I4 no lock in flight (the phase leaves TAKEOFF or FLYING for anything but FLYING)
+ *      without the force code (an ARM_DISARM frame with param2 = 21196 in that step), a
+ *      keypad '9' (the emergency-stop run, approximated as below) since the last unlock, or
+ *      touchdown: landed (fc->landed, read through app_state()) at the end of the step
+ *      before (a lock by command comes before the step's control ticks), or the failsafe's
+ *      own lock in one of the step's ticks (failsafe -> LOCKED) on a z count that says
+ *      "on the ground" (ground_adc). Build with -DHEXSIL_FUZZ_ARMING_RULES=0 for a
+ *      firmware without the rule (I4 and I7 go);
+ *   I5 the telemetry is clean MAVLink: the tx stream parses frame after frame with no
+ *      stray byte and no bad CRC, and what it says is in range (HEARTBEAT and
+ *      HEXSIL_STATE phase and failsafe, SERVO_OUTPUT_RAW / HEXSIL_ROTORS pulses in
+ *      940..2000 us, the heartbeat's armed flag agreeing with its phase);
+ *   I6 the state read through app_state() is in range (phase, failsafe);
+ *   I7 touchdown is not detected in flight on a z count that no collective in flight
+ *      explains as standing on the ground (ground_adc: an independent check on the
+ *      detector, necessary not sufficient: its 300 ms of persistence are its own to count).
+ * Plus whatever ASan and UBSan catch on the way.
+ *
+ * The keypad's requests are approximated conservatively, so that the harness need not
+ * follow input.c's rule as it changes (it was a lone '9', 10 ms of quiet each side; it is
+ * now a run of lone '9' bytes at auto-repeat cadence lasting KEY_RAW_TOGGLE_RUN_MS, and
+ * KEY_RAW_ESTOP_RUN_MS for the emergency stop). Every rule so far needs the '9' to be lone,
+ * i.e. not arriving in the same instant as any other byte; here every record's bytes arrive
+ * in the same instant. So a record whose data is exactly one '9' byte counts as a possible
+ * keypad request, whatever its timing, its run or the parser's state; it permits one unlock
+ * (at that step or any later one) until an unlock not explained by an ARM frame consumes
+ * it, and any lock until the next unlock. This admits more than the firmware's rule, never
+ * less: a '9' inside a burst, a frame or garbage can never excuse an unlock or a lock,
+ * which is what the quiet rule is there to prevent.
+ *
+ * The phase is read through the public app API (app_state() in src/app.h); the telemetry
+ * is decoded with the generated C MAVLink headers (through src/mavlink_cfg.h, as the
+ * firmware does) and checked against itself.
+ *
+ * -DHEXSIL_FUZZ_SELFTEST: the harness treats an ARM frame as no request at all, so a
+ * valid unlock by frame breaks I3: the test checks the fuzzer finds that at once.
+ */
+#ifndef HEXSIL_FUZZ_ARMING_RULES
+#define HEXSIL_FUZZ_ARMING_RULES 1
+#endif
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hal/hal.h"
+#include "hal/host/host_board.h"
+#include "app.h"
+#include "fc.h"
+#include "mavlink_cfg.h"
+#include "generated/fw_config.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+/* the library's exports (hal/lib/hal_lib.c has no header of its own) */
+void fw_start(uint32_t baud, uint8_t frame_mode);
+uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
+                 uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
+
+#define SIM_CAP_US (30ULL * 1000000ULL)  /* a flight, a link loss (5 s) and a descent, twice over */
+#define STEP_CAP 20000u
+#define FORCE_CODE 21196.0f
+#define PULSE_LOCKED FW_PULSE_START_HALFUS
+#define PULSE_MIN 1880u
+#define PULSE_MAX 4000u
+
+static const uint32_t bauds[9] = {1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200, 230400};
+
+/* A cursor over the input: reads past its end give zeros. */
+typedef struct {
+    const uint8_t *p;
+    size_t left;
+} cursor_t;
+
+static uint8_t take(cursor_t *c)
+{
+    if (!c->left) return 0;
+    c->left--;
+    return *c->p++;
+}
+
+/* A framer on the caller's own buffers (the firmware's channel 0 lives in its own
+ * translation units). The telemetry decoder takes it as it is: any error is a finding. */
+static uint8_t frame_char(mavlink_message_t *rx, mavlink_status_t *st, uint8_t c)
+{
+    return mavlink_frame_char_buffer(rx, st, c, NULL, NULL);
+}
+
+/* The receive side: one framer started at every STX byte, fed until it finishes or fails,
+ * so a frame is found wherever it starts (frames are at most ~90 bytes: a few dozen can be
+ * open at once, and MAX_SCAN bounds them). */
+#define MAX_SCAN 128
+typedef struct {
+    mavlink_message_t msg;
+    mavlink_status_t st;
+} scanner_t;
+
+static struct {
+    /* framers open on the received bytes (see scanner_t) */
+    scanner_t scan[MAX_SCAN];
+    uint8_t n_scan;
+    /* the decoder of the firmware's telemetry */
+    mavlink_message_t tx_msg;
+    mavlink_status_t tx_st;
+    uint32_t tx_frames;
+
+    uint8_t frame_mode;
+    uint8_t prev_phase;
+    uint8_t locked_settled;   /* LOCKED, and a control tick has run since the lock */
+    uint32_t prev_ticks;
+    uint8_t nine_unlock;      /* a lone '9' not yet consumed by an unlock */
+    uint8_t nine_lock;        /* a lone '9' since the last unlock */
+    uint8_t prev_landed, prev_failsafe;
+    uint64_t step_no;
+} h;
+
+/* per step: what the bytes of this step contained */
+typedef struct {
+    uint8_t arm;     /* a parsed ARM_DISARM param1 = 1 */
+    uint8_t force;   /* a parsed ARM_DISARM with param2 = 21196 */
+    uint8_t lone9;
+} step_req_t;
+
+static const char *const phase_name[] = {"LOCKED", "ESC_START", "STANDBY", "TAKEOFF", "FLYING"};
+
+static uint64_t sim_us;
+static uint16_t adc[HOST_ADC_CHANNELS];
+
+/* HEXSIL_FUZZ_TRACE=1 in the environment: every phase or failsafe change on stderr (to
+ * see what a seed or a crash input does; run it on one file) */
+static int trace = -1;
+
+static void broken(const char *what, const fc_t *fc)
+{
+    fprintf(stderr, "hexsil fuzz: invariant broken at step %llu (t=%lu us): %s\n", (unsigned long long)h.step_no,
+            (unsigned long)fc->now_us, what);
+    fprintf(stderr, "hexsil fuzz:   phase %s -> %s, failsafe %u -> %u, landed %u -> %u, touchdown_ticks %u, "
+                    "%lu ticks this step, adc %u %u %u, collective %u rpm\n",
+            h.prev_phase < 5 ? phase_name[h.prev_phase] : "?", fc->phase < 5 ? phase_name[fc->phase] : "?",
+            h.prev_failsafe, fc->failsafe, h.prev_landed, fc->landed, fc->touchdown_ticks,
+            (unsigned long)(fc->ticks - h.prev_ticks), adc[0], adc[1], adc[2], fc->collective_rpm);
+    abort();
+}
+
+static void on_rx_frame(const mavlink_message_t *m, step_req_t *req)
+{
+    if (m->msgid != MAVLINK_MSG_ID_COMMAND_LONG) return;
+    mavlink_command_long_t cmd;
+    mavlink_msg_command_long_decode(m, &cmd);
+    if (cmd.command != MAV_CMD_COMPONENT_ARM_DISARM) return;
+#ifndef HEXSIL_FUZZ_SELFTEST
+    if (cmd.param1 == 1.0f) req->arm = 1;
+#endif
+    if (cmd.param2 == FORCE_CODE) req->force = 1;
+}
+
+static void scan_rx(const uint8_t *d, uint16_t n, step_req_t *req)
+{
+    for (uint16_t i = 0; i < n; i++) {
+        uint8_t c = d[i];
+        if ((c == MAVLINK_STX || c == MAVLINK_STX_MAVLINK1) && h.n_scan < MAX_SCAN) {
+            scanner_t *s = &h.scan[h.n_scan++];
+            memset(&s->st, 0, sizeof s->st);
+            s->st.parse_state = MAVLINK_PARSE_STATE_IDLE;
+        }
+        for (uint8_t k = 0; k < h.n_scan;) {
+            scanner_t *s = &h.scan[k];
+            uint8_t r = frame_char(&s->msg, &s->st, c);
+            if (r == MAVLINK_FRAMING_OK) on_rx_frame(&s->msg, req);
+            if (s->st.parse_state <= MAVLINK_PARSE_STATE_IDLE) { /* done or failed: drop it */
+                h.n_scan--;
+                if (k != h.n_scan) memcpy(s, &h.scan[h.n_scan], sizeof *s);
+            } else {
+                k++;
+            }
+        }
+    }
+    req->lone9 = (n == 1 && d[0] == '9');
+}
+
+#if HEXSIL_FUZZ_ARMING_RULES
+/* Could a tick have seen touchdown on this z count? Touchdown (src/touchdown.c) is the
+ * accelerometer reading more than the collective's thrust explains, by a margin; the
+ * smallest collective in flight is hover minus the full climb delta (the failsafe's descent
+ * is above it), so a z count that fails this fails it at every collective the craft flies. */
+static uint8_t ground_adc(uint16_t z)
+{
+    int64_t c = FW_HOVER_RPM - FW_CLIMB_DELTA_RPM;
+    int32_t predicted = (int32_t)((c * c * FW_THRUST_COUNTS_X16_Q32) >> 32);
+    int32_t measured = -((int32_t)z * 16 + 8 - FW_ACC_ZERO_COUNT_X16);
+    return measured > predicted + FW_TOUCHDOWN_MARGIN_X16;
+}
+#endif
+
+static int pulse_ok_us(uint16_t us) { return us == 0 || (us >= PULSE_MIN / 2 && us <= PULSE_MAX / 2); }
+
+static void check_frame(const mavlink_message_t *m, const fc_t *fc)
+{
+    if (m->sysid != FC_SYSID || m->compid != FC_COMPID) broken("telemetry from a foreign sysid/compid", fc);
+    switch (m->msgid) {
+    case MAVLINK_MSG_ID_HEARTBEAT: {
+        mavlink_heartbeat_t hb;
+        mavlink_msg_heartbeat_decode(m, &hb);
+        if (hb.custom_mode > PHASE_FLYING) broken("HEARTBEAT phase out of range", fc);
+        if (!!(hb.base_mode & MAV_MODE_FLAG_SAFETY_ARMED) != (hb.custom_mode != PHASE_LOCKED))
+            broken("HEARTBEAT armed flag disagrees with its phase", fc);
+        break;
+    }
+    case MAVLINK_MSG_ID_HEXSIL_STATE: {
+        mavlink_hexsil_state_t s;
+        mavlink_msg_hexsil_state_decode(m, &s);
+        if (s.phase > PHASE_FLYING) broken("HEXSIL_STATE phase out of range", fc);
+        if (s.failsafe > FS_LOCKED) broken("HEXSIL_STATE failsafe out of range", fc);
+        if (s.landed > 1) broken("HEXSIL_STATE landed is not 0 or 1", fc);
+        if (s.frame_mode != h.frame_mode) broken("HEXSIL_STATE frame mode is not the configured one", fc);
+        break;
+    }
+    case MAVLINK_MSG_ID_SERVO_OUTPUT_RAW: {
+        mavlink_servo_output_raw_t s;
+        mavlink_msg_servo_output_raw_decode(m, &s);
+        const uint16_t us[6] = {s.servo1_raw, s.servo2_raw, s.servo3_raw, s.servo4_raw, s.servo5_raw, s.servo6_raw};
+        for (int i = 0; i < 6; i++)
+            if (!pulse_ok_us(us[i])) broken("SERVO_OUTPUT_RAW pulse out of range", fc);
+        break;
+    }
+    case MAVLINK_MSG_ID_HEXSIL_ROTORS: {
+        mavlink_hexsil_rotors_t r;
+        mavlink_msg_hexsil_rotors_decode(m, &r);
+        for (int i = 0; i < 6; i++)
+            if (!pulse_ok_us(r.pulse_us[i])) broken("HEXSIL_ROTORS pulse out of range", fc);
+        break;
+    }
+    default:
+        break;
+    }
+}
+
+static void scan_tx(const uint8_t *d, uint16_t n, const fc_t *fc)
+{
+    for (uint16_t i = 0; i < n; i++) {
+        uint8_t was_idle = h.tx_st.parse_state <= MAVLINK_PARSE_STATE_IDLE;
+        if (was_idle && d[i] != MAVLINK_STX && d[i] != MAVLINK_STX_MAVLINK1)
+            broken("telemetry: a stray byte between frames", fc);
+        uint8_t r = frame_char(&h.tx_msg, &h.tx_st, d[i]);
+        if (r == MAVLINK_FRAMING_OK) {
+            h.tx_frames++;
+            check_frame(&h.tx_msg, fc);
+        } else if (r != MAVLINK_FRAMING_INCOMPLETE) {
+            broken("telemetry: a frame with a bad CRC", fc);
+        } else if (h.tx_st.parse_state <= MAVLINK_PARSE_STATE_IDLE) {
+            broken("telemetry: a frame the parser rejected", fc);
+        }
+    }
+}
+
+static void one_step(const uint8_t *rx, uint16_t n_rx, uint64_t *wake)
+{
+    static uint8_t tx[4096];
+    uint16_t pwm[HAL_MOTORS], n_tx = 0;
+    step_req_t req = {0, 0, 0};
+    const fc_t *fc = app_state();
+
+    scan_rx(rx, n_rx, &req);
+    if (req.lone9) h.nine_unlock = h.nine_lock = 1;
+    h.step_no++;
+    *wake = fw_step(sim_us, adc, rx, n_rx, pwm, tx, sizeof tx, &n_tx);
+
+    uint8_t phase = fc->phase;
+    /* I6 */
+    if (phase > PHASE_FLYING) broken("phase out of range", fc);
+    if (fc->failsafe > FS_LOCKED) broken("failsafe state out of range", fc);
+    /* I1 */
+    for (int i = 0; i < HAL_MOTORS; i++)
+        if (pwm[i] != 0 && (pwm[i] < PULSE_MIN || pwm[i] > PULSE_MAX)) broken("output pulse out of range", fc);
+    /* I2: every lock happens before a step's ticks or inside one, never after its last */
+    uint8_t ticked = fc->ticks != h.prev_ticks;
+    h.locked_settled = phase == PHASE_LOCKED && (ticked || h.locked_settled);
+    if (h.locked_settled)
+        for (int i = 0; i < HAL_MOTORS; i++)
+            if (pwm[i] != PULSE_LOCKED) broken("locked, but a pulse is not 940 us", fc);
+    /* I3 */
+    if (h.prev_phase == PHASE_LOCKED && phase != PHASE_LOCKED) {
+        if (!req.arm && !h.nine_unlock) broken("unlocked without an unlock request", fc);
+        if (!req.arm) h.nine_unlock = 0;
+        h.nine_lock = 0;
+    }
+#if HEXSIL_FUZZ_ARMING_RULES
+    /* I4 (issue "Safe commands"): nothing leaves TAKEOFF or FLYING but a lock, and TAKEOFF
+     * for FLYING; so any other way out of them is a lock, and must have had a reason */
+    if ((h.prev_phase == PHASE_FLYING || h.prev_phase == PHASE_TAKEOFF) && phase != PHASE_FLYING &&
+        !(h.prev_phase == PHASE_TAKEOFF && phase == PHASE_TAKEOFF)) {
+        /* touchdown: reported by the last tick before this step (a command's lock comes
+         * before the step's ticks), or detected in one of this step's ticks, all of which
+         * read this step's ADC (the failsafe's lock) */
+        uint8_t touchdown = h.prev_landed ||
+                            (fc->failsafe == FS_LOCKED && h.prev_failsafe != FS_LOCKED && ticked && ground_adc(adc[2]));
+        if (!req.force && !h.nine_lock && !touchdown)
+            broken("locked in flight without the force code, a keypad '9' or touchdown", fc);
+    }
+    /* I7: touchdown detected in flight on an accelerometer that says "in the air" */
+    if (h.prev_phase == PHASE_FLYING && phase == PHASE_FLYING && !h.prev_landed && fc->landed && !ground_adc(adc[2]))
+        broken("touchdown detected on a z count no collective in flight explains", fc);
+#endif
+    /* I5 */
+    scan_tx(tx, n_tx, fc);
+
+    if (trace && (phase != h.prev_phase || fc->failsafe != h.prev_failsafe))
+        fprintf(stderr, "hexsil fuzz: step %llu t=%lu us: phase %s -> %s, failsafe %u -> %u, landed %u%s%s%s\n",
+                (unsigned long long)h.step_no, (unsigned long)fc->now_us, phase_name[h.prev_phase], phase_name[phase],
+                h.prev_failsafe, fc->failsafe, fc->landed, req.arm ? " [arm frame]" : "",
+                req.force ? " [force code]" : "", h.nine_unlock || h.nine_lock ? " [keypad 9 pending]" : "");
+
+    h.prev_phase = phase;
+    h.prev_ticks = fc->ticks;
+    h.prev_landed = fc->landed;
+    h.prev_failsafe = fc->failsafe;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    cursor_t c = {data, size};
+    if (trace < 0) trace = getenv("HEXSIL_FUZZ_TRACE") != NULL;
+    uint8_t cfg = take(&c);
+    memset(&h, 0, sizeof h);
+    h.frame_mode = (cfg >> 4) & 1;
+    fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode);
+    const fc_t *fc = app_state();
+    h.prev_phase = fc->phase;
+    h.prev_ticks = fc->ticks;
+    h.prev_landed = fc->landed;
+    h.prev_failsafe = fc->failsafe;
+    h.locked_settled = fc->phase == PHASE_LOCKED;
+    if (fc->phase != PHASE_LOCKED) broken("not locked after start", fc);
+
+    sim_us = 0;
+    memset(adc, 0, sizeof adc);
+    adc[0] = 512;
+    adc[1] = 512;
+    adc[2] = 410; /* level, at rest: z reads -1 g */
+    uint64_t wake = 0;
+    {
+        uint64_t now = host_board_time();
+        uint32_t w = app_next_wake_us();
+        wake = (now & ~0xFFFFFFFFULL) | w;
+        if (wake < now) wake += 1ULL << 32;
+    }
+
+    unsigned steps = 0;
+    while (c.left && sim_us < SIM_CAP_US && steps < STEP_CAP) {
+        uint8_t hdr = take(&c);
+        uint16_t n = hdr & 0x3F;
+        uint8_t follow = 0;
+        uint64_t span_us;
+        if (hdr & 0x80) {
+            uint16_t hi = take(&c); /* two statements: the order of two calls in one expression is unspecified */
+            uint16_t v = (uint16_t)(hi << 8 | take(&c));
+            span_us = (uint64_t)(v & 0x3FFF) * 1000ULL;
+            follow = (v >> 14) & 1;
+        } else {
+            span_us = (uint64_t)take(&c) * 100ULL;
+        }
+        if (hdr & 0x40)
+            for (int a = 0; a < 3; a++) {
+                uint16_t lo = take(&c), hi = take(&c);
+                adc[a] = (uint16_t)((hi << 8 | lo) & 0x3FF);
+            }
+        if (n > c.left) n = (uint16_t)c.left;
+        const uint8_t *rx = c.p;
+        c.p += n;
+        c.left -= n;
+
+        if (!follow) {
+            sim_us += span_us;
+            one_step(rx, n, &wake);
+            steps++;
+        } else {
+            /* the lockstep cadence: step at each wake-up the firmware asks for */
+            uint64_t end = sim_us + span_us;
+            uint8_t first = 1;
+            do {
+                uint64_t t = wake > sim_us ? wake : sim_us + 1;
+                if (t > end) t = end;
+                sim_us = t;
+                one_step(first ? rx : NULL, first ? n : 0, &wake);
+                first = 0;
+                steps++;
+            } while (sim_us < end && steps < STEP_CAP);
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,118 @@
+"""The motors and the 6-DOF rigid body, compiled (a sub-step of sil/plant/kernel.py run_with):
+thrust and drag, first-order motor lag toward the ESCs' targets, rotor gyroscopic and spin-up
+torques, Euler's equations, quaternion kinematics; one classic RK4 step, then the quaternion
+renormalised. The mounts (seat, rigs) hold the body still or to one axis here."""
+from __future__ import annotations
+
+import math
+
+from hexsil.sil.plant.jit import kernel_jit
+from hexsil.sil.plant.kernel import (MOUNT_FREE, MOUNT_RIG_X, MOUNT_RIG_Y, MOUNT_RIG_Z, P_CQ, P_CT,
+                                     P_DRAG_LIN, P_DRAG_QUAD, P_G, P_IXX, P_IYY, P_IZZ, P_JR, P_MASS,
+                                     P_MOUNT, P_TAU, P_THRUST_MUL, X_LEN, X_POS, X_QUAT, X_RATE, X_RPM,
+                                     X_VEL)
+
+RPM_TO_RADS = 2.0 * math.pi / 60.0
+
+
+@kernel_jit
+def rotation(q, R):
+    """Body-to-world rotation matrix of unit quaternion q = (w, x, y, z)."""
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    R[0, 0] = 1 - 2 * (y * y + z * z); R[0, 1] = 2 * (x * y - w * z); R[0, 2] = 2 * (x * z + w * y)
+    R[1, 0] = 2 * (x * y + w * z); R[1, 1] = 1 - 2 * (x * x + z * z); R[1, 2] = 2 * (y * z - w * x)
+    R[2, 0] = 2 * (x * z - w * y); R[2, 1] = 2 * (y * z + w * x); R[2, 2] = 1 - 2 * (x * x + y * y)
+
+
+@kernel_jit
+def body_force(x, P, wind, R, F):
+    """Thrust plus drag in body axes, N. R must already hold rotation(x quat)."""
+    T = 0.0
+    for i in range(6):
+        w = x[X_RPM + i]
+        T += P[P_CT] * P[P_THRUST_MUL + i] * w * w
+    # air-relative velocity in body axes
+    for a in range(3):
+        va = 0.0
+        for b in range(3):
+            va += R[b, a] * (x[X_VEL + b] - wind[b])
+        F[a] = -P[P_DRAG_LIN + a] * va - P[P_DRAG_QUAD + a] * abs(va) * va
+    F[2] -= T
+
+
+@kernel_jit
+def deriv(x, target, P, POS, SPIN, wind, R, F, dx):
+    q = x[X_QUAT:X_QUAT + 4]
+    rotation(q, R)
+    mount = int(P[P_MOUNT])
+    body_force(x, P, wind, R, F)
+    # translation (world NED)
+    for a in range(3):
+        dx[X_POS + a] = x[X_VEL + a]
+        if mount == MOUNT_FREE:
+            dx[X_VEL + a] = (R[a, 0] * F[0] + R[a, 1] * F[1] + R[a, 2] * F[2]) / P[P_MASS]
+        else:
+            dx[X_VEL + a] = 0.0
+    if mount == MOUNT_FREE:
+        dx[X_VEL + 2] += P[P_G]
+    # motors: first-order lag toward the ESC's target
+    hz = 0.0      # rotor angular momentum along z_body
+    hz_dot = 0.0
+    for i in range(6):
+        d = (target[i] - x[X_RPM + i]) / P[P_TAU]
+        dx[X_RPM + i] = d
+        hz += SPIN[i] * P[P_JR] * x[X_RPM + i] * RPM_TO_RADS
+        hz_dot += SPIN[i] * P[P_JR] * d * RPM_TO_RADS
+    # torques (body FRD): thrust moments, reaction torques, rotor gyroscopic and spin-up terms
+    tx = 0.0; ty = 0.0; tz = 0.0
+    for i in range(6):
+        w2 = x[X_RPM + i] * x[X_RPM + i]
+        Ti = P[P_CT] * P[P_THRUST_MUL + i] * w2
+        tx += -POS[i, 1] * Ti
+        ty += POS[i, 0] * Ti
+        tz += -SPIN[i] * P[P_CQ] * P[P_THRUST_MUL + i] * w2
+    p, qr, r = x[X_RATE], x[X_RATE + 1], x[X_RATE + 2]
+    # -omega x h with h = (0, 0, hz); -dh/dt acts on z
+    tx += -qr * hz
+    ty += p * hz
+    tz += -hz_dot
+    Ixx, Iyy, Izz = P[P_IXX], P[P_IYY], P[P_IZZ]
+    # Euler's equations: I w' = tau - w x (I w)
+    dp = (tx - (qr * Izz * r - r * Iyy * qr)) / Ixx
+    dq = (ty - (r * Ixx * p - p * Izz * r)) / Iyy
+    dr = (tz - (p * Iyy * qr - qr * Ixx * p)) / Izz
+    if mount == MOUNT_RIG_X:
+        dq = 0.0; dr = 0.0
+    elif mount == MOUNT_RIG_Y:
+        dp = 0.0; dr = 0.0
+    elif mount == MOUNT_RIG_Z:
+        dp = 0.0; dq = 0.0
+    dx[X_RATE] = dp; dx[X_RATE + 1] = dq; dx[X_RATE + 2] = dr
+    # quaternion kinematics: q' = 1/2 q (x) (0, w)
+    qw, qx, qy, qz = q[0], q[1], q[2], q[3]
+    dx[X_QUAT] = 0.5 * (-qx * p - qy * qr - qz * r)
+    dx[X_QUAT + 1] = 0.5 * (qw * p + qy * r - qz * qr)
+    dx[X_QUAT + 2] = 0.5 * (qw * qr - qx * r + qz * p)
+    dx[X_QUAT + 3] = 0.5 * (qw * r + qx * qr - qy * p)
+
+
+@kernel_jit(inline="always")     # into run_with: no call per step
+def rk4_step(X, target, P, POS, SPIN, wind, R, F, k1, k2, k3, k4, xt, dt):
+    """One classic RK4 step of X with the motors' targets and the wind held; k1..k4, xt (each
+    float64[X_LEN]), R and F are scratch. Then the quaternion back to unit length."""
+    deriv(X, target, P, POS, SPIN, wind, R, F, k1)
+    for j in range(X_LEN):
+        xt[j] = X[j] + 0.5 * dt * k1[j]
+    deriv(xt, target, P, POS, SPIN, wind, R, F, k2)
+    for j in range(X_LEN):
+        xt[j] = X[j] + 0.5 * dt * k2[j]
+    deriv(xt, target, P, POS, SPIN, wind, R, F, k3)
+    for j in range(X_LEN):
+        xt[j] = X[j] + dt * k3[j]
+    deriv(xt, target, P, POS, SPIN, wind, R, F, k4)
+    for j in range(X_LEN):
+        X[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+    q = X[X_QUAT:X_QUAT + 4]
+    n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+    for j in range(4):
+        q[j] /= n
