@@ -8,7 +8,7 @@
 # libFuzzer stops at the first finding; to go on past them: ./dev fuzz 600 -fork=2 -ignore_crashes=1
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-build="$here/../build/fuzz"
+build="$(cd "$here/.." && pwd)/build/fuzz"
 secs="${1:-600}"
 shift || true
 [[ "$secs" =~ ^[0-9]+$ && "$secs" -gt 0 ]] || { echo "usage: ./dev fuzz [seconds] [libFuzzer options]" >&2; exit 2; }
@@ -29,10 +29,11 @@ set +e
 rc=${PIPESTATUS[0]}
 set -e
 
-execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | cut -d' ' -f2)
-ft=$(grep -oE 'ft: [0-9]+' "$log" | tail -1 | cut -d' ' -f2)
+stat() { { grep -oE "$1" "$log" || true; } | tail -1 | grep -oE '[0-9]+$' || true; }
+execs=$(stat 'stat::number_of_executed_units: *[0-9]+')
+rate=$(stat 'stat::average_exec_per_sec: *[0-9]+')
+cov=$(stat 'cov: [0-9]+')
+ft=$(stat 'ft: [0-9]+')
 after=$(find "$findings" -type f | wc -l)
 echo "fuzz: executions ${execs:-?} (${rate:-?}/s), coverage cov ${cov:-?} (features ${ft:-?}), corpus $(ls "$work" | wc -l) files"
 if ((after > before)); then

@@ -52,6 +52,7 @@ class Harness:
         self.dec = Decoder()
         self._outbox = b""
         self.last_pulse = (1880,) * 6
+        self._last: dict[str, object] = {}      # the newest message of each kind (in_flight asks each step)
 
     def close(self) -> int:
         return self.fw.close()
@@ -66,6 +67,7 @@ class Harness:
         self.tx_bytes += len(r.tx)
         for m in self.dec.feed(r.tx):
             self.rx.append(Received(self.t_us, m))
+            self._last[m.get_type()] = m
 
     def run(self, seconds: float, every: Callable[["Harness"], None] | None = None, period_s: float = 0.05) -> None:
         steps = round(seconds * 1e6 / self.dt_us)
@@ -113,8 +115,7 @@ class Harness:
         return [r.msg for r in self.rx if r.msg.get_type() == kind and r.t_us >= since_us]
 
     def last(self, kind: str):
-        ms = self.messages(kind)
-        return ms[-1] if ms else None
+        return self._last.get(kind)
 
     def pulse_us(self) -> tuple[float, ...]:
         return tuple(p / 2 for p in self.last_pulse)
