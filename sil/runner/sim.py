@@ -21,7 +21,8 @@ from hexsil.protocol.frame_mode import FrameMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
 from hexsil.sil.backends import BACKENDS, open_backend
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
-from hexsil.sil.runner.fastloop import FIRMWARE_BROKE_PROTOCOL, FIRMWARE_FAILED, STOPPED_AT_BOUNDARY
+from hexsil.sil.runner.fastloop import (DOWNLINK_CAP, FIRMWARE_BROKE_PROTOCOL, FIRMWARE_FAILED, RX_MAX,
+                                        STOPPED_AT_BOUNDARY, TX_MAX, make_fast_loop)
 from hexsil.sil.backends.process import StepReply
 from hexsil.sil.backends.reply_check import describe
 from hexsil.ranges import DT, PACING, SEED, UDP_PORT, Range
@@ -290,10 +291,9 @@ class Sim:
 
 
 class _FastBuffers:
-    """Arrays the compiled loop reads and writes, allocated once per Sim."""
+    """Arrays the compiled loop reads and writes, allocated once per Sim (sizes: fastloop.py)."""
 
     def __init__(self) -> None:
-        from hexsil.sil.runner.fastloop import DOWNLINK_CAP, RX_MAX, TX_MAX     # its sizes, defined there
         self.wake = np.zeros(1, dtype=np.int64)
         self.up_pos = np.zeros(1, dtype=np.int64)
         self.adc = np.zeros(8, dtype=np.uint16)
@@ -315,6 +315,5 @@ def _fast_loop_for(c_step) -> object:
     """One compiled loop per C step function per process (compiling takes a second or two)."""
     key = ctypes.cast(c_step, ctypes.c_void_p).value
     if key not in _FAST_LOOPS:
-        from hexsil.sil.runner.fastloop import make_fast_loop
         _FAST_LOOPS[key] = make_fast_loop(c_step)
     return _FAST_LOOPS[key]

@@ -37,32 +37,41 @@ def test_the_profile_gives_no_false_unlock_or_key_computed():
     assert r["false_unlock_per_s"] * PER_1E4_S <= 1e-3
 
 
-def test_the_measured_profile_sampled_through_the_firmware_fakes_nothing(host_binary):
-    """2,000 s of the measured profile on a hovering craft: no key, no lock, no output change
-    (computed: 0.0018 false motion keys expected in that time)."""
-    rng = random.Random(7)
-    h = Harness(str(host_binary), adc=in_flight, dt_us=2500)
+@pytest.mark.parametrize("seed", [7, 8, 9])
+def test_the_measured_profile_sampled_through_the_firmware_fakes_nothing(host_binary, seed):
+    """120 s of the measured profile per seed on a hovering craft, with faults on (an
+    accelerometer bias of a few counts, 10% of the heartbeats lost), against a twin craft that
+    gets the same heartbeats and no noise: the outputs are the same at every step, no key, no
+    lock (computed: 0.0001 false motion keys expected in that time)."""
+    rng, hb_rng = random.Random(seed), random.Random(seed + 100)
+    bias = (rng.randint(-3, 3), rng.randint(-3, 3), rng.randint(-3, 3))
+    adc = lambda h: tuple(c + b for c, b in zip(in_flight(h), bias))       # noqa: E731
+    noisy, quiet = (Harness(str(host_binary), adc=adc, dt_us=2500) for _ in range(2))
     try:
-        h.fly()
-        h.idle(1.0)
-        steady, t0 = h.last_pulse, h.t_us
-        schedule = bursts(rng, 2000.0)
+        for h in (noisy, quiet):
+            h.fly()
+            h.idle(1.0)
+        t0 = noisy.t_us
+        schedule = bursts(rng, 120.0)
         nxt = next(schedule, None)
-        changed = keys = 0
+        differ = keys = 0
         while nxt is not None:
-            while nxt is not None and nxt[0] <= (h.t_us - t0) / 1e6:
-                h.send(nxt[1])
+            while nxt is not None and nxt[0] <= (noisy.t_us - t0) / 1e6:
+                noisy.send(nxt[1])
                 nxt = next(schedule, None)
-            if h.t_us % 1_000_000 < h.dt_us:
-                h.heartbeat()
-            h.step()
-            changed += h.last_pulse != steady
-            keys += h.last("HEXSIL_STATE").keys != 0
-        st = h.last("HEXSIL_STATE")
-        print(f"\nmeasured profile, 2000 s hovering: output changes {changed}, key states {keys}, phase {st.phase}")
-        assert changed == 0 and keys == 0 and st.phase == mavlink.HEXSIL_PHASE_FLYING and st.failsafe == 0
+            if noisy.t_us % 1_000_000 < noisy.dt_us and hb_rng.random() > 0.1:
+                noisy.heartbeat()
+                quiet.heartbeat()
+            noisy.step()
+            quiet.step()
+            differ += noisy.last_pulse != quiet.last_pulse
+            keys += noisy.last("HEXSIL_STATE").keys != 0
+        st = noisy.last("HEXSIL_STATE")
+        print(f"\nseed {seed}, bias {bias}: 120 s of the profile hovering: steps differing from the "
+              f"quiet twin {differ}, key states {keys}, phase {st.phase}, failsafe {st.failsafe}")
+        assert differ == 0 and keys == 0 and st.phase == mavlink.HEXSIL_PHASE_FLYING and st.failsafe == 0
     finally:
-        assert h.close() == 0
+        assert noisy.close() == 0 and quiet.close() == 0
 
 
 @pytest.mark.parametrize("flying", [False, True], ids=["locked", "hovering"])
