@@ -9,6 +9,14 @@
   <version>3</version>
   <dialect>0</dialect>
   <enums>
+    <enum name="HEXSIL_VERT_STATE">
+      <description>The vertical law's state (firmware/src/vertical.h).</description>
+      <entry value="0" name="HEXSIL_VERT_BRAKE"><description>A key released: braking to zero climb.</description></entry>
+      <entry value="1" name="HEXSIL_VERT_HOLD"><description>Holding the height where it stopped.</description></entry>
+      <entry value="2" name="HEXSIL_VERT_CLIMB"><description>Climbing at the rate 7 asks for.</description></entry>
+      <entry value="3" name="HEXSIL_VERT_DESCENT"><description>Descending (8, or the failsafe), with the fallback on.</description></entry>
+      <entry value="4" name="HEXSIL_VERT_LANDED"><description>On the ground at idle.</description></entry>
+    </enum>
 <enum name="MAV_TYPE">
       <description>MAVLINK component type reported in HEARTBEAT message. Flight controllers must report the type of the vehicle on which they are mounted (e.g. MAV_TYPE_OCTOROTOR). All other components must report a value appropriate for their type (e.g. a camera must use MAV_TYPE_CAMERA).</description>
       <entry value="0" name="MAV_TYPE_GENERIC">
@@ -1054,6 +1062,11 @@
       <field type="uint8_t" name="clock_ok">1: the measured clock is the one the firmware was built for. 0: a mismatch (fuses not set, wrong crystal): unlock is refused and the ESCs get no pulses.</field>
       <field type="uint8_t" name="held">1: the accelerometer sees gravity (standing, or flying held by the lab seat or a rig, judged at takeoff): the tilt is measured and a weak motor is found. 0: free flight: the tilt is the model's, the accelerometer cannot see it (docs/firmware.md, the limits).</field>
       <field type="uint16_t" name="level_refusals">Unlocks refused by the level calibration: the craft was not standing level, or the accelerometer is past its datasheet limits.</field>
+      <field type="int16_t" name="climb_est_cms" units="cm/s">Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.</field>
+      <field type="int16_t" name="height_est_dm" units="dm">Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.</field>
+      <field type="int16_t" name="climb_target_cms" units="cm/s">Climb rate the vertical law asks for this tick.</field>
+      <field type="int16_t" name="trim_rpm" units="rpm">The vertical law's trim: the rpm over the model's hover the craft has needed.</field>
+      <field type="uint8_t" name="vert_state" enum="HEXSIL_VERT_STATE">What the vertical law is doing.</field>
     </message>
     <message id="42902" name="HEXSIL_TRUTH">
       <description>Simulator truth (never on the radio link): the plant's true state, for the 3D view and analysis.</description>

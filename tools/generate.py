@@ -108,6 +108,63 @@ ATAN_N = 64
 FW_CONFIG = TOP / "firmware" / "config.toml"
 
 
+# vertical.c's units: climb rate Q24 m/s; height in "h units", the per-tick sum of the climb
+# rate Q12 (so FW_H_UNITS_PER_M = 4096 x ticks a second); the law's error Q14 m/s
+VERT_H_SHIFT = 12
+VERT_E_SHIFT = 10
+
+
+def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, counts_per_g: float) -> None:
+    v = cfg.get("vertical")
+    if not isinstance(v, dict):
+        raise ValueError(f"{config}: section [vertical] is missing")
+
+    def num(key: str, lo: float, hi: float) -> float:
+        x = v.get(key)
+        if not (isinstance(x, (int, float)) and not isinstance(x, bool) and lo < x <= hi):
+            raise ValueError(f"{config}: [vertical] {key} = {x!r}: a number in ({lo:g}, {hi:g}]")
+        return float(x)
+
+    g = 9.80665
+    rpm_per_mps2 = hover / (2 * g)                 # the law's thrust model, linear about hover
+    h_per_m = (1 << (24 - VERT_H_SHIFT)) / dt      # h units a metre
+    climb = num("climb_rate_mps", 0, 3)
+    d["FW_VZ_PER_STICK_Q24"] = round(climb * Q24 / 1000)
+    d["FW_VZ_PER_X16_Q8"] = round(g / (counts_per_g * 16) * dt * Q24 * 256)   # a count x16 for a tick
+    d["FW_H_UNITS_PER_M"] = round(h_per_m)
+    d["FW_VERT_H_SHIFT"] = VERT_H_SHIFT
+    d["FW_VERT_E_SHIFT"] = VERT_E_SHIFT
+    # P: rpm per Q14 m/s of error, Q16
+    e_one = 1 << (24 - VERT_E_SHIFT)
+    d["FW_VERT_KP_Q16"] = round(num("velocity_gain_per_s", 0, 10) * rpm_per_mps2 / e_one * 65536)
+    # the trim: rpm Q20 a tick per count x16 of |f_z| the model predicts over the one read, so that
+    # it follows with the time constant (the model's slope at hover: 2 g counts per hover rpm)
+    rpm_per_x16 = hover / (2 * counts_per_g * 16)
+    d["FW_VERT_TRIM_K_Q20"] = round(rpm_per_x16 * dt / num("trim_time_constant_s", 0, 60) * (1 << 20))
+    d["FW_VERT_TRIM_MAX_Q20"] = round(num("trim_max_share", 0, 0.5) * hover * (1 << 20))
+    d["FW_VERT_P_MAX_RPM"] = round(num("accel_max_mps2", 0, 9) * rpm_per_mps2)
+    # height hold: climb rate Q24 = (height error >> 6) x this
+    d["FW_VZ_PER_H64"] = round(num("height_gain_per_s", 0, 10) * Q24 / h_per_m * 64)
+    d["FW_VERT_HOLD_ERR_MAX_U"] = round(climb / v["height_gain_per_s"] * h_per_m)
+    d["FW_VERT_SETTLE_Q24"] = round(num("brake_settle_mps", 0, 1) * Q24)
+    d["FW_VERT_BRAKE_MAX_MS"] = round(num("brake_max_s", 0, 10) * 1000)
+    d["FW_VERT_DESCENT_Q24"] = round(num("descent_rate_mps", 0, 3) * Q24)
+    d["FW_VERT_LANDING_Q24"] = round(num("landing_rate_mps", 0, 1.5) * Q24)
+    d["FW_VERT_LANDING_H_U"] = round(num("landing_height_m", 0, 100) * h_per_m)
+    d["FW_VERT_SAT_X16"] = round(num("saturated_g", 1.5, 3.6) * counts_per_g * 16)
+    # the fallback: the model's climb rate, Q24, a tick per rpm of collective above the trim
+    d["FW_FB_V_PER_RPM_Q24"] = round(2 * g / hover * dt * Q24)
+    d["FW_FB_FLOOR_Q24"] = round(num("fallback_floor_mps", 0, 1) * Q24)
+    # the floor's growth: Q24 m/s a second (the firmware counts whole seconds of the descent)
+    d["FW_FB_FLOOR_GROWTH_Q24"] = round(num("fallback_floor_growth_mps_per_min", 0, 10) / 60 * Q24)
+    d["FW_FB_FLOOR_MAX_Q24"] = round(num("fallback_floor_max_mps", v["fallback_floor_mps"], 3) * Q24)
+    d["FW_FB_BELOW_U"] = round(num("fallback_below_ground_m", 0, 100) * h_per_m)
+    d["FW_FB_PUSH_RPM"] = round(num("fallback_push_mps2", 0, 5) * rpm_per_mps2)
+    d["FW_FB_BRAKE_RPM"] = round(num("fallback_brake_mps2", 0, 5) * rpm_per_mps2)
+    if v["descent_rate_mps"] < v["landing_rate_mps"]:
+        raise ValueError(f"{config}: [vertical] descent_rate_mps is below landing_rate_mps")
+
+
 def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     cfg = tomllib.loads(config.read_text())
     af = load_airframe(cfg["airframe"])
@@ -234,6 +291,7 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     k = 6 * af.rotor.thrust_coeff_N_per_rpm2 / af.body.mass_kg / 9.80665 * counts_per_g * 16
     d["FW_THRUST_COUNTS_X16_Q32"] = round(k * (1 << 32))
     d["FW_TOUCHDOWN_MARGIN_X16"] = round(fs["touchdown_margin_g"] * counts_per_g * 16)
+    _gen_vertical(d, cfg, config, hover, dt, counts_per_g)
     d["FW_LINK_TIMEOUT_MS"] = fs["link_timeout_ms"]
     d["FW_RX_FRAME_TIMEOUT_MS"] = cfg["link"]["frame_timeout_ms"]
     d["FW_TOUCHDOWN_MS"] = fs["touchdown_ms"]

@@ -4,6 +4,7 @@
 #include "attitude.h"
 #include "failsafe.h"
 #include "touchdown.h"
+#include "vertical.h"
 #include "hal/hal.h"
 #include "input.h"
 #include "link.h"
@@ -48,6 +49,17 @@ static void set_all(fc_t *f, uint16_t halfus, uint16_t rpm)
     }
 }
 
+/* The flying collective: the vertical law for a free craft (vertical.h); the paper's open loop
+ * for a held one (the seat, a rig: nothing to climb), and for the pilot in vert_mode "paper" */
+static uint16_t collective(fc_t *f)
+{
+    if (!f->held && (f->vert_mode == VERT_RATE || f->failsafe == FS_DESCENDING)) return vertical_collective(f);
+    if (f->failsafe == FS_DESCENDING) return FW_HOVER_RPM - FW_DESCENT_DELTA_RPM;
+    int32_t z = f->in_axis[IN_Z];
+    uint16_t dz = (uint16_t)(((uint32_t)(z < 0 ? -z : z) * CLIMB_PER_UNIT_Q20) >> 16) >> 4; /* >> 20: bytes, then 4 */
+    return (uint16_t)(z < 0 ? FW_HOVER_RPM - dz : FW_HOVER_RPM + dz);
+}
+
 void app_control_tick(fc_t *f)
 {
     accel_read(f);
@@ -69,12 +81,14 @@ void app_control_tick(fc_t *f)
         f->collective_rpm = 0;
         set_all(f, FW_PULSE_START_HALFUS, 0);
         attitude_reset(f);
+        vertical_reset(f);
         f->held = 1; /* standing */
         break;
     case PHASE_STANDBY:
         f->collective_rpm = FW_IDLE_RPM;
         set_all(f, FW_PULSE_STANDBY_HALFUS, FW_IDLE_RPM);
         attitude_reset(f);
+        vertical_reset(f);
         f->held = 1; /* standing: until the takeoff shows otherwise */
         break;
     case PHASE_TAKEOFF:
@@ -82,18 +96,13 @@ void app_control_tick(fc_t *f)
         set_all(f, FW_PULSE_TAKEOFF_HALFUS, FW_TAKEOFF_RPM);
         attitude_reset(f);
         attitude_watch_takeoff(f);
+        if (!f->held) vertical_estimate(f); /* held: nothing climbs */
         break;
-    default: { /* flying */
+    default: /* flying */
         /* the motors reach their takeoff speed as the phase ends: watch the climb a while more */
         if (f->now_us - f->phase_since_us < FW_TAKEOFF_WATCH_MS * 1000UL) attitude_watch_takeoff(f);
-        int32_t c = FW_HOVER_RPM;
-        if (f->failsafe == FS_DESCENDING) c -= FW_DESCENT_DELTA_RPM;
-        else {
-            int32_t z = f->in_axis[IN_Z];
-            int32_t dz = (uint16_t)(((uint32_t)(z < 0 ? -z : z) * CLIMB_PER_UNIT_Q20) >> 16) >> 4; /* >> 20: bytes, then 4 */
-            c += z < 0 ? -dz : dz;
-        }
-        f->collective_rpm = (uint16_t)c;
+        if (!f->held) vertical_estimate(f);
+        f->collective_rpm = collective(f);
         attitude_control(f);
         int16_t u[3] = {f->att[AX_ROLL].u_rpm, f->att[AX_PITCH].u_rpm, f->att[AX_YAW].u_rpm};
         mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
@@ -101,7 +110,7 @@ void app_control_tick(fc_t *f)
         attitude_propagate(f);
         break;
     }
-    }
+    vertical_follow(f, f->phase == PHASE_TAKEOFF ? FW_TAKEOFF_RPM : f->collective_rpm);
     hal_pwm_write(f->pulse_halfus);
     telemetry_tick(f);
     f->ticks++;

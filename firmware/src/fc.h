@@ -83,6 +83,20 @@ typedef struct {
     uint8_t level_ok;         /* the calibration of this unlock finished within its limits */
     uint16_t level_refusals;  /* unlocks refused: not level, or a sensor past its limits */
 
+    /* vertical (vertical.h): the estimate, the climb-rate law, the descent's fallback */
+    uint8_t vert_mode;        /* VERT_RATE (0) or VERT_PAPER (1), from the board (hal_vert_mode) */
+    int32_t vz_q24;           /* climb rate estimate, m/s Q24, up positive */
+    int32_t h_u;              /* height above where the flight began, FW_H_UNITS_PER_M a metre */
+    int32_t trim_q20;         /* the law's integral: rpm over the model's hover the craft needs, Q20 */
+    int32_t c_lag_q8;         /* the collective as the motors follow it (their lag), rpm Q8 */
+    int32_t vz_target_q24;    /* the climb rate the law asks for this tick */
+    int32_t h_hold_u;         /* the height held, no key pressed */
+    uint8_t vert_state;       /* VS_*: what the law is doing */
+    uint32_t vert_since_us;   /* ...since */
+    int16_t fb_trim_rpm;      /* the fallback: the trim at the descent's start (whole rpm over hover)... */
+    int32_t fb_v_q24;         /* ...the thrust model's climb rate since (never the accelerometer's) */
+    int32_t fb_h_u;           /* ...and its height */
+
     /* outputs */
     uint16_t collective_rpm;
     uint16_t rpm_cmd[6];

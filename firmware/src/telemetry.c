@@ -91,6 +91,10 @@ static float q24_to_float(int32_t q)
     return f;
 }
 
+/* height units to dm: x 10 / FW_H_UNITS_PER_M as (x K) >> 33 */
+#define H_DM_K ((uint16_t)((10ULL << 33) / FW_H_UNITS_PER_M + 1))
+_Static_assert(FW_H_UNITS_PER_M == 1638400, "H_DM_K is exact to 1e-5 for this unit");
+
 /* out of line (gcc would inline it): its registers would make every tick save them all */
 __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_message_t *m)
 {
@@ -127,7 +131,10 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
             (int16_t)fix_mul_u16(fc->roll_acc_q24, k, 24), (int16_t)fix_mul_u16(fc->pitch_acc_q24, k, 24),
             fc->keys, (uint16_t)(fc->link_ever ? ((fc->now_us - fc->link_rx_us) / 1000UL > 65535UL ? 65535U : (fc->now_us - fc->link_rx_us) / 1000UL) : 65535U),
             fc->parse_errors, fc->rx_noise, fc->rx_frames, fc->lock_refusals, fc->landed, fc->tx_dropped, fc->phase,
-            fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals);
+            fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals,
+            /* |climb| <= 100 m/s (vertical.c) and |height| < 2^31 units (1,310 m): both fit 16 bits */
+            (int16_t)fix_mul_u16(fc->vz_q24, 100, 24), (int16_t)fix_mul_u16(fc->h_u, H_DM_K, 33),
+            (int16_t)fix_mul_u16(fc->vz_target_q24, 100, 24), (int16_t)(fc->trim_q20 >> 20), fc->vert_state);
         break;
     }
     case T_SYS_STATUS: {

@@ -1,21 +1,10 @@
 #include "touchdown.h"
 
-#include "fixmath.h"
-
-_Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "c K fits 32 bits");
+#include "vertical.h"
 
 static uint8_t more_than_thrust(const fc_t *fc)
 {
-    /* thrust-predicted |f_z| (counts x16) against the measured one: (c^2 K) >> 32 as c (c K)
-     * in 16x16 pieces (cK fits 32 bits), exactly the 64-bit product's result, ~600 cycles less */
-    uint16_t c = fc->collective_rpm > FW_MAX_RPM ? FW_MAX_RPM : fc->collective_rpm;
-    /* c K from K's two halves (it fits 32 bits, so the high half's product needs only its low
-     * 16 bits): a 16x16 product and a byte move, not a 32x32 __mulsi3 */
-    uint32_t ck = ((uint32_t)(uint16_t)(c * (uint16_t)(FW_THRUST_COUNTS_X16_Q32 >> 16)) << 16) +
-                  fix_mul_uu(c, (uint16_t)(FW_THRUST_COUNTS_X16_Q32 & 0xFFFFU));
-    int32_t predicted = (int32_t)((fix_mul_uu(c, (uint16_t)(ck >> 16)) + (fix_mul_uu(c, (uint16_t)ck) >> 16)) >> 16);
-    int32_t measured = -fc->acc_x16[2];
-    return measured > predicted + FW_TOUCHDOWN_MARGIN_X16;
+    return -fc->acc_x16[2] > vertical_predicted_x16(fc) + FW_TOUCHDOWN_MARGIN_X16;
 }
 
 /* ticks * DT < T  <=>  ticks < ceil(T / DT): a compare with a constant, no product */
@@ -29,7 +18,7 @@ void touchdown_step(fc_t *fc)
         fc->landed = fc->phase != PHASE_TAKEOFF; /* locked, ESC start, standby: on the ground */
         return;
     }
-    if (fc->in_axis[IN_Z] > 0) { /* ascend: the pilot takes off again */
+    if (fc->in_axis[IN_Z] > 0 || fc->vz_target_q24 > 0) { /* ascend: the pilot takes off again, or the law climbs */
         fc->touchdown_ticks = 0;
         fc->landed = 0;
         return;

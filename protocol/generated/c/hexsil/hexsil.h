@@ -23,7 +23,7 @@ extern "C" {
 #endif
 
 #ifndef MAVLINK_MESSAGE_CRCS
-#define MAVLINK_MESSAGE_CRCS {{0, 50, 9, 9, 0, 0, 0}, {1, 124, 31, 43, 0, 0, 0}, {27, 144, 26, 29, 0, 0, 0}, {30, 39, 28, 28, 0, 0, 0}, {36, 222, 21, 37, 0, 0, 0}, {69, 243, 11, 30, 1, 10, 0}, {76, 152, 33, 33, 3, 30, 31}, {77, 143, 3, 10, 3, 8, 9}, {109, 185, 9, 9, 0, 0, 0}, {42900, 163, 28, 28, 0, 0, 0}, {42901, 102, 38, 46, 0, 0, 0}, {42902, 250, 73, 73, 0, 0, 0}}
+#define MAVLINK_MESSAGE_CRCS {{0, 50, 9, 9, 0, 0, 0}, {1, 124, 31, 43, 0, 0, 0}, {27, 144, 26, 29, 0, 0, 0}, {30, 39, 28, 28, 0, 0, 0}, {36, 222, 21, 37, 0, 0, 0}, {69, 243, 11, 30, 1, 10, 0}, {76, 152, 33, 33, 3, 30, 31}, {77, 143, 3, 10, 3, 8, 9}, {109, 185, 9, 9, 0, 0, 0}, {42900, 163, 28, 28, 0, 0, 0}, {42901, 102, 38, 55, 0, 0, 0}, {42902, 250, 73, 73, 0, 0, 0}}
 #endif
 
 #include "../protocol.h"
@@ -32,6 +32,20 @@ extern "C" {
 
 // ENUM DEFINITIONS
 
+
+/** @brief The vertical law's state (firmware/src/vertical.h). */
+#ifndef HAVE_ENUM_HEXSIL_VERT_STATE
+#define HAVE_ENUM_HEXSIL_VERT_STATE
+typedef enum HEXSIL_VERT_STATE
+{
+   HEXSIL_VERT_BRAKE=0, /* A key released: braking to zero climb. | */
+   HEXSIL_VERT_HOLD=1, /* Holding the height where it stopped. | */
+   HEXSIL_VERT_CLIMB=2, /* Climbing at the rate 7 asks for. | */
+   HEXSIL_VERT_DESCENT=3, /* Descending (8, or the failsafe), with the fallback on. | */
+   HEXSIL_VERT_LANDED=4, /* On the ground at idle. | */
+   HEXSIL_VERT_STATE_ENUM_END=5, /*  | */
+} HEXSIL_VERT_STATE;
+#endif
 
 /** @brief MAVLINK component type reported in HEARTBEAT message. Flight controllers must report the type of the vehicle on which they are mounted (e.g. MAV_TYPE_OCTOROTOR). All other components must report a value appropriate for their type (e.g. a camera must use MAV_TYPE_CAMERA). */
 #ifndef HAVE_ENUM_MAV_TYPE

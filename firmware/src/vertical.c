@@ -1,0 +1,155 @@
+#include "vertical.h"
+
+#include "fixmath.h"
+
+_Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "c K fits 32 bits");
+_Static_assert(FW_VZ_PER_X16_Q8 < 65536 && FW_VERT_KP_Q16 < 65536 && FW_VZ_PER_H64 < 65536 &&
+                   FW_FB_V_PER_RPM_Q24 < 65536,
+               "16-bit factors: 16x16 products");
+_Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048, "the trim is within +-2048 rpm (Q20 in 32 bits)");
+_Static_assert(16384L * FW_VERT_TRIM_K_Q20 < (1L << 30), "a tick's trim step fits 32 bits");
+_Static_assert(FW_VERT_HOLD_ERR_MAX_U >> 6 < 32768, "the height error >> 6 fits 16 bits");
+
+#define TRIM_RPM(f) ((int32_t)FW_HOVER_RPM + ((f)->trim_q20 >> 20))
+#define VZ_MAX_Q24 (100L << 24)            /* 100 m/s: past any fall from the heights flown */
+#define E_MAX_Q24 ((32767L << FW_VERT_E_SHIFT))  /* the law's error, +-2 m/s: Q14 in 16 bits */
+
+/* |f_z| the collective c gives in the airframe's model, counts x16: (c^2 K) >> 32 as c (c K) in
+ * 16x16 pieces (c K fits 32 bits), exactly the 64-bit product's result */
+static int32_t thrust_x16(uint16_t c)
+{
+    if (c > FW_MAX_RPM) c = FW_MAX_RPM;
+    uint32_t ck = ((uint32_t)(uint16_t)(c * (uint16_t)(FW_THRUST_COUNTS_X16_Q32 >> 16)) << 16) +
+                  fix_mul_uu(c, (uint16_t)(FW_THRUST_COUNTS_X16_Q32 & 0xFFFFU));
+    return (int32_t)((fix_mul_uu(c, (uint16_t)(ck >> 16)) + (fix_mul_uu(c, (uint16_t)ck) >> 16)) >> 16);
+}
+
+int32_t vertical_predicted_x16(const fc_t *fc)
+{
+    uint16_t c = (uint16_t)((fc->c_lag_q8 + 128) >> 8);
+    return thrust_x16(c) + FW_ACC_COUNTS_PER_G_X16 - thrust_x16((uint16_t)TRIM_RPM(fc));
+}
+
+static void zero_estimate(fc_t *fc)
+{
+    fc->vz_q24 = 0;
+    fc->h_u = 0;
+    fc->h_hold_u = 0;
+}
+
+static void enter(fc_t *fc, uint8_t state)
+{
+    fc->vert_state = state;
+    fc->vert_since_us = fc->now_us;
+}
+
+void vertical_reset(fc_t *fc)
+{
+    zero_estimate(fc);
+    fc->trim_q20 = 0;
+    fc->vz_target_q24 = 0;
+    enter(fc, VS_BRAKE); /* the takeoff's climb: braked, then held */
+}
+
+void vertical_follow(fc_t *fc, uint16_t flown_rpm)
+{
+    fc->c_lag_q8 += fix_mul_u16(((int32_t)flown_rpm << 8) - fc->c_lag_q8, FW_LAG_K_Q16, 16);
+}
+
+void vertical_estimate(fc_t *fc)
+{
+    int32_t fz = -fc->acc_x16[2]; /* thrust up: positive */
+    int32_t predicted = vertical_predicted_x16(fc);
+    if (fz > FW_VERT_SAT_X16 || fz < -FW_VERT_SAT_X16) {
+        fz = predicted; /* clipped: the model's (the takeoff pulse) */
+    } else if (fc->phase == PHASE_FLYING && fc->vert_state != VS_DESCENT && !fc->landed && fc->touchdown_ticks == 0) {
+        /* the trim: the thrust read against the model's. Not through the takeoff (its pulse, not
+         * the collective, drives the motors), nor where the ground may be under the craft (a
+         * descent, a touchdown suspected): there the thrust read is the ground's too, and the trim
+         * would learn a craft stronger than it is, and the touchdown would never show */
+        fc->trim_q20 = fix_clamp(fc->trim_q20 + (predicted - fz) * FW_VERT_TRIM_K_Q20, -FW_VERT_TRIM_MAX_Q20,
+                                 FW_VERT_TRIM_MAX_Q20);
+    }
+    /* cos(roll) cos(pitch) ~ 1 - (roll^2 + pitch^2) / 2, Q15 (within 0.3% to 30 degrees) */
+    int16_t r = (int16_t)(fc->att[AX_ROLL].angle_q24 >> 12), p = (int16_t)(fc->att[AX_PITCH].angle_q24 >> 12);
+    uint32_t sq = (uint32_t)fix_mul_ss(r, r) + (uint32_t)fix_mul_ss(p, p); /* Q24 */
+    int32_t c15 = 32768L - (int32_t)(sq >> 10);
+    if (c15 < 16384) c15 = 16384; /* past 60 degrees: nothing holds the height anyway */
+    int32_t up = (fix_mul_su((int16_t)fz, (uint16_t)c15) >> 15) - FW_ACC_COUNTS_PER_G_X16;
+    fc->vz_q24 = fix_clamp(fc->vz_q24 + (fix_mul_su((int16_t)up, FW_VZ_PER_X16_Q8) >> 8), -VZ_MAX_Q24, VZ_MAX_Q24);
+    fc->h_u += (fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT;
+}
+
+static void fallback_begin(fc_t *fc)
+{
+    fc->fb_trim_rpm = (int16_t)(fc->trim_q20 >> 20);
+    fc->fb_v_q24 = 0;
+    fc->fb_h_u = fc->h_u > 0 ? fc->h_u : 0;
+    enter(fc, VS_DESCENT);
+}
+
+/* The cap the fallback puts on a descent's collective this tick (vertical.h). */
+static int32_t fallback_cap(fc_t *fc)
+{
+    uint32_t s = (fc->now_us - fc->vert_since_us) >> 20; /* ~seconds (1.05 s) */
+    if (s > 255) s = 255;                                /* past it the floor is at its most anyway */
+    int32_t floor = FW_FB_FLOOR_Q24 + (int32_t)s * FW_FB_FLOOR_GROWTH_Q24;
+    _Static_assert(FW_FB_FLOOR_Q24 + 255L * FW_FB_FLOOR_GROWTH_Q24 >= FW_FB_FLOOR_MAX_Q24, "255 s reach the most");
+    if (floor > FW_FB_FLOOR_MAX_Q24 || fc->fb_h_u < -FW_FB_BELOW_U) floor = FW_FB_FLOOR_MAX_Q24;
+    int32_t trim = (int32_t)FW_HOVER_RPM + fc->fb_trim_rpm;
+    return fc->fb_v_q24 > -floor ? trim - FW_FB_PUSH_RPM : trim + FW_FB_BRAKE_RPM;
+}
+
+static void fallback_follow(fc_t *fc)
+{
+    int16_t d = (int16_t)(((fc->c_lag_q8 + 128) >> 8) - FW_HOVER_RPM - fc->fb_trim_rpm);
+    fc->fb_v_q24 += fix_mul_su(d, FW_FB_V_PER_RPM_Q24);
+    fc->fb_h_u += (fc->fb_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT;
+}
+
+/* The climb rate asked for this tick (Q24), and the law's state. */
+static int32_t target(fc_t *fc)
+{
+    int32_t z = fc->in_axis[IN_Z];
+    if (fc->failsafe == FS_DESCENDING || z < 0) {
+        if (fc->vert_state != VS_DESCENT) fallback_begin(fc);
+        int32_t vt = fc->failsafe == FS_DESCENDING ? -FW_VERT_DESCENT_Q24 : z * FW_VZ_PER_STICK_Q24;
+        if (fc->h_u < FW_VERT_LANDING_H_U && vt < -FW_VERT_LANDING_Q24) vt = -FW_VERT_LANDING_Q24;
+        return vt;
+    }
+    if (z > 0) {
+        if (fc->vert_state != VS_CLIMB) enter(fc, VS_CLIMB);
+        return z * FW_VZ_PER_STICK_Q24;
+    }
+    if (fc->vert_state == VS_CLIMB || fc->vert_state == VS_DESCENT) enter(fc, VS_BRAKE);
+    if (fc->vert_state == VS_BRAKE) {
+        int32_t v = fc->vz_q24 < 0 ? -fc->vz_q24 : fc->vz_q24;
+        if (v >= FW_VERT_SETTLE_Q24 && fc->now_us - fc->vert_since_us < FW_VERT_BRAKE_MAX_MS * 1000UL) return 0;
+        fc->h_hold_u = fc->h_u;
+        enter(fc, VS_HOLD);
+    }
+    int32_t e = fix_clamp(fc->h_hold_u - fc->h_u, -FW_VERT_HOLD_ERR_MAX_U, FW_VERT_HOLD_ERR_MAX_U);
+    return fix_mul_su((int16_t)(e >> 6), FW_VZ_PER_H64);
+}
+
+uint16_t vertical_collective(fc_t *fc)
+{
+    if (fc->landed) { /* on the ground at idle until the pilot ascends (touchdown.c) */
+        zero_estimate(fc);
+        fc->vz_target_q24 = 0;
+        if (fc->vert_state != VS_LANDED) enter(fc, VS_LANDED);
+        return FW_IDLE_RPM;
+    }
+    if (fc->vert_state == VS_LANDED) enter(fc, VS_BRAKE);
+    int32_t vt = target(fc);
+    fc->vz_target_q24 = vt;
+    int16_t e = (int16_t)(fix_clamp(vt - fc->vz_q24, -E_MAX_Q24, E_MAX_Q24) >> FW_VERT_E_SHIFT);
+    int32_t p = fix_clamp(fix_mul_su(e, FW_VERT_KP_Q16) >> 16, -FW_VERT_P_MAX_RPM, FW_VERT_P_MAX_RPM);
+    int32_t c = TRIM_RPM(fc) + p;
+    int32_t hi = FW_MAX_RPM;
+    if (fc->vert_state == VS_DESCENT) {
+        hi = fallback_cap(fc);
+        fallback_follow(fc);
+    }
+    return (uint16_t)fix_clamp(c, FW_IDLE_RPM, hi);
+}

@@ -1,0 +1,83 @@
+"""The vertical studies the tests and the benchmark share (tests/sil/test_vertical.py,
+bench/bench_vertical.py): a climb, a hold and a descent on the keys, and the failsafe's descent
+from a height, flown through the firmware in the SIL. Each returns the truth sampled every
+SAMPLE_S, and the firmware's own view (HEXSIL_STATE) beside it."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from hexsil.sil.runner import SimConfig
+from hexsil.sil.scenarios.run import run_scenario
+from hexsil.sil.scenarios.scenario import Event, Scenario
+
+UNLOCK_S = 0.5
+TAKEOFF_S = 2.5            # the ascend key: after the ESC start and its level calibration
+SAMPLE_S = 0.05
+TAKEOFF_CLIMB_M = 0.5      # what the takeoff pulse's coast adds to a climb at 1 m/s (measured)
+LINK_TIMEOUT_S = 5.0       # firmware/config.toml [failsafe] link_timeout_ms
+
+
+@dataclass(frozen=True)
+class Flight:
+    t: np.ndarray
+    alt: np.ndarray        # truth, m up
+    climb: np.ndarray      # truth, m/s up
+    samples: list
+
+    def at(self, t_s: float) -> int:
+        return int(np.searchsorted(self.t, t_s - 1e-9))
+
+    def mean_climb(self, t0: float, t1: float) -> float:
+        return float(self.climb[(self.t >= t0) & (self.t <= t1)].mean())
+
+    def first_touchdown(self) -> tuple[float, float]:
+        """(time, speed) of the first touchdown after takeoff; (inf, nan) if none. The speed is
+        the truth's at contact (Truth.touchdown_speed), or the fastest sampled descent in the
+        0.2 s before, whichever is greater (a hop within a sample may overwrite the first)."""
+        for i, s in enumerate(self.samples):
+            if s["touchdowns"] >= 1:
+                before = -self.climb[max(0, i - round(0.2 / SAMPLE_S)):i]
+                return float(s["t"]), max(float(s["touchdown_speed"]), float(before.max()) if len(before) else 0.0)
+        return math.inf, math.nan
+
+    def last(self) -> dict:
+        return self.samples[-1]
+
+
+def fly(name: str, duration_s: float, events: list[Event], sim: dict, backend: str = "inproc") -> Flight:
+    sc = Scenario(name, duration_s, tuple(events), (), {"backend": backend, **sim})
+    r = run_scenario(sc, SimConfig(pacing=0.0), sample_dt=SAMPLE_S)
+    t = np.array([s["t"] for s in r.samples])
+    alt = np.array([s["alt"] for s in r.samples])
+    climb = -np.array([s["vz"] for s in r.samples])
+    return Flight(t, alt, climb, r.samples)
+
+
+def climb_hold_descend(seed: int, *, climb_s: float = 6.0, hold_s: float = 20.0, descend_s: float = 5.0,
+                       after_s: float = 5.0, sim: dict | None = None, backend: str = "inproc") -> tuple[Flight, dict]:
+    """7 held climb_s from takeoff, nothing for hold_s, 8 held descend_s, nothing for after_s.
+    Returns the flight and its key times."""
+    release = TAKEOFF_S + climb_s
+    descend = release + hold_s
+    end = descend + descend_s + after_s
+    events = [Event(UNLOCK_S, "unlock"), Event(TAKEOFF_S, "hold", keys=(7,), for_s=climb_s),
+              Event(descend, "hold", keys=(8,), for_s=descend_s)]
+    times = dict(release=release, descend=descend, descend_end=descend + descend_s, end=end)
+    return fly("climb-hold-descend", end, events, {"seed": seed, **(sim or {})}, backend), times
+
+
+def failsafe_from(height_m: float, seed: int, *, sim: dict | None = None, backend: str = "inproc",
+                  margin_s: float = 60.0) -> tuple[Flight, float]:
+    """Climb to about height_m on the 7 key, hold 3 s, then the ground station falls silent for
+    good: the firmware's failsafe descends, lands and locks. Returns the flight and the time the
+    failsafe began (the link timeout after the silence)."""
+    climb_s = max(0.05, height_m - TAKEOFF_CLIMB_M)
+    silent = TAKEOFF_S + climb_s + 3.0
+    began = silent + LINK_TIMEOUT_S
+    duration = began + height_m / 0.4 + margin_s     # slower than the slowest descent asked (0.4 m/s)
+    events = [Event(UNLOCK_S, "unlock"), Event(TAKEOFF_S, "hold", keys=(7,), for_s=climb_s),
+              Event(silent, "silence", for_s=duration)]
+    return fly(f"failsafe-from-{height_m:g}m", duration, events, {"seed": seed, **(sim or {})}, backend), began
