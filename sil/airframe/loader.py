@@ -136,9 +136,12 @@ class Turbulence:
 class Landing:
     """What the ground does to the craft (sil/plant/ground.py): a touchdown faster than
     crash_speed_mps, or more tilted than tip_angle_deg, is a crash: the craft stays lying where
-    and as it fell. Gentler, the skids set it level."""
+    and as it fell. Gentler, the skids set it level. Either way the ADXL335 feels the stop as a
+    constant deceleration v^2 / (2 gear_stroke_m) over the stroke, for 2 gear_stroke_m / v (the
+    legs' flex and the ground's give; the motion itself still stops in one step)."""
     crash_speed_mps: float = _num(0.1, 50.0, "m/s")
     tip_angle_deg: float = _num(1.0, 90.0, "deg")
+    gear_stroke_m: float = _num(0.001, 1.0, "m")
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from hexsil.sil.airframe import Adxl335
+from hexsil.sil.plant.ground import impact, in_stroke
 from hexsil.sil.plant.jit import kernel_jit
 from hexsil.sil.plant.kernel import (A_COUNTS, A_SENS, A_SF, A_STUCK, P_ADC_FULL, P_G, P_G0, P_MASS,
                                      P_READ_SIGMA, P_SENS_ALPHA, P_SENS_BIAS, P_SENS_FS, P_SENS_SIGMA,
@@ -43,13 +44,19 @@ def measure(X, AUX, RNG, P, POS, MIS, wind, R, F, constrained):
     """One step of the sensor: the specific force (acceleration minus gravity) in body axes into
     AUX[A_SF], the filtered output (g) into AUX[A_SENS], its ADC counts into AUX[A_COUNTS].
     The force is rigid_body.body_force, the one the translation integrates (POS: the rotor
-    positions its rotor drag needs). constrained: the body is held (a = 0). R and F are scratch."""
+    positions its rotor drag needs). constrained: the body is held (a = 0, but for a touchdown's
+    pulse, ground.impact: upward, on top of gravity; felt on through a hop, ground.in_stroke).
+    R and F are scratch."""
     rotation(X[X_QUAT:X_QUAT + 4], R)
-    if constrained:
-        for a in range(3):
-            AUX[A_SF + a] = -R[2, a] * P[P_G]     # a = 0, so f = R^T (0, 0, -g)
-    else:
+    held = constrained
+    if not constrained:
         body_force(X, P, POS, wind, R, F)         # the rigid body's own force, rotor drag's rotation share too
+        held = in_stroke(AUX, P, R, F)            # a hop off the ground within a touchdown's stroke
+    if held:
+        up = P[P_G] + impact(AUX, P)              # a touchdown's stop, felt over the gear's stroke
+        for a in range(3):
+            AUX[A_SF + a] = -R[2, a] * up         # a = 0 (or the stop's, upward), so f = R^T (0, 0, -(g + a))
+    else:
         for a in range(3):
             AUX[A_SF + a] = F[a] / P[P_MASS]
     g0 = P[P_G0]

@@ -4,8 +4,8 @@ compiled code takes, and `run_with`, which steps the models in order:
     esc.py         ESC frames (400 Hz, arming, the curve) or direct rpm commands
     wind.py        steady wind plus Gauss-Markov turbulence
     rigid_body.py  motors' lag and the 6-DOF rigid body, one classic RK4 step
-    ground.py      the mount or the ground: contact, friction, skids
-    adxl335.py     the ADXL335: specific force, noise, RC filter, the AVR's ADC counts (with
+    ground.py      the mount or the ground: contact, friction, skids, the touchdown's pulse
+    adxl335.py     the ADXL335: specific force (and that pulse), noise, RC filter, the AVR's ADC counts (with
                    the SIM_ACC1_RND read noise and SIM_ACC1_STUCK held axes)
     (rng.py        the splitmix64 streams the models draw from, one per model)
 
@@ -62,6 +62,8 @@ A_FIELDS = (
     ("TOUCH_COUNT", 1),   # number of touchdowns
     ("CRASHED", 1),       # 1.0 once a touchdown was a crash: the craft lies as it fell, for good
     ("CRASH_POSE", 7),    # ...where and how: position NED (3) and attitude quaternion (4)
+    ("IMPACT_ACC", 1),    # the last pulse's deceleration over the gear's stroke, m/s^2 (v^2 / 2 s at a touchdown)
+    ("IMPACT_LEFT", 1),   # how long the ADXL335 still feels it, s (0: not at all)
     ("TURB", 3),          # turbulence velocity, NED, m/s
     ("SENS", 3),          # ADXL335 filtered output, g (sensor axes)
     ("STUCK", 3),         # SIM_ACC1_STUCK: the held ADC count per axis, -1 while not held
@@ -83,6 +85,7 @@ P_FIELDS = (
     ("TURB_SIGMA", 1), ("TURB_TC", 1),
     ("THRUST_MUL", 6),                              # per-motor thrust and torque factor (SIM_ENGINE_*)
     ("CRASH_SPEED", 1), ("TIP_COS", 1),             # a crash: faster than this, or cos(tilt) below this
+    ("GEAR_STROKE", 1),                             # the landing gear's stroke, m: what a touchdown's stop is felt over
     ("MOUNT", 1),                                   # one of MOUNT_*
     ("SENS_ALPHA", 1),                              # LPF pole per step
     ("SENS_SIGMA", 3),                              # white noise per step before the LPF, g

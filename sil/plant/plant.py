@@ -35,6 +35,7 @@ class PlantConfig:
     seed: int = 0
     params: SimParams = field(default_factory=SimParams)
     initial_position_ned: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    initial_velocity_ned: tuple[float, float, float] = (0.0, 0.0, 0.0)  # m/s (a descent, a drop)
     initial_euler_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)   # roll, pitch, yaw
     initial_rates: tuple[float, float, float] = (0.0, 0.0, 0.0)       # body p, q, r, rad/s
     initial_rpm: tuple[float, ...] = (0.0,) * 6
@@ -63,6 +64,8 @@ class Truth:
     specific_force_body: tuple[float, float, float]
     on_ground: bool
     touchdown_speed: float                         # last touchdown's downward speed, m/s
+    touchdown_decel: float                         # ...its deceleration over the gear's stroke (v^2 / 2 s), m/s^2;
+                                                   # a hop landing within a stronger pulse keeps that one's
     touchdowns: int
     crashed: bool                                  # a touchdown was a crash (airframe [landing])
     esc_armed: tuple[bool, ...]
@@ -129,6 +132,7 @@ class Plant:
         P[K.P_MOUNT] = MOUNTS[config.mount]
         P[K.P_CRASH_SPEED] = af.landing.crash_speed_mps
         P[K.P_TIP_COS] = math.cos(math.radians(af.landing.tip_angle_deg))
+        P[K.P_GEAR_STROKE] = af.landing.gear_stroke_m
         s = af.adxl335
         P[K.P_SENS_ALPHA] = math.exp(-2 * math.pi * s.bandwidth_hz * P[K.P_DT])
         P[K.P_SENS_SIGMA:K.P_SENS_SIGMA + 3] = [d * 1e-6 * math.sqrt(0.5 / P[K.P_DT]) for d in s.noise_density_ug_rthz]
@@ -146,6 +150,7 @@ class Plant:
 
         self._X = np.zeros(K.X_LEN)
         self._X[K.X_POS:K.X_POS + 3] = config.initial_position_ned
+        self._X[K.X_VEL:K.X_VEL + 3] = config.initial_velocity_ned
         self._X[K.X_QUAT:K.X_QUAT + 4] = quaternion_from_euler(*(math.radians(a) for a in config.initial_euler_deg))
         self._X[K.X_RATE:K.X_RATE + 3] = config.initial_rates
         self._X[K.X_RPM:K.X_RPM + 6] = config.initial_rpm
@@ -263,6 +268,7 @@ class Plant:
             specific_force_body=tuple(float(v) for v in A[K.A_SF:K.A_SF + 3]),
             on_ground=bool(A[K.A_ON_GROUND]),
             touchdown_speed=float(A[K.A_TOUCH_SPEED]),
+            touchdown_decel=float(A[K.A_IMPACT_ACC]),
             touchdowns=int(A[K.A_TOUCH_COUNT]),
             crashed=bool(A[K.A_CRASHED]),
             esc_armed=tuple(bool(v) for v in self._ESC[:, K.E_ARMED]),

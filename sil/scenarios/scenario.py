@@ -20,8 +20,9 @@ plant faults at simulated times and asserts on the flight.
     expect = "pitch_deg < -5 and vx > 0"
 
 Check expressions see: t, x, y, z, alt, vx, vy, vz, roll_deg, pitch_deg, yaw_deg, p, q, r,
-rpm1..rpm6, on_ground, touchdowns, touchdown_speed, crashed, and from telemetry phase, failsafe,
-armed; with abs, min, max. Nothing else can be evaluated.
+rpm1..rpm6, on_ground, touchdowns, touchdown_speed, touchdown_decel (m/s^2, over the gear's
+stroke), crashed, and from telemetry phase, failsafe, armed; with abs, min, max. Nothing else
+can be evaluated.
 """
 from __future__ import annotations
 

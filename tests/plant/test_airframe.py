@@ -19,6 +19,8 @@ def test_default_is_table_1(airframe):
     assert airframe.rotor.torque_coeff_Nm_per_rpm2 == 1.4e-8
     assert airframe.body.gravity_mps2 == 9.8
     assert airframe.frame.geometry == "hexa_x"
+    assert (airframe.landing.crash_speed_mps, airframe.landing.tip_angle_deg, airframe.landing.gear_stroke_m) == \
+        (3.0, 35.0, 0.10)
 
 
 def test_x_frame_mixing_is_eq16_exactly(airframe):
@@ -76,6 +78,11 @@ def _write(tmp_path, text):
     ("rms_mps = 0.3", "rms_mps = -0.3", "'turbulence.rms_mps' = -0.3 is out of range; allowed range [0, 5] m/s"),
     ("esc_offset_limit_us = 6.0", "esc_offset_limit_us = 6.0\nesc_offset_sigma_us = 2.0",
      "unknown field 'tolerances.esc_offset_sigma_us'"),
+    ("gear_stroke_m = 0.10", "gear_stroke_m = 0.0",
+     "field 'landing.gear_stroke_m' = 0.0 is out of range; allowed range [0.001, 1] m"),
+    ("gear_stroke_m = 0.10", "gear_stroke_m = -0.1", "field 'landing.gear_stroke_m' = -0.1 is out of range"),
+    ("gear_stroke_m = 0.10", "gear_stroke_m = \"stiff\"", "field 'landing.gear_stroke_m' must be a number"),
+    ("gear_stroke_m = 0.10", "", "field 'landing.gear_stroke_m' is missing"),
 ])
 def test_bad_file_errors_name_file_field_and_range(tmp_path, old, new, needle):
     assert old in DEFAULT_TEXT
