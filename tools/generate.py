@@ -155,8 +155,8 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     # the fallback: the model's climb rate, Q24, a tick per rpm of collective above the trim
     d["FW_FB_V_PER_RPM_Q24"] = round(2 * g / hover * dt * Q24)
     d["FW_FB_FLOOR_Q24"] = round(num("fallback_floor_mps", 0, 1) * Q24)
-    # the floor's growth: Q24 m/s a second (the firmware counts whole seconds of the descent)
-    d["FW_FB_FLOOR_GROWTH_Q24"] = round(num("fallback_floor_growth_mps_per_min", 0, 10) / 60 * Q24)
+    # the worst bias, as the model's climb rate a tick
+    d["FW_FB_BIAS_Q24"] = round(num("fallback_bias_mps2", 0, 1) * dt * Q24)
     d["FW_FB_FLOOR_MAX_Q24"] = round(num("fallback_floor_max_mps", v["fallback_floor_mps"], 3) * Q24)
     d["FW_FB_BELOW_U"] = round(num("fallback_below_ground_m", 0, 100) * h_per_m)
     d["FW_FB_PUSH_RPM"] = round(num("fallback_push_mps2", 0, 5) * rpm_per_mps2)

@@ -87,6 +87,7 @@ typedef struct {
     uint8_t vert_mode;        /* VERT_RATE (0) or VERT_PAPER (1), from the board (hal_vert_mode) */
     int32_t vz_q24;           /* climb rate estimate, m/s Q24, up positive */
     int32_t h_u;              /* height above where the flight began, FW_H_UNITS_PER_M a metre */
+    int16_t vz_fix_q24;       /* what the level calibration's rounding (to 1/16 count) leaves on z, a tick */
     int32_t trim_q20;         /* the law's integral: rpm over the model's hover the craft needs, Q20 */
     int32_t c_lag_q8;         /* the collective as the motors follow it (their lag), rpm Q8 */
     int32_t vz_target_q24;    /* the climb rate the law asks for this tick */

@@ -9,6 +9,7 @@ _Static_assert(FW_VZ_PER_X16_Q8 < 65536 && FW_VERT_KP_Q16 < 65536 && FW_VZ_PER_H
 _Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048, "the trim is within +-2048 rpm (Q20 in 32 bits)");
 _Static_assert(16384L * FW_VERT_TRIM_K_Q20 < (1L << 30), "a tick's trim step fits 32 bits");
 _Static_assert(FW_VERT_HOLD_ERR_MAX_U >> 6 < 32768, "the height error >> 6 fits 16 bits");
+_Static_assert(FW_LEVEL_SAMPLES_LOG2 <= 9, "the calibration's remainder (< 2^LOG2) times FW_VZ_PER_X16_Q8 fits 32 bits");
 
 #define TRIM_RPM(f) ((int32_t)FW_HOVER_RPM + ((f)->trim_q20 >> 20))
 #define VZ_MAX_Q24 (100L << 24)            /* 100 m/s: past any fall from the heights flown */
@@ -46,6 +47,10 @@ static void enter(fc_t *fc, uint8_t state)
 void vertical_reset(fc_t *fc)
 {
     zero_estimate(fc);
+    /* the calibration's mean on z, rounded to 1/16 count (accel.c): its remainder, r / 2^LOG2 of
+     * a count x16, would read as a steady acceleration of up to 1/32 count (3 mm/s^2) */
+    int32_t r = fc->level_sum[2] - ((int32_t)(fc->acc_offset_x16[2] - FW_ACC_COUNTS_PER_G_X16) << FW_LEVEL_SAMPLES_LOG2);
+    fc->vz_fix_q24 = fc->level_ok ? (int16_t)((r * FW_VZ_PER_X16_Q8) >> (8 + FW_LEVEL_SAMPLES_LOG2)) : 0;
     fc->trim_q20 = 0;
     fc->vz_target_q24 = 0;
     enter(fc, VS_BRAKE); /* the takeoff's climb: braked, then held */
@@ -76,7 +81,8 @@ void vertical_estimate(fc_t *fc)
     int32_t c15 = 32768L - (int32_t)(sq >> 10);
     if (c15 < 16384) c15 = 16384; /* past 60 degrees: nothing holds the height anyway */
     int32_t up = (fix_mul_su((int16_t)fz, (uint16_t)c15) >> 15) - FW_ACC_COUNTS_PER_G_X16;
-    fc->vz_q24 = fix_clamp(fc->vz_q24 + (fix_mul_su((int16_t)up, FW_VZ_PER_X16_Q8) >> 8), -VZ_MAX_Q24, VZ_MAX_Q24);
+    fc->vz_q24 = fix_clamp(fc->vz_q24 + (fix_mul_su((int16_t)up, FW_VZ_PER_X16_Q8) >> 8) + fc->vz_fix_q24, -VZ_MAX_Q24,
+                           VZ_MAX_Q24);
     fc->h_u += (fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT;
 }
 
@@ -91,11 +97,7 @@ static void fallback_begin(fc_t *fc)
 /* The cap the fallback puts on a descent's collective this tick (vertical.h). */
 static int32_t fallback_cap(fc_t *fc)
 {
-    uint32_t s = (fc->now_us - fc->vert_since_us) >> 20; /* ~seconds (1.05 s) */
-    if (s > 255) s = 255;                                /* past it the floor is at its most anyway */
-    int32_t floor = FW_FB_FLOOR_Q24 + (int32_t)s * FW_FB_FLOOR_GROWTH_Q24;
-    _Static_assert(FW_FB_FLOOR_Q24 + 255L * FW_FB_FLOOR_GROWTH_Q24 >= FW_FB_FLOOR_MAX_Q24, "255 s reach the most");
-    if (floor > FW_FB_FLOOR_MAX_Q24 || fc->fb_h_u < -FW_FB_BELOW_U) floor = FW_FB_FLOOR_MAX_Q24;
+    int32_t floor = fc->fb_h_u < -FW_FB_BELOW_U ? FW_FB_FLOOR_MAX_Q24 : FW_FB_FLOOR_Q24;
     int32_t trim = (int32_t)FW_HOVER_RPM + fc->fb_trim_rpm;
     return fc->fb_v_q24 > -floor ? trim - FW_FB_PUSH_RPM : trim + FW_FB_BRAKE_RPM;
 }
@@ -103,7 +105,7 @@ static int32_t fallback_cap(fc_t *fc)
 static void fallback_follow(fc_t *fc)
 {
     int16_t d = (int16_t)(((fc->c_lag_q8 + 128) >> 8) - FW_HOVER_RPM - fc->fb_trim_rpm);
-    fc->fb_v_q24 += fix_mul_su(d, FW_FB_V_PER_RPM_Q24);
+    fc->fb_v_q24 += fix_mul_su(d, FW_FB_V_PER_RPM_Q24) + FW_FB_BIAS_Q24; /* the bias against it: an upper bound */
     fc->fb_h_u += (fc->fb_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT;
 }
 

@@ -14,7 +14,7 @@ import numpy as np
 from hexsil.sil.airframe import Adxl335
 from hexsil.sil.plant.ground import impact, in_stroke
 from hexsil.sil.plant.jit import kernel_jit
-from hexsil.sil.plant.kernel import (A_COUNTS, A_SENS, A_SF, A_STUCK, P_ADC_FULL, P_G, P_G0, P_MASS,
+from hexsil.sil.plant.kernel import (A_COUNTS, MOUNT_MAST, P_MOUNT, A_SENS, A_SF, A_STUCK, P_ADC_FULL, P_G, P_G0, P_MASS,
                                      P_READ_SIGMA, P_SENS_ALPHA, P_SENS_BIAS, P_SENS_FS, P_SENS_SIGMA,
                                      P_STUCK_MASK, P_VREF, P_VS, RNG_READ, RNG_SENSOR, X_QUAT)
 from hexsil.sil.plant.rigid_body import body_force, rotation
@@ -56,6 +56,11 @@ def measure(X, AUX, RNG, P, POS, MIS, wind, R, F, constrained):
         up = P[P_G] + impact(AUX, P)              # a touchdown's stop, felt over the gear's stroke
         for a in range(3):
             AUX[A_SF + a] = -R[2, a] * up         # a = 0 (or the stop's, upward), so f = R^T (0, 0, -(g + a))
+    elif int(P[P_MOUNT]) == MOUNT_MAST:
+        # the mast takes the horizontal force (a contact force: felt): only world z's is left
+        fz = R[2, 0] * F[0] + R[2, 1] * F[1] + R[2, 2] * F[2]
+        for a in range(3):
+            AUX[A_SF + a] = R[2, a] * fz / P[P_MASS]
     else:
         for a in range(3):
             AUX[A_SF + a] = F[a] / P[P_MASS]

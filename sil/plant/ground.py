@@ -1,5 +1,6 @@
 """The mount and the ground, compiled (a sub-step of sil/plant/kernel.py run_with), after each
-RK4 step: a mounted body (seat, rigs) does not translate; a free one that reaches the ground
+RK4 step: a mounted body (seat, rigs) does not translate; a free one (or one on the mast, which
+slides up and down only) that reaches the ground
 (z >= 0, NED) stops there, inelastic, and counts the touchdown and its speed. A gentle one
 (slower than the airframe's [landing] crash speed, less tilted than its tip angle) stands on
 its skids, which hold it level; any other is a crash: the craft lies where and as it fell,
@@ -20,7 +21,7 @@ import math
 
 from hexsil.sil.plant.jit import kernel_jit
 from hexsil.sil.plant.kernel import (A_CRASH_POSE, A_CRASHED, A_IMPACT_ACC, A_IMPACT_LEFT, A_ON_GROUND,
-                                     A_TOUCH_COUNT, A_TOUCH_SPEED, MOUNT_FREE, P_CRASH_SPEED, P_DT,
+                                     A_TOUCH_COUNT, A_TOUCH_SPEED, MOUNT_FREE, MOUNT_MAST, P_CRASH_SPEED, P_DT,
                                      P_G, P_GEAR_STROKE, P_MASS, P_MOUNT, P_TIP_COS, X_POS, X_QUAT, X_RATE, X_VEL)
 
 
@@ -35,8 +36,8 @@ def constrain(X, AUX, P):
     """Apply the mount or the ground to X; True when the body is held (mounted or resting),
     so its acceleration is zero."""
     mount = int(P[P_MOUNT])
-    constrained = mount != MOUNT_FREE
-    if mount != MOUNT_FREE:
+    constrained = mount != MOUNT_FREE and mount != MOUNT_MAST
+    if constrained:
         for a in range(3):
             X[X_VEL + a] = 0.0
     elif AUX[A_CRASHED] != 0.0 or (X[X_POS + 2] >= 0.0 and (X[X_VEL + 2] >= 0.0 or AUX[A_ON_GROUND] != 0.0)):

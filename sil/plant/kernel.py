@@ -108,7 +108,7 @@ LAYOUT: dict[str, int] = {**_layout("X_", X_FIELDS), **_layout("E_", E_FIELDS),
                           **_layout("A_", A_FIELDS), **_layout("P_", P_FIELDS), **_layout("RNG_", RNG_FIELDS)}
 globals().update(LAYOUT)           # X_POS = 0, ..., P_LEN: plain ints, so numba folds them
 
-MOUNT_FREE, MOUNT_SEAT, MOUNT_RIG_X, MOUNT_RIG_Y, MOUNT_RIG_Z = 0, 1, 2, 3, 4
+MOUNT_FREE, MOUNT_SEAT, MOUNT_RIG_X, MOUNT_RIG_Y, MOUNT_RIG_Z, MOUNT_MAST = 0, 1, 2, 3, 4, 5
 
 # --- what the six inputs are (int64 MODE[0]) --------------------------------------------------------
 INPUT_PULSES = 0      # ESC pulse widths, us: the ESCs' frames, arming and curve

@@ -24,14 +24,15 @@ from hexsil.sil.plant.simparams import SimParams
 from hexsil.sil.plant.world import WorldDraw
 
 MOUNTS = {"free": K.MOUNT_FREE, "seat": K.MOUNT_SEAT, "rig-roll": K.MOUNT_RIG_X,
-          "rig-pitch": K.MOUNT_RIG_Y, "rig-yaw": K.MOUNT_RIG_Z}
+          "rig-pitch": K.MOUNT_RIG_Y, "rig-yaw": K.MOUNT_RIG_Z, "mast": K.MOUNT_MAST}
+FLYING_MOUNTS = ("free", "mast")     # the ones that climb and touch down
 
 
 @dataclass(frozen=True)
 class PlantConfig:
     dt: float = 0.0005                 # physics step, s (2 kHz): it divides the firmware's 2.5 ms tick, so
                                        # every wake-up falls on a step and each board ticks on the same state
-    mount: str = "free"                # free | seat (paper Fig. 16) | rig-roll | rig-pitch | rig-yaw
+    mount: str = "free"                # free | seat (paper Fig. 16) | rig-roll | rig-pitch | rig-yaw | mast
     seed: int = 0
     params: SimParams = field(default_factory=SimParams)
     initial_position_ned: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -158,7 +159,7 @@ class Plant:
         self._AUX = np.zeros(K.A_LEN)
         self._AUX[K.A_FRAME_IDX] = -1.0
         self._AUX[K.A_STUCK:K.A_STUCK + 3] = -1.0                      # no axis held
-        self._AUX[K.A_ON_GROUND] = 1.0 if (config.mount == "free" and self._X[K.X_POS + 2] >= 0.0) else 0.0
+        self._AUX[K.A_ON_GROUND] = 1.0 if (config.mount in FLYING_MOUNTS and self._X[K.X_POS + 2] >= 0.0) else 0.0
         self._STEP = np.zeros(1, dtype=np.int64)
         self._RNG = np.array([c.generate_state(1, dtype=np.uint64)[0] for c in streams], dtype=np.uint64)
         self._inputs = np.zeros(6)
@@ -283,9 +284,11 @@ class Plant:
         q = self._X[K.X_QUAT:K.X_QUAT + 4]
         R = np.empty((3, 3))
         rigid_body.rotation(q, R)
-        if self.config.mount == "free" and not self._AUX[K.A_ON_GROUND]:
+        if self.config.mount in FLYING_MOUNTS and not self._AUX[K.A_ON_GROUND]:
             F = np.empty(3)                          # in the air: thrust and drag over mass
             rigid_body.body_force(self._X, self._P, self._POS, self._P[K.P_WIND:K.P_WIND + 3], R, F)
+            if self.config.mount == "mast":          # the rod takes the horizontal force
+                F = R[2, :] * (R[2, :] @ F)
             sf = F / self.airframe.body.mass_kg
         else:                                        # at rest: a = 0, so f = R^T (0, 0, -g)
             sf = -R[2, :] * self.airframe.body.gravity_mps2

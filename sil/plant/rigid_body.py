@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 
 from hexsil.sil.plant.jit import kernel_jit
-from hexsil.sil.plant.kernel import (MOUNT_FREE, MOUNT_RIG_X, MOUNT_RIG_Y, MOUNT_RIG_Z, P_DRAG_LIN,
+from hexsil.sil.plant.kernel import (MOUNT_FREE, MOUNT_MAST, MOUNT_RIG_X, MOUNT_RIG_Y, MOUNT_RIG_Z, P_DRAG_LIN,
                                      P_DRAG_QUAD, P_G, P_IXX, P_IYY, P_IZZ, P_JR, P_KQ, P_KT, P_MASS,
                                      P_MOUNT, P_ROTOR_DRAG, P_TAU, P_THRUST_MUL, X_LEN, X_POS, X_QUAT,
                                      X_RATE, X_RPM, X_VEL)
@@ -77,11 +77,11 @@ def deriv(x, target, P, POS, SPIN, wind, R, F, dx):
     # translation (world NED)
     for a in range(3):
         dx[X_POS + a] = x[X_VEL + a]
-        if mount == MOUNT_FREE:
+        if mount == MOUNT_FREE or (mount == MOUNT_MAST and a == 2):     # the mast: up and down only
             dx[X_VEL + a] = (R[a, 0] * F[0] + R[a, 1] * F[1] + R[a, 2] * F[2]) / P[P_MASS]
         else:
             dx[X_VEL + a] = 0.0
-    if mount == MOUNT_FREE:
+    if mount == MOUNT_FREE or mount == MOUNT_MAST:
         dx[X_VEL + 2] += P[P_G]
     # motors: first-order lag toward the ESC's target
     hz = 0.0      # rotor angular momentum along z_body
@@ -114,6 +114,8 @@ def deriv(x, target, P, POS, SPIN, wind, R, F, dx):
     elif mount == MOUNT_RIG_Y:
         dp = 0.0; dr = 0.0
     elif mount == MOUNT_RIG_Z:
+        dp = 0.0; dq = 0.0
+    elif mount == MOUNT_MAST:        # it turns about the rod, nothing else
         dp = 0.0; dq = 0.0
     dx[X_RATE] = dp; dx[X_RATE + 1] = dq; dx[X_RATE + 2] = dr
     # quaternion kinematics: q' = 1/2 q (x) (0, w)

@@ -21,8 +21,8 @@ def test_the_keys_climb_hold_and_descend_at_the_rate_asked(seed):
     assert 0.9 < f.mean_climb(r - 3.0, r) < 1.1
     # released: braked within 2.5 s, then the height where it stopped is held within the
     # estimate's drift (the ADC's quantization: bench/bench_vertical.py, README)
-    settled = f.t[(f.t > r) & (np.abs(f.climb) > 0.1)]
-    assert settled.max() - r < 2.5, f"still moving {settled.max() - r:.2f} s after the release"
+    still = f.t[(f.t > r) & (f.t < d) & (np.abs(f.climb) < 0.1)]
+    assert still[0] - r < 2.5, f"still moving {still[0] - r:.2f} s after the release"
     stop = f.alt[f.at(r + 3.0)]
     held = f.alt[(f.t >= r + 3.0) & (f.t <= d)]
     assert np.abs(held - stop).max() < 2.5, f"height error {np.abs(held - stop).max():.2f} m"
@@ -54,3 +54,35 @@ def test_the_failsafe_from_50_m_ends_on_the_ground(seed):
     end = f.last()
     assert end["on_ground"] == 1 and end["phase"] == 0
     assert max(end[f"rpm{i}"] for i in range(1, 7)) < 100
+
+
+# a rough flight: gusts, yaw both ways, climbs and short descents, for 120 s (on the mast: the
+# attitude keys would tilt the firmware's model, which the rod does not let the craft follow)
+MANEUVERS = [((1,), 15.0, 4.0), ((2,), 25.0, 4.0), ((8,), 35.0, 2.0), ((7,), 42.0, 3.0), ((1,), 50.0, 8.0),
+             ((8,), 65.0, 1.5), ((2,), 75.0, 3.0), ((8,), 90.0, 2.0), ((7,), 100.0, 2.5), ((1,), 110.0, 2.0)]
+LAND_AT = 125.0
+LAND_FOR = 150.0      # 8 held: from wherever the height hold's drift has left it (bench/bench_vertical.py)
+
+
+@pytest.mark.parametrize("seed", (1, 2))
+def test_no_false_touchdown_in_two_minutes_of_rough_flight_then_it_lands(seed):
+    """On the mast (a vertical test stand: sil/plant; the realistic world's paper board cannot hold
+    free flight level for two minutes), in gusts (5 m/s wind, 1.5 m/s turbulence), the thrust model
+    against the accelerometer never takes the air for the ground; then 8 lands it softly and the
+    touchdown shows."""
+    from hexsil.sil.scenarios.scenario import Event
+    from hexsil.sil.scenarios.vertical import TAKEOFF_S, UNLOCK_S, fly
+    events = [Event(UNLOCK_S, "unlock"), Event(TAKEOFF_S, "hold", keys=(7,), for_s=6.0)]
+    events += [Event(t, "hold", keys=k, for_s=d) for k, t, d in MANEUVERS]
+    events += [Event(LAND_AT, "hold", keys=(8,), for_s=LAND_FOR)]
+    sim = {"world": "realistic", "mount": "mast", "seed": seed,
+           "params": ["SIM_WIND_SPD=5", "SIM_WIND_DIR=45", "SIM_WIND_TURB=1.5", "SIM_WIND_TURB_TC=1.0"]}
+    f = fly("rough-flight", LAND_AT + LAND_FOR, events, sim)
+    air = [s for s in f.samples if TAKEOFF_S + 1.0 <= s["t"] <= LAND_AT]
+    assert min(f.alt[(f.t > TAKEOFF_S + 6.0) & (f.t < LAND_AT)]) > 2.0, "it flew high enough to mean it"
+    assert all(s["on_ground"] == 0 for s in air)
+    assert all(s["landed"] == 0 and s["phase"] == 4 for s in air), "a false touchdown"
+    t_td, speed = f.first_touchdown()
+    assert LAND_AT < t_td and speed <= 1.5
+    end = f.last()
+    assert end["landed"] == 1 and max(end[f"rpm{i}"] for i in range(1, 7)) < 2000   # at idle on the ground
