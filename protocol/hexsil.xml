@@ -1054,6 +1054,7 @@
       <field type="uint8_t" name="clock_ok">1: the measured clock is the one the firmware was built for. 0: a mismatch (fuses not set, wrong crystal): unlock is refused and the ESCs get no pulses.</field>
       <field type="uint8_t" name="held">1: the accelerometer sees gravity (standing, or flying held by the lab seat or a rig, judged at takeoff): the tilt is measured and a weak motor is found. 0: free flight: the tilt is the model's, the accelerometer cannot see it (docs/firmware.md, the limits).</field>
       <field type="uint16_t" name="level_refusals">Unlocks refused by the level calibration: the craft was not standing level, or the accelerometer is past its datasheet limits.</field>
+      <field type="uint8_t" name="vert_mode">0 rate: keys 7/8 command a climb rate of +-1 m/s and a released key holds the height. 1 paper: the paper's open-loop collective.</field>
     </message>
     <message id="42902" name="HEXSIL_TRUTH">
       <description>Simulator truth (never on the radio link): the plant's true state, for the 3D view and analysis.</description>

@@ -21,6 +21,7 @@ import tomllib
 from pathlib import Path
 
 from hexsil.protocol.frame_mode import FrameMode
+from hexsil.protocol import vert_mode
 from hexsil.sil.airframe import load_airframe
 from hexsil.sil.airframe.loader import AXES
 from hexsil.sil.airframe.geometry import hover_rpm, mixing_matrix
@@ -243,6 +244,7 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     d["FW_DEFAULT_BAUD"] = f"{tel['baud']}UL"
     d["FW_TX_BUDGET_PERCENT"] = round(tel["budget_fraction"] * 100)
     d["FW_DEFAULT_FRAME_MODE"] = af.frame_mode.code
+    d["FW_DEFAULT_VERT_MODE"] = vert_mode.DEFAULT.code     # protocol/vert_mode.py: rate
     # fix_atan2's table: atan(k / N) for k = 0..N, Q16 rad (linear interpolation between them
     # is within 2e-5 rad: N^-2 / 8 times atan's largest curvature, 0.65)
     d["FW_ATAN_N"] = ATAN_N

@@ -19,6 +19,7 @@ uint16_t hal_uart_write(const uint8_t *buf, uint16_t len) { sink = buf[0]; retur
 uint16_t hal_uart_tx_free(void) { return 255; }
 uint32_t hal_uart_baud(void) { return 57600; }
 uint8_t hal_frame_mode(void) { return 0; }
+uint8_t hal_vert_mode(void) { return 0; }
 uint32_t hal_clock_hz(void) { return 16000000UL; }
 uint8_t hal_clock_ok(void) { return 1; }
 void hal_watchdog_kick(void) {}

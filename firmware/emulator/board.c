@@ -234,7 +234,7 @@ static void run_to(uint64_t cycle)
 static void boot(const lockstep_request_in_t *in)
 {
     uint8_t block[BOARD_CONFIG_BYTES];
-    board_config_pack(block, in->baud, in->frame_mode);
+    board_config_pack(block, in->baud, in->frame_mode, in->vert_mode);
     emu_eeprom_write(emu, BOARD_CONFIG_ADDR, block, sizeof block);
     uint64_t limit = emu_f_cpu(emu) / 2; /* half a second of start-up is plenty */
     emu_allow_resets(emu, 1);

@@ -5,7 +5,8 @@
  * with the fuzzer choosing the timing, the ADC values and the bytes.
  *
  * Input format (every field is optional at the end of the input: a short read is zero):
- *   [config]      1 byte: bits 0-3 baud index into XBee rates (mod 9), bit 4 frame mode (+)
+ *   [config]      1 byte: bits 0-3 baud index into XBee rates (mod 9), bit 4 frame mode (+),
+ *                 bit 5 vert mode (paper)
  *   then records, each
  *   [hdr]         bits 0-5 n = UART bytes that follow (0..63), bit 6 ADC follows,
  *                 bit 7 long time field
@@ -45,7 +46,8 @@
  *   I5 the telemetry is clean MAVLink: the tx stream parses frame after frame with no
  *      stray byte and no bad CRC, and what it says is in range (HEARTBEAT and
  *      HEXSIL_STATE phase and failsafe, SERVO_OUTPUT_RAW / HEXSIL_ROTORS pulses in
- *      940..2000 us, the heartbeat's armed flag agreeing with its phase);
+ *      940..2000 us, the heartbeat's armed flag agreeing with its phase, HEXSIL_STATE's
+ *      frame and vert mode the configured ones);
  *   I6 the state read through app_state() is in range (phase, failsafe);
  *   I7 touchdown is not detected in flight on a z count that no collective in flight
  *      explains as standing on the ground (ground_adc: an independent check on the
@@ -91,7 +93,7 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* the library's exports (hal/lib/hal_lib.c has no header of its own) */
-void fw_start(uint32_t baud, uint8_t frame_mode);
+void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode);
 uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
                  uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
 
@@ -142,7 +144,7 @@ static struct {
     mavlink_status_t tx_st;
     uint32_t tx_frames;
 
-    uint8_t frame_mode;
+    uint8_t frame_mode, vert_mode;
     uint8_t prev_phase;
     uint8_t locked_settled;   /* LOCKED, and a control tick has run since the lock */
     uint64_t prev_frame;      /* the PWM frame of the previous step (sim_us / FW_CONTROL_DT_US) */
@@ -260,6 +262,7 @@ static void check_frame(const mavlink_message_t *m, const fc_t *fc)
         if (s.failsafe > FS_LOCKED) broken("HEXSIL_STATE failsafe out of range", fc);
         if (s.landed > 1) broken("HEXSIL_STATE landed is not 0 or 1", fc);
         if (s.frame_mode != h.frame_mode) broken("HEXSIL_STATE frame mode is not the configured one", fc);
+        if (s.vert_mode != h.vert_mode) broken("HEXSIL_STATE vert mode is not the configured one", fc);
         break;
     }
     case MAVLINK_MSG_ID_SERVO_OUTPUT_RAW: {
@@ -385,7 +388,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     uint8_t cfg = take(&c);
     memset(&h, 0, sizeof h);
     h.frame_mode = (cfg >> 4) & 1;
-    fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode);
+    h.vert_mode = (cfg >> 5) & 1;
+    fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode, h.vert_mode);
     h.byte_us = uart_frame_ns(FW_F_CPU, bauds[(cfg & 0x0F) % 9]) / 1000U + 1U;
     const fc_t *fc = app_state();
     h.prev_phase = fc->phase;

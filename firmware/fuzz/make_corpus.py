@@ -35,8 +35,8 @@ FORCE_CODE = 21196
 class Seed:
     """One input, built record by record."""
 
-    def __init__(self, baud: int = 57600, plus: bool = False) -> None:
-        self.out = bytearray([BAUDS.index(baud) | (0x10 if plus else 0)])
+    def __init__(self, baud: int = 57600, plus: bool = False, paper: bool = False) -> None:
+        self.out = bytearray([BAUDS.index(baud) | (0x10 if plus else 0) | (0x20 if paper else 0)])
         self.enc = Encoder()    # a fresh ground station: sequence numbers from 0
 
     def record(self, *, delta_us: int = 0, ms: int | None = None, follow: bool = False,
@@ -210,6 +210,9 @@ def seeds() -> dict[str, bytes]:
 
     s["time_jumps"] = (Seed().unlock().jump(16000).heartbeat().jump(1).heartbeat()
                        .msg(keys.manual_control({k["ascend"].code})).jump(200).jump(4000).jump(16383).bytes())
+
+    s["climb_descend_vert_paper"] = (Seed(paper=True).take_off().fly_for(400, active={k["ascend"].code})
+                                     .fly_for(400, active={k["descend"].code}).fly_for(300, active=set()).bytes())
 
     return {f"{i:02d}-{name}": data for i, (name, data) in enumerate(s.items(), 1)}
 

@@ -35,6 +35,10 @@ uint8_t hal_clock_ok(void);
 /* 0 = quasi-* (X), 1 = * (+). */
 uint8_t hal_frame_mode(void);
 
+/* What keys 7/8 command (protocol/vert_mode.py): 0 = rate, a climb rate, a released key holds
+ * the height; 1 = paper, the paper's open-loop collective. */
+uint8_t hal_vert_mode(void);
+
 void hal_watchdog_kick(void);
 
 /* A marker for profilers (HAL_MARK_*): the AVR writes it to GPIOR0, where the emulator stamps

@@ -31,6 +31,7 @@ void app_init(void)
     fc.now_us = hal_micros() / FW_CONTROL_DT_US * FW_CONTROL_DT_US;
     fc.next_tick_us = fc.now_us + FW_CONTROL_DT_US;
     fc.frame_mode = hal_frame_mode();
+    fc.vert_mode = hal_vert_mode();
     fc.clock_hz = hal_clock_hz();
     fc.clock_ok = hal_clock_ok();
     arming_lock(&fc);

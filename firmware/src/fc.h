@@ -29,6 +29,7 @@ typedef struct {
     uint32_t next_tick_us;
     uint32_t ticks;
     uint8_t frame_mode;
+    uint8_t vert_mode;        /* what keys 7/8 command (hal_vert_mode): 0 rate, 1 paper's collective */
     uint32_t clock_hz;        /* the CPU clock the board measured at start (hal_clock_hz) */
     uint8_t clock_ok;         /* ...is the one the firmware was built for: else no unlock */
 

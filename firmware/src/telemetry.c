@@ -127,7 +127,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
             (int16_t)fix_mul_u16(fc->roll_acc_q24, k, 24), (int16_t)fix_mul_u16(fc->pitch_acc_q24, k, 24),
             fc->keys, (uint16_t)(fc->link_ever ? ((fc->now_us - fc->link_rx_us) / 1000UL > 65535UL ? 65535U : (fc->now_us - fc->link_rx_us) / 1000UL) : 65535U),
             fc->parse_errors, fc->rx_noise, fc->rx_frames, fc->lock_refusals, fc->landed, fc->tx_dropped, fc->phase,
-            fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals);
+            fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals, fc->vert_mode);
         break;
     }
     case T_SYS_STATUS: {

@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 
 from hexsil import defaults
+from hexsil.protocol import vert_mode
 from hexsil.protocol.frame_mode import SHORT_NAMES
 from hexsil.ranges import DT, DURATION, LATENCY_MS, PACING, PROBABILITY, SEED, UDP_PORT, baud_arg
 
@@ -120,6 +121,9 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
     _setting(p, "--backend", "backend", "process", choices=BACKENDS,
              help="process: the host build as a process (the default); inproc: the same code as a library (fast); "
                   "avr: the real AT90CAN128 ELF in simavr (docs/emulator.md)")
+    _setting(p, "--vert-mode", "vert_mode", vert_mode.DEFAULT.short, choices=vert_mode.SHORT_NAMES,
+             help="what keys 7/8 command: rate, a climb rate of +-1 m/s while held, and released the height "
+                  f"holds; paper, the paper's open-loop collective (default: {vert_mode.DEFAULT.short})")
     _setting(p, "--asan", "asan", False, action="store_true",
              help="run the AddressSanitizer/UBSan firmware build (default: the plain build)")
     board = p.add_argument_group("the emulated board (--backend avr; docs/emulator.md)")

@@ -16,6 +16,7 @@ from __future__ import annotations
 from typing import Protocol, Sequence
 
 from hexsil.protocol.frame_mode import FrameMode
+from hexsil.protocol.vert_mode import VertMode
 
 from .avr_options import AvrOptions
 from .build import build_avr, build_host, build_inproc
@@ -49,15 +50,16 @@ class Backend(Protocol):
         """End the firmware; its exit status."""
 
 
-def open_backend(kind: str, *, baud: int, frame: FrameMode, asan: bool = False,
-                 avr: AvrOptions = AvrOptions()) -> Backend:
+def open_backend(kind: str, *, baud: int, frame: FrameMode, vert_mode: VertMode = VertMode.RATE,
+                 asan: bool = False, avr: AvrOptions = AvrOptions()) -> Backend:
     if avr.active and kind != "avr":
         raise ValueError("the emulated board's options (its clock, --gdb, --vcd, --profile) need --backend avr")
     if kind == "process":
-        return FirmwareProcess(build_host(asan=asan), baud=baud, frame=frame)
+        return FirmwareProcess(build_host(asan=asan), baud=baud, frame=frame, vert_mode=vert_mode)
     if kind == "avr":
         board, elf = build_avr()
-        return FirmwareProcess(board, baud=baud, frame=frame, args=[*avr.args(), elf], timeout_s=avr.timeout_s)
+        return FirmwareProcess(board, baud=baud, frame=frame, vert_mode=vert_mode, args=[*avr.args(), elf],
+                               timeout_s=avr.timeout_s)
     if kind == "inproc":
-        return InProcessBackend(baud=baud, frame=frame, lib=build_inproc())
+        return InProcessBackend(baud=baud, frame=frame, vert_mode=vert_mode, lib=build_inproc())
     raise ValueError(f"backend {kind!r} unknown; choose one of {', '.join(BACKENDS)}")

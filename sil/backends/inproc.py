@@ -10,6 +10,7 @@ from typing import Sequence
 
 from hexsil import defaults
 from hexsil.protocol.frame_mode import FrameMode
+from hexsil.protocol.vert_mode import VertMode
 
 from .bindings import FirmwareLibrary
 from .build import INPROC_LIB
@@ -25,7 +26,8 @@ class InProcessBackend:
     _open = False
     _lib: FirmwareLibrary | None = None          # loaded once; reset to None to load another library
 
-    def __init__(self, *, baud: int = defaults.BAUD, frame: FrameMode = FrameMode.X, lib: Path = INPROC_LIB) -> None:
+    def __init__(self, *, baud: int = defaults.BAUD, frame: FrameMode = FrameMode.X, vert_mode: VertMode = VertMode.RATE,
+                 lib: Path = INPROC_LIB) -> None:
         if InProcessBackend._open:
             raise FirmwareError("only one in-process firmware can run at a time; use the process backend")
         if InProcessBackend._lib is None:
@@ -37,7 +39,7 @@ class InProcessBackend:
         self._tx = (ctypes.c_uint8 * MAX_BYTES)()
         self._ntx = ctypes.c_uint16()
         self._ptrs = tuple(ctypes.addressof(b) for b in (self._adc, self._pwm, self._tx, self._ntx))
-        self._so.fw_start(baud, FrameMode.parse(frame).code)
+        self._so.fw_start(baud, FrameMode.parse(frame).code, VertMode.parse(vert_mode).code)
         self.c_step = self._so.fw_step          # for the compiled loop (sil/runner/fastloop.py) too
         self.wake_us = 0
         self.time_us = 0

@@ -19,6 +19,7 @@ from typing import Sequence
 
 from hexsil import defaults
 from hexsil.protocol.frame_mode import FrameMode
+from hexsil.protocol.vert_mode import VertMode
 
 from .build import HOST_BINARY
 from .errors import FirmwareError
@@ -39,8 +40,8 @@ class FirmwareProcess:
     Python; bench/bench_lockstep.py). A transport class may be given instead of its name."""
 
     def __init__(self, binary: Path | str = HOST_BINARY, *, baud: int = defaults.BAUD, frame: FrameMode = FrameMode.X,
-                 timeout_s: float = 5.0, env: dict | None = None, transport: str | type = "shm",
-                 args: Sequence[str] = ()) -> None:
+                 vert_mode: VertMode = VertMode.RATE, timeout_s: float = 5.0, env: dict | None = None,
+                 transport: str | type = "shm", args: Sequence[str] = ()) -> None:
         self.binary = Path(binary)
         if not self.binary.exists():
             raise FirmwareError(f"firmware binary {self.binary} not found; build it with hexsil.sil.backends.build.build_host()")
@@ -60,7 +61,7 @@ class FirmwareProcess:
         self.time_us = 0
         self.wake_us = 0
         self.last = StepReply(0, 0, (0,) * 6, b"")
-        hello = f"baud={baud} frame={FrameMode.parse(frame).short}".encode()
+        hello = f"baud={baud} frame={FrameMode.parse(frame).short} vert={VertMode.parse(vert_mode).short}".encode()
         try:
             r = self.transport.exchange(HELLO, 0, [0] * ADC_CHANNELS, hello)
         except TransportFault as f:

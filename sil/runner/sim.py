@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from hexsil.protocol.frame_mode import FrameMode
+from hexsil.protocol.vert_mode import VertMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
 from hexsil.sil.backends import BACKENDS, AvrOptions, open_backend
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
@@ -42,6 +43,7 @@ class SimConfig:
     nested, not repeated; `SimConfig.of(...)` takes them flat, as a scenario's [sim] table does."""
     airframe: str = DEFAULT_AIRFRAME
     frame: FrameMode | None = None        # any spelling (x, plus, hexa_x, ...); default: the airframe's
+    vert_mode: VertMode = VertMode.RATE   # what keys 7/8 command: "rate" (a climb rate) or "paper" (its collective)
     plant: PlantConfig = field(default_factory=PlantConfig)    # dt, mount, seed, params, ...
     link: LinkConfig = field(default_factory=LinkConfig)       # baud, latency, loss, ... (seed 0: the plant's)
     backend: str = "process"
@@ -63,6 +65,7 @@ class SimConfig:
             raise ValueError("the emulated board's options (its clock, --gdb, --vcd, --profile) need --backend avr")
         if self.frame is not None:
             object.__setattr__(self, "frame", FrameMode.parse(self.frame))
+        object.__setattr__(self, "vert_mode", VertMode.parse(self.vert_mode))
         PACING.check("pacing", self.pacing)
         SEED.check("seed", self.plant.seed)
         DT.check("dt", self.plant.dt)
@@ -130,8 +133,8 @@ class Sim:
         self.gcs = gcs
         self.pty: PtyPort | None = None
         self.truth: TruthPublisher | None = None
-        self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, asan=cfg.asan,
-                               avr=cfg.avr)
+        self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, vert_mode=cfg.vert_mode,
+                               asan=cfg.asan, avr=cfg.avr)
         if cfg.pacing > 0:
             self.fw.set_spin(0)                # paced: the firmware sleeps between exchanges
         try:

@@ -7,6 +7,7 @@ plant faults at simulated times and asserts on the flight.
     mount = "free"             # an option given on the command line wins over its field here
                                # (run.scenario_config); params = ["SIM_WIND_SPD=3"] per parameter
     world = "ideal"            # realistic (the default) | ideal: the paper's world
+    vert_mode = "paper"        # rate (the default): keys 7/8 a climb rate | paper: its collective
     [[event]]
     t = 0.5
     do = "unlock"              # unlock | lock | hold | raw | param | silence | outage

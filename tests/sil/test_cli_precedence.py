@@ -19,6 +19,7 @@ ROWS = [
     ("world", 'world = "ideal"', ["--world", "realistic"], lambda c: c.plant.world, "realistic", "ideal", "realistic"),
     ("dt", "dt = 0.0005", ["--dt", "0.002"], lambda c: c.plant.dt, 0.001, 0.0005, 0.002),
     ("frame", 'frame = "plus"', ["--frame", "x"], lambda c: c.frame and c.frame.value, None, "hexa_plus", "hexa_x"),
+    ("vert_mode", 'vert_mode = "paper"', ["--vert-mode", "rate"], lambda c: c.vert_mode, "rate", "paper", "rate"),
     ("backend", 'backend = "inproc"', ["--backend", "avr"], lambda c: c.backend, "process", "inproc", "avr"),
     ("baud", "baud = 9600", ["--baud", "115200"], lambda c: c.link.baud, defaults.BAUD, 9600, 115200),
     ("latency_ms", "latency_ms = 20.0", ["--link-latency-ms", "3"], lambda c: c.link.latency_ms, 8.0, 20.0, 3.0),
@@ -48,6 +49,16 @@ def test_the_command_line_over_the_scenario_over_the_default(tmp_path, row):
     assert read(flown(tmp_path, "", [])) == default
     assert read(flown(tmp_path, sim_toml, [])) == scenarios
     assert read(flown(tmp_path, sim_toml, cli)) == clis
+
+
+def test_the_vert_mode_both_ways(tmp_path):
+    """--vert-mode paper over a scenario's rate, and over a bundled scenario's paper, rate."""
+    assert flown(tmp_path, 'vert_mode = "rate"', ["--vert-mode", "paper"]).vert_mode == "paper"
+    args = build_parser().parse_args(["sim", "--no-pty", "--vert-mode", "rate", "--scenario", "paper_5_2_pitch"])
+    assert explicit_settings(args) == {"vert_mode": "rate"}
+    sc = load_scenario("paper_5_2_pitch")
+    assert scenario_config(sc, sim_config(args)).vert_mode == "paper"                 # the scenario's
+    assert scenario_config(sc, sim_config(args), explicit_settings(args)).vert_mode == "rate"   # the CLI's
 
 
 def test_the_airframe_too(tmp_path):

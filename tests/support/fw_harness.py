@@ -63,6 +63,7 @@ class Harness:
     binary: object                      # a path, or a Firmware
     baud: int = 57600
     frame: str = "x"
+    vert_mode: str = "rate"
     dt_us: int = 1000
     adc: Callable[["Harness"], tuple] = in_flight
     t_us: int = 0
@@ -75,7 +76,8 @@ class Harness:
 
     def __post_init__(self) -> None:
         fw = self.binary if isinstance(self.binary, Firmware) else Firmware(self.binary)
-        self.fw = FirmwareProcess(fw.binary, baud=self.baud, frame=self.frame, args=fw.args, timeout_s=fw.timeout_s)
+        self.fw = FirmwareProcess(fw.binary, baud=self.baud, frame=self.frame, vert_mode=self.vert_mode, args=fw.args,
+                                  timeout_s=fw.timeout_s)
         self.enc = Encoder()
         self.dec = Decoder()
         self._outbox = b""

@@ -10,6 +10,7 @@
 #include <avr/wdt.h>
 
 static uint8_t frame_mode = FW_DEFAULT_FRAME_MODE;
+static uint8_t vert_mode = FW_DEFAULT_VERT_MODE;
 
 void hal_init(void)
 {
@@ -19,9 +20,10 @@ void hal_init(void)
     MCUSR = 0;
     wdt_enable(WDTO_60MS); /* a hung loop resets the board; the ESCs see no pulses and stop */
     eeprom_read_block(block, (const void *)BOARD_CONFIG_ADDR, sizeof block);
-    if (!board_config_unpack(block, &baud, &frame_mode)) { /* a blank or bad block: the defaults */
+    if (!board_config_unpack(block, &baud, &frame_mode, &vert_mode)) { /* a blank or bad block: the defaults */
         baud = FW_DEFAULT_BAUD;
         frame_mode = FW_DEFAULT_FRAME_MODE;
+        vert_mode = FW_DEFAULT_VERT_MODE;
     }
     board_pwm_init();
     board_clock_init();
@@ -32,6 +34,7 @@ void hal_init(void)
 }
 
 uint8_t hal_frame_mode(void) { return frame_mode; }
+uint8_t hal_vert_mode(void) { return vert_mode; }
 
 void hal_watchdog_kick(void) { wdt_reset(); }
 

@@ -16,7 +16,7 @@ void hal_init(void)
     lockstep_request_in_t in;
     lockstep_open("hexsil-fw");
     lockstep_next(&in);
-    host_board_configure(in.baud, in.frame_mode);
+    host_board_configure(in.baud, in.frame_mode, in.vert_mode);
     host_board_input(in.time_us, in.adc, NULL, 0);
     lockstep_reply(LOCKSTEP_HELLO_ACK, host_board_time(), host_board_time(), host_board_pwm(), NULL, 0);
 }

@@ -33,12 +33,14 @@ static uint64_t tx_last_done_ns;
 static uint32_t baud = FW_DEFAULT_BAUD;
 static uint64_t frame_ns;
 static uint8_t frame_mode = FW_DEFAULT_FRAME_MODE;
+static uint8_t vert_mode = FW_DEFAULT_VERT_MODE;
 
-void host_board_configure(uint32_t b, uint8_t mode)
+void host_board_configure(uint32_t b, uint8_t mode, uint8_t vert)
 {
     baud = b;
     frame_ns = uart_frame_ns(FW_F_CPU, b);
     frame_mode = mode;
+    vert_mode = vert;
     now_us = 0;
     rx_len = rx_pos = tx_len = 0;
     rx_last_done_ns = tx_last_done_ns = 0;
@@ -132,6 +134,7 @@ uint16_t hal_uart_write(const uint8_t *buf, uint16_t len)
 
 uint32_t hal_uart_baud(void) { return uart_actual_baud(FW_F_CPU, baud); }
 uint8_t hal_frame_mode(void) { return frame_mode; }
+uint8_t hal_vert_mode(void) { return vert_mode; }
 uint32_t hal_clock_hz(void) { return FW_F_CPU; } /* the nominal clock, as the AVR measures it at 16 MHz */
 uint8_t hal_clock_ok(void) { return 1; }
 void hal_watchdog_kick(void) {}

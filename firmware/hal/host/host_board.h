@@ -8,7 +8,7 @@
 
 #define HOST_ADC_CHANNELS 8
 
-void host_board_configure(uint32_t baud, uint8_t frame_mode);
+void host_board_configure(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode);
 /* A new simulated time with its ADC values and received bytes (returns bytes accepted). */
 uint16_t host_board_input(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n);
 /* After the firmware ran: the bytes the UART has shifted out by now (at most max), and the

@@ -8,15 +8,15 @@ void hal_init(void) {}
 void hal_wait(uint32_t wake_us) { (void)wake_us; }
 
 /* Exported: start (or restart) the firmware. */
-void fw_start(uint32_t baud, uint8_t frame_mode);
+void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode);
 /* Exported: one lockstep STEP. Returns the wake-up time; fills pwm[6] and tx (n_tx). */
 uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
                  uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
 
-void fw_start(uint32_t baud, uint8_t frame_mode)
+void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode)
 {
     static const uint16_t zero[HOST_ADC_CHANNELS];
-    host_board_configure(baud, frame_mode);
+    host_board_configure(baud, frame_mode, vert_mode);
     host_board_input(0, zero, 0, 0);
     app_init();
     /* main.c's first pass, before it first waits: the lockstep process runs it at time 0 with

@@ -106,24 +106,35 @@ void lockstep_fail(int status, const char *why)
     die(status, why);
 }
 
+/* A mode's token, key=name: the name's code (its place in names, as protocol/setting_mode.py
+ * numbers them) into *mode; another key or an unknown name leaves *mode alone */
+static void mode_token(const char *tok, const char *key, const char *const names[2], uint8_t *mode)
+{
+    size_t k = strlen(key);
+    if (strncmp(tok, key, k) != 0 || tok[k] != '=') return;
+    for (uint8_t code = 0; code < 2; code++)
+        if (strcmp(tok + k + 1, names[code]) == 0) *mode = code;
+}
+
 static void parse_hello(lockstep_request_in_t *in, const uint8_t *p, uint16_t n)
 {
+    static const char *const frames[2] = {"x", "plus"}, *const verts[2] = {"rate", "paper"};
     char text[256];
     size_t len = n < sizeof text - 1 ? n : sizeof text - 1;
     memcpy(text, p, len);
     text[len] = 0;
     in->baud = FW_DEFAULT_BAUD;
     in->frame_mode = FW_DEFAULT_FRAME_MODE;
+    in->vert_mode = FW_DEFAULT_VERT_MODE;
     for (char *tok = strtok(text, " "); tok; tok = strtok(NULL, " ")) {
         if (strncmp(tok, "baud=", 5) == 0) {
             long b = strtol(tok + 5, NULL, 10);
             if (b < 1200 || b > 1000000) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: baud out of range 1200..1000000");
             in->baud = (uint32_t)b;
-        } else if (strcmp(tok, "frame=x") == 0) {
-            in->frame_mode = 0;
-        } else if (strcmp(tok, "frame=plus") == 0) {
-            in->frame_mode = 1;
-        } /* unknown keys are ignored: newer plants may say more */
+        } else { /* unknown keys and values are ignored: newer plants may say more */
+            mode_token(tok, "frame", frames, &in->frame_mode);
+            mode_token(tok, "vert", verts, &in->vert_mode);
+        }
     }
 }
 

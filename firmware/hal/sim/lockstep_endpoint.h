@@ -16,6 +16,7 @@ typedef struct {
     uint16_t n;
     uint32_t baud;                      /* HELLO: baud= (default FW_DEFAULT_BAUD) */
     uint8_t frame_mode;                 /* HELLO: frame=x (0) or frame=plus (1) */
+    uint8_t vert_mode;                  /* HELLO: vert=rate (0) or vert=paper (1) */
 } lockstep_request_in_t;
 
 /* Map the mailbox if the plant handed one over (else frames go over stdin/stdout). `who`
