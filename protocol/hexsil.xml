@@ -1062,6 +1062,7 @@
       <field type="uint8_t" name="clock_ok">1: the measured clock is the one the firmware was built for. 0: a mismatch (fuses not set, wrong crystal): unlock is refused and the ESCs get no pulses.</field>
       <field type="uint8_t" name="held">1: the accelerometer sees gravity (standing, or flying held by the lab seat or a rig, judged at takeoff): the tilt is measured and a weak motor is found. 0: free flight: the tilt is the model's, the accelerometer cannot see it (docs/firmware.md, the limits).</field>
       <field type="uint16_t" name="level_refusals">Unlocks refused by the level calibration: the craft was not standing level, or the accelerometer is past its datasheet limits.</field>
+      <field type="uint8_t" name="vert_mode">0 rate: keys 7/8 command a climb rate of +-1 m/s and a released key holds the height. 1 paper: the paper's open-loop collective.</field>
       <field type="int16_t" name="climb_est_cms" units="cm/s">Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.</field>
       <field type="int16_t" name="height_est_dm" units="dm">Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.</field>
       <field type="int16_t" name="climb_target_cms" units="cm/s">Climb rate the vertical law asks for this tick.</field>
