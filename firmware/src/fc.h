@@ -85,7 +85,6 @@ typedef struct {
     uint16_t level_refusals;  /* unlocks refused: not level, or a sensor past its limits */
 
     /* vertical (vertical.h): the estimate, the climb-rate law, the descent's fallback */
-    uint8_t vert_mode;        /* VERT_RATE (0) or VERT_PAPER (1), from the board (hal_vert_mode) */
     int32_t vz_q24;           /* climb rate estimate, m/s Q24, up positive */
     int32_t h_u;              /* height above where the flight began, FW_H_UNITS_PER_M a metre */
     int16_t vz_fix_q24;       /* what the level calibration's rounding (to 1/16 count) leaves on z, a tick */
