@@ -1065,8 +1065,6 @@
       <field type="uint8_t" name="vert_mode">0 rate: keys 7/8 command a climb rate of +-1 m/s and a released key holds the height. 1 paper: the paper's open-loop collective.</field>
       <field type="int16_t" name="climb_est_cms" units="cm/s">Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.</field>
       <field type="int16_t" name="height_est_dm" units="dm">Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.</field>
-      <field type="int16_t" name="climb_target_cms" units="cm/s">Climb rate the vertical law asks for this tick.</field>
-      <field type="int16_t" name="trim_rpm" units="rpm">The vertical law's trim: the rpm over the model's hover the craft has needed.</field>
       <field type="uint8_t" name="vert_state" enum="HEXSIL_VERT_STATE">What the vertical law is doing.</field>
     </message>
     <message id="42902" name="HEXSIL_TRUTH">

@@ -133,8 +133,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
             fc->parse_errors, fc->rx_noise, fc->rx_frames, fc->lock_refusals, fc->landed, fc->tx_dropped, fc->phase,
             fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals, fc->vert_mode,
             /* |climb| <= 100 m/s (vertical.c) and |height| < 2^31 units (1,310 m): both fit 16 bits */
-            (int16_t)fix_mul_u16(fc->vz_q24, 100, 24), (int16_t)fix_mul_u16(fc->h_u, H_DM_K, 33),
-            (int16_t)fix_mul_u16(fc->vz_target_q24, 100, 24), (int16_t)(fc->trim_q20 >> 20), fc->vert_state);
+            (int16_t)fix_mul_u16(fc->vz_q24, 100, 24), (int16_t)fix_mul_u16(fc->h_u, H_DM_K, 33), fc->vert_state);
         break;
     }
     case T_SYS_STATUS: {

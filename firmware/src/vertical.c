@@ -49,7 +49,7 @@ void vertical_reset(fc_t *fc)
     zero_estimate(fc);
     /* the calibration's mean on z, rounded to 1/16 count (accel.c): its remainder, r / 2^LOG2 of
      * a count x16, would read as a steady acceleration of up to 1/32 count (3 mm/s^2) */
-    int32_t r = fc->level_sum[2] - ((int32_t)(fc->acc_offset_x16[2] - FW_ACC_COUNTS_PER_G_X16) << FW_LEVEL_SAMPLES_LOG2);
+    int32_t r = fc->level_sum[2] - (int32_t)(fc->acc_offset_x16[2] - FW_ACC_COUNTS_PER_G_X16) * (1L << FW_LEVEL_SAMPLES_LOG2);
     fc->vz_fix_q24 = fc->level_ok ? (int16_t)((r * FW_VZ_PER_X16_Q8) >> (8 + FW_LEVEL_SAMPLES_LOG2)) : 0;
     fc->trim_q20 = 0;
     fc->vz_target_q24 = 0;

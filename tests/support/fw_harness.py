@@ -63,7 +63,10 @@ class Harness:
     binary: object                      # a path, or a Firmware
     baud: int = 57600
     frame: str = "x"
-    vert_mode: str = "rate"
+    # the paper's open-loop collective: these readings are no plant (in_flight's thrust is the collective
+    # the telemetry last reported), so the vertical law would fly against its own echo; the law is
+    # flown through the plant in tests/sil/test_vertical.py (the failsafe's descent uses it either way)
+    vert_mode: str = "paper"
     dt_us: int = 1000
     adc: Callable[["Harness"], tuple] = in_flight
     t_us: int = 0

@@ -31,14 +31,12 @@ typedef struct __mavlink_hexsil_state_t {
  uint8_t vert_mode; /*<  0 rate: keys 7/8 command a climb rate of +-1 m/s and a released key holds the height. 1 paper: the paper's open-loop collective.*/
  int16_t climb_est_cms; /*< [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.*/
  int16_t height_est_dm; /*< [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.*/
- int16_t climb_target_cms; /*< [cm/s] Climb rate the vertical law asks for this tick.*/
- int16_t trim_rpm; /*< [rpm] The vertical law's trim: the rpm over the model's hover the craft has needed.*/
  uint8_t vert_state; /*<  What the vertical law is doing.*/
 }) mavlink_hexsil_state_t;
 
-#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 56
+#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 52
 #define MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN 38
-#define MAVLINK_MSG_ID_42901_LEN 56
+#define MAVLINK_MSG_ID_42901_LEN 52
 #define MAVLINK_MSG_ID_42901_MIN_LEN 38
 
 #define MAVLINK_MSG_ID_HEXSIL_STATE_CRC 102
@@ -50,7 +48,7 @@ typedef struct __mavlink_hexsil_state_t {
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     42901, \
     "HEXSIL_STATE", \
-    27, \
+    25, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -75,15 +73,13 @@ typedef struct __mavlink_hexsil_state_t {
          { "vert_mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 46, offsetof(mavlink_hexsil_state_t, vert_mode) }, \
          { "climb_est_cms", NULL, MAVLINK_TYPE_INT16_T, 0, 47, offsetof(mavlink_hexsil_state_t, climb_est_cms) }, \
          { "height_est_dm", NULL, MAVLINK_TYPE_INT16_T, 0, 49, offsetof(mavlink_hexsil_state_t, height_est_dm) }, \
-         { "climb_target_cms", NULL, MAVLINK_TYPE_INT16_T, 0, 51, offsetof(mavlink_hexsil_state_t, climb_target_cms) }, \
-         { "trim_rpm", NULL, MAVLINK_TYPE_INT16_T, 0, 53, offsetof(mavlink_hexsil_state_t, trim_rpm) }, \
-         { "vert_state", NULL, MAVLINK_TYPE_UINT8_T, 0, 55, offsetof(mavlink_hexsil_state_t, vert_state) }, \
+         { "vert_state", NULL, MAVLINK_TYPE_UINT8_T, 0, 51, offsetof(mavlink_hexsil_state_t, vert_state) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     "HEXSIL_STATE", \
-    27, \
+    25, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -108,9 +104,7 @@ typedef struct __mavlink_hexsil_state_t {
          { "vert_mode", NULL, MAVLINK_TYPE_UINT8_T, 0, 46, offsetof(mavlink_hexsil_state_t, vert_mode) }, \
          { "climb_est_cms", NULL, MAVLINK_TYPE_INT16_T, 0, 47, offsetof(mavlink_hexsil_state_t, climb_est_cms) }, \
          { "height_est_dm", NULL, MAVLINK_TYPE_INT16_T, 0, 49, offsetof(mavlink_hexsil_state_t, height_est_dm) }, \
-         { "climb_target_cms", NULL, MAVLINK_TYPE_INT16_T, 0, 51, offsetof(mavlink_hexsil_state_t, climb_target_cms) }, \
-         { "trim_rpm", NULL, MAVLINK_TYPE_INT16_T, 0, 53, offsetof(mavlink_hexsil_state_t, trim_rpm) }, \
-         { "vert_state", NULL, MAVLINK_TYPE_UINT8_T, 0, 55, offsetof(mavlink_hexsil_state_t, vert_state) }, \
+         { "vert_state", NULL, MAVLINK_TYPE_UINT8_T, 0, 51, offsetof(mavlink_hexsil_state_t, vert_state) }, \
          } \
 }
 #endif
@@ -145,13 +139,11 @@ typedef struct __mavlink_hexsil_state_t {
  * @param vert_mode  0 rate: keys 7/8 command a climb rate of +-1 m/s and a released key holds the height. 1 paper: the paper's open-loop collective.
  * @param climb_est_cms [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.
  * @param height_est_dm [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.
- * @param climb_target_cms [cm/s] Climb rate the vertical law asks for this tick.
- * @param trim_rpm [rpm] The vertical law's trim: the rpm over the model's hover the craft has needed.
  * @param vert_state  What the vertical law is doing.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, int16_t climb_target_cms, int16_t trim_rpm, uint8_t vert_state)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -179,9 +171,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     _mav_put_uint8_t(buf, 46, vert_mode);
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
-    _mav_put_int16_t(buf, 51, climb_target_cms);
-    _mav_put_int16_t(buf, 53, trim_rpm);
-    _mav_put_uint8_t(buf, 55, vert_state);
+    _mav_put_uint8_t(buf, 51, vert_state);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -210,8 +200,6 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     packet.vert_mode = vert_mode;
     packet.climb_est_cms = climb_est_cms;
     packet.height_est_dm = height_est_dm;
-    packet.climb_target_cms = climb_target_cms;
-    packet.trim_rpm = trim_rpm;
     packet.vert_state = vert_state;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
@@ -252,13 +240,11 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @param vert_mode  0 rate: keys 7/8 command a climb rate of +-1 m/s and a released key holds the height. 1 paper: the paper's open-loop collective.
  * @param climb_est_cms [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.
  * @param height_est_dm [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.
- * @param climb_target_cms [cm/s] Climb rate the vertical law asks for this tick.
- * @param trim_rpm [rpm] The vertical law's trim: the rpm over the model's hover the craft has needed.
  * @param vert_state  What the vertical law is doing.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, int16_t climb_target_cms, int16_t trim_rpm, uint8_t vert_state)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -286,9 +272,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     _mav_put_uint8_t(buf, 46, vert_mode);
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
-    _mav_put_int16_t(buf, 51, climb_target_cms);
-    _mav_put_int16_t(buf, 53, trim_rpm);
-    _mav_put_uint8_t(buf, 55, vert_state);
+    _mav_put_uint8_t(buf, 51, vert_state);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -317,8 +301,6 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     packet.vert_mode = vert_mode;
     packet.climb_est_cms = climb_est_cms;
     packet.height_est_dm = height_est_dm;
-    packet.climb_target_cms = climb_target_cms;
-    packet.trim_rpm = trim_rpm;
     packet.vert_state = vert_state;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
@@ -362,14 +344,12 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  * @param vert_mode  0 rate: keys 7/8 command a climb rate of +-1 m/s and a released key holds the height. 1 paper: the paper's open-loop collective.
  * @param climb_est_cms [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.
  * @param height_est_dm [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.
- * @param climb_target_cms [cm/s] Climb rate the vertical law asks for this tick.
- * @param trim_rpm [rpm] The vertical law's trim: the rpm over the model's hover the craft has needed.
  * @param vert_state  What the vertical law is doing.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,int16_t climb_target_cms,int16_t trim_rpm,uint8_t vert_state)
+                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -397,9 +377,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     _mav_put_uint8_t(buf, 46, vert_mode);
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
-    _mav_put_int16_t(buf, 51, climb_target_cms);
-    _mav_put_int16_t(buf, 53, trim_rpm);
-    _mav_put_uint8_t(buf, 55, vert_state);
+    _mav_put_uint8_t(buf, 51, vert_state);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -428,8 +406,6 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     packet.vert_mode = vert_mode;
     packet.climb_est_cms = climb_est_cms;
     packet.height_est_dm = height_est_dm;
-    packet.climb_target_cms = climb_target_cms;
-    packet.trim_rpm = trim_rpm;
     packet.vert_state = vert_state;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
@@ -449,7 +425,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->climb_target_cms, hexsil_state->trim_rpm, hexsil_state->vert_state);
+    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state);
 }
 
 /**
@@ -463,7 +439,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->climb_target_cms, hexsil_state->trim_rpm, hexsil_state->vert_state);
+    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state);
 }
 
 /**
@@ -477,7 +453,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, u
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->climb_target_cms, hexsil_state->trim_rpm, hexsil_state->vert_state);
+    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state);
 }
 
 /**
@@ -508,13 +484,11 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  * @param vert_mode  0 rate: keys 7/8 command a climb rate of +-1 m/s and a released key holds the height. 1 paper: the paper's open-loop collective.
  * @param climb_est_cms [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.
  * @param height_est_dm [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.
- * @param climb_target_cms [cm/s] Climb rate the vertical law asks for this tick.
- * @param trim_rpm [rpm] The vertical law's trim: the rpm over the model's hover the craft has needed.
  * @param vert_state  What the vertical law is doing.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, int16_t climb_target_cms, int16_t trim_rpm, uint8_t vert_state)
+static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -542,9 +516,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     _mav_put_uint8_t(buf, 46, vert_mode);
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
-    _mav_put_int16_t(buf, 51, climb_target_cms);
-    _mav_put_int16_t(buf, 53, trim_rpm);
-    _mav_put_uint8_t(buf, 55, vert_state);
+    _mav_put_uint8_t(buf, 51, vert_state);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -573,8 +545,6 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     packet.vert_mode = vert_mode;
     packet.climb_est_cms = climb_est_cms;
     packet.height_est_dm = height_est_dm;
-    packet.climb_target_cms = climb_target_cms;
-    packet.trim_rpm = trim_rpm;
     packet.vert_state = vert_state;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)&packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
@@ -589,7 +559,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
 static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, const mavlink_hexsil_state_t* hexsil_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->climb_target_cms, hexsil_state->trim_rpm, hexsil_state->vert_state);
+    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)hexsil_state, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -603,7 +573,7 @@ static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, 
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, int16_t climb_target_cms, int16_t trim_rpm, uint8_t vert_state)
+static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
@@ -631,9 +601,7 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     _mav_put_uint8_t(buf, 46, vert_mode);
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
-    _mav_put_int16_t(buf, 51, climb_target_cms);
-    _mav_put_int16_t(buf, 53, trim_rpm);
-    _mav_put_uint8_t(buf, 55, vert_state);
+    _mav_put_uint8_t(buf, 51, vert_state);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -662,8 +630,6 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     packet->vert_mode = vert_mode;
     packet->climb_est_cms = climb_est_cms;
     packet->height_est_dm = height_est_dm;
-    packet->climb_target_cms = climb_target_cms;
-    packet->trim_rpm = trim_rpm;
     packet->vert_state = vert_state;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
@@ -917,33 +883,13 @@ static inline int16_t mavlink_msg_hexsil_state_get_height_est_dm(const mavlink_m
 }
 
 /**
- * @brief Get field climb_target_cms from hexsil_state message
- *
- * @return [cm/s] Climb rate the vertical law asks for this tick.
- */
-static inline int16_t mavlink_msg_hexsil_state_get_climb_target_cms(const mavlink_message_t* msg)
-{
-    return _MAV_RETURN_int16_t(msg,  51);
-}
-
-/**
- * @brief Get field trim_rpm from hexsil_state message
- *
- * @return [rpm] The vertical law's trim: the rpm over the model's hover the craft has needed.
- */
-static inline int16_t mavlink_msg_hexsil_state_get_trim_rpm(const mavlink_message_t* msg)
-{
-    return _MAV_RETURN_int16_t(msg,  53);
-}
-
-/**
  * @brief Get field vert_state from hexsil_state message
  *
  * @return  What the vertical law is doing.
  */
 static inline uint8_t mavlink_msg_hexsil_state_get_vert_state(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint8_t(msg,  55);
+    return _MAV_RETURN_uint8_t(msg,  51);
 }
 
 /**
@@ -979,8 +925,6 @@ static inline void mavlink_msg_hexsil_state_decode(const mavlink_message_t* msg,
     hexsil_state->vert_mode = mavlink_msg_hexsil_state_get_vert_mode(msg);
     hexsil_state->climb_est_cms = mavlink_msg_hexsil_state_get_climb_est_cms(msg);
     hexsil_state->height_est_dm = mavlink_msg_hexsil_state_get_height_est_dm(msg);
-    hexsil_state->climb_target_cms = mavlink_msg_hexsil_state_get_climb_target_cms(msg);
-    hexsil_state->trim_rpm = mavlink_msg_hexsil_state_get_trim_rpm(msg);
     hexsil_state->vert_state = mavlink_msg_hexsil_state_get_vert_state(msg);
 #else
         uint8_t len = msg->len < MAVLINK_MSG_ID_HEXSIL_STATE_LEN? msg->len : MAVLINK_MSG_ID_HEXSIL_STATE_LEN;
