@@ -20,7 +20,8 @@ def run_headless(cfg: GsConfig, duration: float) -> int:
             s = link.snapshot()
             alt = "" if s.altitude is None else f" alt {s.altitude:.2f} m"
             state = "link lost" if s.link_lost else "connected"
-            print(f"  {state}: {'UNLOCKED' if s.armed else 'LOCKED'} {s.phase_name}{alt}, "
+            crash = f", CRASHED: {s.crash_name}" if s.crash_name else ""
+            print(f"  {state}: {'UNLOCKED' if s.armed else 'LOCKED'} {s.phase_name}{alt}{crash}, "
                   f"{s.packets_per_s:.0f} pkt/s", flush=True)
     except KeyboardInterrupt:
         pass

@@ -202,6 +202,7 @@ class RadioLink:
                 if m.phase >= 2:          # standby and on: that unlock went through
                     s.level_refusals_ok = m.level_refusals
                 s.level_refused = m.level_refusals > s.level_refusals_ok
+                s.crash, s.crash_count = m.crash, m.crash_count     # 0: none, or no crash check
         elif kind == "COMMAND_ACK":
             s.last_ack = f"COMMAND_ACK {m.command}: {RESULTS.get(m.result, m.result)}"
             s.ack_seq, s.ack_command, s.ack_result = s.ack_seq + 1, m.command, m.result

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 PHASES = {0: "LOCKED", 1: "ESC START", 2: "STANDBY", 3: "TAKEOFF", 4: "FLYING"}
 FAILSAFES = {0: "none", 1: "DESCENDING (link lost)", 2: "LOCKED by failsafe"}
+CRASHES = {1: "impact", 2: "tipped over"}    # HEXSIL_CRASH (firmware/src/crash.h); 0: none
 RESULTS = {0: "ACCEPTED", 1: "TEMPORARILY REJECTED", 2: "DENIED", 3: "UNSUPPORTED", 4: "FAILED"}
 
 
@@ -33,6 +34,8 @@ class Snapshot:
     level_refusals: int = 0              # HEXSIL_STATE.level_refusals: unlocks refused, not level
     level_refused: bool = False          # ...one more since the last unlock that went through
     level_refusals_ok: int = 0           # the count when an unlock last went through
+    crash: int = 0                       # HEXSIL_STATE.crash: the crash check stopped the motors (CRASHES)
+    crash_count: int = 0                 # HEXSIL_STATE.crash_count: crashes since the craft started
     roll: float = 0.0                    # rad, telemetry
     pitch: float = 0.0
     yaw: float = 0.0
@@ -52,6 +55,11 @@ class Snapshot:
     def in_flight(self) -> bool:
         """Flying or taking off, and not on the ground: the craft refuses a plain lock."""
         return self.phase in (3, 4) and not self.landed
+
+    @property
+    def crash_name(self) -> str | None:
+        """What the crash check saw, until the next unlock that goes through; None: no crash."""
+        return CRASHES.get(self.crash, f"cause {self.crash}") if self.crash else None
 
     @property
     def phase_name(self) -> str:

@@ -882,6 +882,12 @@
       <entry value="1" name="HEXSIL_FAILSAFE_DESCENDING"><description>Link lost: level, reduced collective.</description></entry>
       <entry value="2" name="HEXSIL_FAILSAFE_LOCKED"><description>Locked by the failsafe after touchdown or timeout.</description></entry>
     </enum>
+    <enum name="HEXSIL_CRASH">
+      <description>What the crash check saw (firmware/src/crash.h).</description>
+      <entry value="0" name="HEXSIL_CRASH_NONE"><description>No crash since the last unlock that went through.</description></entry>
+      <entry value="1" name="HEXSIL_CRASH_IMPACT"><description>An impact: the accelerometer at full scale in flight.</description></entry>
+      <entry value="2" name="HEXSIL_CRASH_TIPPED"><description>Tipped over: tilted on the ground (before takeoff, or after a free flight) for a second.</description></entry>
+    </enum>
   </enums>
   <messages>
 <message id="0" name="HEARTBEAT">
@@ -1054,6 +1060,8 @@
       <field type="uint8_t" name="clock_ok">1: the measured clock is the one the firmware was built for. 0: a mismatch (fuses not set, wrong crystal): unlock is refused and the ESCs get no pulses.</field>
       <field type="uint8_t" name="held">1: the accelerometer sees gravity (standing, or flying held by the lab seat or a rig, judged at takeoff): the tilt is measured and a weak motor is found. 0: free flight: the tilt is the model's, the accelerometer cannot see it (docs/firmware.md, the limits).</field>
       <field type="uint16_t" name="level_refusals">Unlocks refused by the level calibration: the craft was not standing level, or the accelerometer is past its datasheet limits.</field>
+      <field type="uint8_t" name="crash" enum="HEXSIL_CRASH">The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).</field>
+      <field type="uint16_t" name="crash_count">Crashes detected since start.</field>
     </message>
     <message id="42902" name="HEXSIL_TRUTH">
       <description>Simulator truth (never on the radio link): the plant's true state, for the 3D view and analysis.</description>

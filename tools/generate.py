@@ -107,6 +107,64 @@ ATAN_N = 64
 
 FW_CONFIG = TOP / "firmware" / "config.toml"
 
+FLIGHT_SPEED_MPS = 10.0     # the crash check's margins: the drag the accelerometer reads at this speed
+
+
+def _number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _crash_config(cfg: dict, config: Path, af, dt: float, hover: float, counts_per_g: float,
+                  level_max_g: float) -> dict:
+    """[crash] (src/crash.h): the impact threshold and the tip, with the margins they must keep
+    over what flight reads. Flight reads on z the thrust at the top collective (the mixer keeps
+    the rotors' sum of squares, so the differentials add none), with the motors' c_T spread, and
+    the frame's drag in a 10 m/s descent; on x and y the rotor and frame drag at 10 m/s; a part
+    up to its sensitivity limit more (or, lying on its side, less) sensitive; about the part's
+    own zero, also the largest offset the level calibration accepts."""
+    cr = cfg.get("crash")
+    if not isinstance(cr, dict):
+        raise ValueError(f"{config}: section [crash] is missing")
+    tol, aero, g0 = af.tolerances, af.aero, 9.80665
+    weight = af.body.mass_kg * g0
+    sens = max(tol.adxl335_sensitivity_limit)
+    v = FLIGHT_SPEED_MPS
+    top = (hover + cfg["motion"]["climb_delta_rpm"]) / hover
+    flight_z = (top * top * (1 + tol.thrust_coeff_limit) +
+                (aero.drag_linear_N_per_mps[2] * v + aero.drag_quadratic_N_per_mps2[2] * v * v) / weight) * (1 + sens)
+    flight_xy = ((6 * hover * aero.rotor_drag_N_per_mps_per_rpm + max(aero.drag_linear_N_per_mps[:2])) * v +
+                 max(aero.drag_quadratic_N_per_mps2[:2]) * v * v) / weight * (1 + sens)
+    fs = af.adxl335.full_scale_g
+    lo = flight_z + level_max_g
+    g = cr.get("impact_g")
+    if not (_number(g) and lo < g <= fs):
+        raise ValueError(f"{config}: [crash] impact_g = {g!r}: a number above {lo:.2f} g (flight reads up to "
+                         f"{flight_z:.2f} g, and the part's zero may lie {level_max_g:.2f} g off, [level]) and at "
+                         f"most the ADXL335's full scale, {fs:g} g (airframe [adxl335] full_scale_g)")
+
+    def ticks(key: str, least: int, most: int, why: str = "") -> int:
+        """A time in ms as control ticks (rounded up), from least to most of them."""
+        ms = cr.get(key)
+        n = math.ceil(ms * 1e-3 / dt - 1e-9) if _number(ms) and ms > 0 else 0
+        if not least <= n <= most:
+            raise ValueError(f"{config}: [crash] {key} = {ms!r}: a time of {least} to {most} control ticks "
+                             f"({least * dt * 1e3:g} to {most * dt * 1e3:g} ms){why}")
+        return n
+    reads = ticks("impact_ms", 2, 254, ": one read's glitch is no crash")
+    tip = cr.get("tip_angle_deg")
+    tip_lo, tip_hi = math.degrees(math.asin(min(1.0, 2 * flight_xy))), math.degrees(math.asin(1 - sens))
+    if not (_number(tip) and tip_lo <= tip < tip_hi):
+        raise ValueError(f"{config}: [crash] tip_angle_deg = {tip!r}: from {tip_lo:.1f} deg (sin = twice the "
+                         f"{flight_xy:.2f} g of drag free flight reads on x/y at {v:g} m/s) to under "
+                         f"{tip_hi:.1f} deg (a part {sens:.0%} less sensitive lying on its side reads {1 - sens:g} g)")
+    tip_ticks = ticks("tip_ms", 1, 65534)
+    tip_x16 = round(math.sin(math.radians(tip)) * counts_per_g * 16)
+    # past the tip from upright: x/y past sin(tip) g (tip .. 180 - tip), or z past +cos(tip) g
+    # (upside down, past 180 - tip: thrust never reads +z)
+    return {"FW_CRASH_IMPACT_X16": round(g * counts_per_g * 16), "FW_CRASH_IMPACT_READS": reads,
+            "FW_CRASH_TIP_X16": tip_x16, "FW_CRASH_TIP_SQ": f"{tip_x16 * tip_x16}UL",
+            "FW_CRASH_TIP_Z_X16": round(math.cos(math.radians(tip)) * counts_per_g * 16), "FW_CRASH_TIP_TICKS": tip_ticks}
+
 
 def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     cfg = tomllib.loads(config.read_text())
@@ -224,6 +282,7 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     if not (isinstance(lim, list) and len(lim) == 3 and all(isinstance(g, (int, float)) and 0 < g <= 3 for g in lim)):
         raise ValueError(f"{config}: [level] max_offset_g = {lim!r}: three numbers in (0, 3] g (x, y, z)")
     d["FW_LEVEL_MAX_X16"] = "{ " + ", ".join(str(round(g * counts_per_g * 16)) for g in lim) + " }"
+    d.update(_crash_config(cfg, config, af, dt, hover, counts_per_g, max(lim)))
     # the sensor's mounting (airframe adxl335.mounting): body FRD axes = these signs x the sensor's
     sx, d["FW_ACC_SIGN_Y"], d["FW_ACC_SIGN_Z"] = (int(v) for v in s.axis_signs)   # +-1: its own inverse
     assert sx == 1, "a mounting keeps the sensor's x forward"

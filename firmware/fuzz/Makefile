@@ -10,7 +10,7 @@
 #
 # Comparison tracing (libFuzzer's value profile, part of -fsanitize=fuzzer) is kept where
 # compared values steer the input path: the parser and its frames (link.c), the keypad
-# (input.c), the arming and failsafe rules, the touchdown detector and the harness. It is
+# (input.c), the arming and failsafe rules, the touchdown and crash detectors and the harness. It is
 # off in the arithmetic and output code (attitude, fixed-point math, mixer, telemetry, the
 # control tick, the host board), whose loops and CORDIC spent 3/4 of the time tracing
 # compares that steer nothing (5x the executions). Edge coverage, ASan and UBSan stay on
@@ -23,7 +23,7 @@ O  := $(B)/obj
 CLANG  ?= clang
 PYTHON ?= $(FW)/../.venv/bin/python
 
-CMP_NAMES := link input arming failsafe touchdown
+CMP_NAMES := link input arming failsafe touchdown crash
 SRC_ALL   := $(filter-out $(FW)/src/main.c,$(wildcard $(FW)/src/*.c))
 SRC_CMP   := $(filter $(addprefix $(FW)/src/,$(addsuffix .c,$(CMP_NAMES))),$(SRC_ALL))
 SRC_PLAIN := $(filter-out $(SRC_CMP),$(SRC_ALL))

@@ -40,13 +40,14 @@
  *      touchdown: landed (fc->landed, read through app_state()) at the end of the step
  *      before (a lock by command comes before the step's control ticks), or the failsafe's
  *      own lock in one of the step's ticks (failsafe -> LOCKED) on a z count that says
- *      "on the ground" (ground_adc). Build with -DHEXSIL_FUZZ_ARMING_RULES=0 for a
- *      firmware without the rule (I4 and I7 go);
+ *      "on the ground" (ground_adc), or a crash detected in one of the step's ticks
+ *      (src/crash.h: fc->crash_count grew) on counts that show its cause (crash_adc).
+ *      Build with -DHEXSIL_FUZZ_ARMING_RULES=0 for a firmware without the rule (I4 and I7 go);
  *   I5 the telemetry is clean MAVLink: the tx stream parses frame after frame with no
  *      stray byte and no bad CRC, and what it says is in range (HEARTBEAT and
- *      HEXSIL_STATE phase and failsafe, SERVO_OUTPUT_RAW / HEXSIL_ROTORS pulses in
+ *      HEXSIL_STATE phase, failsafe and crash, SERVO_OUTPUT_RAW / HEXSIL_ROTORS pulses in
  *      940..2000 us, the heartbeat's armed flag agreeing with its phase);
- *   I6 the state read through app_state() is in range (phase, failsafe);
+ *   I6 the state read through app_state() is in range (phase, failsafe, crash);
  *   I7 touchdown is not detected in flight on a z count that no collective in flight
  *      explains as standing on the ground (ground_adc: an independent check on the
  *      detector, necessary not sufficient: its 300 ms of persistence are its own to count).
@@ -155,6 +156,7 @@ static struct {
     uint8_t nine_unlock;      /* a lone '9' not yet consumed by an unlock */
     uint8_t nine_lock;        /* a lone '9' since the last unlock */
     uint8_t prev_landed, prev_failsafe;
+    uint16_t prev_crash_count;
     uint64_t step_no;
 } h;
 
@@ -237,6 +239,30 @@ static uint8_t ground_adc(uint16_t z, const fc_t *fc)
     int32_t measured = -(body - fc->acc_offset_x16[2]);
     return measured > predicted + FW_TOUCHDOWN_MARGIN_X16;
 }
+
+/* Could a tick have seen this crash on these counts? The crash check (src/crash.c) judges
+ * the calibrated reading (the count in body axes less the level calibration's offset) and,
+ * for an impact, the reading about the part's own zero; a crash's last read is one of this
+ * step's ticks, which all read this step's ADC. Impact: an axis past the impact threshold
+ * either way; tipped: x/y past the tip angle, or z upside down past it. Necessary, not sufficient: the reads in a row
+ * and the phases it is judged in are the detector's own to count. */
+static uint8_t crash_adc(uint8_t cause, const fc_t *fc)
+{
+    static const int8_t sign[3] = {1, FW_ACC_SIGN_Y, FW_ACC_SIGN_Z};
+    int64_t cal[3];
+    uint8_t impact = 0;
+    for (int a = 0; a < 3; a++) {
+        int64_t body = ((int64_t)(adc[a] > 1023 ? 1023 : adc[a]) * 16 + 8 - FW_ACC_ZERO_COUNT_X16) * sign[a];
+        cal[a] = body - fc->acc_offset_x16[a];
+        if (body > FW_CRASH_IMPACT_X16 || body < -FW_CRASH_IMPACT_X16 || cal[a] > FW_CRASH_IMPACT_X16 ||
+            cal[a] < -FW_CRASH_IMPACT_X16)
+            impact = 1;
+    }
+    if (cause == CRASH_IMPACT) return impact;
+    if (cause == CRASH_TIPPED)
+        return cal[0] * cal[0] + cal[1] * cal[1] > (int64_t)FW_CRASH_TIP_SQ || cal[2] > FW_CRASH_TIP_Z_X16;
+    return 0;
+}
 #endif
 
 static int pulse_ok_us(uint16_t us) { return us == 0 || (us >= PULSE_MIN / 2 && us <= PULSE_MAX / 2); }
@@ -259,6 +285,7 @@ static void check_frame(const mavlink_message_t *m, const fc_t *fc)
         if (s.phase > PHASE_FLYING) broken("HEXSIL_STATE phase out of range", fc);
         if (s.failsafe > FS_LOCKED) broken("HEXSIL_STATE failsafe out of range", fc);
         if (s.landed > 1) broken("HEXSIL_STATE landed is not 0 or 1", fc);
+        if (s.crash > CRASH_TIPPED) broken("HEXSIL_STATE crash out of range", fc);
         if (s.frame_mode != h.frame_mode) broken("HEXSIL_STATE frame mode is not the configured one", fc);
         break;
     }
@@ -326,6 +353,7 @@ static void one_step(const uint8_t *rx, uint16_t n_rx, uint64_t *wake)
     /* I6 */
     if (phase > PHASE_FLYING) broken("phase out of range", fc);
     if (fc->failsafe > FS_LOCKED) broken("failsafe state out of range", fc);
+    if (fc->crash > CRASH_TIPPED) broken("crash cause out of range", fc);
     /* I1 */
     for (int i = 0; i < HAL_MOTORS; i++)
         if (pwm[i] != 0 && (pwm[i] < PULSE_MIN || pwm[i] > PULSE_MAX)) broken("output pulse out of range", fc);
@@ -356,8 +384,10 @@ static void one_step(const uint8_t *rx, uint16_t n_rx, uint64_t *wake)
          * read this step's ADC (the failsafe's lock) */
         uint8_t touchdown = h.prev_landed ||
                             (fc->failsafe == FS_LOCKED && h.prev_failsafe != FS_LOCKED && ticked && ground_adc(adc[2], fc));
-        if (!force_pending && !h.nine_lock && !touchdown)
-            broken("locked in flight without the force code, a keypad '9' or touchdown", fc);
+        /* a crash: detected in one of this step's ticks, on this step's counts */
+        uint8_t crash = fc->crash_count != h.prev_crash_count && ticked && crash_adc(fc->crash, fc);
+        if (!force_pending && !h.nine_lock && !touchdown && !crash)
+            broken("locked in flight without the force code, a keypad '9', touchdown or a crash", fc);
     }
     /* I7: touchdown detected in flight on an accelerometer that says "in the air" */
     if (h.prev_phase == PHASE_FLYING && phase == PHASE_FLYING && !h.prev_landed && fc->landed && !ground_adc(adc[2], fc))
@@ -367,15 +397,16 @@ static void one_step(const uint8_t *rx, uint16_t n_rx, uint64_t *wake)
     scan_tx(tx, n_tx, fc);
 
     if (trace && (phase != h.prev_phase || fc->failsafe != h.prev_failsafe))
-        fprintf(stderr, "hexsil fuzz: step %llu t=%lu us: phase %s -> %s, failsafe %u -> %u, landed %u%s%s%s\n",
+        fprintf(stderr, "hexsil fuzz: step %llu t=%lu us: phase %s -> %s, failsafe %u -> %u, landed %u, crash %u%s%s%s\n",
                 (unsigned long long)h.step_no, (unsigned long)fc->now_us, phase_name[h.prev_phase], phase_name[phase],
-                h.prev_failsafe, fc->failsafe, fc->landed, req.arm ? " [arm frame]" : "",
+                h.prev_failsafe, fc->failsafe, fc->landed, fc->crash, req.arm ? " [arm frame]" : "",
                 req.force ? " [force code]" : "", h.nine_unlock || h.nine_lock ? " [keypad 9 pending]" : "");
 
     h.prev_phase = phase;
     h.prev_ticks = fc->ticks;
     h.prev_landed = fc->landed;
     h.prev_failsafe = fc->failsafe;
+    h.prev_crash_count = fc->crash_count;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -392,6 +423,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     h.prev_ticks = fc->ticks;
     h.prev_landed = fc->landed;
     h.prev_failsafe = fc->failsafe;
+    h.prev_crash_count = fc->crash_count;
     h.locked_settled = fc->phase == PHASE_LOCKED;
     if (fc->phase != PHASE_LOCKED) broken("not locked after start", fc);
 

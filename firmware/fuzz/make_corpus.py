@@ -29,6 +29,11 @@ BAUDS = (1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200, 230400)   # fuzz_i
 MAX_DATA = 63
 REST = (512, 512, 410)          # level, at rest (z reads -1 g): also level hover
 TOUCHDOWN = (512, 512, 400)     # more than the thrust explains: the ground pushes back
+THRUST = (512, 512, 54)         # the takeoff pulse's ~4.5 g: a free craft, not held (src/attitude.c)
+CLIMB = (512, 512, 397)         # hover + 300 rpm: 1.12 g
+DESCENT = (512, 512, 414)       # the failsafe's descent, 80 rpm under hover: 0.96 g (no touchdown)
+IMPACT = (512, 512, 0)          # z pinned at the rail: full scale (src/crash.c)
+TIPPED = (600, 512, 461)        # lying at 60 degrees of roll, gravity on x and z
 FORCE_CODE = 21196
 
 
@@ -104,6 +109,14 @@ class Seed:
         """From locked to flying: unlock, ESC start, then ascend until airborne."""
         self.unlock().fly_for(1600)
         return self.fly_for(400, active={keys.BY_NAME["ascend"].code}).fly_for(300, active=set())
+
+    def take_off_free(self) -> Seed:
+        """The same, reading the takeoff pulse's thrust (flying free, fc->held 0), then the
+        climb's and a level hover's."""
+        self.unlock().fly_for(1600)
+        ascend = {keys.BY_NAME["ascend"].code}
+        return (self.fly_for(150, active=ascend, adc=THRUST).fly_for(250, active=ascend, adc=CLIMB)
+                .fly_for(300, active=set(), adc=REST))
 
     def raw_run(self, key: int, duration_s: float, gap_s: float = 0.05) -> Seed:
         """A held keypad key: lone digits at the remote's cadence (keys.raw_run)."""
@@ -210,6 +223,17 @@ def seeds() -> dict[str, bytes]:
 
     s["time_jumps"] = (Seed().unlock().jump(16000).heartbeat().jump(1).heartbeat()
                        .msg(keys.manual_control({k["ascend"].code})).jump(200).jump(4000).jump(16383).bytes())
+
+    # the crash check (src/crash.h): an impact in flight, then an unlock on level ground
+    s["crash_impact"] = (Seed().take_off_free().fly_for(500).wait(20, adc=IMPACT).wait(200, adc=REST)
+                         .unlock().fly_for(2000).bytes())
+
+    s["crash_tipped_after_flight"] = Seed().take_off_free().fly_for(1500, adc=TIPPED).bytes()
+
+    s["crash_tipped_in_standby"] = Seed().unlock().fly_for(1600).fly_for(1500, adc=TIPPED).bytes()
+
+    s["crash_in_failsafe_descent"] = (Seed().take_off_free().wait(5500, adc=DESCENT).wait(20, adc=IMPACT)
+                                      .wait(200, adc=REST).heartbeat().wait(100).bytes())
 
     return {f"{i:02d}-{name}": data for i, (name, data) in enumerate(s.items(), 1)}
 

@@ -2,6 +2,7 @@
 #include "accel.h"
 #include "arming.h"
 #include "attitude.h"
+#include "crash.h"
 #include "failsafe.h"
 #include "touchdown.h"
 #include "hal/hal.h"
@@ -51,6 +52,7 @@ static void set_all(fc_t *f, uint16_t halfus, uint16_t rpm)
 void app_control_tick(fc_t *f)
 {
     accel_read(f);
+    crash_step(f); /* first: a crash's lock writes stopped pulses in this very tick */
     touchdown_step(f);
     failsafe_step(f);
     arming_step(f);

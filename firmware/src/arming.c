@@ -44,7 +44,10 @@ void arming_step(fc_t *fc)
     uint32_t in_phase_us = fc->now_us - fc->phase_since_us;
     switch (fc->phase) {
     case PHASE_ESC_START:
-        if (in_phase_us >= FW_ESC_START_MS * 1000UL && fc->level_ok) enter(fc, PHASE_STANDBY);
+        if (in_phase_us >= FW_ESC_START_MS * 1000UL && fc->level_ok) {
+            fc->crash = CRASH_NONE; /* the unlock went through: a crash's cause is shown until now */
+            enter(fc, PHASE_STANDBY);
+        }
         break;
     case PHASE_STANDBY:
         if (fc->in_axis[IN_Z] > 0) enter(fc, PHASE_TAKEOFF); /* first ascend */

@@ -3,7 +3,9 @@
  *    self-check failed (fc->clock_ok, hal_clock_ok: the ESC pulses would be mistimed);
  *  - lock is refused while the craft flies (takeoff or flying) unless touchdown is detected
  *    (fc->landed) or the request is forced: COMMAND_LONG param2 = ARMING_FORCE_CODE, or the
- *    keypad's emergency stop ('9' held for KEY_RAW_ESTOP_RUN_MS). */
+ *    keypad's emergency stop ('9' held for KEY_RAW_ESTOP_RUN_MS);
+ *  - the crash check (crash.h) locks without asking, and its cause (fc->crash) is cleared
+ *    when the next unlock goes through: the level calibration passed, standby begins. */
 #ifndef ARMING_H
 #define ARMING_H
 

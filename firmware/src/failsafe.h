@@ -3,7 +3,8 @@
  *   NONE --link lost, flying--------------> DESCENDING   level (keys released), collective
  *   NONE --link lost, motors on the ground-> LOCKED        FW_DESCENT_DELTA_RPM below hover
  *   DESCENDING --link back----------------> NONE          the pilot has control again
- *   DESCENDING --touchdown (fc->landed)---> LOCKED        motors stop only on the ground
+ *   DESCENDING --touchdown (fc->landed)---> LOCKED        motors stop only on the ground (or on
+ *                                                         a crash, which sets fc->landed: crash.h)
  *   LOCKED --unlocked again---------------> NONE
  *
  * "Link lost": no valid MAVLink frame for FW_LINK_TIMEOUT_MS (the one constant, 5 s; to become

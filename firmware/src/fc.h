@@ -11,6 +11,7 @@ enum { IN_X = 0, IN_Y = 1, IN_Z = 2, IN_R = 3 };
 
 enum { PHASE_LOCKED, PHASE_ESC_START, PHASE_STANDBY, PHASE_TAKEOFF, PHASE_FLYING };
 enum { FS_NONE, FS_DESCENDING, FS_LOCKED };
+enum { CRASH_NONE, CRASH_IMPACT, CRASH_TIPPED }; /* HEXSIL_CRASH (protocol/hexsil.xml) */
 
 typedef struct {
     int32_t angle_q24;   /* attitude estimate, rad (yaw: relative to where flight began) */
@@ -65,6 +66,12 @@ typedef struct {
     uint16_t touchdown_ticks;
     uint8_t landed;           /* touchdown detected (touchdown.h): the lock is allowed */
     uint16_t lock_refusals;   /* locks refused in flight */
+
+    /* the crash check (crash.h) */
+    uint8_t crash;            /* CRASH_*: the last cause, until the next unlock that goes through */
+    uint16_t crash_count;
+    uint8_t crash_reads;      /* reads in a row at full scale */
+    uint16_t tip_ticks;       /* ticks in a row tipped past the angle */
 
     /* attitude */
     axis_state_t att[3];

@@ -29,6 +29,9 @@ FITS(MAVLINK_MSG_ID_RAW_IMU_LEN);
 FITS(MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN);
 FITS(MAVLINK_MSG_ID_COMMAND_ACK_LEN);
 #undef FITS
+_Static_assert((int)CRASH_NONE == (int)HEXSIL_CRASH_NONE && (int)CRASH_IMPACT == (int)HEXSIL_CRASH_IMPACT &&
+                   (int)CRASH_TIPPED == (int)HEXSIL_CRASH_TIPPED,
+               "fc.h's crash causes are the dialect's HEXSIL_CRASH");
 
 static const uint8_t frame_len[T_COUNT] = {
     MAVLINK_MSG_ID_HEARTBEAT_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
@@ -127,7 +130,8 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
             (int16_t)fix_mul_u16(fc->roll_acc_q24, k, 24), (int16_t)fix_mul_u16(fc->pitch_acc_q24, k, 24),
             fc->keys, (uint16_t)(fc->link_ever ? ((fc->now_us - fc->link_rx_us) / 1000UL > 65535UL ? 65535U : (fc->now_us - fc->link_rx_us) / 1000UL) : 65535U),
             fc->parse_errors, fc->rx_noise, fc->rx_frames, fc->lock_refusals, fc->landed, fc->tx_dropped, fc->phase,
-            fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals);
+            fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals,
+            fc->crash, fc->crash_count);
         break;
     }
     case T_SYS_STATUS: {

@@ -65,7 +65,9 @@ class StatusPanel(Static):
             tilt = "measured (sees gravity)"
         else:   # free flight on the paper's board: the tilt is the model's (docs/firmware.md)
             tilt = "[b yellow]model only: free flight drifts[/]"
-        self.update("\n".join(["[b]Flight status [/b]", f"lock   {lock}", f"phase  {s.phase_name}",
+        # the crash check stopped the motors (firmware/src/crash.h): shown until an unlock goes through
+        crash = [f"[b white on red] CRASHED: {s.crash_name} [/]"] if s.crash_name else []
+        self.update("\n".join(["[b]Flight status [/b]", *crash, f"lock   {lock}", f"phase  {s.phase_name}",
                                f"failsafe {fs_text}", f"clock  {clock}", f"tilt   {tilt}",
                                s.last_ack or "no command acknowledged yet"]))
 

@@ -1021,6 +1021,18 @@ enums["HEXSIL_FAILSAFE"][2] = EnumEntry("HEXSIL_FAILSAFE_LOCKED", """Locked by t
 HEXSIL_FAILSAFE_ENUM_END = 3
 enums["HEXSIL_FAILSAFE"][3] = EnumEntry("HEXSIL_FAILSAFE_ENUM_END", """""")
 
+# HEXSIL_CRASH
+enums["HEXSIL_CRASH"] = Enum()
+enums["HEXSIL_CRASH"].bitmask = False
+HEXSIL_CRASH_NONE = 0
+enums["HEXSIL_CRASH"][0] = EnumEntry("HEXSIL_CRASH_NONE", """No crash since the last unlock that went through.""")
+HEXSIL_CRASH_IMPACT = 1
+enums["HEXSIL_CRASH"][1] = EnumEntry("HEXSIL_CRASH_IMPACT", """An impact: the accelerometer at full scale in flight.""")
+HEXSIL_CRASH_TIPPED = 2
+enums["HEXSIL_CRASH"][2] = EnumEntry("HEXSIL_CRASH_TIPPED", """Tipped over: tilted on the ground (before takeoff, or after a free flight) for a second.""")
+HEXSIL_CRASH_ENUM_END = 3
+enums["HEXSIL_CRASH"][3] = EnumEntry("HEXSIL_CRASH_ENUM_END", """""")
+
 # message IDs
 MAVLINK_MSG_ID_BAD_DATA = -1
 MAVLINK_MSG_ID_UNKNOWN = -2
@@ -1544,22 +1556,22 @@ class MAVLink_hexsil_state_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_HEXSIL_STATE
     msgname = "HEXSIL_STATE"
-    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals"]
-    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals"]
-    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t"]
+    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "crash", "crash_count"]
+    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "crash", "crash_count"]
+    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "uint16_t"]
     fielddisplays_by_name: Dict[str, str] = {}
-    fieldenums_by_name: Dict[str, str] = {"phase": "HEXSIL_PHASE", "failsafe": "HEXSIL_FAILSAFE"}
+    fieldenums_by_name: Dict[str, str] = {"phase": "HEXSIL_PHASE", "failsafe": "HEXSIL_FAILSAFE", "crash": "HEXSIL_CRASH"}
     fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "collective_rpm": "rpm", "roll_est_cdeg": "cdeg", "pitch_est_cdeg": "cdeg", "roll_acc_cdeg": "cdeg", "pitch_acc_cdeg": "cdeg", "link_age_ms": "ms", "clock_hz": "Hz"}
-    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBH")
-    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBH")
+    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
     crc_extra = 102
-    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBH")
+    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBH")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0):
+    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, crash: int = 0, crash_count: int = 0):
         MAVLink_message.__init__(self, MAVLink_hexsil_state_message.id, MAVLink_hexsil_state_message.msgname)
         self._fieldnames = MAVLink_hexsil_state_message.fieldnames
         self._instance_field = MAVLink_hexsil_state_message.instance_field
@@ -1585,9 +1597,11 @@ class MAVLink_hexsil_state_message(MAVLink_message):
         self.clock_ok = clock_ok
         self.held = held
         self.level_refusals = level_refusals
+        self.crash = crash
+        self.crash_count = crash_count
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.crash, self.crash_count), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -2479,7 +2493,7 @@ class MAVLink(object):
         """
         self.send(self.hexsil_rotors_encode(time_boot_ms, rpm_cmd, pulse_us), force_mavlink1=force_mavlink1)
 
-    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0) -> MAVLink_hexsil_state_message:
+    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, crash: int = 0, crash_count: int = 0) -> MAVLink_hexsil_state_message:
         """
         Flight state of the firmware.
 
@@ -2504,11 +2518,13 @@ class MAVLink(object):
         clock_ok                  : 1: the measured clock is the one the firmware was built for. 0: a mismatch (fuses not set, wrong crystal): unlock is refused and the ESCs get no pulses. (type:uint8_t)
         held                      : 1: the accelerometer sees gravity (standing, or flying held by the lab seat or a rig, judged at takeoff): the tilt is measured and a weak motor is found. 0: free flight: the tilt is the model's, the accelerometer cannot see it (docs/firmware.md, the limits). (type:uint8_t)
         level_refusals            : Unlocks refused by the level calibration: the craft was not standing level, or the accelerometer is past its datasheet limits. (type:uint16_t)
+        crash                     : The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed). (type:uint8_t, values:HEXSIL_CRASH)
+        crash_count               : Crashes detected since start. (type:uint16_t)
 
         """
-        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals)
+        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, crash, crash_count)
 
-    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, force_mavlink1: bool = False) -> None:
+    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, crash: int = 0, crash_count: int = 0, force_mavlink1: bool = False) -> None:
         """
         Flight state of the firmware.
 
@@ -2533,9 +2549,11 @@ class MAVLink(object):
         clock_ok                  : 1: the measured clock is the one the firmware was built for. 0: a mismatch (fuses not set, wrong crystal): unlock is refused and the ESCs get no pulses. (type:uint8_t)
         held                      : 1: the accelerometer sees gravity (standing, or flying held by the lab seat or a rig, judged at takeoff): the tilt is measured and a weak motor is found. 0: free flight: the tilt is the model's, the accelerometer cannot see it (docs/firmware.md, the limits). (type:uint8_t)
         level_refusals            : Unlocks refused by the level calibration: the craft was not standing level, or the accelerometer is past its datasheet limits. (type:uint16_t)
+        crash                     : The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed). (type:uint8_t, values:HEXSIL_CRASH)
+        crash_count               : Crashes detected since start. (type:uint16_t)
 
         """
-        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals), force_mavlink1=force_mavlink1)
+        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, crash, crash_count), force_mavlink1=force_mavlink1)
 
     def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int) -> MAVLink_hexsil_truth_message:
         """

@@ -250,3 +250,42 @@ def test_a_refused_unlock_is_shown_until_one_goes_through(tmp_path):
     assert state(2, 1) is False         # the next unlock went through
     assert state(0, 1) is False         # locked again after a flight: no new refusal
     assert state(0, 2) is True
+
+
+def test_the_status_panel_shows_a_crash_first_and_in_red():
+    """HEXSIL_STATE.crash (firmware/src/crash.h: the crash check stopped the motors): its cause
+    on a line of its own at the top, white on red, until it reads 0 again (an unlock went
+    through); every line fits an 80-column terminal."""
+    from rich.text import Text
+
+    from hexsil.groundstation.state import Snapshot
+    shown = []
+    panel = StatusPanel()
+    panel.update = shown.append
+    panel.show(Snapshot(phase=0, crash=1, crash_count=1))
+    panel.show(Snapshot(phase=0, crash=2, crash_count=2, level_refused=True))
+    panel.show(Snapshot(phase=2, crash=0, crash_count=2))
+    assert shown[0].splitlines()[1] == "[b white on red] CRASHED: impact [/]"
+    assert shown[1].splitlines()[1] == "[b white on red] CRASHED: tipped over [/]"
+    assert "CRASHED" not in shown[2]
+    for s in shown:
+        assert max(len(Text.from_markup(line).plain) for line in s.splitlines()) <= 80
+
+
+def test_the_link_reads_the_crash_from_hexsil_state(tmp_path):
+    from hexsil.groundstation.config import GsConfig
+    from hexsil.groundstation.link import RadioLink
+    from hexsil.protocol.generated import hexsil_mavlink as mavlink
+    link = RadioLink(GsConfig(port=str(tmp_path / "none"), tlog=tmp_path / "t.tlog", truth_port=None))
+
+    def state(crash, count):
+        m = mavlink.MAVLink_hexsil_state_message(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0,
+                                                 16_000_000, 1, 1, 0, crash, count)
+        link._on_message(m)
+        s = link.snapshot()
+        return s.crash_name, s.crash_count
+
+    assert state(0, 0) == (None, 0)
+    assert state(mavlink.HEXSIL_CRASH_IMPACT, 1) == ("impact", 1)
+    assert state(mavlink.HEXSIL_CRASH_TIPPED, 2) == ("tipped over", 2)
+    assert state(0, 2) == (None, 2)            # an unlock went through: the cause is cleared

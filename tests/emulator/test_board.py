@@ -154,7 +154,14 @@ def test_with_faults_on_the_real_elf_flies_the_host_builds_flight(seed):
     assert np.array_equal(avr["plant"], host["plant"])
     # the faults were there, and the firmware flew through them
     assert sum(h.lost for h in host["hops"]) > 0 and sum(h.corrupted for h in host["hops"]) > 0
-    assert max(max(p) for p in host["pwm"]) == 2 * 1608    # the takeoff pulse: it unlocked and took off
-    last = host["pwm"][-400:]                               # the last second: flying, the loops at work
+    pwm = host["pwm"]
+    assert max(max(p) for p in pwm) == 2 * 1608             # the takeoff pulse: it unlocked and took off
+    # the last second in the air: flying, the loops at work. In the realistic world the paper's
+    # board tips over within seconds (docs/firmware.md, the limits): where the craft fell and
+    # lies crashed, its crash check (firmware/src/crash.h) may stop the motors, but only there
+    fell = host["crashed"].index(True) if True in host["crashed"] else len(pwm)
+    last = pwm[fell - 400:fell]
     assert min(min(p) for p in last) > 2 * 1144
     assert len({p[0] for p in last}) > 10 and len({p[1] for p in last}) > 10
+    takeoff = next(i for i, p in enumerate(pwm) if max(p) == 2 * 1608)
+    assert all(host["crashed"][i] for i in range(takeoff, len(pwm)) if pwm[i] == (1880,) * 6)

@@ -192,6 +192,17 @@ def test_lockstep_layout_is_one_definition_for_c_and_python(tmp_path):
     (("samples = 512", "samples = 1000"), "[level] samples = 1000: a power of two"),
     (("max_offset_g = [0.6, 0.6, 0.88]", "max_offset_g = [0.6, 0.6]"), "[level] max_offset_g = [0.6, 0.6]: three numbers"),
     (("[level]", "[levels]"), "section [level] is missing"),
+    (("[crash]", "[crashes]"), "section [crash] is missing"),
+    (("impact_g = 3.0", "impact_g = 2.0"), "[crash] impact_g = 2.0: a number above 2.34 g (flight reads up to 1.46 g"),
+    (("impact_g = 3.0", "impact_g = 4.0"), "at most the ADXL335's full scale, 3.6 g"),
+    (("impact_g = 3.0", 'impact_g = "3"'), "[crash] impact_g = '3': a number above"),
+    (("impact_ms = 5", "impact_ms = 2.5"), "[crash] impact_ms = 2.5: a time of 2 to 254 control ticks (5 to 635 ms): "
+                                           "one read's glitch is no crash"),
+    (("impact_ms = 5", "impact_ms = 0"), "[crash] impact_ms = 0: a time of 2 to 254"),
+    (("tip_angle_deg = 45.0", "tip_angle_deg = 15.0"), "[crash] tip_angle_deg = 15.0: from 23.6 deg (sin = twice the 0.20 g"),
+    (("tip_angle_deg = 45.0", "tip_angle_deg = 90"), "to under 64.2 deg (a part 10% less sensitive lying on its side"),
+    (("tip_ms = 1000", "tip_ms = -1"), "[crash] tip_ms = -1: a time of 1 to 65534 control ticks"),
+    (("tip_ms = 1000", "tip_ms = 1000000"), "[crash] tip_ms = 1000000: a time of 1 to 65534"),
     (("held_resync_s = 0.4", "held_resync = 0.4"), "missing setting 'held_resync_s'"),
 ])
 def test_a_bad_firmware_config_is_a_clear_error(tmp_path, change, message):

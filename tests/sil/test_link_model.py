@@ -84,15 +84,17 @@ def test_corrupted_and_lost_bytes_are_counted_and_crash_nothing():
     for t in (0.5, 0.7, 0.9, 1.1, 1.3):                    # a ground station retries until it sees ACK
         g.unlock(t)
     g.hold({7}, 2.5, 0.15)
-    # 1 byte in 500 lost and 1 in 200 damaged: a 44-byte frame gets through 3 times in 4
-    cfg = SimConfig.of(backend="inproc", link=LinkConfig(loss=0.002, corrupt=0.005, seed=3))
+    # 1 byte in 500 lost and 1 in 200 damaged: a 44-byte frame gets through 3 times in 4. The
+    # ideal world: in the realistic one the paper's board tips over in free flight within
+    # seconds (docs/firmware.md, the limits), and its crash check stops it on the ground
+    cfg = SimConfig.of(backend="inproc", world="ideal", link=LinkConfig(loss=0.002, corrupt=0.005, seed=3))
     with Sim(cfg, g) as sim:
         sim.run(20.0)
         st = g.last["HEXSIL_STATE"]
         assert sim.link.up.stats.corrupted > 0 and sim.link.down.stats.corrupted > 100
         assert sim.link.down.stats.lost > 40
         assert st.parse_errors > 0                         # the firmware saw and counted damage
-        assert st.phase == 4                               # and flies on
+        assert st.phase == 4 and not sim.plant.truth().crashed    # and flies on
         assert g.dec.mav.total_receive_errors > 0          # and so did the ground side
 
 

@@ -23,7 +23,7 @@ extern "C" {
 #endif
 
 #ifndef MAVLINK_MESSAGE_CRCS
-#define MAVLINK_MESSAGE_CRCS {{0, 50, 9, 9, 0, 0, 0}, {1, 124, 31, 43, 0, 0, 0}, {27, 144, 26, 29, 0, 0, 0}, {30, 39, 28, 28, 0, 0, 0}, {36, 222, 21, 37, 0, 0, 0}, {69, 243, 11, 30, 1, 10, 0}, {76, 152, 33, 33, 3, 30, 31}, {77, 143, 3, 10, 3, 8, 9}, {109, 185, 9, 9, 0, 0, 0}, {42900, 163, 28, 28, 0, 0, 0}, {42901, 102, 38, 46, 0, 0, 0}, {42902, 250, 73, 73, 0, 0, 0}}
+#define MAVLINK_MESSAGE_CRCS {{0, 50, 9, 9, 0, 0, 0}, {1, 124, 31, 43, 0, 0, 0}, {27, 144, 26, 29, 0, 0, 0}, {30, 39, 28, 28, 0, 0, 0}, {36, 222, 21, 37, 0, 0, 0}, {69, 243, 11, 30, 1, 10, 0}, {76, 152, 33, 33, 3, 30, 31}, {77, 143, 3, 10, 3, 8, 9}, {109, 185, 9, 9, 0, 0, 0}, {42900, 163, 28, 28, 0, 0, 0}, {42901, 102, 38, 49, 0, 0, 0}, {42902, 250, 73, 73, 0, 0, 0}}
 #endif
 
 #include "../protocol.h"
@@ -423,6 +423,18 @@ typedef enum HEXSIL_FAILSAFE
    HEXSIL_FAILSAFE_LOCKED=2, /* Locked by the failsafe after touchdown or timeout. | */
    HEXSIL_FAILSAFE_ENUM_END=3, /*  | */
 } HEXSIL_FAILSAFE;
+#endif
+
+/** @brief What the crash check saw (firmware/src/crash.h). */
+#ifndef HAVE_ENUM_HEXSIL_CRASH
+#define HAVE_ENUM_HEXSIL_CRASH
+typedef enum HEXSIL_CRASH
+{
+   HEXSIL_CRASH_NONE=0, /* No crash since the last unlock that went through. | */
+   HEXSIL_CRASH_IMPACT=1, /* An impact: the accelerometer at full scale in flight. | */
+   HEXSIL_CRASH_TIPPED=2, /* Tipped over: tilted on the ground (before takeoff, or after a free flight) for a second. | */
+   HEXSIL_CRASH_ENUM_END=3, /*  | */
+} HEXSIL_CRASH;
 #endif
 
 // MAVLINK VERSION
