@@ -890,6 +890,12 @@
       <entry value="1" name="HEXSIL_FAILSAFE_DESCENDING"><description>Link lost: level, reduced collective.</description></entry>
       <entry value="2" name="HEXSIL_FAILSAFE_LOCKED"><description>Locked by the failsafe after touchdown or timeout.</description></entry>
     </enum>
+    <enum name="HEXSIL_CRASH">
+      <description>What the crash check saw (firmware/src/crash.h).</description>
+      <entry value="0" name="HEXSIL_CRASH_NONE"><description>No crash since the last unlock that went through.</description></entry>
+      <entry value="1" name="HEXSIL_CRASH_IMPACT"><description>An impact: the accelerometer at full scale in flight.</description></entry>
+      <entry value="2" name="HEXSIL_CRASH_TIPPED"><description>Tipped over: tilted on the ground (before takeoff, or after a free flight) for a second.</description></entry>
+    </enum>
   </enums>
   <messages>
 <message id="0" name="HEARTBEAT">
@@ -1066,6 +1072,8 @@
       <field type="int16_t" name="climb_est_cms" units="cm/s">Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.</field>
       <field type="int16_t" name="height_est_dm" units="dm">Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.</field>
       <field type="uint8_t" name="vert_state" enum="HEXSIL_VERT_STATE">What the vertical law is doing.</field>
+      <field type="uint8_t" name="crash" enum="HEXSIL_CRASH">The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).</field>
+      <field type="uint16_t" name="crash_count">Crashes detected since start.</field>
     </message>
     <message id="42902" name="HEXSIL_TRUTH">
       <description>Simulator truth (never on the radio link): the plant's true state, for the 3D view and analysis.</description>

@@ -2,6 +2,7 @@
 #include "accel.h"
 #include "arming.h"
 #include "attitude.h"
+#include "crash.h"
 #include "failsafe.h"
 #include "touchdown.h"
 #include "vertical.h"
@@ -64,6 +65,7 @@ static uint16_t collective(fc_t *f)
 void app_control_tick(fc_t *f)
 {
     accel_read(f);
+    crash_step(f); /* first: a crash's lock writes stopped pulses in this very tick */
     touchdown_step(f);
     failsafe_step(f);
     arming_step(f);
