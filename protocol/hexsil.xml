@@ -1072,6 +1072,7 @@
       <field type="int16_t" name="climb_est_cms" units="cm/s">Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.</field>
       <field type="int16_t" name="height_est_dm" units="dm">Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.</field>
       <field type="uint8_t" name="vert_state" enum="HEXSIL_VERT_STATE">What the vertical law is doing.</field>
+      <field type="int16_t" name="trim_rpm" units="rpm">The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).</field>
       <field type="uint8_t" name="crash" enum="HEXSIL_CRASH">The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).</field>
       <field type="uint16_t" name="crash_count">Crashes detected since start.</field>
     </message>

@@ -199,6 +199,8 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     # the trim: rpm Q20 a tick per count x16 of |f_z| the model predicts over the one read, so that
     # it follows with the time constant (the model's slope at hover: 2 g counts per hover rpm)
     rpm_per_x16 = hover / (2 * counts_per_g * 16)
+    d["FW_VERT_STEADY_RPM"] = round(num("trim_steady_rpm", 0, 1000))
+    d["FW_VERT_TRIM_SLOW_LOG2"] = max(1, round(math.log2(num("trim_average_s", 0, 60) / dt)))
     d["FW_VERT_TRIM_K_Q20"] = round(rpm_per_x16 * dt / num("trim_time_constant_s", 0, 60) * (1 << 20))
     d["FW_VERT_TRIM_MAX_Q20"] = round(num("trim_max_share", 0, 0.5) * hover * (1 << 20))
     d["FW_VERT_P_MAX_RPM"] = round(num("accel_max_mps2", 0, 9) * rpm_per_mps2)
@@ -208,6 +210,8 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     d["FW_VERT_SETTLE_Q24"] = round(num("brake_settle_mps", 0, 1) * Q24)
     d["FW_VERT_BRAKE_MAX_MS"] = round(num("brake_max_s", 0, 10) * 1000)
     d["FW_VERT_DESCENT_Q24"] = round(num("descent_rate_mps", 0, 3) * Q24)
+    # the descent's integral: rpm Q20 a tick per Q14 m/s of error
+    d["FW_VERT_DESCENT_KI_Q20"] = max(1, round(num("descent_integral_per_s2", 0, 10) * rpm_per_mps2 * dt / e_one * (1 << 20)))
     d["FW_VERT_LANDING_Q24"] = round(num("landing_rate_mps", 0, 1.5) * Q24)
     d["FW_VERT_LANDING_H_U"] = round(num("landing_height_m", 0, 100) * h_per_m)
     d["FW_VERT_SAT_X16"] = round(num("saturated_g", 1.5, 3.6) * counts_per_g * 16)

@@ -14,15 +14,15 @@
  *    the part's own zero, where it saturates (a part whose offset the calibration removed can
  *    saturate under 3 g calibrated; flight reads 2.34 g there at most). An ADC pinned at a rail
  *    (0 or 1023 counts, +-5 g about the zero) is past it too.
- *  - Tipped: the calibrated reading tilted past the tip angle (45 deg) from upright for
- *    FW_CRASH_TIP_TICKS (1 s): |(x, y)| past sin(tip) g (0.71 g: tilted from 45 to 135 deg),
+ *  - Tipped: the calibrated reading tilted past the tip angle (35 deg, the plant's) from upright for
+ *    FW_CRASH_TIP_TICKS (1 s): |(x, y)| past sin(tip) g (0.57 g: tilted from 35 to 145 deg),
  *    or z past +cos(tip) g (upside down, past 135 deg: a craft that flipped in free flight
  *    lands on its back, where x/y read nothing). Judged only where nothing but the ground can
  *    hold the craft tilted: in PHASE_STANDBY (idle spin on the ground, before takeoff: it fell
  *    over before it flew), and in PHASE_FLYING free (fc->held 0, judged at takeoff:
  *    attitude.h). A free craft's accelerometer reads the thrust along body z whatever its
  *    tilt, never gravity's tilt: on x and y only the rotor and frame drag, 0.20 g at 10 m/s
- *    (a quarter of the threshold's 0.71 g), and on z the thrust, towards -z (at least 0.78 g).
+ *    (a third of the threshold's 0.57 g), and on z the thrust, towards -z (at least 0.78 g).
  *    So a sustained x/y or +z reading means the ground holds it tipped over. Held craft
  *    (fc->held 1 in flight: the lab seat, a rig) are left out: the mount holds them and keeps
  *    them from hitting anything, the accelerometer sees gravity there, and a tilt is the

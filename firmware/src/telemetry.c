@@ -67,7 +67,9 @@ void telemetry_init(fc_t *fc, uint32_t baud)
     uint32_t demand = 0;
     for (uint8_t i = 1; i < T_COUNT; i++) demand += (uint32_t)frame_len[i] * (TICKS_PER_S / base_period[i]);
     divisor = 1;
-    while (budget > hb && demand / divisor > budget - hb && divisor < 100) divisor++;
+    /* a tenth of the budget spare: at 99% of it the scheduler drops a message at every jitter */
+    uint32_t room = (budget - hb) - (budget - hb) / 10U;
+    while (budget > hb && demand / divisor > room && divisor < 100) divisor++;
     for (uint8_t i = 0; i < T_COUNT; i++) {
         period[i] = (uint16_t)(i == T_HEARTBEAT ? base_period[i] : base_period[i] * divisor);
         countdown[i] = (uint16_t)(1 + i); /* stagger the first sends */
@@ -137,7 +139,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
             fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals, fc->vert_mode,
             /* |climb| <= 100 m/s (vertical.c) and |height| < 2^31 units (1,310 m): both fit 16 bits */
             (int16_t)fix_mul_u16(fc->vz_q24, 100, 24), (int16_t)fix_mul_u16(fc->h_u, H_DM_K, 33), fc->vert_state,
-            fc->crash, fc->crash_count);
+            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count);
         break;
     }
     case T_SYS_STATUS: {

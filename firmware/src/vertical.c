@@ -6,7 +6,8 @@ _Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "
 _Static_assert(FW_VZ_PER_X16_Q8 < 65536 && FW_VERT_KP_Q16 < 65536 && FW_VZ_PER_H64 < 65536 &&
                    FW_FB_V_PER_RPM_Q24 < 65536,
                "16-bit factors: 16x16 products");
-_Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048, "the trim is within +-2048 rpm (Q20 in 32 bits)");
+_Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048 && FW_VERT_P_MAX_RPM < 2048,
+               "the trim and the descent's integral are within +-2048 rpm (Q20 in 32 bits)");
 _Static_assert(16384L * FW_VERT_TRIM_K_Q20 < (1L << 30), "a tick's trim step fits 32 bits");
 _Static_assert(FW_VERT_HOLD_ERR_MAX_U >> 6 < 32768, "the height error >> 6 fits 16 bits");
 _Static_assert(FW_LEVEL_SAMPLES_LOG2 <= 9, "the calibration's remainder (< 2^LOG2) times FW_VZ_PER_X16_Q8 fits 32 bits");
@@ -52,6 +53,8 @@ void vertical_reset(fc_t *fc)
     int32_t r = fc->level_sum[2] - (int32_t)(fc->acc_offset_x16[2] - FW_ACC_COUNTS_PER_G_X16) * (1L << FW_LEVEL_SAMPLES_LOG2);
     fc->vz_fix_q24 = fc->level_ok ? (int16_t)((r * FW_VZ_PER_X16_Q8) >> (8 + FW_LEVEL_SAMPLES_LOG2)) : 0;
     fc->trim_q20 = 0;
+    fc->trim_slow_q20 = 0;
+    fc->trim_learned = 0;
     fc->vz_target_q24 = 0;
     enter(fc, VS_BRAKE); /* the takeoff's climb: braked, then held */
 }
@@ -61,19 +64,31 @@ void vertical_follow(fc_t *fc, uint16_t flown_rpm)
     fc->c_lag_q8 += fix_mul_u16(((int32_t)flown_rpm << 8) - fc->c_lag_q8, FW_LAG_K_Q16, 16);
 }
 
+/* The trim learns (the thrust read against the model's) only where the two can agree: flying,
+ * past the takeoff and its watch (its pulse, not the collective, drove the motors), the motors
+ * near the collective (the model's lag is a model: in a fast change the two part), and where the
+ * ground cannot be under the craft (a descent, a touchdown suspected: there the thrust read is the
+ * ground's too; the trim would learn a craft stronger than it is, and the touchdown never show). */
+static uint8_t learning(const fc_t *fc)
+{
+    if (fc->phase != PHASE_FLYING || fc->now_us - fc->phase_since_us < FW_TAKEOFF_WATCH_MS * 1000UL) return 0;
+    if (fc->vert_state == VS_DESCENT || fc->landed || fc->touchdown_ticks) return 0;
+    int32_t lag = fc->c_lag_q8 - ((int32_t)fc->collective_rpm << 8);
+    return lag < FW_VERT_STEADY_RPM * 256L && lag > -FW_VERT_STEADY_RPM * 256L;
+}
+
 void vertical_estimate(fc_t *fc)
 {
     int32_t fz = -fc->acc_x16[2]; /* thrust up: positive */
     int32_t predicted = vertical_predicted_x16(fc);
     if (fz > FW_VERT_SAT_X16 || fz < -FW_VERT_SAT_X16) {
         fz = predicted; /* clipped: the model's (the takeoff pulse) */
-    } else if (fc->phase == PHASE_FLYING && fc->vert_state != VS_DESCENT && !fc->landed && fc->touchdown_ticks == 0) {
-        /* the trim: the thrust read against the model's. Not through the takeoff (its pulse, not
-         * the collective, drives the motors), nor where the ground may be under the craft (a
-         * descent, a touchdown suspected): there the thrust read is the ground's too, and the trim
-         * would learn a craft stronger than it is, and the touchdown would never show */
+    } else if (learning(fc)) {
         fc->trim_q20 = fix_clamp(fc->trim_q20 + (predicted - fz) * FW_VERT_TRIM_K_Q20, -FW_VERT_TRIM_MAX_Q20,
                                  FW_VERT_TRIM_MAX_Q20);
+        if (!fc->trim_learned) fc->trim_slow_q20 = fc->trim_q20;
+        fc->trim_learned = 1;
+        fc->trim_slow_q20 += (fc->trim_q20 - fc->trim_slow_q20) >> FW_VERT_TRIM_SLOW_LOG2;
     }
     /* cos(roll) cos(pitch) ~ 1 - (roll^2 + pitch^2) / 2, Q15 (within 0.3% to 30 degrees) */
     int16_t r = (int16_t)(fc->att[AX_ROLL].angle_q24 >> 12), p = (int16_t)(fc->att[AX_PITCH].angle_q24 >> 12);
@@ -88,9 +103,11 @@ void vertical_estimate(fc_t *fc)
 
 static void fallback_begin(fc_t *fc)
 {
-    fc->fb_trim_rpm = (int16_t)(fc->trim_q20 >> 20);
+    /* the trim averaged: the one learned this instant holds the gust of this instant */
+    fc->fb_trim_rpm = (int16_t)((fc->trim_learned ? fc->trim_slow_q20 : fc->trim_q20) >> 20);
     fc->fb_v_q24 = 0;
     fc->fb_h_u = fc->h_u > 0 ? fc->h_u : 0;
+    fc->descent_i_q20 = 0;
     enter(fc, VS_DESCENT);
 }
 
@@ -150,6 +167,11 @@ uint16_t vertical_collective(fc_t *fc)
     int32_t c = TRIM_RPM(fc) + p;
     int32_t hi = FW_MAX_RPM;
     if (fc->vert_state == VS_DESCENT) {
+        /* down only: on the ground the estimate stops short of the rate asked, and the collective
+         * goes on down until the touchdown shows (as ArduPilot's throttle reaches its lower limit) */
+        fc->descent_i_q20 = fix_clamp(fc->descent_i_q20 + (int32_t)e * FW_VERT_DESCENT_KI_Q20,
+                                      -((int32_t)FW_VERT_P_MAX_RPM << 20), 0);
+        c += fc->descent_i_q20 >> 20;
         hi = fallback_cap(fc);
         fallback_follow(fc);
     }

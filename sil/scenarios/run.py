@@ -59,6 +59,7 @@ def names(sim: Sim, gcs: ScriptedGcs) -> dict:
              on_ground=int(tr.on_ground), touchdowns=tr.touchdowns, touchdown_speed=tr.touchdown_speed,
              touchdown_decel=tr.touchdown_decel, crashed=int(tr.crashed),
              phase=st.phase if st else -1, failsafe=st.failsafe if st else -1, landed=st.landed if st else -1,
+             crash=st.crash if st else -1,
              armed=int(bool(hb.base_mode & 128)) if hb else 0)
     for i, w in enumerate(tr.rpm):
         d[f"rpm{i + 1}"] = w

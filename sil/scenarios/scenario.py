@@ -22,7 +22,8 @@ plant faults at simulated times and asserts on the flight.
 
 Check expressions see: t, x, y, z, alt, vx, vy, vz, roll_deg, pitch_deg, yaw_deg, p, q, r,
 rpm1..rpm6, on_ground, touchdowns, touchdown_speed, touchdown_decel (m/s^2, over the gear's
-stroke), crashed, and from telemetry phase, failsafe, landed (the firmware's touchdown), armed; with
+stroke), crashed, and from telemetry phase, failsafe, landed (the firmware's touchdown), crash (its
+crash check's cause), armed; with
 abs, min, max. Nothing else
 can be evaluated.
 """

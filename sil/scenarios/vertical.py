@@ -81,3 +81,45 @@ def failsafe_from(height_m: float, seed: int, *, sim: dict | None = None, backen
     events = [Event(UNLOCK_S, "unlock"), Event(TAKEOFF_S, "hold", keys=(7,), for_s=climb_s),
               Event(silent, "silence", for_s=duration)]
     return fly(f"failsafe-from-{height_m:g}m", duration, events, {"seed": seed, **(sim or {})}, backend), began
+
+
+def piloted(seed: int, *, fly_s: float, maneuvers: list[tuple[tuple[int, ...], float, float]] = (),
+            band_m: tuple[float, float] = (4.0, 12.0), land_within_s: float = 120.0, sim: dict | None = None,
+            backend: str = "inproc") -> tuple[Flight, float]:
+    """A person at the keys: take off on 7 to the band, then for fly_s keep the craft in band_m
+    (7 or 8 for a second when the truth leaves it: what a pilot watching it does) while the
+    scripted maneuvers ((keys,), t, for_s) are flown; then 8 held until it is on the ground, and
+    5 s more. Returns the flight and the time the landing began."""
+    from hexsil.sil.runner import Sim
+    from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+    from hexsil.sil.scenarios.run import names, scenario_config
+    sc = Scenario("piloted", fly_s + land_within_s, (), (), {"backend": backend, "seed": seed, **(sim or {})})
+    cfg = scenario_config(sc, SimConfig(pacing=0.0))
+    gcs = ScriptedGcs(api_mode=cfg.link.ground_api)
+    gcs.unlock(UNLOCK_S)
+    gcs.hold({7}, TAKEOFF_S, band_m[0] + 1.0)
+    for keys, t, d in maneuvers:
+        gcs.hold(set(keys), t, d)
+    land_at = TAKEOFF_S + band_m[0] + 1.0 + fly_s
+    gcs.hold({8}, land_at, land_within_s)         # held down, as a person lands
+    busy = [(t, t + d) for _, t, d in maneuvers]
+    samples, down_at = [], None
+    with Sim(cfg, gcs) as sim:
+        t = 0.0
+        while t < land_at + land_within_s:
+            sim.run(SAMPLE_S)
+            t = round(t + SAMPLE_S, 9)
+            now = names(sim, gcs)
+            samples.append(now)
+            second = abs(t - round(t)) < 1e-9
+            if second and TAKEOFF_S + band_m[0] + 1.0 < t < land_at and not any(a <= t < b for a, b in busy):
+                if now["alt"] < band_m[0]:
+                    gcs.hold({7}, t, 1.0)
+                elif now["alt"] > band_m[1]:
+                    gcs.hold({8}, t, 1.0)
+            if t >= land_at and down_at is None and now["on_ground"]:
+                down_at = t
+            if down_at is not None and t > down_at + 5.0:
+                break
+    t_arr = np.array([s["t"] for s in samples])
+    return Flight(t_arr, np.array([s["alt"] for s in samples]), -np.array([s["vz"] for s in samples]), samples), land_at

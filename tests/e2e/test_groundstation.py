@@ -280,7 +280,7 @@ def test_the_link_reads_the_crash_from_hexsil_state(tmp_path):
 
     def state(crash, count):
         m = mavlink.MAVLink_hexsil_state_message(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0,
-                                                 16_000_000, 1, 1, 0, crash, count)
+                                                 16_000_000, 1, 1, 0, 0, 0, 0, 0, crash=crash, crash_count=count)
         link._on_message(m)
         s = link.snapshot()
         return s.crash_name, s.crash_count

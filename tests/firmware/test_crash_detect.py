@@ -5,7 +5,7 @@ ASan/UBSan and the AT90CAN128 ELF), with the harness's accelerometer counts:
   3 g, 5 ms at 400 Hz) stops the motors at once: 940 us from the PWM frame after the second
   read, LOCKED, HEXSIL_STATE.crash 1; the takeoff pulse's own saturation (~4.5 g, through
   TAKEOFF and the 250 ms watch) and a one-read glitch do not;
-- tipped: past 45 deg from upright (x/y past sin 45, or on its back z past +cos 45) for 1 s,
+- tipped: past 35 deg from upright (x/y past sin 35, or on its back z past +cos 35) for 1 s,
   after a free flight or in standby, locks (crash 2); 30 deg does not, nor a craft the seat
   holds;
 - the cause is reported until an unlock goes through (the level calibration passes); a crash
@@ -197,7 +197,7 @@ def test_a_one_read_glitch_at_full_scale_does_not_trip_it(make):
 
 @pytest.mark.parametrize("roll_deg", [60, -100, 180], ids=["60", "on_its_side", "on_its_back"])
 def test_tipped_on_the_ground_after_a_free_flight_locks_after_a_second(make, roll_deg):
-    """60 deg: x/y past sin 45; on its back (a flip in free flight, unseen, then the ground):
+    """60 deg: x/y past sin 35; on its back (a flip in free flight, unseen, then the ground):
     x/y read nothing, z reads +1 g, which thrust never does."""
     adc = Adc()
     h = make(adc)
@@ -217,7 +217,7 @@ def test_30_degrees_on_the_ground_for_5_s_is_no_crash(make):
     h = make(adc)
     fly_free(h)
     t0 = h.t_us
-    adc.override = lambda _h: gravity_at_roll(30)      # 0.5 g on y: under sin 45 deg
+    adc.override = lambda _h: gravity_at_roll(30)      # 0.5 g on y: under sin 35 deg
     h.idle(5.0)
     assert first_locked_step(h, t0) is None
     st = state(h)

@@ -16,7 +16,8 @@ def rates(h: Harness, since_us: int) -> dict[str, float]:
     return {k: v / span for k, v in c.items()}
 
 
-@pytest.mark.parametrize("baud,att_hz", [(57600, 10.0), (115200, 10.0), (9600, 10.0 / 3)])
+# at 9600 baud the rates fall to a quarter, which leaves a tenth of the budget spare (telemetry.c)
+@pytest.mark.parametrize("baud,att_hz", [(57600, 10.0), (115200, 10.0), (9600, 10.0 / 4)])
 def test_telemetry_rates_fit_the_baud(host_binary, baud, att_hz):
     h = Harness(str(host_binary), baud=baud, adc=in_flight)
     try:

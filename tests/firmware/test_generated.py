@@ -199,8 +199,8 @@ def test_lockstep_layout_is_one_definition_for_c_and_python(tmp_path):
     (("impact_ms = 5", "impact_ms = 2.5"), "[crash] impact_ms = 2.5: a time of 2 to 254 control ticks (5 to 635 ms): "
                                            "one read's glitch is no crash"),
     (("impact_ms = 5", "impact_ms = 0"), "[crash] impact_ms = 0: a time of 2 to 254"),
-    (("tip_angle_deg = 45.0", "tip_angle_deg = 15.0"), "[crash] tip_angle_deg = 15.0: from 23.6 deg (sin = twice the 0.20 g"),
-    (("tip_angle_deg = 45.0", "tip_angle_deg = 90"), "to under 64.2 deg (a part 10% less sensitive lying on its side"),
+    (("tip_angle_deg = 35.0", "tip_angle_deg = 15.0"), "[crash] tip_angle_deg = 15.0: from 23.6 deg (sin = twice the 0.20 g"),
+    (("tip_angle_deg = 35.0", "tip_angle_deg = 90"), "to under 64.2 deg (a part 10% less sensitive lying on its side"),
     (("tip_ms = 1000", "tip_ms = -1"), "[crash] tip_ms = -1: a time of 1 to 65534 control ticks"),
     (("tip_ms = 1000", "tip_ms = 1000000"), "[crash] tip_ms = 1000000: a time of 1 to 65534"),
     (("held_resync_s = 0.4", "held_resync = 0.4"), "missing setting 'held_resync_s'"),

@@ -5,7 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable
 
+import numpy as np
+
 from hexsil.protocol import keys as K
+from hexsil.sil.airframe import load_airframe
 from hexsil.protocol.gcs import gcs_heartbeat
 from hexsil.protocol.mav import Decoder, Encoder, mavlink
 from hexsil.sil.backends.process import FirmwareProcess
@@ -24,16 +27,21 @@ def level_seat(h: "Harness") -> tuple:
 
 
 TAKEOFF_RPM = 10538      # the 1608 us takeoff pulse's speed (paper sec. 5.1)
+_ESC = load_airframe("paper_table1").esc
+_CURVE_US, _CURVE_RPM = np.array(_ESC.curve_us, float), np.array(_ESC.curve_rpm, float)
 
 
 def in_flight(h: "Harness") -> tuple:
-    """Free flight: the ADXL335 reads thrust over mass on z, whatever the tilt; through the
-    takeoff pulse, its ~4.5 g (so the firmware knows the craft is free, not on the seat)."""
-    st = h.last("HEXSIL_STATE")
-    c = st.collective_rpm if st and st.phase == 4 else 4985
-    if h.last_pulse and min(h.last_pulse) == 2 * 1608:      # the takeoff pulse (half-us)
-        c = TAKEOFF_RPM
-    g = 6 * 2.3e-7 * c * c / 3.5 / 9.80665
+    """Free flight: the ADXL335 reads thrust over mass on z, whatever the tilt: the thrust of the
+    pulses the firmware writes now, each through the airframe's ESC curve (no motor lag); through
+    the takeoff pulse, its ~4.5 g (so the firmware knows the craft is free, not on the seat); at
+    the start and standby pulses, standing: 1 g."""
+    pulse_us = np.asarray(h.last_pulse, float) / 2.0
+    if pulse_us.max() <= 1144.0:            # start or standby pulses: standing on the ground, 1 g
+        g = 1.0
+    else:
+        rpm = np.interp(pulse_us, _CURVE_US, _CURVE_RPM)
+        g = float((2.3e-7 * rpm * rpm).sum()) / 3.5 / 9.80665
     d = (h.t_us // CONTROL_DT_US) % 2
     return (511 + d, 512 - d, int((1.65 - 0.33 * g) * 1024 / 3.3))
 

@@ -32,13 +32,14 @@ typedef struct __mavlink_hexsil_state_t {
  int16_t climb_est_cms; /*< [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.*/
  int16_t height_est_dm; /*< [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.*/
  uint8_t vert_state; /*<  What the vertical law is doing.*/
+ int16_t trim_rpm; /*< [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).*/
  uint8_t crash; /*<  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).*/
  uint16_t crash_count; /*<  Crashes detected since start.*/
 }) mavlink_hexsil_state_t;
 
-#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 55
+#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 57
 #define MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN 38
-#define MAVLINK_MSG_ID_42901_LEN 55
+#define MAVLINK_MSG_ID_42901_LEN 57
 #define MAVLINK_MSG_ID_42901_MIN_LEN 38
 
 #define MAVLINK_MSG_ID_HEXSIL_STATE_CRC 102
@@ -50,7 +51,7 @@ typedef struct __mavlink_hexsil_state_t {
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     42901, \
     "HEXSIL_STATE", \
-    27, \
+    28, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -76,14 +77,15 @@ typedef struct __mavlink_hexsil_state_t {
          { "climb_est_cms", NULL, MAVLINK_TYPE_INT16_T, 0, 47, offsetof(mavlink_hexsil_state_t, climb_est_cms) }, \
          { "height_est_dm", NULL, MAVLINK_TYPE_INT16_T, 0, 49, offsetof(mavlink_hexsil_state_t, height_est_dm) }, \
          { "vert_state", NULL, MAVLINK_TYPE_UINT8_T, 0, 51, offsetof(mavlink_hexsil_state_t, vert_state) }, \
-         { "crash", NULL, MAVLINK_TYPE_UINT8_T, 0, 52, offsetof(mavlink_hexsil_state_t, crash) }, \
-         { "crash_count", NULL, MAVLINK_TYPE_UINT16_T, 0, 53, offsetof(mavlink_hexsil_state_t, crash_count) }, \
+         { "trim_rpm", NULL, MAVLINK_TYPE_INT16_T, 0, 52, offsetof(mavlink_hexsil_state_t, trim_rpm) }, \
+         { "crash", NULL, MAVLINK_TYPE_UINT8_T, 0, 54, offsetof(mavlink_hexsil_state_t, crash) }, \
+         { "crash_count", NULL, MAVLINK_TYPE_UINT16_T, 0, 55, offsetof(mavlink_hexsil_state_t, crash_count) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     "HEXSIL_STATE", \
-    27, \
+    28, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -109,8 +111,9 @@ typedef struct __mavlink_hexsil_state_t {
          { "climb_est_cms", NULL, MAVLINK_TYPE_INT16_T, 0, 47, offsetof(mavlink_hexsil_state_t, climb_est_cms) }, \
          { "height_est_dm", NULL, MAVLINK_TYPE_INT16_T, 0, 49, offsetof(mavlink_hexsil_state_t, height_est_dm) }, \
          { "vert_state", NULL, MAVLINK_TYPE_UINT8_T, 0, 51, offsetof(mavlink_hexsil_state_t, vert_state) }, \
-         { "crash", NULL, MAVLINK_TYPE_UINT8_T, 0, 52, offsetof(mavlink_hexsil_state_t, crash) }, \
-         { "crash_count", NULL, MAVLINK_TYPE_UINT16_T, 0, 53, offsetof(mavlink_hexsil_state_t, crash_count) }, \
+         { "trim_rpm", NULL, MAVLINK_TYPE_INT16_T, 0, 52, offsetof(mavlink_hexsil_state_t, trim_rpm) }, \
+         { "crash", NULL, MAVLINK_TYPE_UINT8_T, 0, 54, offsetof(mavlink_hexsil_state_t, crash) }, \
+         { "crash_count", NULL, MAVLINK_TYPE_UINT16_T, 0, 55, offsetof(mavlink_hexsil_state_t, crash_count) }, \
          } \
 }
 #endif
@@ -146,12 +149,13 @@ typedef struct __mavlink_hexsil_state_t {
  * @param climb_est_cms [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.
  * @param height_est_dm [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.
  * @param vert_state  What the vertical law is doing.
+ * @param trim_rpm [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, uint8_t crash, uint16_t crash_count)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -180,8 +184,9 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
     _mav_put_uint8_t(buf, 51, vert_state);
-    _mav_put_uint8_t(buf, 52, crash);
-    _mav_put_uint16_t(buf, 53, crash_count);
+    _mav_put_int16_t(buf, 52, trim_rpm);
+    _mav_put_uint8_t(buf, 54, crash);
+    _mav_put_uint16_t(buf, 55, crash_count);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -211,6 +216,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     packet.climb_est_cms = climb_est_cms;
     packet.height_est_dm = height_est_dm;
     packet.vert_state = vert_state;
+    packet.trim_rpm = trim_rpm;
     packet.crash = crash;
     packet.crash_count = crash_count;
 
@@ -253,12 +259,13 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @param climb_est_cms [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.
  * @param height_est_dm [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.
  * @param vert_state  What the vertical law is doing.
+ * @param trim_rpm [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, uint8_t crash, uint16_t crash_count)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -287,8 +294,9 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
     _mav_put_uint8_t(buf, 51, vert_state);
-    _mav_put_uint8_t(buf, 52, crash);
-    _mav_put_uint16_t(buf, 53, crash_count);
+    _mav_put_int16_t(buf, 52, trim_rpm);
+    _mav_put_uint8_t(buf, 54, crash);
+    _mav_put_uint16_t(buf, 55, crash_count);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -318,6 +326,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     packet.climb_est_cms = climb_est_cms;
     packet.height_est_dm = height_est_dm;
     packet.vert_state = vert_state;
+    packet.trim_rpm = trim_rpm;
     packet.crash = crash;
     packet.crash_count = crash_count;
 
@@ -363,13 +372,14 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  * @param climb_est_cms [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.
  * @param height_est_dm [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.
  * @param vert_state  What the vertical law is doing.
+ * @param trim_rpm [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state,uint8_t crash,uint16_t crash_count)
+                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state,int16_t trim_rpm,uint8_t crash,uint16_t crash_count)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -398,8 +408,9 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
     _mav_put_uint8_t(buf, 51, vert_state);
-    _mav_put_uint8_t(buf, 52, crash);
-    _mav_put_uint16_t(buf, 53, crash_count);
+    _mav_put_int16_t(buf, 52, trim_rpm);
+    _mav_put_uint8_t(buf, 54, crash);
+    _mav_put_uint16_t(buf, 55, crash_count);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -429,6 +440,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     packet.climb_est_cms = climb_est_cms;
     packet.height_est_dm = height_est_dm;
     packet.vert_state = vert_state;
+    packet.trim_rpm = trim_rpm;
     packet.crash = crash;
     packet.crash_count = crash_count;
 
@@ -449,7 +461,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->crash, hexsil_state->crash_count);
+    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count);
 }
 
 /**
@@ -463,7 +475,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->crash, hexsil_state->crash_count);
+    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count);
 }
 
 /**
@@ -477,7 +489,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, u
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->crash, hexsil_state->crash_count);
+    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count);
 }
 
 /**
@@ -509,12 +521,13 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  * @param climb_est_cms [cm/s] Climb rate the firmware estimates (up positive): the accelerometer's vertical specific force integrated since the flight began (firmware/src/vertical.h); it drifts.
  * @param height_est_dm [dm] Height above the takeoff point the firmware estimates, the climb rate integrated; it drifts.
  * @param vert_state  What the vertical law is doing.
+ * @param trim_rpm [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, uint8_t crash, uint16_t crash_count)
+static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -543,8 +556,9 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
     _mav_put_uint8_t(buf, 51, vert_state);
-    _mav_put_uint8_t(buf, 52, crash);
-    _mav_put_uint16_t(buf, 53, crash_count);
+    _mav_put_int16_t(buf, 52, trim_rpm);
+    _mav_put_uint8_t(buf, 54, crash);
+    _mav_put_uint16_t(buf, 55, crash_count);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -574,6 +588,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     packet.climb_est_cms = climb_est_cms;
     packet.height_est_dm = height_est_dm;
     packet.vert_state = vert_state;
+    packet.trim_rpm = trim_rpm;
     packet.crash = crash;
     packet.crash_count = crash_count;
 
@@ -589,7 +604,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
 static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, const mavlink_hexsil_state_t* hexsil_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->crash, hexsil_state->crash_count);
+    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)hexsil_state, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -603,7 +618,7 @@ static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, 
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, uint8_t crash, uint16_t crash_count)
+static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
@@ -632,8 +647,9 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     _mav_put_int16_t(buf, 47, climb_est_cms);
     _mav_put_int16_t(buf, 49, height_est_dm);
     _mav_put_uint8_t(buf, 51, vert_state);
-    _mav_put_uint8_t(buf, 52, crash);
-    _mav_put_uint16_t(buf, 53, crash_count);
+    _mav_put_int16_t(buf, 52, trim_rpm);
+    _mav_put_uint8_t(buf, 54, crash);
+    _mav_put_uint16_t(buf, 55, crash_count);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -663,6 +679,7 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     packet->climb_est_cms = climb_est_cms;
     packet->height_est_dm = height_est_dm;
     packet->vert_state = vert_state;
+    packet->trim_rpm = trim_rpm;
     packet->crash = crash;
     packet->crash_count = crash_count;
 
@@ -927,13 +944,23 @@ static inline uint8_t mavlink_msg_hexsil_state_get_vert_state(const mavlink_mess
 }
 
 /**
+ * @brief Get field trim_rpm from hexsil_state message
+ *
+ * @return [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
+ */
+static inline int16_t mavlink_msg_hexsil_state_get_trim_rpm(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_int16_t(msg,  52);
+}
+
+/**
  * @brief Get field crash from hexsil_state message
  *
  * @return  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  */
 static inline uint8_t mavlink_msg_hexsil_state_get_crash(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint8_t(msg,  52);
+    return _MAV_RETURN_uint8_t(msg,  54);
 }
 
 /**
@@ -943,7 +970,7 @@ static inline uint8_t mavlink_msg_hexsil_state_get_crash(const mavlink_message_t
  */
 static inline uint16_t mavlink_msg_hexsil_state_get_crash_count(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint16_t(msg,  53);
+    return _MAV_RETURN_uint16_t(msg,  55);
 }
 
 /**
@@ -980,6 +1007,7 @@ static inline void mavlink_msg_hexsil_state_decode(const mavlink_message_t* msg,
     hexsil_state->climb_est_cms = mavlink_msg_hexsil_state_get_climb_est_cms(msg);
     hexsil_state->height_est_dm = mavlink_msg_hexsil_state_get_height_est_dm(msg);
     hexsil_state->vert_state = mavlink_msg_hexsil_state_get_vert_state(msg);
+    hexsil_state->trim_rpm = mavlink_msg_hexsil_state_get_trim_rpm(msg);
     hexsil_state->crash = mavlink_msg_hexsil_state_get_crash(msg);
     hexsil_state->crash_count = mavlink_msg_hexsil_state_get_crash_count(msg);
 #else
