@@ -200,7 +200,7 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     # it follows with the time constant (the model's slope at hover: 2 g counts per hover rpm)
     rpm_per_x16 = hover / (2 * counts_per_g * 16)
     d["FW_VERT_STEADY_RPM"] = round(num("trim_steady_rpm", 0, 1000))
-    d["FW_VERT_TRIM_SLOW_LOG2"] = max(1, round(math.log2(num("trim_average_s", 0, 60) / dt)))
+    d["FW_VERT_LEARN_VZ_Q24"] = round(num("trim_climb_max_mps", 0, 3) * Q24)
     d["FW_VERT_TRIM_K_Q20"] = round(rpm_per_x16 * dt / num("trim_time_constant_s", 0, 60) * (1 << 20))
     d["FW_VERT_TRIM_MAX_Q20"] = round(num("trim_max_share", 0, 0.5) * hover * (1 << 20))
     d["FW_VERT_P_MAX_RPM"] = round(num("accel_max_mps2", 0, 9) * rpm_per_mps2)

@@ -96,8 +96,6 @@ typedef struct {
     int32_t h_u;              /* height above where the flight began, FW_H_UNITS_PER_M a metre */
     int16_t vz_fix_q24;       /* what the level calibration's rounding (to 1/16 count) leaves on z, a tick */
     int32_t trim_q20;         /* the trim: rpm over the model's hover the craft needs, Q20 */
-    int32_t trim_slow_q20;    /* ...averaged over FW_VERT_TRIM_SLOW_LOG2 ticks (a gust's drag reads as thrust) */
-    uint8_t trim_learned;     /* the trim has begun to learn this flight */
     int32_t c_lag_q8;         /* the collective as the motors follow it (their lag), rpm Q8 */
     int32_t vz_target_q24;    /* the climb rate the law asks for this tick */
     int32_t h_hold_u;         /* the height held, no key pressed */

@@ -53,8 +53,6 @@ void vertical_reset(fc_t *fc)
     int32_t r = fc->level_sum[2] - (int32_t)(fc->acc_offset_x16[2] - FW_ACC_COUNTS_PER_G_X16) * (1L << FW_LEVEL_SAMPLES_LOG2);
     fc->vz_fix_q24 = fc->level_ok ? (int16_t)((r * FW_VZ_PER_X16_Q8) >> (8 + FW_LEVEL_SAMPLES_LOG2)) : 0;
     fc->trim_q20 = 0;
-    fc->trim_slow_q20 = 0;
-    fc->trim_learned = 0;
     fc->vz_target_q24 = 0;
     enter(fc, VS_BRAKE); /* the takeoff's climb: braked, then held */
 }
@@ -66,13 +64,16 @@ void vertical_follow(fc_t *fc, uint16_t flown_rpm)
 
 /* The trim learns (the thrust read against the model's) only where the two can agree: flying,
  * past the takeoff and its watch (its pulse, not the collective, drove the motors), the motors
- * near the collective (the model's lag is a model: in a fast change the two part), and where the
- * ground cannot be under the craft (a descent, a touchdown suspected: there the thrust read is the
+ * near the collective (the model's lag is a model: in a fast change the two part), near the
+ * hover (below), and where the ground cannot be under the craft (a descent, a touchdown suspected: there the thrust read is the
  * ground's too; the trim would learn a craft stronger than it is, and the touchdown never show). */
 static uint8_t learning(const fc_t *fc)
 {
     if (fc->phase != PHASE_FLYING || fc->now_us - fc->phase_since_us < FW_TAKEOFF_WATCH_MS * 1000UL) return 0;
     if (fc->vert_state == VS_DESCENT || fc->landed || fc->touchdown_ticks) return 0;
+    /* near the hover: the frame's drag in a climb (0.26% of the weight at 1 m/s) would read as
+     * thrust the craft needs, and leave the trim high for the descent after it */
+    if (fc->vz_q24 > FW_VERT_LEARN_VZ_Q24 || fc->vz_q24 < -FW_VERT_LEARN_VZ_Q24) return 0;
     int32_t lag = fc->c_lag_q8 - ((int32_t)fc->collective_rpm << 8);
     return lag < FW_VERT_STEADY_RPM * 256L && lag > -FW_VERT_STEADY_RPM * 256L;
 }
@@ -86,9 +87,6 @@ void vertical_estimate(fc_t *fc)
     } else if (learning(fc)) {
         fc->trim_q20 = fix_clamp(fc->trim_q20 + (predicted - fz) * FW_VERT_TRIM_K_Q20, -FW_VERT_TRIM_MAX_Q20,
                                  FW_VERT_TRIM_MAX_Q20);
-        if (!fc->trim_learned) fc->trim_slow_q20 = fc->trim_q20;
-        fc->trim_learned = 1;
-        fc->trim_slow_q20 += (fc->trim_q20 - fc->trim_slow_q20) >> FW_VERT_TRIM_SLOW_LOG2;
     }
     /* cos(roll) cos(pitch) ~ 1 - (roll^2 + pitch^2) / 2, Q15 (within 0.3% to 30 degrees) */
     int16_t r = (int16_t)(fc->att[AX_ROLL].angle_q24 >> 12), p = (int16_t)(fc->att[AX_PITCH].angle_q24 >> 12);
@@ -103,8 +101,7 @@ void vertical_estimate(fc_t *fc)
 
 static void fallback_begin(fc_t *fc)
 {
-    /* the trim averaged: the one learned this instant holds the gust of this instant */
-    fc->fb_trim_rpm = (int16_t)((fc->trim_learned ? fc->trim_slow_q20 : fc->trim_q20) >> 20);
+    fc->fb_trim_rpm = (int16_t)(fc->trim_q20 >> 20);
     fc->fb_v_q24 = 0;
     fc->fb_h_u = fc->h_u > 0 ? fc->h_u : 0;
     fc->descent_i_q20 = 0;

@@ -84,8 +84,9 @@ class Pilot:
 @pytest.fixture
 def sil(tmp_path):
     # the paper's manoeuvres in free flight, as its sec. 5 scenarios fly them: the ideal world (in
-    # the realistic one the accelerometer-only board tips within a second, docs/firmware.md)
-    s = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", pacing=PACING)
+    # the realistic one the accelerometer-only board tips within a second, docs/firmware.md) and
+    # the paper's open-loop collective (vert_mode paper: 8 slows a climb, a tilt loses height)
+    s = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", "--vert-mode", "paper", pacing=PACING)
     yield s
     status, out = s.stop()
     assert status == 0, out
