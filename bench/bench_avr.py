@@ -1,12 +1,13 @@
 """The avr backend: the real AT90CAN128 ELF in the emulator (firmware/emulator), in the SIL.
 
 Headless, link on at 57600, the same scripted flight as bench_sil.py (unlock, takeoff, a pitch
-and a yaw key), medians of 3 runs of 20 simulated s:
+and a yaw key, in the ideal world: in the realistic one the craft tips within seconds, falls and
+sits locked), medians of 3 runs of 20 simulated s:
   - the real-time factor against issue 13's goal (>= 20x), beside the host build's;
   - the budget per simulated second: emulation (the avr run minus the host-build run of the
     same flight: the board's run, its lockstep endpoint, the emulated peripherals) and the SIL
     side (the host-build run: the plant, the lockstep exchanges, the link model, the runner and
-    the scripted ground station), and beside it the plant's kernel alone in the same default
+    the scripted ground station), and beside it the plant's kernel alone in the same
     world (one advance() call: the SIL's compiled loop drives it about as directly);
   - the board's own figures from its tick markers and paint (HEXSIL_AVR_STATS): the control
     step's mean and worst cycles against the goals (mean <= 8,000, worst <= 12,000), the CPU
@@ -30,7 +31,7 @@ from hexsil.sil.plant import Plant, PlantConfig
 from hexsil.sil.runner import Sim, SimConfig
 
 sys.path.insert(0, os.path.dirname(__file__))
-from bench_sil import script  # noqa: E402  (the same flight)
+from bench_sil import WORLD, script  # noqa: E402  (the same flight)
 
 SIM_S = 20.0
 F_CPU = 16_000_000
@@ -41,7 +42,7 @@ GOAL_RTF, GOAL_MEAN, GOAL_WORST = 20.0, 8_000, 12_000
 
 def run(backend: str, avr: AvrOptions = AvrOptions()) -> tuple[float, dict, int]:
     os.environ["HEXSIL_AVR_STATS"] = "1"
-    with Sim(SimConfig.of(backend=backend, avr=avr), script()) as sim:
+    with Sim(SimConfig.of(backend=backend, avr=avr, world=WORLD), script()) as sim:
         t0 = time.perf_counter()
         sim.run(SIM_S)
         wall = time.perf_counter() - t0
@@ -54,7 +55,7 @@ def run(backend: str, avr: AvrOptions = AvrOptions()) -> tuple[float, dict, int]
 
 
 def plant_s() -> float:
-    p = Plant(load_airframe(), PlantConfig())
+    p = Plant(load_airframe(), PlantConfig(world=WORLD))
     p.advance(0.01)                   # compiled (numba's cache)
     t0 = time.perf_counter()
     p.advance(SIM_S)

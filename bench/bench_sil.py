@@ -17,6 +17,11 @@ from hexsil.sil.link.xbee import LinkConfig
 SIM_S = 20.0
 
 
+# the ideal world: in the realistic one the paper's board tips within seconds (docs/firmware.md),
+# the crash check locks it, and the rest of the run would time a craft lying on the ground
+WORLD = "ideal"
+
+
 def script() -> ScriptedGcs:
     g = ScriptedGcs()
     g.unlock(0.5)
@@ -29,7 +34,7 @@ def script() -> ScriptedGcs:
 def rtf(backend: str, runs: int = 5) -> float:
     walls = []
     for _ in range(runs):
-        with Sim(SimConfig.of(backend=backend), script()) as sim:
+        with Sim(SimConfig.of(backend=backend, world=WORLD), script()) as sim:
             t0 = time.perf_counter()
             sim.run(SIM_S)
             walls.append(time.perf_counter() - t0)
