@@ -97,6 +97,9 @@ typedef struct {
     int16_t vz_fix_q24;       /* what the level calibration's rounding (to 1/16 count) leaves on z, a tick */
     int32_t trim_q20;         /* the trim: rpm over the model's hover the craft needs, Q20 */
     int32_t c_lag_q8;         /* the collective as the motors follow it (their lag), rpm Q8 */
+    int32_t predicted_x16;    /* the thrust model's |f_z| this tick (vertical_predicted_x16), counts x16 */
+    uint32_t predicted_tick;  /* ...computed at this tick */
+    uint8_t predicted_valid;
     int32_t vz_target_q24;    /* the climb rate the law asks for this tick */
     int32_t h_hold_u;         /* the height held, no key pressed */
     uint8_t vert_state;       /* VS_*: what the law is doing */

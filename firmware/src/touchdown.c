@@ -2,7 +2,7 @@
 
 #include "vertical.h"
 
-static uint8_t more_than_thrust(const fc_t *fc)
+static uint8_t more_than_thrust(fc_t *fc)
 {
     return -fc->acc_x16[2] > vertical_predicted_x16(fc) + FW_TOUCHDOWN_MARGIN_X16;
 }

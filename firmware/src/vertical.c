@@ -4,11 +4,11 @@
 
 _Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "c K fits 32 bits");
 _Static_assert(FW_VZ_PER_X16_Q8 < 65536 && FW_VERT_KP_Q16 < 65536 && FW_VZ_PER_H64 < 65536 &&
-                   FW_FB_V_PER_RPM_Q24 < 65536,
+                   FW_FB_V_PER_RPM_Q24 < 65536 && FW_VERT_TRIM_K_Q20 < 65536 && FW_VZ_PER_STICK_Q24 < 65536 &&
+                   FW_VERT_DESCENT_KI_Q20 < 65536,
                "16-bit factors: 16x16 products");
 _Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048 && FW_VERT_P_MAX_RPM < 2048,
                "the trim and the descent's integral are within +-2048 rpm (Q20 in 32 bits)");
-_Static_assert(16384L * FW_VERT_TRIM_K_Q20 < (1L << 30), "a tick's trim step fits 32 bits");
 _Static_assert(FW_VERT_HOLD_ERR_MAX_U >> 6 < 32768, "the height error >> 6 fits 16 bits");
 _Static_assert(FW_LEVEL_SAMPLES_LOG2 <= 9, "the calibration's remainder (< 2^LOG2) times FW_VZ_PER_X16_Q8 fits 32 bits");
 
@@ -26,10 +26,15 @@ static int32_t thrust_x16(uint16_t c)
     return (int32_t)((fix_mul_uu(c, (uint16_t)(ck >> 16)) + (fix_mul_uu(c, (uint16_t)ck) >> 16)) >> 16);
 }
 
-int32_t vertical_predicted_x16(const fc_t *fc)
+int32_t vertical_predicted_x16(fc_t *fc)
 {
-    uint16_t c = (uint16_t)((fc->c_lag_q8 + 128) >> 8);
-    return thrust_x16(c) + FW_ACC_COUNTS_PER_G_X16 - thrust_x16((uint16_t)TRIM_RPM(fc));
+    if (fc->predicted_tick != fc->ticks || !fc->predicted_valid) { /* once a tick: touchdown.c asks too */
+        uint16_t c = (uint16_t)((fc->c_lag_q8 + 128) >> 8);
+        fc->predicted_x16 = thrust_x16(c) + FW_ACC_COUNTS_PER_G_X16 - thrust_x16((uint16_t)TRIM_RPM(fc));
+        fc->predicted_tick = fc->ticks;
+        fc->predicted_valid = 1;
+    }
+    return fc->predicted_x16;
 }
 
 static void zero_estimate(fc_t *fc)
@@ -85,7 +90,8 @@ void vertical_estimate(fc_t *fc)
     if (fz > FW_VERT_SAT_X16 || fz < -FW_VERT_SAT_X16) {
         fz = predicted; /* clipped: the model's (the takeoff pulse) */
     } else if (learning(fc)) {
-        fc->trim_q20 = fix_clamp(fc->trim_q20 + (predicted - fz) * FW_VERT_TRIM_K_Q20, -FW_VERT_TRIM_MAX_Q20,
+        int16_t d = (int16_t)fix_clamp(predicted - fz, -32767, 32767);
+        fc->trim_q20 = fix_clamp(fc->trim_q20 + fix_mul_su(d, FW_VERT_TRIM_K_Q20), -FW_VERT_TRIM_MAX_Q20,
                                  FW_VERT_TRIM_MAX_Q20);
     }
     /* cos(roll) cos(pitch) ~ 1 - (roll^2 + pitch^2) / 2, Q15 (within 0.3% to 30 degrees) */
@@ -129,13 +135,13 @@ static int32_t target(fc_t *fc)
     int32_t z = fc->in_axis[IN_Z];
     if (fc->failsafe == FS_DESCENDING || z < 0) {
         if (fc->vert_state != VS_DESCENT) fallback_begin(fc);
-        int32_t vt = fc->failsafe == FS_DESCENDING ? -FW_VERT_DESCENT_Q24 : z * FW_VZ_PER_STICK_Q24;
+        int32_t vt = fc->failsafe == FS_DESCENDING ? -FW_VERT_DESCENT_Q24 : fix_mul_su((int16_t)z, FW_VZ_PER_STICK_Q24);
         if (fc->h_u < FW_VERT_LANDING_H_U && vt < -FW_VERT_LANDING_Q24) vt = -FW_VERT_LANDING_Q24;
         return vt;
     }
     if (z > 0) {
         if (fc->vert_state != VS_CLIMB) enter(fc, VS_CLIMB);
-        return z * FW_VZ_PER_STICK_Q24;
+        return fix_mul_su((int16_t)z, FW_VZ_PER_STICK_Q24);
     }
     if (fc->vert_state == VS_CLIMB || fc->vert_state == VS_DESCENT) enter(fc, VS_BRAKE);
     if (fc->vert_state == VS_BRAKE) {
@@ -166,7 +172,7 @@ uint16_t vertical_collective(fc_t *fc)
     if (fc->vert_state == VS_DESCENT) {
         /* down only: on the ground the estimate stops short of the rate asked, and the collective
          * goes on down until the touchdown shows (as ArduPilot's throttle reaches its lower limit) */
-        fc->descent_i_q20 = fix_clamp(fc->descent_i_q20 + (int32_t)e * FW_VERT_DESCENT_KI_Q20,
+        fc->descent_i_q20 = fix_clamp(fc->descent_i_q20 + fix_mul_su(e, FW_VERT_DESCENT_KI_Q20),
                                       -((int32_t)FW_VERT_P_MAX_RPM << 20), 0);
         c += fc->descent_i_q20 >> 20;
         hi = fallback_cap(fc);

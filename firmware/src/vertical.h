@@ -40,6 +40,6 @@ uint16_t vertical_collective(fc_t *fc);
 void vertical_follow(fc_t *fc, uint16_t flown_rpm);
 /* The thrust model's |f_z| now, counts x16: the lagged collective's, trimmed so that the learned
  * hover reads 1 g (touchdown.c compares the accelerometer with it). */
-int32_t vertical_predicted_x16(const fc_t *fc);
+int32_t vertical_predicted_x16(fc_t *fc);
 
 #endif
