@@ -887,8 +887,8 @@
     <enum name="HEXSIL_FAILSAFE">
       <description>Link-loss failsafe state.</description>
       <entry value="0" name="HEXSIL_FAILSAFE_NONE"><description>Link good.</description></entry>
-      <entry value="1" name="HEXSIL_FAILSAFE_DESCENDING"><description>Link lost: level, reduced collective.</description></entry>
-      <entry value="2" name="HEXSIL_FAILSAFE_LOCKED"><description>Locked by the failsafe after touchdown or timeout.</description></entry>
+      <entry value="1" name="HEXSIL_FAILSAFE_DESCENDING"><description>Link lost: level, descending by the vertical law (0.7 m/s, 0.4 m/s near the ground; a held craft on a reduced collective) until touchdown.</description></entry>
+      <entry value="2" name="HEXSIL_FAILSAFE_LOCKED"><description>Locked by the failsafe after touchdown (or a crash), or the link lost on the ground.</description></entry>
     </enum>
     <enum name="HEXSIL_CRASH">
       <description>What the crash check saw (firmware/src/crash.h).</description>

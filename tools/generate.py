@@ -224,6 +224,8 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     d["FW_FB_BELOW_U"] = round(num("fallback_below_ground_m", 0, 100) * h_per_m)
     d["FW_FB_PUSH_RPM"] = round(num("fallback_push_mps2", 0, 5) * rpm_per_mps2)
     d["FW_FB_BRAKE_RPM"] = round(num("fallback_brake_mps2", 0, 5) * rpm_per_mps2)
+    # the fallback's trim, bounded under its push: the cap stays under the model's hover
+    d["FW_FB_TRIM_MAX_RPM"] = d["FW_FB_PUSH_RPM"] - 1
     if v["descent_rate_mps"] < v["landing_rate_mps"]:
         raise ValueError(f"{config}: [vertical] descent_rate_mps is below landing_rate_mps")
 
@@ -249,6 +251,10 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     d["FW_MAX_RPM"] = round(af.motor.max_rpm)
     d["FW_CLIMB_DELTA_RPM"] = mo["climb_delta_rpm"]
     d["FW_DESCENT_DELTA_RPM"] = fs["descent_delta_rpm"]
+    # a held craft's failsafe descends on the open loop: on its mount it must show the touchdown
+    if 1 - (1 - fs["descent_delta_rpm"] / hover) ** 2 <= 1.25 * fs["touchdown_margin_g"]:
+        raise ValueError(f"{config}: [failsafe] descent_delta_rpm = {fs['descent_delta_rpm']}: its thrust under the weight "
+                         f"must pass touchdown_margin_g ({fs['touchdown_margin_g']} g) by a quarter, or a held craft never locks")
     d["FW_DELTA_MAX_ROLL"] = mo["roll_delta_max_rpm"]
     d["FW_DELTA_MAX_PITCH"] = mo["pitch_delta_max_rpm"]
     d["FW_DELTA_MAX_YAW"] = mo["yaw_delta_max_rpm"]

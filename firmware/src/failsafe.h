@@ -1,7 +1,8 @@
 /* The ground-link failsafe, as a state machine (ArduPilot's GCS failsafe), in simulated time:
  *
- *   NONE --link lost, flying--------------> DESCENDING   level (keys released), collective
- *   NONE --link lost, motors on the ground-> LOCKED        FW_DESCENT_DELTA_RPM below hover
+ *   NONE --link lost, flying--------------> DESCENDING   level (keys released), the vertical
+ *   NONE --link lost, motors on the ground-> LOCKED        law's descent (vertical.h); a held craft
+ *                                                          FW_DESCENT_DELTA_RPM below hover
  *   DESCENDING --link back----------------> NONE          the pilot has control again
  *   DESCENDING --touchdown (fc->landed)---> LOCKED        motors stop only on the ground (or on
  *                                                         a crash, which sets fc->landed: crash.h)

@@ -103,6 +103,7 @@ typedef struct {
     int32_t vz_target_q24;    /* the climb rate the law asks for this tick */
     int32_t h_hold_u;         /* the height held, no key pressed */
     uint8_t vert_state;       /* VS_*: what the law is doing */
+    uint8_t vert_p_clamped;   /* the law's P term is at its clamp this tick */
     uint32_t vert_since_us;   /* ...since */
     int16_t fb_trim_rpm;      /* the fallback: the trim at the descent's start (whole rpm over hover)... */
     int32_t fb_v_q24;         /* ...the thrust model's climb rate since (never the accelerometer's) */

@@ -18,9 +18,15 @@ void touchdown_step(fc_t *fc)
         fc->landed = fc->phase != PHASE_TAKEOFF; /* locked, ESC start, standby: on the ground */
         return;
     }
-    if (fc->in_axis[IN_Z] > 0 || fc->vz_target_q24 > 0) { /* ascend: the pilot takes off again, or the law climbs */
+    if (fc->in_axis[IN_Z] > 0) { /* ascend: the pilot takes off again */
         fc->touchdown_ticks = 0;
         fc->landed = 0;
+        return;
+    }
+    /* judged only in a descent (8, the failsafe): a hover or a gust that reads like the ground must
+     * not take the collective to idle in the air; once down it stays down (below) */
+    if (fc->in_axis[IN_Z] == 0 && fc->failsafe != FS_DESCENDING) {
+        fc->touchdown_ticks = 0;
         return;
     }
     if (more_than_thrust(fc)) {

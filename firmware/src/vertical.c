@@ -15,6 +15,7 @@ _Static_assert(FW_LEVEL_SAMPLES_LOG2 <= 9, "the calibration's remainder (< 2^LOG
 #define TRIM_RPM(f) ((int32_t)FW_HOVER_RPM + ((f)->trim_q20 >> 20))
 #define VZ_MAX_Q24 (100L << 24)            /* 100 m/s: past any fall from the heights flown */
 #define E_MAX_Q24 ((32767L << FW_VERT_E_SHIFT))  /* the law's error, +-2 m/s: Q14 in 16 bits */
+#define H_MAX_U (1L << 30)                 /* +-655 m: the heights stay far from int32's ends */
 
 /* |f_z| the collective c gives in the airframe's model, counts x16: (c^2 K) >> 32 as c (c K) in
  * 16x16 pieces (c K fits 32 bits), exactly the 64-bit product's result */
@@ -79,6 +80,8 @@ static uint8_t learning(const fc_t *fc)
     /* near the hover: the frame's drag in a climb (0.26% of the weight at 1 m/s) would read as
      * thrust the craft needs, and leave the trim high for the descent after it */
     if (fc->vz_q24 > FW_VERT_LEARN_VZ_Q24 || fc->vz_q24 < -FW_VERT_LEARN_VZ_Q24) return 0;
+    /* the law at its clamp: the reading does not follow the collective (a stuck axis): no learning */
+    if (fc->vert_p_clamped) return 0;
     int32_t lag = fc->c_lag_q8 - ((int32_t)fc->collective_rpm << 8);
     return lag < FW_VERT_STEADY_RPM * 256L && lag > -FW_VERT_STEADY_RPM * 256L;
 }
@@ -99,15 +102,16 @@ void vertical_estimate(fc_t *fc)
     uint32_t sq = (uint32_t)fix_mul_ss(r, r) + (uint32_t)fix_mul_ss(p, p); /* Q24 */
     int32_t c15 = 32768L - (int32_t)(sq >> 10);
     if (c15 < 16384) c15 = 16384; /* past 60 degrees: nothing holds the height anyway */
-    int32_t up = (fix_mul_su((int16_t)fz, (uint16_t)c15) >> 15) - FW_ACC_COUNTS_PER_G_X16;
+    int32_t up = ((fix_mul_su((int16_t)fz, (uint16_t)c15) + (1L << 14)) >> 15) - FW_ACC_COUNTS_PER_G_X16; /* rounded */
     fc->vz_q24 = fix_clamp(fc->vz_q24 + (fix_mul_su((int16_t)up, FW_VZ_PER_X16_Q8) >> 8) + fc->vz_fix_q24, -VZ_MAX_Q24,
                            VZ_MAX_Q24);
-    fc->h_u += (fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT;
+    fc->h_u = fix_clamp(fc->h_u + ((fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
 }
 
 static void fallback_begin(fc_t *fc)
 {
-    fc->fb_trim_rpm = (int16_t)(fc->trim_q20 >> 20);
+    /* bounded: a trim run away (a stuck reading) must not lift the cap past the push */
+    fc->fb_trim_rpm = (int16_t)fix_clamp(fc->trim_q20 >> 20, -FW_FB_TRIM_MAX_RPM, FW_FB_TRIM_MAX_RPM);
     fc->fb_v_q24 = 0;
     fc->fb_h_u = fc->h_u > 0 ? fc->h_u : 0;
     fc->descent_i_q20 = 0;
@@ -125,8 +129,9 @@ static int32_t fallback_cap(fc_t *fc)
 static void fallback_follow(fc_t *fc)
 {
     int16_t d = (int16_t)(((fc->c_lag_q8 + 128) >> 8) - FW_HOVER_RPM - fc->fb_trim_rpm);
-    fc->fb_v_q24 += fix_mul_su(d, FW_FB_V_PER_RPM_Q24) + FW_FB_BIAS_Q24; /* the bias against it: an upper bound */
-    fc->fb_h_u += (fc->fb_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT;
+    fc->fb_v_q24 = fix_clamp(fc->fb_v_q24 + fix_mul_su(d, FW_FB_V_PER_RPM_Q24) + FW_FB_BIAS_Q24, /* the bias against it */
+                             -VZ_MAX_Q24, VZ_MAX_Q24);
+    fc->fb_h_u = fix_clamp(fc->fb_h_u + ((fc->fb_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
 }
 
 /* The climb rate asked for this tick (Q24), and the law's state. */
@@ -154,6 +159,11 @@ static int32_t target(fc_t *fc)
     return fix_mul_su((int16_t)(e >> 6), FW_VZ_PER_H64);
 }
 
+void vertical_leave(fc_t *fc)
+{
+    if (fc->vert_state == VS_DESCENT || fc->vert_state == VS_LANDED) enter(fc, VS_BRAKE);
+}
+
 uint16_t vertical_collective(fc_t *fc)
 {
     if (fc->landed) { /* on the ground at idle until the pilot ascends (touchdown.c) */
@@ -166,7 +176,9 @@ uint16_t vertical_collective(fc_t *fc)
     int32_t vt = target(fc);
     fc->vz_target_q24 = vt;
     int16_t e = (int16_t)(fix_clamp(vt - fc->vz_q24, -E_MAX_Q24, E_MAX_Q24) >> FW_VERT_E_SHIFT);
-    int32_t p = fix_clamp(fix_mul_su(e, FW_VERT_KP_Q16) >> 16, -FW_VERT_P_MAX_RPM, FW_VERT_P_MAX_RPM);
+    int32_t p = fix_mul_su(e, FW_VERT_KP_Q16) >> 16;
+    fc->vert_p_clamped = p >= FW_VERT_P_MAX_RPM || p <= -FW_VERT_P_MAX_RPM;
+    p = fix_clamp(p, -FW_VERT_P_MAX_RPM, FW_VERT_P_MAX_RPM);
     int32_t c = TRIM_RPM(fc) + p;
     int32_t hi = FW_MAX_RPM;
     if (fc->vert_state == VS_DESCENT) {

@@ -17,8 +17,8 @@
  * A descent (8 held, or the failsafe in either mode) asks for its rate, and the landing rate below
  * landing_height_m. Its fallback does not trust the estimate: the thrust model's own climb rate,
  * from the collective against the trim frozen at the descent's start, plus the accelerometer's
- * worst bias (through the trim) against it, is an upper bound of the true one; it must stay at or
- * below -floor. While it is not, the collective is pushed under the trim; once it is, it may rise
+ * worst bias (through the trim) against it, bounds the true one from above (to first order: the
+ * model is the thrust's tangent at the hover, and has no drag); it must stay at or below -floor. While it is not, the collective is pushed under the trim; once it is, it may rise
  * over the trim by brake_rpm at most. So the craft cannot climb and descends at least at the floor
  * rate (floor_max once the model's own height is under the ground), whatever
  * the estimate says; the motors stop only at touchdown (touchdown.h). */
@@ -36,6 +36,9 @@ void vertical_reset(fc_t *fc);
 void vertical_estimate(fc_t *fc);
 /* A flying, free craft: the collective, rpm. */
 uint16_t vertical_collective(fc_t *fc);
+/* A free craft flown by the paper's collective this tick (vert_mode paper, no failsafe): the law's
+ * descent, if one was running, is over (the next one starts afresh). */
+void vertical_leave(fc_t *fc);
 /* Every tick, with the collective the motors were given (their lag, for the thrust model). */
 void vertical_follow(fc_t *fc, uint16_t flown_rpm);
 /* The thrust model's |f_z| now, counts x16: the lagged collective's, trimmed so that the learned

@@ -1031,9 +1031,9 @@ enums["HEXSIL_FAILSAFE"].bitmask = False
 HEXSIL_FAILSAFE_NONE = 0
 enums["HEXSIL_FAILSAFE"][0] = EnumEntry("HEXSIL_FAILSAFE_NONE", """Link good.""")
 HEXSIL_FAILSAFE_DESCENDING = 1
-enums["HEXSIL_FAILSAFE"][1] = EnumEntry("HEXSIL_FAILSAFE_DESCENDING", """Link lost: level, reduced collective.""")
+enums["HEXSIL_FAILSAFE"][1] = EnumEntry("HEXSIL_FAILSAFE_DESCENDING", """Link lost: level, descending by the vertical law (0.7 m/s, 0.4 m/s near the ground; a held craft on a reduced collective) until touchdown.""")
 HEXSIL_FAILSAFE_LOCKED = 2
-enums["HEXSIL_FAILSAFE"][2] = EnumEntry("HEXSIL_FAILSAFE_LOCKED", """Locked by the failsafe after touchdown or timeout.""")
+enums["HEXSIL_FAILSAFE"][2] = EnumEntry("HEXSIL_FAILSAFE_LOCKED", """Locked by the failsafe after touchdown (or a crash), or the link lost on the ground.""")
 HEXSIL_FAILSAFE_ENUM_END = 3
 enums["HEXSIL_FAILSAFE"][3] = EnumEntry("HEXSIL_FAILSAFE_ENUM_END", """""")
 

@@ -217,3 +217,23 @@ def test_link_back_ends_the_failsafe(fw_binary):
         assert st.failsafe == mavlink.HEXSIL_FAILSAFE_NONE and st.collective_rpm == HOVER
     finally:
         assert h.close() == 0
+
+
+def test_a_held_craft_failsafe_descends_and_locks_on_its_mount(fw_binary):
+    """The seat (held: the accelerometer sees gravity through the takeoff): link lost, the open-loop
+    descent (hover - FW_DESCENT_DELTA_RPM) reads under 1 g by more than the touchdown's margin, so
+    on its mount, which holds it as the ground would, it locks."""
+    h = Harness(fw_binary, adc=level_seat)
+    try:
+        h.fly()
+        st = h.last("HEXSIL_STATE")
+        assert st.phase == mavlink.HEXSIL_PHASE_FLYING and st.held == 1
+        t_lost = h.last_send_us
+        h.run((t_lost + LINK_TIMEOUT_US + 0.3e6 - h.t_us) / 1e6)       # and a state message (5 Hz)
+        st = h.last("HEXSIL_STATE")
+        assert st.failsafe == mavlink.HEXSIL_FAILSAFE_DESCENDING and st.collective_rpm == HOVER - 160
+        h.run(1.0)
+        st = h.last("HEXSIL_STATE")
+        assert st.failsafe == mavlink.HEXSIL_FAILSAFE_LOCKED and st.phase == mavlink.HEXSIL_PHASE_LOCKED
+    finally:
+        assert h.close() == 0

@@ -68,6 +68,9 @@ def test_the_failsafe_from_50_m_ends_on_the_ground(world, sim, seed):
     end = f.last()
     assert end["on_ground"] == 1 and end["phase"] == 0
     assert max(end[f"rpm{i}"] for i in range(1, 7)) < 100
+    t_td, _ = f.first_touchdown()                        # the motors stopped only on the ground
+    stopped = [s["t"] for s in f.samples if s["t"] > 3.0 and s["phase"] == 0]
+    assert stopped and stopped[0] >= t_td
     if end["crashed"]:
         assert end["crash"] in (1, 2)                    # the crash check's lock, impact or tipped
 

@@ -433,8 +433,8 @@ typedef enum HEXSIL_PHASE
 typedef enum HEXSIL_FAILSAFE
 {
    HEXSIL_FAILSAFE_NONE=0, /* Link good. | */
-   HEXSIL_FAILSAFE_DESCENDING=1, /* Link lost: level, reduced collective. | */
-   HEXSIL_FAILSAFE_LOCKED=2, /* Locked by the failsafe after touchdown or timeout. | */
+   HEXSIL_FAILSAFE_DESCENDING=1, /* Link lost: level, descending by the vertical law (0.7 m/s, 0.4 m/s near the ground; a held craft on a reduced collective) until touchdown. | */
+   HEXSIL_FAILSAFE_LOCKED=2, /* Locked by the failsafe after touchdown (or a crash), or the link lost on the ground. | */
    HEXSIL_FAILSAFE_ENUM_END=3, /*  | */
 } HEXSIL_FAILSAFE;
 #endif
