@@ -36,7 +36,7 @@ def touchdowns(seeds: int) -> None:
         for height in (10.0, 20.0, 50.0, 100.0):
             speeds, crashed, locked = [], 0, 0
             for seed in range(1, seeds + 1):
-                f, _ = failsafe_from(height, seed, sim=sim)
+                f, _ = failsafe_from(height, seed, sim=sim, margin_s=120.0)
                 speeds.append(f.first_touchdown()[1])
                 end = f.last()
                 crashed += end["crashed"]
