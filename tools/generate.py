@@ -215,6 +215,8 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     d["FW_VERT_LANDING_Q24"] = round(num("landing_rate_mps", 0, 1.5) * Q24)
     d["FW_VERT_LANDING_H_U"] = round(num("landing_height_m", 0, 100) * h_per_m)
     d["FW_VERT_SAT_X16"] = round(num("saturated_g", 1.5, 3.6) * counts_per_g * 16)
+    # the fallback: the model's climb rate, Q24, a tick per rpm of collective above the trim
+    d["FW_FB_V_PER_RPM_Q24"] = round(2 * g / hover * dt * Q24)
     d["FW_FB_FLOOR_Q24"] = round(num("fallback_floor_mps", 0, 1) * Q24)
     # the worst bias, as the model's climb rate a tick
     d["FW_FB_BIAS_Q24"] = round(num("fallback_bias_mps2", 0, 1) * dt * Q24)

@@ -98,7 +98,6 @@ typedef struct {
     int32_t trim_q20;         /* the trim: rpm over the model's hover the craft needs, Q20 */
     int32_t c_lag_q8;         /* the collective as the motors follow it (their lag), rpm Q8 */
     int32_t predicted_x16;    /* the thrust model's |f_z| this tick (vertical_predicted_x16), counts x16 */
-    int32_t thrust_lag_x16;   /* ...and the untrimmed model's, of the lagged collective */
     uint32_t predicted_tick;  /* ...computed at this tick */
     uint8_t predicted_valid;
     int32_t vz_target_q24;    /* the climb rate the law asks for this tick */
@@ -107,7 +106,6 @@ typedef struct {
     uint8_t vert_p_clamped;   /* the law's P term is at its clamp this tick */
     uint32_t vert_since_us;   /* ...since */
     int16_t fb_trim_rpm;      /* the fallback: the trim at the descent's start (whole rpm over hover)... */
-    int32_t fb_thrust_x16;    /* ...the model's |f_z| at it (the model's 1 g) */
     int32_t fb_v_q24;         /* ...the thrust model's climb rate since (never the accelerometer's) */
     int32_t descent_i_q20;    /* ...and its error integrated, rpm Q20 (never above 0) */
     int32_t fb_h_u;           /* ...and its height */

@@ -4,7 +4,7 @@
 
 _Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "c K fits 32 bits");
 _Static_assert(FW_VZ_PER_X16_Q8 < 65536 && FW_VERT_KP_Q16 < 65536 && FW_VZ_PER_H64 < 65536 &&
-                   FW_VERT_TRIM_K_Q20 < 65536 && FW_VZ_PER_STICK_Q24 < 65536 &&
+                   FW_FB_V_PER_RPM_Q24 < 65536 && FW_VERT_TRIM_K_Q20 < 65536 && FW_VZ_PER_STICK_Q24 < 65536 &&
                    FW_VERT_DESCENT_KI_Q20 < 65536,
                "16-bit factors: 16x16 products");
 _Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048 && FW_VERT_P_MAX_RPM < 2048,
@@ -31,8 +31,7 @@ int32_t vertical_predicted_x16(fc_t *fc)
 {
     if (fc->predicted_tick != fc->ticks || !fc->predicted_valid) { /* once a tick: touchdown.c asks too */
         uint16_t c = (uint16_t)((fc->c_lag_q8 + 128) >> 8);
-        fc->thrust_lag_x16 = thrust_x16(c);
-        fc->predicted_x16 = fc->thrust_lag_x16 + FW_ACC_COUNTS_PER_G_X16 - thrust_x16((uint16_t)TRIM_RPM(fc));
+        fc->predicted_x16 = thrust_x16(c) + FW_ACC_COUNTS_PER_G_X16 - thrust_x16((uint16_t)TRIM_RPM(fc));
         fc->predicted_tick = fc->ticks;
         fc->predicted_valid = 1;
     }
@@ -113,7 +112,6 @@ static void fallback_begin(fc_t *fc)
 {
     /* bounded: a trim run away (a stuck reading) must not lift the cap past the push */
     fc->fb_trim_rpm = (int16_t)fix_clamp(fc->trim_q20 >> 20, -FW_FB_TRIM_MAX_RPM, FW_FB_TRIM_MAX_RPM);
-    fc->fb_thrust_x16 = thrust_x16((uint16_t)(FW_HOVER_RPM + fc->fb_trim_rpm)); /* the model's 1 g */
     fc->fb_v_q24 = 0;
     fc->fb_h_u = fc->h_u > 0 ? fc->h_u : 0;
     fc->descent_i_q20 = 0;
@@ -130,11 +128,8 @@ static int32_t fallback_cap(fc_t *fc)
 
 static void fallback_follow(fc_t *fc)
 {
-    /* the thrust's own curve (not its tangent at the hover: in the cap's push-and-brake cycle the
-     * tangent's error would eat the bias), against the trim's: the model's vertical acceleration */
-    (void)vertical_predicted_x16(fc); /* this tick's thrust_lag_x16 */
-    int16_t a = (int16_t)fix_clamp(fc->thrust_lag_x16 - fc->fb_thrust_x16, -32767, 32767);
-    fc->fb_v_q24 = fix_clamp(fc->fb_v_q24 + (fix_mul_su(a, FW_VZ_PER_X16_Q8) >> 8) + FW_FB_BIAS_Q24, /* the bias against it */
+    int16_t d = (int16_t)(((fc->c_lag_q8 + 128) >> 8) - FW_HOVER_RPM - fc->fb_trim_rpm);
+    fc->fb_v_q24 = fix_clamp(fc->fb_v_q24 + fix_mul_su(d, FW_FB_V_PER_RPM_Q24) + FW_FB_BIAS_Q24, /* the bias against it */
                              -VZ_MAX_Q24, VZ_MAX_Q24);
     fc->fb_h_u = fix_clamp(fc->fb_h_u + ((fc->fb_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
 }

@@ -17,12 +17,11 @@
  * A descent (8 held, or the failsafe in either mode) asks for its rate, and the landing rate below
  * landing_height_m. Its fallback does not trust the estimate: the thrust model's own climb rate,
  * from the collective against the trim frozen at the descent's start, plus the accelerometer's
- * worst bias (through the trim) against it, bounds the true one from above (the thrust's own
- * curve; no drag: it slows a descent, never turns it into a climb). It must stay at or below
- * -floor: while it is not, the collective is pushed under the trim; once it is, it may rise over
- * the trim by brake_rpm at most. So the craft cannot climb and descends at least at the floor
- * rate (floor_max once the model's own height is under the ground), whatever the estimate says;
- * the motors stop only at touchdown or a crash (touchdown.h, crash.h). */
+ * worst bias (through the trim) against it, bounds the true one from above (to first order: the
+ * model is the thrust's tangent at the hover, and has no drag); it must stay at or below -floor. While it is not, the collective is pushed under the trim; once it is, it may rise
+ * over the trim by brake_rpm at most. So the craft cannot climb and descends at least at the floor
+ * rate (floor_max once the model's own height is under the ground), whatever
+ * the estimate says; the motors stop only at touchdown (touchdown.h). */
 #ifndef VERTICAL_H
 #define VERTICAL_H
 
