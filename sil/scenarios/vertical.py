@@ -70,16 +70,19 @@ def climb_hold_descend(seed: int, *, climb_s: float = 6.0, hold_s: float = 20.0,
 
 
 def failsafe_from(height_m: float, seed: int, *, sim: dict | None = None, backend: str = "inproc",
-                  margin_s: float = 60.0) -> tuple[Flight, float]:
+                  margin_s: float = 60.0, faults: tuple[str, ...] = ()) -> tuple[Flight, float]:
     """Climb to about height_m on the 7 key, hold 3 s, then the ground station falls silent for
-    good: the firmware's failsafe descends, lands and locks. Returns the flight and the time the
-    failsafe began (the link timeout after the silence)."""
+    good: the firmware's failsafe descends, lands and locks. `faults` (SIM_* pairs) act from the
+    takeoff, after the level calibration. Returns the flight and the time the failsafe began (the
+    link timeout after the silence)."""
     climb_s = max(0.05, height_m - TAKEOFF_CLIMB_M)
     silent = TAKEOFF_S + climb_s + 3.0
     began = silent + LINK_TIMEOUT_S
     duration = began + height_m / 0.4 + margin_s     # slower than the slowest descent asked (0.4 m/s)
     events = [Event(UNLOCK_S, "unlock"), Event(TAKEOFF_S, "hold", keys=(7,), for_s=climb_s),
               Event(silent, "silence", for_s=duration)]
+    if faults:
+        events.append(Event(TAKEOFF_S, "param", params=tuple(faults)))
     return fly(f"failsafe-from-{height_m:g}m", duration, events, {"seed": seed, **(sim or {})}, backend), began
 
 

@@ -26,7 +26,6 @@ def level_seat(h: "Harness") -> tuple:
     return (511 + d, 512 - d, 409)
 
 
-TAKEOFF_RPM = 10538      # the 1608 us takeoff pulse's speed (paper sec. 5.1)
 _ESC = load_airframe("paper_table1").esc
 _CURVE_US, _CURVE_RPM = np.array(_ESC.curve_us, float), np.array(_ESC.curve_rpm, float)
 
