@@ -94,6 +94,8 @@ typedef struct {
     /* vertical (vertical.h): the estimate, the climb-rate law, the descent's fallback */
     int32_t vz_q24;           /* climb rate estimate, m/s Q24, up positive */
     int32_t h_u;              /* height above where the flight began, FW_H_UNITS_PER_M a metre */
+    int32_t drift_v_q24;      /* how far the climb rate estimate may be off (the worst bias since the takeoff)... */
+    int32_t drift_h_u;        /* ...and the height */
     int16_t vz_fix_q24;       /* what the level calibration's rounding (to 1/16 count) leaves on z, a tick */
     int32_t trim_q20;         /* the trim: rpm over the model's hover the craft needs, Q20 */
     int32_t c_lag_q8;         /* the collective as the motors follow it (their lag), rpm Q8 */

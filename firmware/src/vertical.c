@@ -43,6 +43,8 @@ static void zero_estimate(fc_t *fc)
     fc->vz_q24 = 0;
     fc->h_u = 0;
     fc->h_hold_u = 0;
+    fc->drift_v_q24 = 0;
+    fc->drift_h_u = 0;
 }
 
 static void enter(fc_t *fc, uint8_t state)
@@ -106,23 +108,53 @@ void vertical_estimate(fc_t *fc)
     fc->vz_q24 = fix_clamp(fc->vz_q24 + (fix_mul_su((int16_t)up, FW_VZ_PER_X16_Q8) >> 8) + fc->vz_fix_q24, -VZ_MAX_Q24,
                            VZ_MAX_Q24);
     fc->h_u = fix_clamp(fc->h_u + ((fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
+    /* how far the estimate may be off by now, at the worst bias since the takeoff (where the craft
+     * stood still): the fallback starts from it */
+    fc->drift_v_q24 = fix_clamp(fc->drift_v_q24 + FW_FB_BIAS_Q24, 0, VZ_MAX_Q24);
+    fc->drift_h_u = fix_clamp(fc->drift_h_u + ((fc->drift_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), 0,
+                              H_MAX_U);
 }
 
 static void fallback_begin(fc_t *fc)
 {
     /* bounded: a trim run away (a stuck reading) must not lift the cap past the push */
     fc->fb_trim_rpm = (int16_t)fix_clamp(fc->trim_q20 >> 20, -FW_FB_TRIM_MAX_RPM, FW_FB_TRIM_MAX_RPM);
-    fc->fb_v_q24 = 0;
-    fc->fb_h_u = fc->h_u > 0 ? fc->h_u : 0;
+    /* from the estimate, and as high and as fast up as its drift may leave the truth: a hold
+     * that drifted climbs unseen (a bias of 0.01 m/s^2 is 0.6 m/s after a minute) */
+    fc->fb_v_q24 = fix_clamp(fc->vz_q24 + fc->drift_v_q24, -VZ_MAX_Q24, VZ_MAX_Q24);
+    fc->fb_h_u = fix_clamp((fc->h_u > 0 ? fc->h_u : 0) + fc->drift_h_u, 0, H_MAX_U);
     fc->descent_i_q20 = 0;
     enter(fc, VS_DESCENT);
+}
+
+/* The floor's growth for a depth under the ground (height units, the ground's margin off). */
+static int32_t growth(int32_t depth)
+{
+    return depth <= 0 ? 0 : fix_mul_su((int16_t)fix_clamp(depth >> FW_FB_DEPTH_SHIFT, 0, 32767), FW_FB_FLOOR_PER_DEPTH_Q24);
 }
 
 /* The cap the fallback puts on a descent's collective this tick (vertical.h). */
 static int32_t fallback_cap(fc_t *fc)
 {
-    int32_t floor = fc->fb_h_u < -FW_FB_BELOW_U ? FW_FB_FLOOR_MAX_Q24 : FW_FB_FLOOR_Q24;
     int32_t trim = (int32_t)FW_HOVER_RPM + fc->fb_trim_rpm;
+    /* Under the ground by the model (a bound from above: the craft is down, or the bound broke)
+     * or by the estimate (which, drifting down, hides a craft on the ground, or higher than it
+     * thinks): the floor grows with the depth, the estimate's to floor_max at most (over a long
+     * flight it drifts down while the craft is high), the model's without end (whatever the bound
+     * missed, down the craft comes); and every probe_every_s the cap pushes, long enough for the
+     * touchdown to show if the craft is down (a collective near the hover keeps it light on its
+     * gear, hopping, and the touchdown never shows). */
+    int32_t by_model = -fc->fb_h_u - FW_FB_BELOW_U, by_estimate = -fc->h_u - FW_FB_BELOW_U;
+    /* the estimate's part only in a landing: the failsafe's, or 8 held this long (a pilot's short
+     * descent in flight is not one: a drifted estimate would sink the craft) */
+    if (fc->failsafe != FS_DESCENDING && fc->now_us - fc->vert_since_us < FW_FB_LANDING_AFTER_MS * 1000UL) by_estimate = 0;
+    int32_t floor = FW_FB_FLOOR_Q24;
+    if (by_model > 0 || by_estimate > 0) {
+        if (fc->ticks % FW_FB_PROBE_EVERY_TICKS < FW_FB_PROBE_TICKS) return trim - FW_FB_PUSH_RPM;
+        int32_t e = growth(by_estimate), m = growth(by_model);
+        if (e > FW_FB_FLOOR_MAX_Q24 - FW_FB_FLOOR_Q24) e = FW_FB_FLOOR_MAX_Q24 - FW_FB_FLOOR_Q24;
+        floor += e > m ? e : m;
+    }
     return fc->fb_v_q24 > -floor ? trim - FW_FB_PUSH_RPM : trim + FW_FB_BRAKE_RPM;
 }
 

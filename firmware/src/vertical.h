@@ -18,9 +18,12 @@
  * landing_height_m. Its fallback does not trust the estimate: the thrust model's own climb rate,
  * from the collective against the trim frozen at the descent's start, plus the accelerometer's
  * worst bias (through the trim) against it, bounds the true one from above (to first order: the
- * model is the thrust's tangent at the hover, and has no drag); it must stay at or below -floor. While it is not, the collective is pushed under the trim; once it is, it may rise
- * over the trim by brake_rpm at most. So the craft cannot climb and descends at least at the floor
- * rate (floor_max once the model's own height is under the ground), whatever
+ * model is the thrust's tangent at the hover, and has no drag), starting from the estimate plus
+ * its worst drift since the takeoff; it must stay at or below -floor. While it is not, the
+ * collective is pushed under the trim; once it is, it may rise over the trim by brake_rpm at most.
+ * Once the model's own height is under the ground (the craft is down, or the bound broke), the cap
+ * pushes in probes the touchdown can see, and the floor grows with the depth. So the craft cannot
+ * climb away and comes down, whatever
  * the estimate says; the motors stop only at touchdown (touchdown.h). */
 #ifndef VERTICAL_H
 #define VERTICAL_H

@@ -75,6 +75,48 @@ def test_the_failsafe_from_50_m_ends_on_the_ground(world, sim, seed):
         assert end["crash"] in (1, 2)                    # the crash check's lock, impact or tipped
 
 
+# The accelerometer's bias drifting after the level calibration (temperature: the ADXL335's z
+# offset moves ~1 mg per degree), on the mast, with a weak motor besides. Within the fallback's
+# envelope (fallback_bias_mps2 = 0.012 in firmware/config.toml) the descent stays soft; past it
+# the bound breaks and only the escalation under the ground brings the craft down (README).
+WEAK = ("SIM_ENGINE_FAIL=4", "SIM_ENGINE_MUL=0.9")
+MAST = {"world": "realistic", "mount": "mast"}
+WITHIN = [(b, seed) for b in (0.01, -0.01) for seed in SEEDS]
+
+
+def _landed_and_locked(f, began):
+    end = f.last()
+    assert end["phase"] == 0 and end["failsafe"] == 2 and end["on_ground"] == 1, "locked by the failsafe on the ground"
+    assert max(end[f"rpm{i}"] for i in range(1, 7)) < 100
+    t_td, speed = f.first_touchdown()
+    stopped = [s["t"] for s in f.samples if s["t"] > began and s["phase"] == 0]
+    assert stopped and stopped[0] >= t_td, "the motors stopped only on the ground"
+    return t_td, speed
+
+
+@pytest.mark.parametrize("bias, seed", WITHIN, ids=[f"{b:+g}-{s}" for b, s in WITHIN])
+def test_a_bias_drift_within_the_envelope_still_lands_softly(bias, seed):
+    f, began = failsafe_from(10.0, seed, sim=MAST, margin_s=120.0, faults=WEAK + (f"SIM_ACC1_BIAS_Z={bias}",))
+    t_td, speed = _landed_and_locked(f, began)
+    assert speed <= 1.5, f"touchdown at {speed:.2f} m/s"
+    assert f.alt.max() < 15.0, "it never climbed away"
+    assert f.last()["crash"] == 0
+
+
+BEYOND = [(b, seed) for b in (0.02, -0.02) for seed in SEEDS]
+
+
+@pytest.mark.parametrize("bias, seed", BEYOND, ids=[f"{b:+g}-{s}" for b, s in BEYOND])
+def test_a_bias_drift_beyond_the_envelope_still_ends_on_the_ground(bias, seed):
+    """Twice the envelope: the bound breaks, and the fallback's escalation under the ground (by
+    the model or by the estimate, which drifts down with a +z bias) brings the craft down: before
+    it, a +0.02 m/s^2 drift climbed away to 135-186 m. Measured: up to 15 m, down at up to 1.73 m/s."""
+    f, began = failsafe_from(10.0, seed, sim=MAST, margin_s=200.0, faults=(f"SIM_ACC1_BIAS_Z={bias}",))
+    _, speed = _landed_and_locked(f, began)
+    assert f.alt.max() < 20.0, "it never climbed away"
+    assert speed < 2.5 and f.last()["crash"] == 0
+
+
 # a rough flight: gusts, yaw both ways, climbs and short descents (on the mast: the attitude keys
 # would tilt the firmware's model, which the rod does not let the craft follow)
 MANEUVERS = [((1,), 15.0, 4.0), ((2,), 25.0, 4.0), ((8,), 35.0, 2.0), ((7,), 42.0, 3.0), ((1,), 50.0, 8.0),
