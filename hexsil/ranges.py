@@ -64,6 +64,7 @@ def baud_arg(text: str) -> int:
 PACING = Range(0.0, 1000.0, "x real time (0: as fast as possible)")
 DURATION = Range(0.0, 1e6, "s (0: until Ctrl-C)")
 UDP_PORT = Range(0, 65535, "(0: off)", integer=True)
+INSTANCE = Range(0, 255, "(ports +10 N, pty xbeeN)", integer=True)
 SEED = Range(0, 2**32 - 1, integer=True)
 DT = Range(1e-5, 0.01, "s")
 PROBABILITY = Range(0.0, 1.0)

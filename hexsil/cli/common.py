@@ -13,7 +13,7 @@ import argparse
 from hexsil import defaults
 from hexsil.protocol import vert_mode
 from hexsil.protocol.frame_mode import SHORT_NAMES
-from hexsil.ranges import DT, DURATION, LATENCY_MS, PACING, PROBABILITY, SEED, UDP_PORT, baud_arg
+from hexsil.ranges import DT, DURATION, INSTANCE, LATENCY_MS, PACING, PROBABILITY, SEED, UDP_PORT, baud_arg
 
 # option dest -> (the flat SimConfig setting it gives (SimConfig.of's names), its default)
 SETTING_OPTIONS: dict[str, tuple[str, object]] = {}
@@ -27,9 +27,28 @@ def _setting(p, flag: str, setting: str, default, **kw) -> None:
 
 
 def _value(args: argparse.Namespace, dest: str):
-    """The option's value, or its default when the command line did not give it."""
+    """The option's value, or its default when the command line did not give it (the truth
+    port's is the instance's)."""
     v = getattr(args, dest)
+    if v is None and dest == "truth_port":
+        return defaults.truth_port(getattr(args, "instance", 0))
     return SETTING_OPTIONS[dest][1] if v is None else v
+
+
+def add_instance_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--instance", "-I", type=INSTANCE.arg, default=0, metavar="N",
+                   help="run as instance N, as ArduPilot's -I: every default port +10 N (UDP out 14550+10N, "
+                        "truth 14660+10N) and the pty /tmp/hexsil/xbeeN (default 0); ports and paths given "
+                        "explicitly are taken as they are")
+
+
+def _udp_out(text: str) -> str:
+    from hexsil.sil.link.udp_port import parse_host_port
+    try:
+        host, port = parse_host_port(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    return f"{host}:{port}"
 
 
 def add_plant_options(p: argparse.ArgumentParser) -> None:
@@ -147,11 +166,19 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
              help="a radio outage in simulated seconds (repeatable; default: none)")
     _setting(p, "--ground-api", "ground_api", 0, type=int, choices=[0, 1, 2],
              help="XBee API mode on the ground station's side (default 0, transparent)")
-    p.add_argument("--pty", default=defaults.PTY_PATH,
-                   help=f"symlink for the ground-side serial port ({defaults.PTY_PATH})")
+    add_instance_option(p)
+    p.add_argument("--pty", default=None,
+                   help=f"symlink for the ground-side serial port (default {defaults.PTY_PATH}, xbeeN for --instance N)")
     p.add_argument("--no-pty", action="store_true", help="headless: no serial port for a ground station")
+    host, port = defaults.UDP_OUT
+    p.add_argument("--udp-out", type=_udp_out, action="append", metavar="HOST:PORT",
+                   help=f"also send the craft's MAVLink to this UDP peer and take its replies, as ArduPilot SITL's "
+                        f"--out (repeatable; default {host}:{port}, +10 N for --instance N, where QGroundControl "
+                        f"and MAVProxy listen)")
+    p.add_argument("--no-udp", action="store_true", help="no UDP endpoint (the pty only)")
     _setting(p, "--truth-port", "truth_port", defaults.TRUTH_PORT, type=UDP_PORT.arg,
-             help=f"UDP port on 127.0.0.1 for HEXSIL_TRUTH (default {defaults.TRUTH_PORT}; 0: off)")
+             help=f"UDP port on 127.0.0.1 for HEXSIL_TRUTH (default {defaults.TRUTH_PORT}, +10 N for --instance N; "
+                  f"0: off)")
     p.add_argument("--duration", type=DURATION.arg, default=0.0,
                    help="stop after this much simulated time (0: run until Ctrl-C)")
     p.add_argument("--scenario", help="run a scenario file (or a bundled name) headless and report its checks; "
@@ -162,4 +189,18 @@ def sim_config(args: argparse.Namespace):
     """The SIL's configuration: every option, the default where one was not given."""
     from hexsil.sil.runner import SimConfig
     plant_setup(args)                           # checks the airframe and the parameters now
-    return SimConfig.of(**_settings(args, given_only=False), pty_link=None if args.no_pty else args.pty)
+    return SimConfig.of(**_settings(args, given_only=False), **endpoints(args))
+
+
+def endpoints(args: argparse.Namespace) -> dict:
+    """The ground-side dongle's hosts (SimConfig's pty_link and udp_out), the instance's defaults
+    where not given; the truth port goes with the other settings (`_value`)."""
+    pty = None if args.no_pty else (args.pty or defaults.pty_path(args.instance))
+    if args.no_udp:
+        udp = ()
+    elif args.udp_out:
+        udp = tuple(dict.fromkeys(args.udp_out))          # each peer once
+    else:
+        host, port = defaults.udp_out(args.instance)
+        udp = (f"{host}:{port}",)
+    return {"pty_link": pty, "udp_out": udp}

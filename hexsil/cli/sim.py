@@ -17,7 +17,9 @@ def add_options(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     cfg = sim_config(args)
     if args.scenario:
+        from dataclasses import replace
         from hexsil.sil.scenarios import load_scenario, run_scenario
+        cfg = replace(cfg, udp_out=())               # a scenario flies its scripted station alone
         result = run_scenario(load_scenario(args.scenario), base=cfg, overrides=explicit_settings(args))
         print(result.report())
         return 0 if result.passed else 1

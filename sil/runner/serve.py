@@ -35,6 +35,9 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
             if sim.link.rate_warning:
                 say("warning: " + sim.link.rate_warning)
             say(READY + where)
+            for host, port in cfg.udp_out:
+                say(f"MAVLink on UDP: to {host}:{port} and back (QGroundControl, or mavproxy.py "
+                    f"--master=udpin:0.0.0.0:{port})")
             if cfg.truth_port:
                 say(f"truth channel: udp 127.0.0.1:{cfg.truth_port} (HEXSIL_TRUTH)")
             say("fly it with: hexsil gs --port " + where + f" --baud {cfg.link.baud}   (Ctrl-C stops)")
@@ -42,6 +45,9 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
                 if duration_s and sim.t_ns >= duration_s * 1e9:
                     break
                 sim.run(0.05)
+                if sim.ground is not None:
+                    for note in sim.ground.take_notes():
+                        say(note)
             tr = sim.truth_state()
             say(f"stopped at t={tr.t:.2f} s: altitude {tr.altitude:.2f} m, {sim.exchanges} firmware exchanges")
     finally:

@@ -28,7 +28,9 @@ from hexsil.sil.backends.process import StepReply
 from hexsil.sil.backends.reply_check import describe
 from hexsil.ranges import DT, PACING, SEED, UDP_PORT, Range
 from hexsil.sil.plant import Plant, PlantConfig, SimParams, Truth
+from hexsil.sil.link.dongle import GroundDongle
 from hexsil.sil.link.pty_port import PtyPort
+from hexsil.sil.link.udp_port import parse_host_port
 from hexsil.sil.plant.truth import TruthPublisher
 from hexsil.sil.link.xbee import LinkConfig, XBeeLink
 from hexsil.defaults import NS
@@ -53,6 +55,7 @@ class SimConfig:
     truth_port: int | None = None         # UDP port on 127.0.0.1 for HEXSIL_TRUTH
     truth_hz: float = 50.0
     pty_link: str | None = None           # symlink for the ground-side pty; None: no pty
+    udp_out: tuple[tuple[str, int], ...] = ()   # UDP peers on the ground-side dongle ("HOST:PORT" or pairs)
     max_step_s: float = 0.005             # with a pty: look at it at least this often (simulated)
     fast: bool = True                     # the compiled inner loop where the backend allows it
 
@@ -73,6 +76,10 @@ class SimConfig:
             UDP_PORT.check("truth_port", self.truth_port)
         TRUTH_HZ.check("truth_hz", self.truth_hz)
         MAX_STEP.check("max_step_s", self.max_step_s)
+        if isinstance(self.udp_out, str):
+            raise ValueError(f"udp_out = {self.udp_out!r}: want a list of \"HOST:PORT\"")
+        object.__setattr__(self, "udp_out", tuple(
+            parse_host_port(u) if isinstance(u, str) else parse_host_port(f"{u[0]}:{u[1]}") for u in self.udp_out))
 
     @property
     def seed(self) -> int:
@@ -131,15 +138,15 @@ class Sim:
             raise ValueError("dt must be a whole number of microseconds (the firmware's clock)")
         self.link = XBeeLink(replace(cfg.link, seed=cfg.link.seed or cfg.seed))
         self.gcs = gcs
-        self.pty: PtyPort | None = None
+        self.ground: GroundDongle | None = None      # the dongle's hosts: the pty, UDP peers
         self.truth: TruthPublisher | None = None
         self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, vert_mode=cfg.vert_mode,
                                asan=cfg.asan, avr=cfg.avr)
         if cfg.pacing > 0:
             self.fw.set_spin(0)                # paced: the firmware sleeps between exchanges
         try:
-            if cfg.pty_link is not None:
-                self.pty = PtyPort(cfg.pty_link or None)
+            if cfg.pty_link is not None or cfg.udp_out:
+                self.ground = GroundDongle(cfg.pty_link, cfg.udp_out, cfg.link.ground_api)
             if cfg.truth_port:
                 self.truth = TruthPublisher(cfg.truth_port)
         except Exception:
@@ -165,9 +172,9 @@ class Sim:
         if getattr(self, "fw", None) is not None:
             status = self.fw.close()
             self.fw = None
-        if self.pty is not None:
-            self.pty.close()
-            self.pty = None
+        if self.ground is not None:
+            self.ground.close()
+            self.ground = None
         if self.truth is not None:
             self.truth.close()
             self.truth = None
@@ -178,6 +185,10 @@ class Sim:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+    @property
+    def pty(self) -> PtyPort | None:
+        return self.ground.pty if self.ground is not None else None
 
     @property
     def t_ns(self) -> int:
@@ -195,7 +206,7 @@ class Sim:
             ev.append(self.gcs.next_event_ns())
         if self.truth is not None:
             ev.append(self._next_truth)
-        if self.pty is not None or self.cfg.pacing > 0:
+        if self.ground is not None or self.cfg.pacing > 0:
             ev.append(t + round(self.cfg.max_step_s * NS))
         nxt = min(ev)
         # whole physics steps, at least one
@@ -238,8 +249,9 @@ class Sim:
         plant, link = self.plant, self.link
         if self.gcs is not None:
             link.up.push(self.gcs.poll(t), t)
-        if self.pty is not None:
-            link.up.push(self.pty.read(), t)
+        if self.ground is not None:
+            for chunk in self.ground.read(t):          # whole frames from each source, merged
+                link.up.push(chunk, t)
         if t >= self.fw.wake_us * 1000:
             rx = self._rx_carry + link.up.pop_due(t)
             self._rx_carry = b""
@@ -253,8 +265,8 @@ class Sim:
                 obs(self)
         down = link.down.pop_due(t)
         if down:
-            if self.pty is not None:
-                self.pty.write(down)
+            if self.ground is not None:
+                self.ground.write(down)
             if self.gcs is not None:
                 self.gcs.feed(down, t)
         if self.truth is not None and t >= self._next_truth:
