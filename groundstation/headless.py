@@ -19,7 +19,10 @@ def run_headless(cfg: GsConfig, duration: float) -> int:
             time.sleep(1.0)
             s = link.snapshot()
             alt = "" if s.altitude is None else f" alt {s.altitude:.2f} m"
-            state = "link lost" if s.link_lost else "connected"
+            if not s.connected:
+                state = f"link lost ({s.port_error or 'port not open'}; retrying)"
+            else:
+                state = "link lost (no heartbeat)" if s.link_lost else f"connected (quality {s.quality:.1f} %)"
             crash = f", CRASHED: {s.crash_name}" if s.crash_name else ""
             print(f"  {state}: {'UNLOCKED' if s.armed else 'LOCKED'} {s.phase_name}{alt}{crash}, "
                   f"{s.packets_per_s:.0f} pkt/s", flush=True)

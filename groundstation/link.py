@@ -1,14 +1,23 @@
-"""The radio link, on its own thread: the serial port, the truth socket, the .tlog.
+"""The radio link, on its own thread: the MAVLink connection (pymavlink's mavutil), the truth
+socket, the .tlog.
 
-Everything that can block lives here, never on the UI thread. The port is reopened whenever
-it vanishes (a dongle pulled out, the SIL stopped); until then the snapshot says link lost.
-Sends are paced on the link clock: the SIL's simulated time when its truth channel is
-heard, the wall clock otherwise, so heartbeats keep their meaning at any SIL pacing.
+The connection is whatever `mavutil.mavlink_connection` opens: a serial port (a real XBee
+dongle, or the SIL's pty), `udpin:HOST:PORT` (listen, as QGroundControl does for the SIL's UDP
+endpoint), `udpout:HOST:PORT` or `tcp:HOST:PORT`. mavutil parses, counts lost packets by
+sequence number (`mav_loss`, `mav_count`) and parse errors, and reopens a vanished serial
+port (`mavserial.reset`) or TCP peer (`autoreconnect`). A dongle in XBee API mode is an
+adapter between the port and mavutil (`ApiModeSerial`): mavutil sees MAVLink only.
+
+Everything that can block lives here, never on the UI thread. Until the port is back the
+snapshot says link lost, with why. Sends are paced on the link clock: the SIL's simulated
+time when its truth channel is heard, the wall clock otherwise, so heartbeats keep their
+meaning at any SIL pacing.
 """
 from __future__ import annotations
 
 import copy
 import math
+import os
 import select
 import socket
 import threading
@@ -19,8 +28,52 @@ import serial
 
 from hexsil.protocol import keys as K
 from hexsil.protocol.gcs import GcsPacer, gcs_heartbeat
-from hexsil.protocol.mav import GCS_COMPID, GCS_SYSID, Decoder, Encoder, mavlink
+from hexsil.protocol.mav import DIALECT, GCS_COMPID, GCS_SYSID, Decoder, Encoder, install_dialect, mavlink
 from hexsil.protocol import xbee_api
+
+install_dialect()                     # mavutil on the hexsil dialect (before mavutil makes any port)
+from pymavlink import mavutil        # noqa: E402
+
+NET_PREFIXES = ("udpin:", "udpout:", "udp:", "udpbcast:", "tcp:", "tcpin:")
+REOPEN_S = 0.5                        # how often a lost port is tried again (wall time)
+MAX_MSGS_PER_READ = 500               # one pass over the port parses at most this many
+
+
+def is_serial(port: str) -> bool:
+    return not port.startswith(NET_PREFIXES)
+
+
+class ApiModeSerial(mavutil.mavserial):
+    """A dongle in XBee API mode, as mavutil's serial port: what arrives in 0x90 frames goes to
+    mavutil's parser as MAVLink, and what mavutil sends goes out in 0x10 frames."""
+
+    def __init__(self, device: str, baud: int, api_mode: int, **kw) -> None:
+        self.api_mode = api_mode
+        self.api = xbee_api.ApiParser(api_mode)
+        super().__init__(device, baud=baud, **kw)
+
+    def recv(self, n=None) -> bytes:
+        raw = self.port.read(4096)
+        return b"".join(xbee_api.payload_of(f) or b"" for f in self.api.feed(raw))
+
+    def write(self, buf) -> int:
+        return super().write(xbee_api.tx_request(bytes(buf), self.api_mode))
+
+
+def open_connection(port: str, baud: int, api_mode: int = 0):
+    """mavutil's connection for `port` (a serial device, udpin:, udpout:, tcp:); raises with a
+    short reason if it cannot be opened now."""
+    ids = dict(source_system=GCS_SYSID, source_component=GCS_COMPID)
+    if is_serial(port):
+        if os.path.isfile(port):
+            raise ValueError(f"{port} is a file, not a serial port")
+        if api_mode:
+            return ApiModeSerial(port, baud, api_mode, autoreconnect=True, **ids)
+        return mavutil.mavserial(port, baud=baud, autoreconnect=True, **ids)
+    if api_mode:
+        raise ValueError(f"XBee API mode is a serial dongle's; {port} carries MAVLink itself")
+    return mavutil.mavlink_connection(port, baud=baud, dialect=DIALECT, autoreconnect=True, retries=0,
+                                      **ids)
 
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.state import RESULTS, Snapshot
@@ -34,12 +87,11 @@ class RadioLink:
         self._snap = Snapshot()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
-        self._port: serial.Serial | None = None
-        self._enc = Encoder(GCS_SYSID, GCS_COMPID)
-        self._dec = Decoder()
+        self._conn = None                            # mavutil's connection, while open
+        self._conn_lost = False                      # open, but its port vanished: mavutil reopens it
+        self._enc = Encoder(GCS_SYSID, GCS_COMPID)   # packs what cannot go out, for the log
         self._truth_dec = Decoder()
-        self._api = xbee_api.ApiParser(cfg.api_mode) if cfg.api_mode else None
-        self._outbox: list[bytes] = []
+        self._outbox: list = []                      # messages, sent through mavutil's MAVLink
         self._active: dict[int, float] = {}          # motion key -> wall time it stops being active
         self._truth_sock = None
         self.truth_note = ""
@@ -58,8 +110,6 @@ class RadioLink:
         self._last_now = -math.inf
         self._last_hb_rx: float | None = None
         self._rx_times: list[float] = []
-        self._seq_expected: int | None = None
-        self._seq_got = self._seq_lost = 0
         self._truth_clock: tuple[float, float] | None = None    # (sim time, wall time heard)
 
     # --- from the UI thread -------------------------------------------------------------------
@@ -114,27 +164,46 @@ class RadioLink:
 
     def _queue(self, msg, note: str) -> None:
         with self._lock:
-            self._outbox.append(self._enc.pack(msg))
+            self._outbox.append(msg)
             self._snap.commands.append(note)
+
+    @property
+    def connection(self):
+        """mavutil's connection (None while the port is not open): its loss counters and state."""
+        return self._conn
 
     # --- the link thread --------------------------------------------------------------------
     def _close_port(self) -> None:
-        if self._port is not None:
+        if self._conn is not None:
             try:
-                self._port.close()
+                self._conn.close()
             except Exception:
                 pass
-            self._port = None
+            self._conn = None
+        self._conn_lost = False
+
+    def _set_state(self, connected: bool, why: str = "") -> None:
+        with self._lock:
+            self._snap.connected, self._snap.port_error = connected, why[:60]
 
     def _open_port(self) -> None:
+        """Open the port, or (a serial port that vanished) let mavutil reopen it."""
+        if self._conn is not None and self._conn_lost:
+            try:
+                back = self._conn.reset()            # mavserial's reconnect: True once reopened
+            except Exception:
+                back = False
+            if back:
+                self._conn_lost = False
+                self._conn.last_seq.clear()          # a restarted craft's sequence is no loss
+                self._set_state(True)
+            return
         try:
-            self._port = serial.Serial(self.cfg.port, self.cfg.baud, timeout=0)
-            with self._lock:
-                self._snap.connected, self._snap.port_error = True, ""
+            self._conn = open_connection(self.cfg.port, self.cfg.baud, self.cfg.api_mode)
+            self._set_state(True)
         except (serial.SerialException, OSError, ValueError) as exc:
-            self._port = None
-            with self._lock:
-                self._snap.connected, self._snap.port_error = False, str(exc).split(":")[0][:60]
+            self._conn = None
+            self._set_state(False, _reason(exc))
 
     def _link_clock(self) -> float:
         if self._truth_clock is not None:
@@ -150,41 +219,36 @@ class RadioLink:
         self._last_now = now
         if self._pacer.heartbeat_due(now):
             with self._lock:
-                self._outbox.append(self._enc.pack(gcs_heartbeat()))
+                self._outbox.append(gcs_heartbeat())
         keys = self.active_keys()
         if self._pacer.manual_due(now, bool(keys)):
             with self._lock:
-                self._outbox.append(self._enc.pack(K.manual_control(keys)))
+                self._outbox.append(K.manual_control(keys))
 
     def _write_out(self) -> None:
         with self._lock:
             out, self._outbox = self._outbox, []
-        for raw in out:
-            self.tlog.write(raw)
-            data = xbee_api.tx_request(raw, self.cfg.api_mode) if self.cfg.api_mode else raw
-            if self._port is not None:
-                try:
-                    self._port.write(data)
-                except (serial.SerialException, OSError):
-                    self._lost("write failed")
-                    return
+        for m in out:
+            if self._conn is None or self._conn_lost:
+                self.tlog.write(self._enc.pack(m))       # logged, though it could not go out
+                continue
+            self._conn.mav.send(m)                       # mavutil's sequence numbers
+            self.tlog.write(m.get_msgbuf())
+            if getattr(self._conn, "portdead", False):   # mavserial: the write failed
+                self._lost("write failed")
 
     def _lost(self, why: str) -> None:
-        self._close_port()
-        with self._lock:
-            self._snap.connected, self._snap.port_error = False, why
+        """The port vanished: a serial port stays mavutil's to reopen (reset); others are reopened."""
+        if self._conn is not None and isinstance(self._conn, mavutil.mavserial):
+            self._conn_lost = True
+        else:
+            self._close_port()
+        self._set_state(False, why)
 
     def _on_message(self, m) -> None:
         kind = m.get_type()
         now = time.monotonic()
         s = self._snap
-        if m.get_srcSystem() == 1:
-            seq = m.get_seq()
-            if self._seq_expected is not None:
-                gap = (seq - self._seq_expected) % 256
-                self._seq_lost += gap if gap < 128 else 0
-            self._seq_expected = (seq + 1) % 256
-            self._seq_got += 1
         if kind == "HEARTBEAT":
             self._last_hb_rx = now
             s.armed = bool(m.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
@@ -209,16 +273,18 @@ class RadioLink:
             s.commands.append(s.last_ack)
 
     def _read_port(self) -> None:
+        conn, msgs = self._conn, []
         try:
-            data = self._port.read(4096)
-        except (serial.SerialException, OSError, TypeError):
-            self._lost("port vanished")
+            while len(msgs) < MAX_MSGS_PER_READ:
+                m = conn.recv_msg()
+                if m is None:
+                    break
+                if m.get_type() != "BAD_DATA":
+                    msgs.append(m)
+        except (serial.SerialException, OSError, TypeError, ValueError) as exc:
+            self._lost(f"port vanished ({_reason(exc)})" if not isinstance(exc, TypeError) else "port vanished")
+        if not msgs:
             return
-        if not data:
-            return
-        if self._api is not None:
-            data = b"".join(xbee_api.payload_of(f) or b"" for f in self._api.feed(data))
-        msgs = self._dec.feed(data)
         now = time.monotonic()
         with self._lock:
             for m in msgs:
@@ -226,9 +292,9 @@ class RadioLink:
                 self._on_message(m)
             self._rx_times = [t for t in self._rx_times if now - t < 1.0] + [now] * len(msgs)
             self._snap.packets_per_s = len(self._rx_times)
-            self._snap.rx_errors = self._dec.mav.total_receive_errors
-            total = self._seq_got + self._seq_lost
-            self._snap.quality = 100.0 * self._seq_got / total if total else 0.0
+            self._snap.rx_errors = conn.mav.total_receive_errors
+            got, lost = conn.mav_count, conn.mav_loss           # mavutil's, by sequence number
+            self._snap.quality = 100.0 * got / (got + lost) if got else 0.0
 
     def _read_truth(self) -> None:
         while True:
@@ -245,29 +311,37 @@ class RadioLink:
                             s.trail.append((m.x, m.y, -m.z))
                     self._truth_clock = (m.time_usec / 1e6, time.monotonic())
 
+    def _fd(self):
+        """What select waits on for the port: its fd, or None (closed, lost, or no fd)."""
+        if self._conn is None or self._conn_lost:
+            return None
+        fd = getattr(self._conn, "fd", None)
+        return fd if isinstance(fd, int) and fd >= 0 else None
+
     def _run(self) -> None:
         next_open = 0.0
         while not self._stop.is_set():
-            if self._port is None and time.monotonic() >= next_open:
+            if (self._conn is None or self._conn_lost) and time.monotonic() >= next_open:
                 self._open_port()
-                next_open = time.monotonic() + 0.5
+                next_open = time.monotonic() + REOPEN_S
             self._periodic()
-            if self._port is not None:
-                self._write_out()
-            else:
-                with self._lock:
-                    dropped, self._outbox = self._outbox, []
-                for raw in dropped:                         # logged, though they could not go out
-                    self.tlog.write(raw)
-            fds = [s for s in (self._port, self._truth_sock) if s is not None]
+            self._write_out()
+            port_fd = self._fd()
+            fds = [x for x in (port_fd, self._truth_sock) if x is not None]
             try:
                 ready = select.select(fds, [], [], 0.01)[0] if fds else []
             except (OSError, ValueError):
                 ready = []
                 self._lost("port vanished")
-            if self._port is not None and self._port in ready:
+            if port_fd is not None and port_fd in ready:
                 self._read_port()
             if self._truth_sock is not None and self._truth_sock in ready:
                 self._read_truth()
             if not fds:
                 time.sleep(0.01)
+
+
+def _reason(exc: BaseException) -> str:
+    """A port error in a few words: "[Errno 2] could not open port x: [Errno 2] No such file" -> its tail."""
+    text = getattr(exc, "strerror", None) or str(exc) or type(exc).__name__
+    return text.rsplit("] ", 1)[-1].split(": [Errno")[0]

@@ -1,4 +1,5 @@
-"""`hexsil gs`: the ground station on a serial port (a real XBee dongle or the SIL's pty)."""
+"""`hexsil gs`: the ground station on a MAVLink port: a serial port (a real XBee dongle or the
+SIL's pty) or any pymavlink connection string (udpin:, udpout:, tcp:)."""
 from __future__ import annotations
 
 import argparse
@@ -9,8 +10,10 @@ from hexsil import defaults
 from hexsil.protocol.frame_mode import SHORT_NAMES
 from hexsil.ranges import DURATION, UDP_PORT, baud_arg
 
+from .common import add_instance_option
+
 NAME = "gs"
-HELP = "the Textual ground station on a serial port (XBee dongle or the SIL's pty)"
+HELP = "the Textual ground station on a serial port (XBee dongle, the SIL's pty) or udpin:/udpout:/tcp:"
 
 
 def add_gs_only_options(p: argparse.ArgumentParser) -> None:
@@ -19,11 +22,16 @@ def add_gs_only_options(p: argparse.ArgumentParser) -> None:
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--port", default=defaults.PTY_PATH, help="serial port: /dev/ttyUSB0 or the SIL's pty")
+    p.add_argument("--port", default=None,
+                   help=f"serial port (/dev/ttyUSB0, the SIL's pty; default {defaults.PTY_PATH}, xbeeN for "
+                        f"--instance N) or a pymavlink connection: udpin:0.0.0.0:14550 (the SIL's UDP endpoint), "
+                        f"udpout:HOST:PORT, tcp:HOST:PORT")
     p.add_argument("--baud", type=baud_arg, default=defaults.BAUD, help="the dongle's UART rate (XBee BD)")
-    p.add_argument("--truth-port", type=UDP_PORT.arg, default=defaults.TRUTH_PORT,
-                   help="the SIL's truth channel (0: none)")
-    p.add_argument("--api-mode", type=int, choices=[0, 1, 2], default=0, help="the dongle's XBee API mode")
+    p.add_argument("--truth-port", type=UDP_PORT.arg, default=None,
+                   help=f"the SIL's truth channel (default {defaults.TRUTH_PORT}, +10 N for --instance N; 0: none)")
+    add_instance_option(p)
+    p.add_argument("--api-mode", type=int, choices=[0, 1, 2], default=0,
+                   help="the dongle's XBee API mode (a serial port only)")
     p.add_argument("--duration", type=DURATION.arg, default=0.0, help="headless: stop after this many seconds")
     p.add_argument("--airframe", default=None, help="the airframe the 3D view draws (default: the paper's)")
     p.add_argument("--frame", choices=SHORT_NAMES, help="its frame mode (default: the airframe's)")
@@ -32,7 +40,12 @@ def add_options(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from hexsil.groundstation.config import GsConfig
-    cfg = GsConfig(port=args.port, baud=args.baud, truth_port=args.truth_port or None, tlog=args.tlog,
+    from hexsil.groundstation.link import is_serial
+    port = args.port or defaults.pty_path(args.instance)
+    truth = defaults.truth_port(args.instance) if args.truth_port is None else args.truth_port
+    if args.api_mode and not is_serial(port):
+        raise ValueError(f"--api-mode {args.api_mode}: XBee API frames are a serial dongle's; {port} is not one")
+    cfg = GsConfig(port=port, baud=args.baud, truth_port=truth or None, tlog=args.tlog,
                    api_mode=args.api_mode, frame=args.frame, **({"airframe": args.airframe} if args.airframe else {}))
     if not sys.stdout.isatty() or not sys.stdin.isatty():
         from hexsil.groundstation.headless import run_headless

@@ -48,17 +48,29 @@ def _crc_ok(frame: bytes) -> bool:
     return crc.crc == int.from_bytes(frame[n:n + 2], "little")
 
 
-class MavSplitter:
-    """A MAVLink byte stream, cut into whole frames and garbage runs."""
-
+class _Splitter:
     def __init__(self) -> None:
         self._buf = bytearray()
         self.frames = 0
-        self.garbage = 0                         # bytes that were not part of a frame
+        self.garbage = 0                         # bytes passed on that were not part of a frame
 
     @property
     def pending(self) -> int:
+        """Bytes held: a frame begun, not yet complete."""
         return len(self._buf)
+
+    def flush(self) -> list[bytes]:
+        """What is held (a frame that never completed), as garbage."""
+        if not self._buf:
+            return []
+        rest = bytes(self._buf)
+        self._buf.clear()
+        self.garbage += len(rest)
+        return [rest]
+
+
+class MavSplitter(_Splitter):
+    """A MAVLink byte stream, cut into whole frames and garbage runs."""
 
     def feed(self, data: bytes) -> list[bytes]:
         buf = self._buf
@@ -92,30 +104,16 @@ class MavSplitter:
         del buf[:i]
         return out
 
-    def flush(self) -> list[bytes]:
-        """What is held (a frame that never completed), as garbage."""
-        if not self._buf:
-            return []
-        rest = bytes(self._buf)
-        self._buf.clear()
-        self.garbage += len(rest)
-        return [rest]
 
-
-class ApiSplitter:
+class ApiSplitter(_Splitter):
     """An XBee API byte stream (mode 1, or 2 with escapes), cut into whole frames (raw, as they
     came: still escaped) and garbage runs. Checksums are the radio's to check."""
 
     def __init__(self, mode: int) -> None:
         if mode not in (1, 2):
             raise ValueError(f"XBee API mode {mode!r}: want 1 or 2")
+        super().__init__()
         self.mode = mode
-        self._buf = bytearray()
-        self.frames = 0
-
-    @property
-    def pending(self) -> int:
-        return len(self._buf)
 
     def _end(self, i: int) -> int | None:
         """The index after the frame starting at _buf[i] (0x7E), None until it is all in;
@@ -152,6 +150,7 @@ class ApiSplitter:
                 j = buf.find(b"\x7e", i)
                 j = len(buf) if j < 0 else j
                 out.append(bytes(buf[i:j]))
+                self.garbage += j - i
                 i = j
                 continue
             end = self._end(i)
@@ -159,6 +158,7 @@ class ApiSplitter:
                 break
             if end < 0:                          # cut short by the next start: garbage
                 out.append(bytes(buf[i:-end]))
+                self.garbage += -end - i
                 i = -end
                 continue
             out.append(bytes(buf[i:end]))
@@ -166,10 +166,3 @@ class ApiSplitter:
             i = end
         del buf[:i]
         return out
-
-    def flush(self) -> list[bytes]:
-        if not self._buf:
-            return []
-        rest = bytes(self._buf)
-        self._buf.clear()
-        return [rest]
