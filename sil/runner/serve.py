@@ -34,13 +34,16 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
                 say(line)
             if sim.link.rate_warning:
                 say("warning: " + sim.link.rate_warning)
-            say(READY + where)
-            for host, port in cfg.udp_out:
+            for host, port in cfg.udp_out:                # before READY: its line ends the banner
                 say(f"MAVLink on UDP: to {host}:{port} and back (QGroundControl, or mavproxy.py "
                     f"--master=udpin:0.0.0.0:{port})")
+            say(READY + where)
             if cfg.truth_port:
                 say(f"truth channel: udp 127.0.0.1:{cfg.truth_port} (HEXSIL_TRUTH)")
-            say("fly it with: hexsil gs --port " + where + f" --baud {cfg.link.baud}   (Ctrl-C stops)")
+            gs = (f"{where} --baud {cfg.link.baud}" if sim.pty else
+                  f"udpin:0.0.0.0:{cfg.udp_out[0][1]}" if cfg.udp_out else None)
+            say(f"fly it with: hexsil gs --port {gs}   (Ctrl-C stops)" if gs else "no pty, no UDP: nothing to fly it "
+                "with (Ctrl-C stops)")
             while not stop["now"]:
                 if duration_s and sim.t_ns >= duration_s * 1e9:
                     break
