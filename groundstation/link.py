@@ -18,6 +18,7 @@ from __future__ import annotations
 import copy
 import math
 import os
+import re
 import select
 import socket
 import threading
@@ -342,6 +343,7 @@ class RadioLink:
 
 
 def _reason(exc: BaseException) -> str:
-    """A port error in a few words: "[Errno 2] could not open port x: [Errno 2] No such file" -> its tail."""
+    """A port error in a few words, without the port's name (shown beside it):
+    "[Errno 2] could not open port x: [Errno 2] No such file or directory: 'x'" -> "No such file or directory"."""
     text = getattr(exc, "strerror", None) or str(exc) or type(exc).__name__
-    return text.rsplit("] ", 1)[-1].split(": [Errno")[0]
+    return re.sub(r": '[^']*'$", "", text.rsplit("] ", 1)[-1].split(": [Errno")[0])
