@@ -10,7 +10,7 @@ from hexsil.protocol.gcs import HEARTBEAT_HZ, MANUAL_HZ
 
 @dataclass(frozen=True)
 class GsConfig:
-    port: str = defaults.PTY_PATH       # a real dongle: /dev/ttyUSB0
+    port: str = defaults.PTY_PATH       # a real dongle: /dev/ttyUSB0; or mavutil's udpin:/udpout:/tcp:
     baud: int = defaults.BAUD
     truth_port: int | None = defaults.TRUTH_PORT   # the SIL's truth channel (None: telemetry only)
     tlog: Path | None = None            # default: out/gs/<time>.tlog

@@ -1,5 +1,8 @@
 """Telemetry logs in MAVProxy's .tlog format: each message as an 8-byte big-endian timestamp
-(us since the epoch) and its raw bytes, both directions, flushed as written."""
+(us since the epoch) and its raw bytes, both directions, flushed as written.
+
+The station's own, not mavutil's `setup_logfile`: that one records only what mavutil's serial
+and TCP ports receive (its UDP port's `recv_msg` skips it) and nothing that is sent."""
 from __future__ import annotations
 
 import struct
