@@ -129,3 +129,43 @@ def test_bootstrap_put_the_dialect_where_pymavlink_looks():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env={**os.environ,
                          "MAVLINK20": "1"})
     assert out.stdout.split()[0] == "True", out.stderr
+
+
+def test_an_api_mode_dongle_with_udp_beside_it(tmp_path):
+    """--ground-api 2: the station on the pty speaks API frames through ApiModeSerial, while a
+    UDP peer gets plain MAVLink (the 0x90 payloads) and its uplink goes in 0x10 frames."""
+    from hexsil.protocol import keys as K
+    from pymavlink import mavutil
+    port = free_udp_port()
+    udp = mavutil.mavlink_connection(f"udpin:127.0.0.1:{port}", dialect="hexsil", source_system=254,
+                                     source_component=190)
+    sil = SilProcess(tmp_path, "--backend", "process", "--ground-api", "2", "--udp-out", f"127.0.0.1:{port}",
+                     pacing=2.0, listen_truth=False)
+    link = RadioLink(GsConfig(port=str(sil.pty), api_mode=2, truth_port=sil.truth_port, tlog=tmp_path / "api.tlog"))
+    link.start()
+    heard = []
+
+    def udp_heard(kind, cond=lambda m: True) -> bool:
+        while (m := udp.recv_match(blocking=False)) is not None:
+            heard.append(m)
+        return any(m.get_type() == kind and cond(m) for m in heard)
+
+    try:
+        assert wait_for(lambda: not link.snapshot().link_lost and link.snapshot().phase is not None,
+                        FIRST_CONTACT_S), link.snapshot()
+        assert wait_for(lambda: udp_heard("HEARTBEAT", lambda m: m.type == 13), 30)
+        udp.mav.send(K.arm_command(True))                 # from UDP, wrapped in 0x10 frames by the dongle
+        assert wait_for(lambda: link.snapshot().armed, 30), link.snapshot()
+        assert link.snapshot().last_ack == "COMMAND_ACK 400: ACCEPTED"     # the answer reaches the pty too
+        link.arm(False)                                   # from the API-mode station
+        assert wait_for(lambda: udp_heard("COMMAND_ACK", lambda m: m.command == 400)
+                        and not link.snapshot().armed, 30)
+        assert udp_heard("HEARTBEAT", lambda m: not m.base_mode & 128)
+        s = link.snapshot()
+        assert s.quality == pytest.approx(100.0) and s.rx_errors == 0
+        assert not [m for m in heard if m.get_type() == "BAD_DATA"]
+    finally:
+        link.stop()
+        udp.close()
+        status, out = sil.stop()
+    assert status == 0, out
