@@ -32,6 +32,10 @@ from hexsil.protocol.gcs import GcsPacer, gcs_heartbeat
 from hexsil.protocol.mav import DIALECT, GCS_COMPID, GCS_SYSID, Decoder, Encoder, install_dialect, mavlink
 from hexsil.protocol import xbee_api
 
+from hexsil.groundstation.config import GsConfig
+from hexsil.groundstation.state import RESULTS, Snapshot
+from hexsil.groundstation.tlog import TlogWriter
+
 install_dialect()                     # mavutil on the hexsil dialect (before mavutil makes any port)
 from pymavlink import mavutil        # noqa: E402
 
@@ -75,10 +79,6 @@ def open_connection(port: str, baud: int, api_mode: int = 0):
         raise ValueError(f"XBee API mode is a serial dongle's; {port} carries MAVLink itself")
     return mavutil.mavlink_connection(port, baud=baud, dialect=DIALECT, autoreconnect=True, retries=0,
                                       **ids)
-
-from hexsil.groundstation.config import GsConfig
-from hexsil.groundstation.state import RESULTS, Snapshot
-from hexsil.groundstation.tlog import TlogWriter
 
 
 class RadioLink:

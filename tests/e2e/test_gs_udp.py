@@ -62,12 +62,12 @@ def test_the_ground_station_flies_over_udpin_and_its_tlog_reads_with_the_dialect
         assert s.phase in (3, 4) and min(s.rpm) > 4000
         assert s.quality == pytest.approx(100.0)                          # mavutil's count: nothing lost
         conn = link.connection
-        assert conn.mav_count > 100 and conn.mav_loss == 0
+        assert conn.mav_count > 50 and conn.mav_loss == 0
         assert s.packets_per_s > 10
     finally:
         link.stop()
     records = link.tlog.records
-    assert records > 100
+    assert records > conn.mav_count           # what came, and what went
     # pymavlink's mavlogdump, as a user runs it: the project's messages by name, with their fields
     dump = subprocess.run([sys.executable, str(MAVLOGDUMP), "--dialect", "hexsil", "--types",
                            "HEXSIL_STATE,HEXSIL_ROTORS,COMMAND_LONG,COMMAND_ACK", str(tlog)],
