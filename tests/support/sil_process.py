@@ -33,8 +33,11 @@ class SilProcess:
             self.truth_sock.setblocking(False)
         self._dec = Decoder()
         self.truth = None
+        # no UDP unless a test asks: the default 127.0.0.1:14550 would reach (and hear) whatever
+        # QGroundControl or MAVProxy a developer has listening there
+        udp = [] if any(a in ("--udp-out", "--no-udp") for a in args) else ["--no-udp"]
         cmd = HEXSIL + ["sim", "--pty", str(self.pty), "--pacing", str(pacing),
-                        "--truth-port", str(self.truth_port), *args]
+                        "--truth-port", str(self.truth_port), *udp, *args]
         self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                      cwd=Path(__file__).resolve().parents[2])
         self.banner = []
