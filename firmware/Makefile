@@ -17,11 +17,13 @@ AVR_SRC  := $(SRC) $(wildcard hal/avr/*.c)
 HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c
 HDRS     := $(wildcard src/*.h src/generated/*.h hal/*.h hal/*/*.h ../protocol/*.h ../protocol/generated/c/*.h ../protocol/generated/c/hexsil/*.h)
 
-INCLUDES := -I. -Isrc -isystem ../protocol/generated/c
+# the commit built, for AUTOPILOT_VERSION (8 hex digits; "unknown" outside git)
+BUILD_HASH := $(shell git rev-parse --short=8 HEAD 2>/dev/null || echo unknown)
+INCLUDES := -I. -Isrc -isystem ../protocol/generated/c -DFW_BUILD_HASH='"$(BUILD_HASH)"'
 WARN     := -Wall -Wextra -Werror -Wshadow -Wpointer-arith -Wstrict-prototypes -Wmissing-prototypes -Wundef
 
 AVR_CC    := avr-gcc
-AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL -Os -gdwarf-2 -gstrict-dwarf -std=gnu11 -ffunction-sections -fdata-sections \
+AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL -Os -mcall-prologues -mrelax -gdwarf-2 -gstrict-dwarf -std=gnu11 -ffunction-sections -fdata-sections \
              $(WARN) $(INCLUDES)
 HOST_CC    ?= cc
 HOST_FLAGS := -O2 -g -std=c11 -D_GNU_SOURCE $(WARN) $(INCLUDES)

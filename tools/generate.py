@@ -7,6 +7,8 @@
                             -> protocol/generated/lockstep_layout.py (constants, struct formats, offsets)
   firmware/config.toml + the airframe it names (and its frames' motion patterns)
                             -> firmware/src/generated/fw_config.h (fixed-point constants)
+  firmware/config.toml [params] -> firmware/src/generated/fw_params.h (the parameter table)
+                            -> protocol/generated/params.py (the same, and the EEPROM block's layout)
 
 tests/firmware/test_generated.py regenerates into a temporary folder and fails on any difference.
 """
@@ -260,8 +262,14 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     d["FW_DELTA_MAX_YAW"] = mo["yaw_delta_max_rpm"]
     d["FW_INTEGRAL_MAX_ROLL"] = round(mo["roll_delta_max_rpm"] * mo["attitude_integral_max_share"])
     d["FW_INTEGRAL_MAX_PITCH"] = round(mo["pitch_delta_max_rpm"] * mo["attitude_integral_max_share"])
-    d["FW_TILT_TARGET_Q24"] = round(math.radians(mo["tilt_target_deg"]) * Q24)
-    d["FW_YAW_RATE_TARGET_Q24"] = round(math.radians(mo["yaw_rate_target_dps"]) * Q24)
+    # the stick's targets come from parameters (ANGLE_MAX, PILOT_Y_RATE): Q24 per unit of stick
+    # (1000 full) per cdeg, per deg/s; the largest value a parameter allows must keep it 16 bits
+    d["FW_TILT_PER_UNIT_PER_CDEG"] = f"{math.radians(0.01) * Q24 / 1000:.9g}f"
+    d["FW_YAW_PER_UNIT_PER_DPS"] = f"{math.radians(1.0) * Q24 / 1000:.9g}f"
+    params = _params(cfg, config)
+    for name, k in (("ANGLE_MAX", math.radians(0.01)), ("PILOT_Y_RATE", math.radians(1.0))):
+        if params[name]["max"] * k * Q24 / 1000 >= 32768:
+            raise ValueError(f"{config}: [params.{name}] max = {params[name]['max']}: the target per unit of stick passes 16 bits")
     # rpm -> pulse: the airframe's ESC curve, from the last zero-rpm point upward
     us, rpm = list(af.esc.curve_us), list(af.esc.curve_rpm)
     first = max(i for i in range(len(rpm)) if rpm[i] == 0.0)
@@ -362,7 +370,6 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     d["FW_THRUST_COUNTS_X16_Q32"] = round(k * (1 << 32))
     d["FW_TOUCHDOWN_MARGIN_X16"] = round(fs["touchdown_margin_g"] * counts_per_g * 16)
     _gen_vertical(d, cfg, config, hover, dt, counts_per_g)
-    d["FW_LINK_TIMEOUT_MS"] = fs["link_timeout_ms"]
     d["FW_RX_FRAME_TIMEOUT_MS"] = cfg["link"]["frame_timeout_ms"]
     d["FW_TOUCHDOWN_MS"] = fs["touchdown_ms"]
     board = cfg["board"]
@@ -372,6 +379,10 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     d["FW_TX_BUDGET_PERCENT"] = round(tel["budget_fraction"] * 100)
     d["FW_DEFAULT_FRAME_MODE"] = af.frame_mode.code
     d["FW_DEFAULT_VERT_MODE"] = vert_mode.DEFAULT.code     # protocol/vert_mode.py: rate
+    # AUTOPILOT_VERSION.flight_sw_version: pyproject's version as (major, minor, patch, type dev)
+    ver = tomllib.loads((TOP / "pyproject.toml").read_text())["project"]["version"]
+    major, minor, patch = (int(v) for v in re.fullmatch(r"(\d+)\.(\d+)\.(\d+)", ver).groups())
+    d["FW_SW_VERSION"] = f"0x{major:02X}{minor:02X}{patch:02X}00UL"
     # fix_atan2's table: atan(k / N) for k = 0..N, Q16 rad (linear interpolation between them
     # is within 2e-5 rad: N^-2 / 8 times atan's largest curvature, 0.65)
     d["FW_ATAN_N"] = ATAN_N
@@ -391,6 +402,95 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     lines += [f"#define FW_CURVE_RPM {{ {curve_rpm} }}", f"#define FW_CURVE_HALFUS {{ {curve_halfus} }}"]
     lines += blocks + [table, "", "#endif", ""]
     path = out / "firmware" / "src" / "generated" / "fw_config.h"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(lines))
+    (path.parent / "fw_params.h").write_text(_params_c(params, src))
+
+
+# --- the parameters ([params] in firmware/config.toml) ----------------------------------------
+PARAM_NAME = re.compile(r"[A-Z][A-Z0-9_]{0,15}")
+PARAMS_ADDR = 16            # in the EEPROM: after the settings block (hal/board_config.h, 11 bytes)
+PARAMS_MAGIC = b"HP"
+PARAMS_MAX = 16             # the firmware keeps which are waiting to be sent in 16 bits
+
+
+def _crc16(data: bytes) -> int:
+    """CRC-16/CCITT-FALSE, the settings block's (hal/board_config.h board_config_crc)."""
+    crc = 0xFFFF
+    for b in data:
+        crc ^= b << 8
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1021) & 0xFFFF if crc & 0x8000 else (crc << 1) & 0xFFFF
+    return crc
+
+
+def _params(cfg: dict, config: Path) -> dict:
+    """[params]: name -> {default, min, max, units, integer, doc}, checked; in the table's order."""
+    table = cfg.get("params")
+    if not isinstance(table, dict) or not table:
+        raise ValueError(f"{config}: section [params] is missing")
+    if len(table) > PARAMS_MAX:
+        raise ValueError(f"{config}: [params] has {len(table)} entries; at most {PARAMS_MAX}")
+    out = {}
+    for name, p in table.items():
+        if not PARAM_NAME.fullmatch(name):
+            raise ValueError(f"{config}: [params.{name}]: a name of 1-16 capitals, digits and _ (MAVLink's param_id)")
+        if not isinstance(p, dict) or set(p) != {"default", "min", "max", "units", "integer", "doc"}:
+            raise ValueError(f"{config}: [params.{name}] needs exactly default, min, max, units, integer, doc")
+        lo, hi, dflt = p["min"], p["max"], p["default"]
+        if not (all(_number(v) for v in (lo, hi, dflt)) and lo <= dflt <= hi and lo < hi):
+            raise ValueError(f"{config}: [params.{name}]: numbers with min <= default <= max and min < max")
+        if p["integer"] is not False and not (p["integer"] is True and all(float(v).is_integer() for v in (lo, hi, dflt))):
+            raise ValueError(f"{config}: [params.{name}] integer: true or false; an integer's bounds and default are whole")
+        out[name] = {"default": float(dflt), "min": float(lo), "max": float(hi), "units": str(p["units"]),
+                     "integer": p["integer"], "doc": str(p["doc"])}
+    return out
+
+
+def _params_table_id(params: dict) -> int:
+    """Changes with the names or their order: a block written for another table reads as defaults."""
+    return _crc16(",".join(params).encode())
+
+
+def _params_c(params: dict, src: str) -> str:
+    n = len(params)
+    lines = [HEADER.format(src=src + " ([params])"),
+             "/* The parameter table (src/params.h): names, defaults and ranges; the EEPROM block's layout:",
+             " * magic \"HP\" (2), table id (2), the values as float32 (4 each), CRC-16 (2) over what comes",
+             " * before it, little-endian, at FW_PARAMS_ADDR. */",
+             "#ifndef FW_PARAMS_H", "#define FW_PARAMS_H", "",
+             f"#define FW_PARAM_COUNT {n}",
+             f"#define FW_PARAMS_ADDR {PARAMS_ADDR}",
+             f"#define FW_PARAMS_MAGIC0 '{chr(PARAMS_MAGIC[0])}'", f"#define FW_PARAMS_MAGIC1 '{chr(PARAMS_MAGIC[1])}'",
+             f"#define FW_PARAMS_TABLE_ID 0x{_params_table_id(params):04X}u",
+             f"#define FW_PARAMS_BYTES {6 + 4 * n}", "",
+             "enum {"]
+    lines += [f"    PARAM_{name}," for name in params] + ["};", "",
+              "/* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max, integer */",
+              "#define FW_PARAM_TABLE { \\"]
+    for name, p in params.items():
+        lines.append(f'    {{"{name}", {p["default"]!r}f, {p["min"]!r}f, {p["max"]!r}f, {int(p["integer"])}}}, /* {p["units"]} */ \\')
+    lines += ["}", "", "#endif", ""]
+    return "\n".join(lines)
+
+
+def gen_params_py(out: Path, config: Path = FW_CONFIG) -> None:
+    params = _params(tomllib.loads(config.read_text()), config)
+    lines = ['"""GENERATED by tools/generate.py from firmware/config.toml [params]. Do not edit.',
+             "",
+             "The firmware's parameter table (its C twin: firmware/src/generated/fw_params.h) and the EEPROM",
+             'block\'s layout: magic, table id, the values as little-endian float32, CRC-16/CCITT-FALSE."""',
+             "from typing import NamedTuple", "", "",
+             "class ParamSpec(NamedTuple):",
+             "    name: str", "    default: float", "    min: float", "    max: float", "    units: str",
+             "    integer: bool", "    doc: str", "", "",
+             "PARAMS = ("]
+    for name, p in params.items():
+        lines.append(f"    ParamSpec({name!r}, {p['default']!r}, {p['min']!r}, {p['max']!r}, {p['units']!r}, "
+                     f"{p['integer']!r},\n              {p['doc']!r}),")
+    lines += [")", f"ADDR = {PARAMS_ADDR}", f"MAGIC = {PARAMS_MAGIC!r}", f"TABLE_ID = 0x{_params_table_id(params):04X}",
+              f"BLOCK_BYTES = {6 + 4 * len(params)}", ""]
+    path = out / "protocol" / "generated" / "params.py"
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines))
 
@@ -562,6 +662,7 @@ def generate(out: Path) -> None:
     gen_keys(out)
     gen_lockstep(out)
     gen_fw_config(out)
+    gen_params_py(out)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -43,6 +43,7 @@
 #include "hal/sim/uart_timing.h"
 #include "hal/uart_rate.h"
 #include "src/generated/fw_config.h"
+#include "src/generated/fw_params.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -236,6 +237,7 @@ static void boot(const lockstep_request_in_t *in)
     uint8_t block[BOARD_CONFIG_BYTES];
     board_config_pack(block, in->baud, in->frame_mode, in->vert_mode);
     emu_eeprom_write(emu, BOARD_CONFIG_ADDR, block, sizeof block);
+    if (in->params_n) emu_eeprom_write(emu, FW_PARAMS_ADDR, in->params, in->params_n); /* a run's --params */
     uint64_t limit = emu_f_cpu(emu) / 2; /* half a second of start-up is plenty */
     emu_allow_resets(emu, 1);
     while (emu_timer1_start_cycle(emu) == 0) {

@@ -94,7 +94,7 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* the library's exports (hal/lib/hal_lib.c has no header of its own) */
-void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode);
+void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode, const uint8_t *params, uint16_t n);
 uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
                  uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
 
@@ -420,7 +420,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&h, 0, sizeof h);
     h.frame_mode = (cfg >> 4) & 1;
     h.vert_mode = (cfg >> 5) & 1;
-    fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode, h.vert_mode);
+    fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode, h.vert_mode, NULL, 0);
     h.byte_us = uart_frame_ns(FW_F_CPU, bauds[(cfg & 0x0F) % 9]) / 1000U + 1U;
     const fc_t *fc = app_state();
     h.prev_phase = fc->phase;

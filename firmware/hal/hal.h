@@ -39,6 +39,14 @@ uint8_t hal_frame_mode(void);
  * the height; 1 = paper, the paper's open-loop collective. */
 uint8_t hal_vert_mode(void);
 
+/* The EEPROM (4 KB on the AT90CAN128): the settings block (hal/board_config.h) and the
+ * parameters (src/params.h). A read returns at once when the EEPROM is ready; a write takes one
+ * byte, only when ready (the part programs a byte for 8.5 ms): nothing here waits. The host
+ * boards keep an image in memory (erased at start), and the lockstep process a file too. */
+uint8_t hal_eeprom_ready(void);
+void hal_eeprom_read(uint16_t addr, uint8_t *buf, uint16_t n);
+void hal_eeprom_write_byte(uint16_t addr, uint8_t value);
+
 void hal_watchdog_kick(void);
 
 /* A marker for profilers (HAL_MARK_*): the AVR writes it to GPIOR0, where the emulator stamps

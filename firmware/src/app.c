@@ -10,6 +10,8 @@
 #include "input.h"
 #include "link.h"
 #include "mixer.h"
+#include "params.h"
+#include "statustext.h"
 #include "telemetry.h"
 #include "../../protocol/generated/c/hexsil_keys.h"
 #include <string.h>
@@ -36,6 +38,8 @@ void app_init(void)
     fc.vert_mode = hal_vert_mode();
     fc.clock_hz = hal_clock_hz();
     fc.clock_ok = hal_clock_ok();
+    params_init(&fc);
+    if (!fc.clock_ok) status_post(&fc, EV_CLOCK_MISMATCH, 0);
     arming_lock(&fc);
     link_init(&fc);
     telemetry_init(&fc, hal_uart_baud());
@@ -67,14 +71,22 @@ void app_control_tick(fc_t *f)
 {
     accel_read(f);
     crash_step(f); /* first: a crash's lock writes stopped pulses in this very tick */
+    if (f->crash_count != f->crash_seen) {
+        f->crash_seen = f->crash_count;
+        status_post(f, f->crash == CRASH_TIPPED ? EV_CRASH_TIPPED : EV_CRASH_IMPACT, 0);
+    }
     touchdown_step(f);
     failsafe_step(f);
     arming_step(f);
     switch (f->phase) {
     case PHASE_ESC_START: /* the motors stand still: the time to find the sensor's level */
         switch (accel_level_step(f)) {
-        case LEVEL_DONE: attitude_level(f); break;
+        case LEVEL_DONE:
+            attitude_level(f);
+            status_post(f, EV_CALIBRATED, 0);
+            break;
         case LEVEL_FAILED:
+            status_post(f, EV_LEVEL_REFUSED, 0);
             if (f->level_refusals < UINT16_MAX) f->level_refusals++;
             arming_lock(f);
             break;
@@ -117,6 +129,7 @@ void app_control_tick(fc_t *f)
     vertical_follow(f, f->phase == PHASE_TAKEOFF ? FW_TAKEOFF_RPM : f->collective_rpm);
     hal_pwm_write(f->pulse_halfus);
     telemetry_tick(f);
+    params_tick();
     f->ticks++;
 }
 

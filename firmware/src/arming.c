@@ -1,6 +1,7 @@
 #include "arming.h"
 #include "accel.h"
 #include "mavlink_cfg.h"
+#include "statustext.h"
 
 static void enter(fc_t *fc, uint8_t phase)
 {
@@ -23,15 +24,24 @@ uint8_t arming_request(fc_t *fc, uint8_t unlock, uint8_t force)
     if (!unlock) {
         if (arming_in_flight(fc) && !force) {
             fc->lock_refusals++;
+            status_post(fc, EV_LOCK_REFUSED, 0);
             return MAV_RESULT_DENIED; /* a lone command must not drop the craft */
         }
+        if (fc->phase != PHASE_LOCKED) status_post(fc, arming_in_flight(fc) ? EV_LOCK_FORCED : EV_LOCKED, 0);
         arming_lock(fc);
         if (fc->failsafe == FS_DESCENDING) fc->failsafe = FS_NONE;
         return MAV_RESULT_ACCEPTED;
     }
     if (fc->phase != PHASE_LOCKED) return MAV_RESULT_ACCEPTED; /* already unlocked */
-    if (!fc->clock_ok) return MAV_RESULT_DENIED;               /* wrong clock: wrong pulse widths */
-    if (fc->in_axis[IN_Z] > 0) return MAV_RESULT_DENIED;       /* collective not at minimum */
+    if (!fc->clock_ok) { /* wrong clock: wrong pulse widths */
+        status_post(fc, EV_UNLOCK_CLOCK, 0);
+        return MAV_RESULT_DENIED;
+    }
+    if (fc->in_axis[IN_Z] > 0) { /* collective not at minimum */
+        status_post(fc, EV_UNLOCK_ASCEND, 0);
+        return MAV_RESULT_DENIED;
+    }
+    status_post(fc, EV_UNLOCK, 0);
     fc->failsafe = FS_NONE;
     accel_level_begin(fc);
     enter(fc, PHASE_ESC_START);

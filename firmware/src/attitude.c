@@ -120,19 +120,17 @@ static int16_t pid(const axis_gains_t *g, axis_state_t *st, int32_t err_q24, int
     return v;
 }
 
-#define TILT_PER_UNIT ((int16_t)(FW_TILT_TARGET_Q24 / 1000))
-#define YAW_RATE_PER_UNIT ((int16_t)(FW_YAW_RATE_TARGET_Q24 / 1000))
-_Static_assert(FW_TILT_TARGET_Q24 / 1000 < 32768L && FW_YAW_RATE_TARGET_Q24 / 1000 < 32768L,
-               "the targets per unit of stick are 16-bit factors");
+/* the targets per unit of stick: the parameters ANGLE_MAX and PILOT_Y_RATE (params.h), 16-bit
+ * factors over their whole ranges (tools/generate.py checks the largest) */
 
 void attitude_control(fc_t *fc)
 {
     const axis_gains_t *g = gains[fc->frame_mode ? 1 : 0];
     /* targets: keys held -> tilt (forward = nose down), released -> level, yaw rate 0.
      * (per unit of stick, so an int32 multiply: no 64-bit divide on the AVR) */
-    int32_t roll_t = fix_mul_ss(TILT_PER_UNIT, fc->in_axis[IN_Y]);
-    int32_t pitch_t = fix_mul_ss(-TILT_PER_UNIT, fc->in_axis[IN_X]);
-    int32_t yaw_rate_t = fix_mul_ss(YAW_RATE_PER_UNIT, fc->in_axis[IN_R]);
+    int32_t roll_t = fix_mul_ss(fc->tilt_per_unit, fc->in_axis[IN_Y]);
+    int32_t pitch_t = fix_mul_ss((int16_t)-fc->tilt_per_unit, fc->in_axis[IN_X]);
+    int32_t yaw_rate_t = fix_mul_ss(fc->yaw_per_unit, fc->in_axis[IN_R]);
     axis_state_t *r = &fc->att[AX_ROLL], *p = &fc->att[AX_PITCH], *y = &fc->att[AX_YAW];
     r->u_rpm = pid(&g[AX_ROLL], r, roll_t - r->angle_q24, r->rate_q24, fc->held);
     p->u_rpm = pid(&g[AX_PITCH], p, pitch_t - p->angle_q24, p->rate_q24, fc->held);

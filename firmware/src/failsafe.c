@@ -1,10 +1,11 @@
 #include "failsafe.h"
 #include "arming.h"
 #include "input.h"
+#include "statustext.h"
 
 static uint8_t link_lost(const fc_t *fc)
 {
-    return fc->link_ever && TIME_AFTER(fc->now_us, fc->link_rx_us + FW_LINK_TIMEOUT_MS * 1000UL);
+    return fc->link_ever && TIME_AFTER(fc->now_us, fc->link_rx_us + fc->fs_timeout_us);
 }
 
 void failsafe_step(fc_t *fc)
@@ -14,9 +15,11 @@ void failsafe_step(fc_t *fc)
     case FS_DESCENDING:
         if (!lost) {
             fc->failsafe = FS_NONE;
+            status_post(fc, EV_FS_CLEARED, 0);
         } else if (fc->landed) {
             arming_lock(fc);
             fc->failsafe = FS_LOCKED;
+            status_post(fc, EV_FS_LANDED, 0);
         } else {
             input_clear(fc);
         }
@@ -35,8 +38,10 @@ void failsafe_step(fc_t *fc)
         fc->failsafe = FS_DESCENDING;
         fc->failsafe_since_us = fc->now_us;
         input_clear(fc);
+        status_post(fc, EV_FS_DESCENT, 0);
     } else if (fc->phase != PHASE_LOCKED) {
         arming_lock(fc);
         fc->failsafe = FS_LOCKED;
+        status_post(fc, EV_FS_GROUND, 0);
     }
 }

@@ -8,8 +8,8 @@
  *                                                         a crash, which sets fc->landed: crash.h)
  *   LOCKED --unlocked again---------------> NONE
  *
- * "Link lost": no valid MAVLink frame for FW_LINK_TIMEOUT_MS (the one constant, 5 s; to become
- * the parameter FS_GCS_TIMEOUT). It arms once a ground station's frame has been received: the
+ * "Link lost": no valid MAVLink frame for FS_GCS_TIMEOUT (the parameter, params.h: 5 s by
+ * default, 1..60 s; fc->fs_timeout_us). It arms once a ground station's frame has been received: the
  * paper's keypad sends nothing between key runs, so its silence cannot mean link loss, and a
  * craft flown from raw keypad bytes alone has no link-loss failsafe. No timer ever stops the
  * motors in the air: a descent that never touches down goes on descending. */

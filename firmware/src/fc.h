@@ -54,10 +54,24 @@ typedef struct {
     uint32_t rx_noise;        /* bytes outside any frame that are no keypad digit */
     uint32_t rx_frames;
     uint16_t tx_dropped;
+    uint32_t rx_unknown;      /* well-framed frames of messages outside the dialect (not errors) */
+    uint16_t oversize_left;   /* a frame longer than any here: its bytes still to come (link.c) */
+    uint8_t oversize_v2_first; /* ...the next is its incompat flags (a signature adds 13) */
     uint8_t gcs_sysid, gcs_compid;
     uint8_t ack_pending;
     uint16_t ack_command;
     uint8_t ack_result;
+    uint16_t param_pending;   /* bit i: PARAM_VALUE of parameter i to send (params.h) */
+    uint8_t version_pending;  /* AUTOPILOT_VERSION asked for */
+    uint8_t ev_q[4], ev_arg[4]; /* STATUSTEXT events waiting to be sent (statustext.h) */
+    uint8_t ev_head, ev_n;
+    uint16_t crash_seen;      /* crash_count when the last crash was reported */
+
+    /* what the parameters drive (params.h: params_apply) */
+    uint32_t fs_timeout_us;   /* FS_GCS_TIMEOUT */
+    uint32_t rc_hold_us;      /* RC_OVERRIDE_TIME */
+    int16_t tilt_per_unit;    /* ANGLE_MAX: Q24 rad per unit of stick */
+    int16_t yaw_per_unit;     /* PILOT_Y_RATE: Q24 rad/s per unit of stick */
 
     /* arming and failsafe */
     uint8_t phase;

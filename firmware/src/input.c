@@ -23,15 +23,31 @@ static int16_t clamp_axis(int16_t v)
     return v;
 }
 
-void input_manual_control(fc_t *fc, int16_t x, int16_t y, int16_t z, int16_t r)
+void input_axes(fc_t *fc, int16_t x, int16_t y, int16_t z, int16_t r, uint32_t hold_us)
 {
     /* INT16_MAX marks an unused axis in MAVLink */
     fc->in_axis[IN_X] = (x == INT16_MAX) ? 0 : clamp_axis(x);
     fc->in_axis[IN_Y] = (y == INT16_MAX) ? 0 : clamp_axis(y);
     fc->in_axis[IN_Z] = (z == INT16_MAX) ? 0 : clamp_axis(z);
     fc->in_axis[IN_R] = (r == INT16_MAX) ? 0 : clamp_axis(r);
-    fc->in_until_us = fc->now_us + KEY_HOLD_TIMEOUT_MS * 1000UL;
+    fc->in_until_us = fc->now_us + hold_us;
     update_keys(fc);
+}
+
+/* RC_CHANNELS_OVERRIDE's sticks (us) to the axes: 1500 is the centre, +-500 full scale, within
+ * the dead band nothing (ArduCopter's default channel map and reversals: ch2 low is forward) */
+static int16_t stick(uint16_t pwm, uint16_t dead, int8_t sign)
+{
+    if (pwm == 0 || pwm == UINT16_MAX) return 0; /* released or ignored: no input */
+    int16_t d = (int16_t)((pwm > 2000 ? 2000 : pwm < 1000 ? 1000 : pwm) - 1500);
+    if (d <= (int16_t)dead && d >= -(int16_t)dead) return 0;
+    return (int16_t)(sign * 2 * d);
+}
+
+void input_rc_override(fc_t *fc, uint16_t ch1, uint16_t ch2, uint16_t ch3, uint16_t ch4)
+{
+    input_axes(fc, stick(ch2, RC_DEAD_US, -1), stick(ch1, RC_DEAD_US, 1), stick(ch3, RC_THR_DEAD_US, 1),
+               stick(ch4, RC_DEAD_US, 1), fc->rc_hold_us);
 }
 
 static void run_end(fc_t *fc)

@@ -18,7 +18,16 @@
 
 #include "fc.h"
 
-void input_manual_control(fc_t *fc, int16_t x, int16_t y, int16_t z, int16_t r);
+/* MANUAL_CONTROL's axes (x forward, y right, z climb, r clockwise, +-1000), held for hold_us. */
+void input_axes(fc_t *fc, int16_t x, int16_t y, int16_t z, int16_t r, uint32_t hold_us);
+/* RC_CHANNELS_OVERRIDE (ArduCopter's channel map: 1 roll, 2 pitch, 3 throttle, 4 yaw; 1000-2000 us,
+ * 1500 centre, ch2 low = forward): onto the same axes, held RC_OVERRIDE_TIME (fc->rc_hold_us).
+ * Throttle's centre is the hover: above it climbs (key 7), below descends (8). Dead bands as
+ * ArduCopter's defaults: +-RC_DEAD_US on the sticks, +-RC_THR_DEAD_US on the throttle. 0 or
+ * UINT16_MAX (released, ignored) is no input. Nothing here unlocks. */
+#define RC_DEAD_US 30
+#define RC_THR_DEAD_US 100
+void input_rc_override(fc_t *fc, uint16_t ch1, uint16_t ch2, uint16_t ch3, uint16_t ch4);
 /* Every received byte passes here first. */
 void input_rx_byte_seen(fc_t *fc);
 /* A byte the MAVLink parser saw while idle: maybe a keypad byte. */

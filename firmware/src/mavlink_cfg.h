@@ -20,8 +20,35 @@
 static inline void crc_accumulate(uint8_t data, uint16_t *crcAccum) { *crcAccum = _crc_ccitt_update(*crcAccum, data); }
 #endif
 
+/* The parser's CRC_EXTRA table holds only the messages the firmware takes from a ground station
+ * (mavgen's holds every message of the dialect, 10 B each, in RAM): one definition for both boards,
+ * so both tell a frame they cannot check (rx_unknown) the same way. */
+#include <mavlink_types.h>
+#define MAVLINK_GET_MSG_ENTRY
+static inline const mavlink_msg_entry_t *mavlink_get_msg_entry(uint32_t msgid);
+
 /* the generated headers are on the -isystem path: their own warnings are mavgen's */
 #include <hexsil/mavlink.h>
+#include "rom.h"
+
+#define MAVLINK_RX_ENTRY(N) \
+    {MAVLINK_MSG_ID_##N, MAVLINK_MSG_ID_##N##_CRC, MAVLINK_MSG_ID_##N##_MIN_LEN, MAVLINK_MSG_ID_##N##_LEN, 0, 0, 0}
+static inline const mavlink_msg_entry_t *mavlink_get_msg_entry(uint32_t msgid)
+{
+    static const mavlink_msg_entry_t rx[] ROM_TABLE = {
+        MAVLINK_RX_ENTRY(HEARTBEAT), MAVLINK_RX_ENTRY(SYSTEM_TIME), MAVLINK_RX_ENTRY(PARAM_REQUEST_READ),
+        MAVLINK_RX_ENTRY(PARAM_REQUEST_LIST), MAVLINK_RX_ENTRY(PARAM_SET), MAVLINK_RX_ENTRY(MISSION_REQUEST_LIST),
+        MAVLINK_RX_ENTRY(REQUEST_DATA_STREAM), MAVLINK_RX_ENTRY(MANUAL_CONTROL), MAVLINK_RX_ENTRY(RC_CHANNELS_OVERRIDE),
+        MAVLINK_RX_ENTRY(COMMAND_LONG), MAVLINK_RX_ENTRY(TIMESYNC),
+    };
+    static mavlink_msg_entry_t e;
+    for (uint8_t i = 0; i < sizeof rx / sizeof rx[0]; i++) {
+        ROM_COPY(&e, &rx[i], sizeof e);
+        if (e.msgid == msgid) return &e;
+    }
+    return NULL;
+}
+#undef MAVLINK_RX_ENTRY
 
 _Static_assert(MAVLINK_MSG_ID_SYS_STATUS_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");
 _Static_assert(MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");

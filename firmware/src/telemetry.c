@@ -4,8 +4,11 @@
 #include "fixmath.h"
 #include "hal/hal.h"
 #include "mavlink_cfg.h"
+#include "params.h"
+#include "statustext.h"
+#include "vertical.h"
 
-enum { T_HEARTBEAT, T_ATTITUDE, T_ROTORS, T_STATE, T_SYS_STATUS, T_RAW_IMU, T_SERVO, T_COUNT };
+enum { T_HEARTBEAT, T_ATTITUDE, T_ROTORS, T_STATE, T_VFR_HUD, T_SYS_STATUS, T_RAW_IMU, T_SERVO, T_COUNT };
 
 #define TICKS_PER_S (1000000UL / FW_CONTROL_DT_US)
 _Static_assert(FW_CONTROL_DT_US % 500 == 0, "a tick is a whole number of half milliseconds");
@@ -17,7 +20,12 @@ _Static_assert(FW_CONTROL_DT_US % 500 == 0, "a tick is a whole number of half mi
 
 /* full-rate periods in control ticks, and the worst-case frame length in bytes */
 static const uint16_t base_period[T_COUNT] = {
-    TICKS_PER_S, TICKS_PER_S / 10, TICKS_PER_S / 10, TICKS_PER_S / 5, TICKS_PER_S, TICKS_PER_S / 5, TICKS_PER_S / 5};
+    TICKS_PER_S, TICKS_PER_S / 10, TICKS_PER_S / 10, TICKS_PER_S / 5, TICKS_PER_S / 2, TICKS_PER_S, TICKS_PER_S / 5,
+    TICKS_PER_S / 5};
+/* their message ids, for MAV_CMD_SET_MESSAGE_INTERVAL and MAV_CMD_REQUEST_MESSAGE */
+static const uint16_t msg_id[T_COUNT] = {MAVLINK_MSG_ID_HEARTBEAT, MAVLINK_MSG_ID_ATTITUDE, MAVLINK_MSG_ID_HEXSIL_ROTORS,
+    MAVLINK_MSG_ID_HEXSIL_STATE, MAVLINK_MSG_ID_VFR_HUD, MAVLINK_MSG_ID_SYS_STATUS, MAVLINK_MSG_ID_RAW_IMU,
+    MAVLINK_MSG_ID_SERVO_OUTPUT_RAW};
 /* a message longer than the burst could never be sent, and would block those after it */
 #define FITS(len) _Static_assert((len) + MAVLINK_NUM_NON_PAYLOAD_BYTES < TX_BURST_MAX, "a telemetry frame exceeds TX_BURST_MAX")
 FITS(MAVLINK_MSG_ID_HEARTBEAT_LEN);
@@ -28,6 +36,10 @@ FITS(MAVLINK_MSG_ID_SYS_STATUS_LEN);
 FITS(MAVLINK_MSG_ID_RAW_IMU_LEN);
 FITS(MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN);
 FITS(MAVLINK_MSG_ID_COMMAND_ACK_LEN);
+FITS(MAVLINK_MSG_ID_VFR_HUD_LEN);
+FITS(MAVLINK_MSG_ID_STATUSTEXT_LEN);
+FITS(MAVLINK_MSG_ID_PARAM_VALUE_LEN);
+FITS(MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN);
 #undef FITS
 _Static_assert((int)CRASH_NONE == (int)HEXSIL_CRASH_NONE && (int)CRASH_IMPACT == (int)HEXSIL_CRASH_IMPACT &&
                    (int)CRASH_TIPPED == (int)HEXSIL_CRASH_TIPPED,
@@ -38,12 +50,21 @@ static const uint8_t frame_len[T_COUNT] = {
     MAVLINK_MSG_ID_ATTITUDE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_HEXSIL_ROTORS_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_HEXSIL_STATE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_VFR_HUD_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_SYS_STATUS_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_RAW_IMU_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
 };
 
-static uint16_t period[T_COUNT];
+/* What is sent on demand (STATUSTEXT, PARAM_VALUE, AUTOPILOT_VERSION) goes only when nothing
+ * periodic is due and the credit keeps this much after it: the longest periodic frame, so it
+ * takes only the budget's spare and never delays the rates above (COMMAND_ACK, short and
+ * awaited, goes first) */
+#define ON_DEMAND_RESERVE (MAVLINK_MSG_ID_HEXSIL_STATE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES)
+_Static_assert(ON_DEMAND_RESERVE + MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES <= TX_BURST_MAX,
+               "an on-demand frame can be sent under the credit's cap");
+
+static uint16_t period[T_COUNT];    /* 0: switched off (MAV_CMD_SET_MESSAGE_INTERVAL -1) */
 static uint16_t countdown[T_COUNT];
 static uint8_t due;                  /* bit i: message i is due */
 _Static_assert(T_COUNT <= 8, "due is a byte");
@@ -55,6 +76,44 @@ static uint16_t credit, credit_frac;
 static uint8_t txbuf[MAVLINK_MAX_PACKET_LEN];
 
 uint8_t telemetry_rate_divisor(void) { return divisor; }
+
+static uint16_t fitted_period(uint8_t i)
+{
+    return (uint16_t)(i == T_HEARTBEAT ? base_period[i] : base_period[i] * divisor);
+}
+
+static int8_t slot_of(uint32_t id)
+{
+    for (uint8_t i = 0; i < T_COUNT; i++)
+        if (msg_id[i] == id) return (int8_t)i;
+    return -1;
+}
+
+uint8_t telemetry_request(uint32_t id)
+{
+    int8_t i = slot_of(id);
+    if (i < 0) return 0;
+    due |= (uint8_t)(1u << i);
+    return 1;
+}
+
+uint8_t telemetry_set_interval(uint32_t id, float interval_us)
+{
+    int8_t i = slot_of(id);
+    if (i < 0) return MAV_RESULT_UNSUPPORTED;
+    if (!(interval_us >= -1.0f && interval_us < 2e9f)) return MAV_RESULT_DENIED; /* NaN too */
+    int32_t us = (int32_t)interval_us;
+    uint16_t fit = fitted_period((uint8_t)i), p = fit; /* 0: the default */
+    if (us == -1) p = 0;                                /* off */
+    else if (us > 0) {                                  /* never faster than the baud allows */
+        uint32_t ticks = (uint32_t)us / FW_CONTROL_DT_US;
+        p = ticks >= 65535UL ? 65535u : ticks <= fit ? fit : (uint16_t)ticks;
+    }
+    if (i == T_HEARTBEAT && p != fit) return MAV_RESULT_DENIED; /* the link's keepalive stays at 1 Hz */
+    period[i] = p;
+    countdown[i] = p ? p : 1;
+    return MAV_RESULT_ACCEPTED;
+}
 
 void telemetry_init(fc_t *fc, uint32_t baud)
 {
@@ -71,7 +130,7 @@ void telemetry_init(fc_t *fc, uint32_t baud)
     uint32_t room = (budget - hb) - (budget - hb) / 10U;
     while (budget > hb && demand / divisor > room && divisor < 100) divisor++;
     for (uint8_t i = 0; i < T_COUNT; i++) {
-        period[i] = (uint16_t)(i == T_HEARTBEAT ? base_period[i] : base_period[i] * divisor);
+        period[i] = fitted_period(i);
         countdown[i] = (uint16_t)(1 + i); /* stagger the first sends */
     }
     due = 0;
@@ -100,6 +159,27 @@ static float q24_to_float(int32_t q)
 #define H_DM_K ((uint16_t)((10ULL << 33) / FW_H_UNITS_PER_M + 1))
 _Static_assert(FW_H_UNITS_PER_M == 1638400, "H_DM_K is exact to 1e-5 for this unit");
 
+/* HEARTBEAT.custom_mode (HEXSIL_MODE): ArduCopter's numbers where the behaviour matches */
+static uint8_t custom_mode(const fc_t *fc)
+{
+    if (fc->failsafe == FS_DESCENDING) return HEXSIL_MODE_LAND;
+    /* a craft flying held (the seat, a rig; judged by the end of the takeoff's watch) flies the
+     * paper's collective in either vert_mode (app.c) */
+    uint8_t held_flying = fc->held && fc->phase == PHASE_FLYING &&
+                          fc->now_us - fc->phase_since_us >= FW_TAKEOFF_WATCH_MS * 1000UL;
+    return fc->vert_mode == VERT_RATE && !held_flying ? HEXSIL_MODE_ALT_HOLD : HEXSIL_MODE_STABILIZE;
+}
+
+/* throttle percent = collective x 100 / the top speed, as (rpm x K) >> 16 */
+#define THROTTLE_K_Q16 ((uint16_t)((100UL << 16) / FW_MAX_RPM))
+_Static_assert(FW_MAX_RPM > 100, "THROTTLE_K_Q16 fits 16 bits");
+
+/* a product by a 16-bit constant, out of line: fix_mul_u16 is always inlined, and telemetry
+ * calls it often, never in a hurry */
+__attribute__((noinline)) static int16_t scaled(int32_t a, uint16_t b, uint8_t shift) { return (int16_t)fix_mul_u16(a, b, shift); }
+/* Q24 rad -> centidegrees: x * 18000 / pi / 2^24 (18000/pi, x1) */
+static int16_t cdeg(int32_t q24) { return scaled(q24, 5730, 24); }
+
 /* out of line (gcc would inline it): its registers would make every tick save them all */
 __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_message_t *m)
 {
@@ -112,7 +192,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
         mavlink_msg_heartbeat_pack(FC_SYSID, FC_COMPID, m, MAV_TYPE_HEXAROTOR, MAV_AUTOPILOT_GENERIC,
                                    (uint8_t)(MAV_MODE_FLAG_CUSTOM_MODE_ENABLED | MAV_MODE_FLAG_MANUAL_INPUT_ENABLED |
                                              (armed ? MAV_MODE_FLAG_SAFETY_ARMED : 0)),
-                                   fc->phase, status);
+                                   custom_mode(fc), status);
         break;
     }
     case T_ATTITUDE: {
@@ -129,24 +209,32 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
         break;
     }
     case T_STATE: {
-        /* Q24 rad -> centidegrees: x * 18000 / pi / 2^24 */
-        const uint16_t k = 5730; /* 18000/pi, x1 */
         mavlink_msg_hexsil_state_pack(FC_SYSID, FC_COMPID, m, ms, fc->collective_rpm,
-            (int16_t)fix_mul_u16(fc->att[AX_ROLL].angle_q24, k, 24), (int16_t)fix_mul_u16(fc->att[AX_PITCH].angle_q24, k, 24),
-            (int16_t)fix_mul_u16(fc->roll_acc_q24, k, 24), (int16_t)fix_mul_u16(fc->pitch_acc_q24, k, 24),
+            cdeg(fc->att[AX_ROLL].angle_q24), cdeg(fc->att[AX_PITCH].angle_q24), cdeg(fc->roll_acc_q24), cdeg(fc->pitch_acc_q24),
             fc->keys, (uint16_t)(fc->link_ever ? ((fc->now_us - fc->link_rx_us) / 1000UL > 65535UL ? 65535U : (fc->now_us - fc->link_rx_us) / 1000UL) : 65535U),
             fc->parse_errors, fc->rx_noise, fc->rx_frames, fc->lock_refusals, fc->landed, fc->tx_dropped, fc->phase,
             fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals, fc->vert_mode,
             /* |climb| <= 100 m/s (vertical.c) and |height| < 2^31 units (1,310 m): both fit 16 bits */
-            (int16_t)fix_mul_u16(fc->vz_q24, 100, 24), (int16_t)fix_mul_u16(fc->h_u, H_DM_K, 33), fc->vert_state,
-            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count);
+            scaled(fc->vz_q24, 100, 24), scaled(fc->h_u, H_DM_K, 33), fc->vert_state,
+            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count, fc->rx_unknown);
+        break;
+    }
+    case T_VFR_HUD: {
+        /* the firmware's own estimates (vertical.h): height over the takeoff point, climb rate;
+         * heading from the yaw model (relative to where the flight began); throttle the
+         * collective's share of the motors' top speed */
+        int16_t heading = scaled(fc->att[AX_YAW].angle_q24, 917, 28); /* x 180/pi/2^24 (917/2^4 = 57.31): degrees */
+        if (heading < 0) heading = (int16_t)(heading + 360);
+        uint16_t throttle = (uint16_t)(((uint32_t)fc->collective_rpm * THROTTLE_K_Q16) >> 16);
+        mavlink_msg_vfr_hud_pack(FC_SYSID, FC_COMPID, m, 0.0f, 0.0f, heading, throttle,
+                                 (float)scaled(fc->h_u, H_DM_K, 33) * 0.1f, q24_to_float(fc->vz_q24));
         break;
     }
     case T_SYS_STATUS: {
         uint32_t acc = MAV_SYS_STATUS_SENSOR_3D_ACCEL;
         mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, acc, acc, acc, 0, UINT16_MAX, -1, -1, 0,
-                                    (uint16_t)(fc->parse_errors > 0xFFFFu ? 0xFFFFu : fc->parse_errors), 0, 0, 0, 0, 0,
-                                    0, 0);
+                                    (uint16_t)(fc->parse_errors > 0xFFFFu ? 0xFFFFu : fc->parse_errors),
+                                    (uint16_t)(fc->rx_unknown > 0xFFFFu ? 0xFFFFu : fc->rx_unknown), 0, 0, 0, 0, 0, 0);
         break;
     }
     case T_RAW_IMU:
@@ -172,6 +260,60 @@ static uint8_t send(uint16_t len)
     return 1;
 }
 
+#ifndef FW_BUILD_HASH
+#define FW_BUILD_HASH "unknown"
+#endif
+#ifdef __AVR__
+#define BOARD_NAME "AT90C128"
+#define BOARD_VERSION 128UL
+#else
+#define BOARD_NAME "HOST"
+#define BOARD_VERSION 1UL
+#endif
+
+/* One on-demand message, if the credit leaves ON_DEMAND_RESERVE after it: a STATUSTEXT, then a
+ * PARAM_VALUE, then AUTOPILOT_VERSION. */
+static void on_demand(fc_t *fc, mavlink_message_t *m)
+{
+    char text[50];
+    uint8_t severity, what, len, i = 0;
+    if (fc->ev_n) {
+        what = 0;
+        len = MAVLINK_MSG_ID_STATUSTEXT_LEN;
+    } else if (fc->param_pending) {
+        what = 1;
+        len = MAVLINK_MSG_ID_PARAM_VALUE_LEN;
+        while (!(fc->param_pending & (1u << i))) i++;
+    } else if (fc->version_pending) {
+        what = 2;
+        len = MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN;
+    } else {
+        return;
+    }
+    if (credit < (uint16_t)(len + MAVLINK_NUM_NON_PAYLOAD_BYTES + ON_DEMAND_RESERVE)) return;
+    memset(text, 0, sizeof text);
+    if (what == 0) {
+        (void)status_peek(fc, &severity, text);
+        mavlink_msg_statustext_pack(FC_SYSID, FC_COMPID, m, severity, text, 0, 0);
+    } else if (what == 1) {
+        params_name(i, text);
+        mavlink_msg_param_value_pack(FC_SYSID, FC_COMPID, m, text, params_get(i), MAV_PARAM_TYPE_REAL32,
+                                     FW_PARAM_COUNT, i);
+    } else {
+        /* flight_custom_version: the git commit built (8 chars); os_custom_version: the board */
+        static const char hash[] = FW_BUILD_HASH, board[] = BOARD_NAME;
+        for (uint8_t k = 0; k < 8 && hash[k]; k++) text[k] = hash[k];
+        for (uint8_t k = 0; k < 8 && board[k]; k++) text[16 + k] = board[k];
+        mavlink_msg_autopilot_version_pack(FC_SYSID, FC_COMPID, m,
+            MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT | MAV_PROTOCOL_CAPABILITY_MAVLINK2, FW_SW_VERSION, 0, 0,
+            BOARD_VERSION, (const uint8_t *)text, (const uint8_t *)text + 8, (const uint8_t *)text + 16, 0, 0, 0);
+    }
+    if (!send(mavlink_msg_to_send_buffer(txbuf, m))) return;
+    if (what == 0) status_pop(fc);
+    else if (what == 1) fc->param_pending &= (uint16_t)~(1u << i);
+    else fc->version_pending = 0;
+}
+
 void telemetry_tick(fc_t *fc)
 {
     static mavlink_message_t m;
@@ -192,7 +334,7 @@ void telemetry_tick(fc_t *fc)
     }
     uint8_t bit = 1;
     for (uint8_t i = 0; i < T_COUNT; i++, bit <<= 1) {
-        if (--countdown[i] == 0) {
+        if (period[i] && --countdown[i] == 0) {
             countdown[i] = period[i];
             if (due & bit) fc->tx_dropped++; /* still unsent from last time: skip one */
             due |= bit;
@@ -206,4 +348,5 @@ void telemetry_tick(fc_t *fc)
         if (!send(len)) break;
         due &= (uint8_t)~bit;
     }
+    if (!due) on_demand(fc, &m);
 }

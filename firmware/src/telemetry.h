@@ -10,5 +10,11 @@ void telemetry_init(fc_t *fc, uint32_t baud);
 void telemetry_tick(fc_t *fc);
 /* The rate divisor chosen for this baud (1 = full rates). */
 uint8_t telemetry_rate_divisor(void);
+/* MAV_CMD_REQUEST_MESSAGE for a periodic message: send it once, next. 0: not one of them. */
+uint8_t telemetry_request(uint32_t msgid);
+/* MAV_CMD_SET_MESSAGE_INTERVAL: a MAV_RESULT. -1 off, 0 the default, else the interval in us,
+ * never faster than the rate fitted to the baud (asked faster, it gets that rate); the
+ * heartbeat stays at 1 Hz. Not one of the periodic messages: UNSUPPORTED. */
+uint8_t telemetry_set_interval(uint32_t msgid, float interval_us);
 
 #endif

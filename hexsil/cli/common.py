@@ -115,6 +115,14 @@ def _gdb_port(text: str) -> int:
     return GDB_PORT.arg(text)
 
 
+def _fw_params(path: str) -> tuple:
+    from hexsil.protocol.params import load_file
+    try:
+        return tuple(load_file(path).items())
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def add_sim_options(p: argparse.ArgumentParser) -> None:
     from hexsil.sil.backends import BACKENDS
     add_plant_options(p)
@@ -124,6 +132,9 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
     _setting(p, "--vert-mode", "vert_mode", vert_mode.DEFAULT.short, choices=vert_mode.SHORT_NAMES,
              help="what keys 7/8 command: rate, a climb rate of +-1 m/s while held, and released the height "
                   f"holds; paper, the paper's open-loop collective (default: {vert_mode.DEFAULT.short})")
+    _setting(p, "--params", "fw_params", (), type=_fw_params, metavar="FILE",
+             help="the firmware's parameters from this file (NAME VALUE lines, as MAVProxy's `param save` writes; "
+                  "docs/firmware.md); default: none, a SIL run starts from the firmware's defaults")
     _setting(p, "--asan", "asan", False, action="store_true",
              help="run the AddressSanitizer/UBSan firmware build (default: the plain build)")
     board = p.add_argument_group("the emulated board (--backend avr; docs/emulator.md)")

@@ -597,6 +597,21 @@ enums["MAV_RESULT"][9] = EnumEntry("MAV_RESULT_ENUM_END", """""")
 # MAV_CMD
 enums["MAV_CMD"] = Enum()
 enums["MAV_CMD"].bitmask = False
+MAV_CMD_DO_MOTOR_TEST = 209
+enums["MAV_CMD"][209] = EnumEntry("MAV_CMD_DO_MOTOR_TEST", """Command to perform motor test.""")
+enums["MAV_CMD"][209].param[1] = """Motor instance number (from 1 to max number of motors on the vehicle)."""
+enums["MAV_CMD"][209].label[1] = """Instance"""
+enums["MAV_CMD"][209].param[2] = """Throttle type (whether the Throttle Value in param3 is a percentage, PWM value, etc.)"""
+enums["MAV_CMD"][209].label[2] = """Throttle Type"""
+enums["MAV_CMD"][209].param[3] = """Throttle value."""
+enums["MAV_CMD"][209].label[3] = """Throttle"""
+enums["MAV_CMD"][209].param[4] = """Timeout between tests that are run in sequence."""
+enums["MAV_CMD"][209].label[4] = """Timeout"""
+enums["MAV_CMD"][209].param[5] = """Motor count. Number of motors to test in sequence: 0/1=one motor, 2= two motors, etc. The Timeout (param4) is used between tests."""
+enums["MAV_CMD"][209].label[5] = """Motor Count"""
+enums["MAV_CMD"][209].param[6] = """Motor test order."""
+enums["MAV_CMD"][209].label[6] = """Test Order"""
+enums["MAV_CMD"][209].param[7] = """Empty"""
 MAV_CMD_COMPONENT_ARM_DISARM = 400
 enums["MAV_CMD"][400] = EnumEntry("MAV_CMD_COMPONENT_ARM_DISARM", """Arms / Disarms a component""")
 enums["MAV_CMD"][400].param[1] = """Arm (MAV_BOOL_FALSE: disarm). Values not equal to 0 or 1 are invalid."""
@@ -608,6 +623,41 @@ enums["MAV_CMD"][400].param[4] = """Reserved (default:0)"""
 enums["MAV_CMD"][400].param[5] = """Reserved (default:0)"""
 enums["MAV_CMD"][400].param[6] = """Reserved (default:0)"""
 enums["MAV_CMD"][400].param[7] = """Reserved (default:0)"""
+MAV_CMD_GET_HOME_POSITION = 410
+enums["MAV_CMD"][410] = EnumEntry(
+    "MAV_CMD_GET_HOME_POSITION",
+    """Request the home position from the vehicle.
+          The vehicle will ACK the command and emit the HOME_POSITION message.""",
+)
+enums["MAV_CMD"][410].param[1] = """Reserved"""
+enums["MAV_CMD"][410].param[2] = """Reserved"""
+enums["MAV_CMD"][410].param[3] = """Reserved"""
+enums["MAV_CMD"][410].param[4] = """Reserved"""
+enums["MAV_CMD"][410].param[5] = """Reserved"""
+enums["MAV_CMD"][410].param[6] = """Reserved"""
+enums["MAV_CMD"][410].param[7] = """Reserved"""
+MAV_CMD_GET_MESSAGE_INTERVAL = 510
+enums["MAV_CMD"][510] = EnumEntry("MAV_CMD_GET_MESSAGE_INTERVAL", """Request the interval between messages for a particular MAVLink message ID. The receiver should ACK the command and then emit its response in a MESSAGE_INTERVAL message.""")
+enums["MAV_CMD"][510].param[1] = """The MAVLink message ID"""
+enums["MAV_CMD"][510].label[1] = """Message ID"""
+enums["MAV_CMD"][510].param[2] = """Reserved (default:0)"""
+enums["MAV_CMD"][510].param[3] = """Reserved (default:0)"""
+enums["MAV_CMD"][510].param[4] = """Reserved (default:0)"""
+enums["MAV_CMD"][510].param[5] = """Reserved (default:0)"""
+enums["MAV_CMD"][510].param[6] = """Reserved (default:0)"""
+enums["MAV_CMD"][510].param[7] = """Reserved (default:0)"""
+MAV_CMD_SET_MESSAGE_INTERVAL = 511
+enums["MAV_CMD"][511] = EnumEntry("MAV_CMD_SET_MESSAGE_INTERVAL", """Set the interval between messages for a particular MAVLink message ID. This interface replaces REQUEST_DATA_STREAM.""")
+enums["MAV_CMD"][511].param[1] = """The MAVLink message ID"""
+enums["MAV_CMD"][511].label[1] = """Message ID"""
+enums["MAV_CMD"][511].param[2] = """The interval between two messages. Set to -1 to disable and 0 to request default rate."""
+enums["MAV_CMD"][511].label[2] = """Interval"""
+enums["MAV_CMD"][511].param[3] = """Reserved (default:0)"""
+enums["MAV_CMD"][511].param[4] = """Reserved (default:0)"""
+enums["MAV_CMD"][511].param[5] = """Reserved (default:0)"""
+enums["MAV_CMD"][511].param[6] = """Reserved (default:0)"""
+enums["MAV_CMD"][511].param[7] = """Target address of message stream (if message has target address fields). 0: Flight-stack default (recommended), 1: address of requester, 2: broadcast."""
+enums["MAV_CMD"][511].label[7] = """Response Target"""
 MAV_CMD_REQUEST_MESSAGE = 512
 enums["MAV_CMD"][512] = EnumEntry("MAV_CMD_REQUEST_MESSAGE", """Request the target system(s) emit a single instance of a specified message (i.e. a "one-shot" version of MAV_CMD_SET_MESSAGE_INTERVAL).""")
 enums["MAV_CMD"][512].param[1] = """The MAVLink message ID of the requested message."""
@@ -624,8 +674,202 @@ enums["MAV_CMD"][512].param[6] = """The use of this parameter (if any), must be 
 enums["MAV_CMD"][512].label[6] = """Req Param 5"""
 enums["MAV_CMD"][512].param[7] = """Target address for requested message (if message has target address fields). 0: Flight-stack default, 1: address of requester, 2: broadcast."""
 enums["MAV_CMD"][512].label[7] = """Response Target"""
-MAV_CMD_ENUM_END = 513
-enums["MAV_CMD"][513] = EnumEntry("MAV_CMD_ENUM_END", """""")
+MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES = 520
+enums["MAV_CMD"][520] = EnumEntry("MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES", """Request autopilot capabilities. The receiver should ACK the command and then emit its capabilities in an AUTOPILOT_VERSION message""")
+enums["MAV_CMD"][520].param[1] = """Request autopilot version (MAV_BOOL_TRUE). Values not equal to 0 or 1 are invalid."""
+enums["MAV_CMD"][520].label[1] = """Version"""
+enums["MAV_CMD"][520].param[2] = """Reserved (all remaining params)"""
+enums["MAV_CMD"][520].param[3] = """Reserved (default:0)"""
+enums["MAV_CMD"][520].param[4] = """Reserved (default:0)"""
+enums["MAV_CMD"][520].param[5] = """Reserved (default:0)"""
+enums["MAV_CMD"][520].param[6] = """Reserved (default:0)"""
+enums["MAV_CMD"][520].param[7] = """Reserved (default:0)"""
+MAV_CMD_ENUM_END = 521
+enums["MAV_CMD"][521] = EnumEntry("MAV_CMD_ENUM_END", """""")
+
+# MAV_PARAM_TYPE
+enums["MAV_PARAM_TYPE"] = Enum()
+enums["MAV_PARAM_TYPE"].bitmask = False
+MAV_PARAM_TYPE_UINT8 = 1
+enums["MAV_PARAM_TYPE"][1] = EnumEntry("MAV_PARAM_TYPE_UINT8", """8-bit unsigned integer""")
+MAV_PARAM_TYPE_INT8 = 2
+enums["MAV_PARAM_TYPE"][2] = EnumEntry("MAV_PARAM_TYPE_INT8", """8-bit signed integer""")
+MAV_PARAM_TYPE_UINT16 = 3
+enums["MAV_PARAM_TYPE"][3] = EnumEntry("MAV_PARAM_TYPE_UINT16", """16-bit unsigned integer""")
+MAV_PARAM_TYPE_INT16 = 4
+enums["MAV_PARAM_TYPE"][4] = EnumEntry("MAV_PARAM_TYPE_INT16", """16-bit signed integer""")
+MAV_PARAM_TYPE_UINT32 = 5
+enums["MAV_PARAM_TYPE"][5] = EnumEntry("MAV_PARAM_TYPE_UINT32", """32-bit unsigned integer""")
+MAV_PARAM_TYPE_INT32 = 6
+enums["MAV_PARAM_TYPE"][6] = EnumEntry("MAV_PARAM_TYPE_INT32", """32-bit signed integer""")
+MAV_PARAM_TYPE_UINT64 = 7
+enums["MAV_PARAM_TYPE"][7] = EnumEntry("MAV_PARAM_TYPE_UINT64", """64-bit unsigned integer""")
+MAV_PARAM_TYPE_INT64 = 8
+enums["MAV_PARAM_TYPE"][8] = EnumEntry("MAV_PARAM_TYPE_INT64", """64-bit signed integer""")
+MAV_PARAM_TYPE_REAL32 = 9
+enums["MAV_PARAM_TYPE"][9] = EnumEntry("MAV_PARAM_TYPE_REAL32", """32-bit floating-point""")
+MAV_PARAM_TYPE_REAL64 = 10
+enums["MAV_PARAM_TYPE"][10] = EnumEntry("MAV_PARAM_TYPE_REAL64", """64-bit floating-point""")
+MAV_PARAM_TYPE_ENUM_END = 11
+enums["MAV_PARAM_TYPE"][11] = EnumEntry("MAV_PARAM_TYPE_ENUM_END", """""")
+
+# MAV_SEVERITY
+enums["MAV_SEVERITY"] = Enum()
+enums["MAV_SEVERITY"].bitmask = False
+MAV_SEVERITY_EMERGENCY = 0
+enums["MAV_SEVERITY"][0] = EnumEntry("MAV_SEVERITY_EMERGENCY", """System is unusable. This is a "panic" condition.""")
+MAV_SEVERITY_ALERT = 1
+enums["MAV_SEVERITY"][1] = EnumEntry("MAV_SEVERITY_ALERT", """Action should be taken immediately. Indicates error in non-critical systems.""")
+MAV_SEVERITY_CRITICAL = 2
+enums["MAV_SEVERITY"][2] = EnumEntry("MAV_SEVERITY_CRITICAL", """Action must be taken immediately. Indicates failure in a primary system.""")
+MAV_SEVERITY_ERROR = 3
+enums["MAV_SEVERITY"][3] = EnumEntry("MAV_SEVERITY_ERROR", """Indicates an error in secondary/redundant systems.""")
+MAV_SEVERITY_WARNING = 4
+enums["MAV_SEVERITY"][4] = EnumEntry("MAV_SEVERITY_WARNING", """Indicates about a possible future error if this is not resolved within a given timeframe. Example would be a low battery warning.""")
+MAV_SEVERITY_NOTICE = 5
+enums["MAV_SEVERITY"][5] = EnumEntry("MAV_SEVERITY_NOTICE", """An unusual event has occurred, though not an error condition. This should be investigated for the root cause.""")
+MAV_SEVERITY_INFO = 6
+enums["MAV_SEVERITY"][6] = EnumEntry("MAV_SEVERITY_INFO", """Normal operational messages. Useful for logging. No action is required for these messages.""")
+MAV_SEVERITY_DEBUG = 7
+enums["MAV_SEVERITY"][7] = EnumEntry("MAV_SEVERITY_DEBUG", """Useful non-operational messages that can assist in debugging. These should not occur during normal operation.""")
+MAV_SEVERITY_ENUM_END = 8
+enums["MAV_SEVERITY"][8] = EnumEntry("MAV_SEVERITY_ENUM_END", """""")
+
+# MAV_DATA_STREAM
+enums["MAV_DATA_STREAM"] = Enum()
+enums["MAV_DATA_STREAM"].bitmask = False
+MAV_DATA_STREAM_ALL = 0
+enums["MAV_DATA_STREAM"][0] = EnumEntry("MAV_DATA_STREAM_ALL", """Enable all data streams""")
+MAV_DATA_STREAM_RAW_SENSORS = 1
+enums["MAV_DATA_STREAM"][1] = EnumEntry("MAV_DATA_STREAM_RAW_SENSORS", """Enable IMU_RAW, GPS_RAW, GPS_STATUS packets.""")
+MAV_DATA_STREAM_EXTENDED_STATUS = 2
+enums["MAV_DATA_STREAM"][2] = EnumEntry("MAV_DATA_STREAM_EXTENDED_STATUS", """Enable GPS_STATUS, CONTROL_STATUS, AUX_STATUS""")
+MAV_DATA_STREAM_RC_CHANNELS = 3
+enums["MAV_DATA_STREAM"][3] = EnumEntry("MAV_DATA_STREAM_RC_CHANNELS", """Enable RC_CHANNELS_SCALED, RC_CHANNELS_RAW, SERVO_OUTPUT_RAW""")
+MAV_DATA_STREAM_RAW_CONTROLLER = 4
+enums["MAV_DATA_STREAM"][4] = EnumEntry("MAV_DATA_STREAM_RAW_CONTROLLER", """Enable ATTITUDE_CONTROLLER_OUTPUT, POSITION_CONTROLLER_OUTPUT, NAV_CONTROLLER_OUTPUT.""")
+MAV_DATA_STREAM_POSITION = 6
+enums["MAV_DATA_STREAM"][6] = EnumEntry("MAV_DATA_STREAM_POSITION", """Enable LOCAL_POSITION, GLOBAL_POSITION_INT messages.""")
+MAV_DATA_STREAM_EXTRA1 = 10
+enums["MAV_DATA_STREAM"][10] = EnumEntry("MAV_DATA_STREAM_EXTRA1", """Dependent on the autopilot""")
+MAV_DATA_STREAM_EXTRA2 = 11
+enums["MAV_DATA_STREAM"][11] = EnumEntry("MAV_DATA_STREAM_EXTRA2", """Dependent on the autopilot""")
+MAV_DATA_STREAM_EXTRA3 = 12
+enums["MAV_DATA_STREAM"][12] = EnumEntry("MAV_DATA_STREAM_EXTRA3", """Dependent on the autopilot""")
+MAV_DATA_STREAM_ENUM_END = 13
+enums["MAV_DATA_STREAM"][13] = EnumEntry("MAV_DATA_STREAM_ENUM_END", """""")
+
+# MAV_MISSION_TYPE
+enums["MAV_MISSION_TYPE"] = Enum()
+enums["MAV_MISSION_TYPE"].bitmask = False
+MAV_MISSION_TYPE_MISSION = 0
+enums["MAV_MISSION_TYPE"][0] = EnumEntry("MAV_MISSION_TYPE_MISSION", """Items are mission commands for main mission.""")
+MAV_MISSION_TYPE_FENCE = 1
+enums["MAV_MISSION_TYPE"][1] = EnumEntry("MAV_MISSION_TYPE_FENCE", """Specifies GeoFence area(s). Items are MAV_CMD_NAV_FENCE_ GeoFence items.""")
+MAV_MISSION_TYPE_RALLY = 2
+enums["MAV_MISSION_TYPE"][2] = EnumEntry("MAV_MISSION_TYPE_RALLY", """Specifies the rally points for the vehicle. Rally points are alternative RTL points. Items are MAV_CMD_NAV_RALLY_POINT rally point items.""")
+MAV_MISSION_TYPE_ALL = 255
+enums["MAV_MISSION_TYPE"][255] = EnumEntry("MAV_MISSION_TYPE_ALL", """Only used in MISSION_CLEAR_ALL to clear all mission types.""")
+MAV_MISSION_TYPE_ENUM_END = 256
+enums["MAV_MISSION_TYPE"][256] = EnumEntry("MAV_MISSION_TYPE_ENUM_END", """""")
+
+# MOTOR_TEST_ORDER
+enums["MOTOR_TEST_ORDER"] = Enum()
+enums["MOTOR_TEST_ORDER"].bitmask = False
+MOTOR_TEST_ORDER_DEFAULT = 0
+enums["MOTOR_TEST_ORDER"][0] = EnumEntry("MOTOR_TEST_ORDER_DEFAULT", """Default autopilot motor test method.""")
+MOTOR_TEST_ORDER_SEQUENCE = 1
+enums["MOTOR_TEST_ORDER"][1] = EnumEntry("MOTOR_TEST_ORDER_SEQUENCE", """Motor numbers are specified as their index in a predefined vehicle-specific sequence.""")
+MOTOR_TEST_ORDER_BOARD = 2
+enums["MOTOR_TEST_ORDER"][2] = EnumEntry("MOTOR_TEST_ORDER_BOARD", """Motor numbers are specified as the output as labeled on the board.""")
+MOTOR_TEST_ORDER_ENUM_END = 3
+enums["MOTOR_TEST_ORDER"][3] = EnumEntry("MOTOR_TEST_ORDER_ENUM_END", """""")
+
+# MOTOR_TEST_THROTTLE_TYPE
+enums["MOTOR_TEST_THROTTLE_TYPE"] = Enum()
+enums["MOTOR_TEST_THROTTLE_TYPE"].bitmask = False
+MOTOR_TEST_THROTTLE_PERCENT = 0
+enums["MOTOR_TEST_THROTTLE_TYPE"][0] = EnumEntry("MOTOR_TEST_THROTTLE_PERCENT", """Throttle as a percentage (0 ~ 100)""")
+MOTOR_TEST_THROTTLE_PWM = 1
+enums["MOTOR_TEST_THROTTLE_TYPE"][1] = EnumEntry("MOTOR_TEST_THROTTLE_PWM", """Throttle as an absolute PWM value (normally in range of 1000~2000).""")
+MOTOR_TEST_THROTTLE_PILOT = 2
+enums["MOTOR_TEST_THROTTLE_TYPE"][2] = EnumEntry("MOTOR_TEST_THROTTLE_PILOT", """Throttle pass-through from pilot's transmitter.""")
+MOTOR_TEST_COMPASS_CAL = 3
+enums["MOTOR_TEST_THROTTLE_TYPE"][3] = EnumEntry("MOTOR_TEST_COMPASS_CAL", """Per-motor compass calibration test.""")
+MOTOR_TEST_THROTTLE_TYPE_ENUM_END = 4
+enums["MOTOR_TEST_THROTTLE_TYPE"][4] = EnumEntry("MOTOR_TEST_THROTTLE_TYPE_ENUM_END", """""")
+
+# MAV_PROTOCOL_CAPABILITY
+enums["MAV_PROTOCOL_CAPABILITY"] = Enum()
+enums["MAV_PROTOCOL_CAPABILITY"].bitmask = True
+MAV_PROTOCOL_CAPABILITY_MISSION_FLOAT = 1
+enums["MAV_PROTOCOL_CAPABILITY"][1] = EnumEntry(
+    "MAV_PROTOCOL_CAPABILITY_MISSION_FLOAT",
+    """Autopilot supports the MISSION_ITEM float message type.
+          Note that MISSION_ITEM is deprecated, and autopilots should use MISSION_ITEM_INT instead.
+        """,
+)
+MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT = 2
+enums["MAV_PROTOCOL_CAPABILITY"][2] = EnumEntry("MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT", """Autopilot supports the new param float message type.""")
+MAV_PROTOCOL_CAPABILITY_MISSION_INT = 4
+enums["MAV_PROTOCOL_CAPABILITY"][4] = EnumEntry(
+    "MAV_PROTOCOL_CAPABILITY_MISSION_INT",
+    """Autopilot supports MISSION_ITEM_INT scaled integer message type.
+          Note that this flag must always be set if missions are supported, because missions must always use MISSION_ITEM_INT (rather than MISSION_ITEM, which is deprecated).
+        """,
+)
+MAV_PROTOCOL_CAPABILITY_COMMAND_INT = 8
+enums["MAV_PROTOCOL_CAPABILITY"][8] = EnumEntry("MAV_PROTOCOL_CAPABILITY_COMMAND_INT", """Autopilot supports COMMAND_INT scaled integer message type.""")
+MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_BYTEWISE = 16
+enums["MAV_PROTOCOL_CAPABILITY"][16] = EnumEntry(
+    "MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_BYTEWISE",
+    """Parameter protocol uses byte-wise encoding of parameter values into param_value (float) fields: https://mavlink.io/en/services/parameter.html#parameter-encoding.
+          Note that either this flag or MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_C_CAST should be set if the parameter protocol is supported.
+        """,
+)
+MAV_PROTOCOL_CAPABILITY_FTP = 32
+enums["MAV_PROTOCOL_CAPABILITY"][32] = EnumEntry("MAV_PROTOCOL_CAPABILITY_FTP", """Autopilot supports the File Transfer Protocol v1: https://mavlink.io/en/services/ftp.html.""")
+MAV_PROTOCOL_CAPABILITY_SET_ATTITUDE_TARGET = 64
+enums["MAV_PROTOCOL_CAPABILITY"][64] = EnumEntry("MAV_PROTOCOL_CAPABILITY_SET_ATTITUDE_TARGET", """Autopilot supports commanding attitude offboard.""")
+MAV_PROTOCOL_CAPABILITY_SET_POSITION_TARGET_LOCAL_NED = 128
+enums["MAV_PROTOCOL_CAPABILITY"][128] = EnumEntry("MAV_PROTOCOL_CAPABILITY_SET_POSITION_TARGET_LOCAL_NED", """Autopilot supports commanding position and velocity targets in local NED frame.""")
+MAV_PROTOCOL_CAPABILITY_SET_POSITION_TARGET_GLOBAL_INT = 256
+enums["MAV_PROTOCOL_CAPABILITY"][256] = EnumEntry("MAV_PROTOCOL_CAPABILITY_SET_POSITION_TARGET_GLOBAL_INT", """Autopilot supports commanding position and velocity targets in global scaled integers.""")
+MAV_PROTOCOL_CAPABILITY_TERRAIN = 512
+enums["MAV_PROTOCOL_CAPABILITY"][512] = EnumEntry("MAV_PROTOCOL_CAPABILITY_TERRAIN", """Autopilot supports terrain protocol / data handling.""")
+MAV_PROTOCOL_CAPABILITY_RESERVED3 = 1024
+enums["MAV_PROTOCOL_CAPABILITY"][1024] = EnumEntry("MAV_PROTOCOL_CAPABILITY_RESERVED3", """Reserved for future use.""")
+MAV_PROTOCOL_CAPABILITY_FLIGHT_TERMINATION = 2048
+enums["MAV_PROTOCOL_CAPABILITY"][2048] = EnumEntry("MAV_PROTOCOL_CAPABILITY_FLIGHT_TERMINATION", """Autopilot supports the MAV_CMD_DO_FLIGHTTERMINATION command (flight termination).""")
+MAV_PROTOCOL_CAPABILITY_COMPASS_CALIBRATION = 4096
+enums["MAV_PROTOCOL_CAPABILITY"][4096] = EnumEntry("MAV_PROTOCOL_CAPABILITY_COMPASS_CALIBRATION", """Autopilot supports onboard compass calibration.""")
+MAV_PROTOCOL_CAPABILITY_MAVLINK2 = 8192
+enums["MAV_PROTOCOL_CAPABILITY"][8192] = EnumEntry("MAV_PROTOCOL_CAPABILITY_MAVLINK2", """Autopilot supports MAVLink version 2.""")
+MAV_PROTOCOL_CAPABILITY_MISSION_FENCE = 16384
+enums["MAV_PROTOCOL_CAPABILITY"][16384] = EnumEntry("MAV_PROTOCOL_CAPABILITY_MISSION_FENCE", """Autopilot supports mission fence protocol.""")
+MAV_PROTOCOL_CAPABILITY_MISSION_RALLY = 32768
+enums["MAV_PROTOCOL_CAPABILITY"][32768] = EnumEntry("MAV_PROTOCOL_CAPABILITY_MISSION_RALLY", """Autopilot supports mission rally point protocol.""")
+MAV_PROTOCOL_CAPABILITY_RESERVED2 = 65536
+enums["MAV_PROTOCOL_CAPABILITY"][65536] = EnumEntry("MAV_PROTOCOL_CAPABILITY_RESERVED2", """Reserved for future use.""")
+MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_C_CAST = 131072
+enums["MAV_PROTOCOL_CAPABILITY"][131072] = EnumEntry(
+    "MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_C_CAST",
+    """Parameter protocol uses C-cast of parameter values to set the param_value (float) fields: https://mavlink.io/en/services/parameter.html#parameter-encoding.
+          Note that either this flag or MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_BYTEWISE should be set if the parameter protocol is supported.
+        """,
+)
+MAV_PROTOCOL_CAPABILITY_COMPONENT_IMPLEMENTS_GIMBAL_MANAGER = 262144
+enums["MAV_PROTOCOL_CAPABILITY"][262144] = EnumEntry(
+    "MAV_PROTOCOL_CAPABILITY_COMPONENT_IMPLEMENTS_GIMBAL_MANAGER",
+    """This component implements/is a gimbal manager. This means the GIMBAL_MANAGER_INFORMATION, and other messages can be requested.
+        """,
+)
+MAV_PROTOCOL_CAPABILITY_COMPONENT_ACCEPTS_GCS_CONTROL = 524288
+enums["MAV_PROTOCOL_CAPABILITY"][524288] = EnumEntry("MAV_PROTOCOL_CAPABILITY_COMPONENT_ACCEPTS_GCS_CONTROL", """Component supports locking control to a particular GCS independent of its system (via MAV_CMD_REQUEST_OPERATOR_CONTROL).""")
+MAV_PROTOCOL_CAPABILITY_GRIPPER = 1048576
+enums["MAV_PROTOCOL_CAPABILITY"][1048576] = EnumEntry("MAV_PROTOCOL_CAPABILITY_GRIPPER", """Autopilot has a connected gripper. MAVLink Grippers would set MAV_TYPE_GRIPPER instead.""")
+MAV_PROTOCOL_CAPABILITY_ENUM_END = 1048577
+enums["MAV_PROTOCOL_CAPABILITY"][1048577] = EnumEntry("MAV_PROTOCOL_CAPABILITY_ENUM_END", """""")
 
 # MAV_SYS_STATUS_SENSOR
 enums["MAV_SYS_STATUS_SENSOR"] = Enum()
@@ -1009,6 +1253,18 @@ enums["HEXSIL_KEY"][9] = EnumEntry("HEXSIL_KEY_UNLOCK_LOCK", """Unlock when lock
 HEXSIL_KEY_ENUM_END = 10
 enums["HEXSIL_KEY"][10] = EnumEntry("HEXSIL_KEY_ENUM_END", """""")
 
+# HEXSIL_MODE
+enums["HEXSIL_MODE"] = Enum()
+enums["HEXSIL_MODE"].bitmask = False
+HEXSIL_MODE_STABILIZE = 0
+enums["HEXSIL_MODE"][0] = EnumEntry("HEXSIL_MODE_STABILIZE", """Manual flight: the balance law levels, keys 7/8 move the paper's open-loop collective (vert_mode paper, or a craft held by the seat or a rig).""")
+HEXSIL_MODE_ALT_HOLD = 2
+enums["HEXSIL_MODE"][2] = EnumEntry("HEXSIL_MODE_ALT_HOLD", """The climb-rate law (vert_mode rate): 7/8 ask for a climb rate, released it holds the height it estimates.""")
+HEXSIL_MODE_LAND = 9
+enums["HEXSIL_MODE"][9] = EnumEntry("HEXSIL_MODE_LAND", """The link-loss failsafe's descent, until touchdown locks the motors.""")
+HEXSIL_MODE_ENUM_END = 10
+enums["HEXSIL_MODE"][10] = EnumEntry("HEXSIL_MODE_ENUM_END", """""")
+
 # HEXSIL_PHASE
 enums["HEXSIL_PHASE"] = Enum()
 enums["HEXSIL_PHASE"].bitmask = False
@@ -1054,13 +1310,25 @@ MAVLINK_MSG_ID_BAD_DATA = -1
 MAVLINK_MSG_ID_UNKNOWN = -2
 MAVLINK_MSG_ID_HEARTBEAT = 0
 MAVLINK_MSG_ID_SYS_STATUS = 1
+MAVLINK_MSG_ID_SYSTEM_TIME = 2
+MAVLINK_MSG_ID_PARAM_REQUEST_READ = 20
+MAVLINK_MSG_ID_PARAM_REQUEST_LIST = 21
+MAVLINK_MSG_ID_PARAM_VALUE = 22
+MAVLINK_MSG_ID_PARAM_SET = 23
 MAVLINK_MSG_ID_RAW_IMU = 27
 MAVLINK_MSG_ID_ATTITUDE = 30
 MAVLINK_MSG_ID_SERVO_OUTPUT_RAW = 36
+MAVLINK_MSG_ID_MISSION_REQUEST_LIST = 43
+MAVLINK_MSG_ID_REQUEST_DATA_STREAM = 66
 MAVLINK_MSG_ID_MANUAL_CONTROL = 69
+MAVLINK_MSG_ID_RC_CHANNELS_OVERRIDE = 70
+MAVLINK_MSG_ID_VFR_HUD = 74
 MAVLINK_MSG_ID_COMMAND_LONG = 76
 MAVLINK_MSG_ID_COMMAND_ACK = 77
 MAVLINK_MSG_ID_RADIO_STATUS = 109
+MAVLINK_MSG_ID_TIMESYNC = 111
+MAVLINK_MSG_ID_AUTOPILOT_VERSION = 148
+MAVLINK_MSG_ID_STATUSTEXT = 253
 MAVLINK_MSG_ID_HEXSIL_ROTORS = 42900
 MAVLINK_MSG_ID_HEXSIL_STATE = 42901
 MAVLINK_MSG_ID_HEXSIL_TRUTH = 42902
@@ -1167,6 +1435,240 @@ class MAVLink_sys_status_message(MAVLink_message):
 # Define name on the class for backwards compatibility (it is now msgname).
 # Done with setattr to hide the class variable from mypy.
 setattr(MAVLink_sys_status_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_system_time_message(MAVLink_message):
+    """
+    The system time is the time of the sender's master clock.
+    This can be emitted by flight controllers, onboard computers, or
+    other components in the MAVLink network.         Components that
+    are using a less reliable time source, such as a battery-backed
+    real time clock, can choose to match their system clock to that of
+    a system that indicates a more recent time.         This allows
+    more broadly accurate date stamping of logs, and so on.         If
+    precise time synchronization is needed then use TIMESYNC instead.
+    """
+
+    id = MAVLINK_MSG_ID_SYSTEM_TIME
+    msgname = "SYSTEM_TIME"
+    fieldnames = ["time_unix_usec", "time_boot_ms"]
+    ordered_fieldnames = ["time_unix_usec", "time_boot_ms"]
+    fieldtypes = ["uint64_t", "uint32_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"time_unix_usec": "us", "time_boot_ms": "ms"}
+    native_format = bytearray(b"<QI")
+    orders = [0, 1]
+    lengths = [1, 1]
+    array_lengths = [0, 0]
+    crc_extra = 137
+    unpacker = struct.Struct("<QI")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, time_unix_usec: int, time_boot_ms: int):
+        MAVLink_message.__init__(self, MAVLink_system_time_message.id, MAVLink_system_time_message.msgname)
+        self._fieldnames = MAVLink_system_time_message.fieldnames
+        self._instance_field = MAVLink_system_time_message.instance_field
+        self._instance_offset = MAVLink_system_time_message.instance_offset
+        self.time_unix_usec = time_unix_usec
+        self.time_boot_ms = time_boot_ms
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_unix_usec, self.time_boot_ms), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_system_time_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_param_request_read_message(MAVLink_message):
+    """
+    Request to read the onboard parameter with the param_id string id.
+    Onboard parameters are stored as key[const char*] -> value[float].
+    This allows to send a parameter to any other component (such as
+    the GCS) without the need of previous knowledge of possible
+    parameter names. Thus the same GCS can store different parameters
+    for different autopilots. See also
+    https://mavlink.io/en/services/parameter.html for a full
+    documentation of QGroundControl and IMU code.
+    """
+
+    id = MAVLINK_MSG_ID_PARAM_REQUEST_READ
+    msgname = "PARAM_REQUEST_READ"
+    fieldnames = ["target_system", "target_component", "param_id", "param_index"]
+    ordered_fieldnames = ["param_index", "target_system", "target_component", "param_id"]
+    fieldtypes = ["uint8_t", "uint8_t", "char", "int16_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {}
+    native_format = bytearray(b"<hBBc")
+    orders = [1, 2, 3, 0]
+    lengths = [1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 16]
+    crc_extra = 214
+    unpacker = struct.Struct("<hBB16s")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, target_system: int, target_component: int, param_id: bytes, param_index: int):
+        MAVLink_message.__init__(self, MAVLink_param_request_read_message.id, MAVLink_param_request_read_message.msgname)
+        self._fieldnames = MAVLink_param_request_read_message.fieldnames
+        self._instance_field = MAVLink_param_request_read_message.instance_field
+        self._instance_offset = MAVLink_param_request_read_message.instance_offset
+        self.target_system = target_system
+        self.target_component = target_component
+        self._param_id_raw = param_id
+        self.param_id = param_id.split(b"\x00", 1)[0].decode("ascii", errors="replace")
+        self.param_index = param_index
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.param_index, self.target_system, self.target_component, self._param_id_raw), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_param_request_read_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_param_request_list_message(MAVLink_message):
+    """
+    Request all parameters of this component. After this request, all
+    parameters are emitted. The parameter microservice is documented
+    at https://mavlink.io/en/services/parameter.html
+    """
+
+    id = MAVLINK_MSG_ID_PARAM_REQUEST_LIST
+    msgname = "PARAM_REQUEST_LIST"
+    fieldnames = ["target_system", "target_component"]
+    ordered_fieldnames = ["target_system", "target_component"]
+    fieldtypes = ["uint8_t", "uint8_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {}
+    native_format = bytearray(b"<BB")
+    orders = [0, 1]
+    lengths = [1, 1]
+    array_lengths = [0, 0]
+    crc_extra = 159
+    unpacker = struct.Struct("<BB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, target_system: int, target_component: int):
+        MAVLink_message.__init__(self, MAVLink_param_request_list_message.id, MAVLink_param_request_list_message.msgname)
+        self._fieldnames = MAVLink_param_request_list_message.fieldnames
+        self._instance_field = MAVLink_param_request_list_message.instance_field
+        self._instance_offset = MAVLink_param_request_list_message.instance_offset
+        self.target_system = target_system
+        self.target_component = target_component
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.target_system, self.target_component), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_param_request_list_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_param_value_message(MAVLink_message):
+    """
+    Emit the value of a onboard parameter. The inclusion of
+    param_count and param_index in the message allows the recipient to
+    keep track of received parameters and allows him to re-request
+    missing parameters after a loss or timeout. The parameter
+    microservice is documented at
+    https://mavlink.io/en/services/parameter.html
+    """
+
+    id = MAVLINK_MSG_ID_PARAM_VALUE
+    msgname = "PARAM_VALUE"
+    fieldnames = ["param_id", "param_value", "param_type", "param_count", "param_index"]
+    ordered_fieldnames = ["param_value", "param_count", "param_index", "param_id", "param_type"]
+    fieldtypes = ["char", "float", "uint8_t", "uint16_t", "uint16_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {"param_type": "MAV_PARAM_TYPE"}
+    fieldunits_by_name: Dict[str, str] = {}
+    native_format = bytearray(b"<fHHcB")
+    orders = [3, 0, 4, 1, 2]
+    lengths = [1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 16, 0]
+    crc_extra = 220
+    unpacker = struct.Struct("<fHH16sB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, param_id: bytes, param_value: float, param_type: int, param_count: int, param_index: int):
+        MAVLink_message.__init__(self, MAVLink_param_value_message.id, MAVLink_param_value_message.msgname)
+        self._fieldnames = MAVLink_param_value_message.fieldnames
+        self._instance_field = MAVLink_param_value_message.instance_field
+        self._instance_offset = MAVLink_param_value_message.instance_offset
+        self._param_id_raw = param_id
+        self.param_id = param_id.split(b"\x00", 1)[0].decode("ascii", errors="replace")
+        self.param_value = param_value
+        self.param_type = param_type
+        self.param_count = param_count
+        self.param_index = param_index
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.param_value, self.param_count, self.param_index, self._param_id_raw, self.param_type), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_param_value_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_param_set_message(MAVLink_message):
+    """
+    Set a parameter value (write new value to permanent storage).
+    The receiving component should acknowledge the new parameter value
+    by broadcasting a PARAM_VALUE message (broadcasting ensures that
+    multiple GCS all have an up-to-date list of all parameters). If
+    the sending GCS did not receive a PARAM_VALUE within its timeout
+    time, it should re-send the PARAM_SET message. The parameter
+    microservice is documented at
+    https://mavlink.io/en/services/parameter.html.
+    """
+
+    id = MAVLINK_MSG_ID_PARAM_SET
+    msgname = "PARAM_SET"
+    fieldnames = ["target_system", "target_component", "param_id", "param_value", "param_type"]
+    ordered_fieldnames = ["param_value", "target_system", "target_component", "param_id", "param_type"]
+    fieldtypes = ["uint8_t", "uint8_t", "char", "float", "uint8_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {"param_type": "MAV_PARAM_TYPE"}
+    fieldunits_by_name: Dict[str, str] = {}
+    native_format = bytearray(b"<fBBcB")
+    orders = [1, 2, 3, 0, 4]
+    lengths = [1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 16, 0]
+    crc_extra = 168
+    unpacker = struct.Struct("<fBB16sB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, target_system: int, target_component: int, param_id: bytes, param_value: float, param_type: int):
+        MAVLink_message.__init__(self, MAVLink_param_set_message.id, MAVLink_param_set_message.msgname)
+        self._fieldnames = MAVLink_param_set_message.fieldnames
+        self._instance_field = MAVLink_param_set_message.instance_field
+        self._instance_offset = MAVLink_param_set_message.instance_offset
+        self.target_system = target_system
+        self.target_component = target_component
+        self._param_id_raw = param_id
+        self.param_id = param_id.split(b"\x00", 1)[0].decode("ascii", errors="replace")
+        self.param_value = param_value
+        self.param_type = param_type
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.param_value, self.target_system, self.target_component, self._param_id_raw, self.param_type), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_param_set_message, "name", mavlink_msg_deprecated_name_property())
 
 
 class MAVLink_raw_imu_message(MAVLink_message):
@@ -1326,6 +1828,89 @@ class MAVLink_servo_output_raw_message(MAVLink_message):
 setattr(MAVLink_servo_output_raw_message, "name", mavlink_msg_deprecated_name_property())
 
 
+class MAVLink_mission_request_list_message(MAVLink_message):
+    """
+    Request the overall list of mission items from the
+    system/component.
+    """
+
+    id = MAVLINK_MSG_ID_MISSION_REQUEST_LIST
+    msgname = "MISSION_REQUEST_LIST"
+    fieldnames = ["target_system", "target_component", "mission_type"]
+    ordered_fieldnames = ["target_system", "target_component", "mission_type"]
+    fieldtypes = ["uint8_t", "uint8_t", "uint8_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {"mission_type": "MAV_MISSION_TYPE"}
+    fieldunits_by_name: Dict[str, str] = {}
+    native_format = bytearray(b"<BBB")
+    orders = [0, 1, 2]
+    lengths = [1, 1, 1]
+    array_lengths = [0, 0, 0]
+    crc_extra = 132
+    unpacker = struct.Struct("<BBB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, target_system: int, target_component: int, mission_type: int = 0):
+        MAVLink_message.__init__(self, MAVLink_mission_request_list_message.id, MAVLink_mission_request_list_message.msgname)
+        self._fieldnames = MAVLink_mission_request_list_message.fieldnames
+        self._instance_field = MAVLink_mission_request_list_message.instance_field
+        self._instance_offset = MAVLink_mission_request_list_message.instance_offset
+        self.target_system = target_system
+        self.target_component = target_component
+        self.mission_type = mission_type
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.target_system, self.target_component, self.mission_type), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_mission_request_list_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_request_data_stream_message(MAVLink_message):
+    """
+    Request a data stream.
+    """
+
+    id = MAVLINK_MSG_ID_REQUEST_DATA_STREAM
+    msgname = "REQUEST_DATA_STREAM"
+    fieldnames = ["target_system", "target_component", "req_stream_id", "req_message_rate", "start_stop"]
+    ordered_fieldnames = ["req_message_rate", "target_system", "target_component", "req_stream_id", "start_stop"]
+    fieldtypes = ["uint8_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {"req_stream_id": "MAV_DATA_STREAM"}
+    fieldunits_by_name: Dict[str, str] = {"req_message_rate": "Hz"}
+    native_format = bytearray(b"<HBBBB")
+    orders = [1, 2, 3, 0, 4]
+    lengths = [1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0]
+    crc_extra = 148
+    unpacker = struct.Struct("<HBBBB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, target_system: int, target_component: int, req_stream_id: int, req_message_rate: int, start_stop: int):
+        MAVLink_message.__init__(self, MAVLink_request_data_stream_message.id, MAVLink_request_data_stream_message.msgname)
+        self._fieldnames = MAVLink_request_data_stream_message.fieldnames
+        self._instance_field = MAVLink_request_data_stream_message.instance_field
+        self._instance_offset = MAVLink_request_data_stream_message.instance_offset
+        self.target_system = target_system
+        self.target_component = target_component
+        self.req_stream_id = req_stream_id
+        self.req_message_rate = req_message_rate
+        self.start_stop = start_stop
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.req_message_rate, self.target_system, self.target_component, self.req_stream_id, self.start_stop), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_request_data_stream_message, "name", mavlink_msg_deprecated_name_property())
+
+
 class MAVLink_manual_control_message(MAVLink_message):
     """
     This message provides an API for manually controlling the vehicle
@@ -1380,6 +1965,111 @@ class MAVLink_manual_control_message(MAVLink_message):
 # Define name on the class for backwards compatibility (it is now msgname).
 # Done with setattr to hide the class variable from mypy.
 setattr(MAVLink_manual_control_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_rc_channels_override_message(MAVLink_message):
+    """
+    The RAW values of the RC channels sent to the MAV to override info
+    received from the RC radio. The standard PPM modulation is as
+    follows: 1000 microseconds: 0%, 2000 microseconds: 100%.
+    Individual receivers/transmitters might violate this
+    specification.  Note carefully the semantic differences between
+    the first 8 channels and the subsequent channels
+    """
+
+    id = MAVLINK_MSG_ID_RC_CHANNELS_OVERRIDE
+    msgname = "RC_CHANNELS_OVERRIDE"
+    fieldnames = ["target_system", "target_component", "chan1_raw", "chan2_raw", "chan3_raw", "chan4_raw", "chan5_raw", "chan6_raw", "chan7_raw", "chan8_raw", "chan9_raw", "chan10_raw", "chan11_raw", "chan12_raw", "chan13_raw", "chan14_raw", "chan15_raw", "chan16_raw", "chan17_raw", "chan18_raw"]
+    ordered_fieldnames = ["chan1_raw", "chan2_raw", "chan3_raw", "chan4_raw", "chan5_raw", "chan6_raw", "chan7_raw", "chan8_raw", "target_system", "target_component", "chan9_raw", "chan10_raw", "chan11_raw", "chan12_raw", "chan13_raw", "chan14_raw", "chan15_raw", "chan16_raw", "chan17_raw", "chan18_raw"]
+    fieldtypes = ["uint8_t", "uint8_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"chan1_raw": "us", "chan2_raw": "us", "chan3_raw": "us", "chan4_raw": "us", "chan5_raw": "us", "chan6_raw": "us", "chan7_raw": "us", "chan8_raw": "us", "chan9_raw": "us", "chan10_raw": "us", "chan11_raw": "us", "chan12_raw": "us", "chan13_raw": "us", "chan14_raw": "us", "chan15_raw": "us", "chan16_raw": "us", "chan17_raw": "us", "chan18_raw": "us"}
+    native_format = bytearray(b"<HHHHHHHHBBHHHHHHHHHH")
+    orders = [8, 9, 0, 1, 2, 3, 4, 5, 6, 7, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    crc_extra = 124
+    unpacker = struct.Struct("<HHHHHHHHBBHHHHHHHHHH")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, target_system: int, target_component: int, chan1_raw: int, chan2_raw: int, chan3_raw: int, chan4_raw: int, chan5_raw: int, chan6_raw: int, chan7_raw: int, chan8_raw: int, chan9_raw: int = 0, chan10_raw: int = 0, chan11_raw: int = 0, chan12_raw: int = 0, chan13_raw: int = 0, chan14_raw: int = 0, chan15_raw: int = 0, chan16_raw: int = 0, chan17_raw: int = 0, chan18_raw: int = 0):
+        MAVLink_message.__init__(self, MAVLink_rc_channels_override_message.id, MAVLink_rc_channels_override_message.msgname)
+        self._fieldnames = MAVLink_rc_channels_override_message.fieldnames
+        self._instance_field = MAVLink_rc_channels_override_message.instance_field
+        self._instance_offset = MAVLink_rc_channels_override_message.instance_offset
+        self.target_system = target_system
+        self.target_component = target_component
+        self.chan1_raw = chan1_raw
+        self.chan2_raw = chan2_raw
+        self.chan3_raw = chan3_raw
+        self.chan4_raw = chan4_raw
+        self.chan5_raw = chan5_raw
+        self.chan6_raw = chan6_raw
+        self.chan7_raw = chan7_raw
+        self.chan8_raw = chan8_raw
+        self.chan9_raw = chan9_raw
+        self.chan10_raw = chan10_raw
+        self.chan11_raw = chan11_raw
+        self.chan12_raw = chan12_raw
+        self.chan13_raw = chan13_raw
+        self.chan14_raw = chan14_raw
+        self.chan15_raw = chan15_raw
+        self.chan16_raw = chan16_raw
+        self.chan17_raw = chan17_raw
+        self.chan18_raw = chan18_raw
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.chan1_raw, self.chan2_raw, self.chan3_raw, self.chan4_raw, self.chan5_raw, self.chan6_raw, self.chan7_raw, self.chan8_raw, self.target_system, self.target_component, self.chan9_raw, self.chan10_raw, self.chan11_raw, self.chan12_raw, self.chan13_raw, self.chan14_raw, self.chan15_raw, self.chan16_raw, self.chan17_raw, self.chan18_raw), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_rc_channels_override_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_vfr_hud_message(MAVLink_message):
+    """
+    Metrics typically displayed on a HUD for fixed wing aircraft.
+    """
+
+    id = MAVLINK_MSG_ID_VFR_HUD
+    msgname = "VFR_HUD"
+    fieldnames = ["airspeed", "groundspeed", "heading", "throttle", "alt", "climb"]
+    ordered_fieldnames = ["airspeed", "groundspeed", "alt", "climb", "heading", "throttle"]
+    fieldtypes = ["float", "float", "int16_t", "uint16_t", "float", "float"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"airspeed": "m/s", "groundspeed": "m/s", "heading": "deg", "throttle": "%", "alt": "m", "climb": "m/s"}
+    native_format = bytearray(b"<ffffhH")
+    orders = [0, 1, 4, 5, 2, 3]
+    lengths = [1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0]
+    crc_extra = 20
+    unpacker = struct.Struct("<ffffhH")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, airspeed: float, groundspeed: float, heading: int, throttle: int, alt: float, climb: float):
+        MAVLink_message.__init__(self, MAVLink_vfr_hud_message.id, MAVLink_vfr_hud_message.msgname)
+        self._fieldnames = MAVLink_vfr_hud_message.fieldnames
+        self._instance_field = MAVLink_vfr_hud_message.instance_field
+        self._instance_offset = MAVLink_vfr_hud_message.instance_offset
+        self.airspeed = airspeed
+        self.groundspeed = groundspeed
+        self.heading = heading
+        self.throttle = throttle
+        self.alt = alt
+        self.climb = climb
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.airspeed, self.groundspeed, self.alt, self.climb, self.heading, self.throttle), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_vfr_hud_message, "name", mavlink_msg_deprecated_name_property())
 
 
 class MAVLink_command_long_message(MAVLink_message):
@@ -1524,6 +2214,158 @@ class MAVLink_radio_status_message(MAVLink_message):
 setattr(MAVLink_radio_status_message, "name", mavlink_msg_deprecated_name_property())
 
 
+class MAVLink_timesync_message(MAVLink_message):
+    """
+    Time synchronization message.         The message is used for both
+    timesync requests and responses.         The request is sent with
+    `ts1=syncing component timestamp` and `tc1=0`, and may be
+    broadcast or targeted to a specific system/component.         The
+    response is sent with `ts1=syncing component timestamp` (mirror
+    back unchanged), and `tc1=responding component timestamp`, with
+    the `target_system` and `target_component` set to ids of the
+    original request.         Systems can determine if they are
+    receiving a request or response based on the value of `tc`.
+    If the response has `target_system==target_component==0` the
+    remote system has not been updated to use the component IDs and
+    cannot reliably timesync; the requester may report an error.
+    Timestamps are UNIX Epoch time or time since system boot in
+    nanoseconds (the timestamp format can be inferred by checking for
+    the magnitude of the number; generally it doesn't matter as only
+    the offset is used).         The message sequence is repeated
+    numerous times with results being filtered/averaged to estimate
+    the offset.         See also:
+    https://mavlink.io/en/services/timesync.html.
+    """
+
+    id = MAVLINK_MSG_ID_TIMESYNC
+    msgname = "TIMESYNC"
+    fieldnames = ["tc1", "ts1"]
+    ordered_fieldnames = ["tc1", "ts1"]
+    fieldtypes = ["int64_t", "int64_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"tc1": "ns", "ts1": "ns"}
+    native_format = bytearray(b"<qq")
+    orders = [0, 1]
+    lengths = [1, 1]
+    array_lengths = [0, 0]
+    crc_extra = 34
+    unpacker = struct.Struct("<qq")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, tc1: int, ts1: int):
+        MAVLink_message.__init__(self, MAVLink_timesync_message.id, MAVLink_timesync_message.msgname)
+        self._fieldnames = MAVLink_timesync_message.fieldnames
+        self._instance_field = MAVLink_timesync_message.instance_field
+        self._instance_offset = MAVLink_timesync_message.instance_offset
+        self.tc1 = tc1
+        self.ts1 = ts1
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.tc1, self.ts1), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_timesync_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_autopilot_version_message(MAVLink_message):
+    """
+    Version and capability of autopilot software. This should be
+    emitted in response to a request with MAV_CMD_REQUEST_MESSAGE.
+    """
+
+    id = MAVLINK_MSG_ID_AUTOPILOT_VERSION
+    msgname = "AUTOPILOT_VERSION"
+    fieldnames = ["capabilities", "flight_sw_version", "middleware_sw_version", "os_sw_version", "board_version", "flight_custom_version", "middleware_custom_version", "os_custom_version", "vendor_id", "product_id", "uid"]
+    ordered_fieldnames = ["capabilities", "uid", "flight_sw_version", "middleware_sw_version", "os_sw_version", "board_version", "vendor_id", "product_id", "flight_custom_version", "middleware_custom_version", "os_custom_version"]
+    fieldtypes = ["uint64_t", "uint32_t", "uint32_t", "uint32_t", "uint32_t", "uint8_t", "uint8_t", "uint8_t", "uint16_t", "uint16_t", "uint64_t"]
+    fielddisplays_by_name: Dict[str, str] = {"capabilities": "bitmask"}
+    fieldenums_by_name: Dict[str, str] = {"capabilities": "MAV_PROTOCOL_CAPABILITY"}
+    fieldunits_by_name: Dict[str, str] = {}
+    native_format = bytearray(b"<QQIIIIHHBBB")
+    orders = [0, 2, 3, 4, 5, 8, 9, 10, 6, 7, 1]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 8, 8, 8]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 8, 8, 8]
+    crc_extra = 178
+    unpacker = struct.Struct("<QQIIIIHH8B8B8B")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, capabilities: int, flight_sw_version: int, middleware_sw_version: int, os_sw_version: int, board_version: int, flight_custom_version: Sequence[int], middleware_custom_version: Sequence[int], os_custom_version: Sequence[int], vendor_id: int, product_id: int, uid: int):
+        MAVLink_message.__init__(self, MAVLink_autopilot_version_message.id, MAVLink_autopilot_version_message.msgname)
+        self._fieldnames = MAVLink_autopilot_version_message.fieldnames
+        self._instance_field = MAVLink_autopilot_version_message.instance_field
+        self._instance_offset = MAVLink_autopilot_version_message.instance_offset
+        self.capabilities = capabilities
+        self.flight_sw_version = flight_sw_version
+        self.middleware_sw_version = middleware_sw_version
+        self.os_sw_version = os_sw_version
+        self.board_version = board_version
+        self.flight_custom_version = flight_custom_version
+        self.middleware_custom_version = middleware_custom_version
+        self.os_custom_version = os_custom_version
+        self.vendor_id = vendor_id
+        self.product_id = product_id
+        self.uid = uid
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.capabilities, self.uid, self.flight_sw_version, self.middleware_sw_version, self.os_sw_version, self.board_version, self.vendor_id, self.product_id, self.flight_custom_version[0], self.flight_custom_version[1], self.flight_custom_version[2], self.flight_custom_version[3], self.flight_custom_version[4], self.flight_custom_version[5], self.flight_custom_version[6], self.flight_custom_version[7], self.middleware_custom_version[0], self.middleware_custom_version[1], self.middleware_custom_version[2], self.middleware_custom_version[3], self.middleware_custom_version[4], self.middleware_custom_version[5], self.middleware_custom_version[6], self.middleware_custom_version[7], self.os_custom_version[0], self.os_custom_version[1], self.os_custom_version[2], self.os_custom_version[3], self.os_custom_version[4], self.os_custom_version[5], self.os_custom_version[6], self.os_custom_version[7]), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_autopilot_version_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_statustext_message(MAVLink_message):
+    """
+    Status text message. These messages are printed in yellow in the
+    COMM console of QGroundControl. WARNING: They consume quite some
+    bandwidth, so use only for important status and error messages. If
+    implemented wisely, these messages are buffered on the MCU and
+    sent only at a limited rate (e.g. 10 Hz).
+    """
+
+    id = MAVLINK_MSG_ID_STATUSTEXT
+    msgname = "STATUSTEXT"
+    fieldnames = ["severity", "text", "id", "chunk_seq"]
+    ordered_fieldnames = ["severity", "text", "id", "chunk_seq"]
+    fieldtypes = ["uint8_t", "char", "uint16_t", "uint8_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {"severity": "MAV_SEVERITY"}
+    fieldunits_by_name: Dict[str, str] = {}
+    native_format = bytearray(b"<BcHB")
+    orders = [0, 1, 2, 3]
+    lengths = [1, 1, 1, 1]
+    array_lengths = [0, 50, 0, 0]
+    crc_extra = 83
+    unpacker = struct.Struct("<B50sHB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, severity: int, text: bytes, id: int = 0, chunk_seq: int = 0):
+        MAVLink_message.__init__(self, MAVLink_statustext_message.id, MAVLink_statustext_message.msgname)
+        self._fieldnames = MAVLink_statustext_message.fieldnames
+        self._instance_field = MAVLink_statustext_message.instance_field
+        self._instance_offset = MAVLink_statustext_message.instance_offset
+        self.severity = severity
+        self._text_raw = text
+        self.text = text.split(b"\x00", 1)[0].decode("ascii", errors="replace")
+        self.id = id
+        self.chunk_seq = chunk_seq
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.severity, self._text_raw, self.id, self.chunk_seq), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_statustext_message, "name", mavlink_msg_deprecated_name_property())
+
+
 class MAVLink_hexsil_rotors_message(MAVLink_message):
     """
     Commanded rotor speeds and the six ESC pulse widths, m1..m6
@@ -1572,22 +2414,22 @@ class MAVLink_hexsil_state_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_HEXSIL_STATE
     msgname = "HEXSIL_STATE"
-    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count"]
-    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count"]
-    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "int16_t", "int16_t", "uint8_t", "int16_t", "uint8_t", "uint16_t"]
+    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown"]
+    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown"]
+    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "int16_t", "int16_t", "uint8_t", "int16_t", "uint8_t", "uint16_t", "uint32_t"]
     fielddisplays_by_name: Dict[str, str] = {}
     fieldenums_by_name: Dict[str, str] = {"phase": "HEXSIL_PHASE", "failsafe": "HEXSIL_FAILSAFE", "vert_state": "HEXSIL_VERT_STATE", "crash": "HEXSIL_CRASH"}
     fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "collective_rpm": "rpm", "roll_est_cdeg": "cdeg", "pitch_est_cdeg": "cdeg", "roll_acc_cdeg": "cdeg", "pitch_acc_cdeg": "cdeg", "link_age_ms": "ms", "clock_hz": "Hz", "climb_est_cms": "cm/s", "height_est_dm": "dm", "trim_rpm": "rpm"}
-    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBhhBhBH")
-    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBhhBhBHI")
+    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
     crc_extra = 102
-    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBhhBhBH")
+    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBhhBhBHI")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0):
+    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0):
         MAVLink_message.__init__(self, MAVLink_hexsil_state_message.id, MAVLink_hexsil_state_message.msgname)
         self._fieldnames = MAVLink_hexsil_state_message.fieldnames
         self._instance_field = MAVLink_hexsil_state_message.instance_field
@@ -1620,9 +2462,10 @@ class MAVLink_hexsil_state_message(MAVLink_message):
         self.trim_rpm = trim_rpm
         self.crash = crash
         self.crash_count = crash_count
+        self.rx_unknown = rx_unknown
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.vert_mode, self.climb_est_cms, self.height_est_dm, self.vert_state, self.trim_rpm, self.crash, self.crash_count), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.vert_mode, self.climb_est_cms, self.height_est_dm, self.vert_state, self.trim_rpm, self.crash, self.crash_count, self.rx_unknown), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -1684,13 +2527,25 @@ setattr(MAVLink_hexsil_truth_message, "name", mavlink_msg_deprecated_name_proper
 mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_HEARTBEAT: MAVLink_heartbeat_message,
     MAVLINK_MSG_ID_SYS_STATUS: MAVLink_sys_status_message,
+    MAVLINK_MSG_ID_SYSTEM_TIME: MAVLink_system_time_message,
+    MAVLINK_MSG_ID_PARAM_REQUEST_READ: MAVLink_param_request_read_message,
+    MAVLINK_MSG_ID_PARAM_REQUEST_LIST: MAVLink_param_request_list_message,
+    MAVLINK_MSG_ID_PARAM_VALUE: MAVLink_param_value_message,
+    MAVLINK_MSG_ID_PARAM_SET: MAVLink_param_set_message,
     MAVLINK_MSG_ID_RAW_IMU: MAVLink_raw_imu_message,
     MAVLINK_MSG_ID_ATTITUDE: MAVLink_attitude_message,
     MAVLINK_MSG_ID_SERVO_OUTPUT_RAW: MAVLink_servo_output_raw_message,
+    MAVLINK_MSG_ID_MISSION_REQUEST_LIST: MAVLink_mission_request_list_message,
+    MAVLINK_MSG_ID_REQUEST_DATA_STREAM: MAVLink_request_data_stream_message,
     MAVLINK_MSG_ID_MANUAL_CONTROL: MAVLink_manual_control_message,
+    MAVLINK_MSG_ID_RC_CHANNELS_OVERRIDE: MAVLink_rc_channels_override_message,
+    MAVLINK_MSG_ID_VFR_HUD: MAVLink_vfr_hud_message,
     MAVLINK_MSG_ID_COMMAND_LONG: MAVLink_command_long_message,
     MAVLINK_MSG_ID_COMMAND_ACK: MAVLink_command_ack_message,
     MAVLINK_MSG_ID_RADIO_STATUS: MAVLink_radio_status_message,
+    MAVLINK_MSG_ID_TIMESYNC: MAVLink_timesync_message,
+    MAVLINK_MSG_ID_AUTOPILOT_VERSION: MAVLink_autopilot_version_message,
+    MAVLINK_MSG_ID_STATUSTEXT: MAVLink_statustext_message,
     MAVLINK_MSG_ID_HEXSIL_ROTORS: MAVLink_hexsil_rotors_message,
     MAVLINK_MSG_ID_HEXSIL_STATE: MAVLink_hexsil_state_message,
     MAVLINK_MSG_ID_HEXSIL_TRUTH: MAVLink_hexsil_truth_message,
@@ -2182,6 +3037,180 @@ class MAVLink(object):
         """
         self.send(self.sys_status_encode(onboard_control_sensors_present, onboard_control_sensors_enabled, onboard_control_sensors_health, load, voltage_battery, current_battery, battery_remaining, drop_rate_comm, errors_comm, errors_count1, errors_count2, errors_count3, errors_count4, onboard_control_sensors_present_extended, onboard_control_sensors_enabled_extended, onboard_control_sensors_health_extended), force_mavlink1=force_mavlink1)
 
+    def system_time_encode(self, time_unix_usec: int, time_boot_ms: int) -> MAVLink_system_time_message:
+        """
+        The system time is the time of the sender's master clock.         This
+        can be emitted by flight controllers, onboard computers, or
+        other components in the MAVLink network.         Components
+        that are using a less reliable time source, such as a battery-
+        backed real time clock, can choose to match their system clock
+        to that of a system that indicates a more recent time.
+        This allows more broadly accurate date stamping of logs, and
+        so on.         If precise time synchronization is needed then
+        use TIMESYNC instead.
+
+        time_unix_usec            : Timestamp (UNIX epoch time). [us] (type:uint64_t)
+        time_boot_ms              : Timestamp (time since system boot). [ms] (type:uint32_t)
+
+        """
+        return MAVLink_system_time_message(time_unix_usec, time_boot_ms)
+
+    def system_time_send(self, time_unix_usec: int, time_boot_ms: int, force_mavlink1: bool = False) -> None:
+        """
+        The system time is the time of the sender's master clock.         This
+        can be emitted by flight controllers, onboard computers, or
+        other components in the MAVLink network.         Components
+        that are using a less reliable time source, such as a battery-
+        backed real time clock, can choose to match their system clock
+        to that of a system that indicates a more recent time.
+        This allows more broadly accurate date stamping of logs, and
+        so on.         If precise time synchronization is needed then
+        use TIMESYNC instead.
+
+        time_unix_usec            : Timestamp (UNIX epoch time). [us] (type:uint64_t)
+        time_boot_ms              : Timestamp (time since system boot). [ms] (type:uint32_t)
+
+        """
+        self.send(self.system_time_encode(time_unix_usec, time_boot_ms), force_mavlink1=force_mavlink1)
+
+    def param_request_read_encode(self, target_system: int, target_component: int, param_id: bytes, param_index: int) -> MAVLink_param_request_read_message:
+        """
+        Request to read the onboard parameter with the param_id string id.
+        Onboard parameters are stored as key[const char*] ->
+        value[float]. This allows to send a parameter to any other
+        component (such as the GCS) without the need of previous
+        knowledge of possible parameter names. Thus the same GCS can
+        store different parameters for different autopilots. See also
+        https://mavlink.io/en/services/parameter.html for a full
+        documentation of QGroundControl and IMU code.
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+        param_id                  : Onboard parameter id, terminated by NULL if the length is less than 16 human-readable chars and WITHOUT null termination (NULL) byte if the length is exactly 16 chars - applications have to provide 16+1 bytes storage if the ID is stored as string (type:char)
+        param_index               : Parameter index. Send -1 to use the param ID field as identifier (else the param id will be ignored) (type:int16_t)
+
+        """
+        return MAVLink_param_request_read_message(target_system, target_component, param_id, param_index)
+
+    def param_request_read_send(self, target_system: int, target_component: int, param_id: bytes, param_index: int, force_mavlink1: bool = False) -> None:
+        """
+        Request to read the onboard parameter with the param_id string id.
+        Onboard parameters are stored as key[const char*] ->
+        value[float]. This allows to send a parameter to any other
+        component (such as the GCS) without the need of previous
+        knowledge of possible parameter names. Thus the same GCS can
+        store different parameters for different autopilots. See also
+        https://mavlink.io/en/services/parameter.html for a full
+        documentation of QGroundControl and IMU code.
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+        param_id                  : Onboard parameter id, terminated by NULL if the length is less than 16 human-readable chars and WITHOUT null termination (NULL) byte if the length is exactly 16 chars - applications have to provide 16+1 bytes storage if the ID is stored as string (type:char)
+        param_index               : Parameter index. Send -1 to use the param ID field as identifier (else the param id will be ignored) (type:int16_t)
+
+        """
+        self.send(self.param_request_read_encode(target_system, target_component, param_id, param_index), force_mavlink1=force_mavlink1)
+
+    def param_request_list_encode(self, target_system: int, target_component: int) -> MAVLink_param_request_list_message:
+        """
+        Request all parameters of this component. After this request, all
+        parameters are emitted. The parameter microservice is
+        documented at https://mavlink.io/en/services/parameter.html
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+
+        """
+        return MAVLink_param_request_list_message(target_system, target_component)
+
+    def param_request_list_send(self, target_system: int, target_component: int, force_mavlink1: bool = False) -> None:
+        """
+        Request all parameters of this component. After this request, all
+        parameters are emitted. The parameter microservice is
+        documented at https://mavlink.io/en/services/parameter.html
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+
+        """
+        self.send(self.param_request_list_encode(target_system, target_component), force_mavlink1=force_mavlink1)
+
+    def param_value_encode(self, param_id: bytes, param_value: float, param_type: int, param_count: int, param_index: int) -> MAVLink_param_value_message:
+        """
+        Emit the value of a onboard parameter. The inclusion of param_count
+        and param_index in the message allows the recipient to keep
+        track of received parameters and allows him to re-request
+        missing parameters after a loss or timeout. The parameter
+        microservice is documented at
+        https://mavlink.io/en/services/parameter.html
+
+        param_id                  : Onboard parameter id, terminated by NULL if the length is less than 16 human-readable chars and WITHOUT null termination (NULL) byte if the length is exactly 16 chars - applications have to provide 16+1 bytes storage if the ID is stored as string (type:char)
+        param_value               : Onboard parameter value (type:float)
+        param_type                : Onboard parameter type. (type:uint8_t, values:MAV_PARAM_TYPE)
+        param_count               : Total number of onboard parameters (type:uint16_t)
+        param_index               : Index of this onboard parameter (type:uint16_t)
+
+        """
+        return MAVLink_param_value_message(param_id, param_value, param_type, param_count, param_index)
+
+    def param_value_send(self, param_id: bytes, param_value: float, param_type: int, param_count: int, param_index: int, force_mavlink1: bool = False) -> None:
+        """
+        Emit the value of a onboard parameter. The inclusion of param_count
+        and param_index in the message allows the recipient to keep
+        track of received parameters and allows him to re-request
+        missing parameters after a loss or timeout. The parameter
+        microservice is documented at
+        https://mavlink.io/en/services/parameter.html
+
+        param_id                  : Onboard parameter id, terminated by NULL if the length is less than 16 human-readable chars and WITHOUT null termination (NULL) byte if the length is exactly 16 chars - applications have to provide 16+1 bytes storage if the ID is stored as string (type:char)
+        param_value               : Onboard parameter value (type:float)
+        param_type                : Onboard parameter type. (type:uint8_t, values:MAV_PARAM_TYPE)
+        param_count               : Total number of onboard parameters (type:uint16_t)
+        param_index               : Index of this onboard parameter (type:uint16_t)
+
+        """
+        self.send(self.param_value_encode(param_id, param_value, param_type, param_count, param_index), force_mavlink1=force_mavlink1)
+
+    def param_set_encode(self, target_system: int, target_component: int, param_id: bytes, param_value: float, param_type: int) -> MAVLink_param_set_message:
+        """
+        Set a parameter value (write new value to permanent storage).
+        The receiving component should acknowledge the new parameter
+        value by broadcasting a PARAM_VALUE message (broadcasting
+        ensures that multiple GCS all have an up-to-date list of all
+        parameters). If the sending GCS did not receive a PARAM_VALUE
+        within its timeout time, it should re-send the PARAM_SET
+        message. The parameter microservice is documented at
+        https://mavlink.io/en/services/parameter.html.
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+        param_id                  : Onboard parameter id, terminated by NULL if the length is less than 16 human-readable chars and WITHOUT null termination (NULL) byte if the length is exactly 16 chars - applications have to provide 16+1 bytes storage if the ID is stored as string (type:char)
+        param_value               : Onboard parameter value (type:float)
+        param_type                : Onboard parameter type. (type:uint8_t, values:MAV_PARAM_TYPE)
+
+        """
+        return MAVLink_param_set_message(target_system, target_component, param_id, param_value, param_type)
+
+    def param_set_send(self, target_system: int, target_component: int, param_id: bytes, param_value: float, param_type: int, force_mavlink1: bool = False) -> None:
+        """
+        Set a parameter value (write new value to permanent storage).
+        The receiving component should acknowledge the new parameter
+        value by broadcasting a PARAM_VALUE message (broadcasting
+        ensures that multiple GCS all have an up-to-date list of all
+        parameters). If the sending GCS did not receive a PARAM_VALUE
+        within its timeout time, it should re-send the PARAM_SET
+        message. The parameter microservice is documented at
+        https://mavlink.io/en/services/parameter.html.
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+        param_id                  : Onboard parameter id, terminated by NULL if the length is less than 16 human-readable chars and WITHOUT null termination (NULL) byte if the length is exactly 16 chars - applications have to provide 16+1 bytes storage if the ID is stored as string (type:char)
+        param_value               : Onboard parameter value (type:float)
+        param_type                : Onboard parameter type. (type:uint8_t, values:MAV_PARAM_TYPE)
+
+        """
+        self.send(self.param_set_encode(target_system, target_component, param_id, param_value, param_type), force_mavlink1=force_mavlink1)
+
     def raw_imu_encode(self, time_usec: int, xacc: int, yacc: int, zacc: int, xgyro: int, ygyro: int, zgyro: int, xmag: int, ymag: int, zmag: int, id: int = 0, temperature: int = 0) -> MAVLink_raw_imu_message:
         """
         The RAW IMU readings for a 9DOF sensor, which is identified by the id
@@ -2322,6 +3351,54 @@ class MAVLink(object):
         """
         self.send(self.servo_output_raw_encode(time_usec, port, servo1_raw, servo2_raw, servo3_raw, servo4_raw, servo5_raw, servo6_raw, servo7_raw, servo8_raw, servo9_raw, servo10_raw, servo11_raw, servo12_raw, servo13_raw, servo14_raw, servo15_raw, servo16_raw), force_mavlink1=force_mavlink1)
 
+    def mission_request_list_encode(self, target_system: int, target_component: int, mission_type: int = 0) -> MAVLink_mission_request_list_message:
+        """
+        Request the overall list of mission items from the system/component.
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+        mission_type              : Mission type. (type:uint8_t, values:MAV_MISSION_TYPE)
+
+        """
+        return MAVLink_mission_request_list_message(target_system, target_component, mission_type)
+
+    def mission_request_list_send(self, target_system: int, target_component: int, mission_type: int = 0, force_mavlink1: bool = False) -> None:
+        """
+        Request the overall list of mission items from the system/component.
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+        mission_type              : Mission type. (type:uint8_t, values:MAV_MISSION_TYPE)
+
+        """
+        self.send(self.mission_request_list_encode(target_system, target_component, mission_type), force_mavlink1=force_mavlink1)
+
+    def request_data_stream_encode(self, target_system: int, target_component: int, req_stream_id: int, req_message_rate: int, start_stop: int) -> MAVLink_request_data_stream_message:
+        """
+        Request a data stream.
+
+        target_system             : The target requested to send the message stream. (type:uint8_t)
+        target_component          : The target requested to send the message stream. (type:uint8_t)
+        req_stream_id             : The ID of the requested data stream. (type:uint8_t, values:MAV_DATA_STREAM)
+        req_message_rate          : The requested message rate [Hz] (type:uint16_t)
+        start_stop                : 1 to start sending, 0 to stop sending. (type:uint8_t)
+
+        """
+        return MAVLink_request_data_stream_message(target_system, target_component, req_stream_id, req_message_rate, start_stop)
+
+    def request_data_stream_send(self, target_system: int, target_component: int, req_stream_id: int, req_message_rate: int, start_stop: int, force_mavlink1: bool = False) -> None:
+        """
+        Request a data stream.
+
+        target_system             : The target requested to send the message stream. (type:uint8_t)
+        target_component          : The target requested to send the message stream. (type:uint8_t)
+        req_stream_id             : The ID of the requested data stream. (type:uint8_t, values:MAV_DATA_STREAM)
+        req_message_rate          : The requested message rate [Hz] (type:uint16_t)
+        start_stop                : 1 to start sending, 0 to stop sending. (type:uint8_t)
+
+        """
+        self.send(self.request_data_stream_encode(target_system, target_component, req_stream_id, req_message_rate, start_stop), force_mavlink1=force_mavlink1)
+
     def manual_control_encode(self, target: int, x: int, y: int, z: int, r: int, buttons: int, buttons2: int = 0, enabled_extensions: int = 0, s: int = 0, t: int = 0, aux1: int = 0, aux2: int = 0, aux3: int = 0, aux4: int = 0, aux5: int = 0, aux6: int = 0) -> MAVLink_manual_control_message:
         """
         This message provides an API for manually controlling the vehicle
@@ -2377,6 +3454,100 @@ class MAVLink(object):
 
         """
         self.send(self.manual_control_encode(target, x, y, z, r, buttons, buttons2, enabled_extensions, s, t, aux1, aux2, aux3, aux4, aux5, aux6), force_mavlink1=force_mavlink1)
+
+    def rc_channels_override_encode(self, target_system: int, target_component: int, chan1_raw: int, chan2_raw: int, chan3_raw: int, chan4_raw: int, chan5_raw: int, chan6_raw: int, chan7_raw: int, chan8_raw: int, chan9_raw: int = 0, chan10_raw: int = 0, chan11_raw: int = 0, chan12_raw: int = 0, chan13_raw: int = 0, chan14_raw: int = 0, chan15_raw: int = 0, chan16_raw: int = 0, chan17_raw: int = 0, chan18_raw: int = 0) -> MAVLink_rc_channels_override_message:
+        """
+        The RAW values of the RC channels sent to the MAV to override info
+        received from the RC radio. The standard PPM modulation is as
+        follows: 1000 microseconds: 0%, 2000 microseconds: 100%.
+        Individual receivers/transmitters might violate this
+        specification.  Note carefully the semantic differences
+        between the first 8 channels and the subsequent channels
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+        chan1_raw                 : RC channel 1 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan2_raw                 : RC channel 2 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan3_raw                 : RC channel 3 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan4_raw                 : RC channel 4 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan5_raw                 : RC channel 5 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan6_raw                 : RC channel 6 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan7_raw                 : RC channel 7 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan8_raw                 : RC channel 8 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan9_raw                 : RC channel 9 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan10_raw                : RC channel 10 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan11_raw                : RC channel 11 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan12_raw                : RC channel 12 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan13_raw                : RC channel 13 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan14_raw                : RC channel 14 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan15_raw                : RC channel 15 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan16_raw                : RC channel 16 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan17_raw                : RC channel 17 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan18_raw                : RC channel 18 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+
+        """
+        return MAVLink_rc_channels_override_message(target_system, target_component, chan1_raw, chan2_raw, chan3_raw, chan4_raw, chan5_raw, chan6_raw, chan7_raw, chan8_raw, chan9_raw, chan10_raw, chan11_raw, chan12_raw, chan13_raw, chan14_raw, chan15_raw, chan16_raw, chan17_raw, chan18_raw)
+
+    def rc_channels_override_send(self, target_system: int, target_component: int, chan1_raw: int, chan2_raw: int, chan3_raw: int, chan4_raw: int, chan5_raw: int, chan6_raw: int, chan7_raw: int, chan8_raw: int, chan9_raw: int = 0, chan10_raw: int = 0, chan11_raw: int = 0, chan12_raw: int = 0, chan13_raw: int = 0, chan14_raw: int = 0, chan15_raw: int = 0, chan16_raw: int = 0, chan17_raw: int = 0, chan18_raw: int = 0, force_mavlink1: bool = False) -> None:
+        """
+        The RAW values of the RC channels sent to the MAV to override info
+        received from the RC radio. The standard PPM modulation is as
+        follows: 1000 microseconds: 0%, 2000 microseconds: 100%.
+        Individual receivers/transmitters might violate this
+        specification.  Note carefully the semantic differences
+        between the first 8 channels and the subsequent channels
+
+        target_system             : System ID (type:uint8_t)
+        target_component          : Component ID (type:uint8_t)
+        chan1_raw                 : RC channel 1 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan2_raw                 : RC channel 2 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan3_raw                 : RC channel 3 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan4_raw                 : RC channel 4 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan5_raw                 : RC channel 5 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan6_raw                 : RC channel 6 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan7_raw                 : RC channel 7 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan8_raw                 : RC channel 8 value. A value of UINT16_MAX means to ignore this field. A value of 0 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan9_raw                 : RC channel 9 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan10_raw                : RC channel 10 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan11_raw                : RC channel 11 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan12_raw                : RC channel 12 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan13_raw                : RC channel 13 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan14_raw                : RC channel 14 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan15_raw                : RC channel 15 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan16_raw                : RC channel 16 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan17_raw                : RC channel 17 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+        chan18_raw                : RC channel 18 value. A value of 0 or UINT16_MAX means to ignore this field. A value of UINT16_MAX-1 means to release this channel back to the RC radio. [us] (type:uint16_t)
+
+        """
+        self.send(self.rc_channels_override_encode(target_system, target_component, chan1_raw, chan2_raw, chan3_raw, chan4_raw, chan5_raw, chan6_raw, chan7_raw, chan8_raw, chan9_raw, chan10_raw, chan11_raw, chan12_raw, chan13_raw, chan14_raw, chan15_raw, chan16_raw, chan17_raw, chan18_raw), force_mavlink1=force_mavlink1)
+
+    def vfr_hud_encode(self, airspeed: float, groundspeed: float, heading: int, throttle: int, alt: float, climb: float) -> MAVLink_vfr_hud_message:
+        """
+        Metrics typically displayed on a HUD for fixed wing aircraft.
+
+        airspeed                  : Vehicle speed in form appropriate for vehicle type. For standard aircraft this is typically calibrated airspeed (CAS) or indicated airspeed (IAS) - either of which can be used by a pilot to estimate stall speed. [m/s] (type:float)
+        groundspeed               : Current ground speed. [m/s] (type:float)
+        heading                   : Current heading in compass units (0-360, 0=north). [deg] (type:int16_t)
+        throttle                  : Current throttle setting (0 to 100). [%] (type:uint16_t)
+        alt                       : Current altitude (MSL). [m] (type:float)
+        climb                     : Current climb rate. [m/s] (type:float)
+
+        """
+        return MAVLink_vfr_hud_message(airspeed, groundspeed, heading, throttle, alt, climb)
+
+    def vfr_hud_send(self, airspeed: float, groundspeed: float, heading: int, throttle: int, alt: float, climb: float, force_mavlink1: bool = False) -> None:
+        """
+        Metrics typically displayed on a HUD for fixed wing aircraft.
+
+        airspeed                  : Vehicle speed in form appropriate for vehicle type. For standard aircraft this is typically calibrated airspeed (CAS) or indicated airspeed (IAS) - either of which can be used by a pilot to estimate stall speed. [m/s] (type:float)
+        groundspeed               : Current ground speed. [m/s] (type:float)
+        heading                   : Current heading in compass units (0-360, 0=north). [deg] (type:int16_t)
+        throttle                  : Current throttle setting (0 to 100). [%] (type:uint16_t)
+        alt                       : Current altitude (MSL). [m] (type:float)
+        climb                     : Current climb rate. [m/s] (type:float)
+
+        """
+        self.send(self.vfr_hud_encode(airspeed, groundspeed, heading, throttle, alt, climb), force_mavlink1=force_mavlink1)
 
     def command_long_encode(self, target_system: int, target_component: int, command: int, confirmation: int, param1: float, param2: float, param3: float, param4: float, param5: float, param6: float, param7: float) -> MAVLink_command_long_message:
         """
@@ -2490,6 +3661,138 @@ class MAVLink(object):
         """
         self.send(self.radio_status_encode(rssi, remrssi, txbuf, noise, remnoise, rxerrors, fixed), force_mavlink1=force_mavlink1)
 
+    def timesync_encode(self, tc1: int, ts1: int) -> MAVLink_timesync_message:
+        """
+        Time synchronization message.         The message is used for both
+        timesync requests and responses.         The request is sent
+        with `ts1=syncing component timestamp` and `tc1=0`, and may be
+        broadcast or targeted to a specific system/component.
+        The response is sent with `ts1=syncing component timestamp`
+        (mirror back unchanged), and `tc1=responding component
+        timestamp`, with the `target_system` and `target_component`
+        set to ids of the original request.         Systems can
+        determine if they are receiving a request or response based on
+        the value of `tc`.         If the response has
+        `target_system==target_component==0` the remote system has not
+        been updated to use the component IDs and cannot reliably
+        timesync; the requester may report an error.
+        Timestamps are UNIX Epoch time or time since system boot in
+        nanoseconds (the timestamp format can be inferred by checking
+        for the magnitude of the number; generally it doesn't matter
+        as only the offset is used).         The message sequence is
+        repeated numerous times with results being filtered/averaged
+        to estimate the offset.         See also:
+        https://mavlink.io/en/services/timesync.html.
+
+        tc1                       : Time sync timestamp 1. Syncing: 0. Responding: Timestamp of responding component. [ns] (type:int64_t)
+        ts1                       : Time sync timestamp 2. Timestamp of syncing component (mirrored in response). [ns] (type:int64_t)
+
+        """
+        return MAVLink_timesync_message(tc1, ts1)
+
+    def timesync_send(self, tc1: int, ts1: int, force_mavlink1: bool = False) -> None:
+        """
+        Time synchronization message.         The message is used for both
+        timesync requests and responses.         The request is sent
+        with `ts1=syncing component timestamp` and `tc1=0`, and may be
+        broadcast or targeted to a specific system/component.
+        The response is sent with `ts1=syncing component timestamp`
+        (mirror back unchanged), and `tc1=responding component
+        timestamp`, with the `target_system` and `target_component`
+        set to ids of the original request.         Systems can
+        determine if they are receiving a request or response based on
+        the value of `tc`.         If the response has
+        `target_system==target_component==0` the remote system has not
+        been updated to use the component IDs and cannot reliably
+        timesync; the requester may report an error.
+        Timestamps are UNIX Epoch time or time since system boot in
+        nanoseconds (the timestamp format can be inferred by checking
+        for the magnitude of the number; generally it doesn't matter
+        as only the offset is used).         The message sequence is
+        repeated numerous times with results being filtered/averaged
+        to estimate the offset.         See also:
+        https://mavlink.io/en/services/timesync.html.
+
+        tc1                       : Time sync timestamp 1. Syncing: 0. Responding: Timestamp of responding component. [ns] (type:int64_t)
+        ts1                       : Time sync timestamp 2. Timestamp of syncing component (mirrored in response). [ns] (type:int64_t)
+
+        """
+        self.send(self.timesync_encode(tc1, ts1), force_mavlink1=force_mavlink1)
+
+    def autopilot_version_encode(self, capabilities: int, flight_sw_version: int, middleware_sw_version: int, os_sw_version: int, board_version: int, flight_custom_version: Sequence[int], middleware_custom_version: Sequence[int], os_custom_version: Sequence[int], vendor_id: int, product_id: int, uid: int) -> MAVLink_autopilot_version_message:
+        """
+        Version and capability of autopilot software. This should be emitted
+        in response to a request with MAV_CMD_REQUEST_MESSAGE.
+
+        capabilities              : Bitmap of capabilities (type:uint64_t, values:MAV_PROTOCOL_CAPABILITY)
+        flight_sw_version         : Firmware version number.
+        The field must be encoded as 4 bytes, where each byte (shown from MSB to LSB) is part of a semantic version: (major) (minor) (patch) (FIRMWARE_VERSION_TYPE). (type:uint32_t)
+        middleware_sw_version        : Middleware version number (type:uint32_t)
+        os_sw_version             : Operating system version number (type:uint32_t)
+        board_version             : HW / board version (last 8 bits should be silicon ID, if any). The first 16 bits of this field specify a board type from an enumeration stored at https://github.com/PX4/PX4-Bootloader/blob/master/board_types.txt and with extensive additions at https://github.com/ArduPilot/ardupilot/blob/master/Tools/AP_Bootloader/board_types.txt (type:uint32_t)
+        flight_custom_version        : Custom version field, commonly the first 8 bytes of the git hash. This is not an unique identifier, but should allow to identify the commit using the main version number even for very large code bases. (type:uint8_t)
+        middleware_custom_version        : Custom version field, commonly the first 8 bytes of the git hash. This is not an unique identifier, but should allow to identify the commit using the main version number even for very large code bases. (type:uint8_t)
+        os_custom_version         : Custom version field, commonly the first 8 bytes of the git hash. This is not an unique identifier, but should allow to identify the commit using the main version number even for very large code bases. (type:uint8_t)
+        vendor_id                 : ID of the board vendor (type:uint16_t)
+        product_id                : ID of the product (type:uint16_t)
+        uid                       : UID if provided by hardware (see uid2) (type:uint64_t)
+
+        """
+        return MAVLink_autopilot_version_message(capabilities, flight_sw_version, middleware_sw_version, os_sw_version, board_version, flight_custom_version, middleware_custom_version, os_custom_version, vendor_id, product_id, uid)
+
+    def autopilot_version_send(self, capabilities: int, flight_sw_version: int, middleware_sw_version: int, os_sw_version: int, board_version: int, flight_custom_version: Sequence[int], middleware_custom_version: Sequence[int], os_custom_version: Sequence[int], vendor_id: int, product_id: int, uid: int, force_mavlink1: bool = False) -> None:
+        """
+        Version and capability of autopilot software. This should be emitted
+        in response to a request with MAV_CMD_REQUEST_MESSAGE.
+
+        capabilities              : Bitmap of capabilities (type:uint64_t, values:MAV_PROTOCOL_CAPABILITY)
+        flight_sw_version         : Firmware version number.
+        The field must be encoded as 4 bytes, where each byte (shown from MSB to LSB) is part of a semantic version: (major) (minor) (patch) (FIRMWARE_VERSION_TYPE). (type:uint32_t)
+        middleware_sw_version        : Middleware version number (type:uint32_t)
+        os_sw_version             : Operating system version number (type:uint32_t)
+        board_version             : HW / board version (last 8 bits should be silicon ID, if any). The first 16 bits of this field specify a board type from an enumeration stored at https://github.com/PX4/PX4-Bootloader/blob/master/board_types.txt and with extensive additions at https://github.com/ArduPilot/ardupilot/blob/master/Tools/AP_Bootloader/board_types.txt (type:uint32_t)
+        flight_custom_version        : Custom version field, commonly the first 8 bytes of the git hash. This is not an unique identifier, but should allow to identify the commit using the main version number even for very large code bases. (type:uint8_t)
+        middleware_custom_version        : Custom version field, commonly the first 8 bytes of the git hash. This is not an unique identifier, but should allow to identify the commit using the main version number even for very large code bases. (type:uint8_t)
+        os_custom_version         : Custom version field, commonly the first 8 bytes of the git hash. This is not an unique identifier, but should allow to identify the commit using the main version number even for very large code bases. (type:uint8_t)
+        vendor_id                 : ID of the board vendor (type:uint16_t)
+        product_id                : ID of the product (type:uint16_t)
+        uid                       : UID if provided by hardware (see uid2) (type:uint64_t)
+
+        """
+        self.send(self.autopilot_version_encode(capabilities, flight_sw_version, middleware_sw_version, os_sw_version, board_version, flight_custom_version, middleware_custom_version, os_custom_version, vendor_id, product_id, uid), force_mavlink1=force_mavlink1)
+
+    def statustext_encode(self, severity: int, text: bytes, id: int = 0, chunk_seq: int = 0) -> MAVLink_statustext_message:
+        """
+        Status text message. These messages are printed in yellow in the COMM
+        console of QGroundControl. WARNING: They consume quite some
+        bandwidth, so use only for important status and error
+        messages. If implemented wisely, these messages are buffered
+        on the MCU and sent only at a limited rate (e.g. 10 Hz).
+
+        severity                  : Severity of status. Relies on the definitions within RFC-5424. (type:uint8_t, values:MAV_SEVERITY)
+        text                      : Status text message, without null termination character. UTF-8 encoded. (type:char)
+        id                        : Unique (opaque) identifier for this statustext message.  May be used to reassemble a logical long-statustext message from a sequence of chunks.  A value of zero indicates this is the only chunk in the sequence and the message can be emitted immediately. (type:uint16_t)
+        chunk_seq                 : This chunk's sequence number; indexing is from zero.  Any null character in the text field is taken to mean this was the last chunk. (type:uint8_t)
+
+        """
+        return MAVLink_statustext_message(severity, text, id, chunk_seq)
+
+    def statustext_send(self, severity: int, text: bytes, id: int = 0, chunk_seq: int = 0, force_mavlink1: bool = False) -> None:
+        """
+        Status text message. These messages are printed in yellow in the COMM
+        console of QGroundControl. WARNING: They consume quite some
+        bandwidth, so use only for important status and error
+        messages. If implemented wisely, these messages are buffered
+        on the MCU and sent only at a limited rate (e.g. 10 Hz).
+
+        severity                  : Severity of status. Relies on the definitions within RFC-5424. (type:uint8_t, values:MAV_SEVERITY)
+        text                      : Status text message, without null termination character. UTF-8 encoded. (type:char)
+        id                        : Unique (opaque) identifier for this statustext message.  May be used to reassemble a logical long-statustext message from a sequence of chunks.  A value of zero indicates this is the only chunk in the sequence and the message can be emitted immediately. (type:uint16_t)
+        chunk_seq                 : This chunk's sequence number; indexing is from zero.  Any null character in the text field is taken to mean this was the last chunk. (type:uint8_t)
+
+        """
+        self.send(self.statustext_encode(severity, text, id, chunk_seq), force_mavlink1=force_mavlink1)
+
     def hexsil_rotors_encode(self, time_boot_ms: int, rpm_cmd: Sequence[int], pulse_us: Sequence[int]) -> MAVLink_hexsil_rotors_message:
         """
         Commanded rotor speeds and the six ESC pulse widths, m1..m6 (paper's
@@ -2514,7 +3817,7 @@ class MAVLink(object):
         """
         self.send(self.hexsil_rotors_encode(time_boot_ms, rpm_cmd, pulse_us), force_mavlink1=force_mavlink1)
 
-    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0) -> MAVLink_hexsil_state_message:
+    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0) -> MAVLink_hexsil_state_message:
         """
         Flight state of the firmware.
 
@@ -2526,7 +3829,7 @@ class MAVLink(object):
         pitch_acc_cdeg            : Pitch seen by the accelerometer alone. [cdeg] (type:int16_t)
         keys                      : Active motion keys: bit k-1 for key k. (type:uint16_t)
         link_age_ms               : Time since the last valid command or heartbeat. [ms] (type:uint16_t)
-        parse_errors              : Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes. (type:uint32_t)
+        parse_errors              : Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead. (type:uint32_t)
         rx_noise                  : Bytes outside any frame that are no keypad digit. (type:uint32_t)
         rx_frames                 : Valid frames received. (type:uint32_t)
         lock_refusals             : Locks refused in flight (no force code, no touchdown). (type:uint16_t)
@@ -2546,11 +3849,12 @@ class MAVLink(object):
         trim_rpm                  : The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here). [rpm] (type:int16_t)
         crash                     : The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed). (type:uint8_t, values:HEXSIL_CRASH)
         crash_count               : Crashes detected since start. (type:uint16_t)
+        rx_unknown                : Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1. (type:uint32_t)
 
         """
-        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count)
+        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown)
 
-    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, force_mavlink1: bool = False) -> None:
+    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, force_mavlink1: bool = False) -> None:
         """
         Flight state of the firmware.
 
@@ -2562,7 +3866,7 @@ class MAVLink(object):
         pitch_acc_cdeg            : Pitch seen by the accelerometer alone. [cdeg] (type:int16_t)
         keys                      : Active motion keys: bit k-1 for key k. (type:uint16_t)
         link_age_ms               : Time since the last valid command or heartbeat. [ms] (type:uint16_t)
-        parse_errors              : Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes. (type:uint32_t)
+        parse_errors              : Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead. (type:uint32_t)
         rx_noise                  : Bytes outside any frame that are no keypad digit. (type:uint32_t)
         rx_frames                 : Valid frames received. (type:uint32_t)
         lock_refusals             : Locks refused in flight (no force code, no touchdown). (type:uint16_t)
@@ -2582,9 +3886,10 @@ class MAVLink(object):
         trim_rpm                  : The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here). [rpm] (type:int16_t)
         crash                     : The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed). (type:uint8_t, values:HEXSIL_CRASH)
         crash_count               : Crashes detected since start. (type:uint16_t)
+        rx_unknown                : Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1. (type:uint32_t)
 
         """
-        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count), force_mavlink1=force_mavlink1)
+        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown), force_mavlink1=force_mavlink1)
 
     def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int) -> MAVLink_hexsil_truth_message:
         """

@@ -51,15 +51,16 @@ class Backend(Protocol):
 
 
 def open_backend(kind: str, *, baud: int, frame: FrameMode, vert_mode: VertMode = VertMode.RATE,
-                 asan: bool = False, avr: AvrOptions = AvrOptions()) -> Backend:
+                 asan: bool = False, avr: AvrOptions = AvrOptions(), params: bytes = b"") -> Backend:
+    """params: a parameter block (protocol/params.py) for the board's EEPROM; none: the defaults."""
     if avr.active and kind != "avr":
         raise ValueError("the emulated board's options (its clock, --gdb, --vcd, --profile) need --backend avr")
     if kind == "process":
-        return FirmwareProcess(build_host(asan=asan), baud=baud, frame=frame, vert_mode=vert_mode)
+        return FirmwareProcess(build_host(asan=asan), baud=baud, frame=frame, vert_mode=vert_mode, params=params)
     if kind == "avr":
         board, elf = build_avr()
         return FirmwareProcess(board, baud=baud, frame=frame, vert_mode=vert_mode, args=[*avr.args(), elf],
-                               timeout_s=avr.timeout_s)
+                               timeout_s=avr.timeout_s, params=params)
     if kind == "inproc":
-        return InProcessBackend(baud=baud, frame=frame, vert_mode=vert_mode, lib=build_inproc())
+        return InProcessBackend(baud=baud, frame=frame, vert_mode=vert_mode, lib=build_inproc(), params=params)
     raise ValueError(f"backend {kind!r} unknown; choose one of {', '.join(BACKENDS)}")

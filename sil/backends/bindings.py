@@ -42,12 +42,12 @@ def _load(path: Path, how: str) -> ctypes.CDLL:
 
 
 class FirmwareLibrary:
-    """libhexsil_fw.so: fw_start(baud, frame_mode, vert_mode) and fw_step (the step signature)."""
+    """libhexsil_fw.so: fw_start(baud, frame_mode, vert_mode, params, n) and fw_step (the step signature)."""
 
     def __init__(self, path: Path) -> None:
         so = _load(path, "build_inproc")
         so.fw_start.restype = None
-        so.fw_start.argtypes = [ctypes.c_uint32, ctypes.c_uint8, ctypes.c_uint8]
+        so.fw_start.argtypes = [ctypes.c_uint32, ctypes.c_uint8, ctypes.c_uint8, ctypes.c_char_p, ctypes.c_uint16]
         self.path = Path(path)
         self.fw_start = so.fw_start
         self.fw_step = step_function(so, "fw_step")

@@ -27,7 +27,7 @@ class InProcessBackend:
     _lib: FirmwareLibrary | None = None          # loaded once; reset to None to load another library
 
     def __init__(self, *, baud: int = defaults.BAUD, frame: FrameMode = FrameMode.X, vert_mode: VertMode = VertMode.RATE,
-                 lib: Path = INPROC_LIB) -> None:
+                 lib: Path = INPROC_LIB, params: bytes = b"") -> None:
         if InProcessBackend._open:
             raise FirmwareError("only one in-process firmware can run at a time; use the process backend")
         if InProcessBackend._lib is None:
@@ -39,7 +39,7 @@ class InProcessBackend:
         self._tx = (ctypes.c_uint8 * MAX_BYTES)()
         self._ntx = ctypes.c_uint16()
         self._ptrs = tuple(ctypes.addressof(b) for b in (self._adc, self._pwm, self._tx, self._ntx))
-        self._so.fw_start(baud, FrameMode.parse(frame).code, VertMode.parse(vert_mode).code)
+        self._so.fw_start(baud, FrameMode.parse(frame).code, VertMode.parse(vert_mode).code, params or None, len(params))
         self.c_step = self._so.fw_step          # for the compiled loop (sil/runner/fastloop.py) too
         self.wake_us = 0
         self.time_us = 0

@@ -41,7 +41,7 @@ class FirmwareProcess:
 
     def __init__(self, binary: Path | str = HOST_BINARY, *, baud: int = defaults.BAUD, frame: FrameMode = FrameMode.X,
                  vert_mode: VertMode = VertMode.RATE, timeout_s: float = 5.0, env: dict | None = None,
-                 transport: str | type = "shm", args: Sequence[str] = ()) -> None:
+                 transport: str | type = "shm", args: Sequence[str] = (), params: bytes = b"") -> None:
         self.binary = Path(binary)
         if not self.binary.exists():
             raise FirmwareError(f"firmware binary {self.binary} not found; build it with hexsil.sil.backends.build.build_host()")
@@ -62,6 +62,8 @@ class FirmwareProcess:
         self.wake_us = 0
         self.last = StepReply(0, 0, (0,) * 6, b"")
         hello = f"baud={baud} frame={FrameMode.parse(frame).short} vert={VertMode.parse(vert_mode).short}".encode()
+        if params:          # the parameter block (protocol/params.py) the board writes into its EEPROM first
+            hello += b" params=" + params.hex().encode()
         try:
             r = self.transport.exchange(HELLO, 0, [0] * ADC_CHANNELS, hello)
         except TransportFault as f:

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from hexsil.protocol.frame_mode import FrameMode
+from hexsil.protocol.params import block_of as fw_param_block
 from hexsil.protocol.vert_mode import VertMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
 from hexsil.sil.backends import BACKENDS, AvrOptions, open_backend
@@ -55,6 +56,7 @@ class SimConfig:
     pty_link: str | None = None           # symlink for the ground-side pty; None: no pty
     max_step_s: float = 0.005             # with a pty: look at it at least this often (simulated)
     fast: bool = True                     # the compiled inner loop where the backend allows it
+    fw_params: tuple = ()                 # firmware parameters (NAME, VALUE) for its EEPROM (--params FILE); (): defaults
 
     def __post_init__(self) -> None:
         if self.backend not in BACKENDS:
@@ -66,6 +68,8 @@ class SimConfig:
         if self.frame is not None:
             object.__setattr__(self, "frame", FrameMode.parse(self.frame))
         object.__setattr__(self, "vert_mode", VertMode.parse(self.vert_mode))
+        object.__setattr__(self, "fw_params", tuple(dict(self.fw_params).items()))
+        fw_param_block(self.fw_params)                  # a name or value the firmware would refuse: ValueError now
         PACING.check("pacing", self.pacing)
         SEED.check("seed", self.plant.seed)
         DT.check("dt", self.plant.dt)
@@ -134,7 +138,7 @@ class Sim:
         self.pty: PtyPort | None = None
         self.truth: TruthPublisher | None = None
         self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, vert_mode=cfg.vert_mode,
-                               asan=cfg.asan, avr=cfg.avr)
+                               asan=cfg.asan, avr=cfg.avr, params=fw_param_block(cfg.fw_params))
         if cfg.pacing > 0:
             self.fw.set_spin(0)                # paced: the firmware sleeps between exchanges
         try:

@@ -36,6 +36,10 @@ void hal_init(void)
 uint8_t hal_frame_mode(void) { return frame_mode; }
 uint8_t hal_vert_mode(void) { return vert_mode; }
 
+uint8_t hal_eeprom_ready(void) { return eeprom_is_ready() ? 1 : 0; }
+void hal_eeprom_read(uint16_t addr, uint8_t *buf, uint16_t n) { eeprom_read_block(buf, (const void *)addr, n); }
+void hal_eeprom_write_byte(uint16_t addr, uint8_t value) { eeprom_write_byte((uint8_t *)addr, value); }
+
 void hal_watchdog_kick(void) { wdt_reset(); }
 
 /* GPIOR0 is free I/O: one OUT instruction, and the emulator stamps every write with its cycle */

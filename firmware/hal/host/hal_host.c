@@ -5,6 +5,8 @@
 #include "hal/hal.h"
 #include "host_board.h"
 #include "../sim/lockstep_endpoint.h"
+#include "../../src/generated/fw_params.h"
+#include <stdlib.h>
 
 _Static_assert(HOST_ADC_CHANNELS == LOCKSTEP_ADC_CHANNELS, "the board's ADC channels are the request's");
 _Static_assert(HAL_MOTORS == LOCKSTEP_PWM_CHANNELS, "the board's PWM outputs are the reply's");
@@ -17,6 +19,10 @@ void hal_init(void)
     lockstep_open("hexsil-fw");
     lockstep_next(&in);
     host_board_configure(in.baud, in.frame_mode, in.vert_mode);
+    const char *image = getenv("HEXSIL_EEPROM"); /* the EEPROM image file, kept across runs */
+    char why[256];
+    if (image && *image && host_board_eeprom_file(image, why, sizeof why) != 0) lockstep_fail(LOCKSTEP_EXIT_LOAD, why);
+    host_board_eeprom_load(FW_PARAMS_ADDR, in.params, in.params_n);
     host_board_input(in.time_us, in.adc, NULL, 0);
     lockstep_reply(LOCKSTEP_HELLO_ACK, host_board_time(), host_board_time(), host_board_pwm(), NULL, 0);
 }

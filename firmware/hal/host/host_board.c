@@ -11,6 +11,7 @@
 #include "hal/uart_rate.h"
 #include "../sim/uart_timing.h"
 #include "../../src/generated/fw_config.h"
+#include <stdio.h>
 #include <string.h>
 
 #define RX_CAP 4096
@@ -34,6 +35,8 @@ static uint32_t baud = FW_DEFAULT_BAUD;
 static uint64_t frame_ns;
 static uint8_t frame_mode = FW_DEFAULT_FRAME_MODE;
 static uint8_t vert_mode = FW_DEFAULT_VERT_MODE;
+static uint8_t eeprom[HOST_EEPROM_BYTES];
+static const char *eeprom_path;
 
 void host_board_configure(uint32_t b, uint8_t mode, uint8_t vert)
 {
@@ -48,6 +51,58 @@ void host_board_configure(uint32_t b, uint8_t mode, uint8_t vert)
     memset(pwm_written, 0, sizeof pwm_written);
     memset(pwm_frame, 0, sizeof pwm_frame); /* the first frame runs before anything is written: no pulse */
     pwm_frame_index = 0;
+    memset(eeprom, 0xFF, sizeof eeprom); /* an erased part: the firmware's defaults */
+    eeprom_path = NULL;
+}
+
+void host_board_eeprom_load(uint16_t addr, const uint8_t *data, uint16_t n)
+{
+    for (uint16_t i = 0; i < n && (uint32_t)addr + i < HOST_EEPROM_BYTES; i++) eeprom[addr + i] = data[i];
+}
+
+int host_board_eeprom_file(const char *path, char *why, unsigned why_len)
+{
+    FILE *f = fopen(path, "rb");
+    if (f) {
+        size_t got = fread(eeprom, 1, sizeof eeprom, f);
+        int extra = fgetc(f) != EOF;
+        fclose(f);
+        if (got != sizeof eeprom || extra) {
+            snprintf(why, why_len, "EEPROM image %s is not %d bytes (a raw AT90CAN128 EEPROM image)", path, HOST_EEPROM_BYTES);
+            memset(eeprom, 0xFF, sizeof eeprom);
+            return -1;
+        }
+    }
+    eeprom_path = path;
+    return 0;
+}
+
+static void eeprom_save(void)
+{
+    char tmp[4096 + 8];
+    if (!eeprom_path || (size_t)snprintf(tmp, sizeof tmp, "%s.tmp", eeprom_path) >= sizeof tmp) return;
+    FILE *f = fopen(tmp, "wb");
+    int ok = f != NULL;
+    if (f) {
+        ok = fwrite(eeprom, 1, sizeof eeprom, f) == sizeof eeprom;
+        ok = fclose(f) == 0 && ok;
+    }
+    if (!ok || rename(tmp, eeprom_path) != 0)
+        fprintf(stderr, "hexsil-fw: cannot write the EEPROM image %s\n", eeprom_path); /* the flight goes on */
+}
+
+uint8_t hal_eeprom_ready(void) { return 1; }
+
+void hal_eeprom_read(uint16_t addr, uint8_t *buf, uint16_t n)
+{
+    for (uint16_t i = 0; i < n; i++) buf[i] = (uint32_t)addr + i < HOST_EEPROM_BYTES ? eeprom[addr + i] : 0xFF;
+}
+
+void hal_eeprom_write_byte(uint16_t addr, uint8_t value)
+{
+    if (addr >= HOST_EEPROM_BYTES) return;
+    eeprom[addr] = value;
+    eeprom_save();
 }
 
 uint16_t host_board_input(uint64_t time_us, const uint16_t a[HOST_ADC_CHANNELS], const uint8_t *data, uint16_t n)

@@ -15,6 +15,14 @@ uint16_t host_board_input(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS
  * firmware's wake-up time widened to 64 bits. Bytes still in the shifter wait for the next
  * exchange (at most one control period): the link re-times them at the baud anyway. */
 uint16_t host_board_output(uint32_t app_wake_us, uint8_t *tx, uint16_t max, uint64_t *wake_us);
+/* The EEPROM (the AT90CAN128's 4 KB): erased (0xFF) by host_board_configure; then these, before
+ * the firmware starts. _load writes bytes into it (the HELLO's params= block). _file loads an image
+ * of exactly HOST_EEPROM_BYTES if the file exists and writes the whole image back to it after every
+ * byte the firmware writes; it returns 0, or -1 with a reason in why (a file of another size, a
+ * read that failed). */
+#define HOST_EEPROM_BYTES 4096
+void host_board_eeprom_load(uint16_t addr, const uint8_t *data, uint16_t n);
+int host_board_eeprom_file(const char *path, char *why, unsigned why_len);
 uint64_t host_board_time(void);
 const uint16_t *host_board_pwm(void);
 

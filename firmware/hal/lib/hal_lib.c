@@ -3,20 +3,23 @@
 #include "hal/hal.h"
 #include "../host/host_board.h"
 #include "../../src/app.h"
+#include "../../src/generated/fw_params.h"
 
 void hal_init(void) {}
 void hal_wait(uint32_t wake_us) { (void)wake_us; }
 
-/* Exported: start (or restart) the firmware. */
-void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode);
+/* Exported: start (or restart) the firmware, on an erased EEPROM but for the parameter block
+ * given (n bytes at FW_PARAMS_ADDR; n = 0: none, the defaults). */
+void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode, const uint8_t *params, uint16_t n);
 /* Exported: one lockstep STEP. Returns the wake-up time; fills pwm[6] and tx (n_tx). */
 uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
                  uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
 
-void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode)
+void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode, const uint8_t *params, uint16_t n)
 {
     static const uint16_t zero[HOST_ADC_CHANNELS];
     host_board_configure(baud, frame_mode, vert_mode);
+    if (params) host_board_eeprom_load(FW_PARAMS_ADDR, params, n);
     host_board_input(0, zero, 0, 0);
     app_init();
     /* main.c's first pass, before it first waits: the lockstep process runs it at time 0 with

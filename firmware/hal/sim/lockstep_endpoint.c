@@ -3,6 +3,7 @@
 #include "shm_wait.h"
 #include <stdio.h>
 #include <stdlib.h>
+#include <ctype.h>
 #include <string.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -126,11 +127,23 @@ static void parse_hello(lockstep_request_in_t *in, const uint8_t *p, uint16_t n)
     in->baud = FW_DEFAULT_BAUD;
     in->frame_mode = FW_DEFAULT_FRAME_MODE;
     in->vert_mode = FW_DEFAULT_VERT_MODE;
+    in->params_n = 0;
     for (char *tok = strtok(text, " "); tok; tok = strtok(NULL, " ")) {
         if (strncmp(tok, "baud=", 5) == 0) {
             long b = strtol(tok + 5, NULL, 10);
             if (b < 1200 || b > 1000000) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: baud out of range 1200..1000000");
             in->baud = (uint32_t)b;
+        } else if (strncmp(tok, "params=", 7) == 0) {
+            const char *h = tok + 7;
+            size_t digits = strlen(h);
+            if (digits % 2 || digits / 2 > LOCKSTEP_PARAMS_MAX) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: params= wants up to 64 bytes in hex");
+            for (size_t i = 0; i < digits / 2; i++) {
+                char pair[3] = {h[2 * i], h[2 * i + 1], 0}, *end;
+                unsigned long v = strtoul(pair, &end, 16);
+                if (*end || !isxdigit((unsigned char)pair[0])) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: params= wants hex digits");
+                in->params[i] = (uint8_t)v;
+            }
+            in->params_n = (uint8_t)(digits / 2);
         } else { /* unknown keys and values are ignored: newer plants may say more */
             mode_token(tok, "frame", frames, &in->frame_mode);
             mode_token(tok, "vert", verts, &in->vert_mode);

@@ -8,6 +8,8 @@
 #include <stdint.h>
 #include "../../../protocol/lockstep.h"
 
+#define LOCKSTEP_PARAMS_MAX 64
+
 typedef struct {
     uint16_t type;                      /* LOCKSTEP_HELLO or LOCKSTEP_STEP (BYE and EOF exit 0) */
     uint64_t time_us;
@@ -17,6 +19,8 @@ typedef struct {
     uint32_t baud;                      /* HELLO: baud= (default FW_DEFAULT_BAUD) */
     uint8_t frame_mode;                 /* HELLO: frame=x (0) or frame=plus (1) */
     uint8_t vert_mode;                  /* HELLO: vert=rate (0) or vert=paper (1) */
+    uint8_t params[LOCKSTEP_PARAMS_MAX];/* HELLO: params=HEX, the parameter block (src/params.h) the */
+    uint8_t params_n;                   /* board writes into its EEPROM before the firmware starts */
 } lockstep_request_in_t;
 
 /* Map the mailbox if the plant handed one over (else frames go over stdin/stdout). `who`

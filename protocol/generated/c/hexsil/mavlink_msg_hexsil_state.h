@@ -8,7 +8,7 @@
 MAVPACKED(
 typedef struct __mavlink_hexsil_state_t {
  uint32_t time_boot_ms; /*< [ms] Firmware time.*/
- uint32_t parse_errors; /*<  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.*/
+ uint32_t parse_errors; /*<  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.*/
  uint32_t rx_noise; /*<  Bytes outside any frame that are no keypad digit.*/
  uint32_t rx_frames; /*<  Valid frames received.*/
  uint16_t collective_rpm; /*< [rpm] Collective rotor speed.*/
@@ -35,11 +35,12 @@ typedef struct __mavlink_hexsil_state_t {
  int16_t trim_rpm; /*< [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).*/
  uint8_t crash; /*<  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).*/
  uint16_t crash_count; /*<  Crashes detected since start.*/
+ uint32_t rx_unknown; /*<  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.*/
 }) mavlink_hexsil_state_t;
 
-#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 57
+#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 61
 #define MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN 38
-#define MAVLINK_MSG_ID_42901_LEN 57
+#define MAVLINK_MSG_ID_42901_LEN 61
 #define MAVLINK_MSG_ID_42901_MIN_LEN 38
 
 #define MAVLINK_MSG_ID_HEXSIL_STATE_CRC 102
@@ -51,7 +52,7 @@ typedef struct __mavlink_hexsil_state_t {
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     42901, \
     "HEXSIL_STATE", \
-    28, \
+    29, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -80,12 +81,13 @@ typedef struct __mavlink_hexsil_state_t {
          { "trim_rpm", NULL, MAVLINK_TYPE_INT16_T, 0, 52, offsetof(mavlink_hexsil_state_t, trim_rpm) }, \
          { "crash", NULL, MAVLINK_TYPE_UINT8_T, 0, 54, offsetof(mavlink_hexsil_state_t, crash) }, \
          { "crash_count", NULL, MAVLINK_TYPE_UINT16_T, 0, 55, offsetof(mavlink_hexsil_state_t, crash_count) }, \
+         { "rx_unknown", NULL, MAVLINK_TYPE_UINT32_T, 0, 57, offsetof(mavlink_hexsil_state_t, rx_unknown) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     "HEXSIL_STATE", \
-    28, \
+    29, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -114,6 +116,7 @@ typedef struct __mavlink_hexsil_state_t {
          { "trim_rpm", NULL, MAVLINK_TYPE_INT16_T, 0, 52, offsetof(mavlink_hexsil_state_t, trim_rpm) }, \
          { "crash", NULL, MAVLINK_TYPE_UINT8_T, 0, 54, offsetof(mavlink_hexsil_state_t, crash) }, \
          { "crash_count", NULL, MAVLINK_TYPE_UINT16_T, 0, 55, offsetof(mavlink_hexsil_state_t, crash_count) }, \
+         { "rx_unknown", NULL, MAVLINK_TYPE_UINT32_T, 0, 57, offsetof(mavlink_hexsil_state_t, rx_unknown) }, \
          } \
 }
 #endif
@@ -132,7 +135,7 @@ typedef struct __mavlink_hexsil_state_t {
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
  * @param link_age_ms [ms] Time since the last valid command or heartbeat.
- * @param parse_errors  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @param parse_errors  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
  * @param lock_refusals  Locks refused in flight (no force code, no touchdown).
@@ -152,10 +155,11 @@ typedef struct __mavlink_hexsil_state_t {
  * @param trim_rpm [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
+ * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -187,6 +191,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     _mav_put_int16_t(buf, 52, trim_rpm);
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
+    _mav_put_uint32_t(buf, 57, rx_unknown);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -219,6 +224,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     packet.trim_rpm = trim_rpm;
     packet.crash = crash;
     packet.crash_count = crash_count;
+    packet.rx_unknown = rx_unknown;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -242,7 +248,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
  * @param link_age_ms [ms] Time since the last valid command or heartbeat.
- * @param parse_errors  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @param parse_errors  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
  * @param lock_refusals  Locks refused in flight (no force code, no touchdown).
@@ -262,10 +268,11 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @param trim_rpm [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
+ * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -297,6 +304,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     _mav_put_int16_t(buf, 52, trim_rpm);
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
+    _mav_put_uint32_t(buf, 57, rx_unknown);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -329,6 +337,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     packet.trim_rpm = trim_rpm;
     packet.crash = crash;
     packet.crash_count = crash_count;
+    packet.rx_unknown = rx_unknown;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -355,7 +364,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
  * @param link_age_ms [ms] Time since the last valid command or heartbeat.
- * @param parse_errors  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @param parse_errors  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
  * @param lock_refusals  Locks refused in flight (no force code, no touchdown).
@@ -375,11 +384,12 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  * @param trim_rpm [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
+ * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state,int16_t trim_rpm,uint8_t crash,uint16_t crash_count)
+                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state,int16_t trim_rpm,uint8_t crash,uint16_t crash_count,uint32_t rx_unknown)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -411,6 +421,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     _mav_put_int16_t(buf, 52, trim_rpm);
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
+    _mav_put_uint32_t(buf, 57, rx_unknown);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -443,6 +454,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     packet.trim_rpm = trim_rpm;
     packet.crash = crash;
     packet.crash_count = crash_count;
+    packet.rx_unknown = rx_unknown;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -461,7 +473,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count);
+    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown);
 }
 
 /**
@@ -475,7 +487,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count);
+    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown);
 }
 
 /**
@@ -489,7 +501,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, u
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count);
+    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown);
 }
 
 /**
@@ -504,7 +516,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
  * @param link_age_ms [ms] Time since the last valid command or heartbeat.
- * @param parse_errors  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @param parse_errors  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
  * @param lock_refusals  Locks refused in flight (no force code, no touchdown).
@@ -524,10 +536,11 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  * @param trim_rpm [rpm] The vertical law's trim: the rpm over the airframe model's hover the craft needs (its motors, propellers, ESCs and load; a weak motor shows here).
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
+ * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count)
+static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -559,6 +572,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     _mav_put_int16_t(buf, 52, trim_rpm);
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
+    _mav_put_uint32_t(buf, 57, rx_unknown);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -591,6 +605,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     packet.trim_rpm = trim_rpm;
     packet.crash = crash;
     packet.crash_count = crash_count;
+    packet.rx_unknown = rx_unknown;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)&packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -604,7 +619,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
 static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, const mavlink_hexsil_state_t* hexsil_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count);
+    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)hexsil_state, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -618,7 +633,7 @@ static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, 
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count)
+static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
@@ -650,6 +665,7 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     _mav_put_int16_t(buf, 52, trim_rpm);
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
+    _mav_put_uint32_t(buf, 57, rx_unknown);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -682,6 +698,7 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     packet->trim_rpm = trim_rpm;
     packet->crash = crash;
     packet->crash_count = crash_count;
+    packet->rx_unknown = rx_unknown;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -776,7 +793,7 @@ static inline uint16_t mavlink_msg_hexsil_state_get_link_age_ms(const mavlink_me
 /**
  * @brief Get field parse_errors from hexsil_state message
  *
- * @return  Bad frames dropped by the parser: bad CRC or unknown, oversize, or cut short (inter-byte timeout). Frames, not bytes.
+ * @return  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  */
 static inline uint32_t mavlink_msg_hexsil_state_get_parse_errors(const mavlink_message_t* msg)
 {
@@ -974,6 +991,16 @@ static inline uint16_t mavlink_msg_hexsil_state_get_crash_count(const mavlink_me
 }
 
 /**
+ * @brief Get field rx_unknown from hexsil_state message
+ *
+ * @return  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
+ */
+static inline uint32_t mavlink_msg_hexsil_state_get_rx_unknown(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint32_t(msg,  57);
+}
+
+/**
  * @brief Decode a hexsil_state message into a struct
  *
  * @param msg The message to decode
@@ -1010,6 +1037,7 @@ static inline void mavlink_msg_hexsil_state_decode(const mavlink_message_t* msg,
     hexsil_state->trim_rpm = mavlink_msg_hexsil_state_get_trim_rpm(msg);
     hexsil_state->crash = mavlink_msg_hexsil_state_get_crash(msg);
     hexsil_state->crash_count = mavlink_msg_hexsil_state_get_crash_count(msg);
+    hexsil_state->rx_unknown = mavlink_msg_hexsil_state_get_rx_unknown(msg);
 #else
         uint8_t len = msg->len < MAVLINK_MSG_ID_HEXSIL_STATE_LEN? msg->len : MAVLINK_MSG_ID_HEXSIL_STATE_LEN;
         memset(hexsil_state, 0, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);

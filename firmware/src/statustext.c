@@ -1,0 +1,62 @@
+#include "statustext.h"
+#include "mavlink_cfg.h"
+#include "params.h"
+#include "rom.h"
+#include <string.h>
+
+/* The texts in one flash string: each a severity digit (MAV_SEVERITY), its text, a NUL; in the
+ * order of the EV_ codes (statustext.h). The longest with a parameter's name fits 50 chars. */
+#define T(sev, text) #sev text "\0"
+static const char texts[] ROM_TABLE =
+    T(5, "Unlocked: calibrating")      /* EV_UNLOCK, NOTICE */
+    T(6, "Calibrated: standby")        /* EV_CALIBRATED, INFO */
+    T(4, "Unlock refused: not level")        /* EV_LEVEL_REFUSED, WARNING */
+    T(4, "Unlock refused: ascend")      /* EV_UNLOCK_ASCEND */
+    T(3, "Unlock refused: clock")   /* EV_UNLOCK_CLOCK, ERROR */
+    T(5, "Locked")                           /* EV_LOCKED */
+    T(2, "Locked in flight")         /* EV_LOCK_FORCED, CRITICAL */
+    T(4, "Lock refused: flying")             /* EV_LOCK_REFUSED */
+    T(2, "Failsafe: landing")     /* EV_FS_DESCENT */
+    T(2, "Failsafe: locked")      /* EV_FS_GROUND */
+    T(2, "Failsafe: landed")         /* EV_FS_LANDED */
+    T(5, "Failsafe cleared")      /* EV_FS_CLEARED */
+    T(2, "Crash: impact")    /* EV_CRASH_IMPACT */
+    T(2, "Crash: tipped over")      /* EV_CRASH_TIPPED */
+    T(3, "Clock mismatch")      /* EV_CLOCK_MISMATCH */
+    T(4, "Out of range: ")                   /* EV_PARAM_RANGE, then the name */
+    T(4, "Motor test refused")   /* EV_MOTOR_TEST_REFUSED */
+    T(4, "Motor test: none");           /* EV_MOTOR_TEST_NONE */
+#undef T
+_Static_assert(MAV_SEVERITY_CRITICAL == 2 && MAV_SEVERITY_ERROR == 3 && MAV_SEVERITY_WARNING == 4 &&
+                   MAV_SEVERITY_NOTICE == 5 && MAV_SEVERITY_INFO == 6, "the severity digits above");
+_Static_assert(sizeof "Out of range: " - 1 + PARAM_ID_LEN <= 50, "the text and a name fit STATUSTEXT's 50 chars");
+
+void status_post(fc_t *fc, uint8_t ev, uint8_t arg)
+{
+    if (fc->ev_n >= sizeof fc->ev_q) return;
+    uint8_t at = (uint8_t)((fc->ev_head + fc->ev_n) % sizeof fc->ev_q);
+    fc->ev_q[at] = ev;
+    fc->ev_arg[at] = arg;
+    fc->ev_n++;
+}
+
+uint8_t status_peek(const fc_t *fc, uint8_t *severity, char text[50])
+{
+    if (!fc->ev_n) return 0;
+    uint8_t ev = fc->ev_q[fc->ev_head];
+    const char *p = texts;
+    for (uint8_t k = 0; k < ev; k++)
+        while (ROM_U8(p++)) {}
+    *severity = (uint8_t)(ROM_U8(p++) - '0');
+    uint8_t n = 0;
+    for (char c; (c = (char)ROM_U8(p)) != 0 && n < 50; p++) text[n++] = c;
+    if (ev == EV_PARAM_RANGE) params_name(fc->ev_arg[fc->ev_head], text + n);
+    return 1;
+}
+
+void status_pop(fc_t *fc)
+{
+    if (!fc->ev_n) return;
+    fc->ev_head = (uint8_t)((fc->ev_head + 1) % sizeof fc->ev_q);
+    fc->ev_n--;
+}

@@ -1,0 +1,37 @@
+/* Events told to the ground as STATUSTEXT: a short queue of event codes (4), the texts in
+ * flash. telemetry.c sends one when the budget has room to spare (it never delays the
+ * periodic messages); a full queue drops the newest. */
+#ifndef STATUSTEXT_H
+#define STATUSTEXT_H
+
+#include "fc.h"
+
+enum {
+    EV_UNLOCK,            /* an unlock went through: ESC start, level calibration */
+    EV_CALIBRATED,        /* the level calibration passed: motor standby */
+    EV_LEVEL_REFUSED,     /* ...or refused the unlock: locked again */
+    EV_UNLOCK_ASCEND,     /* unlock refused: the ascend input is held */
+    EV_UNLOCK_CLOCK,      /* unlock refused: the clock self-check failed */
+    EV_LOCKED,            /* locked on request (on the ground, or after touchdown) */
+    EV_LOCK_FORCED,       /* locked in flight: the force code, or the keypad's emergency stop */
+    EV_LOCK_REFUSED,      /* lock refused in flight */
+    EV_FS_DESCENT,        /* link lost in flight: the failsafe's descent */
+    EV_FS_GROUND,         /* link lost with the motors on the ground: locked */
+    EV_FS_LANDED,         /* the failsafe's descent touched down: locked */
+    EV_FS_CLEARED,        /* the link came back during the descent */
+    EV_CRASH_IMPACT,      /* the crash check stopped the motors (crash.h) */
+    EV_CRASH_TIPPED,
+    EV_CLOCK_MISMATCH,    /* at start: the clock self-check failed */
+    EV_PARAM_RANGE,       /* a PARAM_SET out of range (arg: the parameter) */
+    EV_MOTOR_TEST_REFUSED,/* MAV_CMD_DO_MOTOR_TEST while not locked on the ground */
+    EV_MOTOR_TEST_NONE,   /* ...locked: the motor test is not built */
+    EV_COUNT
+};
+
+void status_post(fc_t *fc, uint8_t ev, uint8_t arg);
+/* The next event's STATUSTEXT: its severity, and its text into text (50 chars, zeroed by the
+ * caller); 0 when none waits. */
+uint8_t status_peek(const fc_t *fc, uint8_t *severity, char text[50]);
+void status_pop(fc_t *fc);
+
+#endif
