@@ -88,8 +88,10 @@
 #include "hal/host/host_board.h"
 #include "app.h"
 #include "fc.h"
+#define MAVLINK_CFG_FULL_CRC_TABLE /* this file parses the telemetry: every message's CRC_EXTRA */
 #include "mavlink_cfg.h"
 #include "generated/fw_config.h"
+#include "generated/fw_params.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -276,9 +278,34 @@ static void check_frame(const mavlink_message_t *m, const fc_t *fc)
     case MAVLINK_MSG_ID_HEARTBEAT: {
         mavlink_heartbeat_t hb;
         mavlink_msg_heartbeat_decode(m, &hb);
-        if (hb.custom_mode > PHASE_FLYING) broken("HEARTBEAT phase out of range", fc);
-        if (!!(hb.base_mode & MAV_MODE_FLAG_SAFETY_ARMED) != (hb.custom_mode != PHASE_LOCKED))
-            broken("HEARTBEAT armed flag disagrees with its phase", fc);
+        /* the mode (HEXSIL_MODE): ArduCopter's numbers; ALT_HOLD only with the climb-rate law; LAND,
+         * the failsafe's descent, only with the motors on */
+        if (hb.custom_mode != HEXSIL_MODE_STABILIZE && hb.custom_mode != HEXSIL_MODE_ALT_HOLD &&
+            hb.custom_mode != HEXSIL_MODE_LAND)
+            broken("HEARTBEAT mode out of range", fc);
+        if (hb.custom_mode == HEXSIL_MODE_ALT_HOLD && h.vert_mode != 0) broken("HEARTBEAT ALT_HOLD in vert_mode paper", fc);
+        if (hb.custom_mode == HEXSIL_MODE_LAND && !(hb.base_mode & MAV_MODE_FLAG_SAFETY_ARMED))
+            broken("HEARTBEAT LAND with the motors locked", fc);
+        break;
+    }
+    case MAVLINK_MSG_ID_STATUSTEXT: {
+        mavlink_statustext_t s;
+        mavlink_msg_statustext_decode(m, &s);
+        if (s.severity > MAV_SEVERITY_DEBUG || s.text[0] < ' ') broken("STATUSTEXT without a severity or a text", fc);
+        break;
+    }
+    case MAVLINK_MSG_ID_PARAM_VALUE: {
+        mavlink_param_value_t p;
+        mavlink_msg_param_value_decode(m, &p);
+        if (p.param_count != FW_PARAM_COUNT || p.param_index >= FW_PARAM_COUNT || p.param_type != MAV_PARAM_TYPE_REAL32)
+            broken("PARAM_VALUE index, count or type", fc);
+        if (!(p.param_value == p.param_value)) broken("PARAM_VALUE NaN", fc); /* a refused set keeps the value */
+        break;
+    }
+    case MAVLINK_MSG_ID_VFR_HUD: {
+        mavlink_vfr_hud_t v;
+        mavlink_msg_vfr_hud_decode(m, &v);
+        if (v.heading < 0 || v.heading > 360 || v.throttle > 100) broken("VFR_HUD heading or throttle out of range", fc);
         break;
     }
     case MAVLINK_MSG_ID_HEXSIL_STATE: {

@@ -238,6 +238,31 @@ def seeds() -> dict[str, bytes]:
     s["crash_in_failsafe_descent"] = (Seed().take_off_free().wait(5500, adc=DESCENT).wait(20, adc=IMPACT)
                                       .wait(200, adc=REST).heartbeat().wait(100).bytes())
 
+    # issue 16: parameters (list, read, a set in range, one out of range, one for a failsafe of 1 s),
+    # RC_CHANNELS_OVERRIDE onto the keys (throttle up in standby takes off), the requests tools send
+    p = Seed().heartbeat()
+    p.msg(mavlink.MAVLink_param_request_list_message(1, 1)).wait(300)
+    p.msg(mavlink.MAVLink_param_request_read_message(1, 1, b"ANGLE_MAX", -1)).wait(50)
+    p.msg(mavlink.MAVLink_param_set_message(1, 1, b"ANGLE_MAX", 2000.0, mavlink.MAV_PARAM_TYPE_REAL32)).wait(50)
+    p.msg(mavlink.MAVLink_param_set_message(1, 1, b"FS_GCS_TIMEOUT", 99.0, mavlink.MAV_PARAM_TYPE_REAL32)).wait(50)
+    p.msg(mavlink.MAVLink_param_set_message(1, 1, b"FS_GCS_TIMEOUT", 1.0, mavlink.MAV_PARAM_TYPE_REAL32)).wait(50)
+    s["params_set_then_link_loss"] = p.take_off().wait(1500).bytes()
+
+    def rc(ch3: int, ch1: int = 1500):
+        return mavlink.MAVLink_rc_channels_override_message(1, 1, ch1, 1500, ch3, 1500, 0, 0, 0, 0)
+    s["rc_override_takeoff"] = (Seed().unlock().fly_for(1700).msg(rc(1900)).wait(900).msg(rc(1900)).wait(500)
+                                .msg(rc(1500, ch1=1100)).wait(500).msg(rc(1100)).wait(300).bytes())
+
+    def cmd(command: int, *params: float):
+        p7 = (list(params) + [0.0] * 7)[:7]
+        return mavlink.MAVLink_command_long_message(1, 1, command, 0, *p7)
+    s["tool_requests"] = (Seed().heartbeat().msg(mavlink.MAVLink_request_data_stream_message(1, 1, 0, 4, 1))
+                          .msg(cmd(mavlink.MAV_CMD_REQUEST_MESSAGE, mavlink.MAVLINK_MSG_ID_AUTOPILOT_VERSION)).wait(100)
+                          .msg(cmd(mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, mavlink.MAVLINK_MSG_ID_ATTITUDE, 500000))
+                          .msg(cmd(mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, mavlink.MAVLINK_MSG_ID_VFR_HUD, -1)).wait(100)
+                          .msg(cmd(mavlink.MAV_CMD_DO_MOTOR_TEST, 1, 0, 50, 2)).take_off()
+                          .msg(cmd(mavlink.MAV_CMD_DO_MOTOR_TEST, 1, 0, 50, 2)).fly_for(300).bytes())
+
     return {f"{i:02d}-{name}": data for i, (name, data) in enumerate(s.items(), 1)}
 
 

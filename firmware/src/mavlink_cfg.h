@@ -23,14 +23,17 @@ static inline void crc_accumulate(uint8_t data, uint16_t *crcAccum) { *crcAccum 
 /* The parser's CRC_EXTRA table holds only the messages the firmware takes from a ground station
  * (mavgen's holds every message of the dialect, 10 B each, in RAM): one definition for both boards,
  * so both tell a frame they cannot check (rx_unknown) the same way. */
+#ifndef MAVLINK_CFG_FULL_CRC_TABLE /* a test harness that parses the firmware's telemetry: mavgen's table */
 #include <mavlink_types.h>
 #define MAVLINK_GET_MSG_ENTRY
 static inline const mavlink_msg_entry_t *mavlink_get_msg_entry(uint32_t msgid);
+#endif
 
 /* the generated headers are on the -isystem path: their own warnings are mavgen's */
 #include <hexsil/mavlink.h>
 #include "rom.h"
 
+#ifndef MAVLINK_CFG_FULL_CRC_TABLE
 #define MAVLINK_RX_ENTRY(N) \
     {MAVLINK_MSG_ID_##N, MAVLINK_MSG_ID_##N##_CRC, MAVLINK_MSG_ID_##N##_MIN_LEN, MAVLINK_MSG_ID_##N##_LEN, 0, 0, 0}
 static inline const mavlink_msg_entry_t *mavlink_get_msg_entry(uint32_t msgid)
@@ -49,6 +52,7 @@ static inline const mavlink_msg_entry_t *mavlink_get_msg_entry(uint32_t msgid)
     return NULL;
 }
 #undef MAVLINK_RX_ENTRY
+#endif
 
 _Static_assert(MAVLINK_MSG_ID_SYS_STATUS_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");
 _Static_assert(MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");

@@ -130,7 +130,8 @@ def test_garbage_in_flight_does_not_change_the_outputs(host_binary):
 
 
 def test_mavproxy_traffic_is_answered_harmlessly(fw_binary):
-    """PARAM_REQUEST_LIST, REQUEST_DATA_STREAM, FTP and COMMAND_LONG 512 from MAVProxy."""
+    """PARAM_REQUEST_LIST, REQUEST_DATA_STREAM, FTP and COMMAND_LONG 512 from MAVProxy: the
+    parameters come back, AUTOPILOT_VERSION is sent, FTP (outside the dialect) is counted apart."""
     ap = apm.MAVLink(None, srcSystem=255, srcComponent=190)
     foreign = [
         apm.MAVLink_param_request_list_message(1, 1).pack(ap),
@@ -149,12 +150,12 @@ def test_mavproxy_traffic_is_answered_harmlessly(fw_binary):
         h.run(0.3)                                       # the next HEXSIL_STATE (5 Hz) counts them
         assert all(p == (1880,) * 6 for _, p in h.pulses)
         acks = h.messages("COMMAND_ACK")
-        assert acks and all(a.command == 512 and a.result == mavlink.MAV_RESULT_UNSUPPORTED for a in acks)
+        assert len(acks) == 20 and all(a.command == 512 and a.result == mavlink.MAV_RESULT_ACCEPTED for a in acks)
+        assert h.messages("AUTOPILOT_VERSION") and {m.param_index for m in h.messages("PARAM_VALUE")} == {0, 1, 2, 3}
         st = h.last("HEXSIL_STATE")
-        # only COMMAND_LONG is in the lean dialect; the others' CRC_EXTRA is unknown here, so
-        # they cannot be validated and are dropped as parse errors (the FTP frame is also too long)
-        assert st.rx_frames >= 19
-        assert st.parse_errors >= 4 * 19
+        # all in the dialect now but FTP, which cannot be checked here: counted apart, not an error
+        assert st.rx_frames >= 4 * 20
+        assert st.parse_errors == 0 and st.rx_unknown == 20
         h.unlock()
         h.idle(0.3)
         assert h.last("HEXSIL_STATE").phase == mavlink.HEXSIL_PHASE_ESC_START

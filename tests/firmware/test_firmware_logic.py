@@ -1,18 +1,16 @@
 """The firmware's logic through the host build and the lockstep protocol (and under ASan/UBSan:
 every test here runs on both builds)."""
-import tomllib
-from pathlib import Path
 
 import pytest
 
 from hexsil.protocol import keys as K
 from hexsil.protocol.mav import mavlink
+from hexsil.protocol.params import BY_NAME
 from tests.support.fw_harness import Harness, in_flight, level_seat
 
 HOVER = 4985
 START, STANDBY, TAKEOFF = 940.0, 1144.0, 1608.0
-_FS = tomllib.loads((Path(__file__).resolve().parents[2] / "firmware" / "config.toml").read_text())["failsafe"]
-LINK_TIMEOUT_US = _FS["link_timeout_ms"] * 1000           # the one constant (5 s, ArduPilot's FS_GCS_TIMEOUT)
+LINK_TIMEOUT_US = round(BY_NAME["FS_GCS_TIMEOUT"].default * 1e6)   # the parameter's default (5 s)
 
 
 def all_at(h: Harness, us: float) -> bool:

@@ -83,11 +83,13 @@ class Harness:
     tx_log: list[bytes] = field(default_factory=list)   # each exchange's bytes from the firmware
     last_send_us: int = 0
     sent_log: bytearray = field(default_factory=bytearray)   # every byte handed to the firmware's line
+    params: bytes = b""                 # a parameter block for the board's EEPROM (protocol/params.py)
+    env: dict | None = None             # the firmware process's environment (HEXSIL_EEPROM: its image file)
 
     def __post_init__(self) -> None:
         fw = self.binary if isinstance(self.binary, Firmware) else Firmware(self.binary)
         self.fw = FirmwareProcess(fw.binary, baud=self.baud, frame=self.frame, vert_mode=self.vert_mode, args=fw.args,
-                                  timeout_s=fw.timeout_s)
+                                  timeout_s=fw.timeout_s, params=self.params, env=self.env)
         self.enc = Encoder()
         self.dec = Decoder()
         self._outbox = b""
