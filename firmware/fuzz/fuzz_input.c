@@ -47,8 +47,10 @@
  *   I5 the telemetry is clean MAVLink: the tx stream parses frame after frame with no
  *      stray byte and no bad CRC, and what it says is in range (HEARTBEAT and
  *      HEXSIL_STATE phase, failsafe and crash, SERVO_OUTPUT_RAW / HEXSIL_ROTORS pulses in
- *      940..2000 us, the heartbeat's armed flag agreeing with its phase, HEXSIL_STATE's
- *      frame and vert mode the configured ones);
+ *      940..2000 us, the heartbeat's mode one of HEXSIL_MODE's, ALT_HOLD only in vert mode
+ *      rate and LAND only armed, HEXSIL_STATE's frame and vert mode the configured ones,
+ *      STATUSTEXT with a severity and a text, PARAM_VALUE's index, count, type and no NaN,
+ *      VFR_HUD's heading and throttle in range);
  *   I6 the state read through app_state() is in range (phase, failsafe, crash);
  *   I7 touchdown is not detected in flight on a z count that no collective in flight
  *      explains as standing on the ground (ground_adc: an independent check on the

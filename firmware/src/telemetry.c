@@ -232,7 +232,9 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
     }
     case T_SYS_STATUS: {
         uint32_t acc = MAV_SYS_STATUS_SENSOR_3D_ACCEL;
-        mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, acc, acc, acc, 0, UINT16_MAX, -1, -1, 0,
+        /* health: the accelerometer, and no fence breached (there is none; MAVProxy says "fence
+         * breach" for a health bit clear, present or not) */
+        mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, acc, acc, acc | MAV_SYS_STATUS_GEOFENCE, 0, UINT16_MAX, -1, -1, 0,
                                     (uint16_t)(fc->parse_errors > 0xFFFFu ? 0xFFFFu : fc->parse_errors),
                                     (uint16_t)(fc->rx_unknown > 0xFFFFu ? 0xFFFFu : fc->rx_unknown), 0, 0, 0, 0, 0, 0);
         break;

@@ -35,3 +35,94 @@ def test_mavproxy_arms_the_craft(tmp_path):
     assert "Detected vehicle 1:1 on link 0" in seen, seen
     assert "ARMED" in seen, seen
     assert status == 0, out
+
+
+class MavProxy:
+    """MAVProxy at its prompt (stdin a pipe), its output read line by line on a thread."""
+
+    def __init__(self, tmp_path, master: str) -> None:
+        import queue
+        import threading
+        mavproxy = Path(sys.executable).parent / "mavproxy.py"
+        self.proc = subprocess.Popen([sys.executable, str(mavproxy), f"--master={master}", "--baudrate", "57600",
+                                      "--nodtr", "--mav20"], cwd=tmp_path, stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        self.lines: "queue.Queue[str]" = queue.Queue()
+        self.seen: list[str] = []
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self) -> None:
+        for line in self.proc.stdout:
+            self.lines.put(line.rstrip())
+
+    def send(self, command: str) -> None:
+        self.proc.stdin.write(command + "\n")
+        self.proc.stdin.flush()
+
+    def expect(self, pattern: str, timeout_s: float = 60.0) -> "re.Match":
+        """Wait for a line matching pattern (a condition, with a generous limit for a busy machine)."""
+        import queue
+        import re
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            try:
+                line = self.lines.get(timeout=0.2)
+            except queue.Empty:
+                continue
+            self.seen.append(line)
+            m = re.search(pattern, line)
+            if m:
+                return m
+        raise AssertionError(f"no line matching {pattern!r} in {timeout_s} s; MAVProxy said: {self.seen[-40:]}")
+
+    def until(self, command: str, pattern: str, timeout_s: float = 60.0) -> "re.Match":
+        """Send command every second until a line matches pattern (MAVProxy's cache updates when
+        the craft's PARAM_VALUE comes)."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            self.send(command)
+            try:
+                return self.expect(pattern, 1.0)
+            except AssertionError:
+                if time.monotonic() > deadline:
+                    raise
+
+    def close(self) -> None:
+        self.proc.kill()
+        self.proc.wait(timeout=10)
+
+
+def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
+    """param fetch / show / set (and a refused set), the mode by its ArduCopter name, STATUSTEXT
+    as "AP:" lines, and `rc 3 1900` (RC_CHANNELS_OVERRIDE) taking off and climbing (ideal world)."""
+    sil = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", pacing=1.0)
+    mp = MavProxy(tmp_path, str(sil.pty))
+    try:
+        mp.expect(r"Detected vehicle 1:1 on link 0")
+        mp.expect(r"Mode ALT_HOLD")                                    # vert_mode rate: ArduCopter's 2
+        mp.send("param fetch")
+        mp.expect(r"Received 4 parameters")
+        mp.send("param show FS_GCS_TIMEOUT")
+        mp.expect(r"FS_GCS_TIMEOUT\s+5\.0\b")
+        mp.send("param set FS_GCS_TIMEOUT 7")
+        mp.until("param show FS_GCS_TIMEOUT", r"FS_GCS_TIMEOUT\s+7\.0\b")
+        mp.send("param set ANGLE_MAX 9000")                            # out of its range: refused
+        mp.expect(r"AP: Out of range: ANGLE_MAX")
+        mp.until("param show ANGLE_MAX", r"ANGLE_MAX\s+1000\.0\b")
+        assert not any("fence breach" in line for line in mp.seen)    # SYS_STATUS: no fence, none breached
+        mp.send("arm throttle")
+        mp.expect(r"^ARMED")
+        mp.expect(r"AP: Calibrated: standby")
+        mp.send("rc 3 1900")                                           # throttle up: key 7 held
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            t = sil.poll_truth()
+            if t is not None and -t.z > 2.0:                           # NED: 2 m up
+                break
+            time.sleep(0.1)
+        assert t is not None and -t.z > 2.0, t
+        mp.send("rc 3 1500")                                           # centred: the height holds
+    finally:
+        mp.close()
+        status, out = sil.stop()
+    assert status == 0, out

@@ -206,3 +206,34 @@ def test_the_parameter_file_and_its_errors(tmp_path):
             P.load_file(f)
     with pytest.raises(ValueError, match="parameter file"):
         P.load_file(tmp_path / "missing.parm")
+
+
+@pytest.mark.parametrize("backend", ["process", "inproc", "avr"])
+def test_a_sil_run_takes_its_parameters_from_a_file_and_starts_from_the_defaults_without(backend, tmp_path):
+    """`hexsil sim --params FILE` (SimConfig.fw_params) through the runner, on each backend:
+    the firmware answers with the file's values; without one, with its defaults (a clean EEPROM)."""
+    from hexsil.protocol.mav import Decoder, Encoder
+    from hexsil.sil.runner import Sim, SimConfig
+    from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+    f = tmp_path / "my.parm"
+    f.write_text("FS_GCS_TIMEOUT 2.5\nPILOT_Y_RATE 45\n")
+    for given, want in ((P.load_file(f), {**P.defaults(), "FS_GCS_TIMEOUT": 2.5, "PILOT_Y_RATE": 45.0}),
+                        ((), P.defaults())):
+        g = ScriptedGcs()
+        g.raw(0.5, Encoder().pack(mavlink.MAVLink_param_request_list_message(1, 1)))
+        tx = []
+        with Sim(SimConfig.of(pacing=0.0, backend=backend, fw_params=tuple(dict(given).items())), g) as sim:
+            sim.observers.append(lambda s: tx.append(s.last_reply.tx))
+            sim.run(1.5)
+        got = {m.param_id: m.param_value for m in Decoder().feed(b"".join(tx)) if m.get_type() == "PARAM_VALUE"}
+        assert got == want, (backend, given)
+
+
+def test_the_command_line_refuses_a_bad_parameter_file(tmp_path):
+    import subprocess
+    import sys
+    f = tmp_path / "bad.parm"
+    f.write_text("FS_GCS_TIMEOUT 0.1\n")
+    r = subprocess.run([sys.executable, "-m", "hexsil", "run", "--params", str(f), "--duration", "1"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "bad.parm:1: FS_GCS_TIMEOUT = 0.1: out of its range 1..60 s" in r.stderr, r.stderr
