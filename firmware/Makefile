@@ -12,25 +12,30 @@ RAM_BUDGET   ?= 2048
 PROGRAMMER   ?= avrisp2
 PORT         ?= usb
 
+B ?= build
+
+# the commit built, for AUTOPILOT_VERSION (8 hex digits; "unknown" outside git); a stamp file that
+# changes with it, so a new commit rebuilds what reports it
+BUILD_HASH := $(shell git rev-parse --short=8 HEAD 2>/dev/null || echo unknown)
+HASH_STAMP := $(B)/build_hash
+$(shell mkdir -p $(B) && { [ "$$(cat $(HASH_STAMP) 2>/dev/null)" = "$(BUILD_HASH)" ] || echo "$(BUILD_HASH)" > $(HASH_STAMP); })
 SRC      := $(wildcard src/*.c)
 AVR_SRC  := $(SRC) $(wildcard hal/avr/*.c)
 HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c
-HDRS     := $(wildcard src/*.h src/generated/*.h hal/*.h hal/*/*.h ../protocol/*.h ../protocol/generated/c/*.h ../protocol/generated/c/hexsil/*.h)
+HDRS     := $(wildcard src/*.h src/generated/*.h hal/*.h hal/*/*.h ../protocol/*.h ../protocol/generated/c/*.h ../protocol/generated/c/hexsil/*.h) $(HASH_STAMP)
 
-# the commit built, for AUTOPILOT_VERSION (8 hex digits; "unknown" outside git)
-BUILD_HASH := $(shell git rev-parse --short=8 HEAD 2>/dev/null || echo unknown)
 INCLUDES := -I. -Isrc -isystem ../protocol/generated/c -DFW_BUILD_HASH='"$(BUILD_HASH)"'
 WARN     := -Wall -Wextra -Werror -Wshadow -Wpointer-arith -Wstrict-prototypes -Wmissing-prototypes -Wundef
 
 AVR_CC    := avr-gcc
-AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL -Os -mcall-prologues -mrelax -gdwarf-2 -gstrict-dwarf -std=gnu11 -ffunction-sections -fdata-sections \
+# size: the prologues' calls and the linker's short calls (-mrelax) keep the 32 KB budget
+AVR_OPT   := -Os -mcall-prologues -mrelax
+AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL $(AVR_OPT) -gdwarf-2 -gstrict-dwarf -std=gnu11 -ffunction-sections -fdata-sections \
              $(WARN) $(INCLUDES)
 HOST_CC    ?= cc
 HOST_FLAGS := -O2 -g -std=c11 -D_GNU_SOURCE $(WARN) $(INCLUDES)
 ASAN_FLAGS := -O1 -g -std=c11 -D_GNU_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=all \
               -fno-omit-frame-pointer $(WARN) $(INCLUDES)
-
-B ?= build
 
 .PHONY: all avr host host-asan flash fuses fuses-show clean size
 all: avr host
@@ -116,7 +121,7 @@ avr-bench: $(B)/bench/avr_step.elf
 	simavr -m atmega1281 -f 16000000 $< 2>&1 | grep "avr control step" | sed 's/\x1b\[[0-9;]*m//g'
 $(B)/bench/avr_step.elf: bench/avr_step.c $(filter-out src/main.c,$(SRC)) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	avr-gcc -mmcu=atmega1281 -DF_CPU=16000000UL -Os -std=gnu11 -ffunction-sections -fdata-sections $(WARN) \
+	avr-gcc -mmcu=atmega1281 -DF_CPU=16000000UL $(AVR_OPT) -std=gnu11 -ffunction-sections -fdata-sections $(WARN) \
 	  $(INCLUDES) -Wl,--gc-sections -o $@ bench/avr_step.c $(filter-out src/main.c,$(SRC))
 .PHONY: avr-bench
 

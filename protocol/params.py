@@ -11,9 +11,10 @@ import math
 import struct
 from pathlib import Path
 
+from .crc16 import crc16
 from .generated.params import ADDR, BLOCK_BYTES, MAGIC, PARAMS, TABLE_ID, ParamSpec
 
-__all__ = ["ADDR", "BLOCK_BYTES", "PARAMS", "BY_NAME", "ParamSpec", "defaults", "checked", "load_file", "block",
+__all__ = ["ADDR", "BLOCK_BYTES", "PARAMS", "BY_NAME", "ParamSpec", "crc16", "defaults", "checked", "load_file", "block",
            "unpack_block"]
 
 BY_NAME = {p.name: p for p in PARAMS}
@@ -22,16 +23,6 @@ BY_NAME = {p.name: p for p in PARAMS}
 def _f32(v: float) -> float:
     """As the firmware holds it: float32."""
     return struct.unpack("<f", struct.pack("<f", v))[0]
-
-
-def crc16(data: bytes) -> int:
-    """CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF): the settings block's and this block's."""
-    crc = 0xFFFF
-    for b in data:
-        crc ^= b << 8
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1021) & 0xFFFF if crc & 0x8000 else (crc << 1) & 0xFFFF
-    return crc
 
 
 def defaults() -> dict[str, float]:

@@ -24,6 +24,7 @@ from pathlib import Path
 
 from hexsil.protocol.frame_mode import FrameMode
 from hexsil.protocol import vert_mode
+from hexsil.protocol.crc16 import crc16
 from hexsil.sil.airframe import load_airframe
 from hexsil.sil.airframe.loader import AXES
 from hexsil.sil.airframe.geometry import hover_rpm, mixing_matrix
@@ -414,16 +415,6 @@ PARAMS_MAGIC = b"HP"
 PARAMS_MAX = 16             # the firmware keeps which are waiting to be sent in 16 bits
 
 
-def _crc16(data: bytes) -> int:
-    """CRC-16/CCITT-FALSE, the settings block's (hal/board_config.h board_config_crc)."""
-    crc = 0xFFFF
-    for b in data:
-        crc ^= b << 8
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1021) & 0xFFFF if crc & 0x8000 else (crc << 1) & 0xFFFF
-    return crc
-
-
 def _params(cfg: dict, config: Path) -> dict:
     """[params]: name -> {default, min, max, units, integer, doc}, checked; in the table's order."""
     table = cfg.get("params")
@@ -449,7 +440,7 @@ def _params(cfg: dict, config: Path) -> dict:
 
 def _params_table_id(params: dict) -> int:
     """Changes with the names or their order: a block written for another table reads as defaults."""
-    return _crc16(",".join(params).encode())
+    return crc16(",".join(params).encode())
 
 
 def _params_c(params: dict, src: str) -> str:

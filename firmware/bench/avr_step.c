@@ -25,6 +25,10 @@ uint8_t hal_vert_mode(void) { return 0; }
 uint32_t hal_clock_hz(void) { return 16000000UL; }
 uint8_t hal_clock_ok(void) { return 1; }
 void hal_watchdog_kick(void) {}
+/* an erased EEPROM: the parameters' defaults */
+uint8_t hal_eeprom_ready(void) { return 1; }
+void hal_eeprom_read(uint16_t addr, uint8_t *buf, uint16_t n) { (void)addr; for (uint16_t i = 0; i < n; i++) buf[i] = 0xFF; }
+void hal_eeprom_write_byte(uint16_t addr, uint8_t value) { (void)addr; (void)value; }
 void hal_debug_mark(uint8_t what) { (void)what; }
 void hal_wait(uint32_t wake_us) { (void)wake_us; }
 

@@ -16,6 +16,7 @@ typedef struct {
     uint32_t start, end; /* byte addresses */
     uint64_t calls, self, incl;
     uint64_t mark; /* the instruction count it was last charged at (recursion counts once) */
+    uint8_t shared; /* avr-libgcc's -mcall-prologues helpers: jumped into and out of, inside the caller */
 } func_t;
 
 struct profile {
@@ -56,6 +57,9 @@ static void add_function(void *ctx, const char *name, uint32_t addr, uint32_t si
     f->name = strdup(name);
     f->start = addr;
     f->end = addr + size;
+    /* a function built with -mcall-prologues JMPs to these and they jump back (IJMP) or return
+     * for it: the frame stays the function's, as if their instructions were its own */
+    f->shared = strcmp(name, "__prologue_saves__") == 0 || strcmp(name, "__epilogue_restores__") == 0;
 }
 
 static int by_start(const void *a, const void *b)
@@ -209,7 +213,7 @@ void profile_step(void *ctx, uint32_t pc, uint32_t next_pc, uint16_t sp, uint32_
         push(p, fn, sp); /* (-1: code without a symbol; it still gets a frame for its RET) */
         if (fn >= 0)
             p->f[fn].calls++;
-    } else if (entry) {
+    } else if (entry && !p->f[fn].shared) {
         p->stack[p->depth - 1] = fn; /* a tail call, or the vector's JMP to its ISR */
         p->f[fn].calls++;
     }

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hexsil.protocol.params import BY_NAME
 from hexsil.sil.runner import SimConfig
 from hexsil.sil.scenarios.run import run_scenario
 from hexsil.sil.scenarios.scenario import Event, Scenario
@@ -17,7 +18,7 @@ UNLOCK_S = 0.5
 TAKEOFF_S = 2.5            # the ascend key: after the ESC start and its level calibration
 SAMPLE_S = 0.05
 TAKEOFF_CLIMB_M = 0.5      # what the takeoff pulse's coast adds to a climb at 1 m/s (measured)
-LINK_TIMEOUT_S = 5.0       # firmware/config.toml [failsafe] link_timeout_ms
+LINK_TIMEOUT_S = BY_NAME["FS_GCS_TIMEOUT"].default   # the firmware parameter's default (firmware/config.toml [params])
 
 
 @dataclass(frozen=True)

@@ -128,3 +128,17 @@ def test_a_second_watchdog_reset_before_the_clock_starts_is_a_fault(board):
         fw = FirmwareProcess(board[0], args=[SELFTEST / "wdt.elf"])
         fw.step(2500, [512] * 8)
     assert e.value.status == EXIT_FAULT and "second watchdog reset before Timer1" in str(e.value)
+
+
+def test_at_8_mhz_statustext_says_the_clock_is_wrong(board):
+    """A clean link (no faults): the mismatch at start and each refused unlock, told as STATUSTEXT."""
+    from hexsil.sil.runner import Sim, SimConfig
+    from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+    g = ScriptedGcs()
+    g.unlock(1.0)
+    tx = []
+    with Sim(SimConfig.of(pacing=0.0, backend="avr", avr=AvrOptions(f_cpu=8_000_000)), g) as sim:
+        sim.observers.append(lambda s: tx.append(s.last_reply.tx))
+        sim.run(3.0)
+    texts = [(m.severity, m.text) for m in Decoder().feed(b"".join(tx)) if m.get_type() == "STATUSTEXT"]
+    assert texts[:2] == [(3, "Clock mismatch"), (3, "Unlock refused: clock")], texts    # MAV_SEVERITY_ERROR

@@ -199,7 +199,7 @@ def test_the_parameter_file_and_its_errors(tmp_path):
     f.write_text("# MAVProxy param save\nFS_GCS_TIMEOUT 2.5\nANGLE_MAX,1500\n\nPILOT_Y_RATE\t40  # deg/s\n")
     assert P.load_file(f) == {"FS_GCS_TIMEOUT": 2.5, "ANGLE_MAX": 1500.0, "PILOT_Y_RATE": 40.0}
     for text, why in [("NOPE 1\n", "no such parameter"), ("FS_GCS_TIMEOUT 99\n", "out of its range"),
-                      ("ANGLE_MAX 10.5\n", "whole number"), ("FS_GCS_TIMEOUT\n", "want NAME VALUE"),
+                      ("ANGLE_MAX 1000.5\n", "whole number"), ("FS_GCS_TIMEOUT\n", "want NAME VALUE"),
                       ("FS_GCS_TIMEOUT five\n", "not a number")]:
         f.write_text(text)
         with pytest.raises(ValueError, match=why):
