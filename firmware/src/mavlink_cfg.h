@@ -46,8 +46,12 @@ static inline const mavlink_msg_entry_t *mavlink_get_msg_entry(uint32_t msgid)
     };
     static mavlink_msg_entry_t e;
     for (uint8_t i = 0; i < sizeof rx / sizeof rx[0]; i++) {
-        ROM_COPY(&e, &rx[i], sizeof e);
-        if (e.msgid == msgid) return &e;
+        uint32_t id;
+        ROM_COPY(&id, &rx[i].msgid, sizeof id); /* the id first: the whole entry only on a match */
+        if (id == msgid) {
+            ROM_COPY(&e, &rx[i], sizeof e);
+            return &e;
+        }
     }
     return NULL;
 }

@@ -319,6 +319,7 @@ static void on_demand(fc_t *fc, mavlink_message_t *m)
 void telemetry_tick(fc_t *fc)
 {
     static mavlink_message_t m;
+    uint8_t packed = 0; /* a frame packed this tick: then nothing on demand (the worst tick stays as it was) */
     credit_frac += budget_frac;
     if (credit_frac >= TICKS_PER_S) {
         credit_frac -= TICKS_PER_S;
@@ -333,6 +334,7 @@ void telemetry_tick(fc_t *fc)
         mavlink_msg_command_ack_pack(FC_SYSID, FC_COMPID, &m, fc->ack_command, fc->ack_result, 0, 0,
                                      fc->gcs_sysid, fc->gcs_compid);
         if (send(mavlink_msg_to_send_buffer(txbuf, &m))) fc->ack_pending = 0;
+        packed = 1;
     }
     uint8_t bit = 1;
     for (uint8_t i = 0; i < T_COUNT; i++, bit <<= 1) {
@@ -349,6 +351,7 @@ void telemetry_tick(fc_t *fc)
         uint16_t len = pack(fc, i, &m);
         if (!send(len)) break;
         due &= (uint8_t)~bit;
+        packed = 1;
     }
-    if (!due) on_demand(fc, &m);
+    if (!due && !packed) on_demand(fc, &m);
 }
