@@ -159,8 +159,10 @@ def test_vfr_hud_carries_the_estimates_and_autopilot_version_the_build(harness):
     assert acks(h, mavlink.MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES, t0) == [ACCEPTED]
     av = h.messages("AUTOPILOT_VERSION", t0)
     assert av
-    head = subprocess.run(["git", "rev-parse", "--short=8", "HEAD"], cwd=TOP, capture_output=True, text=True).stdout
-    assert bytes(av[0].flight_custom_version).rstrip(b"\0").decode() in (head.strip(), "unknown")
+    # the commit the firmware was built from (make's stamp: HEAD at build time), a commit of this repository
+    built = bytes(av[0].flight_custom_version).rstrip(b"\0").decode()
+    assert built == (TOP / "firmware" / "build" / "build_hash").read_text().strip()
+    assert len(built) == 8 and subprocess.run(["git", "cat-file", "-e", f"{built}^{{commit}}"], cwd=TOP).returncode == 0
     assert bytes(av[0].os_custom_version).rstrip(b"\0").decode() in ("HOST", "AT90C128")
     assert av[0].capabilities & mavlink.MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT
     assert av[0].flight_sw_version == 0x00010000      # pyproject's 0.1.0
