@@ -47,8 +47,10 @@
  *   I5 the telemetry is clean MAVLink: the tx stream parses frame after frame with no
  *      stray byte and no bad CRC, and what it says is in range (HEARTBEAT and
  *      HEXSIL_STATE phase, failsafe and crash, SERVO_OUTPUT_RAW / HEXSIL_ROTORS pulses in
- *      940..2000 us, the heartbeat's armed flag agreeing with its phase, HEXSIL_STATE's
- *      frame and vert mode the configured ones);
+ *      940..2000 us, the heartbeat's mode one of HEXSIL_MODE's, ALT_HOLD only in vert mode
+ *      rate and LAND only armed, HEXSIL_STATE's frame and vert mode the configured ones,
+ *      STATUSTEXT with a severity and a text, PARAM_VALUE's index, count, type and no NaN,
+ *      VFR_HUD's heading and throttle in range);
  *   I6 the state read through app_state() is in range (phase, failsafe, crash);
  *   I7 touchdown is not detected in flight on a z count that no collective in flight
  *      explains as standing on the ground (ground_adc: an independent check on the
@@ -88,13 +90,15 @@
 #include "hal/host/host_board.h"
 #include "app.h"
 #include "fc.h"
+#define MAVLINK_CFG_FULL_CRC_TABLE /* this file parses the telemetry: every message's CRC_EXTRA */
 #include "mavlink_cfg.h"
 #include "generated/fw_config.h"
+#include "generated/fw_params.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* the library's exports (hal/lib/hal_lib.c has no header of its own) */
-void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode);
+void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode, const uint8_t *params, uint16_t n);
 uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
                  uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
 
@@ -276,9 +280,34 @@ static void check_frame(const mavlink_message_t *m, const fc_t *fc)
     case MAVLINK_MSG_ID_HEARTBEAT: {
         mavlink_heartbeat_t hb;
         mavlink_msg_heartbeat_decode(m, &hb);
-        if (hb.custom_mode > PHASE_FLYING) broken("HEARTBEAT phase out of range", fc);
-        if (!!(hb.base_mode & MAV_MODE_FLAG_SAFETY_ARMED) != (hb.custom_mode != PHASE_LOCKED))
-            broken("HEARTBEAT armed flag disagrees with its phase", fc);
+        /* the mode (HEXSIL_MODE): ArduCopter's numbers; ALT_HOLD only with the climb-rate law; LAND,
+         * the failsafe's descent, only with the motors on */
+        if (hb.custom_mode != HEXSIL_MODE_STABILIZE && hb.custom_mode != HEXSIL_MODE_ALT_HOLD &&
+            hb.custom_mode != HEXSIL_MODE_LAND)
+            broken("HEARTBEAT mode out of range", fc);
+        if (hb.custom_mode == HEXSIL_MODE_ALT_HOLD && h.vert_mode != 0) broken("HEARTBEAT ALT_HOLD in vert_mode paper", fc);
+        if (hb.custom_mode == HEXSIL_MODE_LAND && !(hb.base_mode & MAV_MODE_FLAG_SAFETY_ARMED))
+            broken("HEARTBEAT LAND with the motors locked", fc);
+        break;
+    }
+    case MAVLINK_MSG_ID_STATUSTEXT: {
+        mavlink_statustext_t s;
+        mavlink_msg_statustext_decode(m, &s);
+        if (s.severity > MAV_SEVERITY_DEBUG || s.text[0] < ' ') broken("STATUSTEXT without a severity or a text", fc);
+        break;
+    }
+    case MAVLINK_MSG_ID_PARAM_VALUE: {
+        mavlink_param_value_t p;
+        mavlink_msg_param_value_decode(m, &p);
+        if (p.param_count != FW_PARAM_COUNT || p.param_index >= FW_PARAM_COUNT || p.param_type != MAV_PARAM_TYPE_REAL32)
+            broken("PARAM_VALUE index, count or type", fc);
+        if (!(p.param_value == p.param_value)) broken("PARAM_VALUE NaN", fc); /* a refused set keeps the value */
+        break;
+    }
+    case MAVLINK_MSG_ID_VFR_HUD: {
+        mavlink_vfr_hud_t v;
+        mavlink_msg_vfr_hud_decode(m, &v);
+        if (v.heading < 0 || v.heading > 360 || v.throttle > 100) broken("VFR_HUD heading or throttle out of range", fc);
         break;
     }
     case MAVLINK_MSG_ID_HEXSIL_STATE: {
@@ -420,7 +449,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&h, 0, sizeof h);
     h.frame_mode = (cfg >> 4) & 1;
     h.vert_mode = (cfg >> 5) & 1;
-    fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode, h.vert_mode);
+    fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode, h.vert_mode, NULL, 0);
     h.byte_us = uart_frame_ns(FW_F_CPU, bauds[(cfg & 0x0F) % 9]) / 1000U + 1U;
     const fc_t *fc = app_state();
     h.prev_phase = fc->phase;

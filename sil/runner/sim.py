@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from hexsil.protocol.frame_mode import FrameMode
+from hexsil.protocol.params import block_of as fw_param_block
 from hexsil.protocol.vert_mode import VertMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
 from hexsil.sil.backends import BACKENDS, AvrOptions, open_backend
@@ -58,6 +59,7 @@ class SimConfig:
     udp_out: tuple[tuple[str, int], ...] = ()   # UDP peers on the ground-side dongle ("HOST:PORT" or pairs)
     max_step_s: float = 0.005             # with a pty: look at it at least this often (simulated)
     fast: bool = True                     # the compiled inner loop where the backend allows it
+    fw_params: tuple = ()                 # firmware parameters (NAME, VALUE) for its EEPROM (--params FILE); (): defaults
 
     def __post_init__(self) -> None:
         if self.backend not in BACKENDS:
@@ -69,6 +71,8 @@ class SimConfig:
         if self.frame is not None:
             object.__setattr__(self, "frame", FrameMode.parse(self.frame))
         object.__setattr__(self, "vert_mode", VertMode.parse(self.vert_mode))
+        object.__setattr__(self, "fw_params", tuple(dict(self.fw_params).items()))
+        fw_param_block(self.fw_params)                  # a name or value the firmware would refuse: ValueError now
         PACING.check("pacing", self.pacing)
         SEED.check("seed", self.plant.seed)
         DT.check("dt", self.plant.dt)
@@ -141,7 +145,7 @@ class Sim:
         self.ground: GroundDongle | None = None      # the dongle's hosts: the pty, UDP peers
         self.truth: TruthPublisher | None = None
         self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, vert_mode=cfg.vert_mode,
-                               asan=cfg.asan, avr=cfg.avr)
+                               asan=cfg.asan, avr=cfg.avr, params=fw_param_block(cfg.fw_params))
         if cfg.pacing > 0:
             self.fw.set_spin(0)                # paced: the firmware sleeps between exchanges
         try:
