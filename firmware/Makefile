@@ -7,7 +7,9 @@
 #   make fuses-show                                    the same bytes, decoded (hal/avr/fuses.c)
 # Warnings are errors on both compilers. No dynamic allocation: the link fails the check.
 
-FLASH_BUDGET ?= 32768
+# 48 KB: a tripwire on growth, well under 64 KB, past which PROGMEM data would need ELPM (far
+# pointers). It was 32 KB until issue 16's parameters and MAVLink services (+3.7 KB) met issue 15's law.
+FLASH_BUDGET ?= 49152
 RAM_BUDGET   ?= 2048
 PROGRAMMER   ?= avrisp2
 PORT         ?= usb
