@@ -1,20 +1,34 @@
 """The Textual ground station (the paper's MATLAB window, sec. 5 Fig. 20, in a terminal):
-the 3D view, the six rotor speeds, commands and connection, flight status and attitude."""
+the 3D view, flight status and warnings, the six rotor speeds, the time plot, link and the
+commands sent, the keys.
+
+Updates are pushed, not polled: the radio link's thread posts `Telemetry` (coalesced: a newer
+one replaces one still queued) whenever a message or a truth sample arrives, and the app hands
+the newest snapshot to each panel's reactive `snap`, at most FRAME_HZ times a second. A slow
+clock (AGE_HZ) redraws only while nothing arrives, so stale values grey with their age."""
 from __future__ import annotations
 
-import math
+import time
+from collections.abc import Callable
 
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Vertical
 from textual.css.query import NoMatches
+from textual.message import Message
 from textual.screen import ModalScreen
-from textual.widgets import Footer, Static
+from textual.widgets import Static
 
+from hexsil.protocol import keys as K
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.link import RadioLink
-from hexsil.groundstation.widgets.panels import AttitudePanel, HelpPanel, LinkPanel, RotorPanel, StatusPanel
-from hexsil.groundstation.widgets.view3d import CraftView, quat_from_euler
+from hexsil.groundstation.state import PilotTelemetry, Snapshot
+from hexsil.groundstation.widgets.panels import HelpPanel, KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
+from hexsil.groundstation.widgets.view3d import CraftView, Pose, quat_from_euler
+
+FRAME_HZ = 40.0          # at most this many redraws a second
+PLOT_HZ = 4.0            # the plot redraws at most this often (plotext builds it whole)
+AGE_HZ = 4.0             # with nothing arriving, stale values are redrawn (greyer) this often
 
 # digits always; familiar aliases beside them
 KEY_ALIASES = {"1": 1, "2": 2, "3": 3, "4": 4, "5": 5, "6": 6, "7": 7, "8": 8, "9": 9,
@@ -57,53 +71,163 @@ class ConfirmLock(ModalScreen[bool]):
         self.dismiss(yes)
 
 
+class SilFailed(ModalScreen[None]):
+    """The SIL under `hexsil run` stopped: its exit status and the last lines of its log."""
+    BINDINGS = [Binding("q,escape,enter", "dismiss_it", "close")]
+
+    def __init__(self, status: int, tail: str) -> None:
+        super().__init__()
+        self.status, self.tail = status, tail
+
+    def compose(self) -> ComposeResult:
+        with Vertical(id="sil-failed-box"):
+            yield Static(f"[b white on red] THE SIL STOPPED: exit status {self.status} [/]")
+            yield Static(self.tail, id="sil-failed-text", markup=False)
+            yield Static("[b]q[/b] quits: hexsil run exits with this status")
+
+    def action_dismiss_it(self) -> None:
+        self.app.exit(return_code=self.app.sil_exit_code)
+
+
+class Telemetry(Message):
+    """Something arrived on the link (posted from its thread); a newer one replaces a queued one."""
+
+    def can_replace(self, message: Message) -> bool:
+        return isinstance(message, Telemetry)
+
+
+class PilotLink(RadioLink):
+    """RadioLink, and what the pilot's screen adds: every message and truth sample also goes to
+    a PilotTelemetry (when it was heard, HEXSIL_STATE's vertical fields and keys, the command log)
+    and wakes the UI. `on_change` is called on the link's thread."""
+
+    def __init__(self, cfg: GsConfig) -> None:
+        super().__init__(cfg)
+        self.pilot = PilotTelemetry()
+        self.on_change: Callable[[], None] | None = None
+
+    def _on_message(self, m) -> None:
+        super()._on_message(m)
+        self.pilot.feed(m, time.monotonic())
+        if self.on_change is not None:
+            self.on_change()
+
+    def _read_truth(self) -> None:
+        super()._read_truth()
+        if self.on_change is not None:
+            self.on_change()
+
+    def press(self, code: int) -> None:
+        super().press(code)
+        k = K.KEYS[code]
+        if k.wire != "arm_toggle":
+            self.pilot.sent(time.monotonic(), f"{code} {k.name}", key=code, hold_s=self.cfg.key_hold_s)
+
+    def arm(self, unlock: bool, force: bool = False) -> None:
+        super().arm(unlock, force)
+        self.pilot.sent(time.monotonic(), "9 " + ("unlock" if unlock else "FORCED lock" if force else "lock"))
+
+    def snapshot(self) -> Snapshot:
+        s = super().snapshot()
+        now = time.monotonic()
+        self.pilot.truth_seen(s.truth, now)
+        s = self.pilot.fill(s, now)
+        s.ground_keys = frozenset(self.active_keys())
+        return s
+
+
 class GroundStation(App):
     CSS_PATH = "gs.tcss"
     TITLE = "hexsil ground station"
     BINDINGS = [Binding("q", "quit_checked", "quit"), Binding("ctrl+c", "quit_checked", "quit", priority=True),
                 Binding("question_mark", "toggle_help", "help")]
+    HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (120, "-wide")]
+    VERTICAL_BREAKPOINTS = [(0, "-short"), (34, "-tall")]
 
-    def __init__(self, cfg: GsConfig, link: RadioLink | None = None) -> None:
+    def __init__(self, cfg: GsConfig, link: RadioLink | None = None,
+                 sil_watch: Callable[[], tuple[int, str] | None] | None = None) -> None:
+        """sil_watch (hexsil run): None while the SIL runs, else (its exit status, its log's tail)."""
         super().__init__()
         self.cfg = cfg
-        self.link = link or RadioLink(cfg)
+        self.link = link or PilotLink(cfg)
+        self.sil_watch = sil_watch
+        self.sil_exit_code: int | None = None
         self.frames = 0
         self._lock_ack_after: int | None = None     # a plain lock in flight sent: its ACK is awaited
+        self._last_frame = self._last_plot = 0.0
+        self._frame_timer = None
+        self.snap: Snapshot | None = None
 
     def compose(self) -> ComposeResult:
         yield CraftView(self.cfg.airframe, self.cfg.frame, id="view3d")
         yield StatusPanel(id="status")
-        yield LinkPanel(self.cfg.port, self.cfg.baud, id="link")
         yield RotorPanel(id="rotors")
-        yield AttitudePanel(id="attitude")
+        yield PlotPanel(id="plot")
+        yield LinkPanel(self.cfg.port, self.cfg.baud, id="link")
         yield HelpPanel(id="help")
-        yield Footer()
+        yield KeysBar(id="keys")
 
     def on_mount(self) -> None:
+        titles = {"#view3d": "3D view", "#status": "Flight status", "#rotors": "Rotors",
+                  "#plot": "roll/pitch deg, height m", "#link": "Link", "#help": "Keys"}
+        for sel, title in titles.items():
+            self.query_one(sel).border_title = title
+        if isinstance(self.link, PilotLink):
+            self.link.on_change = lambda: self.post_message(Telemetry())
         self.link.start()
-        self.set_interval(1 / 25, self.refresh_panels)
+        self.set_interval(1 / AGE_HZ, self._age_tick)
+        self.frame()
 
     def on_unmount(self) -> None:
         self.link.stop()
 
-    def refresh_panels(self) -> None:
+    def on_telemetry(self, _: Telemetry) -> None:
+        wait = self._last_frame + 1 / FRAME_HZ - time.monotonic()
+        if wait <= 0:
+            self.frame()
+        elif self._frame_timer is None:
+            self._frame_timer = self.set_timer(wait, self._timed_frame)
+
+    def _timed_frame(self) -> None:
+        self._frame_timer = None
+        self.frame()
+
+    def _age_tick(self) -> None:
+        if self.sil_watch is not None and self.sil_exit_code is None:
+            failed = self.sil_watch()
+            if failed is not None:
+                self.sil_exit_code = failed[0] if failed[0] > 0 else 128 - failed[0] if failed[0] < 0 else 1
+                self.push_screen(SilFailed(*failed))
+        if time.monotonic() - self._last_frame > 1 / AGE_HZ:
+            self.frame()
+
+    def frame(self) -> None:
+        """One redraw: the newest snapshot to every panel's reactive."""
         try:
-            self._refresh_panels()
+            self._frame()
         except NoMatches:          # shutting down: the panels are already gone
             pass
 
-    def _refresh_panels(self) -> None:
+    def _frame(self) -> None:
+        now = time.monotonic()
+        self._last_frame = now
         s = self.link.snapshot()
+        self.snap = s
         t = s.truth
-        if t is not None and s.connected:
-            q, pos, src = tuple(t.q), (t.x, t.y, t.z), "truth channel"
+        if t is not None:
+            stale = "" if not s.stale_truth else f"(truth {s.age('HEXSIL_TRUTH'):.1f} s old)"
+            pose = Pose(tuple(t.q), (t.x, t.y, t.z), tuple(s.trail[-300:]), "truth channel", stale)
         else:
-            q, pos, src = quat_from_euler(s.roll, s.pitch, s.yaw), None, "telemetry attitude only"
-        self.query_one(CraftView).draw(q, pos, s.trail, src)
-        self.query_one(RotorPanel).show(s)
-        self.query_one(LinkPanel).show(s)
-        self.query_one(StatusPanel).show(s)
-        self.query_one(AttitudePanel).show(s)
+            att_old = s.stale("ATTITUDE")
+            pose = Pose(quat_from_euler(s.roll, s.pitch, s.yaw), None, (), "telemetry attitude only",
+                        "(stale)" if att_old else "")
+        self.query_one(CraftView).pose = pose
+        for w in (self.query_one(StatusPanel), self.query_one(RotorPanel), self.query_one(LinkPanel),
+                  self.query_one(KeysBar)):
+            w.snap = s
+        if now - self._last_plot >= 1 / PLOT_HZ:
+            self._last_plot = now
+            self.query_one(PlotPanel).snap = s
         self.frames += 1
         if self._lock_ack_after is not None and s.ack_seq > self._lock_ack_after and s.ack_command == 400:
             self._lock_ack_after = None
@@ -112,7 +236,7 @@ class GroundStation(App):
 
     def on_key(self, event) -> None:
         code = KEY_ALIASES.get(event.key)
-        if code is None or isinstance(self.screen, (ConfirmQuit, ConfirmLock)):
+        if code is None or isinstance(self.screen, (ConfirmQuit, ConfirmLock, SilFailed)):
             return
         event.stop()
         s = self.link.snapshot()
@@ -120,6 +244,7 @@ class GroundStation(App):
             self.push_screen(ConfirmLock(force=False), self._lock_confirmed)
             return
         self.link.press(code)
+        self.frame()                   # the keys bar shows it at once
 
     def _lock_confirmed(self, yes: bool) -> None:
         if yes:
@@ -133,7 +258,9 @@ class GroundStation(App):
     def action_quit_checked(self) -> None:
         if isinstance(self.screen, ConfirmQuit):
             return
-        if self.link.snapshot().armed:
+        if self.sil_exit_code is not None:            # nothing left to fly
+            self.exit(return_code=self.sil_exit_code)
+        elif self.link.snapshot().armed:
             self.push_screen(ConfirmQuit(), lambda yes: self.exit() if yes else None)
         else:
             self.exit()

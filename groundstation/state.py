@@ -1,6 +1,9 @@
-"""What the ground station knows, as one snapshot the UI draws from."""
+"""What the ground station knows, as one snapshot the UI draws from, and what the pilot is
+warned of (pure functions of a snapshot, so the tests can ask them directly)."""
 from __future__ import annotations
 
+import math
+import threading
 from collections import deque
 from dataclasses import dataclass, field
 
@@ -8,6 +11,19 @@ PHASES = {0: "LOCKED", 1: "ESC START", 2: "STANDBY", 3: "TAKEOFF", 4: "FLYING"}
 FAILSAFES = {0: "none", 1: "DESCENDING (link lost)", 2: "LOCKED by failsafe"}
 CRASHES = {1: "impact", 2: "tipped over"}    # HEXSIL_CRASH (firmware/src/crash.h); 0: none
 RESULTS = {0: "ACCEPTED", 1: "TEMPORARILY REJECTED", 2: "DENIED", 3: "UNSUPPORTED", 4: "FAILED"}
+VERT_STATES = {0: "brake", 1: "hold", 2: "climb", 3: "descent", 4: "landed"}   # HEXSIL_VERT_STATE
+
+# A value is fresh while its message came within this many seconds (the slowest telemetry, the
+# 1 Hz heartbeat aside, is HEXSIL_STATE at 5 Hz, slower at 9600 baud: docs/firmware.md).
+FRESH_S = 1.5
+# Fast descent near the ground: sinking faster than SINK_MS with impact in under IMPACT_S.
+# 3 m/s is the crash check's impact speed (docs/firmware.md, the crash check).
+SINK_MS, IMPACT_S, CRASH_SPEED_MS = 1.0, 4.0, 3.0
+# Free flight on the paper's board: time until the tilt first passes 5 degrees, measured
+# hands off over 16 seeds (docs/firmware.md, the limits): realistic world median 1.0 s (the
+# earliest 0.6 s); ideal world the first of 16 at 14.3 s. Warned from WARN_SHARE of each.
+TIME_TO_5DEG_S = ((0.6, "realistic, earliest"), (1.0, "realistic, median"), (14.3, "ideal, first"))
+WARN_SHARE = 0.8
 
 
 @dataclass
@@ -43,6 +59,20 @@ class Snapshot:
     pulse_us: tuple[int, ...] = (0,) * 6
     truth: object | None = None          # HEXSIL_TRUTH
     truth_age: float | None = None
+    # what the pilot's link adds (app.PilotLink.snapshot, from PilotTelemetry)
+    ages: dict = field(default_factory=dict)   # message type -> s since it was heard (absent: never)
+    climb_est: float | None = None       # HEXSIL_STATE.climb_est_cms, m/s up
+    height_est: float | None = None      # HEXSIL_STATE.height_est_dm, m above takeoff
+    vert_state: int | None = None
+    vert_mode: int | None = None
+    trim_rpm: int | None = None
+    craft_keys: frozenset = frozenset()  # HEXSIL_STATE.keys: what the craft takes as held
+    ground_keys: frozenset = frozenset() # what this ground station is sending
+    roll_est: float | None = None        # HEXSIL_STATE roll/pitch estimate, rad
+    pitch_est: float | None = None
+    free_flight_s: float | None = None   # firmware time since free flight began (held 0, flying)
+    log: list = field(default_factory=list)    # (wall time, text): the rolling command log
+    hb_armed: bool | None = None         # what the last heartbeat said (armed: the fastest source)
     commands: deque = field(default_factory=lambda: deque(maxlen=8))
     history: deque = field(default_factory=lambda: deque(maxlen=240))   # (t, roll, pitch, alt)
     trail: deque = field(default_factory=lambda: deque(maxlen=400))     # (n, e, alt)
@@ -64,3 +94,147 @@ class Snapshot:
     @property
     def phase_name(self) -> str:
         return PHASES.get(self.phase, "unknown") if self.phase is not None else "no data"
+
+    def age(self, kind: str) -> float | None:
+        return self.ages.get(kind)
+
+    def stale(self, kind: str) -> bool:
+        """The value from this message is not current: the link is lost, or the message is late."""
+        a = self.ages.get(kind)
+        if kind == "HEXSIL_TRUTH":           # the SIL's own socket, not the radio link
+            return a is None or a > FRESH_S
+        return a is None or not self.connected or a > FRESH_S
+
+    @property
+    def stale_truth(self) -> bool:
+        return self.stale("HEXSIL_TRUTH")
+
+    @property
+    def true_climb(self) -> float | None:
+        return -self.truth.vz if self.truth is not None else None
+
+    @property
+    def true_euler(self) -> tuple[float, float, float] | None:
+        return euler_from_quat(self.truth.q) if self.truth is not None else None
+
+
+def euler_from_quat(q) -> tuple[float, float, float]:
+    """(w, x, y, z) body FRD -> world NED: roll, pitch, yaw in rad (ZYX)."""
+    w, x, y, z = q
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
+def age_style(age: float | None) -> str:
+    """Grey that darkens with the age of a stale value."""
+    if age is None:
+        return "grey35"
+    return "grey70" if age < 3 else "grey50" if age < 10 else "grey35"
+
+
+def stale_note(s: Snapshot, kind: str) -> str:
+    a = s.ages.get(kind)
+    return "never heard" if a is None else f"{a:.0f} s old" if a >= 10 else f"{a:.1f} s old"
+
+
+def descent_warning(s: Snapshot) -> str | None:
+    """Sinking fast near the ground: the truth when the SIL sends it, else the craft's estimates."""
+    if s.truth is not None and not s.stale_truth:
+        climb, height, src = s.true_climb, s.altitude, ""
+    else:
+        climb, height, src = s.climb_est, s.height_est, " (estimated)"
+    if climb is None or height is None or s.landed or s.phase not in (3, 4) or climb > -SINK_MS:
+        return None
+    impact_s = max(height, 0.0) / -climb
+    if impact_s > IMPACT_S:
+        return None
+    hard = " HARD" if -climb > CRASH_SPEED_MS else ""
+    return f"SINKING{hard} {-climb:.1f} m/s at {max(height, 0.0):.1f} m: ground in {impact_s:.1f} s{src}"
+
+
+def tilt_warning(s: Snapshot) -> tuple[str, bool] | None:
+    """Free flight on the paper's board (held 0): the tilt is unseen, and the measured time to 5
+    degrees runs out. (text, past): yellow from WARN_SHARE of the first figure, red once past one."""
+    t = s.free_flight_s
+    if t is None:
+        return None
+    passed = [(limit, what) for limit, what in TIME_TO_5DEG_S if t >= limit]
+    if passed:
+        limit, what = passed[-1]
+        return f"free flight {t:.1f} s: past time-to-5 deg {limit:g} s ({what})", True
+    limit, what = TIME_TO_5DEG_S[0]
+    if t >= WARN_SHARE * limit:
+        return f"free flight {t:.1f} s: nearing time-to-5 deg {limit:g} s ({what})", False
+    return None
+
+
+class PilotTelemetry:
+    """What the pilot's screen needs beyond RadioLink's snapshot: when each message was heard,
+    HEXSIL_STATE's vertical fields and keys, the free-flight clock, and the rolling command log.
+    Fed on the link thread (feed), read on the UI thread (fill)."""
+
+    def __init__(self, log_len: int = 64) -> None:
+        self._lock = threading.Lock()
+        self.heard: dict[str, float] = {}
+        self.state = None
+        self._free_from_ms: int | None = None
+        self._free_ms: int | None = None
+        self.log: deque = deque(maxlen=log_len)
+        self._truth_obj = None
+
+    def feed(self, m, now: float) -> None:
+        kind = m.get_type()
+        with self._lock:
+            self.heard[kind] = now
+            if kind == "HEXSIL_STATE":
+                self.state = m
+                free = m.phase == 4 and not m.held and not m.landed and m.clock_hz != 0
+                if free:
+                    if self._free_from_ms is None:
+                        self._free_from_ms = m.time_boot_ms
+                    self._free_ms = m.time_boot_ms - self._free_from_ms
+                else:
+                    self._free_from_ms = self._free_ms = None
+            elif kind == "COMMAND_ACK":
+                self._add(now, f"ACK {m.command}: {RESULTS.get(m.result, m.result)}")
+
+    def sent(self, now: float, text: str, key: int | None = None, hold_s: float = 0.6) -> None:
+        """A command went out. A key pressed again (or repeated) within its hold time extends
+        the line it has, so a held key is one line with its duration, and each new press is a line."""
+        with self._lock:
+            if key is not None and self.log:
+                t0, t1, k, txt, n = self.log[-1]
+                if k == key and now - t1 <= hold_s:
+                    self.log[-1] = (t0, now, k, txt, n + 1)
+                    return
+            self.log.append((now, now, key, text, 1))
+
+    def _add(self, now: float, text: str) -> None:
+        self.log.append((now, now, None, text, 1))
+
+    def truth_seen(self, truth, now: float) -> None:
+        with self._lock:
+            if truth is not None and truth is not self._truth_obj:
+                self._truth_obj = truth
+                self.heard["HEXSIL_TRUTH"] = now
+
+    def fill(self, s: Snapshot, now: float) -> Snapshot:
+        with self._lock:
+            s.ages = {k: now - t for k, t in self.heard.items()}
+            s.log = list(self.log)
+            m = self.state
+            free = self._free_ms
+        s.hb_armed = s.armed if "HEARTBEAT" in s.ages else None
+        st_age, hb_age = s.ages.get("HEXSIL_STATE"), s.ages.get("HEARTBEAT")
+        if m is not None and s.phase is not None and (hb_age is None or st_age <= hb_age):
+            s.armed = s.phase != 0           # the phase comes 5x as often as the heartbeat
+        if m is not None:
+            s.craft_keys = frozenset(k + 1 for k in range(9) if m.keys >> k & 1)
+            s.roll_est, s.pitch_est = math.radians(m.roll_est_cdeg / 100), math.radians(m.pitch_est_cdeg / 100)
+            if m.clock_hz:                   # the extensions are there
+                s.climb_est, s.height_est = m.climb_est_cms / 100, m.height_est_dm / 10
+                s.vert_state, s.vert_mode, s.trim_rpm = m.vert_state, m.vert_mode, m.trim_rpm
+        s.free_flight_s = None if free is None else free / 1000
+        return s

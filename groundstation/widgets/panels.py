@@ -1,13 +1,20 @@
-"""The text panels: rotors, link, status, attitude (with short time plots), keys."""
+"""The text panels: flight status (warnings, climb, height, estimated and true attitude), rotors,
+link (with the rolling log of commands sent), the keys bar, the time plot, help.
+
+Each panel redraws from its `snap` reactive, which the app sets with the newest snapshot; a
+panel whose text did not change does not repaint. A value from a message that is late, or while
+the link is lost, is drawn grey, darker with its age, with the age beside it."""
 from __future__ import annotations
 
 import math
+import time
 
-from textual.app import ComposeResult
-from textual.containers import Vertical
-from textual.widgets import Sparkline, Static
+from textual.reactive import reactive
+from textual.widgets import Static
+from textual_plotext import PlotextPlot
 
-from hexsil.groundstation.state import FAILSAFES, Snapshot
+from hexsil.groundstation.state import (FAILSAFES, VERT_STATES, Snapshot, age_style, descent_warning, stale_note,
+                                        tilt_warning)
 
 BAR = "█"
 
@@ -17,81 +24,191 @@ def bar(value: float, full: float, width: int) -> str:
     return BAR * n + "·" * (width - n)
 
 
-class RotorPanel(Static):
+def aged(s: Snapshot, kind: str, text: str) -> str:
+    """text as it is while its message is current; grey with its age when it is not."""
+    if not s.stale(kind):
+        return text
+    return f"[{age_style(s.age(kind))}]{text}[/]"
+
+
+def signed(v: float | None, fmt: str) -> str:
+    return "    --" if v is None else format(v, fmt)
+
+
+class Panel(Static):
+    """A Static that shows a snapshot: set `snap`, and `show` renders it."""
+    snap: reactive[Snapshot | None] = reactive(None, always_update=True, layout=False, repaint=False)
+
+    def watch_snap(self, s: Snapshot | None) -> None:
+        if s is not None:
+            self.show(s)
+
+    def show(self, s: Snapshot) -> None:      # pragma: no cover - each panel has its own
+        raise NotImplementedError
+
+    def put(self, markup: str) -> None:
+        if markup != getattr(self, "_shown", None):
+            self._shown = markup
+            self.update(markup)
+
+
+class StatusPanel(Panel):
+    """Warnings first (crash, descent, failsafe, free-flight tilt), then lock and phase, the
+    estimated and true values side by side, failsafe and clock, where the tilt comes from."""
+
     def show(self, s: Snapshot) -> None:
-        rows = ["[b]Rotors [/b]     rpm (cmd)   pulse", ""]
-        true_rpm = s.truth.rpm if s.truth is not None else None
-        for i in range(6):
-            rpm, us = s.rpm[i], s.pulse_us[i]
-            t = f" true {true_rpm[i]:5d}" if true_rpm is not None else ""
-            rows.append(f"m{i + 1} {bar(rpm, 12500, 14)} {rpm:5d}  {us:4d} us{t}")
-        self.update("\n".join(rows))
-
-
-class LinkPanel(Static):
-    def __init__(self, port: str, baud: int, **kw) -> None:
-        super().__init__(**kw)
-        self.port, self.baud = port, baud
-
-    def show(self, s: Snapshot) -> None:
-        if not s.connected:
-            state = f"[b red]link lost[/]: {s.port_error or 'port not open'} (retrying)"
-        elif s.link_lost:
-            state = "[b red]link lost[/]: no heartbeat"
-        else:
-            state = "[b green]connected[/]"
-        age = "never" if s.heartbeat_age is None else f"{s.heartbeat_age:4.1f} s"
-        rows = ["[b]Link [/b]", state, f"port {self.port} @ {self.baud}",
-                f"quality {s.quality:5.1f} %   {s.packets_per_s:4.0f} pkt/s",
-                f"errors: here {s.rx_errors}, craft {s.fc_parse_errors}", f"last heartbeat {age}", "",
-                "[b]Commands sent [/b]"] + [f"  {c}" for c in list(s.commands)[-5:]]
-        self.update("\n".join(rows))
-
-
-class StatusPanel(Static):
-    def show(self, s: Snapshot) -> None:
+        st = "HEXSIL_STATE"
+        warn = []
+        # the crash check stopped the motors (firmware/src/crash.h): shown until an unlock goes through
+        if s.crash_name:
+            warn.append(f"[b white on red] CRASHED: {s.crash_name} [/]")
+        if (d := descent_warning(s)) is not None:
+            warn.append(f"[b white on red] {d} [/]")
+        if s.failsafe:
+            warn.append(aged(s, st, f"[b black on dark_orange] FAILSAFE: {FAILSAFES.get(s.failsafe, s.failsafe)} [/]"))
+        if (tw := tilt_warning(s)) is not None:
+            text, past = tw
+            warn.append(f"[b white on red] {text} [/]" if past else f"[b black on yellow] {text} [/]")
         lock = "[b green]UNLOCKED[/]" if s.armed else "[b]LOCKED[/]"
+        phase = f"  {s.phase_name}" if s.phase not in (0, None) else ""
+        vert = f"  vert {VERT_STATES.get(s.vert_state, s.vert_state)}" if s.vert_state is not None else ""
+        head = aged(s, st, f"{lock}{phase}{vert}" if s.phase is not None or s.hb_armed is not None else "no data")
+        if s.stale(st):
+            head += f" [grey50]({stale_note(s, st)})[/]"
+        t = s.truth is not None
+        tr_old = "HEXSIL_TRUTH"
+        e = s.true_euler
+
+        def row(name, est, kind, true, fmt, unit):
+            est_s = aged(s, kind, f"{signed(est, fmt):>7}")
+            true_s = aged(s, tr_old, f"{signed(true, fmt):>7}") if t else "      -"
+            return f"{name:<6}{est_s}  {true_s} {unit}"
+
+        deg = math.degrees
+        table = [f"{'':<6}{'est':>7}  {'true' if t else 'no truth':>7}",
+                 row("climb", s.climb_est, st, s.true_climb, "+.2f", "m/s"),
+                 row("height", s.height_est, st, s.altitude, ".1f", "m"),
+                 row("roll", deg(s.roll), "ATTITUDE", e and deg(e[0]), "+.1f", "deg"),
+                 row("pitch", deg(s.pitch), "ATTITUDE", e and deg(e[1]), "+.1f", "deg"),
+                 row("yaw", deg(s.yaw), "ATTITUDE", e and deg(e[2]), "+.1f", "deg")]
         fs = FAILSAFES.get(s.failsafe, str(s.failsafe))
-        fs_text = f"[b red]{fs}[/]" if s.failsafe else fs
         if s.clock_hz is None:
-            clock = "not reported"
+            clock = "clock not reported"
         elif s.clock_ok:
             clock = f"{s.clock_hz / 1e6:.1f} MHz"
         else:   # the board's clock check failed (docs/bring-up.md): it refuses to unlock
             clock = f"[b red]{s.clock_hz / 1e6:.1f} MHz: WRONG CLOCK (fuses?), unlock refused[/]"
+        trim = f"  trim {s.trim_rpm:+d}" if s.trim_rpm is not None else ""
         if s.level_refused and s.phase_name == "LOCKED":    # the level calibration refused it
             tilt = "[b red]unlock refused: tilted, or the sensor past its limits[/]"
         elif s.held or s.phase_name != "FLYING":
             tilt = "measured (sees gravity)"
         else:   # free flight on the paper's board: the tilt is the model's (docs/firmware.md)
             tilt = "[b yellow]model only: free flight drifts[/]"
-        # the crash check stopped the motors (firmware/src/crash.h): shown until an unlock goes through
-        crash = [f"[b white on red] CRASHED: {s.crash_name} [/]"] if s.crash_name else []
-        self.update("\n".join(["[b]Flight status [/b]", *crash, f"lock   {lock}", f"phase  {s.phase_name}",
-                               f"failsafe {fs_text}", f"clock  {clock}", f"tilt   {tilt}",
-                               s.last_ack or "no command acknowledged yet"]))
+        self.put("\n".join([*warn, head, *table, aged(s, st, f"failsafe {fs}  {clock}{trim}"),
+                            f"tilt   {tilt}"]))
 
 
-class AttitudePanel(Vertical):
-    def compose(self) -> ComposeResult:
-        yield Static(id="att-text")
-        yield Static("roll", classes="plot-label")
-        yield Sparkline([0.0], id="plot-roll")
-        yield Static("pitch", classes="plot-label")
-        yield Sparkline([0.0], id="plot-pitch")
-        yield Static("altitude", classes="plot-label")
-        yield Sparkline([0.0], id="plot-alt")
+class RotorPanel(Panel):
+    """m1..m6: a bar and the commanded rpm; the pulse width and the true rpm where they fit."""
 
     def show(self, s: Snapshot) -> None:
-        alt = "n/a (no truth channel)" if s.altitude is None else f"{s.altitude:6.2f} m"
-        self.query_one("#att-text", Static).update("\n".join([
-            "[b]Attitude [/b](telemetry)",
-            f"roll  {math.degrees(s.roll):+7.2f} deg", f"pitch {math.degrees(s.pitch):+7.2f} deg",
-            f"yaw   {math.degrees(s.yaw):+7.2f} deg", f"altitude {alt}"]))
-        hist = list(s.history)[-120:] or [(0, 0.0, 0.0, 0.0)]
-        self.query_one("#plot-roll", Sparkline).data = [h[1] for h in hist]
-        self.query_one("#plot-pitch", Sparkline).data = [h[2] for h in hist]
-        self.query_one("#plot-alt", Sparkline).data = [h[3] for h in hist]
+        true_rpm = s.truth.rpm if s.truth is not None else None
+        width = self.size.width or 40
+        cols = 9 + (6 if true_rpm is not None else 0)          # "m1 " + bar + " 12345" (+ " 12345")
+        pulse = width - cols >= 13                               # room for " 1234" and a bar of 8
+        bar_w = max(3, width - cols - (5 if pulse else 0))
+        rows = []
+        for i in range(6):
+            p = f" {s.pulse_us[i]:4d}" if pulse else ""
+            t = f" {true_rpm[i]:5d}" if true_rpm is not None else ""
+            rows.append(f"m{i + 1} {bar(s.rpm[i], 12500, bar_w)} {s.rpm[i]:5d}{p}{t}")
+        note = "rpm cmd" + (", pulse us" if pulse else "") + (", true" if true_rpm is not None else "")
+        self.put(aged(s, "HEXSIL_ROTORS", "\n".join(rows)) + f"\n[grey50]{note}[/]")
+
+
+def clock_text(t_wall: float) -> str:
+    """A monotonic time as the wall clock's time of day, to the tenth of a second."""
+    wall = time.time() - (time.monotonic() - t_wall)
+    return time.strftime("%H:%M:%S", time.localtime(wall)) + f".{int(wall * 10) % 10}"
+
+
+def log_line(entry) -> str:
+    t0, t1, key, text, n = entry
+    more = f" x{n} {t1 - t0:.1f} s" if n > 1 else ""
+    return f"{clock_text(t0)} {text}{more}"
+
+
+class LinkPanel(Panel):
+    def __init__(self, port: str, baud: int, **kw) -> None:
+        super().__init__(**kw)
+        self.port, self.baud = port, baud
+
+    def show(self, s: Snapshot) -> None:
+        hb = s.heartbeat_age
+        if not s.connected:
+            state = f"[b red]LINK LOST[/]: {s.port_error or 'port not open'} (retrying)"
+        elif s.link_lost:
+            state = "[b red]LINK LOST[/]: no heartbeat" + (f" for {hb:.1f} s" if hb is not None else "")
+        else:
+            state = "[b green]connected[/]"
+        hb_s = "never" if hb is None else f"{hb:.1f} s"
+        quality = f"{s.quality:3.0f}%  {s.packets_per_s:3.0f} msg/s"
+        if s.link_lost:           # what it was, not what it is
+            quality = f"[grey50]{quality} (when last heard)[/]"
+        room = max(1, self.size.height - 4) if self.size.height else 5
+        log = [log_line(e) for e in s.log[-room:]] or ["(none yet)"]
+        rows = [state, quality, f"heartbeat {hb_s}  errors {s.rx_errors}/{s.fc_parse_errors}",
+                f"[b]Commands sent[/b] ({self.port} @ {self.baud})", *log]
+        self.put("\n".join(rows))
+
+
+KEY_GLYPHS = {1: "⟲", 2: "⟳", 3: "←", 4: "→", 5: "↑", 6: "↓", 7: "▲", 8: "▼", 9: "lock"}
+
+
+class KeysBar(Panel):
+    """The nine keys on one line: reversed while this ground station sends one, green while the
+    craft reports it held (HEXSIL_STATE.keys)."""
+
+    def show(self, s: Snapshot) -> None:
+        craft_fresh = not s.stale("HEXSIL_STATE")
+        parts = []
+        for k in range(1, 10):
+            style = []
+            if k in s.ground_keys:
+                style.append("reverse")
+            if k in s.craft_keys and craft_fresh:
+                style.append("b green")
+            label = f"{k}{KEY_GLYPHS[k]}"
+            parts.append(f"[{' '.join(style)}]{label}[/]" if style else label)
+        self.put("keys " + " ".join(parts) + "  [grey50]sent: reverse, craft: green[/]  q quit ? help")
+
+
+class PlotPanel(PlotextPlot):
+    """Roll and pitch (deg, left axis) and the true height (m, right axis) against firmware time."""
+    snap: reactive[Snapshot | None] = reactive(None, always_update=True, layout=False, repaint=False)
+    SECONDS = 20.0
+
+    def watch_snap(self, s: Snapshot | None) -> None:
+        if s is None:
+            return
+        hist = s.history
+        if hist:
+            t_end = hist[-1][0]
+            hist = [h for h in hist if h[0] >= t_end - self.SECONDS]
+        p = self.plt
+        p.clear_data()
+        p.clear_figure()
+        p.xlabel("time s")
+        p.ylabel("deg")
+        if len(hist) >= 2:
+            t = [h[0] for h in hist]
+            p.plot(t, [h[1] for h in hist], label="roll", color="cyan", marker="braille")
+            p.plot(t, [h[2] for h in hist], label="pitch", color="magenta", marker="braille")
+            if s.truth is not None:
+                p.plot(t, [h[3] for h in hist], label="height m", color="yellow", marker="braille", yside="right")
+                p.ylabel("m", yside="right")
+        self.refresh()
 
 
 HELP = """[b]Keys [/b](the paper's keypad; aliases)
@@ -108,3 +225,4 @@ hold it (key repeat) to keep it active."""
 class HelpPanel(Static):
     def on_mount(self) -> None:
         self.update(HELP)
+

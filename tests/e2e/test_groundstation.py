@@ -1,5 +1,6 @@
 """The Textual ground station against a real SIL over the pty (pytest-asyncio, run_test, Pilot)."""
 import math
+import re
 import subprocess
 import sys
 import time
@@ -9,7 +10,7 @@ import pytest
 
 from hexsil.groundstation.app import ConfirmLock, ConfirmQuit, GroundStation
 from hexsil.groundstation.config import GsConfig
-from hexsil.groundstation.widgets.panels import AttitudePanel, LinkPanel, RotorPanel, StatusPanel
+from hexsil.groundstation.widgets.panels import LinkPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import CraftView
 from tests.support.sil_process import SilProcess
 
@@ -17,8 +18,7 @@ PACING = 2.0
 
 
 def text(app, widget_type) -> str:
-    w = app.query_one(widget_type)
-    return str(w.render()) if not isinstance(w, AttitudePanel) else str(w.query_one("#att-text").render())
+    return str(app.query_one(widget_type).render())
 
 
 # The first telemetry waits for the SIL's compiled loop: on a fresh machine numba compiles it
@@ -56,9 +56,9 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         assert "UNLOCKED" not in text(app, StatusPanel)
         await pilot.press("9")
         assert await wait_for(pilot, lambda: "UNLOCKED" in text(app, StatusPanel))
-        assert "COMMAND_ACK 400: ACCEPTED" in text(app, StatusPanel)
+        assert await wait_for(pilot, lambda: "ACK 400: ACCEPTED" in text(app, LinkPanel))   # the log
         assert await wait_for(pilot, lambda: "STANDBY" in text(app, StatusPanel))
-        assert "clock  16.0 MHz" in text(app, StatusPanel)         # HEXSIL_STATE.clock_hz, the check passed
+        assert "16.0 MHz" in text(app, StatusPanel)                # HEXSIL_STATE.clock_hz, the check passed
         s0 = app.link.snapshot()
         assert s0.altitude is not None and s0.altitude < 0.01 and max(s0.rpm) <= 1500
         await pilot.press("7")
@@ -68,12 +68,11 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         # the panel shows what the link knows (give it a frame to catch up with the newest value)
         assert await wait_for(pilot, lambda: "m1 " in text(app, RotorPanel)
                               and str(app.link.snapshot().rpm[0]) in text(app, RotorPanel))
-        import re
         shown = [int(v) for v in re.findall(r"m\d \S+\s+(\d+)", text(app, RotorPanel))]
         assert len(shown) == 6 and min(shown) > 4000
         assert await wait_for(pilot, lambda: "FLYING" in text(app, StatusPanel))
-        alt_text = text(app, AttitudePanel)
-        assert "altitude" in alt_text and "m" in alt_text
+        alt_text = text(app, StatusPanel)
+        assert re.search(r"height +-?\d+\.\d +-?\d+\.\d m", alt_text), alt_text   # estimated, true
         t_key = app.link.snapshot().history[-1][0]                       # firmware time, s
         await pilot.press("5")
         await pilot.press("5")
@@ -85,18 +84,21 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         frames = app.query_one(CraftView).frames
         await pilot.pause(1.0)
         assert app.query_one(CraftView).frames > frames                   # the view keeps drawing
-        trail = app.link.snapshot().trail                                 # (the rate is a benchmark:
-        assert len(trail) > 10 and trail[-1][2] > trail[0][2] + 1.0       #  bench/bench_gs.py)
+        s = app.link.snapshot()                                           # (the rate is a benchmark:
+        trail = s.trail                                                   #  bench/bench_gs.py)
+        assert len(trail) > 10 and max(p[2] for p in trail) > 1.0          # the trail: world coordinates
+        assert math.dist(trail[-1], (s.truth.x, s.truth.y, -s.truth.z)) < 0.5
         await pilot.press("9")                                            # lock in flight: asked first
         assert await wait_for(pilot, lambda: isinstance(app.screen, ConfirmLock) and not app.screen.force)
         await pilot.press("y")                                            # sent, and refused by the craft
-        assert await wait_for(pilot, lambda: "COMMAND_ACK 400: DENIED" in text(app, StatusPanel)
+        assert await wait_for(pilot, lambda: "ACK 400: DENIED" in text(app, LinkPanel)
                               or isinstance(app.screen, ConfirmLock))
         assert await wait_for(pilot, lambda: isinstance(app.screen, ConfirmLock) and app.screen.force)
         assert app.link.snapshot().armed                                  # nothing stopped yet
         await pilot.press("y")                                            # the second, explicit yes
         assert await wait_for(pilot, lambda: not app.link.snapshot().armed)
         assert any("FORCED lock" in c for c in app.link.snapshot().commands)
+        assert any("9 FORCED lock" == e[3] for e in app.link.snapshot().log)          # the rolling log
 
 
 async def test_quitting_while_unlocked_asks_first(sil, tmp_path):
@@ -127,7 +129,7 @@ async def test_link_lost_when_the_pty_closes_and_back_when_it_returns(tmp_path):
         async with app.run_test(size=(150, 45)) as pilot:
             assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel), timeout=FIRST_CONTACT_S)
             first.stop()                                                  # the port vanishes
-            assert await wait_for(pilot, lambda: "link lost" in text(app, LinkPanel), timeout=8)
+            assert await wait_for(pilot, lambda: "LINK LOST" in text(app, LinkPanel), timeout=8)
             assert app.is_running                                         # and the UI keeps going
             second = SilProcess(tmp_path, "--backend", "process", pacing=1.0, listen_truth=False)
             assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel)
@@ -176,7 +178,7 @@ async def test_screenshot_shows_every_panel(sil, tmp_path):
         path = app.save_screenshot(filename="gs.svg", path=str(tmp_path))
     svg = Path(path).read_text()
     for needle in ("3D view", "truth channel", "Flight status", "UNLOCKED", "FLYING", "Link", "connected",
-                   "Commands sent", "Rotors", "m6", "Attitude", "altitude", "Keys", "unlock"):
+                   "Commands sent", "Rotors", "m6", "height", "roll", "keys", "9lock", "time s"):
         assert needle.replace(" ", "&#160;") in svg or needle in svg, needle
     assert svg.count("⠀") + sum(svg.count(chr(c)) for c in range(0x2801, 0x2900)) > 50   # braille drawing
 
@@ -184,8 +186,8 @@ async def test_screenshot_shows_every_panel(sil, tmp_path):
 async def test_a_port_that_does_not_exist_is_shown_not_fatal(tmp_path):
     app = GroundStation(GsConfig(port=str(tmp_path / "nothing"), truth_port=None, tlog=tmp_path / "x.tlog"))
     async with app.run_test(size=(150, 45)) as pilot:
-        assert await wait_for(pilot, lambda: "link lost" in text(app, LinkPanel) and "retrying" in text(app, LinkPanel))
-        assert "telemetry attitude only" in str(app.query_one(CraftView).render_line(0))
+        assert await wait_for(pilot, lambda: "LINK LOST" in text(app, LinkPanel) and "retrying" in text(app, LinkPanel))
+        assert await wait_for(pilot, lambda: "telemetry attitude only" in str(app.query_one(CraftView).render_line(0)))
 
 
 def test_no_terminal_runs_headless_and_says_so(tmp_path):
@@ -207,9 +209,9 @@ def test_the_status_panel_shows_a_failed_clock_check():
     panel.show(Snapshot(clock_hz=8_000_000, clock_ok=False))
     panel.show(Snapshot(clock_hz=16_000_000, clock_ok=True))
     panel.show(Snapshot())
-    assert "clock  [b red]8.0 MHz: WRONG CLOCK (fuses?), unlock refused[/]" in shown[0]
-    assert "clock  16.0 MHz" in shown[1] and "WRONG" not in shown[1]
-    assert "clock  not reported" in shown[2]
+    assert "[b red]8.0 MHz: WRONG CLOCK (fuses?), unlock refused[/]" in shown[0]
+    assert "16.0 MHz" in shown[1] and "WRONG" not in shown[1]
+    assert "clock not reported" in shown[2]
 
 
 def test_the_status_panel_says_whether_the_tilt_is_measured():
@@ -265,8 +267,8 @@ def test_the_status_panel_shows_a_crash_first_and_in_red():
     panel.show(Snapshot(phase=0, crash=1, crash_count=1))
     panel.show(Snapshot(phase=0, crash=2, crash_count=2, level_refused=True))
     panel.show(Snapshot(phase=2, crash=0, crash_count=2))
-    assert shown[0].splitlines()[1] == "[b white on red] CRASHED: impact [/]"
-    assert shown[1].splitlines()[1] == "[b white on red] CRASHED: tipped over [/]"
+    assert shown[0].splitlines()[0] == "[b white on red] CRASHED: impact [/]"
+    assert shown[1].splitlines()[0] == "[b white on red] CRASHED: tipped over [/]"
     assert "CRASHED" not in shown[2]
     for s in shown:
         assert max(len(Text.from_markup(line).plain) for line in s.splitlines()) <= 80
