@@ -196,7 +196,7 @@ class GroundStation(App):
         if self.sil_watch is not None and self.sil_exit_code is None:
             failed = self.sil_watch()
             if failed is not None:
-                self.sil_exit_code = failed[0] if failed[0] > 0 else 128 - failed[0] if failed[0] < 0 else 1
+                self.sil_exit_code = failed[0] or 1          # (a SIL that stopped by itself is a failure too)
                 self.push_screen(SilFailed(*failed))
         if time.monotonic() - self._last_frame > 1 / AGE_HZ:
             self.frame()

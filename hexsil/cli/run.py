@@ -40,6 +40,18 @@ def _headless(args: argparse.Namespace) -> int:
     return 0 if result.passed else 1
 
 
+def log_tail(path: Path, lines: int = 12) -> str:
+    try:
+        return "\n".join(path.read_text(errors="replace").splitlines()[-lines:])
+    except OSError as exc:
+        return f"({path}: {exc.strerror})"
+
+
+def exit_status(code: int) -> int:
+    """A child's exit code as a shell reports it: a signal N is 128 + N."""
+    return code if code >= 0 else 128 - code
+
+
 def run(args: argparse.Namespace) -> int:
     if args.headless or not sys.stdout.isatty() or not sys.stdin.isatty():
         return _headless(args)
@@ -50,6 +62,17 @@ def run(args: argparse.Namespace) -> int:
     if cfg.pty_link is None:
         raise ValueError("--no-pty: the ground station needs the pty; use `hexsil sim --no-pty` for a headless SIL")
     with SilChild(cfg, SIM_LOG) as child:                # the SIL in its own process, logging to SIM_LOG
-        GroundStation(GsConfig(port=child.port, baud=cfg.link.baud, truth_port=cfg.truth_port, tlog=args.tlog,
-                               api_mode=cfg.link.ground_api, airframe=cfg.airframe, frame=cfg.frame)).run()
+        def sil_failed() -> tuple[int, str] | None:     # asked by the UI a few times a second
+            code = child.proc.exitcode
+            return None if code is None else (exit_status(code), log_tail(SIM_LOG))
+
+        app = GroundStation(GsConfig(port=child.port, baud=cfg.link.baud, truth_port=cfg.truth_port, tlog=args.tlog,
+                                     api_mode=cfg.link.ground_api, airframe=cfg.airframe, frame=cfg.frame),
+                            sil_watch=sil_failed)
+        app.run()
+        failed = sil_failed()
+    if failed is not None:                               # the SIL stopped under the UI: say so here too
+        print(f"hexsil run: the SIL stopped (exit status {failed[0]}); the last lines of {SIM_LOG}:\n{failed[1]}",
+              file=sys.stderr)
+        return failed[0] or 1
     return 0
