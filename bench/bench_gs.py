@@ -1,10 +1,17 @@
-"""Ground-station frame rate under load: the SIL at pacing 5, so telemetry arrives five times as
-fast as in real time (~190 messages/s, ATTITUDE alone at 50 Hz), while the app runs under
-Textual's run_test (it renders every frame as in a terminal). Frames are refresh_panels
-calls that redrew the 3D view and every panel; the app asks for 25 per second."""
+"""Ground-station frame rate and CPU under load: the SIL at pacing 5, so its telemetry arrives
+five times as fast as in real time (ATTITUDE alone at 50 Hz, ~150 messages/s in all, the truth
+channel at 250 Hz), while the app runs under Textual's run_test (it composes every frame as in
+a terminal), flying: unlocked, climbing, then a forward key.
+
+A frame is one redraw of the 3D view and the panels from the newest snapshot (GroundStation.frame,
+pushed by the link's Telemetry messages, at most FRAME_HZ a second). CPU is this process's (the
+UI, the link thread, Textual's compositor; the SIL is another process) over wall time, in % of
+one core. Medians of 5 windows of 3 s, at 80x24 and 200x50. Goal: >= 30 frames/s, < 25 %."""
 from __future__ import annotations
 
 import asyncio
+import os
+import statistics
 import sys
 import tempfile
 import time
@@ -12,35 +19,55 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from textual import events  # noqa: E402
+
 from hexsil.groundstation.app import GroundStation  # noqa: E402
 from hexsil.groundstation.config import GsConfig  # noqa: E402
 from tests.support.sil_process import SilProcess  # noqa: E402
 
+PACING = 5.0
+WINDOWS, WINDOW_S = 5, 3.0
 
-async def measure(seconds: float = 10.0) -> tuple[float, float]:
+
+def key(app, k: str) -> None:
+    app.post_message(events.Key(k, k))
+
+
+async def measure(size: tuple[int, int]) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
-        sil = SilProcess(Path(tmp), "--backend", "process", pacing=5.0, listen_truth=False)
+        sil = SilProcess(Path(tmp), "--backend", "process", "--world", "ideal", pacing=PACING, listen_truth=False)
         try:
             app = GroundStation(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, tlog=Path(tmp) / "b.tlog"))
-            async with app.run_test(size=(160, 48)) as pilot:
-                await pilot.pause(1.0)
-                await pilot.press("9")
-                await pilot.pause(1.0)
-                await pilot.press("7")
-                f0, t0 = app.frames, time.perf_counter()
-                pkts = []
-                while time.perf_counter() - t0 < seconds:
-                    await pilot.pause(0.5)
-                    pkts.append(app.link.snapshot().packets_per_s)
-                fps = (app.frames - f0) / (time.perf_counter() - t0)
-            return fps, sorted(pkts)[len(pkts) // 2]
+            async with app.run_test(size=size) as pilot:
+                while app.link.snapshot().phase is None:
+                    await pilot.pause(0.2)
+                key(app, "9")
+                while app.link.snapshot().phase != 2:
+                    await pilot.pause(0.1)
+                fps, cpu, msgs = [], [], []
+                for w in range(WINDOWS):
+                    f0, c0, t0 = app.frames, time.process_time(), time.perf_counter()
+                    while time.perf_counter() - t0 < WINDOW_S:
+                        key(app, "7" if w < 2 else "5")          # climbing, then forward
+                        await pilot.pause(0.2)
+                    dt = time.perf_counter() - t0
+                    fps.append((app.frames - f0) / dt)
+                    cpu.append(100 * (time.process_time() - c0) / dt)
+                    msgs.append(app.link.snapshot().packets_per_s)
+            return {"fps": statistics.median(fps), "cpu": statistics.median(cpu), "msgs": statistics.median(msgs),
+                    "att_hz": 10 * PACING, "ms": statistics.median(10 * c / f for c, f in zip(cpu, fps))}
         finally:
             sil.stop()
 
 
 def main() -> int:
-    fps, pkts = asyncio.run(measure())
-    print(f"ground station: {fps:.1f} frames/s with {pkts:.0f} telemetry messages/s arriving (target >= 20)")
+    for size in ((80, 24), (200, 50)):
+        load = os.getloadavg()[0]
+        r = asyncio.run(measure(size))
+        print(f"ground station {size[0]}x{size[1]}: {r['fps']:.1f} frames/s, CPU {r['cpu']:.0f} % of a core "
+              f"({r['ms']:.1f} ms a frame, the link thread's share included), {r['msgs']:.0f} telemetry messages/s "
+              f"(ATTITUDE {r['att_hz']:.0f} Hz); load average {load:.1f} on {os.cpu_count()} cores "
+              f"(goal >= 30 frames/s, < 25 %)")
     return 0
 
 

@@ -26,8 +26,9 @@ from hexsil.groundstation.state import PilotTelemetry, Snapshot
 from hexsil.groundstation.widgets.panels import HelpPanel, KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import CraftView, Pose, quat_from_euler
 
-FRAME_HZ = 40.0          # at most this many redraws a second
-PLOT_HZ = 4.0            # the plot redraws at most this often (plotext builds it whole)
+FRAME_HZ = 32.0          # at most this many redraws of the 3D view a second
+TEXT_HZ = 8.0            # the text panels: at most this often (no eye reads digits faster)
+PLOT_HZ = 1.0            # the plot: at most this often (plotext builds it whole)
 AGE_HZ = 4.0             # with nothing arriving, stale values are redrawn (greyer) this often
 
 # digits always; familiar aliases beside them
@@ -154,7 +155,8 @@ class GroundStation(App):
         self.sil_exit_code: int | None = None
         self.frames = 0
         self._lock_ack_after: int | None = None     # a plain lock in flight sent: its ACK is awaited
-        self._last_frame = self._last_plot = 0.0
+        self._last_frame = self._last_plot = self._last_text = 0.0
+        self._text_now = False           # a key: the panels show it in this frame
         self._frame_timer = None
         self.snap: Snapshot | None = None
 
@@ -222,9 +224,11 @@ class GroundStation(App):
             pose = Pose(quat_from_euler(s.roll, s.pitch, s.yaw), None, (), "telemetry attitude only",
                         "(stale)" if att_old else "")
         self.query_one(CraftView).pose = pose
-        for w in (self.query_one(StatusPanel), self.query_one(RotorPanel), self.query_one(LinkPanel),
-                  self.query_one(KeysBar)):
-            w.snap = s
+        if now - self._last_text >= 1 / TEXT_HZ or self._text_now:
+            self._last_text, self._text_now = now, False
+            for w in (self.query_one(StatusPanel), self.query_one(RotorPanel), self.query_one(LinkPanel),
+                      self.query_one(KeysBar)):
+                w.snap = s
         if now - self._last_plot >= 1 / PLOT_HZ:
             self._last_plot = now
             self.query_one(PlotPanel).snap = s
@@ -244,7 +248,8 @@ class GroundStation(App):
             self.push_screen(ConfirmLock(force=False), self._lock_confirmed)
             return
         self.link.press(code)
-        self.frame()                   # the keys bar shows it at once
+        self._text_now = True
+        self.frame()                   # the keys bar and the log show it at once
 
     def _lock_confirmed(self, yes: bool) -> None:
         if yes:

@@ -163,10 +163,10 @@ def tilt_warning(s: Snapshot) -> tuple[str, bool] | None:
     passed = [(limit, what) for limit, what in TIME_TO_5DEG_S if t >= limit]
     if passed:
         limit, what = passed[-1]
-        return f"free flight {t:.1f} s: past time-to-5 deg {limit:g} s ({what})", True
+        return f"free flight {t:.1f} s > {limit:g} s to 5\N{DEGREE SIGN} ({what})", True
     limit, what = TIME_TO_5DEG_S[0]
     if t >= WARN_SHARE * limit:
-        return f"free flight {t:.1f} s: nearing time-to-5 deg {limit:g} s ({what})", False
+        return f"free flight {t:.1f} s: nearing {limit:g} s to 5\N{DEGREE SIGN} ({what})", False
     return None
 
 

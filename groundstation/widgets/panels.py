@@ -9,7 +9,9 @@ from __future__ import annotations
 import math
 import time
 
+from rich.text import Text
 from textual.reactive import reactive
+from textual.widget import Widget
 from textual.widgets import Static
 from textual_plotext import PlotextPlot
 
@@ -35,9 +37,15 @@ def signed(v: float | None, fmt: str) -> str:
     return "    --" if v is None else format(v, fmt)
 
 
-class Panel(Static):
-    """A Static that shows a snapshot: set `snap`, and `show` renders it."""
+class Panel(Widget):
+    """Shows a snapshot: set `snap`, and `show` renders it as markup. A new text repaints this
+    panel alone (a Static's update would lay out the whole screen again)."""
     snap: reactive[Snapshot | None] = reactive(None, always_update=True, layout=False, repaint=False)
+
+    def __init__(self, **kw) -> None:
+        super().__init__(**kw)
+        self._shown: str | None = None
+        self._text = Text()
 
     def watch_snap(self, s: Snapshot | None) -> None:
         if s is not None:
@@ -47,9 +55,17 @@ class Panel(Static):
         raise NotImplementedError
 
     def put(self, markup: str) -> None:
-        if markup != getattr(self, "_shown", None):
+        if markup != self._shown:
             self._shown = markup
             self.update(markup)
+
+    def update(self, markup: str) -> None:
+        self._text = Text.from_markup(markup, overflow="ellipsis")
+        self._text.no_wrap = True
+        self.refresh()
+
+    def render(self) -> Text:
+        return self._text
 
 
 class StatusPanel(Panel):
@@ -104,7 +120,7 @@ class StatusPanel(Panel):
         elif s.held or s.phase_name != "FLYING":
             tilt = "measured (sees gravity)"
         else:   # free flight on the paper's board: the tilt is the model's (docs/firmware.md)
-            tilt = "[b yellow]model only: free flight drifts[/]"
+            tilt = "[b yellow]model only (free flight)[/]"
         self.put("\n".join([*warn, head, *table, aged(s, st, f"failsafe {fs}  {clock}{trim}"),
                             f"tilt   {tilt}"]))
 
@@ -133,16 +149,18 @@ def clock_text(t_wall: float) -> str:
     return time.strftime("%H:%M:%S", time.localtime(wall)) + f".{int(wall * 10) % 10}"
 
 
-def log_line(entry) -> str:
+def log_line(entry, tenths: bool = True) -> str:
     t0, t1, key, text, n = entry
     more = f" x{n} {t1 - t0:.1f} s" if n > 1 else ""
-    return f"{clock_text(t0)} {text}{more}"
+    stamp = clock_text(t0) if tenths else clock_text(t0)[:8]
+    return f"{stamp} {text}{more}"
 
 
 class LinkPanel(Panel):
     def __init__(self, port: str, baud: int, **kw) -> None:
         super().__init__(**kw)
         self.port, self.baud = port, baud
+        self.border_subtitle = f"{port} @ {baud}"
 
     def show(self, s: Snapshot) -> None:
         hb = s.heartbeat_age
@@ -157,9 +175,10 @@ class LinkPanel(Panel):
         if s.link_lost:           # what it was, not what it is
             quality = f"[grey50]{quality} (when last heard)[/]"
         room = max(1, self.size.height - 4) if self.size.height else 5
-        log = [log_line(e) for e in s.log[-room:]] or ["(none yet)"]
+        tenths = (self.size.width or 80) >= 40
+        log = [log_line(e, tenths) for e in s.log[-room:]] or ["(none yet)"]
         rows = [state, quality, f"heartbeat {hb_s}  errors {s.rx_errors}/{s.fc_parse_errors}",
-                f"[b]Commands sent[/b] ({self.port} @ {self.baud})", *log]
+                "[b]Commands sent[/b]", *log]
         self.put("\n".join(rows))
 
 

@@ -12,8 +12,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+from rich.segment import Segment
+from rich.style import Style
+from rich.text import Text
 from textual.reactive import reactive
-from textual_hires_canvas import Canvas
+from textual.strip import Strip
+from textual.widget import Widget
 
 from hexsil.sil.airframe import load_airframe
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
@@ -86,9 +91,9 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
         sc.segments.setdefault(style, []).append((*a, *b))
 
     # the grid: world lines (multiples of the step) round the craft's foot, covering the view
-    half_m = max(w / (2 * scale * ASPECT * COS30), h / scale) * 1.2
-    step = next((s for s in GRID_STEPS if s * 6 >= half_m), GRID_STEPS[-1])
-    k0n, k0e, kn = math.floor(n0 / step), math.floor(e0 / step), int(half_m / step) + 2
+    half_m = max(w / (2 * scale * ASPECT * COS30), h / scale)
+    step = next((s for s in GRID_STEPS if s * 4 >= half_m), GRID_STEPS[-1])
+    k0n, k0e, kn = math.floor(n0 / step), math.floor(e0 / step), int(half_m / step) + 1
     lo_n, hi_n, lo_e, hi_e = (k0n - kn) * step, (k0n + kn + 1) * step, (k0e - kn) * step, (k0e + kn + 1) * step
     for k in range(-kn, kn + 2):
         line(to_screen((k0n + k) * step, lo_e, 0), to_screen((k0n + k) * step, hi_e, 0), "grey30")
@@ -138,13 +143,62 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
     return sc
 
 
-class CraftView(Canvas):
-    """Redraws whenever its pose changes (a reactive attribute the app sets)."""
+# the scene's colours by name, drawn as true colours (named ones cost a conversion per segment)
+PALETTE = {"grey30": "#4e4e4e", "magenta": "#d75fd7", "dark_cyan": "#00af87", "yellow": "#ffd75f",
+           "red": "#ff5f5f", "green": "#87d75f", "blue": "#5f87ff", "white": "#ffffff"}
+
+# braille dots: bit of the dot at (x 0..1, y 0..3) inside a cell (U+2800 + bits)
+DOT_BITS = np.array([[0x01, 0x02, 0x04, 0x40], [0x08, 0x10, 0x20, 0x80]], dtype=np.uint8)
+
+
+class Braille:
+    """A braille raster: 2x4 dots a cell, vectorised with numpy. Segments are in cells (floats);
+    a cell's dots from every style add up, and its colour is the last style drawn into it."""
+
+    def __init__(self, w: int, h: int) -> None:
+        self.w, self.h = w, h
+        self.bits = np.zeros((h, w), dtype=np.uint8)
+        self.style = np.zeros((h, w), dtype=np.int16)        # 0: none; else index + 1 in styles
+        self.styles: list[str] = []
+
+    def lines(self, segs, style: str) -> None:
+        if not segs:
+            return
+        a = np.asarray(segs, dtype=np.float64) * (2.0, 4.0, 2.0, 4.0)     # in dots
+        n = np.maximum(np.abs(a[:, 2] - a[:, 0]), np.abs(a[:, 3] - a[:, 1])).astype(np.int64) + 1
+        n = np.minimum(n, 4 * (self.w + self.h))                          # clipped lines: bounded
+        seg = np.repeat(np.arange(len(a)), n)
+        t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) / np.maximum(np.repeat(n, n) - 1, 1)
+        x = np.floor(a[seg, 0] + (a[seg, 2] - a[seg, 0]) * t).astype(np.int64)
+        y = np.floor(a[seg, 1] + (a[seg, 3] - a[seg, 1]) * t).astype(np.int64)
+        ok = (x >= 0) & (y >= 0) & (x < 2 * self.w) & (y < 4 * self.h)
+        x, y = x[ok], y[ok]
+        cy, cx = y >> 2, x >> 1
+        np.bitwise_or.at(self.bits, (cy, cx), DOT_BITS[x & 1, y & 3])
+        self.styles.append(style)
+        self.style[cy, cx] = len(self.styles)
+
+    def strips(self, base: Style) -> list[Strip]:
+        styles = [base] + [base + Style.parse(PALETTE.get(st, st)) for st in self.styles]
+        chars = np.where(self.bits > 0, self.bits.astype(np.int32) + 0x2800, 0x20)
+        out = []
+        for row in range(self.h):
+            st, ch = self.style[row], chars[row]
+            cuts = np.flatnonzero(np.diff(st)) + 1
+            bounds = [0, *cuts.tolist(), self.w]
+            text = "".join(map(chr, ch.tolist()))
+            out.append(Strip([Segment(text[b0:b1], styles[st[b0]]) for b0, b1 in zip(bounds, bounds[1:])], self.w))
+        return out
+
+
+class CraftView(Widget):
+    """Redraws whenever its pose changes (a reactive attribute the app sets): the scene is
+    rasterised once into strips, which render_line hands out."""
 
     pose: reactive[Pose | None] = reactive(None, always_update=True, layout=False, repaint=False)
 
     def __init__(self, airframe: str = "paper_table1", frame: str | None = None, **kw) -> None:
-        super().__init__(60, 20, **kw)
+        super().__init__(**kw)
         af = load_airframe(airframe)          # the frame that flies, not the default one
         if frame:
             af = af.with_geometry(frame)
@@ -152,9 +206,9 @@ class CraftView(Canvas):
         self.spins = list(spin_signs(af))
         self.frames = 0
         self.last_scene: Scene | None = None
+        self._strips: list[Strip] = []
 
     def on_resize(self, event) -> None:
-        self.reset(size=event.size)
         if self.pose is not None:
             self.watch_pose(self.pose)
 
@@ -169,10 +223,22 @@ class CraftView(Canvas):
         sc = scene(self.arms, self.spins, pose, w, h)
         self.last_scene = sc
         self.frames += 1
-        with self.batch_refresh():
-            self.reset(refresh=False)
-            for style, segs in sc.segments.items():
-                self.draw_hires_lines(segs, style=style)
-            self.write_text(0, 0, sc.header)
-            if sc.footer:
-                self.write_text(0, h - 1, f"[grey50]{sc.footer}[/]")
+        raster = Braille(w, h)
+        for style, segs in sc.segments.items():
+            raster.lines(segs, style)
+        strips = raster.strips(self.rich_style)
+        for row, markup in ((0, sc.header), (h - 1, f"[grey50]{sc.footer}[/]" if sc.footer else "")):
+            if markup:
+                text = Text.from_markup(markup)
+                text.truncate(w)
+                base = self.rich_style
+                label = Strip([Segment(t, base + st if st else base) for t, st, _ in text.render(self.app.console)],
+                              text.cell_len)
+                strips[row] = Strip.join([label, strips[row].crop(text.cell_len, w)])
+        self._strips = strips
+        self.refresh()
+
+    def render_line(self, y: int) -> Strip:
+        if y < len(self._strips):
+            return self._strips[y]
+        return Strip.blank(self.size.width, self.rich_style)

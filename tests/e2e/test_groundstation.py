@@ -227,7 +227,7 @@ def test_the_status_panel_says_whether_the_tilt_is_measured():
     panel.show(Snapshot(phase=2, held=False))
     panel.show(Snapshot(phase=0, level_refused=True))
     panel.show(Snapshot(phase=4, held=True, level_refused=True))
-    assert "tilt   [b yellow]model only: free flight drifts[/]" in shown[0]
+    assert "tilt   [b yellow]model only (free flight)[/]" in shown[0]
     assert "tilt   measured (sees gravity)" in shown[1] and "tilt   measured (sees gravity)" in shown[2]
     assert "tilt   [b red]unlock refused: tilted, or the sensor past its limits[/]" in shown[3]
     assert "tilt   measured (sees gravity)" in shown[4]

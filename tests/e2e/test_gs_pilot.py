@@ -12,7 +12,7 @@ from hexsil.groundstation.app import GroundStation, PilotLink
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.state import PilotTelemetry, Snapshot, descent_warning, tilt_warning
 from hexsil.groundstation.widgets.panels import KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
-from hexsil.groundstation.widgets.view3d import CraftView, Pose, quat_from_euler, scene
+from hexsil.groundstation.widgets.view3d import PALETTE, CraftView, Pose, quat_from_euler, scene
 from hexsil.protocol.generated import hexsil_mavlink as mavlink
 from tests.support.sil_process import SilProcess
 
@@ -139,7 +139,7 @@ async def test_the_craft_stays_in_frame_after_a_200_m_drift(tmp_path, size):
         await pilot.pause(0.1)
         hx, hy = map(int, sc.hub)
         styles = {str(seg.style) for dy in (-1, 0, 1) for seg in view.render_line(hy + dy)._segments}
-        assert any("red" in st for st in styles) and any("green" in st for st in styles), styles
+        assert any(PALETTE["red"] in st for st in styles) and any(PALETTE["green"] in st for st in styles), styles
 
 
 def test_the_scene_draws_the_craft_at_its_position_not_the_origin():
@@ -213,8 +213,8 @@ async def test_commands_sent_is_a_rolling_log_with_times(tmp_path):
         assert all(b[0] >= a[0] for a, b in zip(log, log[1:]))
         assert await wait_for(pilot, lambda: "9 unlock" in shown(app, LinkPanel))
         lines = shown(app, LinkPanel).splitlines()
-        assert re.fullmatch(r"\d\d:\d\d:\d\d\.\d 9 unlock", lines[-1]), lines
-        assert re.fullmatch(r"\d\d:\d\d:\d\d\.\d 5 forward x3 \d\.\d s", lines[-4]), lines
+        assert re.fullmatch(r"\d\d:\d\d:\d\d(\.\d)? 9 unlock", lines[-1]), lines      # (tenths where they fit)
+        assert re.fullmatch(r"\d\d:\d\d:\d\d(\.\d)? 5 forward x3 \d\.\d s", lines[-4]), lines
         for k in range(100):                              # rolls: the newest 64 kept
             link.pilot.sent(1e6 + k, f"note {k}")
         log = link.snapshot().log
@@ -245,10 +245,10 @@ def test_free_flight_warns_as_it_nears_and_passes_the_measured_time_to_5_degrees
         pt.feed(state_msg(phase=4, held=0, landed=0, time_ms=ms), ms / 1000)
         seen.append(tilt_warning(pt.fill(Snapshot(connected=True), ms / 1000)))
     assert seen[0] is None and seen[1] is None                                 # 0 and 0.2 s
-    assert seen[2] == ("free flight 0.5 s: nearing time-to-5 deg 0.6 s (realistic, earliest)", False)
-    assert seen[3] == ("free flight 0.7 s: past time-to-5 deg 0.6 s (realistic, earliest)", True)
-    assert seen[4] == ("free flight 1.1 s: past time-to-5 deg 1 s (realistic, median)", True)
-    assert seen[5] == ("free flight 15.0 s: past time-to-5 deg 14.3 s (ideal, first)", True)
+    assert seen[2] == ("free flight 0.5 s: nearing 0.6 s to 5° (realistic, earliest)", False)
+    assert seen[3] == ("free flight 0.7 s > 0.6 s to 5° (realistic, earliest)", True)
+    assert seen[4] == ("free flight 1.1 s > 1 s to 5° (realistic, median)", True)
+    assert seen[5] == ("free flight 15.0 s > 14.3 s to 5° (ideal, first)", True)
     pt.feed(state_msg(phase=4, held=1, landed=0, time_ms=17000), 17.0)         # on the seat: measured
     assert tilt_warning(pt.fill(Snapshot(connected=True), 17.0)) is None
 
@@ -263,4 +263,4 @@ def test_the_status_panel_shows_the_warnings_first():
     lines = out[0].splitlines()
     assert lines[0].startswith("[b white on red] SINKING 2.0 m/s at 2.0 m")
     assert lines[1] == "[b black on dark_orange] FAILSAFE: DESCENDING (link lost) [/]"
-    assert lines[2].startswith("[b white on red] free flight 2.0 s: past time-to-5 deg 1 s")
+    assert lines[2].startswith("[b white on red] free flight 2.0 s > 1 s to 5°")
