@@ -14,6 +14,7 @@ import os
 import statistics
 import sys
 import tempfile
+from contextlib import asynccontextmanager
 import time
 from pathlib import Path
 
@@ -33,9 +34,11 @@ def key(app, k: str) -> None:
     app.post_message(events.Key(k, k))
 
 
-async def measure(size: tuple[int, int]) -> dict:
+@asynccontextmanager
+async def unlocked_gs(size: tuple[int, int], pacing: float):
+    """The SIL (ideal world) and the app under run_test, unlocked and in standby: (app, pilot, tmp)."""
     with tempfile.TemporaryDirectory() as tmp:
-        sil = SilProcess(Path(tmp), "--backend", "process", "--world", "ideal", pacing=PACING, listen_truth=False)
+        sil = SilProcess(Path(tmp), "--backend", "process", "--world", "ideal", pacing=pacing, listen_truth=False)
         try:
             app = GroundStation(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, tlog=Path(tmp) / "b.tlog"))
             async with app.run_test(size=size) as pilot:
@@ -44,20 +47,25 @@ async def measure(size: tuple[int, int]) -> dict:
                 key(app, "9")
                 while app.link.snapshot().phase != 2:
                     await pilot.pause(0.1)
-                fps, cpu, msgs = [], [], []
-                for w in range(WINDOWS):
-                    f0, c0, t0 = app.frames, time.process_time(), time.perf_counter()
-                    while time.perf_counter() - t0 < WINDOW_S:
-                        key(app, "7" if w < 2 else "5")          # climbing, then forward
-                        await pilot.pause(0.2)
-                    dt = time.perf_counter() - t0
-                    fps.append((app.frames - f0) / dt)
-                    cpu.append(100 * (time.process_time() - c0) / dt)
-                    msgs.append(app.link.snapshot().packets_per_s)
-            return {"fps": statistics.median(fps), "cpu": statistics.median(cpu), "msgs": statistics.median(msgs),
-                    "att_hz": 10 * PACING, "ms": statistics.median(10 * c / f for c, f in zip(cpu, fps))}
+                yield app, pilot, Path(tmp)
         finally:
             sil.stop()
+
+
+async def measure(size: tuple[int, int]) -> dict:
+    async with unlocked_gs(size, PACING) as (app, pilot, _):
+        fps, cpu, msgs = [], [], []
+        for w in range(WINDOWS):
+            f0, c0, t0 = app.frames, time.process_time(), time.perf_counter()
+            while time.perf_counter() - t0 < WINDOW_S:
+                key(app, "7" if w < 2 else "5")          # climbing, then forward
+                await pilot.pause(0.2)
+            dt = time.perf_counter() - t0
+            fps.append((app.frames - f0) / dt)
+            cpu.append(100 * (time.process_time() - c0) / dt)
+            msgs.append(app.link.snapshot().packets_per_s)
+    return {"fps": statistics.median(fps), "cpu": statistics.median(cpu), "msgs": statistics.median(msgs),
+            "att_hz": 10 * PACING, "ms": statistics.median(10 * c / f for c, f in zip(cpu, fps))}
 
 
 def main() -> int:

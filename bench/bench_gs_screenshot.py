@@ -14,26 +14,21 @@ import math
 import re
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from textual import events  # noqa: E402
-
-from hexsil.groundstation.app import GroundStation  # noqa: E402
-from hexsil.groundstation.config import GsConfig  # noqa: E402
-from tests.support.sil_process import SilProcess  # noqa: E402
+from bench_gs import key, unlocked_gs  # noqa: E402
 
 PACING, DRIFT_M, SIZE = 4.0, 100.0, (80, 24)
 OUT = Path(__file__).resolve().parents[1] / "docs" / "screenshot.png"
 
 
-async def hold(pilot, app, key: str, sim_s: float) -> None:
+async def hold(pilot, app, k: str, sim_s: float) -> None:
     end = time.monotonic() + sim_s / PACING
     while time.monotonic() < end:
-        app.post_message(events.Key(key, key))
+        key(app, k)
         await pilot.pause(0.1)
 
 
@@ -52,36 +47,25 @@ def svg_for_rsvg(svg: str) -> str:
 
 
 async def take(out: Path) -> str:
-    with tempfile.TemporaryDirectory() as tmp:
-        sil = SilProcess(Path(tmp), "--backend", "process", "--world", "ideal", pacing=PACING, listen_truth=False)
-        try:
-            app = GroundStation(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, tlog=Path(tmp) / "s.tlog"))
-            async with app.run_test(size=SIZE) as pilot:
-                while app.link.snapshot().phase is None:
-                    await pilot.pause(0.2)
-                app.post_message(events.Key("9", "9"))
-                while app.link.snapshot().phase != 2:
-                    await pilot.pause(0.1)
-                await hold(pilot, app, "7", 12.0)
-                await hold(pilot, app, "5", 3.0)
-                t0 = time.monotonic()
-                while math.hypot(app.link.snapshot().truth.x, app.link.snapshot().truth.y) < DRIFT_M * 1.2:
-                    assert time.monotonic() - t0 < 60, "no drift"
-                    await pilot.pause(0.2)
-                app.post_message(events.Key("2", "2"))            # a key shown active
-                await pilot.pause(0.3)
-                s = app.link.snapshot()
-                drift = math.hypot(s.truth.x, s.truth.y)
-                sc = app.query_one("#view3d").last_scene
-                view = app.query_one("#view3d").size
-                assert drift > DRIFT_M and 0 <= sc.hub[0] < view.width and 0 <= sc.hub[1] < view.height
-                svg = Path(app.save_screenshot(filename="gs.svg", path=tmp)).read_text()
-            fixed = Path(tmp) / "fixed.svg"
-            fixed.write_text(svg_for_rsvg(svg))
-            subprocess.run(["rsvg-convert", "-z", "1.0", str(fixed), "-o", str(out)], check=True)
-            return f"{out}: {SIZE[0]}x{SIZE[1]}, drift {drift:.0f} m, altitude {s.altitude:.1f} m, craft at {sc.hub}"
-        finally:
-            sil.stop()
+    async with unlocked_gs(SIZE, PACING) as (app, pilot, tmp):
+        await hold(pilot, app, "7", 12.0)
+        await hold(pilot, app, "5", 3.0)
+        t0 = time.monotonic()
+        while math.hypot(app.link.snapshot().truth.x, app.link.snapshot().truth.y) < DRIFT_M * 1.2:
+            assert time.monotonic() - t0 < 60, "no drift"
+            await pilot.pause(0.2)
+        key(app, "2")                                      # a key shown active
+        await pilot.pause(0.3)
+        s = app.link.snapshot()
+        drift = math.hypot(s.truth.x, s.truth.y)
+        sc = app.query_one("#view3d").last_scene
+        view = app.query_one("#view3d").size
+        assert drift > DRIFT_M and 0 <= sc.hub[0] < view.width and 0 <= sc.hub[1] < view.height
+        svg = Path(app.save_screenshot(filename="gs.svg", path=str(tmp))).read_text()
+        fixed = tmp / "fixed.svg"
+        fixed.write_text(svg_for_rsvg(svg))
+        subprocess.run(["rsvg-convert", "-z", "1.0", str(fixed), "-o", str(out)], check=True)
+    return f"{out}: {SIZE[0]}x{SIZE[1]}, drift {drift:.0f} m, altitude {s.altitude:.1f} m, craft at {sc.hub}"
 
 
 def main() -> int:

@@ -3,7 +3,6 @@ that keeps the craft in frame after a 200 m drift, values that grey with their a
 vanishes, the lock state from HEXSIL_STATE's phase, the rolling command log, the warnings."""
 import math
 import re
-import time
 
 import pytest
 from textual import events
@@ -14,20 +13,11 @@ from hexsil.groundstation.state import PilotTelemetry, Snapshot, descent_warning
 from hexsil.groundstation.widgets.panels import KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import PALETTE, CraftView, Pose, quat_from_euler, scene
 from hexsil.protocol.generated import hexsil_mavlink as mavlink
+from tests.e2e.test_groundstation import FIRST_CONTACT_S, wait_for
 from tests.support.sil_process import SilProcess
 
-FIRST_CONTACT_S = 90.0      # the SIL's compiled loop may be compiling (an empty numba cache)
 SIZES = [(80, 24), (200, 50)]
 PANELS = ("#view3d", "#status", "#rotors", "#plot", "#link", "#keys")
-
-
-async def wait_for(pilot, cond, timeout: float = 10.0, step: float = 0.1):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if cond():
-            return True
-        await pilot.pause(step)
-    return cond()
 
 
 def key(app, k: str) -> None:
