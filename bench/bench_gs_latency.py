@@ -82,12 +82,16 @@ class PortEnd:
         os.close(self.slave)
 
 
-async def gs_hop_ms(telemetry: bool) -> list[float]:
+async def gs_hop_ms(telemetry: bool) -> tuple[list[float], list[float]]:
+    """(key event -> bytes on the port, key event -> RadioLink.press called) per press, ms."""
     end = PortEnd(telemetry)
-    out = []
+    out, ui = [], []
     try:
         with tempfile.TemporaryDirectory() as tmp:
             app = GroundStation(GsConfig(port=end.path, truth_port=None, tlog=Path(tmp) / "l.tlog"))
+            pressed = []
+            press = app.link.press
+            app.link.press = lambda code: (pressed.append(time.perf_counter()), press(code))[1]
             async with app.run_test(size=(80, 24)) as pilot:
                 await pilot.pause(1.0)
                 for _ in range(TRIALS):
@@ -97,10 +101,11 @@ async def gs_hop_ms(telemetry: bool) -> list[float]:
                     while len(end.forward) == n and time.perf_counter() - t0 < 2:
                         await asyncio.sleep(0.0005)
                     out.append((end.forward[n] - t0) * 1e3)
+                    ui.append((pressed[-1] - t0) * 1e3)
                     await pilot.pause(app.cfg.key_hold_s + 0.3)     # released: the next press is new
     finally:
         end.close()
-    return out
+    return out, ui
 
 
 def link_hops_ms(baud: int) -> tuple[dict[str, float], float]:
@@ -122,12 +127,15 @@ def link_hops_ms(baud: int) -> tuple[dict[str, float], float]:
 
 
 def main() -> int:
-    gs = {tele: asyncio.run(gs_hop_ms(tele)) for tele in (False, True)}
-    for tele, v in gs.items():
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    runs = {tele: asyncio.run(gs_hop_ms(tele)) for tele in (False, True)}
+    gs = {tele: r[0] for tele, r in runs.items()}
+    for tele, (v, ui) in runs.items():
         what = "with 60 msg/s of telemetry coming in" if tele else "idle link"
         print(f"ground station, key event -> MANUAL_CONTROL on the port ({what}): median "
-              f"{statistics.median(v):.1f} ms, worst {max(v):.1f} ms ({TRIALS} presses; one control tick is "
-              f"{TICK_MS} ms)")
+              f"{statistics.median(v):.1f} ms, worst {max(v):.1f} ms; of which key event -> RadioLink.press: "
+              f"median {statistics.median(ui):.2f} ms, worst {max(ui):.2f} ms ({TRIALS} presses; one control "
+              f"tick is {TICK_MS} ms)")
     for baud in (9600, 57600):
         hops, model = link_hops_ms(baud)
         floor = sum(hops.values())

@@ -26,7 +26,7 @@ from hexsil.groundstation.state import PilotTelemetry, Snapshot
 from hexsil.groundstation.widgets.panels import HelpPanel, KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import CraftView, Pose, quat_from_euler
 
-FRAME_HZ = 32.0          # at most this many redraws of the 3D view a second
+FRAME_HZ = 36.0          # at most this many redraws of the 3D view a second
 TEXT_HZ = 8.0            # the text panels: at most this often (no eye reads digits faster)
 PLOT_HZ = 1.0            # the plot: at most this often (plotext builds it whole)
 AGE_HZ = 4.0             # with nothing arriving, stale values are redrawn (greyer) this often
@@ -184,10 +184,16 @@ class GroundStation(App):
         self.link.stop()
 
     def on_telemetry(self, _: Telemetry) -> None:
+        self._schedule_frame()
+
+    def _schedule_frame(self) -> None:
+        """A frame now, or (within 1/FRAME_HZ of the last) one timer for when it is due."""
+        if self._frame_timer is not None:          # one is due: it will show the newest
+            return
         wait = self._last_frame + 1 / FRAME_HZ - time.monotonic()
         if wait <= 0:
             self.frame()
-        elif self._frame_timer is None:
+        else:
             self._frame_timer = self.set_timer(wait, self._timed_frame)
 
     def _timed_frame(self) -> None:
@@ -248,8 +254,8 @@ class GroundStation(App):
             self.push_screen(ConfirmLock(force=False), self._lock_confirmed)
             return
         self.link.press(code)
-        self._text_now = True
-        self.frame()                   # the keys bar and the log show it at once
+        self._text_now = True          # the next frame shows it in the keys bar and the log
+        self._schedule_frame()
 
     def _lock_confirmed(self, yes: bool) -> None:
         if yes:

@@ -109,10 +109,13 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
     if pos is not None and dist > 2 * r:
         reach = min(dist, half_m)
         line(to_screen(n0, e0, 0), to_screen(n0 - n0 / dist * reach, e0 - e0 / dist * reach, 0), "magenta")
-    # the trail, in world coordinates
-    pts = [to_screen(tn, te, ta) for tn, te, ta in pose.trail]
-    for a, b in zip(pts, pts[1:]):
-        line(a, b, "dark_cyan")
+    # the trail, in world coordinates (projected as arrays: it is most of the segments)
+    if len(pose.trail) > 1:
+        tr = np.asarray(pose.trail, dtype=np.float64)
+        x = hub_x + ((tr[:, 0] - n0) + (tr[:, 1] - e0)) * COS30 * scale * ASPECT
+        y = ground_y + (((tr[:, 1] - e0) - (tr[:, 0] - n0)) * SIN30 - tr[:, 2]) * scale
+        xy = np.column_stack((x, y))
+        sc.segments["dark_cyan"] = np.hstack((xy[:-1], xy[1:]))
     if pos is not None:
         line(to_screen(n0, e0, 0), (hub_x, hub_y), "yellow")   # the pole: elevation
     # the craft, at a fixed size on the screen: an arm is 16% of the view's height
@@ -162,7 +165,7 @@ class Braille:
         self.styles: list[str] = []
 
     def lines(self, segs, style: str) -> None:
-        if not segs:
+        if len(segs) == 0:
             return
         a = np.asarray(segs, dtype=np.float64) * (2.0, 4.0, 2.0, 4.0)     # in dots
         n = np.maximum(np.abs(a[:, 2] - a[:, 0]), np.abs(a[:, 3] - a[:, 1])).astype(np.int64) + 1
@@ -181,9 +184,13 @@ class Braille:
     def strips(self, base: Style) -> list[Strip]:
         styles = [base] + [base + Style.parse(PALETTE.get(st, st)) for st in self.styles]
         chars = np.where(self.bits > 0, self.bits.astype(np.int32) + 0x2800, 0x20)
+        # a blank cell takes the style of the dots before it (a space shows no colour): fewer
+        # segments for the compositor, which handles each one
+        last = np.maximum.accumulate(np.where(self.bits > 0, np.arange(self.w)[None, :], 0), axis=1)
+        style = np.take_along_axis(self.style, last, axis=1)
         out = []
         for row in range(self.h):
-            st, ch = self.style[row], chars[row]
+            st, ch = style[row], chars[row]
             cuts = np.flatnonzero(np.diff(st)) + 1
             bounds = [0, *cuts.tolist(), self.w]
             text = "".join(map(chr, ch.tolist()))
