@@ -3,6 +3,7 @@ that keeps the craft in frame after a 200 m drift, values that grey with their a
 vanishes, the lock state from HEXSIL_STATE's phase, the rolling command log, the warnings."""
 import math
 import re
+import time
 
 import pytest
 from textual import events
@@ -56,12 +57,11 @@ async def test_every_panel_fits_and_shows_its_values(sil, tmp_path, size):
         assert await wait_for(pilot, lambda: "connected" in shown(app, LinkPanel), timeout=FIRST_CONTACT_S)
         key(app, "9")
         assert await wait_for(pilot, lambda: "STANDBY" in shown(app, StatusPanel))
-        for _ in range(30):
+        end = time.monotonic() + 60                    # hold 7 (a loaded machine: the SIL lags its pacing)
+        while (app.link.snapshot().altitude or 0) <= 1.5 and time.monotonic() < end:
             key(app, "7")
             await pilot.pause(0.1)
-            if (app.link.snapshot().altitude or 0) > 1.5:
-                break
-        assert await wait_for(pilot, lambda: (app.link.snapshot().altitude or 0) > 1.5, timeout=20)
+        assert (app.link.snapshot().altitude or 0) > 1.5
         await wait_for(pilot, lambda: len(app.link.snapshot().history) > 20)
         await pilot.pause(0.5)                     # the plot redraws at PLOT_HZ
         regions = {sel: app.query_one(sel).region for sel in PANELS}
