@@ -91,8 +91,9 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
         sc.segments.setdefault(style, []).append((*a, *b))
 
     # the grid: world lines (multiples of the step) round the craft's foot, covering the view
-    half_m = max(w / (2 * scale * ASPECT * COS30), h / scale)
-    step = next((s for s in GRID_STEPS if s * 4 >= half_m), GRID_STEPS[-1])
+    seen_m = max(w / (2 * scale * ASPECT * COS30), h / scale)
+    step = next((s for s in GRID_STEPS if s * 4 >= seen_m), GRID_STEPS[-1])
+    half_m = 1.4 * seen_m                                    # the grid's diamond covers the corners
     k0n, k0e, kn = math.floor(n0 / step), math.floor(e0 / step), int(half_m / step) + 1
     lo_n, hi_n, lo_e, hi_e = (k0n - kn) * step, (k0n + kn + 1) * step, (k0e - kn) * step, (k0e + kn + 1) * step
     for k in range(-kn, kn + 2):
