@@ -22,9 +22,9 @@ from textual.widgets import Static
 from hexsil.protocol import keys as K
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.link import RadioLink
-from hexsil.groundstation.state import PilotTelemetry, Snapshot
+from hexsil.groundstation.state import PilotTelemetry, Snapshot, quat_from_euler
 from hexsil.groundstation.widgets.panels import HelpPanel, KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
-from hexsil.groundstation.widgets.view3d import CraftView, Pose, quat_from_euler
+from hexsil.groundstation.widgets.view3d import CraftView, Pose
 
 FRAME_HZ = 36.0          # at most this many redraws of the 3D view a second
 TEXT_HZ = 8.0            # the text panels: at most this often (no eye reads digits faster)

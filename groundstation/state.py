@@ -21,7 +21,8 @@ FRESH_S = 1.5
 SINK_MS, IMPACT_S, CRASH_SPEED_MS = 1.0, 4.0, 3.0
 # Free flight on the paper's board: time until the tilt first passes 5 degrees, measured
 # hands off over 16 seeds (docs/firmware.md, the limits): realistic world median 1.0 s (the
-# earliest 0.6 s); ideal world the first of 16 at 14.3 s. Warned from WARN_SHARE of each.
+# earliest 0.6 s); ideal world the first of 16 at 14.3 s. Yellow from WARN_SHARE of the first,
+# red past each.
 TIME_TO_5DEG_S = ((0.6, "realistic, earliest"), (1.0, "realistic, median"), (14.3, "ideal, first"))
 WARN_SHARE = 0.8
 
@@ -116,6 +117,15 @@ class Snapshot:
     @property
     def true_euler(self) -> tuple[float, float, float] | None:
         return euler_from_quat(self.truth.q) if self.truth is not None else None
+
+
+def quat_from_euler(roll: float, pitch: float, yaw: float):
+    """roll, pitch, yaw (rad, ZYX) -> (w, x, y, z), body FRD to world NED."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return (cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy)
 
 
 def euler_from_quat(q) -> tuple[float, float, float]:

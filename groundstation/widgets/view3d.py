@@ -42,14 +42,6 @@ def iso(n: float, e: float, up: float) -> tuple[float, float]:
     return ((n + e) * COS30, (e - n) * SIN30 - up)
 
 
-def quat_from_euler(roll: float, pitch: float, yaw: float):
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return (cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp * cy)
-
-
 @dataclass(frozen=True)
 class Pose:
     """What the view draws: attitude, position (NED metres; None: no truth channel), the trail

@@ -10,9 +10,9 @@ from textual import events
 
 from hexsil.groundstation.app import GroundStation, PilotLink
 from hexsil.groundstation.config import GsConfig
-from hexsil.groundstation.state import PilotTelemetry, Snapshot, descent_warning, tilt_warning
+from hexsil.groundstation.state import PilotTelemetry, Snapshot, descent_warning, quat_from_euler, tilt_warning
 from hexsil.groundstation.widgets.panels import KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
-from hexsil.groundstation.widgets.view3d import PALETTE, CraftView, Pose, quat_from_euler, scene
+from hexsil.groundstation.widgets.view3d import PALETTE, CraftView, Pose, scene
 from hexsil.protocol.generated import hexsil_mavlink as mavlink
 from tests.e2e.test_groundstation import FIRST_CONTACT_S, wait_for
 from tests.support.sil_process import SilProcess
