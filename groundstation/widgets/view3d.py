@@ -1,15 +1,31 @@
-"""The 3D view: a braille wireframe of the six arms and rotors, in an isometric view of the
-world, with the ground grid, a pole down to the ground (elevation) and the trail."""
+"""The 3D view: a braille wireframe of the six arms and rotors in an isometric view that follows
+the craft. The camera is on the craft: it stays at the same place on the screen, the ground
+grid (world metres, so it slides under a moving craft) and the trail move past it, a pole drops
+to the ground (elevation), and H marks home (the takeoff point, the world origin), or, off
+screen, a ground line points towards it. The scale follows the height, so the pole and the
+grid fit at any distance and height; the craft itself is drawn at a fixed size on the screen.
+
+With no truth channel (a real dongle) there is no position: the telemetry attitude only, over a
+fixed grid, and the header says so."""
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
-from textual_hires_canvas import Canvas
+import numpy as np
+from rich.segment import Segment
+from rich.style import Style
+from rich.text import Text
+from textual.reactive import reactive
+from textual.strip import Strip
+from textual.widget import Widget
 
 from hexsil.sil.airframe import load_airframe
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
 
 COS30, SIN30 = math.cos(math.radians(30)), math.sin(math.radians(30))
+ASPECT = 2.0                 # a terminal cell is about twice as tall as it is wide
+GRID_STEPS = (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000)
 
 
 def rotate(q, v):
@@ -26,80 +42,203 @@ def iso(n: float, e: float, up: float) -> tuple[float, float]:
     return ((n + e) * COS30, (e - n) * SIN30 - up)
 
 
-def quat_from_euler(roll: float, pitch: float, yaw: float):
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return (cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp * cy)
+@dataclass(frozen=True)
+class Pose:
+    """What the view draws: attitude, position (NED metres; None: no truth channel), the trail
+    in world coordinates (north, east, height), and where it came from."""
+    q: tuple = (1.0, 0.0, 0.0, 0.0)
+    pos: tuple | None = None
+    trail: tuple = ()
+    source: str = "telemetry attitude only"
+    stale: str = ""              # not empty: the pose is old (the link is lost), and how old
 
 
-class CraftView(Canvas):
-    """Draws from (quaternion, position NED or None, trail) on every refresh."""
+@dataclass
+class Scene:
+    """The view in screen cells: segments by style, the hub, and the header text."""
+    hub: tuple[float, float]
+    segments: dict = field(default_factory=dict)
+    header: str = ""
+    footer: str = ""
+    home_on_screen: bool = False
+
+
+def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
+    """The camera on the craft. Pure: the tests call it with any positions."""
+    pos = pose.pos
+    n0, e0, alt = (pos[0], pos[1], -pos[2]) if pos is not None else (0.0, 0.0, 0.0)
+    hub_x, hub_y = w / 2, max(3.0, 0.40 * h)                 # where the craft always is
+    below = max(1.0, h - 1.5 - hub_y)                       # cells from the hub to the bottom
+    # vertical cells per metre: the pole fits below the hub, and a craft near the ground still
+    # has a grid of a few metres round it
+    scale = min(below / max(alt, 0.1), below / 3.0) if pos is not None else below / 3.0
+    ground_y = hub_y + alt * scale
+    sc = Scene(hub=(hub_x, hub_y))
+
+    def to_screen(n, e, up):
+        x, y = iso(n - n0, e - e0, up)
+        return hub_x + x * scale * ASPECT, ground_y + y * scale
+
+    def line(a, b, style):
+        sc.segments.setdefault(style, []).append((*a, *b))
+
+    # the grid: world lines (multiples of the step) round the craft's foot, covering the view
+    seen_m = max(w / (2 * scale * ASPECT * COS30), h / scale)
+    step = next((s for s in GRID_STEPS if s * 4 >= seen_m), GRID_STEPS[-1])
+    half_m = 1.4 * seen_m                                    # the grid's diamond covers the corners
+    k0n, k0e, kn = math.floor(n0 / step), math.floor(e0 / step), int(half_m / step) + 1
+    lo_n, hi_n, lo_e, hi_e = (k0n - kn) * step, (k0n + kn + 1) * step, (k0e - kn) * step, (k0e + kn + 1) * step
+    for k in range(-kn, kn + 2):
+        line(to_screen((k0n + k) * step, lo_e, 0), to_screen((k0n + k) * step, hi_e, 0), "grey30")
+        line(to_screen(lo_n, (k0e + k) * step, 0), to_screen(hi_n, (k0e + k) * step, 0), "grey30")
+    # home: an H on the ground at the world origin, or a ground line from the foot towards it
+    dist = math.hypot(n0, e0)
+    hx, hy = to_screen(0, 0, 0)
+    sc.home_on_screen = 1 <= hx < w - 1 and 1 <= hy < h - 1
+    r = 1.0 / scale                                          # one cell in metres (vertically)
+    if sc.home_on_screen:
+        for a, b in (((-r, -r), (r, -r)), ((-r, r), (r, r)), ((0, -r), (0, r))):
+            line(to_screen(a[0], a[1], 0), to_screen(b[0], b[1], 0), "magenta")
+    if pos is not None and dist > 2 * r:
+        reach = min(dist, half_m)
+        line(to_screen(n0, e0, 0), to_screen(n0 - n0 / dist * reach, e0 - e0 / dist * reach, 0), "magenta")
+    # the trail, in world coordinates (projected as arrays: it is most of the segments)
+    if len(pose.trail) > 1:
+        tr = np.asarray(pose.trail, dtype=np.float64)
+        x = hub_x + ((tr[:, 0] - n0) + (tr[:, 1] - e0)) * COS30 * scale * ASPECT
+        y = ground_y + (((tr[:, 1] - e0) - (tr[:, 0] - n0)) * SIN30 - tr[:, 2]) * scale
+        xy = np.column_stack((x, y))
+        sc.segments["dark_cyan"] = np.hstack((xy[:-1], xy[1:]))
+    if pos is not None:
+        line(to_screen(n0, e0, 0), (hub_x, hub_y), "yellow")   # the pole: elevation
+    # the craft, at a fixed size on the screen: an arm is 16% of the view's height
+    kc = 0.16 * h / 0.27
+
+    def craft(v):
+        n, e, d = rotate(pose.q, v)
+        x, y = iso(n, e, -d)
+        return hub_x + x * kc * ASPECT, hub_y + y * kc
+
+    for i, (ax, ay, _) in enumerate(arms):
+        # m1 and m4 (the front pair in quasi-* mode) in red; the others by spin
+        style = "red" if i in (0, 3) else ("green" if spins[i] < 0 else "blue")
+        line((hub_x, hub_y), craft((ax, ay, 0.0)), style)
+        ring = [craft((ax + 0.11 * math.cos(a), ay + 0.11 * math.sin(a), 0.0))
+                for a in (2 * math.pi * j / 10 for j in range(11))]
+        for a, b in zip(ring, ring[1:]):
+            line(a, b, style)
+    line((hub_x, hub_y), craft((0.0, 0.0, 0.12)), "white")   # the legs: which way is down
+    if pos is None:
+        sc.header = f"{pose.source}: no position"
+    else:
+        bearing = math.degrees(math.atan2(-e0, -n0)) % 360
+        sc.header = f"alt {alt:5.1f} m  home {dist:5.0f} m {bearing:03.0f}\N{DEGREE SIGN}"
+        sc.footer = f"grid {step:g} m  ({pose.source})"
+    if pose.stale:
+        sc.header += f" [grey50]{pose.stale}[/]"
+    return sc
+
+
+# the scene's colours by name, drawn as true colours (named ones cost a conversion per segment)
+PALETTE = {"grey30": "#4e4e4e", "magenta": "#d75fd7", "dark_cyan": "#00af87", "yellow": "#ffd75f",
+           "red": "#ff5f5f", "green": "#87d75f", "blue": "#5f87ff", "white": "#ffffff"}
+
+# braille dots: bit of the dot at (x 0..1, y 0..3) inside a cell (U+2800 + bits)
+DOT_BITS = np.array([[0x01, 0x02, 0x04, 0x40], [0x08, 0x10, 0x20, 0x80]], dtype=np.uint8)
+
+
+class Braille:
+    """A braille raster: 2x4 dots a cell, vectorised with numpy. Segments are in cells (floats);
+    a cell's dots from every style add up, and its colour is the last style drawn into it."""
+
+    def __init__(self, w: int, h: int) -> None:
+        self.w, self.h = w, h
+        self.bits = np.zeros((h, w), dtype=np.uint8)
+        self.style = np.zeros((h, w), dtype=np.int16)        # 0: none; else index + 1 in styles
+        self.styles: list[str] = []
+
+    def lines(self, segs, style: str) -> None:
+        if len(segs) == 0:
+            return
+        a = np.asarray(segs, dtype=np.float64) * (2.0, 4.0, 2.0, 4.0)     # in dots
+        n = np.maximum(np.abs(a[:, 2] - a[:, 0]), np.abs(a[:, 3] - a[:, 1])).astype(np.int64) + 1
+        n = np.minimum(n, 4 * (self.w + self.h))                          # clipped lines: bounded
+        seg = np.repeat(np.arange(len(a)), n)
+        t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) / np.maximum(np.repeat(n, n) - 1, 1)
+        x = np.floor(a[seg, 0] + (a[seg, 2] - a[seg, 0]) * t).astype(np.int64)
+        y = np.floor(a[seg, 1] + (a[seg, 3] - a[seg, 1]) * t).astype(np.int64)
+        ok = (x >= 0) & (y >= 0) & (x < 2 * self.w) & (y < 4 * self.h)
+        x, y = x[ok], y[ok]
+        cy, cx = y >> 2, x >> 1
+        np.bitwise_or.at(self.bits, (cy, cx), DOT_BITS[x & 1, y & 3])
+        self.styles.append(style)
+        self.style[cy, cx] = len(self.styles)
+
+    def strips(self, base: Style) -> list[Strip]:
+        styles = [base] + [base + Style.parse(PALETTE.get(st, st)) for st in self.styles]
+        chars = np.where(self.bits > 0, self.bits.astype(np.int32) + 0x2800, 0x20)
+        # a blank cell takes the style of the dots before it (a space shows no colour): fewer
+        # segments for the compositor, which handles each one
+        last = np.maximum.accumulate(np.where(self.bits > 0, np.arange(self.w)[None, :], 0), axis=1)
+        style = np.take_along_axis(self.style, last, axis=1)
+        out = []
+        for row in range(self.h):
+            st, ch = style[row], chars[row]
+            cuts = np.flatnonzero(np.diff(st)) + 1
+            bounds = [0, *cuts.tolist(), self.w]
+            text = "".join(map(chr, ch.tolist()))
+            out.append(Strip([Segment(text[b0:b1], styles[st[b0]]) for b0, b1 in zip(bounds, bounds[1:])], self.w))
+        return out
+
+
+class CraftView(Widget):
+    """Redraws whenever its pose changes (a reactive attribute the app sets): the scene is
+    rasterised once into strips, which render_line hands out."""
+
+    pose: reactive[Pose | None] = reactive(None, always_update=True, layout=False, repaint=False)
 
     def __init__(self, airframe: str = "paper_table1", frame: str | None = None, **kw) -> None:
-        super().__init__(60, 20, **kw)
+        super().__init__(**kw)
         af = load_airframe(airframe)          # the frame that flies, not the default one
         if frame:
             af = af.with_geometry(frame)
         self.arms = [tuple(p) for p in rotor_positions(af)]
         self.spins = list(spin_signs(af))
         self.frames = 0
+        self.last_scene: Scene | None = None
+        self._strips: list[Strip] = []
 
     def on_resize(self, event) -> None:
-        self.reset(size=event.size)
-
-    CRAFT_CELLS = 0.16       # an arm is drawn this fraction of the view's height: life size
-                             # would be a dot at flight altitudes
+        if self.pose is not None:
+            self.watch_pose(self.pose)
 
     def draw(self, q, pos, trail, source: str) -> None:
         """q: attitude (w, x, y, z); pos: NED metres or None (telemetry only); trail: (n, e, alt)."""
+        self.pose = Pose(tuple(q), None if pos is None else tuple(pos), tuple(trail), source)
+
+    def watch_pose(self, pose: Pose | None) -> None:
         w, h = self.size.width, self.size.height
-        if w < 10 or h < 6:
+        if pose is None or w < 10 or h < 6:
             return
+        sc = scene(self.arms, self.spins, pose, w, h)
+        self.last_scene = sc
         self.frames += 1
-        n0, e0, alt = (pos[0], pos[1], -pos[2]) if pos is not None else (0.0, 0.0, 1.5)
-        span = max(4.0, alt * 1.3 + 1.5)                    # fit the altitude: at least 4 m tall
-        scale = (h - 2) / span                              # cells per metre, vertically
-        aspect = 2.0                                        # a cell is about twice as tall as wide
-        cx, ground_y = w / 2, h - 1.5
+        raster = Braille(w, h)
+        for style, segs in sc.segments.items():
+            raster.lines(segs, style)
+        strips = raster.strips(self.rich_style)
+        for row, markup in ((0, sc.header), (h - 1, f"[grey50]{sc.footer}[/]" if sc.footer else "")):
+            if markup:
+                text = Text.from_markup(markup)
+                text.truncate(w)
+                base = self.rich_style
+                label = Strip([Segment(t, base + st if st else base) for t, st, _ in text.render(self.app.console)],
+                              text.cell_len)
+                strips[row] = Strip.join([label, strips[row].crop(text.cell_len, w)])
+        self._strips = strips
+        self.refresh()
 
-        def to_screen(n, e, up):
-            x, y = iso(n - n0, e - e0, up)
-            return cx + x * scale * aspect, ground_y + y * scale
-
-        by_style: dict[str, list] = {}
-
-        def line(a, b, style):
-            by_style.setdefault(style, []).append((*a, *b))
-
-        step = next(v for v in (0.5, 1, 2, 5, 10, 20, 50, 100) if v * 6 >= span)   # ground grid
-        for k in range(-2, 3):
-            line(to_screen(k * step, -2 * step, 0), to_screen(k * step, 2 * step, 0), "grey35")
-            line(to_screen(-2 * step, k * step, 0), to_screen(2 * step, k * step, 0), "grey35")
-        hub = to_screen(0, 0, alt)
-        line(to_screen(0, 0, 0), hub, "yellow")             # the pole: elevation
-        pts = [to_screen(tn, te, ta) for tn, te, ta in list(trail)[-200:]]
-        for a, b in zip(pts, pts[1:]):
-            line(a, b, "dark_cyan")
-        k = self.CRAFT_CELLS * h / 0.27                    # craft cells per metre
-
-        def craft(v):
-            n, e, d = rotate(q, v)
-            x, y = iso(n, e, -d)
-            return hub[0] + x * k * aspect, hub[1] + y * k
-
-        for i, (ax, ay, _) in enumerate(self.arms):
-            # m1 and m4 (the front pair in quasi-* mode) in red; the others by spin
-            style = "red" if i in (0, 3) else ("green" if self.spins[i] < 0 else "blue")
-            line(hub, craft((ax, ay, 0.0)), style)
-            ring = [craft((ax + 0.11 * math.cos(a), ay + 0.11 * math.sin(a), 0.0))
-                    for a in (2 * math.pi * j / 10 for j in range(11))]
-            for a, b in zip(ring, ring[1:]):
-                line(a, b, style)
-        line(hub, craft((0.0, 0.0, 0.12)), "white")         # the legs: which way is down
-        with self.batch_refresh():
-            self.reset(refresh=False)
-            for style, segs in by_style.items():
-                self.draw_hires_lines(segs, style=style)
-            self.write_text(1, 0, f"[b]3D view [/b]({source})   altitude {alt:5.1f} m   grid {step:g} m")
+    def render_line(self, y: int) -> Strip:
+        if y < len(self._strips):
+            return self._strips[y]
+        return Strip.blank(self.size.width, self.rich_style)
