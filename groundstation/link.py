@@ -112,6 +112,11 @@ class RadioLink:
         self._last_hb_rx: float | None = None
         self._rx_times: list[float] = []
         self._truth_clock: tuple[float, float] | None = None    # (sim time, wall time heard)
+        # a send from the UI wakes the radio thread's select at once (without it a key waited up
+        # to the 10 ms poll: bench/bench_gs_latency.py)
+        self._wake_r, self._wake_w = os.pipe()
+        os.set_blocking(self._wake_r, False)
+        os.set_blocking(self._wake_w, False)
 
     # --- from the UI thread -------------------------------------------------------------------
     def start(self) -> None:
@@ -120,8 +125,11 @@ class RadioLink:
 
     def stop(self) -> None:
         self._stop.set()
+        self._wake()
         if self._thread is not None:
             self._thread.join(timeout=2.0)
+        for fd in (self._wake_r, self._wake_w):
+            os.close(fd)
         self._close_port()
         if self._truth_sock is not None:
             self._truth_sock.close()
@@ -151,6 +159,7 @@ class RadioLink:
             if new:
                 self._snap.commands.append(f"{code} {k.name}: MANUAL_CONTROL {k.axis}={k.sign * K.FULL_SCALE:+d}")
         self._pacer.manual_now()                # send at once
+        self._wake()
 
     def arm(self, unlock: bool, force: bool = False) -> None:
         """COMMAND_LONG 400: unlock, lock, or (force) lock in flight: the motors stop, it falls."""
@@ -167,6 +176,13 @@ class RadioLink:
         with self._lock:
             self._outbox.append(msg)
             self._snap.commands.append(note)
+        self._wake()
+
+    def _wake(self) -> None:
+        try:
+            os.write(self._wake_w, b"w")
+        except (BlockingIOError, OSError):     # full (it is awake anyway) or closed (stopping)
+            pass
 
     @property
     def connection(self):
@@ -330,16 +346,19 @@ class RadioLink:
             port_fd = self._fd()
             fds = [x for x in (port_fd, self._truth_sock) if x is not None]
             try:
-                ready = select.select(fds, [], [], 0.01)[0] if fds else []
+                ready = select.select(fds + [self._wake_r], [], [], 0.01)[0]
             except (OSError, ValueError):
                 ready = []
                 self._lost("port vanished")
+            if self._wake_r in ready:
+                try:
+                    os.read(self._wake_r, 4096)
+                except BlockingIOError:
+                    pass
             if port_fd is not None and port_fd in ready:
                 self._read_port()
             if self._truth_sock is not None and self._truth_sock in ready:
                 self._read_truth()
-            if not fds:
-                time.sleep(0.01)
 
 
 def _reason(exc: BaseException) -> str:

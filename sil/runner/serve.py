@@ -70,7 +70,10 @@ def _child(cfg: SimConfig, log: str, conn) -> None:
             serve(cfg, say=say)
         except Exception as exc:                      # reported in the log and to the parent
             print(f"hexsil sim: {exc}", flush=True)
-            conn.send(None)
+            try:
+                conn.send(None)                       # a start that failed: the parent waits on it
+            except OSError:                           # after the start the parent has closed its end
+                pass
             raise SystemExit(2 if isinstance(exc, ValueError) else 3)
 
 

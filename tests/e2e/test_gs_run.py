@@ -79,7 +79,7 @@ class Terminal:
 
 @pytest.mark.parametrize("victim", ["firmware", "sim"])
 def test_a_sil_that_dies_under_hexsil_run_is_shown_and_exits_non_zero(tmp_path, victim):
-    """kill -9 of the firmware process (the SIL reports it in its log and stops with an error) or
+    """kill -9 of the firmware process (the SIL reports it in its log and stops with status 3) or
     of the SIL itself (status 128 + 9): the UI says so with the status and the log's last lines, and q ends
     `hexsil run` with that status, the log's tail printed after the UI is gone."""
     term = Terminal(tmp_path, "--backend", "process", "--world", "ideal", "--pty", str(tmp_path / "xbee0"),
@@ -95,7 +95,7 @@ def test_a_sil_that_dies_under_hexsil_run_is_shown_and_exits_non_zero(tmp_path, 
         assert term.wait_for("THE SIL STOPPED: exit status ", 20), term.text()[-3000:]
         status = int(re.search(r"THE SIL STOPPED: exit status (\d+)", term.text()).group(1))
         if victim == "firmware":      # the SIL saw it, said so in its log and stopped with an error
-            assert status != 0 and term.wait_for("firmware process died (exit status -9)", 5)
+            assert status == 3 and term.wait_for("firmware process died (exit status -9)", 5)   # serve.py: 3, a SIL error
         else:
             assert status == 128 + signal.SIGKILL
         assert term.proc.poll() is None                                              # it waits for the pilot
