@@ -17,7 +17,7 @@ def test_avr_build_no_warnings_within_budget():
     assert "warning" not in out.lower()
     budget = (FW / "build" / "avr" / "budget.txt").read_text()
     flash, ram = (int(v) for v in re.findall(r"=(\d+)", budget))
-    budgets = dict(re.findall(r"^(FLASH_BUDGET|RAM_BUDGET) \?= (\d+)", (FW / "Makefile").read_text(), re.M))
+    budgets = dict(re.findall(r"^(FLASH_BUDGET|RAM_BUDGET)\s*\?=\s*(\d+)", (FW / "Makefile").read_text(), re.M))
     assert budgets == {"FLASH_BUDGET": "49152", "RAM_BUDGET": "2048"}    # under 64 KB: no ELPM (Makefile)
     assert 4000 < flash <= 49152
     assert 500 < ram <= 2048
