@@ -106,17 +106,23 @@ class PilotLink(RadioLink):
         super().__init__(cfg)
         self.pilot = PilotTelemetry()
         self.on_change: Callable[[], None] | None = None
+        self._told = False           # the UI was woken and has not taken a snapshot since
+
+    def _changed(self) -> None:
+        """Wake the UI once per snapshot it takes: the messages and truth samples that arrive
+        (~450 a second) before it takes the next one do not each wake its event loop."""
+        if self.on_change is not None and not self._told:
+            self._told = True
+            self.on_change()
 
     def _on_message(self, m) -> None:
         super()._on_message(m)
         self.pilot.feed(m, time.monotonic())
-        if self.on_change is not None:
-            self.on_change()
+        self._changed()
 
     def _read_truth(self) -> None:
         super()._read_truth()
-        if self.on_change is not None:
-            self.on_change()
+        self._changed()
 
     def press(self, code: int) -> None:
         super().press(code)
@@ -129,6 +135,7 @@ class PilotLink(RadioLink):
         self.pilot.sent(time.monotonic(), "9 " + ("unlock" if unlock else "FORCED lock" if force else "lock"))
 
     def snapshot(self) -> Snapshot:
+        self._told = False           # (before the snapshot: what arrives during it wakes the UI again)
         s = super().snapshot()
         now = time.monotonic()
         self.pilot.truth_seen(s.truth, now)

@@ -11,12 +11,14 @@ import time
 
 from rich.text import Text
 from textual.reactive import reactive
+from textual.strip import Strip
 from textual.widget import Widget
 from textual.widgets import Static
 from textual_plotext import PlotextPlot
 
 from hexsil.groundstation.state import (FAILSAFES, VERT_STATES, Snapshot, age_style, descent_warning, stale_note,
                                         tilt_warning)
+from hexsil.groundstation.widgets.rows import refresh_rows, text_segments
 
 BAR = "█"
 
@@ -38,14 +40,17 @@ def signed(v: float | None, fmt: str) -> str:
 
 
 class Panel(Widget):
-    """Shows a snapshot: set `snap`, and `show` renders it as markup. A new text repaints this
-    panel alone (a Static's update would lay out the whole screen again)."""
+    """Shows a snapshot: set `snap`, and `show` renders it as markup. A new text is made into
+    strips, a line each (render_line hands them out), and only the lines that changed repaint:
+    not the whole panel, nor the screen's layout (a Static's update would lay it out again)."""
     snap: reactive[Snapshot | None] = reactive(None, always_update=True, layout=False, repaint=False)
 
     def __init__(self, **kw) -> None:
         super().__init__(**kw)
         self._shown: str | None = None
         self._text = Text()
+        self._lines: list[Strip] = []
+        self._lines_for = None             # (width, height, base style) of _lines
 
     def watch_snap(self, s: Snapshot | None) -> None:
         if s is not None:
@@ -62,10 +67,35 @@ class Panel(Widget):
     def update(self, markup: str) -> None:
         self._text = Text.from_markup(markup, overflow="ellipsis")
         self._text.no_wrap = True
-        self.refresh()
+        self._draw()
+
+    def on_resize(self, event) -> None:
+        self._draw()
+
+    def _draw(self) -> None:
+        w, h = self.size.width, self.size.height
+        base = self.rich_style
+        lines = []
+        for line in self._text.split("\n", allow_blank=True)[:h]:
+            line.truncate(w, overflow="ellipsis")
+            lines.append(Strip(text_segments(line, base, self.app.console), line.cell_len).extend_cell_length(w, base))
+        blank = Strip.blank(w, base)
+        lines += [blank] * (h - len(lines))
+        old, self._lines = self._lines, lines
+        if (w, h, base) != self._lines_for:
+            self._lines_for = (w, h, base)
+            self.refresh()
+        else:
+            refresh_rows(self, [y for y in range(h) if lines[y] != old[y]], w)
 
     def render(self) -> Text:
+        """The text shown (what render_line draws, a line at a time)."""
         return self._text
+
+    def render_line(self, y: int) -> Strip:
+        if y < len(self._lines):
+            return self._lines[y]
+        return Strip.blank(self.size.width, self.rich_style)
 
 
 class StatusPanel(Panel):

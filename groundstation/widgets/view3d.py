@@ -20,6 +20,7 @@ from textual.reactive import reactive
 from textual.strip import Strip
 from textual.widget import Widget
 
+from hexsil.groundstation.widgets.rows import refresh_rows, text_segments
 from hexsil.sil.airframe import load_airframe
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
 
@@ -147,6 +148,13 @@ PALETTE = {"grey30": "#4e4e4e", "magenta": "#d75fd7", "dark_cyan": "#00af87", "y
 DOT_BITS = np.array([[0x01, 0x02, 0x04, 0x40], [0x08, 0x10, 0x20, 0x80]], dtype=np.uint8)
 
 
+STYLE_IDS: dict[str, int] = {}      # a style's number in a raster, the same in every frame (0: none)
+
+
+def style_id(style: str) -> int:
+    return STYLE_IDS.setdefault(style, len(STYLE_IDS) + 1)
+
+
 class Braille:
     """A braille raster: 2x4 dots a cell, vectorised with numpy. Segments are in cells (floats);
     a cell's dots from every style add up, and its colour is the last style drawn into it."""
@@ -154,8 +162,7 @@ class Braille:
     def __init__(self, w: int, h: int) -> None:
         self.w, self.h = w, h
         self.bits = np.zeros((h, w), dtype=np.uint8)
-        self.style = np.zeros((h, w), dtype=np.int16)        # 0: none; else index + 1 in styles
-        self.styles: list[str] = []
+        self.style = np.zeros((h, w), dtype=np.int16)        # 0: none; else style_id
 
     def lines(self, segs, style: str) -> None:
         if len(segs) == 0:
@@ -171,29 +178,44 @@ class Braille:
         x, y = x[ok], y[ok]
         cy, cx = y >> 2, x >> 1
         np.bitwise_or.at(self.bits, (cy, cx), DOT_BITS[x & 1, y & 3])
-        self.styles.append(style)
-        self.style[cy, cx] = len(self.styles)
+        self.style[cy, cx] = style_id(style)
 
-    def strips(self, base: Style) -> list[Strip]:
-        styles = [base] + [base + Style.parse(PALETTE.get(st, st)) for st in self.styles]
+    def rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """(characters, style ids), a row a cell line. A blank cell takes the style of the dots
+        before it (a space shows no colour): fewer segments for the compositor, which handles
+        each one."""
         chars = np.where(self.bits > 0, self.bits.astype(np.int32) + 0x2800, 0x20)
-        # a blank cell takes the style of the dots before it (a space shows no colour): fewer
-        # segments for the compositor, which handles each one
         last = np.maximum.accumulate(np.where(self.bits > 0, np.arange(self.w)[None, :], 0), axis=1)
-        style = np.take_along_axis(self.style, last, axis=1)
-        out = []
-        for row in range(self.h):
-            st, ch = style[row], chars[row]
-            cuts = np.flatnonzero(np.diff(st)) + 1
-            bounds = [0, *cuts.tolist(), self.w]
-            text = "".join(map(chr, ch.tolist()))
-            out.append(Strip([Segment(text[b0:b1], styles[st[b0]]) for b0, b1 in zip(bounds, bounds[1:])], self.w))
-        return out
+        return chars, np.take_along_axis(self.style, last, axis=1)
+
+    @staticmethod
+    def strip(chars: np.ndarray, style: np.ndarray, styles: dict[int, Style]) -> Strip:
+        """One row as a strip: a segment for each run of one style."""
+        w = len(chars)
+        cuts = np.flatnonzero(np.diff(style)) + 1
+        bounds = [0, *cuts.tolist(), w]
+        text = "".join(map(chr, chars.tolist()))
+        sid = style.tolist()
+        return Strip([Segment(text[b0:b1], styles[sid[b0]]) for b0, b1 in zip(bounds, bounds[1:])], w)
+
+
+class RowStyles(dict):
+    """style id -> the rich Style drawn (the base and the palette colour), made once."""
+
+    def __init__(self, base: Style) -> None:
+        super().__init__()
+        self[0] = self.base = base
+
+    def __missing__(self, sid: int) -> Style:
+        name = next(n for n, i in STYLE_IDS.items() if i == sid)
+        st = self[sid] = self.base + Style.parse(PALETTE.get(name, name))
+        return st
 
 
 class CraftView(Widget):
     """Redraws whenever its pose changes (a reactive attribute the app sets): the scene is
-    rasterised once into strips, which render_line hands out."""
+    rasterised, and only the cell rows that differ from the last frame's are made into strips
+    (render_line hands them out) and repainted; the others, and the border, stay as they are."""
 
     pose: reactive[Pose | None] = reactive(None, always_update=True, layout=False, repaint=False)
 
@@ -207,6 +229,10 @@ class CraftView(Widget):
         self.frames = 0
         self.last_scene: Scene | None = None
         self._strips: list[Strip] = []
+        self._keys: list = []                 # what each row of _strips was made from
+        self._drawn_for = None                # (width, height, base style) of _strips
+        self._labels: dict = {}               # header/footer markup -> (segments, cells), this size
+        self._styles = RowStyles(Style())
 
     def on_resize(self, event) -> None:
         if self.pose is not None:
@@ -215,6 +241,17 @@ class CraftView(Widget):
     def draw(self, q, pos, trail, source: str) -> None:
         """q: attitude (w, x, y, z); pos: NED metres or None (telemetry only); trail: (n, e, alt)."""
         self.pose = Pose(tuple(q), None if pos is None else tuple(pos), tuple(trail), source)
+
+    def _label(self, markup: str, w: int, base: Style) -> tuple[list[Segment], int]:
+        got = self._labels.get(markup)
+        if got is None:
+            text = Text.from_markup(markup)
+            text.truncate(w)
+            got = (text_segments(text, base, self.app.console), text.cell_len)
+            if len(self._labels) > 64:
+                self._labels.clear()
+            self._labels[markup] = got
+        return got
 
     def watch_pose(self, pose: Pose | None) -> None:
         w, h = self.size.width, self.size.height
@@ -226,17 +263,33 @@ class CraftView(Widget):
         raster = Braille(w, h)
         for style, segs in sc.segments.items():
             raster.lines(segs, style)
-        strips = raster.strips(self.rich_style)
-        for row, markup in ((0, sc.header), (h - 1, f"[grey50]{sc.footer}[/]" if sc.footer else "")):
-            if markup:
-                text = Text.from_markup(markup)
-                text.truncate(w)
-                base = self.rich_style
-                label = Strip([Segment(t, base + st if st else base) for t, st, _ in text.render(self.app.console)],
-                              text.cell_len)
-                strips[row] = Strip.join([label, strips[row].crop(text.cell_len, w)])
-        self._strips = strips
-        self.refresh()
+        base = self.rich_style
+        drawn_for = (w, h, base)
+        if drawn_for != self._drawn_for:
+            self._drawn_for, self._strips, self._keys, self._labels = drawn_for, [], [], {}
+            self._styles = RowStyles(base)
+        labels = {0: sc.header, h - 1: f"[grey50]{sc.footer}[/]" if sc.footer else ""}
+        chars, style = raster.rows()
+        styles = self._styles
+        full = not self._strips
+        strips, keys, changed = [], [], []
+        for row in range(h):
+            key = (chars[row].tobytes(), style[row].tobytes(), labels.get(row, ""))
+            if not full and key == self._keys[row]:
+                strips.append(self._strips[row])
+            else:
+                strip = Braille.strip(chars[row], style[row], styles)
+                if key[2]:
+                    segs, cells = self._label(key[2], w, base)
+                    strip = Strip.join([Strip(segs, cells), strip.crop(cells, w)])
+                strips.append(strip)
+                changed.append(row)
+            keys.append(key)
+        self._strips, self._keys = strips, keys
+        if full:
+            self.refresh()
+        else:
+            refresh_rows(self, changed, w)
 
     def render_line(self, y: int) -> Strip:
         if y < len(self._strips):
