@@ -27,10 +27,13 @@ from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
 COS30, SIN30 = math.cos(math.radians(30)), math.sin(math.radians(30))
 ASPECT = 2.0                 # a terminal cell is about twice as tall as it is wide
 GRID_STEPS = (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000)
+# a rotor's ring round its arm's tip (body metres): 10 segments
+RING = np.array([(0.11 * math.cos(a), 0.11 * math.sin(a), 0.0) for a in np.linspace(0, 2 * math.pi, 11)])
 
 
 def rotate(q, v):
-    """Body vector -> world (NED) by quaternion q = (w, x, y, z)."""
+    """Body vector -> world (NED) by quaternion q = (w, x, y, z); v's components may be arrays
+    (then as many vectors)."""
     w, x, y, z = q
     vx, vy, vz = v
     # v' = q v q*, expanded
@@ -115,20 +118,20 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
     # the craft, at a fixed size on the screen: an arm is 16% of the view's height
     kc = 0.16 * h / 0.27
 
-    def craft(v):
-        n, e, d = rotate(pose.q, v)
-        x, y = iso(n, e, -d)
-        return hub_x + x * kc * ASPECT, hub_y + y * kc
-
-    for i, (ax, ay, _) in enumerate(arms):
+    # every point of the craft in one rotation (numpy arrays): the legs, the arms' tips, the rings
+    k = len(arms)
+    tips = np.array([(ax, ay, 0.0) for ax, ay, _ in arms]).reshape(k, 3)
+    body = np.vstack(((0.0, 0.0, 0.12), tips, (tips[:, None, :] + RING[None, :, :]).reshape(-1, 3)))
+    n, e, d = rotate(pose.q, body.T)
+    x, y = iso(n, e, -d)
+    pts = np.column_stack((hub_x + x * kc * ASPECT, hub_y + y * kc))
+    rings = pts[1 + k:].reshape(k, len(RING), 2)
+    for i in range(k):
         # m1 and m4 (the front pair in quasi-* mode) in red; the others by spin
         style = "red" if i in (0, 3) else ("green" if spins[i] < 0 else "blue")
-        line((hub_x, hub_y), craft((ax, ay, 0.0)), style)
-        ring = [craft((ax + 0.11 * math.cos(a), ay + 0.11 * math.sin(a), 0.0))
-                for a in (2 * math.pi * j / 10 for j in range(11))]
-        for a, b in zip(ring, ring[1:]):
-            line(a, b, style)
-    line((hub_x, hub_y), craft((0.0, 0.0, 0.12)), "white")   # the legs: which way is down
+        line((hub_x, hub_y), tuple(pts[1 + i].tolist()), style)
+        sc.segments[style].extend(map(tuple, np.hstack((rings[i][:-1], rings[i][1:])).tolist()))
+    line((hub_x, hub_y), tuple(pts[0].tolist()), "white")   # the legs: which way is down
     if pos is None:
         sc.header = f"{pose.source}: no position"
     else:
@@ -146,6 +149,7 @@ PALETTE = {"grey30": "#4e4e4e", "magenta": "#d75fd7", "dark_cyan": "#00af87", "y
 
 # braille dots: bit of the dot at (x 0..1, y 0..3) inside a cell (U+2800 + bits)
 DOT_BITS = np.array([[0x01, 0x02, 0x04, 0x40], [0x08, 0x10, 0x20, 0x80]], dtype=np.uint8)
+DOT_WEIGHTS = DOT_BITS.T[:, None, :]      # by (dot row, -, dot column), against a (rows, 4, cols, 2) dot array
 
 
 STYLE_IDS: dict[str, int] = {}      # a style's number in a raster, the same in every frame (0: none)
@@ -164,10 +168,15 @@ class Braille:
         self.bits = np.zeros((h, w), dtype=np.uint8)
         self.style = np.zeros((h, w), dtype=np.int16)        # 0: none; else style_id
 
-    def lines(self, segs, style: str) -> None:
-        if len(segs) == 0:
+    def draw(self, segments: dict) -> None:
+        """All of a scene's segments {style: [(x0, y0, x1, y1), ...]} in one pass, in the dict's
+        order (a later style wins a cell)."""
+        parts = [(np.asarray(segs, dtype=np.float64).reshape(-1, 4), style) for style, segs in segments.items()
+                 if len(segs)]
+        if not parts:
             return
-        a = np.asarray(segs, dtype=np.float64) * (2.0, 4.0, 2.0, 4.0)     # in dots
+        a = np.concatenate([p for p, _ in parts]) * (2.0, 4.0, 2.0, 4.0)     # in dots
+        sid = np.repeat(np.array([style_id(st) for _, st in parts], dtype=np.int16), [len(p) for p, _ in parts])
         n = np.maximum(np.abs(a[:, 2] - a[:, 0]), np.abs(a[:, 3] - a[:, 1])).astype(np.int64) + 1
         n = np.minimum(n, 4 * (self.w + self.h))                          # clipped lines: bounded
         seg = np.repeat(np.arange(len(a)), n)
@@ -175,10 +184,14 @@ class Braille:
         x = np.floor(a[seg, 0] + (a[seg, 2] - a[seg, 0]) * t).astype(np.int64)
         y = np.floor(a[seg, 1] + (a[seg, 3] - a[seg, 1]) * t).astype(np.int64)
         ok = (x >= 0) & (y >= 0) & (x < 2 * self.w) & (y < 4 * self.h)
-        x, y = x[ok], y[ok]
-        cy, cx = y >> 2, x >> 1
-        np.bitwise_or.at(self.bits, (cy, cx), DOT_BITS[x & 1, y & 3])
-        self.style[cy, cx] = style_id(style)
+        x, y, seg = x[ok], y[ok], seg[ok]
+        dots = np.zeros((4 * self.h, 2 * self.w), dtype=np.uint8)
+        dots[y, x] = 1
+        self.bits = (dots.reshape(self.h, 4, self.w, 2) * DOT_WEIGHTS).sum(axis=(1, 3), dtype=np.uint8)
+        # each cell's style: its last dot's (np.unique on the reversed cells finds the last)
+        cell = ((y >> 2) * self.w + (x >> 1))[::-1]
+        cells, last = np.unique(cell, return_index=True)
+        self.style.flat[cells] = sid[seg[::-1][last]]
 
     def rows(self) -> tuple[np.ndarray, np.ndarray]:
         """(characters, style ids), a row a cell line. A blank cell takes the style of the dots
@@ -194,7 +207,7 @@ class Braille:
         w = len(chars)
         cuts = np.flatnonzero(np.diff(style)) + 1
         bounds = [0, *cuts.tolist(), w]
-        text = "".join(map(chr, chars.tolist()))
+        text = chars.astype("<u4").tobytes().decode("utf-32-le")
         sid = style.tolist()
         return Strip([Segment(text[b0:b1], styles[sid[b0]]) for b0, b1 in zip(bounds, bounds[1:])], w)
 
@@ -261,8 +274,7 @@ class CraftView(Widget):
         self.last_scene = sc
         self.frames += 1
         raster = Braille(w, h)
-        for style, segs in sc.segments.items():
-            raster.lines(segs, style)
+        raster.draw(sc.segments)
         base = self.rich_style
         drawn_for = (w, h, base)
         if drawn_for != self._drawn_for:
