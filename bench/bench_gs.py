@@ -6,7 +6,7 @@ a terminal), flying: unlocked, climbing, then a forward key.
 A frame is one redraw of the 3D view and the panels from the newest snapshot (GroundStation.frame,
 pushed by the link's Telemetry messages, at most FRAME_HZ a second). CPU is this process's (the
 UI, the link thread, Textual's compositor; the SIL is another process) over wall time, in % of
-one core. Medians of 5 windows of 3 s, at 80x24 and 200x50. Goal: >= 30 frames/s, < 25 %."""
+one core (the link thread's share also alone). Medians of 5 windows of 3 s, at 80x24 and 200x50. Goal: >= 30 frames/s, < 25 %."""
 from __future__ import annotations
 
 import asyncio
@@ -28,6 +28,14 @@ from tests.support.sil_process import SilProcess  # noqa: E402
 
 PACING = 5.0
 WINDOWS, WINDOW_S = 5, 3.0
+
+
+def thread_cpu(thread) -> float:
+    """A thread's CPU time so far, in s (0 if it is not running)."""
+    try:
+        return time.clock_gettime(time.pthread_getcpuclockid(thread.ident))
+    except (AttributeError, TypeError, OSError):
+        return 0.0
 
 
 def key(app, k: str) -> None:
@@ -54,18 +62,20 @@ async def unlocked_gs(size: tuple[int, int], pacing: float):
 
 async def measure(size: tuple[int, int]) -> dict:
     async with unlocked_gs(size, PACING) as (app, pilot, _):
-        fps, cpu, msgs = [], [], []
+        fps, cpu, msgs, link_cpu = [], [], [], []
+        radio = app.link._thread
         for w in range(WINDOWS):
-            f0, c0, t0 = app.frames, time.process_time(), time.perf_counter()
+            f0, c0, t0, l0 = app.frames, time.process_time(), time.perf_counter(), thread_cpu(radio)
             while time.perf_counter() - t0 < WINDOW_S:
                 key(app, "7" if w < 2 else "5")          # climbing, then forward
                 await pilot.pause(0.2)
             dt = time.perf_counter() - t0
             fps.append((app.frames - f0) / dt)
             cpu.append(100 * (time.process_time() - c0) / dt)
+            link_cpu.append(100 * (thread_cpu(radio) - l0) / dt)
             msgs.append(app.link.snapshot().packets_per_s)
     return {"fps": statistics.median(fps), "cpu": statistics.median(cpu), "msgs": statistics.median(msgs),
-            "att_hz": 10 * PACING, "ms": statistics.median(10 * c / f for c, f in zip(cpu, fps))}
+            "att_hz": 10 * PACING, "link": statistics.median(link_cpu), "ms": statistics.median(10 * c / f for c, f in zip(cpu, fps))}
 
 
 def main() -> int:
@@ -73,7 +83,7 @@ def main() -> int:
         load = os.getloadavg()[0]
         r = asyncio.run(measure(size))
         print(f"ground station {size[0]}x{size[1]}: {r['fps']:.1f} frames/s, CPU {r['cpu']:.0f} % of a core "
-              f"({r['ms']:.1f} ms a frame, the link thread's share included), {r['msgs']:.0f} telemetry messages/s "
+              f"({r['ms']:.1f} ms a frame; of it the link thread {r['link']:.0f} %), {r['msgs']:.0f} telemetry messages/s "
               f"(ATTITUDE {r['att_hz']:.0f} Hz); load average {load:.1f} on {os.cpu_count()} cores "
               f"(goal >= 30 frames/s, < 25 %)")
     return 0

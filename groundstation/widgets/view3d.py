@@ -170,17 +170,31 @@ class Braille:
 
     def draw(self, segments: dict) -> None:
         """All of a scene's segments {style: [(x0, y0, x1, y1), ...]} in one pass, in the dict's
-        order (a later style wins a cell)."""
+        order (a later style wins a cell). A segment is sampled at n points a dot apart (n at
+        most 4 (w + h): a long clipped line is dotted); only the samples that can fall inside
+        the raster are made."""
         parts = [(np.asarray(segs, dtype=np.float64).reshape(-1, 4), style) for style, segs in segments.items()
                  if len(segs)]
         if not parts:
             return
         a = np.concatenate([p for p, _ in parts]) * (2.0, 4.0, 2.0, 4.0)     # in dots
-        sid = np.repeat(np.array([style_id(st) for _, st in parts], dtype=np.int16), [len(p) for p, _ in parts])
         n = np.maximum(np.abs(a[:, 2] - a[:, 0]), np.abs(a[:, 3] - a[:, 1])).astype(np.int64) + 1
         n = np.minimum(n, 4 * (self.w + self.h))                          # clipped lines: bounded
-        seg = np.repeat(np.arange(len(a)), n)
-        t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) / np.maximum(np.repeat(n, n) - 1, 1)
+        # the part of each segment inside the raster, as t in [lo, hi] (Liang-Barsky)
+        lo, hi = np.zeros(len(a)), np.ones(len(a))
+        for p, d, size in ((a[:, 0], a[:, 2] - a[:, 0], 2 * self.w), (a[:, 1], a[:, 3] - a[:, 1], 4 * self.h)):
+            moving = d != 0
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t0, t1 = -p / d, (size - p) / d
+            lo = np.where(moving, np.maximum(lo, np.minimum(t0, t1)), lo)
+            hi = np.where(moving, np.minimum(hi, np.maximum(t0, t1)), np.where((p >= 0) & (p < size), hi, -1.0))
+        m1 = n - 1               # the samples k = 0 .. n - 1 at t = k / (n - 1); one more each side
+        k0 = np.clip(np.ceil(lo * m1) - 1, 0, m1).astype(np.int64)
+        k1 = np.clip(np.floor(hi * m1) + 1, 0, m1).astype(np.int64)
+        cnt = np.where(hi + 1e-9 >= lo, k1 - k0 + 1, 0)
+        seg = np.repeat(np.arange(len(a)), cnt)
+        k = np.repeat(k0, cnt) + (np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt))
+        t = k / np.maximum(n[seg] - 1, 1)
         x = np.floor(a[seg, 0] + (a[seg, 2] - a[seg, 0]) * t).astype(np.int64)
         y = np.floor(a[seg, 1] + (a[seg, 3] - a[seg, 1]) * t).astype(np.int64)
         ok = (x >= 0) & (y >= 0) & (x < 2 * self.w) & (y < 4 * self.h)
@@ -188,10 +202,11 @@ class Braille:
         dots = np.zeros((4 * self.h, 2 * self.w), dtype=np.uint8)
         dots[y, x] = 1
         self.bits = (dots.reshape(self.h, 4, self.w, 2) * DOT_WEIGHTS).sum(axis=(1, 3), dtype=np.uint8)
-        # each cell's style: its last dot's (np.unique on the reversed cells finds the last)
-        cell = ((y >> 2) * self.w + (x >> 1))[::-1]
-        cells, last = np.unique(cell, return_index=True)
-        self.style.flat[cells] = sid[seg[::-1][last]]
+        # each cell's style: the styles in drawing order, so the last drawn stays
+        cell = (y >> 2) * self.w + (x >> 1)
+        ends = np.searchsorted(seg, np.cumsum([len(p) for p, _ in parts]))
+        for (_, style), b0, b1 in zip(parts, [0, *ends[:-1].tolist()], ends.tolist()):
+            self.style.flat[cell[b0:b1]] = style_id(style)
 
     def rows(self) -> tuple[np.ndarray, np.ndarray]:
         """(characters, style ids), a row a cell line. A blank cell takes the style of the dots
@@ -202,14 +217,19 @@ class Braille:
         return chars, np.take_along_axis(self.style, last, axis=1)
 
     @staticmethod
-    def strip(chars: np.ndarray, style: np.ndarray, styles: dict[int, Style]) -> Strip:
-        """One row as a strip: a segment for each run of one style."""
-        w = len(chars)
-        cuts = np.flatnonzero(np.diff(style)) + 1
-        bounds = [0, *cuts.tolist(), w]
+    def strips(chars: np.ndarray, style: np.ndarray, rows, styles: dict[int, Style]) -> list[Strip]:
+        """These rows as strips: a segment for each run of one style."""
+        w = chars.shape[1]
         text = chars.astype("<u4").tobytes().decode("utf-32-le")
-        sid = style.tolist()
-        return Strip([Segment(text[b0:b1], styles[sid[b0]]) for b0, b1 in zip(bounds, bounds[1:])], w)
+        starts = np.ones(style.shape, dtype=bool)
+        starts[:, 1:] = style[:, 1:] != style[:, :-1]
+        out = []
+        for r in rows:
+            cols = np.flatnonzero(starts[r])
+            sids = style[r, cols].tolist()
+            bounds = [*(cols + r * w).tolist(), (r + 1) * w]
+            out.append(Strip([Segment(text[b0:b1], styles[sid]) for sid, b0, b1 in zip(sids, bounds, bounds[1:])], w))
+        return out
 
 
 class RowStyles(dict):
@@ -242,7 +262,8 @@ class CraftView(Widget):
         self.frames = 0
         self.last_scene: Scene | None = None
         self._strips: list[Strip] = []
-        self._keys: list = []                 # what each row of _strips was made from
+        self._chars = self._style = None      # the raster _strips were made from (Braille.rows)
+        self._labels_shown: dict = {}         # and its header and footer: {row: markup}
         self._drawn_for = None                # (width, height, base style) of _strips
         self._labels: dict = {}               # header/footer markup -> (segments, cells), this size
         self._styles = RowStyles(Style())
@@ -278,26 +299,25 @@ class CraftView(Widget):
         base = self.rich_style
         drawn_for = (w, h, base)
         if drawn_for != self._drawn_for:
-            self._drawn_for, self._strips, self._keys, self._labels = drawn_for, [], [], {}
+            self._drawn_for, self._strips, self._labels = drawn_for, [], {}
             self._styles = RowStyles(base)
         labels = {0: sc.header, h - 1: f"[grey50]{sc.footer}[/]" if sc.footer else ""}
         chars, style = raster.rows()
-        styles = self._styles
         full = not self._strips
-        strips, keys, changed = [], [], []
-        for row in range(h):
-            key = (chars[row].tobytes(), style[row].tobytes(), labels.get(row, ""))
-            if not full and key == self._keys[row]:
-                strips.append(self._strips[row])
-            else:
-                strip = Braille.strip(chars[row], style[row], styles)
-                if key[2]:
-                    segs, cells = self._label(key[2], w, base)
-                    strip = Strip.join([Strip(segs, cells), strip.crop(cells, w)])
-                strips.append(strip)
-                changed.append(row)
-            keys.append(key)
-        self._strips, self._keys = strips, keys
+        if full:
+            changed = list(range(h))
+        else:
+            differ = (chars != self._chars).any(axis=1) | (style != self._style).any(axis=1)
+            for row, markup in labels.items():
+                differ[row] |= markup != self._labels_shown.get(row)
+            changed = np.flatnonzero(differ).tolist()
+        strips = self._strips if not full else [None] * h
+        for row, strip in zip(changed, Braille.strips(chars, style, changed, self._styles)):
+            if labels.get(row):
+                segs, cells = self._label(labels[row], w, base)
+                strip = Strip.join([Strip(segs, cells), strip.crop(cells, w)])
+            strips[row] = strip
+        self._strips, self._chars, self._style, self._labels_shown = strips, chars, style, labels
         if full:
             self.refresh()
         else:
