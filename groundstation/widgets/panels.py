@@ -51,6 +51,7 @@ class Panel(Widget):
         self._text = Text()
         self._lines: list[Strip] = []
         self._lines_for = None             # (width, height, base style) of _lines
+        self._made: dict = {}              # the strips made at this size: (text, spans) -> strip
 
     def watch_snap(self, s: Snapshot | None) -> None:
         if s is not None:
@@ -75,10 +76,17 @@ class Panel(Widget):
     def _draw(self) -> None:
         w, h = self.size.width, self.size.height
         base = self.rich_style
+        if (w, h, base) != self._lines_for or len(self._made) > 256:
+            self._made = {}
         lines = []
         for line in self._text.split("\n", allow_blank=True)[:h]:
-            line.truncate(w, overflow="ellipsis")
-            lines.append(Strip(text_segments(line, base, self.app.console), line.cell_len).extend_cell_length(w, base))
+            key = (line.plain, tuple(line.spans))        # a line shown before: its strip again
+            strip = self._made.get(key)
+            if strip is None:
+                line.truncate(w, overflow="ellipsis")
+                strip = self._made[key] = Strip(text_segments(line, base, self.app.console),
+                                                line.cell_len).extend_cell_length(w, base)
+            lines.append(strip)
         blank = Strip.blank(w, base)
         lines += [blank] * (h - len(lines))
         old, self._lines = self._lines, lines

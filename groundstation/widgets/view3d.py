@@ -279,7 +279,7 @@ class CraftView(Widget):
     def _label(self, markup: str, w: int, base: Style) -> tuple[list[Segment], int]:
         got = self._labels.get(markup)
         if got is None:
-            text = Text.from_markup(markup)
+            text = Text.from_markup(markup) if "[" in markup else Text(markup)
             text.truncate(w)
             got = (text_segments(text, base, self.app.console), text.cell_len)
             if len(self._labels) > 64:
