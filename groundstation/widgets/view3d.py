@@ -20,16 +20,20 @@ from textual.reactive import reactive
 from textual.strip import Strip
 from textual.widget import Widget
 
+from hexsil.groundstation.widgets.rows import refresh_rows, text_segments
 from hexsil.sil.airframe import load_airframe
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
 
 COS30, SIN30 = math.cos(math.radians(30)), math.sin(math.radians(30))
 ASPECT = 2.0                 # a terminal cell is about twice as tall as it is wide
 GRID_STEPS = (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000)
+# a rotor's ring round its arm's tip (body metres): 10 segments
+RING = np.array([(0.11 * math.cos(a), 0.11 * math.sin(a), 0.0) for a in np.linspace(0, 2 * math.pi, 11)])
 
 
 def rotate(q, v):
-    """Body vector -> world (NED) by quaternion q = (w, x, y, z)."""
+    """Body vector -> world (NED) by quaternion q = (w, x, y, z); v's components may be arrays
+    (then as many vectors)."""
     w, x, y, z = q
     vx, vy, vz = v
     # v' = q v q*, expanded
@@ -114,20 +118,20 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
     # the craft, at a fixed size on the screen: an arm is 16% of the view's height
     kc = 0.16 * h / 0.27
 
-    def craft(v):
-        n, e, d = rotate(pose.q, v)
-        x, y = iso(n, e, -d)
-        return hub_x + x * kc * ASPECT, hub_y + y * kc
-
-    for i, (ax, ay, _) in enumerate(arms):
+    # every point of the craft in one rotation (numpy arrays): the legs, the arms' tips, the rings
+    k = len(arms)
+    tips = np.array([(ax, ay, 0.0) for ax, ay, _ in arms]).reshape(k, 3)
+    body = np.vstack(((0.0, 0.0, 0.12), tips, (tips[:, None, :] + RING[None, :, :]).reshape(-1, 3)))
+    n, e, d = rotate(pose.q, body.T)
+    x, y = iso(n, e, -d)
+    pts = np.column_stack((hub_x + x * kc * ASPECT, hub_y + y * kc))
+    rings = pts[1 + k:].reshape(k, len(RING), 2)
+    for i in range(k):
         # m1 and m4 (the front pair in quasi-* mode) in red; the others by spin
         style = "red" if i in (0, 3) else ("green" if spins[i] < 0 else "blue")
-        line((hub_x, hub_y), craft((ax, ay, 0.0)), style)
-        ring = [craft((ax + 0.11 * math.cos(a), ay + 0.11 * math.sin(a), 0.0))
-                for a in (2 * math.pi * j / 10 for j in range(11))]
-        for a, b in zip(ring, ring[1:]):
-            line(a, b, style)
-    line((hub_x, hub_y), craft((0.0, 0.0, 0.12)), "white")   # the legs: which way is down
+        line((hub_x, hub_y), tuple(pts[1 + i].tolist()), style)
+        sc.segments[style].extend(map(tuple, np.hstack((rings[i][:-1], rings[i][1:])).tolist()))
+    line((hub_x, hub_y), tuple(pts[0].tolist()), "white")   # the legs: which way is down
     if pos is None:
         sc.header = f"{pose.source}: no position"
     else:
@@ -145,6 +149,14 @@ PALETTE = {"grey30": "#4e4e4e", "magenta": "#d75fd7", "dark_cyan": "#00af87", "y
 
 # braille dots: bit of the dot at (x 0..1, y 0..3) inside a cell (U+2800 + bits)
 DOT_BITS = np.array([[0x01, 0x02, 0x04, 0x40], [0x08, 0x10, 0x20, 0x80]], dtype=np.uint8)
+DOT_WEIGHTS = DOT_BITS.T[:, None, :]      # by (dot row, -, dot column), against a (rows, 4, cols, 2) dot array
+
+
+STYLE_IDS: dict[str, int] = {}      # a style's number in a raster, the same in every frame (0: none)
+
+
+def style_id(style: str) -> int:
+    return STYLE_IDS.setdefault(style, len(STYLE_IDS) + 1)
 
 
 class Braille:
@@ -154,46 +166,89 @@ class Braille:
     def __init__(self, w: int, h: int) -> None:
         self.w, self.h = w, h
         self.bits = np.zeros((h, w), dtype=np.uint8)
-        self.style = np.zeros((h, w), dtype=np.int16)        # 0: none; else index + 1 in styles
-        self.styles: list[str] = []
+        self.style = np.zeros((h, w), dtype=np.int16)        # 0: none; else style_id
 
-    def lines(self, segs, style: str) -> None:
-        if len(segs) == 0:
+    def draw(self, segments: dict) -> None:
+        """All of a scene's segments {style: [(x0, y0, x1, y1), ...]} in one pass, in the dict's
+        order (a later style wins a cell). A segment is sampled at n points a dot apart (n at
+        most 4 (w + h): a long clipped line is dotted); only the samples that can fall inside
+        the raster are made."""
+        parts = [(np.asarray(segs, dtype=np.float64).reshape(-1, 4), style) for style, segs in segments.items()
+                 if len(segs)]
+        if not parts:
             return
-        a = np.asarray(segs, dtype=np.float64) * (2.0, 4.0, 2.0, 4.0)     # in dots
+        a = np.concatenate([p for p, _ in parts]) * (2.0, 4.0, 2.0, 4.0)     # in dots
         n = np.maximum(np.abs(a[:, 2] - a[:, 0]), np.abs(a[:, 3] - a[:, 1])).astype(np.int64) + 1
         n = np.minimum(n, 4 * (self.w + self.h))                          # clipped lines: bounded
-        seg = np.repeat(np.arange(len(a)), n)
-        t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) / np.maximum(np.repeat(n, n) - 1, 1)
+        # the part of each segment inside the raster, as t in [lo, hi] (Liang-Barsky)
+        lo, hi = np.zeros(len(a)), np.ones(len(a))
+        for p, d, size in ((a[:, 0], a[:, 2] - a[:, 0], 2 * self.w), (a[:, 1], a[:, 3] - a[:, 1], 4 * self.h)):
+            moving = d != 0
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t0, t1 = -p / d, (size - p) / d
+            lo = np.where(moving, np.maximum(lo, np.minimum(t0, t1)), lo)
+            hi = np.where(moving, np.minimum(hi, np.maximum(t0, t1)), np.where((p >= 0) & (p < size), hi, -1.0))
+        m1 = n - 1               # the samples k = 0 .. n - 1 at t = k / (n - 1); one more each side
+        k0 = np.clip(np.ceil(lo * m1) - 1, 0, m1).astype(np.int64)
+        k1 = np.clip(np.floor(hi * m1) + 1, 0, m1).astype(np.int64)
+        cnt = np.where(hi + 1e-9 >= lo, k1 - k0 + 1, 0)
+        seg = np.repeat(np.arange(len(a)), cnt)
+        k = np.repeat(k0, cnt) + (np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt))
+        t = k / np.maximum(n[seg] - 1, 1)
         x = np.floor(a[seg, 0] + (a[seg, 2] - a[seg, 0]) * t).astype(np.int64)
         y = np.floor(a[seg, 1] + (a[seg, 3] - a[seg, 1]) * t).astype(np.int64)
         ok = (x >= 0) & (y >= 0) & (x < 2 * self.w) & (y < 4 * self.h)
-        x, y = x[ok], y[ok]
-        cy, cx = y >> 2, x >> 1
-        np.bitwise_or.at(self.bits, (cy, cx), DOT_BITS[x & 1, y & 3])
-        self.styles.append(style)
-        self.style[cy, cx] = len(self.styles)
+        x, y, seg = x[ok], y[ok], seg[ok]
+        dots = np.zeros((4 * self.h, 2 * self.w), dtype=np.uint8)
+        dots[y, x] = 1
+        self.bits = (dots.reshape(self.h, 4, self.w, 2) * DOT_WEIGHTS).sum(axis=(1, 3), dtype=np.uint8)
+        # each cell's style: the styles in drawing order, so the last drawn stays
+        cell = (y >> 2) * self.w + (x >> 1)
+        ends = np.searchsorted(seg, np.cumsum([len(p) for p, _ in parts]))
+        for (_, style), b0, b1 in zip(parts, [0, *ends[:-1].tolist()], ends.tolist()):
+            self.style.flat[cell[b0:b1]] = style_id(style)
 
-    def strips(self, base: Style) -> list[Strip]:
-        styles = [base] + [base + Style.parse(PALETTE.get(st, st)) for st in self.styles]
+    def rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """(characters, style ids), a row a cell line. A blank cell takes the style of the dots
+        before it (a space shows no colour): fewer segments for the compositor, which handles
+        each one."""
         chars = np.where(self.bits > 0, self.bits.astype(np.int32) + 0x2800, 0x20)
-        # a blank cell takes the style of the dots before it (a space shows no colour): fewer
-        # segments for the compositor, which handles each one
         last = np.maximum.accumulate(np.where(self.bits > 0, np.arange(self.w)[None, :], 0), axis=1)
-        style = np.take_along_axis(self.style, last, axis=1)
+        return chars, np.take_along_axis(self.style, last, axis=1)
+
+    @staticmethod
+    def strips(chars: np.ndarray, style: np.ndarray, rows, styles: dict[int, Style]) -> list[Strip]:
+        """These rows as strips: a segment for each run of one style."""
+        w = chars.shape[1]
+        text = chars.astype("<u4").tobytes().decode("utf-32-le")
+        starts = np.ones(style.shape, dtype=bool)
+        starts[:, 1:] = style[:, 1:] != style[:, :-1]
         out = []
-        for row in range(self.h):
-            st, ch = style[row], chars[row]
-            cuts = np.flatnonzero(np.diff(st)) + 1
-            bounds = [0, *cuts.tolist(), self.w]
-            text = "".join(map(chr, ch.tolist()))
-            out.append(Strip([Segment(text[b0:b1], styles[st[b0]]) for b0, b1 in zip(bounds, bounds[1:])], self.w))
+        for r in rows:
+            cols = np.flatnonzero(starts[r])
+            sids = style[r, cols].tolist()
+            bounds = [*(cols + r * w).tolist(), (r + 1) * w]
+            out.append(Strip([Segment(text[b0:b1], styles[sid]) for sid, b0, b1 in zip(sids, bounds, bounds[1:])], w))
         return out
+
+
+class RowStyles(dict):
+    """style id -> the rich Style drawn (the base and the palette colour), made once."""
+
+    def __init__(self, base: Style) -> None:
+        super().__init__()
+        self[0] = self.base = base
+
+    def __missing__(self, sid: int) -> Style:
+        name = next(n for n, i in STYLE_IDS.items() if i == sid)
+        st = self[sid] = self.base + Style.parse(PALETTE.get(name, name))
+        return st
 
 
 class CraftView(Widget):
     """Redraws whenever its pose changes (a reactive attribute the app sets): the scene is
-    rasterised once into strips, which render_line hands out."""
+    rasterised, and only the cell rows that differ from the last frame's are made into strips
+    (render_line hands them out) and repainted; the others, and the border, stay as they are."""
 
     pose: reactive[Pose | None] = reactive(None, always_update=True, layout=False, repaint=False)
 
@@ -207,6 +262,11 @@ class CraftView(Widget):
         self.frames = 0
         self.last_scene: Scene | None = None
         self._strips: list[Strip] = []
+        self._chars = self._style = None      # the raster _strips were made from (Braille.rows)
+        self._labels_shown: dict = {}         # and its header and footer: {row: markup}
+        self._drawn_for = None                # (width, height, base style) of _strips
+        self._labels: dict = {}               # header/footer markup -> (segments, cells), this size
+        self._styles = RowStyles(Style())
 
     def on_resize(self, event) -> None:
         if self.pose is not None:
@@ -216,6 +276,17 @@ class CraftView(Widget):
         """q: attitude (w, x, y, z); pos: NED metres or None (telemetry only); trail: (n, e, alt)."""
         self.pose = Pose(tuple(q), None if pos is None else tuple(pos), tuple(trail), source)
 
+    def _label(self, markup: str, w: int, base: Style) -> tuple[list[Segment], int]:
+        got = self._labels.get(markup)
+        if got is None:
+            text = Text.from_markup(markup) if "[" in markup else Text(markup)
+            text.truncate(w)
+            got = (text_segments(text, base, self.app.console), text.cell_len)
+            if len(self._labels) > 64:
+                self._labels.clear()
+            self._labels[markup] = got
+        return got
+
     def watch_pose(self, pose: Pose | None) -> None:
         w, h = self.size.width, self.size.height
         if pose is None or w < 10 or h < 6:
@@ -224,19 +295,33 @@ class CraftView(Widget):
         self.last_scene = sc
         self.frames += 1
         raster = Braille(w, h)
-        for style, segs in sc.segments.items():
-            raster.lines(segs, style)
-        strips = raster.strips(self.rich_style)
-        for row, markup in ((0, sc.header), (h - 1, f"[grey50]{sc.footer}[/]" if sc.footer else "")):
-            if markup:
-                text = Text.from_markup(markup)
-                text.truncate(w)
-                base = self.rich_style
-                label = Strip([Segment(t, base + st if st else base) for t, st, _ in text.render(self.app.console)],
-                              text.cell_len)
-                strips[row] = Strip.join([label, strips[row].crop(text.cell_len, w)])
-        self._strips = strips
-        self.refresh()
+        raster.draw(sc.segments)
+        base = self.rich_style
+        drawn_for = (w, h, base)
+        if drawn_for != self._drawn_for:
+            self._drawn_for, self._strips, self._labels = drawn_for, [], {}
+            self._styles = RowStyles(base)
+        labels = {0: sc.header, h - 1: f"[grey50]{sc.footer}[/]" if sc.footer else ""}
+        chars, style = raster.rows()
+        full = not self._strips
+        if full:
+            changed = list(range(h))
+        else:
+            differ = (chars != self._chars).any(axis=1) | (style != self._style).any(axis=1)
+            for row, markup in labels.items():
+                differ[row] |= markup != self._labels_shown.get(row)
+            changed = np.flatnonzero(differ).tolist()
+        strips = self._strips if not full else [None] * h
+        for row, strip in zip(changed, Braille.strips(chars, style, changed, self._styles)):
+            if labels.get(row):
+                segs, cells = self._label(labels[row], w, base)
+                strip = Strip.join([Strip(segs, cells), strip.crop(cells, w)])
+            strips[row] = strip
+        self._strips, self._chars, self._style, self._labels_shown = strips, chars, style, labels
+        if full:
+            self.refresh()
+        else:
+            refresh_rows(self, changed, w)
 
     def render_line(self, y: int) -> Strip:
         if y < len(self._strips):
