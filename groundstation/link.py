@@ -23,6 +23,7 @@ import select
 import socket
 import threading
 import time
+from collections import deque
 from pathlib import Path
 
 import serial
@@ -110,7 +111,8 @@ class RadioLink:
         self._pacer = GcsPacer(1.0, cfg.heartbeat_hz, cfg.manual_hz)   # on the link clock, seconds
         self._last_now = -math.inf
         self._last_hb_rx: float | None = None
-        self._rx_times: list[float] = []
+        self._rx_times: deque = deque()              # (wall time, messages) of the last second's reads
+        self._rx_count = 0
         self._truth_clock: tuple[float, float] | None = None    # (sim time, wall time heard)
         # a send from the UI wakes the radio thread's select at once (without it a key waited up
         # to the 10 ms poll: bench/bench_gs_latency.py)
@@ -307,8 +309,11 @@ class RadioLink:
             for m in msgs:
                 self.tlog.write(m.get_msgbuf())
                 self._on_message(m)
-            self._rx_times = [t for t in self._rx_times if now - t < 1.0] + [now] * len(msgs)
-            self._snap.packets_per_s = len(self._rx_times)
+            self._rx_times.append((now, len(msgs)))
+            self._rx_count += len(msgs)
+            while now - self._rx_times[0][0] >= 1.0:
+                self._rx_count -= self._rx_times.popleft()[1]
+            self._snap.packets_per_s = self._rx_count
             self._snap.rx_errors = conn.mav.total_receive_errors
             got, lost = conn.mav_count, conn.mav_loss           # mavutil's, by sequence number
             self._snap.quality = 100.0 * got / (got + lost) if got else 0.0

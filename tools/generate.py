@@ -228,9 +228,13 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     d["FW_FB_DEPTH_SHIFT"] = 15
     d["FW_FB_FLOOR_PER_DEPTH_Q24"] = round(num("fallback_floor_per_depth_per_s", 0, 1) * (1 << 15) / h_per_m * Q24)
     d["FW_FB_FLOOR_MAX_Q24"] = round(num("fallback_floor_max_mps", v["fallback_floor_mps"], 3) * Q24)
+    d["FW_FB_FLOOR_TOP_Q24"] = round(num("fallback_floor_top_mps", v["fallback_floor_mps"], 4) * Q24)
+    d["FW_FB_DRIFT_V_MAX_Q24"] = round(num("fallback_drift_max_mps", 0, 3) * Q24)
+    d["FW_FB_DRIFT_H_MAX_U"] = round(num("fallback_drift_max_m", 0, 100) * h_per_m)
     d["FW_FB_LANDING_AFTER_MS"] = round(num("fallback_landing_after_s", 0, 600) * 1000)
     d["FW_FB_PROBE_EVERY_TICKS"] = round(num("fallback_probe_every_s", 0.1, 60) / dt)
-    d["FW_FB_PROBE_TICKS"] = round(num("fallback_probe_s", 0, v["fallback_probe_every_s"]) / dt)
+    # a probe longer than the touchdown's check (and the motors' lag into it), shorter than its period
+    d["FW_FB_PROBE_TICKS"] = round(num("fallback_probe_s", 0.4, v["fallback_probe_every_s"] - 0.1) / dt)
     d["FW_FB_PUSH_RPM"] = round(num("fallback_push_mps2", 0, 5) * rpm_per_mps2)
     d["FW_FB_BRAKE_RPM"] = round(num("fallback_brake_mps2", 0, 5) * rpm_per_mps2)
     # the fallback's trim, bounded under its push: the cap stays under the model's hover

@@ -125,6 +125,7 @@ typedef struct {
     int32_t fb_v_q24;         /* ...the thrust model's climb rate since (never the accelerometer's) */
     int32_t descent_i_q20;    /* ...and its error integrated, rpm Q20 (never above 0) */
     int32_t fb_h_u;           /* ...and its height */
+    uint16_t fb_probe_ticks;  /* ...and where its probe is, under the ground */
 
     /* outputs */
     uint16_t collective_rpm;

@@ -5,7 +5,7 @@
 _Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "c K fits 32 bits");
 _Static_assert(FW_VZ_PER_X16_Q8 < 65536 && FW_VERT_KP_Q16 < 65536 && FW_VZ_PER_H64 < 65536 &&
                    FW_FB_V_PER_RPM_Q24 < 65536 && FW_VERT_TRIM_K_Q20 < 65536 && FW_VZ_PER_STICK_Q24 < 65536 &&
-                   FW_VERT_DESCENT_KI_Q20 < 65536,
+                   FW_VERT_DESCENT_KI_Q20 < 65536 && FW_FB_FLOOR_PER_DEPTH_Q24 < 65536,
                "16-bit factors: 16x16 products");
 _Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048 && FW_VERT_P_MAX_RPM < 2048,
                "the trim and the descent's integral are within +-2048 rpm (Q20 in 32 bits)");
@@ -110,9 +110,13 @@ void vertical_estimate(fc_t *fc)
     fc->h_u = fix_clamp(fc->h_u + ((fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
     /* how far the estimate may be off by now, at the worst bias since the takeoff (where the craft
      * stood still): the fallback starts from it */
-    fc->drift_v_q24 = fix_clamp(fc->drift_v_q24 + FW_FB_BIAS_Q24, 0, VZ_MAX_Q24);
+    /* capped: the bound's width grows with the flight's time, and after a long one the honest
+     * start alone would push the craft down faster than its drag lets the touchdown check tell
+     * a descent from the ground (past ~4.7 m/s); past the caps the escalation under the ground
+     * answers for what is left */
+    fc->drift_v_q24 = fix_clamp(fc->drift_v_q24 + FW_FB_BIAS_Q24, 0, FW_FB_DRIFT_V_MAX_Q24);
     fc->drift_h_u = fix_clamp(fc->drift_h_u + ((fc->drift_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), 0,
-                              H_MAX_U);
+                              FW_FB_DRIFT_H_MAX_U);
 }
 
 static void fallback_begin(fc_t *fc)
@@ -124,6 +128,7 @@ static void fallback_begin(fc_t *fc)
     fc->fb_v_q24 = fix_clamp(fc->vz_q24 + fc->drift_v_q24, -VZ_MAX_Q24, VZ_MAX_Q24);
     fc->fb_h_u = fix_clamp((fc->h_u > 0 ? fc->h_u : 0) + fc->drift_h_u, 0, H_MAX_U);
     fc->descent_i_q20 = 0;
+    fc->fb_probe_ticks = 0;
     enter(fc, VS_DESCENT);
 }
 
@@ -150,9 +155,12 @@ static int32_t fallback_cap(fc_t *fc)
     if (fc->failsafe != FS_DESCENDING && fc->now_us - fc->vert_since_us < FW_FB_LANDING_AFTER_MS * 1000UL) by_estimate = 0;
     int32_t floor = FW_FB_FLOOR_Q24;
     if (by_model > 0 || by_estimate > 0) {
-        if (fc->ticks % FW_FB_PROBE_EVERY_TICKS < FW_FB_PROBE_TICKS) return trim - FW_FB_PUSH_RPM;
+        /* the probe: from the moment the craft is found under the ground (fallback_begin zeroes it) */
+        if (++fc->fb_probe_ticks >= FW_FB_PROBE_EVERY_TICKS) fc->fb_probe_ticks = 0;
+        if (fc->fb_probe_ticks <= FW_FB_PROBE_TICKS) return trim - FW_FB_PUSH_RPM;
         int32_t e = growth(by_estimate), m = growth(by_model);
         if (e > FW_FB_FLOOR_MAX_Q24 - FW_FB_FLOOR_Q24) e = FW_FB_FLOOR_MAX_Q24 - FW_FB_FLOOR_Q24;
+        if (m > FW_FB_FLOOR_TOP_Q24 - FW_FB_FLOOR_Q24) m = FW_FB_FLOOR_TOP_Q24 - FW_FB_FLOOR_Q24;
         floor += e > m ? e : m;
     }
     return fc->fb_v_q24 > -floor ? trim - FW_FB_PUSH_RPM : trim + FW_FB_BRAKE_RPM;

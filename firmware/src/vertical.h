@@ -22,7 +22,8 @@
  * its worst drift since the takeoff; it must stay at or below -floor. While it is not, the
  * collective is pushed under the trim; once it is, it may rise over the trim by brake_rpm at most.
  * Once the model's own height is under the ground (the craft is down, or the bound broke), the cap
- * pushes in probes the touchdown can see, and the floor grows with the depth. So the craft cannot
+ * pushes in probes the touchdown can see, and the floor grows with the depth (by the estimate's,
+ * in a landing, to floor_max; by the model's to floor_top). So the craft cannot
  * climb away and comes down, whatever
  * the estimate says; the motors stop only at touchdown (touchdown.h). */
 #ifndef VERTICAL_H
