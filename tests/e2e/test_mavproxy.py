@@ -5,7 +5,7 @@ import sys
 import time
 from pathlib import Path
 
-from tests.support.sil_process import SilProcess
+from tests.support.sil_process import SilProcess, end_process
 
 
 def test_mavproxy_arms_the_craft(tmp_path):
@@ -26,11 +26,7 @@ def test_mavproxy_arms_the_craft(tmp_path):
             if line.strip() == "ARMED":
                 break
     finally:
-        mp.terminate()
-        try:
-            mp.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            mp.kill()
+        end_process(mp)
         status, out = sil.stop()
     assert "Detected vehicle 1:1 on link 0" in seen, seen
     assert "ARMED" in seen, seen

@@ -17,7 +17,7 @@ import pytest
 
 from hexsil.protocol import keys as K
 from hexsil.protocol.mav import Decoder, install_dialect
-from tests.support.sil_process import HEXSIL, SilProcess, free_udp_port
+from tests.support.sil_process import HEXSIL, SilProcess, end_process, free_udp_port
 
 install_dialect()
 from pymavlink import mavutil  # noqa: E402
@@ -171,11 +171,7 @@ def test_mavproxy_watches_over_udp_while_the_pty_flies(udp_and_pty, tmp_path):
             *lines, buf = buf.split(b"\n")
             seen += [x.decode(errors="replace").strip() for x in lines]
     finally:
-        mp.terminate()
-        try:
-            mp.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            mp.kill()
+        end_process(mp)
     assert "Detected vehicle 1:1 on link 0" in seen, "\n".join(seen)
     assert "ARMED" in seen, "\n".join(seen)
     assert [m.result for m in pty.heard if m.get_type() == "COMMAND_ACK" and m.command == 400] == [0]

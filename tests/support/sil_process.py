@@ -76,3 +76,13 @@ class SilProcess:
         if self.truth_sock is not None:
             self.truth_sock.close()
         return self.proc.returncode, "".join(self.banner) + (out or "")
+
+
+def end_process(proc: subprocess.Popen, timeout_s: float = 10.0) -> None:
+    """SIGTERM, then SIGKILL if it has not gone within timeout_s (a tool under test: MAVProxy)."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
