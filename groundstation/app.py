@@ -26,7 +26,9 @@ from hexsil.groundstation.state import PilotTelemetry, Snapshot, quat_from_euler
 from hexsil.groundstation.widgets.panels import HelpPanel, KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import CraftView, Pose
 
-FRAME_HZ = 36.0          # at most this many redraws of the 3D view a second
+FRAME_HZ = 32.0          # redraws of the 3D view a second, at most: frames are due on a fixed grid
+                         # (a late one does not push the next back), so telemetry that keeps
+                         # coming gets this rate, and no more is drawn than the goal's 30
 TEXT_HZ = 8.0            # the text panels: at most this often (no eye reads digits faster)
 PLOT_HZ = 1.0            # the plot: at most this often (plotext builds it whole)
 AGE_HZ = 4.0             # with nothing arriving, stale values are redrawn (greyer) this often
@@ -163,6 +165,7 @@ class GroundStation(App):
         self.frames = 0
         self._lock_ack_after: int | None = None     # a plain lock in flight sent: its ACK is awaited
         self._last_frame = self._last_plot = self._last_text = 0.0
+        self._next_due = 0.0             # when the next frame may be drawn (the frame grid)
         self._text_now = False           # a key: the panels show it in this frame
         self._frame_timer = None
         self.snap: Snapshot | None = None
@@ -194,10 +197,10 @@ class GroundStation(App):
         self._schedule_frame()
 
     def _schedule_frame(self) -> None:
-        """A frame now, or (within 1/FRAME_HZ of the last) one timer for when it is due."""
+        """A frame now, or (before the next is due) one timer for when it is due."""
         if self._frame_timer is not None:          # one is due: it will show the newest
             return
-        wait = self._last_frame + 1 / FRAME_HZ - time.monotonic()
+        wait = self._next_due - time.monotonic()
         if wait <= 0:
             self.frame()
         else:
@@ -226,6 +229,9 @@ class GroundStation(App):
     def _frame(self) -> None:
         now = time.monotonic()
         self._last_frame = now
+        # the next is due one period after this one was due; a frame over a period late (a busy
+        # machine, or a redraw after a quiet spell) starts the grid again from now
+        self._next_due = self._next_due + 1 / FRAME_HZ if now - self._next_due < 1 / FRAME_HZ else now + 1 / FRAME_HZ
         s = self.link.snapshot()
         self.snap = s
         t = s.truth

@@ -43,6 +43,10 @@ from pymavlink import mavutil        # noqa: E402
 NET_PREFIXES = ("udpin:", "udpout:", "udp:", "udpbcast:", "tcp:", "tcpin:")
 REOPEN_S = 0.5                        # how often a lost port is tried again (wall time)
 MAX_MSGS_PER_READ = 500               # one pass over the port parses at most this many
+RECV_BYTES = 65536                    # one read of the port takes what it holds, up to this
+RX_EVERY_S = 0.01                     # the port and the truth socket are read at most this often:
+                                      # each pass costs the same at 1 message or 10, and the screen
+                                      # draws every ~31 ms (sends do not wait: the UI wakes the thread)
 
 
 def is_serial(port: str) -> bool:
@@ -295,19 +299,20 @@ class RadioLink:
         conn, msgs = self._conn, []
         try:
             while len(msgs) < MAX_MSGS_PER_READ:
-                m = conn.recv_msg()
-                if m is None:
+                data = conn.recv(RECV_BYTES)
+                for m in _parse(conn, data):
+                    if m.get_type() != "BAD_DATA":
+                        msgs.append(m)
+                if not data:
                     break
-                if m.get_type() != "BAD_DATA":
-                    msgs.append(m)
         except (serial.SerialException, OSError, TypeError, ValueError) as exc:
             self._lost(f"port vanished ({_reason(exc)})" if not isinstance(exc, TypeError) else "port vanished")
         if not msgs:
             return
         now = time.monotonic()
+        self.tlog.write_many([m.get_msgbuf() for m in msgs])
         with self._lock:
             for m in msgs:
-                self.tlog.write(m.get_msgbuf())
                 self._on_message(m)
             self._rx_times.append((now, len(msgs)))
             self._rx_count += len(msgs)
@@ -319,19 +324,25 @@ class RadioLink:
             self._snap.quality = 100.0 * got / (got + lost) if got else 0.0
 
     def _read_truth(self) -> None:
-        while True:
+        """Every sample waiting; the newest is decoded (the pose shown, the trail's next point,
+        the link clock), the older ones of the pass skipped: at 5x pacing they come at 250 Hz."""
+        datagrams = []
+        while len(datagrams) < 1000:
             try:
-                data = self._truth_sock.recv(4096)
+                datagrams.append(self._truth_sock.recv(4096))
             except (BlockingIOError, OSError):
+                break
+        for data in reversed(datagrams):
+            truth = [m for m in self._truth_dec.feed(data) if m.get_type() == "HEXSIL_TRUTH"]
+            if truth:
+                m = truth[-1]
+                with self._lock:
+                    s = self._snap
+                    s.truth = m
+                    if not s.trail or math.dist(s.trail[-1], (m.x, m.y, -m.z)) > 0.05:
+                        s.trail.append((m.x, m.y, -m.z))
+                self._truth_clock = (m.time_usec / 1e6, time.monotonic())
                 return
-            for m in self._truth_dec.feed(data):
-                if m.get_type() == "HEXSIL_TRUTH":
-                    with self._lock:
-                        s = self._snap
-                        s.truth = m
-                        if not s.trail or math.dist(s.trail[-1], (m.x, m.y, -m.z)) > 0.05:
-                            s.trail.append((m.x, m.y, -m.z))
-                    self._truth_clock = (m.time_usec / 1e6, time.monotonic())
 
     def _fd(self):
         """What select waits on for the port: its fd, or None (closed, lost, or no fd)."""
@@ -341,7 +352,7 @@ class RadioLink:
         return fd if isinstance(fd, int) and fd >= 0 else None
 
     def _run(self) -> None:
-        next_open = 0.0
+        next_open = last_rx = 0.0
         while not self._stop.is_set():
             if (self._conn is None or self._conn_lost) and time.monotonic() >= next_open:
                 self._open_port()
@@ -349,9 +360,13 @@ class RadioLink:
             self._periodic()
             self._write_out()
             port_fd = self._fd()
-            fds = [x for x in (port_fd, self._truth_sock) if x is not None]
+            rx_wait = last_rx + RX_EVERY_S - time.monotonic()
+            if rx_wait > 0:                  # read a moment ago: only a send wakes it before then
+                fds, timeout = [], rx_wait
+            else:
+                fds, timeout = [x for x in (port_fd, self._truth_sock) if x is not None], 0.01
             try:
-                ready = select.select(fds + [self._wake_r], [], [], 0.01)[0]
+                ready = select.select(fds + [self._wake_r], [], [], timeout)[0]
             except (OSError, ValueError):
                 ready = []
                 self._lost("port vanished")
@@ -361,9 +376,23 @@ class RadioLink:
                 except BlockingIOError:
                     pass
             if port_fd is not None and port_fd in ready:
+                last_rx = time.monotonic()
                 self._read_port()
             if self._truth_sock is not None and self._truth_sock in ready:
+                last_rx = time.monotonic()
                 self._read_truth()
+
+def _parse(conn, data) -> list:
+    """What `data` (a read of conn) completes, as mavutil's recv_msg would give it, message by
+    message: its version switch, its parser, and post_message's bookkeeping (loss by sequence,
+    the last message of each type). recv_msg itself reads a few bytes a call (a header, then the
+    rest): three reads a message, where one read takes all that has arrived."""
+    if data and conn.first_byte:
+        conn.auto_mavlink_version(data)
+    got = conn.mav.parse_buffer(data) or []
+    for m in got:
+        conn.post_message(m)
+    return got
 
 
 def _reason(exc: BaseException) -> str:

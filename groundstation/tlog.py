@@ -24,6 +24,14 @@ class TlogWriter:
         self._fh.write(struct.pack(">Q", stamp) + raw)
         self.records += 1
 
+    def write_many(self, raws: list[bytes], t: float | None = None) -> None:
+        """Several messages heard together, in one write."""
+        if self._fh is None or not raws:
+            return
+        stamp = struct.pack(">Q", int((time.time() if t is None else t) * 1e6))
+        self._fh.write(b"".join(stamp + raw for raw in raws))
+        self.records += len(raws)
+
     def close(self) -> None:
         if self._fh is not None:
             self._fh.close()
