@@ -165,9 +165,8 @@ class GroundStation(App):
         self.frames = 0
         self._lock_ack_after: int | None = None     # a plain lock in flight sent: its ACK is awaited
         self._last_frame = self._last_plot = self._last_text = 0.0
-        self._next_due = 0.0             # when the next frame may be drawn (the frame grid)
+        self._news = False               # something arrived since the last frame
         self._text_now = False           # a key: the panels show it in this frame
-        self._frame_timer = None
         self.snap: Snapshot | None = None
 
     def compose(self) -> ComposeResult:
@@ -188,27 +187,20 @@ class GroundStation(App):
             self.link.on_change = lambda: self.post_message(Telemetry())
         self.link.start()
         self.set_interval(1 / AGE_HZ, self._age_tick)
+        self.set_interval(1 / FRAME_HZ, self._frame_tick)     # (Textual's interval keeps its grid)
         self.frame()
 
     def on_unmount(self) -> None:
         self.link.stop()
 
     def on_telemetry(self, _: Telemetry) -> None:
-        self._schedule_frame()
+        self._news = True
 
-    def _schedule_frame(self) -> None:
-        """A frame now, or (before the next is due) one timer for when it is due."""
-        if self._frame_timer is not None:          # one is due: it will show the newest
-            return
-        wait = self._next_due - time.monotonic()
-        if wait <= 0:
+    def _frame_tick(self) -> None:
+        """The frame clock: a frame if something arrived (or a key was pressed) since the last."""
+        if self._news:
+            self._news = False
             self.frame()
-        else:
-            self._frame_timer = self.set_timer(wait, self._timed_frame)
-
-    def _timed_frame(self) -> None:
-        self._frame_timer = None
-        self.frame()
 
     def _age_tick(self) -> None:
         if self.sil_watch is not None and self.sil_exit_code is None:
@@ -229,9 +221,6 @@ class GroundStation(App):
     def _frame(self) -> None:
         now = time.monotonic()
         self._last_frame = now
-        # the next is due one period after this one was due; a frame over a period late (a busy
-        # machine, or a redraw after a quiet spell) starts the grid again from now
-        self._next_due = self._next_due + 1 / FRAME_HZ if now - self._next_due < 1 / FRAME_HZ else now + 1 / FRAME_HZ
         s = self.link.snapshot()
         self.snap = s
         t = s.truth
@@ -268,7 +257,7 @@ class GroundStation(App):
             return
         self.link.press(code)
         self._text_now = True          # the next frame shows it in the keys bar and the log
-        self._schedule_frame()
+        self._news = True
 
     def _lock_confirmed(self, yes: bool) -> None:
         if yes:

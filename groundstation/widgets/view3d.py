@@ -92,9 +92,10 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
     half_m = 1.4 * seen_m                                    # the grid's diamond covers the corners
     k0n, k0e, kn = math.floor(n0 / step), math.floor(e0 / step), int(half_m / step) + 1
     lo_n, hi_n, lo_e, hi_e = (k0n - kn) * step, (k0n + kn + 1) * step, (k0e - kn) * step, (k0e + kn + 1) * step
-    for k in range(-kn, kn + 2):
-        line(to_screen((k0n + k) * step, lo_e, 0), to_screen((k0n + k) * step, hi_e, 0), "grey30")
-        line(to_screen(lo_n, (k0e + k) * step, 0), to_screen(hi_n, (k0e + k) * step, 0), "grey30")
+    ks = np.arange(-kn, kn + 2)
+    north, east = (k0n + ks) * step, (k0e + ks) * step         # the lines' world positions, as arrays
+    sc.segments["grey30"] = np.vstack((np.column_stack((*to_screen(north, lo_e, 0), *to_screen(north, hi_e, 0))),
+                                       np.column_stack((*to_screen(lo_n, east, 0), *to_screen(hi_n, east, 0)))))
     # home: an H on the ground at the world origin, or a ground line from the foot towards it
     dist = math.hypot(n0, e0)
     hx, hy = to_screen(0, 0, 0)
@@ -217,18 +218,23 @@ class Braille:
         return chars, np.take_along_axis(self.style, last, axis=1)
 
     @staticmethod
-    def strips(chars: np.ndarray, style: np.ndarray, rows, styles: dict[int, Style]) -> list[Strip]:
-        """These rows as strips: a segment for each run of one style."""
+    def strips(chars: np.ndarray, style: np.ndarray, rows, styles: dict[int, Style],
+               labels: dict | None = None) -> list[Strip]:
+        """These rows as strips: a segment for each run of one style. labels {row: (segments,
+        cells)}: that row starts with them, and the raster shows after them."""
         w = chars.shape[1]
         text = chars.astype("<u4").tobytes().decode("utf-32-le")
         starts = np.ones(style.shape, dtype=bool)
         starts[:, 1:] = style[:, 1:] != style[:, :-1]
         out = []
         for r in rows:
+            head, c0 = labels.get(r, ((), 0)) if labels else ((), 0)
             cols = np.flatnonzero(starts[r])
+            if c0:
+                cols = np.concatenate(((c0,), cols[cols > c0])) if c0 < w else cols[:0]
             sids = style[r, cols].tolist()
             bounds = [*(cols + r * w).tolist(), (r + 1) * w]
-            out.append(Strip([Segment(text[b0:b1], styles[sid]) for sid, b0, b1 in zip(sids, bounds, bounds[1:])], w))
+            out.append(Strip([*head, *(Segment(text[b0:b1], styles[sid]) for sid, b0, b1 in zip(sids, bounds, bounds[1:]))], w))
         return out
 
 
@@ -267,6 +273,11 @@ class CraftView(Widget):
         self._drawn_for = None                # (width, height, base style) of _strips
         self._labels: dict = {}               # header/footer markup -> (segments, cells), this size
         self._styles = RowStyles(Style())
+        self._base: Style | None = None       # this widget's rich style, until its styles change
+
+    def notify_style_update(self) -> None:
+        super().notify_style_update()
+        self._base = None
 
     def on_resize(self, event) -> None:
         if self.pose is not None:
@@ -296,7 +307,9 @@ class CraftView(Widget):
         self.frames += 1
         raster = Braille(w, h)
         raster.draw(sc.segments)
-        base = self.rich_style
+        if self._base is None:                # (walking the ancestors' styles each frame is costly)
+            self._base = self.rich_style
+        base = self._base
         drawn_for = (w, h, base)
         if drawn_for != self._drawn_for:
             self._drawn_for, self._strips, self._labels = drawn_for, [], {}
@@ -312,10 +325,8 @@ class CraftView(Widget):
                 differ[row] |= markup != self._labels_shown.get(row)
             changed = np.flatnonzero(differ).tolist()
         strips = self._strips if not full else [None] * h
-        for row, strip in zip(changed, Braille.strips(chars, style, changed, self._styles)):
-            if labels.get(row):
-                segs, cells = self._label(labels[row], w, base)
-                strip = Strip.join([Strip(segs, cells), strip.crop(cells, w)])
+        heads = {row: self._label(markup, w, base) for row, markup in labels.items() if markup}
+        for row, strip in zip(changed, Braille.strips(chars, style, changed, self._styles, heads)):
             strips[row] = strip
         self._strips, self._chars, self._style, self._labels_shown = strips, chars, style, labels
         if full:
