@@ -166,7 +166,7 @@ class GroundStation(App):
         self._lock_ack_after: int | None = None     # a plain lock in flight sent: its ACK is awaited
         self._last_frame = self._last_plot = self._last_text = 0.0
         self._news = False               # something arrived since the last frame
-        self._text_now = False           # a key: the panels show it in this frame
+        self._keys_now = False           # a key: the keys bar and the log show it in this frame
         self.snap: Snapshot | None = None
 
     def compose(self) -> ComposeResult:
@@ -232,10 +232,14 @@ class GroundStation(App):
             pose = Pose(quat_from_euler(s.roll, s.pitch, s.yaw), None, (), "telemetry attitude only",
                         "(stale)" if att_old else "")
         self.query_one(CraftView).pose = pose
-        if now - self._last_text >= 1 / TEXT_HZ or self._text_now:
-            self._last_text, self._text_now = now, False
+        if now - self._last_text >= 1 / TEXT_HZ:
+            self._last_text, self._keys_now = now, False
             for w in (self.query_one(StatusPanel), self.query_one(RotorPanel), self.query_one(LinkPanel),
                       self.query_one(KeysBar)):
+                w.snap = s
+        elif self._keys_now:              # (a held key repeats ~30 times a second: not the whole text)
+            self._keys_now = False
+            for w in (self.query_one(LinkPanel), self.query_one(KeysBar)):
                 w.snap = s
         if now - self._last_plot >= 1 / PLOT_HZ:
             self._last_plot = now
@@ -256,7 +260,7 @@ class GroundStation(App):
             self.push_screen(ConfirmLock(force=False), self._lock_confirmed)
             return
         self.link.press(code)
-        self._text_now = True          # the next frame shows it in the keys bar and the log
+        self._keys_now = True          # the next frame shows it in the keys bar and the log
         self._news = True
 
     def _lock_confirmed(self, yes: bool) -> None:

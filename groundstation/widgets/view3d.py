@@ -9,6 +9,7 @@ With no truth channel (a real dongle) there is no position: the telemetry attitu
 fixed grid, and the header says so."""
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 
@@ -109,7 +110,7 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
         line(to_screen(n0, e0, 0), to_screen(n0 - n0 / dist * reach, e0 - e0 / dist * reach, 0), "magenta")
     # the trail, in world coordinates (projected as arrays: it is most of the segments)
     if len(pose.trail) > 1:
-        tr = np.asarray(pose.trail, dtype=np.float64)
+        tr = np.fromiter(itertools.chain.from_iterable(pose.trail), np.float64, 3 * len(pose.trail)).reshape(-1, 3)
         x = hub_x + ((tr[:, 0] - n0) + (tr[:, 1] - e0)) * COS30 * scale * ASPECT
         y = ground_y + (((tr[:, 1] - e0) - (tr[:, 0] - n0)) * SIN30 - tr[:, 2]) * scale
         xy = np.column_stack((x, y))
@@ -127,11 +128,14 @@ def scene(arms, spins, pose: Pose, w: int, h: int) -> Scene:
     x, y = iso(n, e, -d)
     pts = np.column_stack((hub_x + x * kc * ASPECT, hub_y + y * kc))
     rings = pts[1 + k:].reshape(k, len(RING), 2)
+    arm_segs = np.hstack((np.broadcast_to((hub_x, hub_y), (k, 2)), pts[1:1 + k]))     # hub -> tip, (k, 4)
+    ring_segs = np.concatenate((rings[:, :-1], rings[:, 1:]), axis=2)                  # (k, ring, 4)
+    # m1 and m4 (the front pair in quasi-* mode) in red; the others by spin
+    by_style: dict[str, list[int]] = {}
     for i in range(k):
-        # m1 and m4 (the front pair in quasi-* mode) in red; the others by spin
-        style = "red" if i in (0, 3) else ("green" if spins[i] < 0 else "blue")
-        line((hub_x, hub_y), tuple(pts[1 + i].tolist()), style)
-        sc.segments[style].extend(map(tuple, np.hstack((rings[i][:-1], rings[i][1:])).tolist()))
+        by_style.setdefault("red" if i in (0, 3) else ("green" if spins[i] < 0 else "blue"), []).append(i)
+    for style, arms_of in by_style.items():
+        sc.segments[style] = np.vstack((arm_segs[arms_of], ring_segs[arms_of].reshape(-1, 4)))
     line((hub_x, hub_y), tuple(pts[0].tolist()), "white")   # the legs: which way is down
     if pos is None:
         sc.header = f"{pose.source}: no position"
@@ -150,7 +154,6 @@ PALETTE = {"grey30": "#4e4e4e", "magenta": "#d75fd7", "dark_cyan": "#00af87", "y
 
 # braille dots: bit of the dot at (x 0..1, y 0..3) inside a cell (U+2800 + bits)
 DOT_BITS = np.array([[0x01, 0x02, 0x04, 0x40], [0x08, 0x10, 0x20, 0x80]], dtype=np.uint8)
-DOT_WEIGHTS = DOT_BITS.T[:, None, :]      # by (dot row, -, dot column), against a (rows, 4, cols, 2) dot array
 
 
 STYLE_IDS: dict[str, int] = {}      # a style's number in a raster, the same in every frame (0: none)
@@ -200,9 +203,12 @@ class Braille:
         y = np.floor(a[seg, 1] + (a[seg, 3] - a[seg, 1]) * t).astype(np.int64)
         ok = (x >= 0) & (y >= 0) & (x < 2 * self.w) & (y < 4 * self.h)
         x, y, seg = x[ok], y[ok], seg[ok]
-        dots = np.zeros((4 * self.h, 2 * self.w), dtype=np.uint8)
-        dots[y, x] = 1
-        self.bits = (dots.reshape(self.h, 4, self.w, 2) * DOT_WEIGHTS).sum(axis=(1, 3), dtype=np.uint8)
+        dots = np.zeros((4 * self.h, 2 * self.w), dtype=bool)
+        dots[y, x] = True
+        on = np.flatnonzero(dots)                  # each dot once: its bit, summed into its cell, is an or
+        dy, dx = np.divmod(on, 2 * self.w)
+        self.bits = np.bincount((dy >> 2) * self.w + (dx >> 1), weights=DOT_BITS[dx & 1, dy & 3],
+                                minlength=self.h * self.w).astype(np.uint8).reshape(self.h, self.w)
         # each cell's style: the styles in drawing order, so the last drawn stays
         cell = (y >> 2) * self.w + (x >> 1)
         ends = np.searchsorted(seg, np.cumsum([len(p) for p, _ in parts]))
@@ -220,22 +226,32 @@ class Braille:
     @staticmethod
     def strips(chars: np.ndarray, style: np.ndarray, rows, styles: dict[int, Style],
                labels: dict | None = None) -> list[Strip]:
-        """These rows as strips: a segment for each run of one style. labels {row: (segments,
-        cells)}: that row starts with them, and the raster shows after them."""
+        """These rows as strips: a segment for each run of one style (the runs of all the rows
+        found in one numpy pass). labels {row: (segments, cells)}: that row starts with them, and
+        the raster shows after them."""
+        if not rows:
+            return []
         w = chars.shape[1]
-        text = chars.astype("<u4").tobytes().decode("utf-32-le")
-        starts = np.ones(style.shape, dtype=bool)
-        starts[:, 1:] = style[:, 1:] != style[:, :-1]
-        out = []
-        for r in rows:
-            head, c0 = labels.get(r, ((), 0)) if labels else ((), 0)
-            cols = np.flatnonzero(starts[r])
-            if c0:
-                cols = np.concatenate(((c0,), cols[cols > c0])) if c0 < w else cols[:0]
-            sids = style[r, cols].tolist()
-            bounds = [*(cols + r * w).tolist(), (r + 1) * w]
-            out.append(Strip([*head, *(Segment(text[b0:b1], styles[sid]) for sid, b0, b1 in zip(sids, bounds, bounds[1:]))], w))
-        return out
+        rows = np.asarray(rows)
+        text = chars[rows].astype("<u4").tobytes().decode("utf-32-le")     # the rows, one after another
+        sub = style[rows]
+        starts = np.ones(sub.shape, dtype=bool)
+        starts[:, 1:] = sub[:, 1:] != sub[:, :-1]
+        heads = [()] * len(rows)
+        for i, r in enumerate(rows.tolist()):
+            if labels and r in labels:
+                heads[i], c0 = labels[r]
+                starts[i, :c0] = False
+                if c0 < w:
+                    starts[i, c0] = True
+        ri, ci = np.nonzero(starts)
+        sids = sub[ri, ci].tolist()
+        begin = (ri * w + ci).tolist()
+        end = [*begin[1:], len(rows) * w]
+        segs: list[list[Segment]] = [list(h) for h in heads]
+        for i, sid, b0, b1 in zip(ri.tolist(), sids, begin, end):
+            segs[i].append(Segment(text[b0:min(b1, (i + 1) * w)], styles[sid]))
+        return [Strip(line, w) for line in segs]
 
 
 class RowStyles(dict):
