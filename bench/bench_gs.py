@@ -4,9 +4,10 @@ channel at 250 Hz), while the app runs under Textual's run_test (it composes eve
 a terminal), flying: unlocked, climbing, then a forward key.
 
 A frame is one redraw of the 3D view and the panels from the newest snapshot (GroundStation.frame,
-pushed by the link's Telemetry messages, at most FRAME_HZ a second). CPU is this process's (the
+on the app's frame clock, FRAME_HZ, when a Telemetry message came since the last frame). CPU is this process's (the
 UI, the link thread, Textual's compositor; the SIL is another process) over wall time, in % of
-one core (the link thread's share also alone). Medians of 5 windows of 3 s, at 80x24 and 200x50. Goal: >= 30 frames/s, < 25 %."""
+one core (the link thread's share also alone). Medians of 5 windows of 3 s, at 80x24 and 200x50. Goal: >= 30 frames/s, < 25 %.
+run_test writes no escape sequences: bench_gs_terminal.py measures the CPU in a real terminal."""
 from __future__ import annotations
 
 import asyncio

@@ -72,9 +72,9 @@ def measure(size: tuple[int, int]) -> float:
 
 
 def main() -> int:
-    if shutil.which("tmux") is None:
-        print("bench_gs_terminal: needs tmux", file=sys.stderr)
-        return 2
+    if shutil.which("tmux") is None:          # (not in tools/apt-packages.txt: running needs no tmux)
+        print("bench_gs_terminal: skipped, tmux is not installed (apt-get install tmux)")
+        return 0
     for size in ((80, 24), (200, 50)):
         load = os.getloadavg()[0]
         print(f"ground station in a real terminal (tmux) {size[0]}x{size[1]}: CPU {measure(size):.0f} % of a core; "

@@ -3,9 +3,10 @@ the 3D view, flight status and warnings, the six rotor speeds, the time plot, li
 commands sent, the keys.
 
 Updates are pushed, not polled: the radio link's thread posts `Telemetry` (coalesced: a newer
-one replaces one still queued) whenever a message or a truth sample arrives, and the app hands
-the newest snapshot to each panel's reactive `snap`, at most FRAME_HZ times a second. A slow
-clock (AGE_HZ) redraws only while nothing arrives, so stale values grey with their age."""
+one replaces one still queued, and one is posted per snapshot the UI takes) when a message or a
+truth sample arrives. The app's frame clock (FRAME_HZ) then draws a frame if one came, handing
+the newest snapshot to each panel's reactive `snap`. A slow clock (AGE_HZ) redraws only while
+nothing arrives, so stale values grey with their age."""
 from __future__ import annotations
 
 import time
@@ -26,9 +27,8 @@ from hexsil.groundstation.state import PilotTelemetry, Snapshot, quat_from_euler
 from hexsil.groundstation.widgets.panels import HelpPanel, KeysBar, LinkPanel, PlotPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import CraftView, Pose
 
-FRAME_HZ = 32.0          # redraws of the 3D view a second, at most: frames are due on a fixed grid
-                         # (a late one does not push the next back), so telemetry that keeps
-                         # coming gets this rate, and no more is drawn than the goal's 30
+FRAME_HZ = 32.0          # the frame clock: at most this many redraws a second (the goal is 30); a
+                         # Textual interval keeps its grid, so a late frame does not delay the next
 TEXT_HZ = 8.0            # the text panels: at most this often (no eye reads digits faster)
 PLOT_HZ = 1.0            # the plot: at most this often (plotext builds it whole)
 AGE_HZ = 4.0             # with nothing arriving, stale values are redrawn (greyer) this often
