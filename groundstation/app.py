@@ -248,7 +248,7 @@ class GroundStation(App):
         if self._lock_ack_after is not None and s.ack_seq > self._lock_ack_after and s.ack_command == 400:
             self._lock_ack_after = None
             if s.ack_result == 2 and s.in_flight:              # DENIED: only now offer the force code
-                self.push_screen(ConfirmLock(force=True), lambda yes: self.link.arm(False, force=True) if yes else None)
+                self.push_screen(ConfirmLock(force=True), self._force_lock_confirmed)
 
     def on_key(self, event) -> None:
         code = KEY_ALIASES.get(event.key)
@@ -260,13 +260,22 @@ class GroundStation(App):
             self.push_screen(ConfirmLock(force=False), self._lock_confirmed)
             return
         self.link.press(code)
-        self._keys_now = True          # the next frame shows it in the keys bar and the log
-        self._news = True
+        self._command_sent()
+
+    def _command_sent(self) -> None:
+        """The next frame shows it in the keys bar and the log."""
+        self._keys_now = self._news = True
 
     def _lock_confirmed(self, yes: bool) -> None:
         if yes:
             self._lock_ack_after = self.link.snapshot().ack_seq
             self.link.arm(False)
+            self._command_sent()
+
+    def _force_lock_confirmed(self, yes: bool) -> None:
+        if yes:
+            self.link.arm(False, force=True)
+            self._command_sent()
 
     def action_toggle_help(self) -> None:
         helpw = self.query_one(HelpPanel)

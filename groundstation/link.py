@@ -118,6 +118,8 @@ class RadioLink:
         self._rx_times: deque = deque()              # (wall time, messages) of the last second's reads
         self._rx_count = 0
         self._truth_clock: tuple[float, float] | None = None    # (sim time, wall time heard)
+        self._pace = 1.0                             # sim seconds a wall second, from the truth samples
+        self._sim_shown = -math.inf                  # the link clock's latest sim time
         # a send from the UI wakes the radio thread's select at once (without it a key waited up
         # to the 10 ms poll: bench/bench_gs_latency.py)
         self._wake_r, self._wake_w = os.pipe()
@@ -229,11 +231,35 @@ class RadioLink:
             self._set_state(False, _reason(exc))
 
     def _link_clock(self) -> float:
+        """The SIL's simulated time while its truth channel is heard (run on at its pace since the
+        newest sample, which is read every RX_EVERY_S: at 10x pacing the samples alone would step
+        it 100 ms), the wall clock otherwise."""
         if self._truth_clock is not None:
             sim_t, heard = self._truth_clock
-            if time.monotonic() - heard < 1.0:
-                return sim_t
+            age = time.monotonic() - heard
+            if age < 1.0:
+                t = sim_t + min(age, 2 * RX_EVERY_S) * self._pace
+                # a sample behind the run-on time does not turn it back (the pacer would start over)
+                if self._sim_shown - 1.0 < t < self._sim_shown:
+                    return self._sim_shown
+                self._sim_shown = t
+                return t
         return time.monotonic()
+
+    def _heard_truth(self, sim_t: float) -> None:
+        now = time.monotonic()
+        if self._truth_clock is not None:
+            ds, dw = sim_t - self._truth_clock[0], now - self._truth_clock[1]
+            if ds > 0 and dw > 0.002:
+                self._pace += 0.2 * (min(ds / dw, 1000.0) - self._pace)
+        self._truth_clock = (sim_t, now)
+
+    def _send_wait(self) -> float:
+        """Wall seconds until the pacer's next send is due (the radio thread wakes for it)."""
+        due = self._pacer.next_due(bool(self.active_keys()))
+        if due is None:
+            return 0.0
+        return max(0.0, (due - self._link_clock()) / (self._pace if self._truth_clock is not None else 1.0))
 
     def _periodic(self) -> None:
         now = self._link_clock()
@@ -341,7 +367,7 @@ class RadioLink:
                     s.truth = m
                     if not s.trail or math.dist(s.trail[-1], (m.x, m.y, -m.z)) > 0.05:
                         s.trail.append((m.x, m.y, -m.z))
-                self._truth_clock = (m.time_usec / 1e6, time.monotonic())
+                self._heard_truth(m.time_usec / 1e6)
                 return
 
     def _fd(self):
@@ -365,6 +391,7 @@ class RadioLink:
                 fds, timeout = [], rx_wait
             else:
                 fds, timeout = [x for x in (port_fd, self._truth_sock) if x is not None], 0.01
+            timeout = min(timeout, self._send_wait())     # (at high pacing a send is due sooner)
             try:
                 ready = select.select(fds + [self._wake_r], [], [], timeout)[0]
             except (OSError, ValueError):

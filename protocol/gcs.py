@@ -36,9 +36,23 @@ class GcsPacer:
         """A key was pressed: MANUAL_CONTROL goes out at the next call, not a period later."""
         self.next_mc = None
 
+    @staticmethod
+    def _next(due, now, period):
+        """The next time after a send at `now` that was due at `due`: a period after it was due,
+        so a caller that looks late (a clock that moves in steps, as the link clock does: the
+        newest truth sample) keeps the rate; over a period late, a period from now."""
+        return due + period if due is not None and now - due < period else now + period
+
+    def next_due(self, keys_active: bool):
+        """When the next send is due (None: at once, or nothing is pending but the heartbeat's first)."""
+        dues = [self.next_hb, self.next_mc if keys_active else None]
+        if self.next_hb is None or (keys_active and self.next_mc is None):
+            return None
+        return min(d for d in dues if d is not None)
+
     def heartbeat_due(self, now) -> bool:
         if self.next_hb is None or now >= self.next_hb:
-            self.next_hb = now + self.hb_period
+            self.next_hb = self._next(self.next_hb, now, self.hb_period)
             return True
         return False
 
@@ -47,6 +61,6 @@ class GcsPacer:
             self.next_mc = None               # the next press goes out at once
             return False
         if self.next_mc is None or now >= self.next_mc:
-            self.next_mc = now + self.mc_period
+            self.next_mc = self._next(self.next_mc, now, self.mc_period)
             return True
         return False

@@ -148,6 +148,9 @@ async def test_tlog_holds_the_whole_run(sil, tmp_path):
         assert await wait_for(pilot, lambda: app.link.snapshot().armed)
         await pilot.press("9")
         assert await wait_for(pilot, lambda: not app.link.snapshot().armed)
+        # 3 s more of the SIL's time: a heartbeat a second each way, whatever the speed of the above
+        t_end = app.link.snapshot().truth.time_usec + 3_000_000
+        assert await wait_for(pilot, lambda: app.link.snapshot().truth.time_usec >= t_end)
     records = app.link.tlog.records          # the app has stopped its link: the log is closed
     from hexsil.protocol.mav import install_dialect
     install_dialect()

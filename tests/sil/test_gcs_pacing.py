@@ -23,6 +23,27 @@ def test_the_pacer_keeps_its_rates_on_any_clock():
         assert mc == [500, 550, 600, 650, 900, 950]                  # at once on a press, then 20 Hz
 
 
+def test_a_clock_that_moves_in_steps_keeps_the_rate():
+    # the link clock is the newest truth sample's time: at 5x pacing a 10 ms read pass moves it
+    # 40-70 ms at once. Stepping a period from now lost a send whenever a short step followed
+    # (16.5 Hz with 10-30 ms steps, 13.6 with 40-70); a period from when it was due keeps 20 Hz,
+    # less only where steps are over a period long (one send a step at most), and a long gap
+    # starts over instead of sending a burst.
+    import random
+    rng = random.Random(5)
+    for lo, hi, want in ((0.010, 0.030, 20.0), (0.040, 0.070, 16.7)):
+        p, t, sent = GcsPacer(1.0), 0.0, []
+        while t < 60.0:
+            if p.manual_due(t, True):
+                sent.append(t)
+            t += rng.uniform(lo, hi)
+        assert len(sent) / t >= want - 0.2, (lo, hi, len(sent) / t)
+        assert len(sent) / t <= 20.0 + 0.1
+    p = GcsPacer(1.0)
+    assert p.manual_due(0.0, True) and p.manual_due(0.05, True)
+    assert p.manual_due(5.0, True) and not p.manual_due(5.02, True) and p.manual_due(5.05, True)
+
+
 def test_the_scripted_station_sends_that_heartbeat_on_that_schedule():
     g = ScriptedGcs()
     sent = []
