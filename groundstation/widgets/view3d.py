@@ -17,6 +17,7 @@ import numpy as np
 from rich.segment import Segment
 from rich.style import Style
 from rich.text import Text
+from textual.geometry import Region
 from textual.reactive import reactive
 from textual.strip import Strip
 from textual.widget import Widget
@@ -290,12 +291,14 @@ class CraftView(Widget):
         self._labels: dict = {}               # header/footer markup -> (segments, cells), this size
         self._styles = RowStyles(Style())
         self._base: Style | None = None       # this widget's rich style, until its styles change
+        self._edges: tuple | None = None      # the border's left and right cells of a content row
 
     def notify_style_update(self) -> None:
         super().notify_style_update()
-        self._base = None
+        self._base = self._edges = None
 
     def on_resize(self, event) -> None:
+        self._edges = None
         if self.pose is not None:
             self.watch_pose(self.pose)
 
@@ -354,3 +357,32 @@ class CraftView(Widget):
         if y < len(self._strips):
             return self._strips[y]
         return Strip.blank(self.size.width, self.rich_style)
+
+    def render_lines(self, crop: Region) -> list[Strip]:
+        """Textual's styles cache draws the border rows; a content row is its strip between the
+        border's two edge cells, as the cache would make it. The view's style is a border and
+        nothing else (no padding, tint, opacity, hatch), and the cache's generic pass over each
+        line cost more than drawing it (bench_gs_terminal.py: 200x50 31-33 % of a core with it,
+        tests/e2e/test_gs_raster.py: the same lines)."""
+        top, h, outer_w = self.content_offset.y, self.size.height, self.outer_size.width
+        if len(self._strips) != h or self.content_offset.x != 1 or outer_w != self.size.width + 2:
+            return super().render_lines(crop)
+        if self._edges is None:               # the cache's own edges, from the first content row
+            row = super().render_lines(Region(0, top, outer_w, 1))[0]
+            segs = list(row)
+            if not segs or segs[0].cell_length != 1 or segs[-1].cell_length != 1:
+                return super().render_lines(crop)
+            self._edges = (segs[0], segs[-1])
+        left, right = self._edges
+        filters, background = self.get_line_filters(), self.background_colors[1]
+        out = []
+        for y in crop.line_range:
+            if not 0 <= y - top < h:
+                out.append(super().render_lines(Region(crop.x, y, crop.width, 1))[0])
+                continue
+            strip = self._strips[y - top]
+            for f in filters:
+                strip = strip.apply_filter(f, background)
+            strip = Strip([left, *strip, right], outer_w)
+            out.append(strip if crop.column_span == (0, outer_w) else strip.crop(crop.x, crop.right))
+        return out
