@@ -12,13 +12,12 @@ import time
 from rich.text import Text
 from textual.reactive import reactive
 from textual.strip import Strip
-from textual.widget import Widget
 from textual.widgets import Static
 from textual_plotext import PlotextPlot
 
 from hexsil.groundstation.state import (FAILSAFES, VERT_STATES, Snapshot, age_style, descent_warning, stale_note,
                                         tilt_warning)
-from hexsil.groundstation.widgets.rows import refresh_rows, text_segments
+from hexsil.groundstation.widgets.rows import RowWidget, refresh_rows, text_segments
 
 BAR = "█"
 
@@ -39,7 +38,7 @@ def signed(v: float | None, fmt: str) -> str:
     return "    --" if v is None else format(v, fmt)
 
 
-class Panel(Widget):
+class Panel(RowWidget):
     """Shows a snapshot: set `snap`, and `show` renders it as markup. A new text is made into
     strips, a line each (render_line hands them out), and only the lines that changed repaint:
     not the whole panel, nor the screen's layout (a Static's update would lay it out again)."""
@@ -49,8 +48,7 @@ class Panel(Widget):
         super().__init__(**kw)
         self._shown: str | None = None
         self._text = Text()
-        self._lines: list[Strip] = []
-        self._lines_for = None             # (width, height, base style) of _lines
+        self._lines_for = None             # (width, height, base style) of the rows
         self._made: dict = {}              # the strips made at this size: (text, spans) -> strip
 
     def watch_snap(self, s: Snapshot | None) -> None:
@@ -89,7 +87,7 @@ class Panel(Widget):
             lines.append(strip)
         blank = Strip.blank(w, base)
         lines += [blank] * (h - len(lines))
-        old, self._lines = self._lines, lines
+        old, self.rows = self.rows, lines
         if (w, h, base) != self._lines_for:
             self._lines_for = (w, h, base)
             self.refresh()
@@ -100,10 +98,6 @@ class Panel(Widget):
         """The text shown (what render_line draws, a line at a time)."""
         return self._text
 
-    def render_line(self, y: int) -> Strip:
-        if y < len(self._lines):
-            return self._lines[y]
-        return Strip.blank(self.size.width, self.rich_style)
 
 
 class StatusPanel(Panel):

@@ -17,12 +17,10 @@ import numpy as np
 from rich.segment import Segment
 from rich.style import Style
 from rich.text import Text
-from textual.geometry import Region
 from textual.reactive import reactive
 from textual.strip import Strip
-from textual.widget import Widget
 
-from hexsil.groundstation.widgets.rows import refresh_rows, text_segments
+from hexsil.groundstation.widgets.rows import RowWidget, refresh_rows, text_segments
 from hexsil.sil.airframe import load_airframe
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
 
@@ -268,7 +266,7 @@ class RowStyles(dict):
         return st
 
 
-class CraftView(Widget):
+class CraftView(RowWidget):
     """Redraws whenever its pose changes (a reactive attribute the app sets): the scene is
     rasterised, and only the cell rows that differ from the last frame's are made into strips
     (render_line hands them out) and repainted; the others, and the border, stay as they are."""
@@ -284,21 +282,18 @@ class CraftView(Widget):
         self.spins = list(spin_signs(af))
         self.frames = 0
         self.last_scene: Scene | None = None
-        self._strips: list[Strip] = []
-        self._chars = self._style = None      # the raster _strips were made from (Braille.rows)
+        self._chars = self._style = None      # the raster the rows were made from (Braille.rows)
         self._labels_shown: dict = {}         # and its header and footer: {row: markup}
-        self._drawn_for = None                # (width, height, base style) of _strips
+        self._drawn_for = None                # (width, height, base style) of the rows
         self._labels: dict = {}               # header/footer markup -> (segments, cells), this size
         self._styles = RowStyles(Style())
         self._base: Style | None = None       # this widget's rich style, until its styles change
-        self._edges: tuple | None = None      # the border's left and right cells of a content row
 
     def notify_style_update(self) -> None:
         super().notify_style_update()
-        self._base = self._edges = None
+        self._base = None
 
     def on_resize(self, event) -> None:
-        self._edges = None
         if self.pose is not None:
             self.watch_pose(self.pose)
 
@@ -331,11 +326,11 @@ class CraftView(Widget):
         base = self._base
         drawn_for = (w, h, base)
         if drawn_for != self._drawn_for:
-            self._drawn_for, self._strips, self._labels = drawn_for, [], {}
+            self._drawn_for, self.rows, self._labels = drawn_for, [], {}
             self._styles = RowStyles(base)
         labels = {0: sc.header, h - 1: f"[grey50]{sc.footer}[/]" if sc.footer else ""}
         chars, style = raster.rows()
-        full = not self._strips
+        full = not self.rows
         if full:
             changed = list(range(h))
         else:
@@ -343,46 +338,13 @@ class CraftView(Widget):
             for row, markup in labels.items():
                 differ[row] |= markup != self._labels_shown.get(row)
             changed = np.flatnonzero(differ).tolist()
-        strips = self._strips if not full else [None] * h
+        strips = self.rows if not full else [None] * h
         heads = {row: self._label(markup, w, base) for row, markup in labels.items() if markup}
         for row, strip in zip(changed, Braille.strips(chars, style, changed, self._styles, heads)):
             strips[row] = strip
-        self._strips, self._chars, self._style, self._labels_shown = strips, chars, style, labels
+        self.rows, self._chars, self._style, self._labels_shown = strips, chars, style, labels
         if full:
             self.refresh()
         else:
             refresh_rows(self, changed, w)
 
-    def render_line(self, y: int) -> Strip:
-        if y < len(self._strips):
-            return self._strips[y]
-        return Strip.blank(self.size.width, self.rich_style)
-
-    def render_lines(self, crop: Region) -> list[Strip]:
-        """Textual's styles cache draws the border rows; a content row is its strip between the
-        border's two edge cells, as the cache would make it. The view's style is a border and
-        nothing else (no padding, tint, opacity, hatch), and the cache's generic pass over each
-        line cost more than drawing it (bench_gs_terminal.py: 200x50 31-33 % of a core with it,
-        tests/e2e/test_gs_raster.py: the same lines)."""
-        top, h, outer_w = self.content_offset.y, self.size.height, self.outer_size.width
-        if len(self._strips) != h or self.content_offset.x != 1 or outer_w != self.size.width + 2:
-            return super().render_lines(crop)
-        if self._edges is None:               # the cache's own edges, from the first content row
-            row = super().render_lines(Region(0, top, outer_w, 1))[0]
-            segs = list(row)
-            if not segs or segs[0].cell_length != 1 or segs[-1].cell_length != 1:
-                return super().render_lines(crop)
-            self._edges = (segs[0], segs[-1])
-        left, right = self._edges
-        filters, background = self.get_line_filters(), self.background_colors[1]
-        out = []
-        for y in crop.line_range:
-            if not 0 <= y - top < h:
-                out.append(super().render_lines(Region(crop.x, y, crop.width, 1))[0])
-                continue
-            strip = self._strips[y - top]
-            for f in filters:
-                strip = strip.apply_filter(f, background)
-            strip = Strip([left, *strip, right], outer_w)
-            out.append(strip if crop.column_span == (0, outer_w) else strip.crop(crop.x, crop.right))
-        return out

@@ -68,40 +68,47 @@ def test_the_raster_matches_a_plain_reference_over_random_scenes():
 
 
 async def test_the_views_own_content_rows_are_the_lines_textuals_styles_cache_makes():
-    """CraftView.render_lines draws its content rows itself (between the border's edges): cell for
-    cell the same text and style as Textual's styles cache, at two sizes, after a resize and
-    for a crop."""
+    """RowWidget.render_lines draws the content rows itself (between the border's and padding's
+    cells): cell for cell the same text and style as Textual's styles cache, at two sizes, after
+    a resize and for a crop; for the 3D view and for a text panel with padding."""
     from textual.app import App
     from textual.geometry import Region
     from textual.widget import Widget
 
+    from hexsil.groundstation.state import Snapshot
+    from hexsil.groundstation.widgets.panels import StatusPanel
     from hexsil.groundstation.widgets.view3d import CraftView, Pose
 
     class ViewApp(App):
-        CSS = "CraftView { border: round $accent; border-title-align: left; width: 1fr; height: 1fr; }"
+        CSS = """CraftView { border: round $accent; border-title-align: left; width: 1fr; height: 1fr; }
+                 StatusPanel { border: round $primary; padding: 0 1; width: 1fr; height: 1fr; }"""
 
         def compose(self):
             yield CraftView(id="v")
+            yield StatusPanel(id="s")
 
     def cells(strips):
         return [[(ch, seg.style) for seg in strip for ch in seg.text] for strip in strips]
 
     app = ViewApp()
     async with app.run_test(size=(80, 24)) as pilot:
-        view = app.query_one(CraftView)
+        view, panel = app.query_one(CraftView), app.query_one(StatusPanel)
         view.border_title = "3D view"
         for size in ((80, 24), (123, 41)):
             await pilot.resize_terminal(*size)
             await pilot.pause()
             trail = tuple((0.5 * i, 0.2 * i, 3.0 + 0.05 * i) for i in range(60))
             view.pose = Pose((0.99, 0.05, 0.1, 0.0), (30.0, 12.0, -6.0), trail, "truth channel")
+            panel.snap = Snapshot()
             await pilot.pause()
-            whole = Region(0, 0, *view.outer_size)
-            ours = view.render_lines(whole)
-            view._styles_cache.clear()
-            theirs = Widget.render_lines(view, whole)
-            assert view._edges is not None and len(ours) == view.outer_size.height
-            assert len(view._strips) == view.size.height and view.content_offset.x == 1     # (its own path)
-            assert cells(ours) == cells(theirs)
-            part = Region(3, 2, 40, 5)
-            assert cells(view.render_lines(part)) == cells(Widget.render_lines(view, part))
+            for w in (view, panel):
+                whole = Region(0, 0, *w.outer_size)
+                ours = w.render_lines(whole)
+                w._styles_cache.clear()
+                theirs = Widget.render_lines(w, whole)
+                assert w._edges is not None and len(ours) == w.outer_size.height
+                assert len(w.rows) == w.size.height                                # (its own path)
+                assert cells(ours) == cells(theirs)
+                part = Region(3, 2, 20, 5)
+                assert cells(w.render_lines(part)) == cells(Widget.render_lines(w, part))
+            assert panel.content_offset.x == 2 and "no data" in "".join(ch for ch, _ in cells(ours)[1])
