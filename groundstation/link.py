@@ -277,14 +277,16 @@ class RadioLink:
     def _write_out(self) -> None:
         with self._lock:
             out, self._outbox = self._outbox, []
+        logged = []
         for m in out:
             if self._conn is None or self._conn_lost:
-                self.tlog.write(self._enc.pack(m))       # logged, though it could not go out
+                logged.append(self._enc.pack(m))         # logged, though it could not go out
                 continue
             self._conn.mav.send(m)                       # mavutil's sequence numbers
-            self.tlog.write(m.get_msgbuf())
+            logged.append(m.get_msgbuf())
             if getattr(self._conn, "portdead", False):   # mavserial: the write failed
                 self._lost("write failed")
+        self.tlog.write_many(logged)
 
     def _lost(self, why: str) -> None:
         """The port vanished: a serial port stays mavutil's to reopen (reset); others are reopened."""
@@ -359,9 +361,8 @@ class RadioLink:
             except (BlockingIOError, OSError):
                 break
         for data in reversed(datagrams):
-            truth = [m for m in self._truth_dec.feed(data) if m.get_type() == "HEXSIL_TRUTH"]
-            if truth:
-                m = truth[-1]
+            m = self._truth_dec.frame(data)         # (a datagram is one frame: no stream parsing)
+            if m is not None and m.get_type() == "HEXSIL_TRUTH":
                 with self._lock:
                     s = self._snap
                     s.truth = m

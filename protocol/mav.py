@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import struct
 import sys
 
 os.environ.setdefault("MAVLINK20", "1")
@@ -39,6 +40,15 @@ class Decoder:
     def __init__(self) -> None:
         self.mav = mavlink.MAVLink(None)
         self.mav.robust_parsing = True
+
+    def frame(self, data: bytes):
+        """One whole frame (a datagram that carries exactly one), decoded without the stream
+        parser's byte-by-byte bookkeeping; None if it is not one good frame."""
+        try:
+            m = self.mav.decode(bytearray(data))
+        except (mavlink.MAVError, IndexError, struct.error, TypeError, ValueError):
+            return None
+        return None if m is None or m.get_type() == "BAD_DATA" else m
 
     def feed(self, data: bytes) -> list:
         out = []

@@ -130,3 +130,17 @@ def test_manual_control_keeps_20_hz_of_sim_time_at_any_pacing(tmp_path, pacing):
         link.stop()
         os.close(master)
         os.close(slave)
+
+
+def test_a_truth_datagram_is_decoded_whole_or_not_at_all():
+    from hexsil.protocol.mav import Decoder, Encoder
+    dec, enc = Decoder(), Encoder(1, 1)
+    frame = enc.pack(mavlink.MAVLink_hexsil_truth_message(123, [1, 0, 0, 0], 1.5, 0, -2.0, 0, 0, 0, 0, 0, 0,
+                                                          [0] * 6, 0))
+    m = dec.frame(frame)
+    assert m.get_type() == "HEXSIL_TRUTH" and (m.time_usec, m.x, m.z) == (123, 1.5, -2.0)
+    broken = bytearray(frame)
+    broken[-1] ^= 0xFF
+    for bad in (frame[:-1], bytes(broken), frame + frame, b"garbage", b""):
+        assert dec.frame(bad) is None
+    assert dec.frame(frame).time_usec == 123            # and nothing was left behind
