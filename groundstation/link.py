@@ -44,6 +44,7 @@ NET_PREFIXES = ("udpin:", "udpout:", "udp:", "udpbcast:", "tcp:", "tcpin:")
 REOPEN_S = 0.5                        # how often a lost port is tried again (wall time)
 MAX_MSGS_PER_READ = 500               # one pass over the port parses at most this many
 RECV_BYTES = 65536                    # one read of the port takes what it holds, up to this
+PACE_BASELINE_S = 1.0                 # the SIL's pace (sim s a wall s) is measured over this long
 RX_EVERY_S = 0.01                     # the port and the truth socket are read at most this often:
                                       # each pass costs the same at 1 message or 10, and the screen
                                       # draws every ~31 ms (sends do not wait: the UI wakes the thread)
@@ -119,6 +120,7 @@ class RadioLink:
         self._rx_count = 0
         self._truth_clock: tuple[float, float] | None = None    # (sim time, wall time heard)
         self._pace = 1.0                             # sim seconds a wall second, from the truth samples
+        self._pace_ref: tuple[float, float] | None = None   # (sim, wall) the pace is measured from
         self._sim_shown = -math.inf                  # the link clock's latest sim time
         # a send from the UI wakes the radio thread's select at once (without it a key waited up
         # to the 10 ms poll: bench/bench_gs_latency.py)
@@ -230,39 +232,38 @@ class RadioLink:
             self._conn = None
             self._set_state(False, _reason(exc))
 
-    def _link_clock(self) -> float:
-        """The SIL's simulated time while its truth channel is heard (run on at its pace since the
-        newest sample, which is read every RX_EVERY_S: at 10x pacing the samples alone would step
-        it 100 ms), the wall clock otherwise."""
+    def _link_clock(self) -> tuple[float, float]:
+        """(now, its seconds a wall second): the SIL's simulated time while its truth channel is
+        heard, run on at the SIL's measured pace since the newest sample (read every RX_EVERY_S:
+        at 10x pacing the samples alone would step it 100 ms) and never turned back by a sample
+        behind that (the pacer would start over); the wall clock otherwise."""
         if self._truth_clock is not None:
             sim_t, heard = self._truth_clock
             age = time.monotonic() - heard
             if age < 1.0:
                 t = sim_t + min(age, 2 * RX_EVERY_S) * self._pace
-                # a sample behind the run-on time does not turn it back (the pacer would start over)
                 if self._sim_shown - 1.0 < t < self._sim_shown:
-                    return self._sim_shown
+                    t = self._sim_shown
                 self._sim_shown = t
-                return t
-        return time.monotonic()
+                return t, self._pace
+        return time.monotonic(), 1.0
 
     def _heard_truth(self, sim_t: float) -> None:
+        """The newest sample, and the SIL's pace measured over PACE_BASELINE_S of wall time (on a
+        busy machine samples come in bursts: a pace from two of them can be far off)."""
         now = time.monotonic()
-        if self._truth_clock is not None:
-            ds, dw = sim_t - self._truth_clock[0], now - self._truth_clock[1]
-            if ds > 0 and dw > 0.002:
-                self._pace += 0.2 * (min(ds / dw, 1000.0) - self._pace)
+        ref = self._pace_ref
+        if ref is None or sim_t < ref[0] or now - ref[1] > 5 * PACE_BASELINE_S:   # first, restarted, a gap
+            self._pace_ref = (sim_t, now)
+        elif now - ref[1] >= PACE_BASELINE_S:
+            self._pace = min(max((sim_t - ref[0]) / (now - ref[1]), 0.01), 1000.0)
+            self._pace_ref = (sim_t, now)
         self._truth_clock = (sim_t, now)
 
-    def _send_wait(self) -> float:
-        """Wall seconds until the pacer's next send is due (the radio thread wakes for it)."""
-        due = self._pacer.next_due(bool(self.active_keys()))
-        if due is None:
-            return 0.0
-        return max(0.0, (due - self._link_clock()) / (self._pace if self._truth_clock is not None else 1.0))
-
-    def _periodic(self) -> None:
-        now = self._link_clock()
+    def _periodic(self) -> float:
+        """Queue the heartbeat and MANUAL_CONTROL when due; the wall seconds until the next is due
+        (the radio thread wakes for it)."""
+        now, pace = self._link_clock()
         if now < self._last_now:                          # clocks switched: start over
             self._pacer.reset()
         self._last_now = now
@@ -273,6 +274,8 @@ class RadioLink:
         if self._pacer.manual_due(now, bool(keys)):
             with self._lock:
                 self._outbox.append(K.manual_control(keys))
+        due = self._pacer.next_due(bool(keys))
+        return 0.0 if due is None else max(0.0, (due - now) / pace)
 
     def _write_out(self) -> None:
         with self._lock:
@@ -384,7 +387,7 @@ class RadioLink:
             if (self._conn is None or self._conn_lost) and time.monotonic() >= next_open:
                 self._open_port()
                 next_open = time.monotonic() + REOPEN_S
-            self._periodic()
+            send_wait = self._periodic()
             self._write_out()
             port_fd = self._fd()
             rx_wait = last_rx + RX_EVERY_S - time.monotonic()
@@ -392,7 +395,7 @@ class RadioLink:
                 fds, timeout = [], rx_wait
             else:
                 fds, timeout = [x for x in (port_fd, self._truth_sock) if x is not None], 0.01
-            timeout = min(timeout, self._send_wait())     # (at high pacing a send is due sooner)
+            timeout = min(timeout, send_wait)     # (at high pacing a send is due sooner)
             try:
                 ready = select.select(fds + [self._wake_r], [], [], timeout)[0]
             except (OSError, ValueError):

@@ -44,11 +44,10 @@ class GcsPacer:
         return due + period if due is not None and now - due < period else now + period
 
     def next_due(self, keys_active: bool):
-        """When the next send is due (None: at once, or nothing is pending but the heartbeat's first)."""
-        dues = [self.next_hb, self.next_mc if keys_active else None]
+        """When the next send is due (None: one is due at once)."""
         if self.next_hb is None or (keys_active and self.next_mc is None):
             return None
-        return min(d for d in dues if d is not None)
+        return min(self.next_hb, self.next_mc) if keys_active else self.next_hb
 
     def heartbeat_due(self, now) -> bool:
         if self.next_hb is None or now >= self.next_hb:

@@ -144,3 +144,26 @@ def test_a_truth_datagram_is_decoded_whole_or_not_at_all():
     for bad in (frame[:-1], bytes(broken), frame + frame, b"garbage", b""):
         assert dec.frame(bad) is None
     assert dec.frame(frame).time_usec == 123            # and nothing was left behind
+
+
+def test_the_sils_pace_is_measured_through_bursts_and_the_link_clock_never_turns_back(tmp_path, monkeypatch):
+    # a busy machine: the SIL at 5x, its samples (50 Hz of sim time) read in bursts of 25 every
+    # 100 ms of wall time, a burst's wall times a few us apart: a pace from two samples is
+    # thousands within a burst and 0.2 across the gap
+    import hexsil.groundstation.link as link_mod
+    wall = {"t": 100.0}
+    monkeypatch.setattr(link_mod.time, "monotonic", lambda: wall["t"])
+    link = RadioLink(GsConfig(port=str(tmp_path / "none"), tlog=tmp_path / "t.tlog", truth_port=None))
+    shown, k = [], 0
+    for burst in range(40):
+        for i in range(25):
+            wall["t"] += 1e-5
+            link._heard_truth(k * 0.02)
+            k += 1
+        for _ in range(10):                      # the radio thread's passes until the next burst
+            wall["t"] += 0.01 - 2.5e-5
+            shown.append(link._link_clock()[0])
+    assert abs(link._link_clock()[1] - 5.0) < 0.1
+    assert all(b >= a for a, b in zip(shown, shown[1:]))
+    assert max(s - (k - 1) * 0.02 for s in shown[-10:]) <= 0.1 + 1e-9   # at most 20 ms of wall past the newest
+    link.tlog.close()
