@@ -15,7 +15,6 @@ from collections.abc import Callable
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Vertical
-from textual.css.query import NoMatches
 from textual.message import Message
 from textual.screen import ModalScreen
 from textual.widgets import Static
@@ -166,8 +165,8 @@ class GroundStation(App):
         self._lock_ack_after: int | None = None     # a plain lock in flight sent: its ACK is awaited
         self._last_frame = self._last_plot = self._last_text = 0.0
         self._news = False               # something arrived since the last frame
+        self._view: CraftView | None = None      # set on mount, with the panels a frame feeds
         self._keys_now = False           # a key: the keys bar and the log show it in this frame
-        self.snap: Snapshot | None = None
 
     def compose(self) -> ComposeResult:
         yield CraftView(self.cfg.airframe, self.cfg.frame, id="view3d")
@@ -188,6 +187,10 @@ class GroundStation(App):
         self.link.start()
         self.set_interval(1 / AGE_HZ, self._age_tick)
         self.set_interval(1 / FRAME_HZ, self._frame_tick)     # (Textual's interval keeps its grid)
+        # the widgets a frame feeds, found once (not a DOM query for each, 32 times a second)
+        self._view, self._plot = self.query_one(CraftView), self.query_one(PlotPanel)
+        self._key_panels = (self.query_one(LinkPanel), self.query_one(KeysBar))
+        self._text_panels = (self.query_one(StatusPanel), self.query_one(RotorPanel), *self._key_panels)
         self.frame()
 
     def on_unmount(self) -> None:
@@ -213,16 +216,13 @@ class GroundStation(App):
 
     def frame(self) -> None:
         """One redraw: the newest snapshot to every panel's reactive."""
-        try:
+        if self._view is not None and self._view.is_attached:     # (not before mounting, nor after)
             self._frame()
-        except NoMatches:          # shutting down: the panels are already gone
-            pass
 
     def _frame(self) -> None:
         now = time.monotonic()
         self._last_frame = now
         s = self.link.snapshot()
-        self.snap = s
         t = s.truth
         if t is not None:
             stale = "" if not s.stale_truth else f"(truth {s.age('HEXSIL_TRUTH'):.1f} s old)"
@@ -231,19 +231,18 @@ class GroundStation(App):
             att_old = s.stale("ATTITUDE")
             pose = Pose(quat_from_euler(s.roll, s.pitch, s.yaw), None, (), "telemetry attitude only",
                         "(stale)" if att_old else "")
-        self.query_one(CraftView).pose = pose
+        self._view.pose = pose
         if now - self._last_text >= 1 / TEXT_HZ:
             self._last_text, self._keys_now = now, False
-            for w in (self.query_one(StatusPanel), self.query_one(RotorPanel), self.query_one(LinkPanel),
-                      self.query_one(KeysBar)):
+            for w in self._text_panels:
                 w.snap = s
         elif self._keys_now:              # (a held key repeats ~30 times a second: not the whole text)
             self._keys_now = False
-            for w in (self.query_one(LinkPanel), self.query_one(KeysBar)):
+            for w in self._key_panels:
                 w.snap = s
         if now - self._last_plot >= 1 / PLOT_HZ:
             self._last_plot = now
-            self.query_one(PlotPanel).snap = s
+            self._plot.snap = s
         self.frames += 1
         if self._lock_ack_after is not None and s.ack_seq > self._lock_ack_after and s.ack_command == 400:
             self._lock_ack_after = None

@@ -59,7 +59,6 @@ class Snapshot:
     rpm: tuple[int, ...] = (0,) * 6
     pulse_us: tuple[int, ...] = (0,) * 6
     truth: object | None = None          # HEXSIL_TRUTH
-    truth_age: float | None = None
     # what the pilot's link adds (app.PilotLink.snapshot, from PilotTelemetry)
     ages: dict = field(default_factory=dict)   # message type -> s since it was heard (absent: never)
     climb_est: float | None = None       # HEXSIL_STATE.climb_est_cms, m/s up

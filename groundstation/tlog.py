@@ -17,13 +17,6 @@ class TlogWriter:
         self._fh = open(path, "ab", buffering=0)      # unbuffered: every write reaches the file
         self.records = 0
 
-    def write(self, raw: bytes, t: float | None = None) -> None:
-        if self._fh is None:
-            return
-        stamp = int((time.time() if t is None else t) * 1e6)
-        self._fh.write(struct.pack(">Q", stamp) + raw)
-        self.records += 1
-
     def write_many(self, raws: list[bytes], t: float | None = None) -> None:
         """Several messages heard together, in one write."""
         if self._fh is None or not raws:

@@ -191,7 +191,6 @@ def log_line(entry, tenths: bool = True) -> str:
 class LinkPanel(Panel):
     def __init__(self, port: str, baud: int, **kw) -> None:
         super().__init__(**kw)
-        self.port, self.baud = port, baud
         self.border_subtitle = f"{port} @ {baud}"
 
     def show(self, s: Snapshot) -> None:

@@ -26,16 +26,16 @@ class RowWidget(Widget):
         super().__init__(**kw)
         self.rows: list[Strip] = []
         self._edges: tuple[list, list] | None = None     # the cells left and right of a content row
-        self._made: dict[int, tuple[Strip, Strip]] = {}   # row -> (its content strip, the line made of it)
+        self._lines_made: dict[int, tuple[Strip, Strip]] = {}   # row -> (its content strip, the line made of it)
 
     def notify_style_update(self) -> None:
         super().notify_style_update()
         self._edges = None
-        self._made = {}
+        self._lines_made = {}
 
     def _on_resize(self, event) -> None:
         self._edges = None
-        self._made = {}
+        self._lines_made = {}
 
     def render_line(self, y: int) -> Strip:
         if y < len(self.rows):
@@ -64,7 +64,7 @@ class RowWidget(Widget):
                 out.append(super().render_lines(Region(crop.x, y, crop.width, 1))[0])
                 continue
             content = self.rows[y - off.y]
-            made = self._made.get(y)
+            made = self._lines_made.get(y)
             if made is not None and made[0] is content:   # (the compositor asks for every row each time)
                 strip = made[1]
             else:
@@ -72,7 +72,7 @@ class RowWidget(Widget):
                 for f in filters:
                     strip = strip.apply_filter(f, background)
                 strip = Strip([*left, *strip, *right], outer_w)
-                self._made[y] = (content, strip)
+                self._lines_made[y] = (content, strip)
             out.append(strip if crop.column_span == (0, outer_w) else strip.crop(crop.x, crop.right))
         return out
 

@@ -297,10 +297,6 @@ class CraftView(RowWidget):
         if self.pose is not None:
             self.watch_pose(self.pose)
 
-    def draw(self, q, pos, trail, source: str) -> None:
-        """q: attitude (w, x, y, z); pos: NED metres or None (telemetry only); trail: (n, e, alt)."""
-        self.pose = Pose(tuple(q), None if pos is None else tuple(pos), tuple(trail), source)
-
     def _label(self, markup: str, w: int, base: Style) -> tuple[list[Segment], int]:
         got = self._labels.get(markup)
         if got is None:
