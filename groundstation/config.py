@@ -6,6 +6,7 @@ from pathlib import Path
 
 from hexsil import defaults
 from hexsil.protocol.gcs import HEARTBEAT_HZ, MANUAL_HZ
+from hexsil.sil.airframe import DEFAULT_AIRFRAME
 
 
 @dataclass(frozen=True)
@@ -15,7 +16,7 @@ class GsConfig:
     truth_port: int | None = defaults.TRUTH_PORT   # the SIL's truth channel (None: telemetry only)
     tlog: Path | None = None            # default: out/gs/<time>.tlog
     api_mode: int = 0                   # XBee API mode of the dongle (0 transparent)
-    airframe: str = "paper_table1"      # what the 3D view draws: the airframe that flies
+    airframe: str = DEFAULT_AIRFRAME    # what the 3D view draws: the airframe that flies
     frame: str | None = None            # "x" or "plus"; default: the airframe's
     key_hold_s: float = 0.6             # a motion key stays active this long after a press (or repeat)
     heartbeat_hz: float = HEARTBEAT_HZ

@@ -12,9 +12,9 @@ import struct
 from pathlib import Path
 
 from .crc16 import crc16
-from .generated.params import ADDR, BLOCK_BYTES, MAGIC, PARAMS, TABLE_ID, ParamSpec
+from .generated.params import ADDR, BLOCK_BYTES, CONTROL_TICK_NS, MAGIC, PARAMS, TABLE_ID, ParamSpec
 
-__all__ = ["ADDR", "BLOCK_BYTES", "PARAMS", "BY_NAME", "ParamSpec", "crc16", "defaults", "checked", "load_file", "block",
+__all__ = ["ADDR", "BLOCK_BYTES", "CONTROL_TICK_NS", "PARAMS", "BY_NAME", "ParamSpec", "crc16", "defaults", "checked", "load_file", "block",
            "unpack_block"]
 
 BY_NAME = {p.name: p for p in PARAMS}

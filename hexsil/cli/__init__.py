@@ -2,8 +2,10 @@
 `run(args) -> int`; they turn options into configuration and call plain functions of the
 layers below, never `main()` or an argv again.
 
-Exit status: 0 done, 1 a scenario's check failed, 2 bad input (one line naming the option or
-field, its value and what is allowed), 3 the firmware failed, 141 the reader went away.
+Exit status: 0 done, 1 a scenario's check failed or a failure at run time (one line: a port or
+file the system refused), 2 bad input (one line naming the option or field, its value and what
+is allowed; conflicting options are refused, never resolved in silence), 3 the firmware failed,
+141 the reader went away.
 """
 from __future__ import annotations
 
@@ -48,3 +50,6 @@ def main(argv: list[str] | None = None) -> int:
     except (AirframeError, ScheduleError, ValueError) as exc:
         print(f"hexsil {args.cmd}: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:             # at run time: a port that vanished, a disk that filled
+        print(f"hexsil {args.cmd}: failed: {exc}", file=sys.stderr)
+        return 1

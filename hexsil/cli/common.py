@@ -3,9 +3,12 @@ configuration. `hexsil run` takes every option of `hexsil sim`, because both cal
 
 Precedence (DESIGN.md, "Precedence"): an option given on the command line overrides a
 scenario's [sim], which overrides the default. So every option that gives a SimConfig setting
-is added with `_setting`: its argparse default is None (given or not), its real default is kept
-in SETTING_OPTIONS (and shown in its help), `sim_config` and `plant_setup` resolve the options
-not given to it, and `explicit_settings` is what the command line says on purpose."""
+is added with `_setting`: its argparse default is None (given or not), its real default is read
+from the configuration dataclass field it sets (`setting_default`: never a copy here) and kept in
+SETTING_OPTIONS (and shown in its help, where "{default}" stands for it), `sim_config` and
+`plant_setup` resolve the options not given to it, and `explicit_settings` is what the command
+line says on purpose. PERSON_DEFAULTS lists the few options whose default is a person's, not
+the dataclass's, and why (tests/sil/test_cli_defaults.py holds every other one to its field)."""
 from __future__ import annotations
 
 import argparse
@@ -18,11 +21,31 @@ from hexsil.ranges import DT, DURATION, INSTANCE, LATENCY_MS, PACING, PROBABILIT
 # option dest -> (the flat SimConfig setting it gives (SimConfig.of's names), its default)
 SETTING_OPTIONS: dict[str, tuple[str, object]] = {}
 AVR_OPTIONS = {"avr_f_cpu": "f_cpu", "gdb": "gdb_port", "vcd": "vcd", "profile": "profile"}   # dest -> AvrOptions field
+# settings whose command-line default is a person's, not the dataclass's (which is a batch's)
+PERSON_DEFAULTS = {
+    "pacing": (defaults.PERSON_PACING, "a person at the keyboard flies in real time; batches and tests as fast "
+                                       "as possible"),
+    "truth_port": (defaults.TRUTH_PORT, "the instance's truth port, where the station listens; a batch sends none"),
+}
+_FROM_CONFIG = object()
 
 
-def _setting(p, flag: str, setting: str, default, **kw) -> None:
-    """An option that gives `setting`: None unless given; `default` where it is not."""
-    action = p.add_argument(flag, default=None, **kw)
+def _shown(value) -> str:
+    if isinstance(value, bool):
+        return "on" if value else "off"
+    if value in ((), [], None):
+        return "none"
+    return f"{value:g}" if isinstance(value, float) else str(getattr(value, "short", value))
+
+
+def _setting(p, flag: str, setting: str, help: str, **kw) -> None:
+    """An option that gives `setting`: None unless given; where it is not, the default of the
+    dataclass field it sets (or its PERSON_DEFAULTS entry). "{default}" in `help` shows it."""
+    from hexsil.sil.runner.sim import setting_default
+    default = PERSON_DEFAULTS[setting][0] if setting in PERSON_DEFAULTS else setting_default(setting)
+    if setting in ("params", "outages"):
+        default = []                          # on the command line: NAME=VALUE pairs / START:DURATION, none given
+    action = p.add_argument(flag, default=None, help=help.format(default=_shown(default)), **kw)
     SETTING_OPTIONS[action.dest] = (setting, default)
 
 
@@ -42,6 +65,15 @@ def add_instance_option(p: argparse.ArgumentParser) -> None:
                         "explicitly are taken as they are")
 
 
+def _physics_step(text: str) -> float:
+    from hexsil.sil.runner.sim import check_physics_step
+    dt = DT.arg(text)
+    try:
+        return check_physics_step("dt", dt)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc).replace(f"dt = {dt!r}: ", f"{text}: ")) from None
+
+
 def _udp_out(text: str) -> str:
     from hexsil.sil.link.udp_port import parse_host_port
     try:
@@ -52,23 +84,27 @@ def _udp_out(text: str) -> str:
 
 
 def add_plant_options(p: argparse.ArgumentParser) -> None:
-    from hexsil.sil.airframe import DEFAULT_AIRFRAME, list_airframes
-    from hexsil.sil.plant import DEFAULT_WORLD, MOUNTS, WORLDS, SimParams
-    _setting(p, "--airframe", "airframe", DEFAULT_AIRFRAME,
-             help=f"bundled name ({', '.join(list_airframes())}) or a .toml path (default: {DEFAULT_AIRFRAME})")
-    _setting(p, "--frame", "frame", None, choices=SHORT_NAMES,
-             help="quasi-* (x) or * (plus); default: the airframe's")
-    _setting(p, "--mount", "mount", "free", choices=list(MOUNTS),
-             help="free flight, the paper's lab seat (Fig. 16), or a one-axis rig (default: free)")
-    _setting(p, "--world", "world", DEFAULT_WORLD, choices=WORLDS,
-             help=f"realistic: motor spread, drag, sensor offsets, light turbulence drawn from the seed; "
-                  f"ideal: the paper's (default: {DEFAULT_WORLD})")
-    _setting(p, "--seed", "seed", 0, type=SEED.arg,
-             help="seed of every random stream (same seed, same flight; default 0)")
-    _setting(p, "--dt", "dt", 0.001, type=DT.arg, help="physics step, s (default 0.001 = 1 kHz)")
-    _setting(p, "--param", "params", [], action="append", metavar="NAME=VALUE",
+    from hexsil.sil.airframe import list_airframes
+    from hexsil.sil.plant import MOUNTS, WORLDS, SimParams
+    from hexsil.sil.runner.sim import setting_default
+    _setting(p, "--airframe", "airframe",
+             help=f"bundled name ({', '.join(list_airframes())}) or a .toml path (default: {{default}})")
+    _setting(p, "--frame", "frame", choices=SHORT_NAMES,
+             help="quasi-* (x) or * (plus) (default: {default}: the airframe's)")
+    _setting(p, "--mount", "mount", choices=list(MOUNTS),
+             help="free flight, the paper's lab seat (Fig. 16), or a one-axis rig (default: {default})")
+    _setting(p, "--world", "world", choices=WORLDS,
+             help="realistic: motor spread, drag, sensor offsets, light turbulence drawn from the seed; "
+                  "ideal: the paper's (default: {default})")
+    _setting(p, "--seed", "seed", type=SEED.arg,
+             help="seed of every random stream (same seed, same flight; default: {default})")
+    hz = 1 / setting_default("dt")
+    _setting(p, "--dt", "dt", type=_physics_step, metavar="S",
+             help=f"physics step, s; it must divide the firmware's 2.5 ms control tick (default: {{default}} = "
+                  f"{hz / 1000:g} kHz)")
+    _setting(p, "--param", "params", action="append", metavar="NAME=VALUE",
              help=f"environment/fault parameter, e.g. SIM_WIND_SPD=3 ({len(SimParams.names())} known; "
-                  f"repeatable; default: none)")
+                  f"repeatable; default: {{default}})")
 
 
 def plant_setup(args: argparse.Namespace):
@@ -145,17 +181,17 @@ def _fw_params(path: str) -> tuple:
 def add_sim_options(p: argparse.ArgumentParser) -> None:
     from hexsil.sil.backends import BACKENDS
     add_plant_options(p)
-    _setting(p, "--backend", "backend", "process", choices=BACKENDS,
-             help="process: the host build as a process (the default); inproc: the same code as a library (fast); "
-                  "avr: the real AT90CAN128 ELF in simavr (docs/emulator.md)")
-    _setting(p, "--vert-mode", "vert_mode", vert_mode.DEFAULT.short, choices=vert_mode.SHORT_NAMES,
+    _setting(p, "--backend", "backend", choices=BACKENDS,
+             help="process: the host build as a process; inproc: the same code as a library (fast); "
+                  "avr: the real AT90CAN128 ELF in simavr (docs/emulator.md) (default: {default})")
+    _setting(p, "--vert-mode", "vert_mode", choices=vert_mode.SHORT_NAMES,
              help="what keys 7/8 command: rate, a climb rate of +-1 m/s while held, and released the height "
-                  f"holds; paper, the paper's open-loop collective (default: {vert_mode.DEFAULT.short})")
-    _setting(p, "--params", "fw_params", (), type=_fw_params, metavar="FILE",
+                  "holds; paper, the paper's open-loop collective (default: {default})")
+    _setting(p, "--params", "fw_params", type=_fw_params, metavar="FILE",
              help="the firmware's parameters from this file (NAME VALUE lines, as MAVProxy's `param save` writes; "
-                  "docs/firmware.md); default: none, a SIL run starts from the firmware's defaults")
-    _setting(p, "--asan", "asan", False, action="store_true",
-             help="run the AddressSanitizer/UBSan firmware build (default: the plain build)")
+                  "docs/firmware.md); default: {default}, a SIL run starts from the firmware's defaults")
+    _setting(p, "--asan", "asan", action="store_true",
+             help="run the AddressSanitizer/UBSan firmware build (default: {default}: the plain build)")
     board = p.add_argument_group("the emulated board (--backend avr; docs/emulator.md)")
     board.add_argument("--avr-f-cpu", type=_avr_f_cpu, default=None, metavar="HZ",
                        help="run the AT90CAN128 at this clock, e.g. 8000000 as with its fuses never set "
@@ -164,19 +200,19 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
                        help="serve avr-gdb on this TCP port; the firmware waits for `target remote :PORT`")
     board.add_argument("--vcd", metavar="FILE", help="write the pins, UART lines, ADC mux and control ticks as a VCD")
     board.add_argument("--profile", metavar="FILE", help="write the control step's cycles per function at exit")
-    _setting(p, "--pacing", "pacing", 1.0, type=PACING.arg,
-             help="1.0 real time (default), 0 as fast as possible")
-    _setting(p, "--baud", "baud", defaults.BAUD, type=baud_arg,
-             help=f"XBee UART rate (default {defaults.BAUD}; 9600 is the module's default)")
-    _setting(p, "--link-latency-ms", "latency_ms", 8.0, type=LATENCY_MS.arg,
-             help="radio latency per packet, each way (default 8)")
-    _setting(p, "--link-loss", "loss", 0.0, type=PROBABILITY.arg, help="per-byte loss probability (default 0)")
-    _setting(p, "--link-corrupt", "corrupt", 0.0, type=PROBABILITY.arg,
-             help="per-byte bit-flip probability (default 0)")
-    _setting(p, "--link-outage", "outages", [], type=_outage, action="append", metavar="START:DURATION",
-             help="a radio outage in simulated seconds (repeatable; default: none)")
-    _setting(p, "--ground-api", "ground_api", 0, type=int, choices=[0, 1, 2],
-             help="XBee API mode on the ground station's side (default 0, transparent)")
+    _setting(p, "--pacing", "pacing", type=PACING.arg,
+             help="1.0 real time, 0 as fast as possible (default: {default})")
+    _setting(p, "--baud", "baud", type=baud_arg,
+             help="XBee UART rate (default: {default}; 9600 is the module's default)")
+    _setting(p, "--link-latency-ms", "latency_ms", type=LATENCY_MS.arg,
+             help="radio latency per packet, each way (default: {default})")
+    _setting(p, "--link-loss", "loss", type=PROBABILITY.arg, help="per-byte loss probability (default: {default})")
+    _setting(p, "--link-corrupt", "corrupt", type=PROBABILITY.arg,
+             help="per-byte bit-flip probability (default: {default})")
+    _setting(p, "--link-outage", "outages", type=_outage, action="append", metavar="START:DURATION",
+             help="a radio outage in simulated seconds (repeatable; default: {default})")
+    _setting(p, "--ground-api", "ground_api", type=int, choices=[0, 1, 2],
+             help="XBee API mode on the ground station's side (default: {default}, transparent)")
     add_instance_option(p)
     p.add_argument("--pty", default=None,
                    help=f"symlink for the ground-side serial port (default {defaults.PTY_PATH}, xbeeN for --instance N)")
@@ -187,13 +223,16 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
                         f"--out (repeatable; default {host}:{port}, +10 N for --instance N, where QGroundControl "
                         f"and MAVProxy listen)")
     p.add_argument("--no-udp", action="store_true", help="no UDP endpoint (the pty only)")
-    _setting(p, "--truth-port", "truth_port", defaults.TRUTH_PORT, type=UDP_PORT.arg,
-             help=f"UDP port on 127.0.0.1 for HEXSIL_TRUTH (default {defaults.TRUTH_PORT}, +10 N for --instance N; "
-                  f"0: off)")
-    p.add_argument("--duration", type=DURATION.arg, default=0.0,
-                   help="stop after this much simulated time (0: run until Ctrl-C)")
+    _setting(p, "--truth-port", "truth_port", type=UDP_PORT.arg,
+             help="UDP port on 127.0.0.1 for HEXSIL_TRUTH (default: {default}, +10 N for --instance N; 0: off)")
     p.add_argument("--scenario", help="run a scenario file (or a bundled name) headless and report its checks; "
                                       "the options given here override its [sim]")
+
+
+def add_duration_option(p: argparse.ArgumentParser) -> None:
+    """`hexsil sim` only: `hexsil run`'s ground station runs until the pilot quits."""
+    p.add_argument("--duration", type=DURATION.arg, default=0.0,
+                   help="stop after this much simulated time (default: 0, run until Ctrl-C)")
 
 
 def sim_config(args: argparse.Namespace):
@@ -206,6 +245,10 @@ def sim_config(args: argparse.Namespace):
 def endpoints(args: argparse.Namespace) -> dict:
     """The ground-side dongle's hosts (SimConfig's pty_link and udp_out), the instance's defaults
     where not given; the truth port goes with the other settings (`_value`)."""
+    if args.no_pty and args.pty:
+        raise ValueError(f"--no-pty and --pty {args.pty}: choose one")
+    if args.no_udp and args.udp_out:
+        raise ValueError(f"--no-udp and --udp-out {args.udp_out[0]}: choose one")
     pty = None if args.no_pty else (args.pty or defaults.pty_path(args.instance))
     if args.no_udp:
         udp = ()

@@ -22,31 +22,57 @@ def add_gs_only_options(p: argparse.ArgumentParser) -> None:
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
+    from hexsil.groundstation.config import GsConfig
     p.add_argument("--port", default=None,
                    help=f"serial port (/dev/ttyUSB0, the SIL's pty; default {defaults.PTY_PATH}, xbeeN for "
                         f"--instance N) or a pymavlink connection: udpin:0.0.0.0:14550 (the SIL's UDP endpoint), "
                         f"udpout:HOST:PORT, tcp:HOST:PORT")
-    p.add_argument("--baud", type=baud_arg, default=defaults.BAUD, help="the dongle's UART rate (XBee BD)")
+    p.add_argument("--baud", type=baud_arg, default=None,
+                   help=f"the dongle's UART rate (XBee BD; default: {GsConfig.baud})")
     p.add_argument("--truth-port", type=UDP_PORT.arg, default=None,
-                   help=f"the SIL's truth channel (default {defaults.TRUTH_PORT}, +10 N for --instance N; 0: none)")
+                   help=f"the SIL's truth channel (default: {GsConfig.truth_port}, +10 N for --instance N; 0: none)")
     add_instance_option(p)
-    p.add_argument("--api-mode", type=int, choices=[0, 1, 2], default=0,
-                   help="the dongle's XBee API mode (a serial port only)")
-    p.add_argument("--duration", type=DURATION.arg, default=0.0, help="headless: stop after this many seconds")
-    p.add_argument("--airframe", default=None, help="the airframe the 3D view draws (default: the paper's)")
+    p.add_argument("--api-mode", type=int, choices=[0, 1, 2], default=None,
+                   help=f"the dongle's XBee API mode (a serial port only; default: {GsConfig.api_mode})")
+    p.add_argument("--duration", type=DURATION.arg, default=0.0,
+                   help="headless: stop after this many seconds (default: 0, until Ctrl-C)")
+    p.add_argument("--airframe", default=None, help=f"the airframe the 3D view draws (default: {GsConfig.airframe})")
     p.add_argument("--frame", choices=SHORT_NAMES, help="its frame mode (default: the airframe's)")
     add_gs_only_options(p)
 
 
-def run(args: argparse.Namespace) -> int:
+def gs_config(args: argparse.Namespace):
+    """The station's configuration: the options given, GsConfig's own defaults for the rest
+    (the port and the truth port: the instance's)."""
     from hexsil.groundstation.config import GsConfig
     from hexsil.groundstation.link import is_serial
     port = args.port or defaults.pty_path(args.instance)
     truth = defaults.truth_port(args.instance) if args.truth_port is None else args.truth_port
     if args.api_mode and not is_serial(port):
         raise ValueError(f"--api-mode {args.api_mode}: XBee API frames are a serial dongle's; {port} is not one")
-    cfg = GsConfig(port=port, baud=args.baud, truth_port=truth or None, tlog=args.tlog,
-                   api_mode=args.api_mode, frame=args.frame, **({"airframe": args.airframe} if args.airframe else {}))
+    given = {"baud": args.baud, "api_mode": args.api_mode, "airframe": args.airframe, "frame": args.frame}
+    return GsConfig(port=port, truth_port=truth or None, tlog=checked_tlog(args.tlog),
+                    **{k: v for k, v in given.items() if v is not None})
+
+
+def checked_tlog(path: Path | None) -> Path | None:
+    """--tlog, if a log can be written there (a folder, a read-only place: ValueError now, one
+    line, before the station starts)."""
+    if path is None:
+        return None
+    if path.is_dir():
+        raise ValueError(f"--tlog {path}: is a folder; give a file, e.g. {path / 'flight.tlog'}")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with open(path, "ab"):
+            pass
+    except OSError as exc:
+        raise ValueError(f"--tlog {path}: cannot write it: {exc.strerror}") from None
+    return path
+
+
+def run(args: argparse.Namespace) -> int:
+    cfg = gs_config(args)
     if not sys.stdout.isatty() or not sys.stdin.isatty():
         from hexsil.groundstation.headless import run_headless
         return run_headless(cfg, args.duration)

@@ -8,8 +8,10 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
+from hexsil import defaults
+
 from .common import add_sim_options, explicit_settings, plant_setup, sim_config
-from .gs import add_gs_only_options
+from .gs import add_gs_only_options, checked_tlog
 
 NAME = "run"
 HELP = "the main job: SIL and ground station together (headless without a terminal)"
@@ -26,6 +28,9 @@ def add_options(p: argparse.ArgumentParser) -> None:
 def _headless(args: argparse.Namespace) -> int:
     from hexsil.sil.openloop import fly_with_paper_compat, load_schedule
     from hexsil.sil.scenarios import load_scenario, run_scenario
+    if args.tlog is not None:
+        raise ValueError(f"--tlog {args.tlog}: a headless run has no ground station to log; run it in a terminal, "
+                         f"or log the SIL's port with `{defaults.hexsil_command()} gs --tlog FILE`")
     print("hexsil run: no terminal here (CI or a pipe), so no ground station window: running headless.",
           flush=True)
     print("  1) the paper's sec. 5.1 takeoff, flown by the real firmware over the XBee link model:", flush=True)
@@ -60,13 +65,18 @@ def run(args: argparse.Namespace) -> int:
     from hexsil.sil.runner import SilChild
     cfg = sim_config(args)
     if cfg.pty_link is None:
-        raise ValueError("--no-pty: the ground station needs the pty; use `hexsil sim --no-pty` for a headless SIL")
+        raise ValueError(f"--no-pty: the ground station needs the pty; use `{defaults.hexsil_command()} sim --no-pty` "
+                         f"for a headless SIL")
+    if args.scenario:
+        raise ValueError(f"--scenario {args.scenario}: a scenario flies its own scripted station, headless; "
+                         f"add --headless, or use `{defaults.hexsil_command()} sim --scenario {args.scenario}`")
+    tlog = checked_tlog(args.tlog)                       # before the SIL starts
     with SilChild(cfg, SIM_LOG) as child:                # the SIL in its own process, logging to SIM_LOG
         def sil_failed() -> tuple[int, str] | None:     # asked by the UI a few times a second
             code = child.proc.exitcode
             return None if code is None else (exit_status(code), log_tail(SIM_LOG))
 
-        app = GroundStation(GsConfig(port=child.port, baud=cfg.link.baud, truth_port=cfg.truth_port, tlog=args.tlog,
+        app = GroundStation(GsConfig(port=child.port, baud=cfg.link.baud, truth_port=cfg.truth_port, tlog=tlog,
                                      api_mode=cfg.link.ground_api, airframe=cfg.airframe, frame=cfg.frame),
                             sil_watch=sil_failed)
         app.run()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import add_sim_options, explicit_settings, sim_config
+from .common import add_duration_option, add_sim_options, explicit_settings, sim_config
 
 NAME = "sim"
 HELP = "plant + firmware + virtual XBee link; a pty for a ground station"
@@ -12,6 +12,7 @@ HELP = "plant + firmware + virtual XBee link; a pty for a ground station"
 
 def add_options(p: argparse.ArgumentParser) -> None:
     add_sim_options(p)
+    add_duration_option(p)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -20,9 +20,10 @@ from __future__ import annotations
 import math
 
 from hexsil.sil.plant.jit import kernel_jit
-from hexsil.sil.plant.kernel import (A_CRASH_POSE, A_CRASHED, A_IMPACT_ACC, A_IMPACT_LEFT, A_ON_GROUND,
-                                     A_TOUCH_COUNT, A_TOUCH_SPEED, MOUNT_FREE, MOUNT_MAST, P_CRASH_SPEED, P_DT,
-                                     P_G, P_GEAR_STROKE, P_MASS, P_MOUNT, P_TIP_COS, X_POS, X_QUAT, X_RATE, X_VEL)
+from hexsil.sil.plant.kernel import (HOP_M, A_AIR_TOP, A_CRASH_POSE, A_CRASHED, A_IMPACT_ACC, A_IMPACT_LEFT,
+                                     A_ON_GROUND, A_TOUCH_COUNT, A_TOUCH_FIRST, A_TOUCH_SPEED, A_TOUCH_WORST,
+                                     MOUNT_FREE, MOUNT_MAST, P_CRASH_SPEED, P_DT, P_G, P_GEAR_STROKE, P_MASS, P_MOUNT,
+                                     P_TIP_COS, X_POS, X_QUAT, X_RATE, X_VEL)
 
 
 @kernel_jit
@@ -45,7 +46,13 @@ def constrain(X, AUX, P):
         if AUX[A_ON_GROUND] == 0.0:
             v = X[X_VEL + 2]
             AUX[A_TOUCH_SPEED] = v
-            AUX[A_TOUCH_COUNT] += 1.0
+            AUX[A_TOUCH_WORST] = max(AUX[A_TOUCH_WORST], v)
+            if AUX[A_TOUCH_COUNT] == 0.0:
+                AUX[A_TOUCH_FIRST] = v
+                AUX[A_TOUCH_COUNT] = 1.0
+            elif AUX[A_AIR_TOP] >= HOP_M:        # a new contact: it had really lifted off
+                AUX[A_TOUCH_COUNT] += 1.0
+            AUX[A_AIR_TOP] = 0.0
             s = P[P_GEAR_STROKE]        # the stop, felt over the stroke: v^2 / (2 s) for 2 s / v
             decel = v * v / (2.0 * s) if v > 0.0 else 0.0
             if AUX[A_IMPACT_LEFT] <= 0.0 or decel > AUX[A_IMPACT_ACC]:
@@ -75,6 +82,7 @@ def constrain(X, AUX, P):
         constrained = True
     else:
         AUX[A_ON_GROUND] = 0.0
+        AUX[A_AIR_TOP] = max(AUX[A_AIR_TOP], -X[X_POS + 2])
     return constrained
 
 

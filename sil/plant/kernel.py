@@ -59,7 +59,10 @@ E_FIELDS = (
 A_FIELDS = (
     ("ON_GROUND", 1),     # 1.0 while resting on the ground
     ("TOUCH_SPEED", 1),   # vertical speed at the last touchdown, m/s (positive = downward)
-    ("TOUCH_COUNT", 1),   # number of touchdowns
+    ("TOUCH_COUNT", 1),   # number of contacts: touchdowns after a lift-off of HOP_M or more (or the first)
+    ("TOUCH_FIRST", 1),   # vertical speed at the first touchdown, m/s (a bounce's soft second one hides none)
+    ("TOUCH_WORST", 1),   # the fastest touchdown's vertical speed, m/s
+    ("AIR_TOP", 1),       # the highest altitude since the craft last left the ground, m
     ("CRASHED", 1),       # 1.0 once a touchdown was a crash: the craft lies as it fell, for good
     ("CRASH_POSE", 7),    # ...where and how: position NED (3) and attitude quaternion (4)
     ("IMPACT_ACC", 1),    # the last pulse's deceleration over the gear's stroke, m/s^2 (v^2 / 2 s at a touchdown)
@@ -109,6 +112,7 @@ LAYOUT: dict[str, int] = {**_layout("X_", X_FIELDS), **_layout("E_", E_FIELDS),
 globals().update(LAYOUT)           # X_POS = 0, ..., P_LEN: plain ints, so numba folds them
 
 MOUNT_FREE, MOUNT_SEAT, MOUNT_RIG_X, MOUNT_RIG_Y, MOUNT_RIG_Z, MOUNT_MAST = 0, 1, 2, 3, 4, 5
+HOP_M = 0.01          # a lift-off under 1 cm is the same contact (thrust near weight chatters on the skids)
 
 # --- what the six inputs are (int64 MODE[0]) --------------------------------------------------------
 INPUT_PULSES = 0      # ESC pulse widths, us: the ESCs' frames, arming and curve

@@ -64,10 +64,13 @@ class Truth:
     rpm: tuple[float, ...]
     specific_force_body: tuple[float, float, float]
     on_ground: bool
-    touchdown_speed: float                         # last touchdown's downward speed, m/s
+    touchdown_speed: float                         # last touchdown's downward speed, m/s (after a bounce: the
+                                                   # soft second contact; see first_ and worst_touchdown_speed)
     touchdown_decel: float                         # ...its deceleration over the gear's stroke (v^2 / 2 s), m/s^2;
                                                    # a hop landing within a stronger pulse keeps that one's
-    touchdowns: int
+    touchdowns: int                                # contacts: a lift-off under 1 cm (kernel.HOP_M) is the same one
+    first_touchdown_speed: float                   # the first touchdown's downward speed, m/s (0: none yet)
+    worst_touchdown_speed: float                   # the fastest touchdown's, m/s
     crashed: bool                                  # a touchdown was a crash (airframe [landing])
     esc_armed: tuple[bool, ...]
 
@@ -271,6 +274,8 @@ class Plant:
             touchdown_speed=float(A[K.A_TOUCH_SPEED]),
             touchdown_decel=float(A[K.A_IMPACT_ACC]),
             touchdowns=int(A[K.A_TOUCH_COUNT]),
+            first_touchdown_speed=float(A[K.A_TOUCH_FIRST]),
+            worst_touchdown_speed=float(A[K.A_TOUCH_WORST]),
             crashed=bool(A[K.A_CRASHED]),
             esc_armed=tuple(bool(v) for v in self._ESC[:, K.E_ARMED]),
         )

@@ -8,6 +8,8 @@ import signal
 import sys
 from pathlib import Path
 
+from hexsil import defaults
+
 from .sim import Sim, SimConfig
 
 READY = "ground-side XBee port: "
@@ -34,15 +36,17 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
                 say(line)
             if sim.link.rate_warning:
                 say("warning: " + sim.link.rate_warning)
+            mavproxy = defaults.venv_tool("mavproxy.py")
             for host, port in cfg.udp_out:                # before READY: its line ends the banner
-                say(f"MAVLink on UDP: to {host}:{port} and back (QGroundControl, or mavproxy.py "
-                    f"--master=udpin:0.0.0.0:{port})")
+                say(f"MAVLink on UDP: to {host}:{port} and back (QGroundControl; or MAVProxy: " +
+                    (f"{mavproxy} --master=udpin:0.0.0.0:{port})" if mavproxy else
+                     f"pip install MAVProxy, then mavproxy.py --master=udpin:0.0.0.0:{port})"))
             say(READY + where)
             if cfg.truth_port:
                 say(f"truth channel: udp 127.0.0.1:{cfg.truth_port} (HEXSIL_TRUTH)")
             gs = (f"{where} --baud {cfg.link.baud}" if sim.pty else
                   f"udpin:0.0.0.0:{cfg.udp_out[0][1]}" if cfg.udp_out else None)
-            say(f"fly it with: hexsil gs --port {gs}   (Ctrl-C stops)" if gs else "no pty, no UDP: nothing to fly it "
+            say(f"fly it with: {defaults.hexsil_command()} gs --port {gs}   (Ctrl-C stops)" if gs else "no pty, no UDP: nothing to fly it "
                 "with (Ctrl-C stops)")
             while not stop["now"]:
                 if duration_s and sim.t_ns >= duration_s * 1e9:

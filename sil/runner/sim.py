@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import ctypes
 import time
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import MISSING, dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
 
 from hexsil.protocol.frame_mode import FrameMode
-from hexsil.protocol.params import block_of as fw_param_block
+from hexsil.protocol.params import CONTROL_TICK_NS, block_of as fw_param_block
 from hexsil.protocol.vert_mode import VertMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
 from hexsil.sil.backends import BACKENDS, AvrOptions, open_backend
@@ -38,6 +38,19 @@ from hexsil.defaults import NS
 
 TRUTH_HZ = Range(1.0, 1000.0, "Hz")
 MAX_STEP = Range(1e-4, 1.0, "s")
+
+
+def check_physics_step(what: str, dt) -> float:
+    """dt if the SIL can fly it: in DT's range, and a whole divisor of the firmware's control
+    tick, so that every wake-up falls on a physics step and every backend ticks on the same
+    state (docs/sil.md). Else ValueError naming `what`, the value and what is allowed."""
+    dt = DT.check(what, dt)
+    ns = dt * 1e9
+    if abs(ns - round(ns)) > 1e-3 or CONTROL_TICK_NS % round(ns):
+        tick_ms = CONTROL_TICK_NS / 1e6
+        raise ValueError(f"{what} = {dt!r}: want a physics step that divides the firmware's {tick_ms:g} ms "
+                         f"control tick (e.g. 0.0005 s, 2 kHz; or 0.00025, 0.00125, 0.0025)")
+    return dt
 
 
 @dataclass(frozen=True)
@@ -75,7 +88,7 @@ class SimConfig:
         fw_param_block(self.fw_params)                  # a name or value the firmware would refuse: ValueError now
         PACING.check("pacing", self.pacing)
         SEED.check("seed", self.plant.seed)
-        DT.check("dt", self.plant.dt)
+        check_physics_step("dt", self.plant.dt)
         if self.truth_port is not None:
             UDP_PORT.check("truth_port", self.truth_port)
         TRUTH_HZ.check("truth_hz", self.truth_hz)
@@ -125,6 +138,16 @@ _PLANT_FIELDS = {f.name for f in fields(PlantConfig)}
 _LINK_FIELDS = {f.name for f in fields(LinkConfig)} - _PLANT_FIELDS          # (seed: the plant's)
 _OWN_FIELDS = {f.name for f in fields(SimConfig)} - {"plant", "link"}
 SETTINGS = _PLANT_FIELDS | _LINK_FIELDS | _OWN_FIELDS                        # flat names SimConfig.of takes
+
+
+def setting_default(name: str):
+    """The default of one flat setting (SimConfig.of's names), read from the field that holds
+    it, so the command line never keeps a copy that can go stale."""
+    for cls in (PlantConfig, LinkConfig, SimConfig):      # seed: the plant's (the link's 0 means "the plant's")
+        for f in fields(cls):
+            if f.name == name and f.name not in ("plant", "link"):
+                return f.default_factory() if f.default is MISSING else f.default
+    raise KeyError(f"unknown setting {name!r}")
 
 
 class Sim:

@@ -56,8 +56,10 @@ def names(sim: Sim, gcs: ScriptedGcs) -> dict:
     hb = gcs.last.get("HEARTBEAT")
     d = dict(t=tr.t, x=x, y=y, z=z, alt=-z, vx=tr.velocity_ned[0], vy=tr.velocity_ned[1], vz=tr.velocity_ned[2],
              roll_deg=roll, pitch_deg=pitch, yaw_deg=yaw, p=tr.rates_body[0], q=tr.rates_body[1], r=tr.rates_body[2],
-             on_ground=int(tr.on_ground), touchdowns=tr.touchdowns, touchdown_speed=tr.touchdown_speed,
-             touchdown_decel=tr.touchdown_decel, crashed=int(tr.crashed),
+             on_ground=int(tr.on_ground), touchdowns=tr.touchdowns, first_touchdown_speed=tr.first_touchdown_speed,
+             worst_touchdown_speed=tr.worst_touchdown_speed, last_touchdown_speed=tr.touchdown_speed,
+             worst_touchdown_decel=tr.worst_touchdown_speed ** 2 / (2 * sim.airframe.landing.gear_stroke_m),
+             crashed=int(tr.crashed),
              phase=st.phase if st else -1, failsafe=st.failsafe if st else -1, landed=st.landed if st else -1,
              crash=st.crash if st else -1,
              armed=int(bool(hb.base_mode & 128)) if hb else 0)

@@ -21,8 +21,10 @@ plant faults at simulated times and asserts on the flight.
     expect = "pitch_deg < -5 and vx > 0"
 
 Check expressions see: t, x, y, z, alt, vx, vy, vz, roll_deg, pitch_deg, yaw_deg, p, q, r,
-rpm1..rpm6, on_ground, touchdowns, touchdown_speed, touchdown_decel (m/s^2, over the gear's
-stroke), crashed, and from telemetry phase, failsafe, landed (the firmware's touchdown), crash (its
+rpm1..rpm6, on_ground, touchdowns (how many contacts), first_touchdown_speed, worst_touchdown_speed,
+last_touchdown_speed (m/s down; after a bounce the last is the soft one, so check the first or
+the worst), worst_touchdown_decel (m/s^2, the worst speed's v^2 over twice the gear's stroke),
+crashed, and from telemetry phase, failsafe, landed (the firmware's touchdown), crash (its
 crash check's cause), armed; with
 abs, min, max. Nothing else
 can be evaluated.
@@ -78,6 +80,30 @@ _OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, as
 _FUNCS = {"abs": abs, "min": min, "max": max, "sqrt": math.sqrt}
 
 
+MAX_EXPECT_CHARS = 2000      # a check is a line a person writes: longer is a mistake or an attack
+MAX_EXPECT_DEPTH = 100       # nesting of the expression tree (the evaluator recurses once a level)
+
+
+def parse_expect(expr: str) -> ast.Expression:
+    """The check's tree, or ScenarioError: bad syntax, too long, too deeply nested."""
+    if len(expr) > MAX_EXPECT_CHARS:
+        raise ScenarioError(f"{expr[:30]!r}...: {len(expr)} characters; a check takes at most {MAX_EXPECT_CHARS}")
+    try:
+        tree = ast.parse(expr, mode="eval")
+    except SyntaxError as exc:
+        raise ScenarioError(f"{expr!r}: {exc.msg}") from None
+    except (RecursionError, MemoryError):
+        raise ScenarioError(f"{expr[:30]!r}...: nested too deeply to parse") from None
+    level, depth = [(tree, 1)], 0
+    while level:                       # iterative: the walk itself must not recurse
+        node, d = level.pop()
+        depth = max(depth, d)
+        level.extend((child, d + 1) for child in ast.iter_child_nodes(node))
+    if depth > MAX_EXPECT_DEPTH:
+        raise ScenarioError(f"{expr[:30]!r}...: nested {depth} levels deep; a check takes at most {MAX_EXPECT_DEPTH}")
+    return tree
+
+
 def evaluate(expr: str, names: dict[str, float]) -> bool | float:
     """A tiny, safe evaluator for check expressions."""
     def ev(node):
@@ -110,9 +136,9 @@ def evaluate(expr: str, names: dict[str, float]) -> bool | float:
             return _FUNCS[node.func.id](*[ev(a) for a in node.args])
         raise ScenarioError(f"check {expr!r}: {ast.dump(node)[:40]} is not allowed")
     try:
-        tree = ast.parse(expr, mode="eval")
-    except SyntaxError as exc:
-        raise ScenarioError(f"check {expr!r}: {exc.msg}") from None
+        tree = parse_expect(expr)
+    except ScenarioError as exc:
+        raise ScenarioError(f"check {exc}") from None
     try:
         return ev(tree)
     except (ArithmeticError, ValueError, TypeError) as exc:
@@ -180,9 +206,9 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         if not isinstance(t, (int, float)) or not 0 <= t <= dur or not isinstance(expect, str):
             raise ScenarioError(f"{src}: check[{i}] needs t in [0, {dur}] and an expect string")
         try:
-            ast.parse(expect, mode="eval")
-        except SyntaxError as exc:
-            raise ScenarioError(f"{src}: check[{i}].expect {expect!r}: {exc.msg}") from None
+            parse_expect(expect)
+        except ScenarioError as exc:
+            raise ScenarioError(f"{src}: check[{i}].expect {exc}") from None
         checks.append(Check(float(t), expect))
     return Scenario(str(data.get("name", path.stem)), float(dur), tuple(events), tuple(checks),
                     dict(data.get("sim", {})), str(data.get("description", "")))

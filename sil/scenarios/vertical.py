@@ -36,12 +36,11 @@ class Flight:
 
     def first_touchdown(self) -> tuple[float, float]:
         """(time, speed) of the first touchdown after takeoff; (inf, nan) if none. The speed is
-        the truth's at contact (Truth.touchdown_speed), or the fastest sampled descent in the
-        0.2 s before, whichever is greater (a hop within a sample may overwrite the first)."""
-        for i, s in enumerate(self.samples):
+        the plant's, at the contact itself (Truth.first_touchdown_speed); the time, the first
+        sample that counts it."""
+        for s in self.samples:
             if s["touchdowns"] >= 1:
-                before = -self.climb[max(0, i - round(0.2 / SAMPLE_S)):i]
-                return float(s["t"]), max(float(s["touchdown_speed"]), float(before.max()) if len(before) else 0.0)
+                return float(s["t"]), float(s["first_touchdown_speed"])
         return math.inf, math.nan
 
     def last(self) -> dict:

@@ -73,12 +73,31 @@ ROWS = [
     ("scenario-not-toml", lambda tmp: SIM + ["--scenario", scenario(tmp, 'this is = = not toml\n')], "not valid TOML"),
     ("scenario-a-folder", lambda tmp: SIM + ["--scenario", str(tmp)], "cannot be read"),
     ("schedule", ["fly", "--schedule", "nope", "--out", "{tmp}"], "nope"),
+    # issue 26: what still ended in a traceback, or was taken in silence
+    ("gs-tlog-a-folder", ["gs", "--tlog", "{tmp}"], "--tlog {tmp}: is a folder; give a file"),
+    ("gs-tlog-unwritable", ["gs", "--tlog", "/proc/hexsil.tlog"], "--tlog /proc/hexsil.tlog: cannot write it"),
+    ("run-headless-tlog", ["run", "--tlog", "{tmp}/x.tlog"], "a headless run has no ground station to log"),
+    ("run-duration", ["run", "--duration", "5"], "unrecognized arguments: --duration 5"),
+    ("dt-not-dividing-the-tick", ["sim", "--dt", "0.0007"],
+     "argument --dt: 0.0007: want a physics step that divides the firmware's 2.5 ms control tick"),
+    ("no-udp-and-udp-out", SIM + ["--no-udp", "--udp-out", "127.0.0.1:14999"],
+     "--no-udp and --udp-out 127.0.0.1:14999: choose one"),
+    ("no-pty-and-pty", SIM + ["--no-pty", "--pty", "{tmp}/xbee"], "--no-pty and --pty {tmp}/xbee: choose one"),
+    ("scenario-sim-dt", lambda tmp: SIM + ["--scenario", scenario(tmp, '[sim]\ndt = 0.0031\n')],
+     "[sim]: dt = 0.0031: want a physics step that divides"),
+    ("scenario-expect-huge", lambda tmp: SIM + ["--scenario", scenario(tmp, '[[check]]\nt = 0.5\nexpect = "' +
+                                                                      "+".join(["alt"] * 50_000) + '"\n')],
+     "199999 characters; a check takes at most 2000"),
+    ("scenario-expect-deep", lambda tmp: SIM + ["--scenario", scenario(tmp, '[[check]]\nt = 0.5\nexpect = "' +
+                                                                      "+".join(["t"] * 900) + ' > 0"\n')],
+     "levels deep; a check takes at most 100"),
 ]
 
 
 @pytest.mark.parametrize("argv, expect", [r[1:] for r in ROWS], ids=[r[0] for r in ROWS])
 def test_bad_input_is_one_line_and_exit_2(argv, expect, tmp_path, capsys):
     argv = argv(tmp_path) if callable(argv) else [a.replace("{tmp}", str(tmp_path)) for a in argv]
+    expect = expect.replace("{tmp}", str(tmp_path))
     try:
         rc = main(argv)
     except SystemExit as exc:          # argparse's own errors

@@ -10,6 +10,7 @@ from hexsil import defaults
 from hexsil.cli import build_parser, main
 from hexsil.cli.common import SETTING_OPTIONS, explicit_settings, sim_config
 from hexsil.sil.airframe import AIRFRAME_DIR
+from hexsil.sil.plant import PlantConfig
 from hexsil.sil.scenarios import load_scenario, scenario_config
 
 # (setting, its [sim] TOML, the command line's option, what to read, the default, the scenario's, the CLI's)
@@ -17,7 +18,7 @@ ROWS = [
     ("mount", 'mount = "seat"', ["--mount", "rig-roll"], lambda c: c.plant.mount, "free", "seat", "rig-roll"),
     ("seed", "seed = 2", ["--seed", "7"], lambda c: c.plant.seed, 0, 2, 7),
     ("world", 'world = "ideal"', ["--world", "realistic"], lambda c: c.plant.world, "realistic", "ideal", "realistic"),
-    ("dt", "dt = 0.0005", ["--dt", "0.002"], lambda c: c.plant.dt, 0.001, 0.0005, 0.002),
+    ("dt", "dt = 0.00025", ["--dt", "0.00125"], lambda c: c.plant.dt, PlantConfig().dt, 0.00025, 0.00125),
     ("frame", 'frame = "plus"', ["--frame", "x"], lambda c: c.frame and c.frame.value, None, "hexa_plus", "hexa_x"),
     ("vert_mode", 'vert_mode = "paper"', ["--vert-mode", "rate"], lambda c: c.vert_mode, "rate", "paper", "rate"),
     ("backend", 'backend = "inproc"', ["--backend", "avr"], lambda c: c.backend, "process", "inproc", "avr"),
