@@ -49,6 +49,12 @@ def run_per_step(p: Plant) -> None:
         p.adc_counts()
 
 
+def figures(wall_s: float, steps: int) -> dict:
+    """A run's wall time as a cost per physics step (the plant's own steps: 2,000 a simulated
+    second at the default 0.5 ms, not 1,000) and a real-time factor."""
+    return {"median_s": wall_s, "steps": steps, "us_per_step": wall_s / steps * 1e6, "rtf": SIM_SECONDS / wall_s}
+
+
 def measure(fn, repeats: int = 7) -> dict:
     make().advance(0.01)   # compile / load the numba cache
     times = []
@@ -57,8 +63,7 @@ def measure(fn, repeats: int = 7) -> dict:
         t0 = time.perf_counter()
         fn(p)
         times.append(time.perf_counter() - t0)
-    med = statistics.median(times)
-    return {"median_s": med, "us_per_step": med / (SIM_SECONDS * 1000) * 1e6, "rtf": SIM_SECONDS / med}
+    return figures(statistics.median(times), make().steps_for(SIM_SECONDS))
 
 
 def main() -> int:
@@ -66,7 +71,7 @@ def main() -> int:
                (("batch", run_batch), ("per-tick", run_per_tick), ("per-step", run_per_step))}
     for name, r in results.items():
         print(f"plant {name:9s}: {r['us_per_step']:6.2f} us/step  real-time factor {r['rtf']:7.0f}x  "
-              f"(median of 7, {SIM_SECONDS:g} s simulated)")
+              f"(median of 7, {SIM_SECONDS:g} s simulated, {r['steps']} steps)")
     if "--json" in sys.argv:
         print(json.dumps(results))
     return 0
