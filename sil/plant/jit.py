@@ -10,7 +10,11 @@ one of these files a cache keyed by another would still fly the old model. So ev
 decorated here is recompiled when any .py file beside this one changes (plant.py included:
 a few seconds once, never a stale kernel).
 
-If numba's cache classes ever move, this falls back to plain `njit(cache=True)`.
+This plugs into numba's internals (numba.core.caching, the dispatcher's `_cache`), which numba
+does not promise to keep (pyproject.toml does not pin it). If they move, importing the plant
+raises NumbaCacheMoved, naming the numba version and what moved: never a silent fallback to
+numba's own cache, which is keyed by one file and can keep a stale kernel. Each decorated
+function is checked once, at decoration, that its cache index really carries the package stamp.
 
 `borrow(a)` is an alias of an array that compiled code passes on without reference counting.
 numba increfs and decrefs (atomically) every array at every call and copy; run_with hands a
@@ -39,6 +43,20 @@ def _package_stamp() -> str:
 _STAMP = _package_stamp()
 
 
+class NumbaCacheMoved(RuntimeError):
+    """numba's cache internals are not where kernel_jit plugs the package stamp in."""
+
+
+def _moved(what: str) -> NumbaCacheMoved:
+    import numba
+    return NumbaCacheMoved(
+        f"numba {numba.__version__}: {what}. hexsil's plant keys numba's on-disk cache by all of "
+        f"sil/plant's sources through numba.core.caching's internals (sil/plant/jit.py); numba's own "
+        f"cache, keyed by one file, can keep a stale kernel after an edit to a sub-step, so the plant "
+        f"refuses to fall back to it. Install a numba release it works with (it was written "
+        f"against 0.68), or update sil/plant/jit.py for this one.")
+
+
 def _stamped_cache_class():
     try:
         from numba.core import caching as c
@@ -54,8 +72,8 @@ def _stamped_cache_class():
             _impl_class = Impl
 
         return PlantFunctionCache
-    except (ImportError, AttributeError):
-        return None
+    except (ImportError, AttributeError) as exc:        # a class or module renamed or gone
+        raise _moved(f"numba.core.caching moved ({exc})") from exc
 
 
 _CACHE = _stamped_cache_class()
@@ -63,15 +81,28 @@ _CACHE = _stamped_cache_class()
 
 def kernel_jit(fn=None, **options):
     """`njit(cache=True, **options)`, cached against the whole package's sources (see the
-    module doc). `@kernel_jit` or `@kernel_jit(inline="always")`."""
+    module doc). `@kernel_jit` or `@kernel_jit(inline="always")`. Raises NumbaCacheMoved if
+    numba's internals no longer take the stamp."""
     if fn is None:
         return lambda f: kernel_jit(f, **options)
     d = njit(cache=True, **options)(fn)
-    if _CACHE is not None:
-        try:
-            d._cache = _CACHE(d.py_func)
-        except (AttributeError, RuntimeError, TypeError):
-            pass                         # numba's own cache, keyed by this function's file only
+    if d is fn:                                          # NUMBA_DISABLE_JIT: plain Python, no cache
+        return d
+    # the dispatcher must still keep its cache at _cache (else the assignment below is ignored
+    # and numba's own cache is used), and the index numba checks must carry our stamp (else a
+    # renamed hook, or NUMBA_CACHE_LOCATOR_CLASSES, leaves it keyed by the function's file)
+    from numba.core.caching import FunctionCache      # importable: _stamped_cache_class took it
+    if not isinstance(getattr(d, "_cache", None), FunctionCache):
+        raise _moved(f"njit(cache=True) no longer keeps a FunctionCache at Dispatcher._cache "
+                     f"(found {type(getattr(d, '_cache', None)).__name__})")
+    try:
+        d._cache = _CACHE(d.py_func)
+        stamp = d._cache._cache_file._source_stamp
+    except (AttributeError, TypeError) as exc:
+        raise _moved(f"numba's Cache no longer builds as jit.py expects ({exc})") from exc
+    if stamp != _STAMP:
+        raise _moved(f"the cache index of {fn.__qualname__} is not keyed by the locator's get_source_stamp() "
+                     f"(got {stamp!r}; NUMBA_CACHE_LOCATOR_CLASSES set?)")
     return d
 
 

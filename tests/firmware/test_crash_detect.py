@@ -332,10 +332,14 @@ class RealisticFlight:
         return counts(self.x + r.gauss(0, 0.015), self.y + r.gauss(0, 0.015), -self.z + r.gauss(0, 0.015))
 
 
-@pytest.mark.parametrize("seed", [1, 2, 3])
-def test_no_false_crash_in_two_minutes_of_free_flight(make, seed, request):
-    if seed != 1 and request.node.callspec.params["fw_binary"] != "host":
-        pytest.skip("the slower boards fly one seed; the host build flies all three (the same code)")
+# the slower boards (ASan, the emulated AVR) fly one seed; the host build flies all three (the
+# same code). The list holds only what runs: a skip on every run would hide a new one.
+FREE_FLIGHTS = [("host", 1), ("host", 2), ("host", 3), ("asan", 1), ("avr", 1)]
+
+
+@pytest.mark.parametrize("fw_binary, seed", FREE_FLIGHTS, indirect=["fw_binary"],
+                         ids=[f"{b}-{s}" for b, s in FREE_FLIGHTS])
+def test_no_false_crash_in_two_minutes_of_free_flight(make, seed):
     flight = RealisticFlight(seed)
     h = make(flight)
     keys = random.Random(seed + 100)

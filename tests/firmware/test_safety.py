@@ -1,6 +1,8 @@
 """Safety rules (DESIGN.md, as ArduPilot does them), through the host build and under ASan:
 no lock in flight without touchdown or the force code, keypad bytes that noise cannot fake,
-a failsafe that never stops the motors in the air, a parser that recovers and counts exactly."""
+a failsafe descent that no timer ends, a parser that recovers and counts exactly. (That the
+failsafe never stops the motors in the air needs the plant's accelerometer:
+tests/sil/test_failsafe_in_the_air.py.)"""
 import random
 
 import pytest
@@ -120,10 +122,15 @@ def test_a_motion_key_needs_a_run_of_three(fw_binary):
         assert h.close() == 0
 
 
-def test_the_failsafe_never_stops_the_motors_in_the_air(fw_binary):
+def test_no_timer_ends_the_failsafe_descent(fw_binary):
+    """30 s of failsafe (the old timer cut the motors at 20 s) and the descent goes on, motors
+    well above standby. Only the timer: in_flight makes the counts from the firmware's pulses
+    through the thrust model its touchdown check compares them with, so nothing here (no drag,
+    no weak motor, no noise) can make that check take the air for the ground. In the air, with
+    the plant's accelerometer: tests/sil/test_failsafe_in_the_air.py."""
     h = flying(fw_binary)
     try:
-        h.run(30.0)                                                     # link lost: no timer, still in the air
+        h.run(30.0)                                                     # link lost: no timer
         st = h.last("HEXSIL_STATE")
         assert st.failsafe == mavlink.HEXSIL_FAILSAFE_DESCENDING and h.last_pulse != LOCKED
         assert min(h.last_pulse) > 2 * 1144

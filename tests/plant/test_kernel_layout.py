@@ -1,7 +1,12 @@
 """The kernel's layout, handle and input mode (sil/plant/kernel.py): offsets built once from
 (name, width) lists, one handle sharing the plant's arrays, the input mode an integer."""
+import importlib.util
+import uuid
+
+import numba
 import numpy as np
 import pytest
+from numba.core import caching as numba_caching, dispatcher as numba_dispatcher
 
 from hexsil.sil.plant import Plant, PlantConfig, jit, kernel as K
 
@@ -83,9 +88,79 @@ def test_a_fault_changes_the_misalignment_in_place(airframe):
 
 
 def test_the_kernels_cache_is_keyed_by_the_whole_package():
-    """An edit to a sub-step (esc.py, ...) must recompile run_with, which has it compiled in."""
-    if jit._CACHE is None:
-        pytest.skip("numba's cache classes moved: plain njit(cache=True)")
+    """An edit to a sub-step (esc.py, ...) must recompile run_with, which has it compiled in.
+    No skip: if numba's cache classes move, importing the plant fails (NumbaCacheMoved)."""
     for fn in (K.run, K.run_with, K.workspace):
         assert isinstance(fn._cache, jit._CACHE)
         assert fn._cache._impl.locator.get_source_stamp() == jit._package_stamp()
+        assert fn._cache._cache_file._source_stamp == jit._package_stamp()      # what numba checks
+
+
+def _twice(path):
+    """A fresh function object from the file at path (a new dispatcher each time)."""
+    spec = importlib.util.spec_from_file_location(f"twice_{uuid.uuid4().hex}", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.twice
+
+
+def test_numba_loads_a_cached_kernel_only_under_the_same_package_stamp(tmp_path, monkeypatch):
+    """The stamp decides, through numba's own cache loading (not only our attributes): the same
+    stamp hits the cache on disk, a changed one (any sil/plant source edited) recompiles."""
+    src = tmp_path / "twice.py"
+    src.write_text("def twice(x):\n    return 2 * x\n")
+
+    def call():
+        d = jit.kernel_jit(_twice(src))
+        assert d(21) == 42
+        return sum(d.stats.cache_hits.values()), sum(d.stats.cache_misses.values())
+
+    assert call() == (0, 1)                              # compiled, saved
+    assert call() == (1, 0)                              # the same stamp: loaded
+    monkeypatch.setattr(jit, "_STAMP", "another package source")
+    assert call() == (0, 1)                              # an edit elsewhere in sil/plant: recompiled
+
+
+def _file_keyed_cache(monkeypatch):
+    """numba no longer asks the locator's get_source_stamp (renamed, say): its index is keyed
+    by the function's own file again."""
+    orig = numba_caching.Cache.__init__
+
+    def init(self, py_func):
+        orig(self, py_func)
+        self._cache_file._source_stamp = numba_caching._SourceFileBackedLocatorMixin.get_source_stamp(
+            self._impl.locator)
+    monkeypatch.setattr(numba_caching.Cache, "__init__", init)
+
+
+def _cache_moved_off_the_dispatcher(monkeypatch):
+    """The dispatcher keeps its cache under another name: assigning _cache would do nothing."""
+    def enable_caching(self):
+        self._cache_v2 = numba_caching.FunctionCache(self.py_func)
+    monkeypatch.setattr(numba_dispatcher.Dispatcher, "enable_caching", enable_caching)
+
+
+@pytest.mark.parametrize("move, moved", [
+    (lambda mp: mp.delattr(numba_caching, "CompileResultCacheImpl"), "CompileResultCacheImpl"),
+    (lambda mp: mp.delattr(numba_caching, "UserWideCacheLocator"), "UserWideCacheLocator"),
+], ids=["impl-gone", "locator-gone"])
+def test_moved_cache_classes_fail_loudly(monkeypatch, move, moved):
+    """What the plant's import runs (jit._CACHE): a clear error, never a silent fallback."""
+    move(monkeypatch)
+    with pytest.raises(jit.NumbaCacheMoved) as err:
+        jit._stamped_cache_class()
+    assert f"numba {numba.__version__}" in str(err.value) and moved in str(err.value)
+
+
+@pytest.mark.parametrize("move, moved", [
+    (_file_keyed_cache, "get_source_stamp"),
+    (_cache_moved_off_the_dispatcher, "Dispatcher._cache"),
+], ids=["stamp-hook-ignored", "cache-attribute-moved"])
+def test_a_cache_that_would_ignore_the_stamp_fails_loudly(tmp_path, monkeypatch, move, moved):
+    """The classes are there but numba no longer uses our stamp: kernel_jit refuses the function."""
+    src = tmp_path / "twice.py"
+    src.write_text("def twice(x):\n    return 2 * x\n")
+    move(monkeypatch)
+    with pytest.raises(jit.NumbaCacheMoved) as err:
+        jit.kernel_jit(_twice(src))
+    assert f"numba {numba.__version__}" in str(err.value) and moved in str(err.value)
