@@ -383,6 +383,9 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     _gen_vertical(d, cfg, config, hover, dt, counts_per_g)
     d["FW_RX_FRAME_TIMEOUT_MS"] = cfg["link"]["frame_timeout_ms"]
     d["FW_TOUCHDOWN_MS"] = fs["touchdown_ms"]
+    d["FW_GROUND_MS"] = fs["ground_ms"]
+    if not fs["touchdown_ms"] <= fs["ground_ms"] <= 1000:
+        raise ValueError(f"{config}: [failsafe] ground_ms = {fs['ground_ms']}: want touchdown_ms..1000 (landed within 1 s)")
     board = cfg["board"]
     d["FW_F_CPU"] = f"{board['f_cpu']}UL"
     d["FW_UART_U2X"] = int(bool(board["u2x"]))

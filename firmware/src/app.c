@@ -61,6 +61,7 @@ static uint16_t collective(fc_t *f)
 {
     if (!f->held && (f->vert_mode == VERT_RATE || f->failsafe == FS_DESCENDING)) return vertical_collective(f);
     vertical_leave(f);
+    if (f->landed) return FW_IDLE_RPM; /* down, in every mode: nothing lifts it but the pilot's ascend */
     if (f->failsafe == FS_DESCENDING) return FW_HOVER_RPM - FW_DESCENT_DELTA_RPM;
     int32_t z = f->in_axis[IN_Z];
     uint16_t dz = (uint16_t)(((uint32_t)(z < 0 ? -z : z) * CLIMB_PER_UNIT_Q20) >> 16) >> 4; /* >> 20: bytes, then 4 */

@@ -8,8 +8,10 @@ static uint8_t more_than_thrust(fc_t *fc)
 }
 
 /* ticks * DT < T  <=>  ticks < ceil(T / DT): a compare with a constant, no product */
-#define TOUCHDOWN_TICKS ((FW_TOUCHDOWN_MS * 1000UL + FW_CONTROL_DT_US - 1UL) / FW_CONTROL_DT_US)
-_Static_assert(TOUCHDOWN_TICKS < 65535UL, "touchdown_ticks counts up to it");
+#define TICKS_FOR(ms) ((uint16_t)(((ms) * 1000UL + FW_CONTROL_DT_US - 1UL) / FW_CONTROL_DT_US))
+#define TOUCHDOWN_TICKS TICKS_FOR(FW_TOUCHDOWN_MS)
+#define GROUND_TICKS TICKS_FOR(FW_GROUND_MS)
+_Static_assert(FW_TOUCHDOWN_MS <= FW_GROUND_MS && GROUND_TICKS < 65535UL, "touchdown_ticks counts up to GROUND_TICKS");
 
 void touchdown_step(fc_t *fc)
 {
@@ -23,18 +25,15 @@ void touchdown_step(fc_t *fc)
         fc->landed = 0;
         return;
     }
-    /* judged only in a descent (8, the failsafe): a hover or a gust that reads like the ground must
-     * not take the collective to idle in the air; once down it stays down (below) */
-    if (fc->in_axis[IN_Z] == 0 && fc->failsafe != FS_DESCENDING) {
-        fc->touchdown_ticks = 0;
-        return;
-    }
     if (more_than_thrust(fc)) {
-        if (fc->touchdown_ticks < TOUCHDOWN_TICKS) fc->touchdown_ticks++;
+        if (fc->touchdown_ticks < GROUND_TICKS) fc->touchdown_ticks++;
     } else {
         fc->touchdown_ticks = 0;
     }
-    /* latched: standing at hover thrust the ground pushes back with nothing the accelerometer
-     * can tell from hovering, so once down it stays down until the pilot ascends */
-    if (fc->touchdown_ticks >= TOUCHDOWN_TICKS) fc->landed = 1;
+    /* in a descent (8, the failsafe) after TOUCHDOWN_MS; anywhere else (a hold that sank unseen, a
+     * takeoff that never left) after the longer GROUND_MS, so a gust in a hover cannot idle the
+     * motors in the air. Latched: standing at hover thrust the ground pushes back with nothing the
+     * accelerometer can tell from hovering, so once down it stays down until the pilot ascends */
+    uint8_t descent = fc->in_axis[IN_Z] < 0 || fc->failsafe == FS_DESCENDING;
+    if (fc->touchdown_ticks >= (descent ? TOUCHDOWN_TICKS : GROUND_TICKS)) fc->landed = 1;
 }

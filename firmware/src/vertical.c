@@ -142,6 +142,11 @@ static int32_t growth(int32_t depth)
 static int32_t fallback_cap(fc_t *fc)
 {
     int32_t trim = (int32_t)FW_HOVER_RPM + fc->fb_trim_rpm;
+    /* a touchdown suspected (the ground, or a contact's pulse): the push until it is decided. A
+     * brake here lifts a craft that has just touched down off again (on the mast from 50 m, seed 2:
+     * back up to 9 m); pushed, a craft on the ground shows it, and one in the air (a gust that read
+     * like the ground) is pushed a few ticks at most */
+    if (fc->touchdown_ticks) return trim - FW_FB_PUSH_RPM;
     /* Under the ground by the model (a bound from above: the craft is down, or the bound broke)
      * or by the estimate (which, drifting down, hides a craft on the ground, or higher than it
      * thinks): the floor grows with the depth, the estimate's to floor_max at most (over a long
