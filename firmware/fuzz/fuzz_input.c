@@ -59,15 +59,21 @@
  *
  * The keypad's requests are approximated conservatively, so that the harness need not
  * follow input.c's rule as it changes (it was a lone '9', 10 ms of quiet each side; it is
- * now a run of lone '9' bytes at auto-repeat cadence lasting KEY_RAW_TOGGLE_RUN_MS, and
- * KEY_RAW_ESTOP_RUN_MS for the emergency stop). Every rule so far needs the '9' to be lone,
- * i.e. not arriving in the same instant as any other byte; here every record's bytes arrive
- * in the same instant. So a record whose data is exactly one '9' byte counts as a possible
- * keypad request, whatever its timing, its run or the parser's state; it permits one unlock
- * (at that step or any later one) until an unlock not explained by an ARM frame consumes
- * it, and any lock until the next unlock. This admits more than the firmware's rule, never
- * less: a '9' inside a burst, a frame or garbage can never excuse an unlock or a lock,
- * which is what the quiet rule is there to prevent.
+ * now a run of '9' bytes at auto-repeat cadence lasting KEY_RAW_TOGGLE_RUN_MS, and
+ * KEY_RAW_ESTOP_RUN_MS for the emergency stop, each alone: nothing within its quiet time but
+ * good frames). A run that toggles or stops has three digits at least (the first gap is at
+ * most 800 ms, the others 200), and anything between two of its digits but a good frame
+ * (noise, a bad frame, another digit) ends it or breaks its gap. So every digit of it but the
+ * first and the last has, next to it in its record (bytes a record's instant puts back to
+ * back), nothing or a good frame: before it, nothing or a frame's last byte; after it,
+ * nothing or a frame's first. Such a '9' counts as a possible keypad request: at once, or
+ * with a frame after it, at the step that frame turns out good (a framer found it, one is
+ * started at every STX; the firmware decides the digit no earlier; once an STX finds no framer
+ * free, every '9' counts), whatever its timing, its run or the parser's state. It permits one unlock (at that step or any later one) until an
+ * unlock not explained by an ARM frame consumes it, and any lock until the next unlock.
+ * This admits more than the firmware's rule, never less: a '9' with garbage or a bad frame
+ * next to it can never excuse an unlock or a lock, which is what the quiet rule is there to
+ * prevent.
  *
  * The phase is read through the public app API (app_state() in src/app.h); the telemetry
  * is decoded with the generated C MAVLink headers (through src/mavlink_cfg.h, as the
@@ -138,12 +144,15 @@ static uint8_t frame_char(mavlink_message_t *rx, mavlink_status_t *st, uint8_t c
 typedef struct {
     mavlink_message_t msg;
     mavlink_status_t st;
+    uint8_t after_nine; /* opened right after a '9' whose other neighbour is clean: a good frame
+                           makes that '9' a possible keypad byte (see the keypad, above) */
 } scanner_t;
 
 static struct {
     /* framers open on the received bytes (see scanner_t) */
     scanner_t scan[MAX_SCAN];
     uint8_t n_scan;
+    uint8_t scan_lost;        /* an STX found no framer free: from then on any '9' is a possible keypad byte */
     /* the decoder of the firmware's telemetry */
     mavlink_message_t tx_msg;
     mavlink_status_t tx_st;
@@ -206,19 +215,34 @@ static void on_rx_frame(const mavlink_message_t *m, step_req_t *req)
     if (cmd.param2 == FORCE_CODE) req->force = 1;
 }
 
+static uint8_t is_stx(uint8_t c) { return c == MAVLINK_STX || c == MAVLINK_STX_MAVLINK1; }
+
 static void scan_rx(const uint8_t *d, uint16_t n, step_req_t *req)
 {
+    uint8_t prev_framed = 0; /* the byte before ended a good frame (in this record) */
+    uint8_t nine_open = 0;   /* the byte before was a '9' clean before it, and this one is an STX */
     for (uint16_t i = 0; i < n; i++) {
         uint8_t c = d[i];
-        if ((c == MAVLINK_STX || c == MAVLINK_STX_MAVLINK1) && h.n_scan < MAX_SCAN) {
-            scanner_t *s = &h.scan[h.n_scan++];
-            memset(&s->st, 0, sizeof s->st);
-            s->st.parse_state = MAVLINK_PARSE_STATE_IDLE;
+        uint8_t framed = 0;
+        if (is_stx(c)) {
+            if (h.n_scan < MAX_SCAN) {
+                scanner_t *s = &h.scan[h.n_scan++];
+                memset(&s->st, 0, sizeof s->st);
+                s->st.parse_state = MAVLINK_PARSE_STATE_IDLE;
+                s->after_nine = nine_open;
+            } else {
+                h.scan_lost = 1;
+                if (nine_open) req->lone9 = 1;
+            }
         }
         for (uint8_t k = 0; k < h.n_scan;) {
             scanner_t *s = &h.scan[k];
             uint8_t r = frame_char(&s->msg, &s->st, c);
-            if (r == MAVLINK_FRAMING_OK) on_rx_frame(&s->msg, req);
+            if (r == MAVLINK_FRAMING_OK) {
+                on_rx_frame(&s->msg, req);
+                framed = 1;
+                if (s->after_nine) req->lone9 = 1;
+            }
             if (s->st.parse_state <= MAVLINK_PARSE_STATE_IDLE) { /* done or failed: drop it */
                 h.n_scan--;
                 if (k != h.n_scan) memcpy(s, &h.scan[h.n_scan], sizeof *s);
@@ -226,8 +250,13 @@ static void scan_rx(const uint8_t *d, uint16_t n, step_req_t *req)
                 k++;
             }
         }
+        /* a '9' with, next to it in this record, nothing or a good frame's last byte before, and
+         * nothing (it is the record's last) or a frame that turns out good after */
+        uint8_t nine = c == '9' && (i == 0 || prev_framed || h.scan_lost);
+        if (nine && (i + 1 == n || h.scan_lost)) req->lone9 = 1;
+        nine_open = nine && i + 1 < n && is_stx(d[i + 1]);
+        prev_framed = framed;
     }
-    req->lone9 = (n == 1 && d[0] == '9');
 }
 
 #if HEXSIL_FUZZ_ARMING_RULES
