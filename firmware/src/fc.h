@@ -38,16 +38,19 @@ typedef struct {
     int16_t in_axis[4];
     uint32_t in_until_us;     /* the held axes expire here */
     uint16_t keys;            /* active keys, bit k-1 for key k */
-    uint8_t raw_pending;      /* a raw keypad byte waiting for its quiet time */
-    uint32_t raw_pending_us;
-    uint32_t last_rx_us;
-    uint8_t rx_seen;
+    uint8_t raw_pending;      /* the last loose byte (outside a good frame, input.h), until its quiet
+                                 time after has passed (input.c): 1..9 a digit alone so far, RAW_LOOSE anything
+                                 else (noise, a bad frame, a digit not alone), 0 none;
+                                 | RAW_IN_FRAME: a frame began in that quiet time, its outcome unknown */
+    uint32_t raw_pending_us;  /* ...when it came */
     uint8_t run_key;          /* the keypad run (input.h): its digit 1..9, 0 none */
     uint8_t run_acted;        /* a '9' run: 0 not yet, 1 toggled, 2 emergency stop */
     uint16_t run_count;
     uint32_t run_start_us, run_last_us;
 
     /* link */
+    uint32_t last_rx_us;      /* the last byte received (link.c: a frame's inter-byte timeout) */
+    uint8_t rx_seen;
     uint32_t link_rx_us;      /* last valid frame from a ground station, or raw key */
     uint8_t link_ever;
     uint32_t parse_errors;    /* bad frames: CRC, oversize, cut short (inter-byte timeout) */

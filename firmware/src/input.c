@@ -3,6 +3,10 @@
 #include "arming.h"
 #include "../../protocol/generated/c/hexsil_keys.h"
 
+/* fc_t.raw_pending: the digit 1..9, or */
+#define RAW_LOOSE 0x7Fu    /* a loose byte that is no digit alone: noise, a bad frame, a digit in a burst */
+#define RAW_IN_FRAME 0x80u /* with: a frame began in its quiet time after, its outcome not known yet */
+
 static const uint8_t key_axis[10] = KEY_AXIS_TABLE;
 static const int8_t key_sign[10] = KEY_SIGN_TABLE;
 
@@ -95,37 +99,69 @@ static void lone_digit(fc_t *fc, uint8_t key, uint32_t t)
     else if (fc->run_count >= KEY_RAW_MOTION_RUN) motion_from_run(fc, key);
 }
 
-void input_rx_byte_seen(fc_t *fc)
+/* The loose byte pending (fc.h: raw_pending) is decided once its quiet time after has passed
+ * with no frame still open: a digit alone counts, the rest is forgotten. */
+static uint8_t quiet_after_passed(const fc_t *fc)
 {
-    if (fc->raw_pending && !TIME_AFTER(fc->now_us, fc->raw_pending_us + KEY_RAW_QUIET_MS * 1000UL)) {
-        fc->raw_pending = 0; /* another byte too soon: it was not a lone keypress */
-        run_end(fc);
-    }
+    return TIME_AFTER(fc->now_us, fc->raw_pending_us + KEY_RAW_QUIET_MS * 1000UL);
 }
 
-void input_noise(fc_t *fc)
+static void decide(fc_t *fc)
+{
+    uint8_t key = fc->raw_pending;
+    fc->raw_pending = 0;
+    if (key != RAW_LOOSE) lone_digit(fc, key, fc->raw_pending_us); /* a keypad has no keepalive: no link timer */
+}
+
+/* Called before anything that came later acts, so the digits and the run's ends keep their order. */
+static void settle(fc_t *fc)
+{
+    if (fc->raw_pending && !(fc->raw_pending & RAW_IN_FRAME) && quiet_after_passed(fc)) decide(fc);
+}
+
+/* A loose byte at t that is no digit alone (so far): whatever is pending is not alone either, and
+ * the run ends; it is pending now, for the quiet time of the bytes after it. */
+static void loose(fc_t *fc, uint32_t t)
 {
     run_end(fc);
+    fc->raw_pending = RAW_LOOSE;
+    fc->raw_pending_us = t;
 }
 
 void input_idle_byte(fc_t *fc, uint8_t byte)
 {
-    uint8_t quiet_before = !fc->rx_seen || TIME_AFTER(fc->now_us, fc->last_rx_us + KEY_RAW_QUIET_MS * 1000UL);
-    if (byte >= '1' && byte <= '9' && quiet_before) {
-        fc->raw_pending = byte;
+    settle(fc);
+    if (byte >= '1' && byte <= '9' && fc->raw_pending == 0) { /* nothing loose in its quiet time before */
+        fc->raw_pending = (uint8_t)(byte - '0');
         fc->raw_pending_us = fc->now_us;
     } else {
-        run_end(fc); /* noise, or a digit in a burst */
+        loose(fc, fc->now_us); /* noise, or a digit in a burst */
     }
+}
+
+/* Every byte of every frame passes here: the common cases return at once (a leaf on the AVR). */
+void input_frame_byte(fc_t *fc)
+{
+    uint8_t p = fc->raw_pending;
+    if (p == 0 || (p & RAW_IN_FRAME)) return; /* nothing pending, or already waiting on this frame */
+    if (quiet_after_passed(fc)) decide(fc);   /* the frame began after the quiet time */
+    else fc->raw_pending = (uint8_t)(p | RAW_IN_FRAME); /* inside it: wait for the frame's outcome */
+}
+
+void input_frame_good(fc_t *fc)
+{
+    fc->raw_pending &= (uint8_t)~RAW_IN_FRAME;
+    settle(fc);
+}
+
+void input_frame_bad(fc_t *fc, uint32_t last_us)
+{
+    loose(fc, last_us);
 }
 
 void input_poll(fc_t *fc)
 {
-    if (fc->raw_pending && TIME_AFTER(fc->now_us, fc->raw_pending_us + KEY_RAW_QUIET_MS * 1000UL)) {
-        uint8_t key = (uint8_t)(fc->raw_pending - '0');
-        fc->raw_pending = 0;
-        lone_digit(fc, key, fc->raw_pending_us); /* a keypad has no keepalive: no link timer */
-    }
+    settle(fc);
     if (TIME_AFTER(fc->now_us, fc->in_until_us)) input_clear(fc);
 }
 

@@ -172,10 +172,10 @@ void link_rx_byte(fc_t *fc, uint8_t byte)
     if (!idle && late) {
         mavlink_reset_channel_status(MAVLINK_COMM_0); /* cut short: start over on this byte */
         fc->parse_errors++;
-        input_noise(fc);
+        input_frame_bad(fc, fc->last_rx_us);
         idle = 1;
     }
-    input_rx_byte_seen(fc);
+    /* the keypad (input.h) is told what each byte was: a good frame's bytes do not end a run */
     if (idle && byte != MAVLINK_STX && byte != MAVLINK_STX_MAVLINK1) {
         input_idle_byte(fc, byte); /* a keypad digit, or noise (which ends a keypad run) */
         if (!(byte >= '1' && byte <= '9') && !fc->oversize_left) fc->rx_noise++; /* not a long frame's */
@@ -188,19 +188,25 @@ void link_rx_byte(fc_t *fc, uint8_t byte)
                 fc->oversize_left = 0;
                 fc->parse_errors++;
             }
+            input_frame_good(fc);
             on_frame(fc, mavlink_get_channel_buffer(MAVLINK_COMM_0));
         } else if (chan->buffer_overrun != overruns) { /* longer than any message here: wait for its end */
             if (fc->oversize_left) fc->parse_errors++; /* one inside another's bytes: that one was noise */
             fc->oversize_left = oversize_rest(chan, byte);
             fc->oversize_v2_first = !(chan->flags & MAVLINK_STATUS_FLAG_IN_MAVLINK1);
-            input_noise(fc);
+            input_frame_bad(fc, fc->now_us); /* the rest of it comes as loose bytes */
         } else if (r == MAVLINK_FRAMING_BAD_CRC || r == MAVLINK_FRAMING_BAD_SIGNATURE) {
-            /* a message outside the dialect cannot be checked (no CRC_EXTRA): counted apart */
+            /* a message outside the dialect cannot be checked (no CRC_EXTRA): counted apart, and
+             * bad for the keypad all the same (noise can frame one) */
             if (r == MAVLINK_FRAMING_BAD_CRC && !mavlink_get_msg_entry(mavlink_get_channel_buffer(MAVLINK_COMM_0)->msgid))
                 fc->rx_unknown++;
             else
                 fc->parse_errors++;
-            input_noise(fc);
+            input_frame_bad(fc, fc->now_us);
+        } else if (chan->parse_state <= MAVLINK_PARSE_STATE_IDLE) {
+            input_frame_bad(fc, fc->now_us); /* dropped by the parser itself (an unknown incompat flag) */
+        } else {
+            input_frame_byte(fc);
         }
     }
     fc->last_rx_us = fc->now_us;

@@ -145,19 +145,30 @@ class Harness:
         """Hold motion keys: MANUAL_CONTROL at 20 Hz, as the ground station does."""
         self.run(seconds, every=lambda h: h.send(K.manual_control(codes)), period_s=0.05)
 
-    def keypad(self, key: int, seconds: float, gap_s: float = 0.05, heartbeats: bool = False) -> None:
+    def keypad(self, key: int, seconds: float, gap_s: float = 0.05, heartbeats: bool = False,
+               heartbeat_after_s: float | None = None, frame: bytes | None = None) -> None:
         """A key held on the paper's keypad: the digit alone on the line every gap_s (a keypad
-        run, protocol/keys.toml [raw]); with `heartbeats`, a ground station's at 1 Hz between."""
-        n = {"i": 0}
-
-        def tick(h):
-            i = n["i"]
-            n["i"] += 1
-            if i % 2 == 0:
-                h.send(str(key).encode())
-            elif heartbeats and (i // 2) % round(1 / gap_s) == 0:
-                h.heartbeat()
-        self.run(seconds, every=tick, period_s=gap_s / 2)
+        run, protocol/keys.toml [raw]); with `heartbeats`, a ground station's at 1 Hz between,
+        half a gap after a digit, or heartbeat_after_s after one (a cadence that divides a second
+        keeps that phase: a keypad's 50 ms, a terminal's 1/30 s). `frame` sends those bytes in the
+        heartbeat's place (a bad frame, say). A digit and a heartbeat due in the same step go in
+        that order, back to back; one due while the line is busy waits for it (line pacing)."""
+        heartbeats = heartbeats or heartbeat_after_s is not None or frame is not None
+        hb_us = (gap_s / 2 if heartbeat_after_s is None else heartbeat_after_s) * 1e6
+        t0, gap_us = self.t_us, gap_s * 1e6
+        n_key = n_hb = 0
+        for _ in range(round(seconds * 1e6 / self.dt_us)):
+            t = self.t_us - t0
+            if t >= n_key * gap_us:
+                self.send(str(key).encode())
+                n_key += 1
+            if heartbeats and t >= hb_us + n_hb * 1e6:
+                if frame is None:
+                    self.heartbeat()
+                else:
+                    self.send(frame)
+                n_hb += 1
+            self.step()
 
     def wait_line(self) -> None:
         """Run until everything sent has crossed the firmware's UART and been read (two ticks

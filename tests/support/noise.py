@@ -23,15 +23,20 @@ def bursts(rng: random.Random, seconds: float):
 
 def computed_rates(raw: dict) -> dict[str, float]:
     """Expected false events per second. Every burst of a run must be a lone copy of the same
-    digit (any other burst ends the run), with its gap in [gap_min, gap_max] (the first gap
-    may be up to first_gap_max; the profile's gaps are at most 100 ms, so that never binds).
+    digit (any other burst ends the run, but one that is a good frame), with its gap in
+    [gap_min, gap_max] (the first gap may be up to first_gap_max; the profile's gaps are at
+    most 100 ms, so that never binds).
       motion key: a start on one of the 8 motion digits, then motion_run - 1 more such bursts;
       unlock: a '9' start, then enough such bursts to span toggle_run_ms (gaps <= 100 ms)."""
     lo, hi = GAP_MS
     burst_rate = 1000 / ((lo + hi) / 2)                        # bursts per second
     p_digit = SINGLE / 256                                     # a burst is a lone copy of one digit
     p_gap = (min(hi, raw["gap_max_ms"]) - max(lo, raw["gap_min_ms"])) / (hi - lo)
-    p_next = p_digit * p_gap
+    # a burst that is one good frame does not end a run (input.h): an STX, the length byte that
+    # makes the burst exactly one frame, a CRC that checks (the message id left out: a bound).
+    # Any number of them may come between two digits (their gaps left out too: a bound)
+    p_good = (1 - SINGLE) * (2 / 256) * (1 / 256) * 2.0 ** -16
+    p_next = p_digit * p_gap / (1 - p_good)
     motion = burst_rate * 8 * p_digit * p_next ** (raw["motion_run"] - 1)
     n_unlock = -(-raw["toggle_run_ms"] // hi)                  # gaps needed at most 100 ms apart
     unlock = burst_rate * p_digit * p_next ** n_unlock
