@@ -127,6 +127,26 @@ class Seed:
             last = t
         return self.wait(50)
 
+    def raw_run_framed(self, key: int, duration_s: float, gap_s: float = 0.05) -> Seed:
+        """A held keypad key with a ground station's heartbeat against every digit, in turn: in
+        the digit's record after it, before it, and split over its record and the next (1 ms
+        later): never a digit alone in its record (issue 27: a good frame does not end a run)."""
+        last = 0.0
+        for i, (t, byte) in enumerate(keys.raw_run(key, duration_s, gap_s)):
+            self.wait(int(round((t - last) * 1000)))
+            hb = self.enc.pack(mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_GCS, mavlink.MAV_AUTOPILOT_INVALID,
+                                                                 0, 0, mavlink.MAV_STATE_ACTIVE, 3))
+            if i % 3 == 0:
+                self.send(byte + hb)
+                last = t
+            elif i % 3 == 1:
+                self.send(hb + byte)
+                last = t
+            else:
+                self.send(byte + hb[:8]).send(hb[8:], delta_us=1000)
+                last = t + 0.001
+        return self.wait(50)
+
     def bytes(self) -> bytes:
         return bytes(self.out)
 
@@ -262,6 +282,11 @@ def seeds() -> dict[str, bytes]:
                           .msg(cmd(mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, mavlink.MAVLINK_MSG_ID_VFR_HUD, -1)).wait(100)
                           .msg(cmd(mavlink.MAV_CMD_DO_MOTOR_TEST, 1, 0, 50, 2)).take_off()
                           .msg(cmd(mavlink.MAV_CMD_DO_MOTOR_TEST, 1, 0, 50, 2)).fly_for(300).bytes())
+
+    # issue 27: the keypad's runs with a heartbeat next to every digit: unlock, take off, emergency stop
+    s["keypad_runs_through_heartbeats"] = (Seed().raw_run_framed(9, 1.2).wait(1600)
+                                           .raw_run_framed(k["ascend"].code, 0.5).wait(300)
+                                           .raw_run_framed(9, 3.3).wait(100).bytes())
 
     return {f"{i:02d}-{name}": data for i, (name, data) in enumerate(s.items(), 1)}
 
