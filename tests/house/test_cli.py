@@ -30,5 +30,6 @@ def test_run_takes_every_option_of_sim():
         p = argparse.ArgumentParser()
         mod.add_options(p)
         return {s for a in p._actions for s in a.option_strings}
-    assert options(cli.sim) <= options(cli.run)
+    # but --duration: the station runs until the pilot quits (issue 26: it was taken and ignored)
+    assert options(cli.sim) - {"--duration"} <= options(cli.run) and "--duration" not in options(cli.run)
     assert "--tlog" in options(cli.run) and "--headless" in options(cli.run)
