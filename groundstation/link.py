@@ -171,6 +171,14 @@ class RadioLink:
         self._pacer.manual_now()                # send at once
         self._wake()
 
+    def release(self, code: int) -> None:
+        """A motion key let go: inactive at once, no more MANUAL_CONTROL for it (a terminal
+        reports no key-up, so a press holds key_hold_s; a test ends a hold here, on its own
+        clock: tests/e2e/test_groundstation.py holds 7 for a span of simulated time)."""
+        with self._lock:
+            self._active.pop(code, None)
+        self._wake()
+
     def arm(self, unlock: bool, force: bool = False) -> None:
         """COMMAND_LONG 400: unlock, lock, or (force) lock in flight: the motors stop, it falls."""
         what = "unlock" if unlock else "FORCED lock" if force else "lock"

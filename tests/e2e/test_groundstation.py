@@ -3,6 +3,7 @@ import math
 import re
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -10,6 +11,7 @@ import pytest
 
 from hexsil.groundstation.app import ConfirmLock, ConfirmQuit, GroundStation
 from hexsil.groundstation.config import GsConfig
+from hexsil.groundstation.link import RadioLink
 from hexsil.groundstation.widgets.panels import LinkPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import CraftView
 from tests.support.sil_process import SilProcess
@@ -44,12 +46,88 @@ def sil(tmp_path):
     s.stop()
 
 
-def gs_for(sil, tmp_path) -> GroundStation:
-    return GroundStation(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, tlog=tmp_path / "run.tlog"))
+def gs_for(sil, tmp_path, **cfg) -> GroundStation:
+    return GroundStation(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, tlog=tmp_path / "run.tlog", **cfg))
+
+
+# Key 7 held for this long of the SIL's simulated time (as the station's truth channel shows it),
+# whatever the SIL's real pace. In vert_mode rate (the default) 7 asks for a climb of
+# climb_rate_mps = 1 m/s (firmware/config.toml); the takeoff pulse (1608 us for 100 ms,
+# docs/firmware.md) throws the craft ~1.3 m up within the hold's first second. Measured (ideal
+# world, pacing 2): 1.28 m at 1.0 s, 2.40 m at 2.0 s (1.11 m/s in between); released, the craft
+# keeps the key 300 ms more (hold_timeout_ms), brakes and holds 3.4 m (climbing < 0.05 m/s).
+HOLD_SIM_S = 2.0
+KEYS_HELD_S = 60.0      # a press holds this long of wall time: the test releases its keys itself
+HOLD_WALL_S = 120.0     # no simulated time for this long: the SIL stalled (a failure, not a wait)
+
+
+def sim_now(app) -> float:
+    return app.link.snapshot().truth.time_usec / 1e6
+
+
+class SimHold:
+    """Hold a key for a span of the SIL's simulated time: from its press (the UI's path: on_key,
+    link.press) until the station's truth channel shows sim_s more, then link.release. A thread
+    of its own watches, since the UI's event loop may be busy (under load a press alone can take
+    a second of wall time: Textual waits for the app to go idle), and records (sim time, height,
+    climb rate up) from the truth every 5 ms of wall time."""
+
+    def __init__(self, link, code: int, sim_s: float) -> None:
+        self.link, self.code, self.sim_s = link, code, sim_s
+        self.samples: list = []
+        self.start: float | None = None         # the SIL's time (the station's view) at the press
+        self.released: float | None = None      # ...and at the release
+        self.done = threading.Event()
+        press = link.press
+
+        def noting_press(c: int) -> None:
+            press(c)
+            if c == code and self.start is None:
+                self.start = self._sample()[0]
+                threading.Thread(target=self._watch, daemon=True).start()
+        link.press = noting_press
+
+    def _sample(self) -> tuple:
+        truth = RadioLink.snapshot(self.link).truth   # (RadioLink's: PilotLink's belongs to the UI thread)
+        return truth.time_usec / 1e6, -truth.z, -truth.vz
+
+    def _watch(self) -> None:
+        deadline = time.monotonic() + HOLD_WALL_S
+        try:
+            while time.monotonic() < deadline:
+                self.samples.append(self._sample())
+                if self.samples[-1][0] >= self.start + self.sim_s:
+                    self.released = self.samples[-1][0]
+                    break
+                time.sleep(0.005)
+        finally:
+            self.link.release(self.code)
+            self.done.set()
+
+    async def wait(self, pilot) -> None:
+        assert await wait_for(pilot, self.done.is_set, timeout=HOLD_WALL_S, step=0.02), "the press never came"
+        assert self.released is not None, f"the SIL's time stalled at {self.samples[-1][0]:.2f} s"
+
+
+async def until_sim(pilot, app, t_end: float, samples: list | None = None) -> None:
+    """Wait until the station's truth channel shows simulated time t_end, recording (sim time,
+    height, climb rate up) of every snapshot meanwhile."""
+    def reached() -> bool:
+        s = app.link.snapshot()
+        if samples is not None:
+            samples.append((s.truth.time_usec / 1e6, s.altitude, -s.truth.vz))
+        return s.truth.time_usec / 1e6 >= t_end
+    assert await wait_for(pilot, reached, timeout=HOLD_WALL_S, step=0.02), \
+        f"the SIL's time never reached {t_end:.2f} s (at {sim_now(app):.2f} s)"
+
+
+def near(samples: list, t: float) -> tuple:
+    return min(samples, key=lambda x: abs(x[0] - t))
 
 
 async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
-    app = gs_for(sil, tmp_path)
+    app = gs_for(sil, tmp_path, key_hold_s=KEYS_HELD_S)
+    hold = SimHold(app.link, 7, HOLD_SIM_S)
     async with app.run_test(size=(150, 45)) as pilot:
         assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel) and "LOCKED" in text(app, StatusPanel),
                               timeout=FIRST_CONTACT_S)
@@ -62,9 +140,19 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         s0 = app.link.snapshot()
         assert s0.altitude is not None and s0.altitude < 0.01 and max(s0.rpm) <= 1500
         await pilot.press("7")
-        assert await wait_for(pilot, lambda: app.link.snapshot().altitude > 1.0)
+        await hold.wait(pilot)                                           # held for HOLD_SIM_S of sim time
         s1 = app.link.snapshot()
         assert min(s1.rpm) > 4000 and min(s1.truth.rpm) > 4000           # rotor speeds up
+        # the hold's second second: the climb rate the law asks, 1 m/s (measured 1.11)
+        (ta, ha, _), (tb, hb, _) = near(hold.samples, hold.start + 1.0), hold.samples[-1]
+        assert tb - ta >= 0.5 * (HOLD_SIM_S - 1.0), hold.samples
+        assert 0.8 <= (hb - ha) / (tb - ta) <= 1.4, (ta, ha, tb, hb)
+        assert 1.8 <= hb <= 3.0, hold.samples[-5:]                        # (measured 2.40 at 2.0 s)
+        after: list = []
+        await until_sim(pilot, app, hold.released + 3.0, after)          # released: it stops, and holds
+        _, h_end, climb_end = after[-1]
+        assert abs(climb_end) < 0.15 and 0.2 <= h_end - hb <= 1.5, (hb, after[-1])   # (measured +1.0)
+        assert 2.6 <= h_end <= 4.2, after[-1]                             # (measured 3.4)
         # the panel shows what the link knows (give it a frame to catch up with the newest value)
         assert await wait_for(pilot, lambda: "m1 " in text(app, RotorPanel)
                               and str(app.link.snapshot().rpm[0]) in text(app, RotorPanel))
@@ -76,11 +164,11 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         t_key = app.link.snapshot().history[-1][0]                       # firmware time, s
         await pilot.press("5")
         await pilot.press("5")
-        # nose down while the key holds (0.6 s of wall time): under load a press alone can take
-        # longer than that (Textual waits for the app to go idle), so look at what the telemetry
+        # nose down while the key holds (until released, below): look at what the telemetry
         # recorded after the press, not at the attitude of the moment the wait happens to start
         assert await wait_for(pilot, lambda: any(t > t_key and pitch < -math.degrees(0.05)
                                                  for t, _, pitch, _ in app.link.snapshot().history))
+        app.link.release(5)
         frames = app.query_one(CraftView).frames
         await pilot.pause(1.0)
         assert app.query_one(CraftView).frames > frames                   # the view keeps drawing
@@ -171,13 +259,15 @@ async def test_tlog_holds_the_whole_run(sil, tmp_path):
 
 
 async def test_screenshot_shows_every_panel(sil, tmp_path):
-    app = gs_for(sil, tmp_path)
+    app = gs_for(sil, tmp_path, key_hold_s=KEYS_HELD_S)
     async with app.run_test(size=(150, 45)) as pilot:
         assert await wait_for(pilot, lambda: "connected" in text(app, LinkPanel), timeout=FIRST_CONTACT_S)
         await pilot.press("9")
         assert await wait_for(pilot, lambda: "STANDBY" in text(app, StatusPanel))
+        hold = SimHold(app.link, 7, HOLD_SIM_S)
         await pilot.press("7")
-        assert await wait_for(pilot, lambda: app.link.snapshot().altitude > 2.0)
+        await hold.wait(pilot)                                            # held for HOLD_SIM_S of sim time
+        assert await wait_for(pilot, lambda: app.link.snapshot().altitude > 2.0)   # it stops at ~3.4 m
         path = app.save_screenshot(filename="gs.svg", path=str(tmp_path))
     svg = Path(path).read_text()
     for needle in ("3D view", "truth channel", "Flight status", "UNLOCKED", "FLYING", "Link", "connected",

@@ -12,7 +12,8 @@ import pytest
 
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.link import RadioLink
-from tests.support.sil_process import HEXSIL, SilProcess, free_udp_port
+from tests.support.pipes import LineReader
+from tests.support.sil_process import HEXSIL, SilProcess, end_process, free_udp_port
 
 FIRST_CONTACT_S = 90.0           # the SIL's first telemetry may wait for numba to compile (a fresh cache)
 MAVLOGDUMP = Path(sys.executable).parent / "mavlogdump.py"
@@ -95,20 +96,18 @@ def test_hexsil_gs_headless_on_udpin_connects_and_a_dead_port_is_retried(sil_udp
                                     "--tlog", str(tmp_path / "h.tlog")],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                           cwd=Path(__file__).resolve().parents[2])
-    lines = []
+    said = LineReader(gs.stdout, "hexsil gs")       # a status line a second, from the station itself
     try:
-        end = time.monotonic() + FIRST_CONTACT_S
-        while time.monotonic() < end:
-            line = gs.stdout.readline()            # one a second, from the station itself
-            if not line:
-                break
-            lines.append(line)
-            if "connected (quality" in line:
-                break
+        said.wait_for(lambda line: "connected (quality" in line, FIRST_CONTACT_S, "a 'connected (quality' line")
     finally:
         gs.send_signal(signal.SIGINT)
-        out = gs.communicate(timeout=20)[0]
-    assert any("connected (quality 100.0 %)" in x for x in lines), "".join(lines) + out
+        try:
+            out = gs.communicate(timeout=20)[0]
+        except subprocess.TimeoutExpired:
+            end_process(gs)
+            out = "\n[test: hexsil gs still running 20 s after SIGINT]\n"
+    lines = said.seen
+    assert any("connected (quality 100.0 %)" in x for x in lines), said.text() + out
     assert gs.returncode == 0
     # a port nobody serves: a clear reason, retried, never fatal
     r = subprocess.run(HEXSIL + ["gs", "--port", str(tmp_path / "gone"), "--truth-port", "0", "--duration", "1.5",

@@ -5,6 +5,7 @@ import sys
 import time
 from pathlib import Path
 
+from tests.support.pipes import LineReader
 from tests.support.sil_process import SilProcess, end_process
 
 
@@ -15,19 +16,13 @@ def test_mavproxy_arms_the_craft(tmp_path):
     mp = subprocess.Popen([sys.executable, str(mavproxy), f"--master={sil.pty}", "--baudrate", "57600", "--nodtr",
                            "--mav20", "--non-interactive", "--cmd=arm throttle"], cwd=tmp_path,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    seen = []
+    out_mp = LineReader(mp.stdout, "MAVProxy")
     try:
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
-            line = mp.stdout.readline()
-            if not line:
-                break
-            seen.append(line.strip())
-            if line.strip() == "ARMED":
-                break
+        out_mp.wait_for(lambda line: line.strip() == "ARMED", 60, "'ARMED' (it detects the craft, then arms it)")
     finally:
         end_process(mp)
         status, out = sil.stop()
+    seen = [line.strip() for line in out_mp.seen]
     assert "Detected vehicle 1:1 on link 0" in seen, seen
     assert "ARMED" in seen, seen
     assert status == 0, out

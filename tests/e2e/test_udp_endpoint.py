@@ -17,7 +17,8 @@ import pytest
 
 from hexsil.protocol import keys as K
 from hexsil.protocol.mav import Decoder, install_dialect
-from tests.support.sil_process import HEXSIL, SilProcess, end_process, free_udp_port
+from tests.support.pipes import LineReader
+from tests.support.sil_process import BANNER_S, HEXSIL, SilProcess, end_process, free_udp_port
 
 install_dialect()
 from pymavlink import mavutil  # noqa: E402
@@ -215,7 +216,7 @@ def test_two_instances_side_by_side(tmp_path):
     """--instance N: the pty /tmp/hexsil/xbeeN, UDP out 14550 + 10 N, truth 14660 + 10 N.
     (Instances 201 and 202: far from what anyone runs by hand.)"""
     inst = (201, 202)
-    ears, truths, procs = {}, {}, {}
+    ears, truths, procs, said = {}, {}, {}, {}
     try:
         for n in inst:
             ears[n] = Ear(connect(f"udpin:127.0.0.1:{14550 + 10 * n}"))
@@ -227,12 +228,11 @@ def test_two_instances_side_by_side(tmp_path):
                                         cwd=Path(__file__).resolve().parents[2])
         banners = {}
         for n, p in procs.items():
-            lines = []
-            while not lines or not lines[-1].startswith("fly it with"):
-                line = p.stdout.readline()
-                assert line, "".join(lines)
-                lines.append(line)
-            banners[n] = "".join(lines)
+            said[n] = LineReader(p.stdout, f"hexsil sim --instance {n}")
+            last = said[n].wait_for(lambda line: line.startswith("fly it with"), BANNER_S,
+                                    "its banner's last line, 'fly it with ...'")
+            assert last is not None, f"instance {n} exited before its banner ended:\n{said[n].text()}"
+            banners[n] = "".join(said[n].seen)
             assert f"ground-side XBee port: /tmp/hexsil/xbee{n}\n" in banners[n]
             assert f"MAVLink on UDP: to 127.0.0.1:{14550 + 10 * n} and back" in banners[n]
             assert f"truth channel: udp 127.0.0.1:{14660 + 10 * n}" in banners[n]
@@ -279,7 +279,14 @@ def test_two_instances_side_by_side(tmp_path):
         for p in procs.values():
             if p.poll() is None:
                 p.send_signal(signal.SIGINT)
-        outs = {n: p.communicate(timeout=30)[0] for n, p in procs.items()}
+        outs = {}
+        for n, p in procs.items():
+            try:
+                out = p.communicate(timeout=30)[0]
+            except subprocess.TimeoutExpired:            # reported below (its status), never waited for
+                end_process(p)
+                out = "\n[test: still running 30 s after SIGINT: killed]\n"
+            outs[n] = (said[n].text() if n in said else "") + (out or "")
         for s in truths.values():
             s.close()
     for n, p in procs.items():

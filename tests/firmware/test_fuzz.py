@@ -16,10 +16,17 @@ FUZZ = FW / "fuzz"
 BUILD = FW / "build" / "fuzz"
 CORPUS = FUZZ / "corpus"
 
-FUZZ_SECONDS = 60
-# Measured on the 2-core reference machine: 10,600-11,800 executions in 60 s (177-194/s) from the
-# committed seeds; a third of that, so the floor holds under load.
-MIN_EXECS = 3600
+FUZZ_SECONDS = 60          # libFuzzer's -max_total_time: the fuzz is bounded by time, not by a count
+# What a minute must reach on any machine, however loaded (a rate is a benchmark, not a test): a
+# floor of executions, and the coverage the committed seeds reach by themselves. On the 2-core
+# reference machine a minute runs 10,600-11,800 executions (177-194/s) when idle; a busy machine
+# gets a fraction of that, so the floor is a few hundred.
+MIN_EXECS = 500
+# The committed seeds alone (-runs=0; test_every_seed_runs_clean prints it) reach cov: 910 (30
+# seeds) and 914 (31, with the keypad-run seed), the same on each of 3 runs (clang/libFuzzer 14);
+# a little below that, so a small firmware change does not trip it while a harness that no longer
+# reaches the seeds' paths does.
+MIN_COV = 890
 
 
 def _fuzz(binary: Path, tmp: Path, *args: str, timeout: float) -> subprocess.CompletedProcess:
@@ -72,6 +79,7 @@ def test_every_seed_runs_clean(harnesses, tmp_path, capsys):
     assert re.search(rf"seed corpus: files: {len(list(CORPUS.iterdir()))}\b", log), log[-2000:]
     with capsys.disabled():
         print(f"\nfuzz seeds: {len(list(CORPUS.iterdir()))} run clean, cov: {_cov(log)}")
+    assert _cov(log) >= MIN_COV, f"the seeds reach cov {_cov(log)} (want >= {MIN_COV}): remeasure and set MIN_COV"
 
 
 def test_a_minute_of_fuzzing_finds_nothing(harnesses, tmp_path, capsys, record_property):
@@ -88,6 +96,7 @@ def test_a_minute_of_fuzzing_finds_nothing(harnesses, tmp_path, capsys, record_p
         print(f"\nfuzz {FUZZ_SECONDS} s: {execs} executions ({rate}/s), cov: {cov}, "
               f"corpus {len(list((tmp_path / 'work').iterdir()))} new units, no findings")
     assert execs >= MIN_EXECS, f"{execs} executions in {FUZZ_SECONDS} s (want >= {MIN_EXECS})"
+    assert cov >= MIN_COV, f"cov {cov} after {FUZZ_SECONDS} s (want >= {MIN_COV}, the seeds' cov less a margin)"
 
 
 def test_the_harness_catches_a_broken_invariant(harnesses, tmp_path):

@@ -73,20 +73,81 @@ def _copy_checkout(dst: Path) -> Path:
     return dst
 
 
-def _checkout_state() -> dict[str, int | None]:
-    """What a run could leave in the checkout: its top-level and firmware/ entries, and every
-    file under firmware/build and out/ with its mtime."""
-    state: dict[str, int | None] = {}
-    for folder in (ROOT, ROOT / "firmware"):
-        for p in folder.iterdir():
-            state[str(p)] = None
-    for folder in (ROOT / "firmware" / "build", ROOT / "out"):
-        if folder.is_dir():
-            for p in folder.rglob("*"):
-                try:
-                    state[str(p)] = p.stat().st_mtime_ns
-                except FileNotFoundError:
-                    pass
+# What a run may write in the checkout and still keep the claim: the running venv, whose packages
+# the new venv imports (their byte-code caches are Python's, not the wheel's).
+NOT_THE_CHECKOUTS = (".venv",)
+
+# Each run sees the checkout through an overlay in a mount namespace of its own (`unshare`, as
+# root): whatever it writes there lands in a scratch upper folder, so what that run wrote into the
+# checkout is exactly that folder, whoever else (an editor, another test, another process writing
+# into out/ or rebuilding firmware/build) writes into the real checkout meanwhile.
+OVERLAY_FAILED = "hexsil test: the checkout's overlay could not be mounted"
+_OVERLAY = r"""mount -t overlay overlay -o "lowerdir=$1,upperdir=$2,workdir=$3" "$1" || {
+    echo "%s" >&2
+    exit 125
+}
+shift 3
+exec "$@"
+""" % OVERLAY_FAILED
+
+
+def _in_overlay(scratch: Path, argv: list[str]) -> tuple[list[str], Path]:
+    """argv run with the checkout overlaid; the upper folder that gets what it writes there."""
+    upper, work = scratch / "upper", scratch / "work"
+    upper.mkdir(parents=True)
+    work.mkdir()
+    return ["unshare", "--mount", "--propagation", "private", "sh", "-c", _OVERLAY, "sh",
+            str(ROOT), str(upper), str(work), *argv], upper
+
+
+def _overlay_writes(upper: Path) -> list[str]:
+    """Every path the run created, changed or deleted in the checkout (a deletion is a whiteout
+    in the upper folder; a folder is listed only if empty: its files say the rest)."""
+    out = []
+    for p in upper.rglob("*"):
+        rel = p.relative_to(upper)
+        if rel.parts[0] in NOT_THE_CHECKOUTS or (p.is_dir() and not p.is_symlink() and any(p.iterdir())):
+            continue
+        out.append(str(rel))
+    return sorted(out)
+
+
+_overlay_ok: bool | None = None
+
+
+def overlay_available(scratch: Path) -> bool:
+    """Can this machine run a command with the checkout overlaid (root, and mount namespaces)?"""
+    global _overlay_ok
+    if _overlay_ok is None:
+        _overlay_ok = False
+        if shutil.which("unshare") and hasattr(os, "geteuid") and os.geteuid() == 0:
+            argv, upper = _in_overlay(scratch / "probe", ["sh", "-c", f"test -f {ROOT}/pyproject.toml"])
+            r = subprocess.run(argv, capture_output=True, timeout=60)
+            _overlay_ok = r.returncode == 0 and not _overlay_writes(upper)
+    return _overlay_ok
+
+
+def _checkout_state() -> dict[str, tuple[int, int] | None]:
+    """Without the overlay (not root): the checkout's own files (git's tracked files) and every
+    file under the firmware's build folders (the checkout's build, firmware/build), each with its
+    mtime and size. Only what the claim is about: out/, .venv, caches and other scratch are not
+    looked at, so that what other processes write there cannot fail the test."""
+    paths: set[Path] = set()
+    r = subprocess.run(["git", "-C", str(ROOT), "ls-files", "-z"], capture_output=True, timeout=60)
+    if r.returncode == 0:
+        paths |= {ROOT / f for f in r.stdout.decode().split("\0") if f}
+    else:                                      # (no git: a source tree) its files outside the scratch
+        skip = {".git", ".venv", ".pytest_cache", "out", "build", "dist", "__pycache__"}
+        paths |= {p for p in ROOT.rglob("*") if p.is_file() and not skip & set(p.relative_to(ROOT).parts)}
+    for folder in (ROOT / "firmware").glob("build*"):
+        paths |= {p for p in folder.rglob("*")} | {folder}
+    state: dict[str, tuple[int, int] | None] = {}
+    for p in paths:
+        try:
+            st = p.lstat()
+            state[str(p.relative_to(ROOT))] = (st.st_mtime_ns, st.st_size)
+        except FileNotFoundError:
+            state[str(p.relative_to(ROOT))] = None
     return state
 
 
@@ -98,6 +159,7 @@ class Install:
     home: Path
     cache: Path         # XDG_CACHE_HOME
     env: dict[str, str]
+    runs: int = 0
 
     @property
     def python(self) -> Path:
@@ -108,12 +170,22 @@ class Install:
         return self.venv / "bin" / "hexsil"
 
     def run(self, *argv: str | Path) -> subprocess.CompletedProcess:
-        """argv from the work folder; fails if it changed anything in the checkout."""
-        before = _checkout_state()
-        r = subprocess.run([str(a) for a in argv], cwd=self.work, env=self.env, capture_output=True,
-                           text=True, timeout=TIMEOUT, stdin=subprocess.DEVNULL)
-        after = _checkout_state()
-        changed = sorted(k for k in before.keys() | after.keys() if before.get(k, -1) != after.get(k, -1))
+        """argv from the work folder; fails if it wrote anything into the checkout: through the
+        overlay (root), anything at all but the running venv; else its own files and build."""
+        cmd = [str(a) for a in argv]
+        if overlay_available(self.home.parent):
+            self.runs += 1
+            cmd, upper = _in_overlay(self.home.parent / f"overlay-{self.runs}", cmd)
+        else:
+            before = _checkout_state()
+        r = subprocess.run(cmd, cwd=self.work, env=self.env, capture_output=True, text=True, timeout=TIMEOUT,
+                           stdin=subprocess.DEVNULL)
+        if cmd[0] == "unshare":
+            assert OVERLAY_FAILED not in r.stderr, r.stderr
+            changed = _overlay_writes(upper)
+        else:
+            after = _checkout_state()
+            changed = sorted(k for k in before.keys() | after.keys() if before.get(k, -1) != after.get(k, -1))
         assert not changed, f"{argv[1:]} wrote into the checkout: {changed}"
         return r
 
@@ -279,6 +351,30 @@ def test_version(installed):
     r = installed.run(installed.hexsil, "--version")
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == f"hexsil {VERSION}"
+
+
+def test_a_write_into_the_checkout_is_caught(installed):
+    """The check itself: a run that writes into the checkout's firmware build (and, through the
+    overlay, touches a tracked file) fails as one that wrote into the checkout; through the
+    overlay the real checkout never sees the write."""
+    overlay = overlay_available(installed.home.parent)
+    probe = ROOT / "firmware" / "build" / f".hexsil-wheel-test-{os.getpid()}"
+    made_dir = not probe.parent.exists()
+    code = f"import os; os.makedirs({str(probe.parent)!r}, exist_ok=True); open({str(probe)!r}, 'w').write('x')"
+    if overlay:
+        code += f"; os.utime({str(ROOT / 'pyproject.toml')!r})"
+    try:
+        with pytest.raises(AssertionError, match="wrote into the checkout") as caught:
+            installed.run(installed.python, "-c", code)
+        assert f"firmware/build/{probe.name}" in str(caught.value), caught.value
+        if overlay:
+            assert "pyproject.toml" in str(caught.value), caught.value
+            assert not probe.exists(), "the overlay let the write through to the checkout"
+    finally:
+        if not overlay:                       # (then the write was real: take it back)
+            probe.unlink(missing_ok=True)
+            if made_dir:
+                shutil.rmtree(probe.parent, ignore_errors=True)
 
 
 def test_fly_plots_into_the_out_folder(installed):

@@ -10,8 +10,10 @@ import time
 from pathlib import Path
 
 from hexsil.protocol.mav import Decoder
+from tests.support.pipes import LineReader
 
 HEXSIL = [sys.executable, "-m", "hexsil"]
+BANNER_S = 60.0           # `hexsil sim` prints its banner before any simulating (and any numba compile)
 
 
 def free_udp_port() -> int:
@@ -40,15 +42,16 @@ class SilProcess:
                         "--truth-port", str(self.truth_port), *udp, *args]
         self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                      cwd=Path(__file__).resolve().parents[2])
-        self.banner = []
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
-            line = self.proc.stdout.readline()
-            if not line:
-                raise RuntimeError("hexsil sim exited: " + "".join(self.banner))
-            self.banner.append(line)
-            if line.startswith("ground-side XBee port:"):
-                break
+        self.out = LineReader(self.proc.stdout, "hexsil sim")
+        self.banner = self.out.seen          # the lines up to the pty's (the banner)
+        try:
+            line = self.out.wait_for(lambda x: x.startswith("ground-side XBee port:"), BANNER_S,
+                                     "its banner's 'ground-side XBee port:' line")
+        except AssertionError:
+            self.stop()
+            raise
+        if line is None:
+            raise RuntimeError("hexsil sim exited: " + self.out.text())
         assert self.pty.is_symlink(), self.banner
 
     def children(self) -> list[int]:
@@ -66,16 +69,22 @@ class SilProcess:
                     self.truth = m
 
     def stop(self) -> tuple[int, str]:
+        """SIGINT, then SIGKILL; its status and all it printed. Every wait is bounded: a child
+        that keeps the output pipe open after the SIL has gone is reported, not waited for."""
         if self.proc.poll() is None:
             self.proc.send_signal(signal.SIGINT)
         try:
             out, _ = self.proc.communicate(timeout=15)
         except subprocess.TimeoutExpired:
             self.proc.kill()
-            out, _ = self.proc.communicate()
+            try:
+                out, _ = self.proc.communicate(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.proc.wait(timeout=10)
+                out = "\n[test: its output pipe stayed open 10 s after SIGKILL (a child holds it)]\n"
         if self.truth_sock is not None:
             self.truth_sock.close()
-        return self.proc.returncode, "".join(self.banner) + (out or "")
+        return self.proc.returncode, self.out.text() + (out or "")
 
 
 def end_process(proc: subprocess.Popen, timeout_s: float = 10.0) -> None:
@@ -85,4 +94,4 @@ def end_process(proc: subprocess.Popen, timeout_s: float = 10.0) -> None:
         proc.wait(timeout=timeout_s)
     except subprocess.TimeoutExpired:
         proc.kill()
-        proc.wait()
+        proc.wait(timeout=timeout_s)
