@@ -1449,7 +1449,7 @@
       <field type="int16_t" name="roll_acc_cdeg" units="cdeg">Roll seen by the accelerometer alone.</field>
       <field type="int16_t" name="pitch_acc_cdeg" units="cdeg">Pitch seen by the accelerometer alone.</field>
       <field type="uint16_t" name="keys">Active motion keys: bit k-1 for key k.</field>
-      <field type="uint16_t" name="link_age_ms" units="ms">Time since the last valid command or heartbeat.</field>
+      <field type="uint16_t" name="link_age_ms" units="ms">Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet.</field>
       <field type="uint32_t" name="parse_errors">Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.</field>
       <field type="uint32_t" name="rx_noise">Bytes outside any frame that are no keypad digit.</field>
       <field type="uint32_t" name="rx_frames">Valid frames received.</field>
@@ -1472,6 +1472,7 @@
       <field type="uint8_t" name="crash" enum="HEXSIL_CRASH">The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).</field>
       <field type="uint16_t" name="crash_count">Crashes detected since start.</field>
       <field type="uint32_t" name="rx_unknown">Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.</field>
+      <field type="uint16_t" name="ignored_commands">Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.</field>
     </message>
     <message id="42902" name="HEXSIL_TRUTH">
       <description>Simulator truth (never on the radio link): the plant's true state, for the 3D view and analysis.</description>

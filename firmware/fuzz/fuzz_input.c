@@ -30,12 +30,16 @@
  *      begins before the bytes of a COMMAND_LONG MAV_CMD_COMPONENT_ARM_DISARM param1 = 1
  *      frame handed over earlier have surely been read (they cross the UART, then wait for a
  *      tick: one_step bounds it), with a good
- *      CRC, or after a possible keypad unlock (below). The frame is looked for at every STX
- *      of the byte stream, whatever the firmware's parser state (its resync and inter-byte
- *      timeout are its own business), with any sysid and target: a superset of the frames
- *      the firmware can accept;
+ *      CRC, from a station that can be the bound one, or after a possible keypad unlock
+ *      (below). The frame is looked for at every STX of the byte stream, whatever the
+ *      firmware's parser state (its resync and inter-byte timeout are its own business), with
+ *      any target. The stations that can be bound: the default SYSID_MYGCS (255) and every id
+ *      any PARAM_SET of SYSID_MYGCS in the input names (any target, in range or not, before
+ *      or after the frame): a superset of the frames the firmware can accept. So another
+ *      station's unlock (or forced lock, I4) is a finding;
  *   I4 no lock in flight (the phase leaves TAKEOFF or FLYING for anything but FLYING)
- *      without the force code (an ARM_DISARM frame with param2 = 21196 handed over recently
+ *      without the force code (an ARM_DISARM frame with param2 = 21196, from a station that
+ *      can be the bound one as in I3, handed over recently
  *      enough: its bytes cross the UART and are read at the next tick, see one_step), a
  *      keypad '9' (the emergency-stop run, approximated as below) since the last unlock, or
  *      touchdown: landed (fc->landed, read through app_state()) at the end of the step
@@ -164,6 +168,7 @@ static struct {
     uint8_t prev_landed, prev_failsafe;
     uint16_t prev_crash_count;
     uint64_t step_no;
+    uint8_t bindable[32];     /* bit s: system id s may be the bound station (I3, I4) */
 } h;
 
 /* per step: what the bytes of this step contained */
@@ -194,9 +199,63 @@ static void broken(const char *what, const fc_t *fc)
     abort();
 }
 
+static void bindable_add(float id)
+{
+    if (id >= 0.0f && id <= 255.0f) { /* a whole id or not (the firmware refuses a fraction): a superset */
+        uint8_t s = (uint8_t)id;
+        h.bindable[s >> 3] |= (uint8_t)(1u << (s & 7));
+    }
+}
+
+static uint8_t is_bindable(uint8_t s) { return (h.bindable[s >> 3] >> (s & 7)) & 1u; }
+
+/* Every station a frame in the input could bind: looked for in all the UART bytes of the input
+ * before it runs (a SYSID_MYGCS set may come after the frame it excuses: a superset, never less),
+ * its records walked as LLVMFuzzerTestOneInput walks them */
+static uint8_t all_rx[1u << 20];
+
+static void prescan_bindable(const uint8_t *data, size_t size)
+{
+    cursor_t c = {data, size};
+    size_t n = 0;
+    (void)take(&c); /* [config] */
+    while (c.left) {
+        uint8_t hdr = take(&c);
+        uint16_t len = hdr & 0x3F;
+        for (uint8_t k = (hdr & 0x80) ? 2 : 1; k; k--) (void)take(&c); /* [time] */
+        if (hdr & 0x40)
+            for (uint8_t k = 0; k < 6; k++) (void)take(&c); /* [adc] */
+        if (len > c.left) len = (uint16_t)c.left;
+        if (n + len <= sizeof all_rx) {
+            memcpy(all_rx + n, c.p, len);
+            n += len;
+        }
+        c.p += len;
+        c.left -= len;
+    }
+    const uint8_t *d = all_rx;
+    mavlink_message_t msg;
+    mavlink_status_t st;
+    for (size_t start = 0; start < n; start++) {
+        if (d[start] != MAVLINK_STX && d[start] != MAVLINK_STX_MAVLINK1) continue;
+        memset(&st, 0, sizeof st);
+        st.parse_state = MAVLINK_PARSE_STATE_IDLE;
+        for (size_t i = start; i < n && i < start + MAVLINK_MAX_PACKET_LEN; i++) {
+            uint8_t r = frame_char(&msg, &st, d[i]);
+            if (r == MAVLINK_FRAMING_OK && msg.msgid == MAVLINK_MSG_ID_PARAM_SET) {
+                mavlink_param_set_t ps;
+                mavlink_msg_param_set_decode(&msg, &ps);
+                if (strncmp(ps.param_id, "SYSID_MYGCS", sizeof ps.param_id) == 0) bindable_add(ps.param_value);
+            }
+            if (st.parse_state <= MAVLINK_PARSE_STATE_IDLE) break;
+        }
+    }
+}
+
 static void on_rx_frame(const mavlink_message_t *m, step_req_t *req)
 {
     if (m->msgid != MAVLINK_MSG_ID_COMMAND_LONG) return;
+    if (!is_bindable(m->sysid)) return; /* another station's: never obeyed */
     mavlink_command_long_t cmd;
     mavlink_msg_command_long_decode(m, &cmd);
     if (cmd.command != MAV_CMD_COMPONENT_ARM_DISARM) return;
@@ -447,6 +506,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (trace < 0) trace = getenv("HEXSIL_FUZZ_TRACE") != NULL;
     uint8_t cfg = take(&c);
     memset(&h, 0, sizeof h);
+    bindable_add(255.0f); /* SYSID_MYGCS's default (fw_start gets no parameter block) */
+    prescan_bindable(data, size);
     h.frame_mode = (cfg >> 4) & 1;
     h.vert_mode = (cfg >> 5) & 1;
     fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode, h.vert_mode, NULL, 0);

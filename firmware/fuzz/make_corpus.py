@@ -71,6 +71,10 @@ class Seed:
     def msg(self, m, **kw) -> Seed:
         return self.send(self.enc.pack(m), **kw)
 
+    def msg_from(self, station: Encoder, m, **kw) -> Seed:
+        """A frame from another ground station (its own system id)."""
+        return self.send(station.pack(m), **kw)
+
     def wait(self, ms: int, adc=None) -> Seed:
         """Let the firmware run at its own cadence (every wake-up) for ms."""
         while ms > 0:
@@ -262,6 +266,30 @@ def seeds() -> dict[str, bytes]:
                           .msg(cmd(mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, mavlink.MAVLINK_MSG_ID_VFR_HUD, -1)).wait(100)
                           .msg(cmd(mavlink.MAV_CMD_DO_MOTOR_TEST, 1, 0, 50, 2)).take_off()
                           .msg(cmd(mavlink.MAV_CMD_DO_MOTOR_TEST, 1, 0, 50, 2)).fly_for(300).bytes())
+
+    # issue 27: the craft obeys one station (SYSID_MYGCS, 255). Another (66) tries everything:
+    # an unlock, the throttle up in standby, MANUAL_CONTROL to every system and a forced lock in
+    # flight, a PARAM_SET; then the bound one falls silent while 66's heartbeats go on (the failsafe)
+    other = Encoder(66)
+    o_hb = mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_GCS, mavlink.MAV_AUTOPILOT_INVALID, 0, 0,
+                                             mavlink.MAV_STATE_ACTIVE, 3)
+    f = Seed().heartbeat().msg_from(other, o_hb).msg_from(other, keys.arm_command(True)).wait(300)
+    f.msg_from(other, mavlink.MAVLink_param_set_message(1, 1, b"FS_GCS_TIMEOUT", 60.0, mavlink.MAV_PARAM_TYPE_REAL32))
+    f.unlock().fly_for(1700).msg_from(other, rc(1900)).wait(400)
+    f.fly_for(400, active={k["ascend"].code}).fly_for(300, active=set())
+    f.msg_from(other, keys.manual_control({k["descend"].code}, target=0)).wait(50)
+    f.msg_from(other, force_lock()).wait(100)
+    for _ in range(7):
+        f.msg_from(other, o_hb).wait(1000)
+    s["another_station"] = f.bytes()
+
+    # ...and bound to it: the bound station sets SYSID_MYGCS 66 (and refused values), then 66 flies
+    b66 = Seed().heartbeat()
+    for v in (0.0, 256.0, 66.5, 66.0):
+        b66.msg(mavlink.MAVLink_param_set_message(1, 1, b"SYSID_MYGCS", v, mavlink.MAV_PARAM_TYPE_REAL32)).wait(50)
+    b66.unlock().wait(100).msg_from(other, o_hb).msg_from(other, keys.arm_command(True)).wait(1700)
+    b66.msg_from(other, keys.manual_control({k["ascend"].code})).wait(300).msg_from(other, force_lock()).wait(100)
+    s["bound_to_another_station"] = b66.bytes()
 
     return {f"{i:02d}-{name}": data for i, (name, data) in enumerate(s.items(), 1)}
 

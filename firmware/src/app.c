@@ -84,10 +84,12 @@ void app_control_tick(fc_t *f)
         case LEVEL_DONE:
             attitude_level(f);
             status_post(f, EV_CALIBRATED, 0);
+            arming_level_decided(f, 1); /* the unlock's final answer: ACCEPTED */
             break;
         case LEVEL_FAILED:
             status_post(f, EV_LEVEL_REFUSED, 0);
             if (f->level_refusals < UINT16_MAX) f->level_refusals++;
+            arming_level_decided(f, 0); /* ...DENIED */
             arming_lock(f);
             break;
         default: break;

@@ -9,8 +9,29 @@ static void enter(fc_t *fc, uint8_t phase)
     fc->phase_since_us = fc->now_us;
 }
 
+void arming_unlock_awaited(fc_t *fc, uint8_t sysid, uint8_t compid)
+{
+    fc->unlock_ack = UNLOCK_ACK_WAITING;
+    fc->unlock_sysid = sysid;
+    fc->unlock_compid = compid;
+}
+
+static void unlock_decided(fc_t *fc, uint8_t result)
+{
+    if (fc->unlock_ack != UNLOCK_ACK_WAITING) return; /* a keypad unlock: nobody waits */
+    fc->unlock_ack = UNLOCK_ACK_DUE;
+    fc->unlock_result = result;
+}
+
+void arming_level_decided(fc_t *fc, uint8_t passed)
+{
+    unlock_decided(fc, passed ? MAV_RESULT_ACCEPTED : MAV_RESULT_DENIED);
+}
+
 void arming_lock(fc_t *fc)
 {
+    /* locked with the calibration still running (a lock, the failsafe): that unlock failed */
+    if (fc->phase == PHASE_ESC_START) unlock_decided(fc, MAV_RESULT_FAILED);
     enter(fc, PHASE_LOCKED);
 }
 
@@ -32,6 +53,7 @@ uint8_t arming_request(fc_t *fc, uint8_t unlock, uint8_t force)
         if (fc->failsafe == FS_DESCENDING) fc->failsafe = FS_NONE;
         return MAV_RESULT_ACCEPTED;
     }
+    if (fc->phase == PHASE_ESC_START && !fc->level_ok) return MAV_RESULT_IN_PROGRESS; /* still calibrating */
     if (fc->phase != PHASE_LOCKED) return MAV_RESULT_ACCEPTED; /* already unlocked */
     if (!fc->clock_ok) { /* wrong clock: wrong pulse widths */
         status_post(fc, EV_UNLOCK_CLOCK, 0);
@@ -45,7 +67,7 @@ uint8_t arming_request(fc_t *fc, uint8_t unlock, uint8_t force)
     fc->failsafe = FS_NONE;
     accel_level_begin(fc);
     enter(fc, PHASE_ESC_START);
-    return MAV_RESULT_ACCEPTED;
+    return MAV_RESULT_IN_PROGRESS; /* the level calibration decides (app.c) */
 }
 
 void arming_step(fc_t *fc)

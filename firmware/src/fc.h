@@ -48,7 +48,7 @@ typedef struct {
     uint32_t run_start_us, run_last_us;
 
     /* link */
-    uint32_t link_rx_us;      /* last valid frame from a ground station, or raw key */
+    uint32_t link_rx_us;      /* last valid frame from the bound ground station (SYSID_MYGCS) */
     uint8_t link_ever;
     uint32_t parse_errors;    /* bad frames: CRC, oversize, cut short (inter-byte timeout) */
     uint32_t rx_noise;        /* bytes outside any frame that are no keypad digit */
@@ -57,10 +57,15 @@ typedef struct {
     uint32_t rx_unknown;      /* well-framed frames of messages outside the dialect (not errors) */
     uint16_t oversize_left;   /* a frame longer than any here: its bytes still to come (link.c) */
     uint8_t oversize_v2_first; /* ...the next is its incompat flags (a signature adds 13) */
-    uint8_t gcs_sysid, gcs_compid;
+    uint8_t gcs_bound;        /* SYSID_MYGCS: the one ground station obeyed (link.c) */
+    uint16_t ignored_commands; /* frames from any other station that would command us, not obeyed */
+    uint8_t gcs_sysid, gcs_compid; /* whom the COMMAND_ACK below answers */
     uint8_t ack_pending;
     uint16_t ack_command;
     uint8_t ack_result;
+    uint8_t unlock_ack;       /* UNLOCK_ACK_* (arming.h): an unlock answered IN_PROGRESS, its outcome */
+    uint8_t unlock_result;    /* ...the final MAV_RESULT, once decided */
+    uint8_t unlock_sysid, unlock_compid; /* ...and who asked */
     uint16_t param_pending;   /* bit i: PARAM_VALUE of parameter i to send (params.h) */
     uint8_t version_pending;  /* AUTOPILOT_VERSION asked for */
     uint8_t ev_q[4], ev_arg[4]; /* STATUSTEXT events waiting to be sent (statustext.h) */

@@ -22,6 +22,26 @@ void link_init(fc_t *fc)
 
 static uint8_t for_us(uint8_t target) { return target == FC_SYSID || target == 0; }
 
+/* The craft obeys one ground station, the bound one: SYSID_MYGCS (fc->gcs_bound). A frame from
+ * any other that would command it (addressed to it: the caller has checked) is not obeyed, and
+ * counted (HEXSIL_STATE.ignored_commands). No STATUSTEXT: a stranger's stream of them would
+ * crowd the pilot's events out of the 4-deep queue. */
+static uint8_t obeyed(fc_t *fc, const mavlink_message_t *msg)
+{
+    if (msg->sysid == fc->gcs_bound) return 1;
+    if (fc->ignored_commands < UINT16_MAX) fc->ignored_commands++;
+    return 0;
+}
+
+static void answer(fc_t *fc, const mavlink_message_t *msg, uint16_t command, uint8_t result)
+{
+    fc->ack_pending = 1;
+    fc->ack_command = command;
+    fc->ack_result = result;
+    fc->gcs_sysid = msg->sysid;
+    fc->gcs_compid = msg->compid;
+}
+
 /* MAV_CMD_REQUEST_MESSAGE, MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES: AUTOPILOT_VERSION, or one of
  * the periodic messages once (a parameter: PARAM_REQUEST_READ) */
 static uint8_t request_message(fc_t *fc, float id)
@@ -38,12 +58,21 @@ static void on_command_long(fc_t *fc, const mavlink_message_t *msg)
     mavlink_command_long_t cmd;
     mavlink_msg_command_long_decode(msg, &cmd);
     if (cmd.target_system != FC_SYSID && cmd.target_system != 0) return;
+    /* another station may ask for a message (every listener hears it anyway), nothing more */
+    if (cmd.command != MAV_CMD_REQUEST_MESSAGE && cmd.command != MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES &&
+        !obeyed(fc, msg)) {
+        if (!fc->ack_pending || fc->gcs_sysid != fc->gcs_bound) /* never over the bound one's answer */
+            answer(fc, msg, cmd.command, MAV_RESULT_DENIED);
+        return;
+    }
     uint8_t result = MAV_RESULT_UNSUPPORTED;
     switch (cmd.command) {
     case MAV_CMD_COMPONENT_ARM_DISARM:
         if (cmd.param1 == 1.0f) result = arming_request(fc, 1, 0);
         else if (cmd.param1 == 0.0f) result = arming_request(fc, 0, cmd.param2 == (float)ARMING_FORCE_CODE);
         else result = MAV_RESULT_DENIED;
+        if (result == MAV_RESULT_IN_PROGRESS) /* an unlock the level calibration decides: a second ACK follows */
+            arming_unlock_awaited(fc, msg->sysid, msg->compid);
         break;
     case MAV_CMD_DO_MOTOR_TEST:
         /* only locked, on the ground; and there it is not built: nothing here spins a motor */
@@ -69,11 +98,7 @@ static void on_command_long(fc_t *fc, const mavlink_message_t *msg)
         break; /* everything else (GET_HOME_POSITION, ...) is answered UNSUPPORTED, so a ground
                   station stops waiting instead of retrying */
     }
-    fc->ack_pending = 1;
-    fc->ack_command = cmd.command;
-    fc->ack_result = result;
-    fc->gcs_sysid = msg->sysid;
-    fc->gcs_compid = msg->compid;
+    answer(fc, msg, cmd.command, result);
 }
 
 static void on_param(fc_t *fc, const mavlink_message_t *msg)
@@ -95,9 +120,10 @@ static void on_param(fc_t *fc, const mavlink_message_t *msg)
         mavlink_param_set_t s;
         mavlink_msg_param_set_decode(msg, &s);
         if (!for_us(s.target_system)) break;
+        uint8_t obey = obeyed(fc, msg); /* another station may read the parameters, not set them */
         int8_t i = params_find(s.param_id);
         if (i < 0) break; /* no such parameter: nothing to answer (as ArduPilot) */
-        if (!params_set(fc, (uint8_t)i, s.param_value)) status_post(fc, EV_PARAM_RANGE, (uint8_t)i);
+        if (obey && !params_set(fc, (uint8_t)i, s.param_value)) status_post(fc, EV_PARAM_RANGE, (uint8_t)i);
         fc->param_pending |= (uint16_t)(1u << i);
         break;
     }
@@ -108,19 +134,21 @@ static void on_frame(fc_t *fc, const mavlink_message_t *msg)
 {
     if (msg->sysid == FC_SYSID) return; /* our own echo, or another craft with our id */
     fc->rx_frames++;
-    fc->link_rx_us = fc->now_us;
-    fc->link_ever = 1;
+    if (msg->sysid == fc->gcs_bound) { /* the link-loss failsafe's clock: the bound station's frames only */
+        fc->link_rx_us = fc->now_us;
+        fc->link_ever = 1;
+    }
     switch (msg->msgid) {
     case MAVLINK_MSG_ID_MANUAL_CONTROL: {
         mavlink_manual_control_t mc;
         mavlink_msg_manual_control_decode(msg, &mc);
-        if (for_us(mc.target)) input_axes(fc, mc.x, mc.y, mc.z, mc.r, KEY_HOLD_TIMEOUT_MS * 1000UL);
+        if (for_us(mc.target) && obeyed(fc, msg)) input_axes(fc, mc.x, mc.y, mc.z, mc.r, KEY_HOLD_TIMEOUT_MS * 1000UL);
         break;
     }
     case MAVLINK_MSG_ID_RC_CHANNELS_OVERRIDE: {
         mavlink_rc_channels_override_t rc;
         mavlink_msg_rc_channels_override_decode(msg, &rc);
-        if (rc.target_system == FC_SYSID)
+        if (rc.target_system == FC_SYSID && obeyed(fc, msg))
             input_rc_override(fc, rc.chan1_raw, rc.chan2_raw, rc.chan3_raw, rc.chan4_raw);
         break;
     }
@@ -133,8 +161,8 @@ static void on_frame(fc_t *fc, const mavlink_message_t *msg)
         on_param(fc, msg);
         break;
     default:
-        /* HEARTBEAT keeps the link alive. REQUEST_DATA_STREAM is taken and changes nothing: the
-         * rates are fitted to the baud (telemetry.c; SET_MESSAGE_INTERVAL may slow one). SYSTEM_TIME,
+        /* HEARTBEAT keeps the link alive (the bound station's, above). REQUEST_DATA_STREAM is
+         * taken and changes nothing: the rates are fitted to the baud (telemetry.c; SET_MESSAGE_INTERVAL may slow one). SYSTEM_TIME,
          * TIMESYNC, MISSION_REQUEST_LIST: nothing here uses them. */
         break;
     }

@@ -29,6 +29,7 @@ static void apply(fc_t *fc)
     fc->rc_hold_us = (uint32_t)(val[PARAM_RC_OVERRIDE_TIME] * 1e6f);
     fc->tilt_per_unit = (int16_t)(val[PARAM_ANGLE_MAX] * FW_TILT_PER_UNIT_PER_CDEG);
     fc->yaw_per_unit = (int16_t)(val[PARAM_PILOT_Y_RATE] * FW_YAW_PER_UNIT_PER_DPS);
+    fc->gcs_bound = (uint8_t)val[PARAM_SYSID_MYGCS]; /* 1..255, whole */
 }
 
 static uint16_t crc16(const uint8_t *p, uint8_t n) /* CRC-16/CCITT-FALSE, as hal/board_config.h */

@@ -2,7 +2,7 @@
  * the table generated from firmware/config.toml [params] (src/generated/fw_params.h: names,
  * defaults, ranges; Python's twin protocol/generated/params.py).
  *  - Live values are float32 in RAM (4 B each), as MAVLink carries them; params_apply derives
- *    what they drive into fc_t (fs_timeout_us, rc_hold_us, tilt_per_unit, yaw_per_unit), which
+ *    what they drive into fc_t (fs_timeout_us, rc_hold_us, tilt_per_unit, yaw_per_unit, gcs_bound), which
  *    failsafe.c, link.c and attitude.c read: no float in the control tick.
  *  - Stored in the EEPROM at FW_PARAMS_ADDR, after the settings block (hal/board_config.h):
  *    magic "HP", the table id (a change of names or order), the values, CRC-16. A block that

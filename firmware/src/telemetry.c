@@ -4,6 +4,7 @@
 #include "fixmath.h"
 #include "hal/hal.h"
 #include "mavlink_cfg.h"
+#include "arming.h"
 #include "params.h"
 #include "statustext.h"
 #include "vertical.h"
@@ -216,7 +217,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
             fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals, fc->vert_mode,
             /* |climb| <= 100 m/s (vertical.c) and |height| < 2^31 units (1,310 m): both fit 16 bits */
             scaled(fc->vz_q24, 100, 24), scaled(fc->h_u, H_DM_K, 33), fc->vert_state,
-            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count, fc->rx_unknown);
+            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count, fc->rx_unknown, fc->ignored_commands);
         break;
     }
     case T_VFR_HUD: {
@@ -334,6 +335,11 @@ void telemetry_tick(fc_t *fc)
         mavlink_msg_command_ack_pack(FC_SYSID, FC_COMPID, &m, fc->ack_command, fc->ack_result, 0, 0,
                                      fc->gcs_sysid, fc->gcs_compid);
         if (send(mavlink_msg_to_send_buffer(txbuf, &m))) fc->ack_pending = 0;
+        packed = 1;
+    } else if (fc->unlock_ack == UNLOCK_ACK_DUE) { /* an unlock's outcome, after its IN_PROGRESS (arming.h) */
+        mavlink_msg_command_ack_pack(FC_SYSID, FC_COMPID, &m, MAV_CMD_COMPONENT_ARM_DISARM, fc->unlock_result, 0, 0,
+                                     fc->unlock_sysid, fc->unlock_compid);
+        if (send(mavlink_msg_to_send_buffer(txbuf, &m))) fc->unlock_ack = UNLOCK_ACK_NONE;
         packed = 1;
     }
     uint8_t bit = 1;

@@ -2414,22 +2414,22 @@ class MAVLink_hexsil_state_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_HEXSIL_STATE
     msgname = "HEXSIL_STATE"
-    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown"]
-    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown"]
-    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "int16_t", "int16_t", "uint8_t", "int16_t", "uint8_t", "uint16_t", "uint32_t"]
+    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands"]
+    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands"]
+    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "int16_t", "int16_t", "uint8_t", "int16_t", "uint8_t", "uint16_t", "uint32_t", "uint16_t"]
     fielddisplays_by_name: Dict[str, str] = {}
     fieldenums_by_name: Dict[str, str] = {"phase": "HEXSIL_PHASE", "failsafe": "HEXSIL_FAILSAFE", "vert_state": "HEXSIL_VERT_STATE", "crash": "HEXSIL_CRASH"}
     fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "collective_rpm": "rpm", "roll_est_cdeg": "cdeg", "pitch_est_cdeg": "cdeg", "roll_acc_cdeg": "cdeg", "pitch_acc_cdeg": "cdeg", "link_age_ms": "ms", "clock_hz": "Hz", "climb_est_cms": "cm/s", "height_est_dm": "dm", "trim_rpm": "rpm"}
-    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBhhBhBHI")
-    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIH")
+    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
     crc_extra = 102
-    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBhhBhBHI")
+    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIH")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0):
+    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0):
         MAVLink_message.__init__(self, MAVLink_hexsil_state_message.id, MAVLink_hexsil_state_message.msgname)
         self._fieldnames = MAVLink_hexsil_state_message.fieldnames
         self._instance_field = MAVLink_hexsil_state_message.instance_field
@@ -2463,9 +2463,10 @@ class MAVLink_hexsil_state_message(MAVLink_message):
         self.crash = crash
         self.crash_count = crash_count
         self.rx_unknown = rx_unknown
+        self.ignored_commands = ignored_commands
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.vert_mode, self.climb_est_cms, self.height_est_dm, self.vert_state, self.trim_rpm, self.crash, self.crash_count, self.rx_unknown), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.vert_mode, self.climb_est_cms, self.height_est_dm, self.vert_state, self.trim_rpm, self.crash, self.crash_count, self.rx_unknown, self.ignored_commands), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -3817,7 +3818,7 @@ class MAVLink(object):
         """
         self.send(self.hexsil_rotors_encode(time_boot_ms, rpm_cmd, pulse_us), force_mavlink1=force_mavlink1)
 
-    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0) -> MAVLink_hexsil_state_message:
+    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0) -> MAVLink_hexsil_state_message:
         """
         Flight state of the firmware.
 
@@ -3828,7 +3829,7 @@ class MAVLink(object):
         roll_acc_cdeg             : Roll seen by the accelerometer alone. [cdeg] (type:int16_t)
         pitch_acc_cdeg            : Pitch seen by the accelerometer alone. [cdeg] (type:int16_t)
         keys                      : Active motion keys: bit k-1 for key k. (type:uint16_t)
-        link_age_ms               : Time since the last valid command or heartbeat. [ms] (type:uint16_t)
+        link_age_ms               : Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet. [ms] (type:uint16_t)
         parse_errors              : Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead. (type:uint32_t)
         rx_noise                  : Bytes outside any frame that are no keypad digit. (type:uint32_t)
         rx_frames                 : Valid frames received. (type:uint32_t)
@@ -3850,11 +3851,12 @@ class MAVLink(object):
         crash                     : The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed). (type:uint8_t, values:HEXSIL_CRASH)
         crash_count               : Crashes detected since start. (type:uint16_t)
         rx_unknown                : Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1. (type:uint32_t)
+        ignored_commands          : Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535. (type:uint16_t)
 
         """
-        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown)
+        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands)
 
-    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, force_mavlink1: bool = False) -> None:
+    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, force_mavlink1: bool = False) -> None:
         """
         Flight state of the firmware.
 
@@ -3865,7 +3867,7 @@ class MAVLink(object):
         roll_acc_cdeg             : Roll seen by the accelerometer alone. [cdeg] (type:int16_t)
         pitch_acc_cdeg            : Pitch seen by the accelerometer alone. [cdeg] (type:int16_t)
         keys                      : Active motion keys: bit k-1 for key k. (type:uint16_t)
-        link_age_ms               : Time since the last valid command or heartbeat. [ms] (type:uint16_t)
+        link_age_ms               : Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet. [ms] (type:uint16_t)
         parse_errors              : Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead. (type:uint32_t)
         rx_noise                  : Bytes outside any frame that are no keypad digit. (type:uint32_t)
         rx_frames                 : Valid frames received. (type:uint32_t)
@@ -3887,9 +3889,10 @@ class MAVLink(object):
         crash                     : The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed). (type:uint8_t, values:HEXSIL_CRASH)
         crash_count               : Crashes detected since start. (type:uint16_t)
         rx_unknown                : Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1. (type:uint32_t)
+        ignored_commands          : Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535. (type:uint16_t)
 
         """
-        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown), force_mavlink1=force_mavlink1)
+        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands), force_mavlink1=force_mavlink1)
 
     def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int) -> MAVLink_hexsil_truth_message:
         """

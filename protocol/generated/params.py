@@ -18,16 +18,18 @@ class ParamSpec(NamedTuple):
 
 PARAMS = (
     ParamSpec('FS_GCS_TIMEOUT', 5.0, 1.0, 60.0, 's', False,
-              'no valid MAVLink frame from a ground station for this long: the link-loss failsafe (failsafe.h)'),
+              'no valid MAVLink frame from the bound ground station (SYSID_MYGCS) for this long: the link-loss failsafe (failsafe.h)'),
     ParamSpec('RC_OVERRIDE_TIME', 3.0, 0.2, 10.0, 's', False,
               'an RC_CHANNELS_OVERRIDE holds its sticks this long (MAVProxy resends it every second); MANUAL_CONTROL holds 0.3 s'),
     ParamSpec('ANGLE_MAX', 1000.0, 300.0, 2500.0, 'cdeg', True,
               'the tilt a full roll or pitch stick (keys 3-6) asks for'),
     ParamSpec('PILOT_Y_RATE', 30.0, 5.0, 90.0, 'deg/s', False,
               'the yaw rate a full yaw stick (keys 1, 2) asks for'),
+    ParamSpec('SYSID_MYGCS', 255.0, 1.0, 255.0, 'sysid', True,
+              "the one ground station obeyed, by its MAVLink system id (255: MAVProxy's and QGroundControl's); any other may watch and read, its commands are refused and counted (HEXSIL_STATE.ignored_commands), and only this one's frames hold off the failsafe"),
 )
 ADDR = 16
 MAGIC = b'HP'
-TABLE_ID = 0x2E16
-BLOCK_BYTES = 22
+TABLE_ID = 0x33DE
+BLOCK_BYTES = 26
 CONTROL_TICK_NS = 2500000

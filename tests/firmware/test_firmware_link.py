@@ -105,7 +105,8 @@ def test_garbage_truncated_and_bit_flipped_frames_never_arm(fw_binary):
         h.idle(0.1)
         h.unlock()
         h.idle(0.3)
-        assert h.last("COMMAND_ACK").result == mavlink.MAV_RESULT_ACCEPTED
+        # taken: its outcome is the level calibration's, to come (test_one_station.py)
+        assert h.last("COMMAND_ACK").result == mavlink.MAV_RESULT_IN_PROGRESS
         assert h.last("HEXSIL_STATE").phase == mavlink.HEXSIL_PHASE_ESC_START
     finally:
         assert h.close() == 0
@@ -151,7 +152,7 @@ def test_mavproxy_traffic_is_answered_harmlessly(fw_binary):
         assert all(p == (1880,) * 6 for _, p in h.pulses)
         acks = h.messages("COMMAND_ACK")
         assert len(acks) == 20 and all(a.command == 512 and a.result == mavlink.MAV_RESULT_ACCEPTED for a in acks)
-        assert h.messages("AUTOPILOT_VERSION") and {m.param_index for m in h.messages("PARAM_VALUE")} == {0, 1, 2, 3}
+        assert h.messages("AUTOPILOT_VERSION") and {m.param_index for m in h.messages("PARAM_VALUE")} == {0, 1, 2, 3, 4}
         st = h.last("HEXSIL_STATE")
         # all in the dialect now but FTP, which cannot be checked here: counted apart, not an error
         assert st.rx_frames >= 4 * 20

@@ -34,7 +34,7 @@ def test_the_list_gives_every_parameter_with_its_default(harness):
     assert [m.param_index for m in got] == list(range(len(P.PARAMS)))
     assert {m.param_count for m in got} == {len(P.PARAMS)} and {m.param_type for m in got} == {REAL32}
     assert values(h) == P.defaults() == {"FS_GCS_TIMEOUT": 5.0, "RC_OVERRIDE_TIME": 3.0, "ANGLE_MAX": 1000.0,
-                                         "PILOT_Y_RATE": 30.0}
+                                         "PILOT_Y_RATE": 30.0, "SYSID_MYGCS": 255.0}
     # one by name, one by index; a name it does not have: no answer (as ArduPilot)
     t0 = h.t_us
     h.send(mavlink.MAVLink_param_request_read_message(1, 1, b"ANGLE_MAX", -1))

@@ -6,18 +6,19 @@
 #ifndef FW_PARAMS_H
 #define FW_PARAMS_H
 
-#define FW_PARAM_COUNT 4
+#define FW_PARAM_COUNT 5
 #define FW_PARAMS_ADDR 16
 #define FW_PARAMS_MAGIC0 'H'
 #define FW_PARAMS_MAGIC1 'P'
-#define FW_PARAMS_TABLE_ID 0x2E16u
-#define FW_PARAMS_BYTES 22
+#define FW_PARAMS_TABLE_ID 0x33DEu
+#define FW_PARAMS_BYTES 26
 
 enum {
     PARAM_FS_GCS_TIMEOUT,
     PARAM_RC_OVERRIDE_TIME,
     PARAM_ANGLE_MAX,
     PARAM_PILOT_Y_RATE,
+    PARAM_SYSID_MYGCS,
 };
 
 /* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max, integer */
@@ -26,6 +27,7 @@ enum {
     {"RC_OVERRIDE_TIME", 3.0f, 0.2f, 10.0f, 0}, /* s */ \
     {"ANGLE_MAX", 1000.0f, 300.0f, 2500.0f, 1}, /* cdeg */ \
     {"PILOT_Y_RATE", 30.0f, 5.0f, 90.0f, 0}, /* deg/s */ \
+    {"SYSID_MYGCS", 255.0f, 1.0f, 255.0f, 1}, /* sysid */ \
 }
 
 #endif

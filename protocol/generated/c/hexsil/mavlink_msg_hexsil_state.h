@@ -17,7 +17,7 @@ typedef struct __mavlink_hexsil_state_t {
  int16_t roll_acc_cdeg; /*< [cdeg] Roll seen by the accelerometer alone.*/
  int16_t pitch_acc_cdeg; /*< [cdeg] Pitch seen by the accelerometer alone.*/
  uint16_t keys; /*<  Active motion keys: bit k-1 for key k.*/
- uint16_t link_age_ms; /*< [ms] Time since the last valid command or heartbeat.*/
+ uint16_t link_age_ms; /*< [ms] Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet.*/
  uint16_t lock_refusals; /*<  Locks refused in flight (no force code, no touchdown).*/
  uint16_t tx_dropped; /*<  Telemetry messages skipped for lack of bandwidth.*/
  uint8_t landed; /*<  1: touchdown detected (the lock is allowed).*/
@@ -36,11 +36,12 @@ typedef struct __mavlink_hexsil_state_t {
  uint8_t crash; /*<  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).*/
  uint16_t crash_count; /*<  Crashes detected since start.*/
  uint32_t rx_unknown; /*<  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.*/
+ uint16_t ignored_commands; /*<  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.*/
 }) mavlink_hexsil_state_t;
 
-#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 61
+#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 63
 #define MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN 38
-#define MAVLINK_MSG_ID_42901_LEN 61
+#define MAVLINK_MSG_ID_42901_LEN 63
 #define MAVLINK_MSG_ID_42901_MIN_LEN 38
 
 #define MAVLINK_MSG_ID_HEXSIL_STATE_CRC 102
@@ -52,7 +53,7 @@ typedef struct __mavlink_hexsil_state_t {
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     42901, \
     "HEXSIL_STATE", \
-    29, \
+    30, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -82,12 +83,13 @@ typedef struct __mavlink_hexsil_state_t {
          { "crash", NULL, MAVLINK_TYPE_UINT8_T, 0, 54, offsetof(mavlink_hexsil_state_t, crash) }, \
          { "crash_count", NULL, MAVLINK_TYPE_UINT16_T, 0, 55, offsetof(mavlink_hexsil_state_t, crash_count) }, \
          { "rx_unknown", NULL, MAVLINK_TYPE_UINT32_T, 0, 57, offsetof(mavlink_hexsil_state_t, rx_unknown) }, \
+         { "ignored_commands", NULL, MAVLINK_TYPE_UINT16_T, 0, 61, offsetof(mavlink_hexsil_state_t, ignored_commands) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     "HEXSIL_STATE", \
-    29, \
+    30, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -117,6 +119,7 @@ typedef struct __mavlink_hexsil_state_t {
          { "crash", NULL, MAVLINK_TYPE_UINT8_T, 0, 54, offsetof(mavlink_hexsil_state_t, crash) }, \
          { "crash_count", NULL, MAVLINK_TYPE_UINT16_T, 0, 55, offsetof(mavlink_hexsil_state_t, crash_count) }, \
          { "rx_unknown", NULL, MAVLINK_TYPE_UINT32_T, 0, 57, offsetof(mavlink_hexsil_state_t, rx_unknown) }, \
+         { "ignored_commands", NULL, MAVLINK_TYPE_UINT16_T, 0, 61, offsetof(mavlink_hexsil_state_t, ignored_commands) }, \
          } \
 }
 #endif
@@ -134,7 +137,7 @@ typedef struct __mavlink_hexsil_state_t {
  * @param roll_acc_cdeg [cdeg] Roll seen by the accelerometer alone.
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
- * @param link_age_ms [ms] Time since the last valid command or heartbeat.
+ * @param link_age_ms [ms] Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet.
  * @param parse_errors  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
@@ -156,10 +159,11 @@ typedef struct __mavlink_hexsil_state_t {
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
  * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
+ * @param ignored_commands  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -192,6 +196,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
     _mav_put_uint32_t(buf, 57, rx_unknown);
+    _mav_put_uint16_t(buf, 61, ignored_commands);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -225,6 +230,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     packet.crash = crash;
     packet.crash_count = crash_count;
     packet.rx_unknown = rx_unknown;
+    packet.ignored_commands = ignored_commands;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -247,7 +253,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @param roll_acc_cdeg [cdeg] Roll seen by the accelerometer alone.
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
- * @param link_age_ms [ms] Time since the last valid command or heartbeat.
+ * @param link_age_ms [ms] Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet.
  * @param parse_errors  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
@@ -269,10 +275,11 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
  * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
+ * @param ignored_commands  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -305,6 +312,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
     _mav_put_uint32_t(buf, 57, rx_unknown);
+    _mav_put_uint16_t(buf, 61, ignored_commands);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -338,6 +346,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     packet.crash = crash;
     packet.crash_count = crash_count;
     packet.rx_unknown = rx_unknown;
+    packet.ignored_commands = ignored_commands;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -363,7 +372,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  * @param roll_acc_cdeg [cdeg] Roll seen by the accelerometer alone.
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
- * @param link_age_ms [ms] Time since the last valid command or heartbeat.
+ * @param link_age_ms [ms] Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet.
  * @param parse_errors  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
@@ -385,11 +394,12 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
  * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
+ * @param ignored_commands  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state,int16_t trim_rpm,uint8_t crash,uint16_t crash_count,uint32_t rx_unknown)
+                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state,int16_t trim_rpm,uint8_t crash,uint16_t crash_count,uint32_t rx_unknown,uint16_t ignored_commands)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -422,6 +432,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
     _mav_put_uint32_t(buf, 57, rx_unknown);
+    _mav_put_uint16_t(buf, 61, ignored_commands);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -455,6 +466,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     packet.crash = crash;
     packet.crash_count = crash_count;
     packet.rx_unknown = rx_unknown;
+    packet.ignored_commands = ignored_commands;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -473,7 +485,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown);
+    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands);
 }
 
 /**
@@ -487,7 +499,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown);
+    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands);
 }
 
 /**
@@ -501,7 +513,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, u
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown);
+    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands);
 }
 
 /**
@@ -515,7 +527,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  * @param roll_acc_cdeg [cdeg] Roll seen by the accelerometer alone.
  * @param pitch_acc_cdeg [cdeg] Pitch seen by the accelerometer alone.
  * @param keys  Active motion keys: bit k-1 for key k.
- * @param link_age_ms [ms] Time since the last valid command or heartbeat.
+ * @param link_age_ms [ms] Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet.
  * @param parse_errors  Bad frames dropped by the parser: bad CRC, oversize, or cut short (inter-byte timeout). Frames, not bytes. Frames of messages outside the dialect are counted in rx_unknown instead.
  * @param rx_noise  Bytes outside any frame that are no keypad digit.
  * @param rx_frames  Valid frames received.
@@ -537,10 +549,11 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  * @param crash  The crash check's last cause (firmware/src/crash.h: the motors stopped at once), reported until the next unlock that goes through (the level calibration passed).
  * @param crash_count  Crashes detected since start.
  * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
+ * @param ignored_commands  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown)
+static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -573,6 +586,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
     _mav_put_uint32_t(buf, 57, rx_unknown);
+    _mav_put_uint16_t(buf, 61, ignored_commands);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -606,6 +620,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     packet.crash = crash;
     packet.crash_count = crash_count;
     packet.rx_unknown = rx_unknown;
+    packet.ignored_commands = ignored_commands;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)&packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -619,7 +634,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
 static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, const mavlink_hexsil_state_t* hexsil_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown);
+    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)hexsil_state, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -633,7 +648,7 @@ static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, 
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown)
+static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
@@ -666,6 +681,7 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     _mav_put_uint8_t(buf, 54, crash);
     _mav_put_uint16_t(buf, 55, crash_count);
     _mav_put_uint32_t(buf, 57, rx_unknown);
+    _mav_put_uint16_t(buf, 61, ignored_commands);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -699,6 +715,7 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     packet->crash = crash;
     packet->crash_count = crash_count;
     packet->rx_unknown = rx_unknown;
+    packet->ignored_commands = ignored_commands;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -783,7 +800,7 @@ static inline uint16_t mavlink_msg_hexsil_state_get_keys(const mavlink_message_t
 /**
  * @brief Get field link_age_ms from hexsil_state message
  *
- * @return [ms] Time since the last valid command or heartbeat.
+ * @return [ms] Time since the last valid frame from the bound ground station (SYSID_MYGCS): the link-loss failsafe's clock. 65535: none yet.
  */
 static inline uint16_t mavlink_msg_hexsil_state_get_link_age_ms(const mavlink_message_t* msg)
 {
@@ -1001,6 +1018,16 @@ static inline uint32_t mavlink_msg_hexsil_state_get_rx_unknown(const mavlink_mes
 }
 
 /**
+ * @brief Get field ignored_commands from hexsil_state message
+ *
+ * @return  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_ignored_commands(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  61);
+}
+
+/**
  * @brief Decode a hexsil_state message into a struct
  *
  * @param msg The message to decode
@@ -1038,6 +1065,7 @@ static inline void mavlink_msg_hexsil_state_decode(const mavlink_message_t* msg,
     hexsil_state->crash = mavlink_msg_hexsil_state_get_crash(msg);
     hexsil_state->crash_count = mavlink_msg_hexsil_state_get_crash_count(msg);
     hexsil_state->rx_unknown = mavlink_msg_hexsil_state_get_rx_unknown(msg);
+    hexsil_state->ignored_commands = mavlink_msg_hexsil_state_get_ignored_commands(msg);
 #else
         uint8_t len = msg->len < MAVLINK_MSG_ID_HEXSIL_STATE_LEN? msg->len : MAVLINK_MSG_ID_HEXSIL_STATE_LEN;
         memset(hexsil_state, 0, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
