@@ -105,7 +105,7 @@ class PilotLink(RadioLink):
 
     def __init__(self, cfg: GsConfig) -> None:
         super().__init__(cfg)
-        self.pilot = PilotTelemetry()
+        self.pilot = PilotTelemetry(sysid=cfg.sysid)
         self.on_change: Callable[[], None] | None = None
         self._told = False           # the UI was woken and has not taken a snapshot since
 

@@ -6,6 +6,8 @@ from pathlib import Path
 
 from hexsil import defaults
 from hexsil.protocol.gcs import HEARTBEAT_HZ, MANUAL_HZ
+from hexsil.protocol.mav import GCS_SYSID
+from hexsil.ranges import SYSID
 from hexsil.sil.airframe import DEFAULT_AIRFRAME
 
 
@@ -22,3 +24,8 @@ class GsConfig:
     heartbeat_hz: float = HEARTBEAT_HZ
     manual_hz: float = MANUAL_HZ
     link_lost_s: float = 3.0            # no vehicle heartbeat for this long: "link lost"
+    sysid: int = GCS_SYSID              # the MAVLink system id it sends as: the craft obeys only its
+                                        # SYSID_MYGCS (255, as MAVProxy and QGroundControl send)
+
+    def __post_init__(self) -> None:
+        SYSID.check("ground station sysid", self.sysid)

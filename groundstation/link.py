@@ -34,7 +34,7 @@ from hexsil.protocol.mav import DIALECT, GCS_COMPID, GCS_SYSID, Decoder, Encoder
 from hexsil.protocol import xbee_api
 
 from hexsil.groundstation.config import GsConfig
-from hexsil.groundstation.state import RESULTS, Snapshot
+from hexsil.groundstation.state import IN_PROGRESS, RESULTS, Snapshot, ack_text
 from hexsil.groundstation.tlog import TlogWriter
 
 install_dialect()                     # mavutil on the hexsil dialect (before mavutil makes any port)
@@ -71,10 +71,10 @@ class ApiModeSerial(mavutil.mavserial):
         return super().write(xbee_api.tx_request(bytes(buf), self.api_mode))
 
 
-def open_connection(port: str, baud: int, api_mode: int = 0):
-    """mavutil's connection for `port` (a serial device, udpin:, udpout:, tcp:); raises with a
-    short reason if it cannot be opened now."""
-    ids = dict(source_system=GCS_SYSID, source_component=GCS_COMPID)
+def open_connection(port: str, baud: int, api_mode: int = 0, sysid: int = GCS_SYSID):
+    """mavutil's connection for `port` (a serial device, udpin:, udpout:, tcp:), sending as
+    `sysid`; raises with a short reason if it cannot be opened now."""
+    ids = dict(source_system=sysid, source_component=GCS_COMPID)
     if is_serial(port):
         if os.path.isfile(port):
             raise ValueError(f"{port} is a file, not a serial port")
@@ -96,7 +96,7 @@ class RadioLink:
         self._thread: threading.Thread | None = None
         self._conn = None                            # mavutil's connection, while open
         self._conn_lost = False                      # open, but its port vanished: mavutil reopens it
-        self._enc = Encoder(GCS_SYSID, GCS_COMPID)   # packs what cannot go out, for the log
+        self._enc = Encoder(cfg.sysid, GCS_COMPID)   # packs what cannot go out, for the log
         self._truth_dec = Decoder()
         self._outbox: list = []                      # messages, sent through mavutil's MAVLink
         self._active: dict[int, float] = {}          # motion key -> wall time it stops being active
@@ -226,7 +226,7 @@ class RadioLink:
                 self._set_state(True)
             return
         try:
-            self._conn = open_connection(self.cfg.port, self.cfg.baud, self.cfg.api_mode)
+            self._conn = open_connection(self.cfg.port, self.cfg.baud, self.cfg.api_mode, self.cfg.sysid)
             self._set_state(True)
         except (serial.SerialException, OSError, ValueError) as exc:
             self._conn = None
@@ -322,9 +322,17 @@ class RadioLink:
                 s.level_refused = m.level_refusals > s.level_refusals_ok
                 s.crash, s.crash_count = m.crash, m.crash_count     # 0: none, or no crash check
         elif kind == "COMMAND_ACK":
-            s.last_ack = f"COMMAND_ACK {m.command}: {RESULTS.get(m.result, m.result)}"
-            s.ack_seq, s.ack_command, s.ack_result = s.ack_seq + 1, m.command, m.result
-            s.commands.append(s.last_ack)
+            text = "COMMAND_ACK " + ack_text(m, self.cfg.sysid)
+            mine = m.target_system in (0, self.cfg.sysid)    # an answer to this station
+            if mine:
+                s.last_ack = text
+                s.ack_seq, s.ack_command, s.ack_result = s.ack_seq + 1, m.command, m.result
+            waiting = f"COMMAND_ACK {m.command}: {RESULTS[IN_PROGRESS]}"
+            if mine and m.result != IN_PROGRESS and waiting in s.commands:   # the outcome replaces "in progress"
+                i = len(s.commands) - 1 - list(reversed(s.commands)).index(waiting)
+                s.commands[i] = text
+            else:
+                s.commands.append(text)
 
     def _read_port(self) -> None:
         conn, msgs = self._conn, []

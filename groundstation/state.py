@@ -10,7 +10,8 @@ from dataclasses import dataclass, field
 PHASES = {0: "LOCKED", 1: "ESC START", 2: "STANDBY", 3: "TAKEOFF", 4: "FLYING"}
 FAILSAFES = {0: "none", 1: "DESCENDING (link lost)", 2: "LOCKED by failsafe"}
 CRASHES = {1: "impact", 2: "tipped over"}    # HEXSIL_CRASH (firmware/src/crash.h); 0: none
-RESULTS = {0: "ACCEPTED", 1: "TEMPORARILY REJECTED", 2: "DENIED", 3: "UNSUPPORTED", 4: "FAILED"}
+RESULTS = {0: "ACCEPTED", 1: "TEMPORARILY REJECTED", 2: "DENIED", 3: "UNSUPPORTED", 4: "FAILED", 5: "IN PROGRESS"}
+IN_PROGRESS = 5          # MAV_RESULT_IN_PROGRESS: an unlock the level calibration decides; its outcome follows
 VERT_STATES = {0: "brake", 1: "hold", 2: "climb", 3: "descent", 4: "landed"}   # HEXSIL_VERT_STATE
 
 # A value is fresh while its message came within this many seconds (the slowest telemetry, the
@@ -118,6 +119,13 @@ class Snapshot:
         return euler_from_quat(self.truth.q) if self.truth is not None else None
 
 
+def ack_text(m, sysid: int) -> str:
+    """A COMMAND_ACK as the log shows it; one addressed to another station says so (the craft
+    answers a station it does not obey DENIED, and every listener hears it)."""
+    to = "" if m.target_system in (0, sysid) else f" (to station {m.target_system})"
+    return f"{m.command}: {RESULTS.get(m.result, m.result)}{to}"
+
+
 def quat_from_euler(roll: float, pitch: float, yaw: float):
     """roll, pitch, yaw (rad, ZYX) -> (w, x, y, z), body FRD to world NED."""
     cr, sr = math.cos(roll / 2), math.sin(roll / 2)
@@ -184,7 +192,8 @@ class PilotTelemetry:
     HEXSIL_STATE's vertical fields and keys, the free-flight clock, and the rolling command log.
     Fed on the link thread (feed), read on the UI thread (fill)."""
 
-    def __init__(self, log_len: int = 64) -> None:
+    def __init__(self, log_len: int = 64, sysid: int = 255) -> None:
+        self.sysid = sysid               # this station's: an ACK to another is marked as such
         self._lock = threading.Lock()
         self.heard: dict[str, float] = {}
         self.state = None
@@ -207,7 +216,22 @@ class PilotTelemetry:
                 else:
                     self._free_from_ms = self._free_ms = None
             elif kind == "COMMAND_ACK":
-                self._add(now, f"ACK {m.command}: {RESULTS.get(m.result, m.result)}")
+                self._ack(now, m)
+            elif kind == "STATUSTEXT":
+                self._add(now, f"craft: {m.text}")
+
+    def _ack(self, now: float, m) -> None:
+        """One line per answer; an outcome after IN PROGRESS (the unlock's, once the level
+        calibration has decided) replaces that line, with how long it took."""
+        text = "ACK " + ack_text(m, self.sysid)
+        if m.result != IN_PROGRESS and m.target_system in (0, self.sysid):
+            waiting = f"ACK {m.command}: {RESULTS[IN_PROGRESS]}"
+            for i in range(len(self.log) - 1, -1, -1):
+                t0, _, key, old, n = self.log[i]
+                if old == waiting:
+                    self.log[i] = (t0, now, key, f"{text} ({now - t0:.1f} s)", 1)
+                    return
+        self._add(now, text)
 
     def sent(self, now: float, text: str, key: int | None = None, hold_s: float = 0.6) -> None:
         """A command went out. A key pressed again (or repeated) within its hold time extends

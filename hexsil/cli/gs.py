@@ -8,7 +8,7 @@ from pathlib import Path
 
 from hexsil import defaults
 from hexsil.protocol.frame_mode import SHORT_NAMES
-from hexsil.ranges import DURATION, UDP_PORT, baud_arg
+from hexsil.ranges import DURATION, SYSID, UDP_PORT, baud_arg
 
 from .common import add_instance_option
 
@@ -18,7 +18,12 @@ HELP = "the Textual ground station on a serial port (XBee dongle, the SIL's pty)
 
 def add_gs_only_options(p: argparse.ArgumentParser) -> None:
     """What the ground station takes beyond the port (shared with `hexsil run`)."""
+    from hexsil.groundstation.config import GsConfig
     p.add_argument("--tlog", type=Path, help="telemetry log (default out/gs/<time>.tlog)")
+    p.add_argument("--sysid", type=SYSID.arg, default=None, metavar="N",
+                   help=f"the MAVLink system id the station sends as (default: {GsConfig.sysid}); the craft obeys "
+                        f"only its parameter SYSID_MYGCS (default 255): set that first, from the station it obeys "
+                        f"(param set SYSID_MYGCS N) or with the SIL's --params FILE")
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
@@ -50,7 +55,8 @@ def gs_config(args: argparse.Namespace):
     truth = defaults.truth_port(args.instance) if args.truth_port is None else args.truth_port
     if args.api_mode and not is_serial(port):
         raise ValueError(f"--api-mode {args.api_mode}: XBee API frames are a serial dongle's; {port} is not one")
-    given = {"baud": args.baud, "api_mode": args.api_mode, "airframe": args.airframe, "frame": args.frame}
+    given = {"baud": args.baud, "api_mode": args.api_mode, "airframe": args.airframe, "frame": args.frame,
+             "sysid": args.sysid}
     return GsConfig(port=port, truth_port=truth or None, tlog=checked_tlog(args.tlog),
                     **{k: v for k, v in given.items() if v is not None})
 

@@ -31,6 +31,9 @@ def _headless(args: argparse.Namespace) -> int:
     if args.tlog is not None:
         raise ValueError(f"--tlog {args.tlog}: a headless run has no ground station to log; run it in a terminal, "
                          f"or log the SIL's port with `{defaults.hexsil_command()} gs --tlog FILE`")
+    if args.sysid is not None:
+        raise ValueError(f"--sysid {args.sysid}: a headless run has no ground station (its scenario's scripted one "
+                         f"sends as 255); run it in a terminal, or `{defaults.hexsil_command()} gs --sysid N`")
     print("hexsil run: no terminal here (CI or a pipe), so no ground station window: running headless.",
           flush=True)
     print("  1) the paper's sec. 5.1 takeoff, flown by the real firmware over the XBee link model:", flush=True)
@@ -77,7 +80,8 @@ def run(args: argparse.Namespace) -> int:
             return None if code is None else (exit_status(code), log_tail(SIM_LOG))
 
         app = GroundStation(GsConfig(port=child.port, baud=cfg.link.baud, truth_port=cfg.truth_port, tlog=tlog,
-                                     api_mode=cfg.link.ground_api, airframe=cfg.airframe, frame=cfg.frame),
+                                     api_mode=cfg.link.ground_api, airframe=cfg.airframe, frame=cfg.frame,
+                                     **({} if args.sysid is None else {"sysid": args.sysid})),
                             sil_watch=sil_failed)
         app.run()
         failed = sil_failed()

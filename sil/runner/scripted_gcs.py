@@ -2,7 +2,9 @@
 
 It sends what the Textual ground station sends (HEARTBEAT at 1 Hz; MANUAL_CONTROL at 20 Hz
 while motion keys are held; COMMAND_LONG to unlock and lock; or the keypad's raw bytes), all
-scheduled in simulated time, and decodes the telemetry that comes back.
+scheduled in simulated time, and decodes the telemetry that comes back. It sends as system id
+255 (`sysid`: the firmware obeys its SYSID_MYGCS only, 255 by default); `GroundStations` puts
+several on the one dongle, a pilot and a second station beside it.
 """
 from __future__ import annotations
 
@@ -11,8 +13,9 @@ from dataclasses import dataclass, field
 
 from hexsil.protocol import keys as K
 from hexsil.protocol.gcs import HEARTBEAT_HZ, MANUAL_HZ, GcsPacer, gcs_heartbeat
-from hexsil.protocol.mav import Decoder, Encoder
+from hexsil.protocol.mav import GCS_SYSID, Decoder, Encoder
 from hexsil.defaults import NS
+from hexsil.ranges import SYSID
 
 NEVER = 1 << 62
 
@@ -23,9 +26,11 @@ class ScriptedGcs:
     heartbeat_hz: float = HEARTBEAT_HZ
     manual_hz: float = MANUAL_HZ
     api_mode: int = 0                 # wrap what it sends as XBee API frames (ground-side API mode)
+    sysid: int = GCS_SYSID            # the system id it sends as: the craft obeys SYSID_MYGCS (255) only
 
     def __post_init__(self) -> None:
-        self.enc, self.dec = Encoder(), Decoder()
+        SYSID.check("scripted ground station sysid", self.sysid)
+        self.enc, self.dec = Encoder(self.sysid), Decoder()
         self._actions: list[tuple[int, int, str, object]] = []    # (t_ns, order, kind, arg)
         self._order = 0
         self._holds: list[tuple[int, int, frozenset[int]]] = []   # (from, to, keys)
@@ -131,3 +136,24 @@ class ScriptedGcs:
         self._decode()
         return self._last
 
+
+
+class GroundStations:
+    """Several scripted stations on the one ground-side dongle (the pilot's and a watcher's, say),
+    as `Sim`'s gcs: each one's frames whole, one station after the other at a time; the telemetry
+    to each (it is broadcast)."""
+
+    def __init__(self, *stations: ScriptedGcs) -> None:
+        if not stations:
+            raise ValueError("GroundStations: at least one station")
+        self.stations = stations
+
+    def next_event_ns(self) -> int:
+        return min(s.next_event_ns() for s in self.stations)
+
+    def poll(self, t: int) -> bytes:
+        return b"".join(s.poll(t) for s in self.stations)
+
+    def feed(self, data: bytes, t: int) -> None:
+        for s in self.stations:
+            s.feed(data, t)

@@ -162,7 +162,9 @@ async def test_tlog_holds_the_whole_run(sil, tmp_path):
         kinds[m.get_type()] += 1
         stamps.append(m._timestamp)
     assert sum(kinds.values()) == records                                # every record reads back
-    assert kinds["COMMAND_LONG"] == 2 and kinds["COMMAND_ACK"] == 2     # what we sent, what came back
+    # what we sent, what came back: the unlock's IN_PROGRESS, the lock's answer, and the unlock's
+    # outcome (FAILED if the lock came before its level calibration ended, else ACCEPTED first)
+    assert kinds["COMMAND_LONG"] == 2 and kinds["COMMAND_ACK"] == 3
     assert kinds["HEARTBEAT"] > 4 and kinds["ATTITUDE"] > 10 and kinds["HEXSIL_ROTORS"] > 10
     assert stamps == sorted(stamps)
     dump = subprocess.run([sys.executable, str(Path(sys.executable).parent / "mavlogdump.py"), "--types",

@@ -167,3 +167,31 @@ def test_the_sils_pace_is_measured_through_bursts_and_the_link_clock_never_turns
     assert all(b >= a for a, b in zip(shown, shown[1:]))
     assert max(s - (k - 1) * 0.02 for s in shown[-10:]) <= 0.1 + 1e-9   # at most 20 ms of wall past the newest
     link.tlog.close()
+
+
+def ack(result: int, to: int = 255):
+    return mavlink.MAVLink_command_ack_message(400, result, 0, 0, to, 190)
+
+
+@pytest.mark.parametrize("sysid", [255, 66])
+def test_the_link_takes_its_own_answers_and_an_outcome_replaces_in_progress(tmp_path, sysid):
+    """An unlock is answered IN PROGRESS, then its outcome, which takes that line's place in the
+    commands; an answer to another station is shown as such and never taken as this one's (the
+    app's lock-in-flight dialog waits on ack_seq). The station's own id is GsConfig.sysid."""
+    link = RadioLink(GsConfig(port=str(tmp_path / "none"), tlog=tmp_path / "t.tlog", truth_port=None, sysid=sysid))
+    other = 66 if sysid == 255 else 255
+    link._on_message(ack(5, to=sysid))
+    s = link.snapshot()
+    assert (s.last_ack, s.ack_seq, s.ack_result) == ("COMMAND_ACK 400: IN PROGRESS", 1, 5)
+    link._on_message(ack(2, to=other))
+    s = link.snapshot()
+    assert (s.last_ack, s.ack_seq) == ("COMMAND_ACK 400: IN PROGRESS", 1)
+    link._on_message(ack(0, to=sysid))
+    s = link.snapshot()
+    assert (s.last_ack, s.ack_seq, s.ack_result) == ("COMMAND_ACK 400: ACCEPTED", 2, 0)
+    assert s.commands == ["COMMAND_ACK 400: ACCEPTED", f"COMMAND_ACK 400: DENIED (to station {other})"]
+    link._on_message(ack(0, to=0))                   # to every station (a tool that leaves it 0): this one's
+    assert link.snapshot().ack_seq == 3
+    link.tlog.close()
+    with pytest.raises(ValueError, match="sysid = 0"):
+        GsConfig(sysid=0)

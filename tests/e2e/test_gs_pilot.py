@@ -182,6 +182,27 @@ def test_the_lock_state_comes_from_the_phase_not_the_heartbeat():
     assert s.armed is False
 
 
+def test_an_unlocks_outcome_replaces_its_in_progress_line_and_the_craft_speaks_in_the_log():
+    """The unlock's IN PROGRESS, then its outcome in the same line with the time it took; an
+    answer to another station marked so; the craft's STATUSTEXT lines between."""
+    pt = PilotTelemetry()
+
+    def ack(result, to=255):
+        return mavlink.MAVLink_command_ack_message(400, result, 0, 0, to, 190)
+    pt.feed(ack(5), 10.0)
+    pt.feed(mavlink.MAVLink_statustext_message(5, b"Unlocked: calibrating", 0, 0), 10.01)
+    assert [e[3] for e in pt.log] == ["ACK 400: IN PROGRESS", "craft: Unlocked: calibrating"]
+    pt.feed(ack(0), 11.3)
+    pt.feed(mavlink.MAVLink_statustext_message(6, b"Calibrated: standby", 0, 0), 11.31)
+    assert [e[3] for e in pt.log] == ["ACK 400: ACCEPTED (1.3 s)", "craft: Unlocked: calibrating",
+                                      "craft: Calibrated: standby"]
+    assert pt.log[0][0] == 10.0 and pt.log[0][1] == 11.3
+    pt.feed(ack(2, to=66), 12.0)                                   # another station's unlock, refused
+    pt.feed(ack(5), 13.0)
+    pt.feed(ack(2), 14.3)                                          # this one's, refused: not level
+    assert [e[3] for e in pt.log][-2:] == ["ACK 400: DENIED (to station 66)", "ACK 400: DENIED (1.3 s)"]
+
+
 async def test_commands_sent_is_a_rolling_log_with_times(tmp_path):
     """Every press is logged with its time; a key held (repeated within its hold time) is one
     line with its count and duration; a new press after the hold is a new line; the log rolls."""

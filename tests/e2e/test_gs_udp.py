@@ -137,7 +137,7 @@ def test_an_api_mode_dongle_with_udp_beside_it(tmp_path):
     from hexsil.protocol import keys as K
     from pymavlink import mavutil
     port = free_udp_port()
-    udp = mavutil.mavlink_connection(f"udpin:127.0.0.1:{port}", dialect="hexsil", source_system=254,
+    udp = mavutil.mavlink_connection(f"udpin:127.0.0.1:{port}", dialect="hexsil", source_system=255,
                                      source_component=190)
     sil = SilProcess(tmp_path, "--backend", "process", "--ground-api", "2", "--udp-out", f"127.0.0.1:{port}",
                      pacing=2.0, listen_truth=False)
@@ -156,7 +156,8 @@ def test_an_api_mode_dongle_with_udp_beside_it(tmp_path):
         assert wait_for(lambda: udp_heard("HEARTBEAT", lambda m: m.type == 13), 30)
         udp.mav.send(K.arm_command(True))                 # from UDP, wrapped in 0x10 frames by the dongle
         assert wait_for(lambda: link.snapshot().armed, 30), link.snapshot()
-        assert link.snapshot().last_ack == "COMMAND_ACK 400: ACCEPTED"     # the answer reaches the pty too
+        assert wait_for(lambda: link.snapshot().last_ack == "COMMAND_ACK 400: ACCEPTED", 30), link.snapshot()
+        assert link.snapshot().commands[-1] == "COMMAND_ACK 400: ACCEPTED"  # the answer reaches the pty too
         link.arm(False)                                   # from the API-mode station
         assert wait_for(lambda: udp_heard("COMMAND_ACK", lambda m: m.command == 400)
                         and not link.snapshot().armed, 30)

@@ -83,6 +83,15 @@ class MavProxy:
                 if time.monotonic() > deadline:
                     raise
 
+    def heard(self, pattern: str, timeout_s: float = 60.0) -> int:
+        """The index in `seen` of the first line matching pattern, said already or waited for."""
+        import re
+        for i, line in enumerate(self.seen):
+            if re.search(pattern, line):
+                return i
+        self.expect(pattern, timeout_s)
+        return len(self.seen) - 1
+
     def close(self) -> None:
         self.proc.kill()
         self.proc.wait(timeout=10)
@@ -97,7 +106,7 @@ def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
         mp.expect(r"Detected vehicle 1:1 on link 0")
         mp.expect(r"Mode ALT_HOLD")                                    # vert_mode rate: ArduCopter's 2
         mp.send("param fetch")
-        mp.expect(r"Received 4 parameters")
+        mp.expect(r"Received 5 parameters")
         mp.send("param show FS_GCS_TIMEOUT")
         mp.expect(r"FS_GCS_TIMEOUT\s+5\.0\b")
         mp.send("param set FS_GCS_TIMEOUT 7")
@@ -109,6 +118,11 @@ def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
         mp.send("arm throttle")
         mp.expect(r"^ARMED")
         mp.expect(r"AP: Calibrated: standby")
+        # the unlock's two answers (docs/firmware.md, the answer to an unlock): taken at once, then
+        # the level calibration's outcome; MAVProxy prints both, and ARMED from the heartbeat
+        waiting = mp.heard(r"Got COMMAND_ACK: COMPONENT_ARM_DISARM: IN_PROGRESS")
+        done = mp.heard(r"Got COMMAND_ACK: COMPONENT_ARM_DISARM: ACCEPTED")
+        assert waiting < done, mp.seen[-40:]
         mp.send("rc 3 1900")                                           # throttle up: key 7 held
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:

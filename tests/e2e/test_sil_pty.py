@@ -97,7 +97,8 @@ def test_a_flight_through_the_pty(sil):
     hb = p.wait("HEARTBEAT", lambda m: m.type == 13)           # MAV_TYPE_HEXAROTOR
     assert hb.base_mode & 128 == 0
     p.m.mav.send(K.arm_command(True))
-    assert p.wait("COMMAND_ACK").result == 0
+    assert p.wait("COMMAND_ACK").result == 5                   # IN_PROGRESS: the level calibration decides
+    assert p.wait("COMMAND_ACK").result == 0                   # ...ACCEPTED
     p.wait("HEARTBEAT", lambda m: m.base_mode & 128)
     # durations in simulated seconds
     p.pump(2.0)                                                # ESC start, then standby

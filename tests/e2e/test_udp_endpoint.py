@@ -91,7 +91,7 @@ def udp_and_pty(tmp_path):
     port = free_udp_port()
     udp = Ear(connect(f"udpin:127.0.0.1:{port}"))
     sil = SilProcess(tmp_path, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", pacing=PACING)
-    pty = Ear(connect(str(sil.pty), sysid=254))
+    pty = Ear(connect(str(sil.pty)))           # the same station id (255, SYSID_MYGCS) on both: both obeyed
     yield sil, udp, pty, port
     udp.c.close()
     pty.c.close()
@@ -113,9 +113,10 @@ def test_telemetry_reaches_the_pty_and_udp_and_a_command_over_udp_takes_effect(u
     assert udp.c.packet_loss() == 0.0 and pty.c.packet_loss() == 0.0
     # unlock over UDP: it crossed the radio model to the craft; the pty sees it armed
     udp.c.mav.send(K.arm_command(True))
-    wait_until(sil, lambda: "COMMAND_ACK" in udp.last and pty.last["HEARTBEAT"].base_mode & ARMED, (udp, pty),
-               beat=heartbeat(udp.c))
-    assert udp.last["COMMAND_ACK"].command == 400 and udp.last["COMMAND_ACK"].result == 0
+    wait_until(sil, lambda: "COMMAND_ACK" in udp.last and udp.last["COMMAND_ACK"].result == 0
+               and pty.last["HEARTBEAT"].base_mode & ARMED, (udp, pty), beat=heartbeat(udp.c))
+    assert udp.last["COMMAND_ACK"].command == 400       # IN_PROGRESS, then ACCEPTED: the level calibration passed
+    assert [m.result for m in udp.heard if m.get_type() == "COMMAND_ACK"] == [5, 0]
     assert pty.last["COMMAND_ACK"].result == 0           # the answer goes to every host of the dongle
     # and lock from the pty: UDP sees it locked
     pty.c.mav.send(K.arm_command(False))
@@ -138,7 +139,7 @@ def test_two_sources_never_interleave_inside_a_frame(udp_and_pty):
     wait_until(sil, lambda: sim_time(sil) - t1 >= 0.05, (udp, pty))
     pty.c.write(arm[20:])
     wait_until(sil, lambda: "COMMAND_ACK" in pty.last, (udp, pty), sim_s=2.0, beat=heartbeat(udp.c))
-    assert pty.last["COMMAND_ACK"].result == 0
+    assert pty.last["COMMAND_ACK"].result == 5          # IN_PROGRESS: taken, the level calibration to come
     t2 = sim_time(sil)
     wait_until(sil, lambda: sim_time(sil) - t2 >= 1.0, (udp, pty), beat=heartbeat(udp.c))
     assert udp.last["HEXSIL_STATE"].parse_errors == errors0 == 0
@@ -174,7 +175,8 @@ def test_mavproxy_watches_over_udp_while_the_pty_flies(udp_and_pty, tmp_path):
         end_process(mp)
     assert "Detected vehicle 1:1 on link 0" in seen, "\n".join(seen)
     assert "ARMED" in seen, "\n".join(seen)
-    assert [m.result for m in pty.heard if m.get_type() == "COMMAND_ACK" and m.command == 400] == [0]
+    wait_until(sil, lambda: [m.result for m in pty.heard if m.get_type() == "COMMAND_ACK" and m.command == 400]
+               == [5, 0], (pty,), sim_s=3.0)                 # IN_PROGRESS, then ACCEPTED
     wait_until(sil, lambda: pty.last["HEARTBEAT"].base_mode & ARMED, (pty,), sim_s=3.0)
 
 

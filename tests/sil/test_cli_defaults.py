@@ -70,7 +70,7 @@ def test_the_ground_stations_options_default_to_gsconfig():
     for f in fields(GsConfig):
         assert getattr(got, f.name) == getattr(want, f.name), f.name
     helps = {a.dest: a.help for a in _parser("gs")._actions}
-    for dest in ("baud", "truth_port", "api_mode", "airframe"):
+    for dest in ("baud", "truth_port", "api_mode", "airframe", "sysid"):
         assert f"default: {getattr(GsConfig, dest)}" in helps[dest], dest
 
 

@@ -40,6 +40,7 @@ def test_the_same_udp_input_at_the_same_simulated_time_flies_the_same_flight():
     assert frames_a == [0, 1]                                            # no pty; one frame from the peer
     msgs = Decoder().feed(down_a)
     acks = [m for m in msgs if m.get_type() == "COMMAND_ACK"]
-    assert [(m.command, m.result) for m in acks] == [(400, 0)]         # it crossed the radio and took effect
+    # it crossed the radio and took effect: IN_PROGRESS, then ACCEPTED once the level calibration passed
+    assert [(m.command, m.result) for m in acks] == [(400, 5), (400, 0)]
     armed = [bool(m.base_mode & 128) for m in msgs if m.get_type() == "HEARTBEAT"]
     assert armed[0] is False and armed[-1] is True
