@@ -213,8 +213,10 @@ void profile_step(void *ctx, uint32_t pc, uint32_t next_pc, uint16_t sp, uint32_
         push(p, fn, sp); /* (-1: code without a symbol; it still gets a frame for its RET) */
         if (fn >= 0)
             p->f[fn].calls++;
-    } else if (entry && !p->f[fn].shared) {
-        p->stack[p->depth - 1] = fn; /* a tail call, or the vector's JMP to its ISR */
+    } else if (entry && !p->f[fn].shared && op != OP_RETI) {
+        /* a tail call, or the vector's JMP to its ISR; not the RETI of an interrupt that came in
+           between a call and its callee's first instruction (that call is counted above) */
+        p->stack[p->depth - 1] = fn;
         p->f[fn].calls++;
     }
 }

@@ -59,7 +59,9 @@ def test_at_16_mhz_the_clock_is_right_and_it_flies(board, seed):
     assert sum(h.lost for h in f["hops"]) > 0 and sum(h.corrupted for h in f["hops"]) > 0   # the faults were on
     assert len(f["state"]) >= 30                                            # 5 Hz, minus the lost ones
     assert {(s.clock_hz, s.clock_ok) for s in f["state"]} == {(16_000_000, 1)}
-    assert f["acks"] and f["acks"][0].result == 0                            # unlock accepted
+    # unlock taken (IN_PROGRESS), then accepted once the level calibration passed; never refused
+    assert f["acks"] and f["acks"][0].result == 5 and 0 in {a.result for a in f["acks"]}
+    assert {a.result for a in f["acks"]} <= {0, 5}
     assert max(max(p) for p in f["pwm"]) == 2 * 1608                         # the takeoff pulse
     assert f["state"][-1].phase == PHASE_FLYING
     assert min(min(p) for p in f["pwm"][-200:]) > STANDBY_HALFUS             # flying, the loops at work
@@ -94,7 +96,10 @@ def test_the_clock_measured_to_100_khz_and_the_uart_set_for_it(probe_firmware, m
     candidate at 2, 4, 8 and 16 MHz, from the measurement (0.05% low) at the others. What that
     rate is depends on the clock: within 2.2% of 57600 at 6-20 MHz, 3.5% at 4 MHz, 8.5% at 2."""
     f = mhz * 1_000_000
-    r = probe_firmware("--us", "400000", "--adc", "0=1650", "--adc", "1=1650", "--adc", "2=1980", f_cpu=f)
+    # 500 ms: at 2 MHz the part's 400 ms are 50 ms of the firmware's clock, and the scheduler sends
+    # a message once its credit (8.6 B a tick at 57600) covers its longest frame: HEXSIL_STATE's
+    # grew from 73 to 75 B with issue 27's ignored_commands, and its first no longer fitted by then
+    r = probe_firmware("--us", "500000", "--adc", "0=1650", "--adc", "1=1650", "--adc", "2=1980", f_cpu=f)
     assert r.end["fault"] == "ok", r.stderr
     states = telemetry(r)
     assert states, "no HEXSIL_STATE"
