@@ -336,6 +336,16 @@
         <param index="6" label="Test Order" enum="MOTOR_TEST_ORDER">Motor test order.</param>
         <param index="7">Empty</param>
       </entry>
+      <entry value="246" name="MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN" hasLocation="false" isDestination="false">
+        <description>Request the reboot or shutdown of system components.</description>
+        <param index="1" label="Autopilot" enum="REBOOT_SHUTDOWN_ACTION">Action to take for autopilot.</param>
+        <param index="2" label="Companion" enum="REBOOT_SHUTDOWN_ACTION">Action to take for onboard computer.</param>
+        <param index="3" label="Component Action" enum="REBOOT_SHUTDOWN_ACTION">Action to take for component specified in param4.</param>
+        <param index="4" label="Component ID" minValue="0" maxValue="255" increment="1">MAVLink Component ID targeted in param3 (0 for all components).</param>
+        <param index="5">Reserved (set to 0)</param>
+        <param index="6" label="Conditions" enum="REBOOT_SHUTDOWN_CONDITIONS">Conditions under which reboot/shutdown is allowed.</param>
+        <param index="7">WIP: ID (e.g. camera ID -1 for all IDs)</param>
+      </entry>
       <entry value="400" name="MAV_CMD_COMPONENT_ARM_DISARM" hasLocation="false" isDestination="false">
         <description>Arms / Disarms a component</description>
         <param index="1" label="Arm" enum="MAV_BOOL">Arm (MAV_BOOL_FALSE: disarm). Values not equal to 0 or 1 are invalid.</param>
@@ -381,6 +391,36 @@
       </entry>
       </enum>
     
+    <enum name="REBOOT_SHUTDOWN_ACTION">
+      <description>Reboot/shutdown action for selected component in MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN.</description>
+      <entry value="0" name="REBOOT_SHUTDOWN_ACTION_NONE">
+        <description>Do nothing.</description>
+      </entry>
+      <entry value="1" name="REBOOT_SHUTDOWN_ACTION_REBOOT">
+        <description>Reboot component.</description>
+      </entry>
+      <entry value="2" name="REBOOT_SHUTDOWN_ACTION_SHUTDOWN">
+        <description>Shutdown component.</description>
+      </entry>
+      <entry value="3" name="REBOOT_SHUTDOWN_ACTION_REBOOT_TO_BOOTLOADER">
+        <description>Reboot component and keep it in the bootloader until upgraded.</description>
+      </entry>
+      <entry value="4" name="REBOOT_SHUTDOWN_ACTION_POWER_ON">
+        <description>Power on component. Do nothing if component is already powered (ACK command with MAV_RESULT_ACCEPTED).</description>
+      </entry>
+      <entry value="5" name="REBOOT_SHUTDOWN_ACTION_REBOOT_TO_MASS_STORAGE">
+        <description>Reboot component into a mass storage mode if supported.</description>
+      </entry>
+    </enum>
+    <enum name="REBOOT_SHUTDOWN_CONDITIONS">
+      <description>Specifies the conditions under which the MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN command should be accepted.</description>
+      <entry value="0" name="REBOOT_SHUTDOWN_CONDITIONS_SAFETY_INTERLOCKED">
+        <description>Reboot/Shutdown only if allowed by safety checks, such as being landed.</description>
+      </entry>
+      <entry value="20190226" name="REBOOT_SHUTDOWN_CONDITIONS_FORCE">
+        <description>Force reboot/shutdown of the autopilot/component regardless of system state.</description>
+      </entry>
+    </enum>
 <enum name="MAV_PARAM_TYPE">
       <description>Specifies the datatype of a MAVLink parameter.</description>
       <entry value="1" name="MAV_PARAM_TYPE_UINT8">
@@ -1154,6 +1194,16 @@
       <entry value="1" name="HEXSIL_CRASH_IMPACT"><description>An impact: the accelerometer at full scale in flight.</description></entry>
       <entry value="2" name="HEXSIL_CRASH_TIPPED"><description>Tipped over: tilted on the ground (before takeoff, or after a free flight) for a second.</description></entry>
     </enum>
+    <enum name="HEXSIL_SIM_CMD">
+      <description>What a HEXSIL_SIM_COMMAND asks of the SIL (docs/sil.md, the control channel). Simulation only: it travels on the SIL's control socket (UDP 127.0.0.1, the truth port + 1), never on the radio link, and the firmware knows none of it.</description>
+      <entry value="1" name="HEXSIL_SIM_CMD_RESET"><description>The craft back home, level, at rest (the plant re-initialised to its initial state, its random streams drawn again from the seed), and the firmware rebooted on its board as after a watchdog reset. Refused while the firmware reports itself unlocked, unless flags has HEXSIL_SIM_FLAG_FORCE.</description></entry>
+      <entry value="2" name="HEXSIL_SIM_CMD_SET_PARAM"><description>Set one SIM_* environment or fault parameter (sil/plant/simparams.py): param_id its name, value its value. Refused with the reason for an unknown name or a value out of its range.</description></entry>
+      <entry value="3" name="HEXSIL_SIM_CMD_KEYS"><description>Reserved: the keypad remote's key states (keys: bit k-1 held for key k), to reach the SIL's keypad input later. Answered UNSUPPORTED until then.</description></entry>
+    </enum>
+    <enum name="HEXSIL_SIM_FLAG" bitmask="true">
+      <description>HEXSIL_SIM_COMMAND.flags.</description>
+      <entry value="1" name="HEXSIL_SIM_FLAG_FORCE"><description>Do it even though the craft is unlocked (a reset of a craft in flight).</description></entry>
+    </enum>
   </enums>
   <messages>
 <message id="0" name="HEARTBEAT">
@@ -1488,6 +1538,23 @@
       <field type="float" name="yawspeed" units="rad/s">Body rate r.</field>
       <field type="uint16_t[6]" name="rpm" units="rpm">True rotor speeds m1..m6.</field>
       <field type="uint8_t" name="on_ground">1 while resting on the ground.</field>
+    </message>
+    <message id="42903" name="HEXSIL_SIM_COMMAND">
+      <description>A request to the SIL itself, on its control socket (never on the radio link): what only a simulator can do. The SIL applies it at the firmware's next exchange (its next 400 Hz tick, in simulated time), logs it with that time, and answers HEXSIL_SIM_COMMAND_ACK to the sender.</description>
+      <field type="uint32_t" name="request_id">Chosen by the sender; the answer carries it back.</field>
+      <field type="uint8_t" name="command" enum="HEXSIL_SIM_CMD">What to do.</field>
+      <field type="uint8_t" name="flags" enum="HEXSIL_SIM_FLAG" display="bitmask">HEXSIL_SIM_FLAG_*.</field>
+      <field type="char[16]" name="param_id">SET_PARAM: the parameter's name (SIM_WIND_SPD, ...).</field>
+      <field type="float" name="value">SET_PARAM: its value.</field>
+      <field type="uint16_t" name="keys">KEYS (reserved): bit k-1 held for key k (1-9).</field>
+    </message>
+    <message id="42904" name="HEXSIL_SIM_COMMAND_ACK">
+      <description>The SIL's answer to a HEXSIL_SIM_COMMAND, sent to its sender once the request was applied (or refused).</description>
+      <field type="uint32_t" name="request_id">The request's.</field>
+      <field type="uint8_t" name="command" enum="HEXSIL_SIM_CMD">The request's.</field>
+      <field type="uint8_t" name="result" enum="MAV_RESULT">ACCEPTED: done. DENIED: refused, text says why (unlocked, an unknown name, a value out of range). UNSUPPORTED: a command this SIL does not do.</field>
+      <field type="uint64_t" name="time_usec" units="us">Simulated time at which it was applied or refused.</field>
+      <field type="char[50]" name="text">What was done, or why not.</field>
     </message>
   </messages>
 </mavlink>

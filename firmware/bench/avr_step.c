@@ -25,6 +25,7 @@ uint8_t hal_vert_mode(void) { return 0; }
 uint32_t hal_clock_hz(void) { return 16000000UL; }
 uint8_t hal_clock_ok(void) { return 1; }
 void hal_watchdog_kick(void) {}
+void hal_reboot(void) {}
 /* an erased EEPROM: the parameters' defaults */
 uint8_t hal_eeprom_ready(void) { return 1; }
 void hal_eeprom_read(uint16_t addr, uint8_t *buf, uint16_t n) { (void)addr; for (uint16_t i = 0; i < n; i++) buf[i] = 0xFF; }

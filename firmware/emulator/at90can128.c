@@ -1107,6 +1107,25 @@ static int wdt_ioctl(avr_io_t *io, uint32_t ctl, void *io_param)
 }
 
 uint32_t at90can128_watchdog_resets(avr_t *avr) { return AT90(avr)->wdt.resets; }
+
+void at90can128_reset_now(avr_t *avr)
+{
+    avr_reset(avr); /* what a watchdog timeout does (wdt_reset_run), at once and not counted */
+    avr_regbit_set(avr, avr->reset_flags.wdrf);
+    at90_t *m = AT90(avr);
+    if (m->hooks.event)
+        m->hooks.event(m->hooks.ctx, AT90_EVENT_RESET_DONE, avr->pc, avr->cycle, "reset");
+}
+
+void at90can128_uart_rx_flush(avr_t *avr, int n)
+{
+    if (n < 0 || n >= N_UART)
+        return;
+    struct at90_uart *s = &AT90(avr)->us[n];
+    s->rxq_count = 0;
+    s->rx_flying = 0;
+    s->rx_line_free = avr->cycle;
+}
 uint64_t at90can128_watchdog_period(avr_t *avr)
 {
     at90_t *m = AT90(avr);
@@ -1379,6 +1398,7 @@ static void at90_fixup_reset(avr_io_t *io)
         tm->temp = 0;
         for (int c = 0; c < AVR_TIMER_COMP_COUNT; c++)
             tm->ocr[c].pending = 0;
+        tm->start_cycle = 0; /* the start of this boot's timer: a reset stopped it */
     }
     for (int i = 0; i < N_OC; i++) { /* DDR is 0 after a reset: every pin is released */
         m->oc[i].oc = 0;

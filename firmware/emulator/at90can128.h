@@ -110,6 +110,11 @@ uint64_t at90can128_sleep_cycles(avr_t *avr);
 /* The last error simavr logged for this core ("" if none), e.g. an invalid data address. */
 const char *at90can128_last_error(avr_t *avr);
 uint32_t at90can128_watchdog_resets(avr_t *avr);
+/* A reset now, as the watchdog's (WDRF set, the AT90_EVENT_RESET_DONE event), not counted in
+ * at90can128_watchdog_resets: the SIL's reset of the board (firmware/emulator/board.c). */
+void at90can128_reset_now(avr_t *avr);
+/* Drop the bytes queued for USART n's line and the one on it (what the plant sent into a reset). */
+void at90can128_uart_rx_flush(avr_t *avr, int n);
 /* The watchdog timeout now in CPU cycles (0 if disabled). */
 uint64_t at90can128_watchdog_period(avr_t *avr);
 

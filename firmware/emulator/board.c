@@ -23,10 +23,17 @@
  *    has ended by t.
  *  - Faults (watchdog reset, crash, stack overflow, no control tick for NO_TICK_MS) end the
  *    run with an ERROR reply that says what, at which PC and cycle; exit status FAULT.
+ *  - Reboots. A watchdog reset that the firmware asked for (hal_reboot writes HAL_MARK_REBOOT to
+ *    GPIOR0 first) is no fault: the part boots again from its reset vector, outside simulated
+ *    time as at the first boot, and c0 moves so that its clock's 0 (Timer1's start) falls on the
+ *    first control tick at or after the reset, as the host boards time it (hal/host/host_board.c).
+ *    The SIL's reset (a REBOOT request at t) resets the part at once, as its watchdog would
+ *    (WDRF), boots it and puts its clock's 0 at t. Either way what was on the UART's lines and
+ *    not yet handed to the plant is lost, and the EEPROM stays.
  *
  * --stats (or HEXSIL_AVR_STATS set in the environment) prints, at exit, the cycles run and
  * slept, the control step's cycles (from the firmware's GPIOR0 tick markers, hal_debug_mark)
- * and the stack's peak, on stderr.
+ * and the stack's peak (and the reboots), on stderr.
  * The firmware bench (docs/emulator.md):
  *  --vcd FILE      the pins on a timeline (vcd.c): m1..m6 (OC1A-C, OC3A-C), USART0's TX and RX
  *                  lines with the bytes, the ADC mux at each conversion start, and `tick`, high
@@ -86,6 +93,11 @@ static uint64_t tick_count, tick_cycles_sum, tick_cycles_max;
 static int in_tick;
 static int stats;
 
+/* reboots: HAL_MARK_REBOOT seen (the next watchdog reset is asked for), and how many so far */
+static int reboot_marked;
+static uint32_t reboots;
+static uint64_t rx_last_done_ns; /* the last received byte's stop bit (uart_timing.h) */
+
 /* the bench: the pins as a VCD, the control step's profile */
 static vcd_t *vcd;
 static const char *vcd_path;
@@ -140,6 +152,10 @@ static void on_gpior0(void *ctx, uint8_t value, uint64_t cycle)
         vcd_change(vcd, vsig[V_TICK], cycle, value == HAL_MARK_TICK);
     if (profile && (value == HAL_MARK_TICK || value == HAL_MARK_IDLE))
         profile_gate(profile, value == HAL_MARK_TICK);
+    if (value == HAL_MARK_REBOOT) { /* hal_reboot: its watchdog reset is a reboot, not a fault */
+        reboot_marked = 1;
+        emu_allow_resets(emu, 1);
+    }
     if (value == HAL_MARK_TICK && !in_tick) {
         in_tick = 1;
         tick_begin = cycle;
@@ -201,23 +217,94 @@ static void report(void)
         uint64_t run = emu_cycle(emu);
         fprintf(stderr,
                 "hexsil-avr-board stats: cycles=%llu sleep_cycles=%llu sleep_pct=%.1f ticks=%llu "
-                "tick_mean_cycles=%.0f tick_max_cycles=%llu stack_peak=%u static_ram=%u tx_lost=%u\n",
+                "tick_mean_cycles=%.0f tick_max_cycles=%llu stack_peak=%u static_ram=%u tx_lost=%u reboots=%u\n",
                 (unsigned long long)run, (unsigned long long)emu_sleep_cycles(emu),
                 run ? 100.0 * (double)emu_sleep_cycles(emu) / (double)run : 0.0, (unsigned long long)tick_count,
                 tick_count ? (double)tick_cycles_sum / (double)tick_count : 0.0,
-                (unsigned long long)tick_cycles_max, emu_stack_peak(emu), emu_static_ram(emu), tx_lost);
+                (unsigned long long)tick_cycles_max, emu_stack_peak(emu), emu_static_ram(emu), tx_lost, reboots);
     }
     emu_close(emu);
     emu = NULL;
 }
 
-static void run_to(uint64_t cycle)
+/* Run the part from a reset until the firmware starts Timer1 (its clock), outside simulated time.
+ * The firmware's clock check (hal/avr/clock_check.c) ends a boot that is not the end of a
+ * calibration in a watchdog reset: one reset on the way is that calibration boot; any other is a
+ * fault. Returns Timer1's start cycle. */
+static uint64_t run_boot(void)
+{
+    uint64_t limit = emu_cycle(emu) + emu_f_cpu(emu) / 2; /* half a second of start-up is plenty */
+    uint32_t resets0 = emu_watchdog_resets(emu);
+    emu_allow_resets(emu, 1);
+    while (emu_timer1_start_cycle(emu) == 0) {
+        if (emu_cycle(emu) > limit) lockstep_fail(LOCKSTEP_EXIT_FAULT, "the firmware did not start Timer1 (its clock) in 0.5 s");
+        (void)emu_took_reset(emu); /* the calibration's reset, or the one that began this boot */
+        if (emu_run_until(emu, emu_cycle(emu) + 1000) != EMU_OK) lockstep_fail(LOCKSTEP_EXIT_FAULT, emu_fault_text(emu));
+        if (emu_watchdog_resets(emu) - resets0 > 1)
+            lockstep_fail(LOCKSTEP_EXIT_FAULT, "a second watchdog reset before Timer1 started (one is the clock check's)");
+    }
+    emu_allow_resets(emu, 0);
+    (void)emu_took_reset(emu);
+    reboot_marked = 0;
+    tick_last = emu_cycle(emu);
+    return emu_timer1_start_cycle(emu);
+}
+
+/* The firmware's clock starts at simulated time t_us from Timer1's start cycle. */
+static void anchor(uint64_t timer1_cycle, uint64_t t_us)
+{
+    if (timer1_cycle < t_us * cyc_per_us) lockstep_fail(LOCKSTEP_EXIT_FAULT, "the boot's clock would start before cycle 0");
+    c0 = timer1_cycle - t_us * cyc_per_us;
+}
+
+/* What a reset takes from the UART: the bytes queued for the line and the one on it (lost), and
+ * the bytes sent whose stop bit had not ended at `cycle` (cut); with the SIL's reset (all), every
+ * byte not yet handed to the plant. */
+static void uart_reset(uint64_t cycle, int all)
+{
+    emu_uart_rx_flush(emu, 0);
+    rx_last_done_ns = 0;
+    while (tx_head != tx_tail && (all || tx_done[(tx_head - 1) % TX_QUEUE] > cycle)) tx_head--;
+}
+
+/* The firmware's hal_reboot ended in its watchdog's reset: boot it again, its clock's 0 at the
+ * first control tick at or after the reset (the host boards' rule). */
+static void watchdog_reboot(void)
+{
+    uint64_t rc = emu_last_reset_cycle(emu);
+    uint64_t tick_ns = (uint64_t)FW_CONTROL_DT_US * 1000ULL;
+    uint64_t reset_ns = rc > c0 ? (rc - c0) * 1000ULL / cyc_per_us : 0;
+    uint64_t boot_us = (reset_ns + tick_ns - 1) / tick_ns * FW_CONTROL_DT_US;
+    uart_reset(rc, 0);
+    anchor(run_boot(), boot_us);
+    reboots++;
+}
+
+/* The SIL's reset (lockstep REBOOT at t): the part reset now, as its watchdog would, booted, its
+ * clock's 0 at t; no pulse in the frame at t, nothing of the UART's left. */
+static void sil_reboot(const lockstep_request_in_t *in)
+{
+    if (in->time_us % FW_CONTROL_DT_US != 0)
+        lockstep_fail(LOCKSTEP_EXIT_SEQUENCE, "REBOOT: the emulated board is reset at a control tick");
+    emu_reset_now(emu);
+    (void)emu_took_reset(emu);
+    uart_reset(emu_cycle(emu), 1);
+    for (int ch = 0; ch < EMU_PWM_CHANNELS; ch++) rise_seen[ch] = pulse_seen[ch] = 0;
+    anchor(run_boot(), in->time_us);
+    reboots++;
+}
+
+/* Run the CPU to simulated time t_us (the cycle is worked out again each slice: a reboot on the
+ * way moves c0) */
+static void run_to(uint64_t t_us)
 {
     uint64_t no_tick = (uint64_t)NO_TICK_MS * 1000ULL * cyc_per_us;
-    while (emu_cycle(emu) < cycle) {
+    while (emu_cycle(emu) < cycle_of_us(t_us)) {
+        uint64_t cycle = cycle_of_us(t_us);
         uint64_t next = emu_cycle(emu) + frame_cycles; /* slices, so that a stuck firmware is seen */
         if (next > cycle) next = cycle;
         if (emu_run_until(emu, next) != EMU_OK) lockstep_fail(LOCKSTEP_EXIT_FAULT, emu_fault_text(emu));
+        if (emu_took_reset(emu)) watchdog_reboot(); /* (without HAL_MARK_REBOOT it was a fault above) */
         if (vcd && emu_cycle(emu) > VCD_MARGIN_CYCLES) vcd_flush(vcd, emu_cycle(emu) - VCD_MARGIN_CYCLES);
         if (emu_cycle(emu) > tick_last + no_tick) {
             static char why[160];
@@ -229,27 +316,19 @@ static void run_to(uint64_t cycle)
     }
 }
 
-/* Boot: write the HELLO's settings to EEPROM, run until the firmware starts its clock. The
- * firmware's clock check (hal/avr/clock_check.c) ends its first run in a watchdog reset: one
- * reset before Timer1 starts is the calibration boot; any other watchdog reset is a fault. */
+/* Boot: write the HELLO's settings to EEPROM, run until the firmware starts its clock, which is
+ * the HELLO's time. */
 static void boot(const lockstep_request_in_t *in)
 {
     uint8_t block[BOARD_CONFIG_BYTES];
     board_config_pack(block, in->baud, in->frame_mode, in->vert_mode);
     emu_eeprom_write(emu, BOARD_CONFIG_ADDR, block, sizeof block);
     if (in->params_n) emu_eeprom_write(emu, FW_PARAMS_ADDR, in->params, in->params_n); /* a run's --params */
-    uint64_t limit = emu_f_cpu(emu) / 2; /* half a second of start-up is plenty */
-    emu_allow_resets(emu, 1);
-    while (emu_timer1_start_cycle(emu) == 0) {
-        if (emu_cycle(emu) > limit) lockstep_fail(LOCKSTEP_EXIT_FAULT, "the firmware did not start Timer1 (its clock) in 0.5 s");
-        if (emu_run_until(emu, emu_cycle(emu) + 1000) != EMU_OK) lockstep_fail(LOCKSTEP_EXIT_FAULT, emu_fault_text(emu));
-        if (emu_watchdog_resets(emu) > 1) lockstep_fail(LOCKSTEP_EXIT_FAULT, "a second watchdog reset before Timer1 started (one is the clock check's)");
-    }
-    emu_allow_resets(emu, 0);
+    emu_return_on_reset(emu, 1); /* a reset stops the run there: a reboot's boot is this board's */
+    uint64_t t1 = run_boot();
     if (in->time_us % FW_CONTROL_DT_US != 0 || in->time_us > 1000000ULL)
         lockstep_fail(LOCKSTEP_EXIT_SEQUENCE, "HELLO: the emulated board starts at a control tick within the first second");
-    c0 = emu_timer1_start_cycle(emu) - in->time_us * cyc_per_us;
-    tick_last = emu_cycle(emu);
+    anchor(t1, in->time_us);
     frame_ns = uart_frame_ns(emu_f_cpu(emu), in->baud);
 }
 
@@ -278,14 +357,13 @@ static void check_uart_rate(void)
 
 static void receive(const uint8_t *data, uint16_t n, uint64_t t_us)
 {
-    static uint64_t last_done_ns;
     /* bytes start at t, or where the CPU already is if the plant stepped finer than the tick
      * (then they come later than on the host, and the rule still keeps them out of the window) */
     uint64_t t_ns = t_us * 1000ULL, now_ns = (emu_cycle(emu) - c0) * 1000ULL / cyc_per_us + 1ULL;
     if (emu_cycle(emu) > c0 && now_ns > t_ns) t_ns = now_ns;
     for (uint16_t i = 0; i < n; i++) {
-        last_done_ns = uart_rx_done_ns(last_done_ns, t_ns, frame_ns);
-        uint64_t start = cycle_of_ns(last_done_ns - frame_ns);
+        rx_last_done_ns = uart_rx_done_ns(rx_last_done_ns, t_ns, frame_ns);
+        uint64_t start = cycle_of_ns(rx_last_done_ns - frame_ns);
         emu_uart_inject(emu, 0, data[i], start);
         if (vcd) /* at the link's rate (the firmware may not have set its UART yet) */
             vcd_uart_frame(vcd, vsig[V_RX], vsig[V_RX_BYTE], start, (uint32_t)((uint64_t)frame_ns * cyc_per_us / 10000ULL), data[i]);
@@ -382,11 +460,17 @@ int main(int argc, char **argv)
     lockstep_reply(LOCKSTEP_HELLO_ACK, in.time_us, in.time_us, NULL, NULL, 0);
     for (;;) {
         lockstep_next(&in);
+        if (in.type == LOCKSTEP_REBOOT) {
+            sil_reboot(&in);
+            set_adc(in.adc);
+            lockstep_reply(LOCKSTEP_REBOOT_ACK, in.time_us, in.time_us, NULL, NULL, 0);
+            continue;
+        }
         set_adc(in.adc);
         receive(in.data, in.n, in.time_us);
         /* to LEAD_US past the start of the frame that holds t: the next tick's conversions then
          * sample the next request's inputs, however the plant's steps fall */
-        run_to(cycle_of_us(in.time_us / FW_CONTROL_DT_US * FW_CONTROL_DT_US + LEAD_US));
+        run_to(in.time_us / FW_CONTROL_DT_US * FW_CONTROL_DT_US + LEAD_US);
         check_uart_rate();
         reply_step(in.time_us);
     }

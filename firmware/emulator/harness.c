@@ -67,6 +67,8 @@ struct emu {
     char *eeprom_path;
     uint32_t adc_mv[8];
     int allow_resets;
+    int return_on_reset, reset_taken; /* emu_return_on_reset; a reset done since emu_took_reset */
+    uint64_t reset_cycle;
     emu_fault_t fault;
     char fault_text[384];
     uint16_t heap_start, guard_end, sp_min, static_ram; /* heap_start: __heap_start or its stand-in */
@@ -141,6 +143,8 @@ static int on_event(void *ctx, int kind, uint32_t pc, uint64_t cycle, const char
                   pc, cycle, cycle_ms(e, cycle));
         return 1;
     case AT90_EVENT_RESET_DONE:
+        e->reset_taken = 1;
+        e->reset_cycle = cycle;
         /* the reset dropped every cycle timer: re-arm the end of the slice; and it put simavr's
            batch limit back to one instruction (avr_cycle_timer_reset) */
         if (e->slice_end > e->avr->cycle)
@@ -553,12 +557,12 @@ emu_fault_t emu_run_until(emu_t *e, uint64_t cycle)
     const uint8_t *data = avr->data;
     const uint16_t sp_limit = e->heap_start;
     const uint64_t slice = (uint64_t)e->f_cpu / 1000u * SLICE_MS;
-    while (!e->fault && avr->cycle < cycle) {
+    while (!e->fault && avr->cycle < cycle && !(e->return_on_reset && e->reset_taken)) {
         e->slice_end = cycle - avr->cycle > slice ? avr->cycle + slice : cycle;
         /* a SLEEP jumps to the next cycle timer: this one bounds it to the slice */
         avr_cycle_timer_register(avr, e->slice_end - avr->cycle, slice_sentinel, e);
         uint16_t sp_min = e->sp_min;
-        while (!e->fault && avr->cycle < e->slice_end) {
+        while (!e->fault && avr->cycle < e->slice_end && !(e->return_on_reset && e->reset_taken)) {
             uint32_t pc = avr->pc;
             uint64_t before = avr->cycle;
             int st = avr_run(avr);
@@ -611,6 +615,17 @@ uint64_t emu_sleep_cycles(const emu_t *e) { return at90can128_sleep_cycles(e->av
 uint16_t emu_static_ram(const emu_t *e) { return e->static_ram; }
 uint32_t emu_watchdog_resets(const emu_t *e) { return at90can128_watchdog_resets(e->avr); }
 void emu_allow_resets(emu_t *e, int allow) { e->allow_resets = allow; }
+void emu_return_on_reset(emu_t *e, int on) { e->return_on_reset = on; }
+uint64_t emu_last_reset_cycle(const emu_t *e) { return e->reset_cycle; }
+void emu_reset_now(emu_t *e) { at90can128_reset_now(e->avr); }
+void emu_uart_rx_flush(emu_t *e, int uart) { at90can128_uart_rx_flush(e->avr, uart); }
+
+int emu_took_reset(emu_t *e)
+{
+    int r = e->reset_taken;
+    e->reset_taken = 0;
+    return r;
+}
 uint32_t emu_uart_rx_dropped(const emu_t *e, int uart) { return at90can128_uart_rx_dropped(e->avr, uart); }
 uint32_t emu_uart_rx_overruns(const emu_t *e, int uart) { return at90can128_uart_rx_overruns(e->avr, uart); }
 uint32_t emu_pc(const emu_t *e) { return e->avr->pc; }

@@ -72,7 +72,7 @@ void emu_uart_inject(emu_t *e, int uart, uint8_t byte, uint64_t start_cycle);
 /* One frame (start, data, parity, stop bits) of USART n in cycles, from its registers now. */
 uint32_t emu_uart_frame_cycles(const emu_t *e, int uart);
 
-/* The cycle at which Timer1 was started (TCCR1B got a clock select), or 0 if not yet. */
+/* The cycle at which Timer1 was started (TCCR1B got a clock select) since the last reset, or 0 if not yet. */
 uint64_t emu_timer1_start_cycle(const emu_t *e);
 
 /* Cycles the CPU has spent asleep since emu_open. */
@@ -87,6 +87,17 @@ uint32_t emu_watchdog_resets(const emu_t *e);
 void emu_eeprom_write(emu_t *e, uint16_t addr, const uint8_t *data, uint16_t len);
 /* Make watchdog resets non-fatal (the probe's watchdog test counts them instead). */
 void emu_allow_resets(emu_t *e, int allow);
+/* With `on`, emu_run_until returns EMU_OK as soon as a reset is done (the core at its reset
+ * vector), so the caller can boot the part on its own terms; emu_took_reset then says so once. */
+void emu_return_on_reset(emu_t *e, int on);
+int emu_took_reset(emu_t *e);
+/* The cycle of the last reset (a watchdog timeout's, or emu_reset_now's). */
+uint64_t emu_last_reset_cycle(const emu_t *e);
+/* Reset the part now, as its watchdog would (WDRF set): the SIL's reset. Not counted in
+ * emu_watchdog_resets. */
+void emu_reset_now(emu_t *e);
+/* Drop what was queued to arrive on USART n (sent into a reset: the line's bytes are lost). */
+void emu_uart_rx_flush(emu_t *e, int uart);
 
 /* ---- additions (harness.c) ---- */
 /* Bytes that reached USART n while its receiver was off (RXEN = 0: lost, as on the part),

@@ -213,8 +213,11 @@ void profile_step(void *ctx, uint32_t pc, uint32_t next_pc, uint16_t sp, uint32_
         push(p, fn, sp); /* (-1: code without a symbol; it still gets a frame for its RET) */
         if (fn >= 0)
             p->f[fn].calls++;
-    } else if (entry && !p->f[fn].shared) {
-        p->stack[p->depth - 1] = fn; /* a tail call, or the vector's JMP to its ISR */
+    } else if (entry && !p->f[fn].shared && op != OP_RET && op != OP_RETI) {
+        /* a tail call, or the vector's JMP to its ISR; never a return: a RETI comes back to the
+         * callee's first instruction when the interrupt came between a CALL and it (counted
+         * above), and a RET after a call that ended a function lands on the next one's first */
+        p->stack[p->depth - 1] = fn;
         p->f[fn].calls++;
     }
 }

@@ -49,10 +49,24 @@ void hal_eeprom_write_byte(uint16_t addr, uint8_t value);
 
 void hal_watchdog_kick(void);
 
+/* Reboot the board through its watchdog, as a hung loop would be reset, so the firmware starts
+ * again from its reset vector (MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN, src/reboot.h). Call it at the
+ * start of a control tick with nothing left to send. On the AT90CAN128 it never returns: it
+ * marks HAL_MARK_REBOOT, turns interrupts off and waits in the clock check's calibration loop
+ * with the watchdog at its shortest period (WDTO_15MS, 16.4 ms), so the next boot measures the
+ * clock from that wait without the calibration reset of a power-on (hal/avr/clock_check.c). On
+ * the host boards it returns at once and the caller must go straight back to its main loop: the
+ * board then holds the firmware as the AVR's loop would (outputs held, nothing received), resets
+ * its outputs when the watchdog would bite (16.384 ms later) and starts the firmware from
+ * app_init at the first control tick after that (hal/host/host_board.c). The EEPROM keeps its
+ * contents across the reboot on every board. */
+void hal_reboot(void);
+
 /* A marker for profilers (HAL_MARK_*): the AVR writes it to GPIOR0, where the emulator stamps
  * it with the cycle count; the host boards ignore it. */
 #define HAL_MARK_IDLE 0
 #define HAL_MARK_TICK 1
+#define HAL_MARK_REBOOT 2 /* hal_reboot: the watchdog reset that follows is asked for, not a hang */
 void hal_debug_mark(uint8_t what);
 
 /* Idle until wake_us, the next time the firmware must run: on the board asleep, through the

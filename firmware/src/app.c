@@ -11,6 +11,7 @@
 #include "link.h"
 #include "mixer.h"
 #include "params.h"
+#include "reboot.h"
 #include "statustext.h"
 #include "telemetry.h"
 #include "../../protocol/generated/c/hexsil_keys.h"
@@ -149,10 +150,16 @@ uint8_t app_poll(void)
     uint8_t ticks = 0;
     while (TIME_AFTER(hal_micros(), fc.next_tick_us)) {
         fc.now_us = fc.next_tick_us;
+        if (reboot_due(&fc)) { /* first in the tick: the AVR's watchdog then bites at the same tick as the host's */
+            hal_reboot();      /* the AVR does not come back; the host boards hold the firmware until its boot */
+            return ticks;
+        }
         hal_debug_mark(HAL_MARK_TICK);
-        /* one read: the bytes there when the tick began (on the AVR more arrive while it parses) */
+        /* one read: the bytes there when the tick began (on the AVR more arrive while it parses);
+         * while a reboot waits they are dropped, as ArduPilot ignores MAVLink during its reboot */
         uint16_t n = hal_uart_read(buf, sizeof buf);
-        for (uint16_t i = 0; i < n; i++) link_rx_byte(&fc, buf[i]);
+        if (!fc.reboot_pending)
+            for (uint16_t i = 0; i < n; i++) link_rx_byte(&fc, buf[i]);
         input_poll(&fc);
         app_control_tick(&fc);
         fc.next_tick_us += FW_CONTROL_DT_US;

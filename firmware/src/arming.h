@@ -20,4 +20,7 @@ void arming_step(fc_t *fc);
 /* Flying, for the lock rule: the motors hold it in the air. */
 uint8_t arming_in_flight(const fc_t *fc);
 
+/* a reboot asked for by the ground is refused while unlocked, as a lock in flight (reboot.h) */
+#include "reboot.h"
+
 #endif

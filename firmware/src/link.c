@@ -60,6 +60,9 @@ static void on_command_long(fc_t *fc, const mavlink_message_t *msg)
     case MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES:
         result = cmd.param1 == 1.0f ? request_message(fc, (float)MAVLINK_MSG_ID_AUTOPILOT_VERSION) : MAV_RESULT_DENIED;
         break;
+    case MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN: /* reboot.h: ACK first, then the watchdog's reset */
+        result = reboot_request(fc, cmd.param1, cmd.param6, cmd.target_component);
+        break;
     case MAV_CMD_SET_MESSAGE_INTERVAL:
         result = cmd.param1 >= 0.0f && cmd.param1 < 16777216.0f && cmd.param2 == cmd.param2
                      ? telemetry_set_interval((uint32_t)cmd.param1, cmd.param2)

@@ -25,7 +25,8 @@ static const char texts[] ROM_TABLE =
     T(3, "Clock mismatch")      /* EV_CLOCK_MISMATCH */
     T(4, "Out of range: ")                   /* EV_PARAM_RANGE, then the name */
     T(4, "Motor test refused")   /* EV_MOTOR_TEST_REFUSED */
-    T(4, "Motor test: none");           /* EV_MOTOR_TEST_NONE */
+    T(4, "Motor test: none")            /* EV_MOTOR_TEST_NONE */
+    T(4, "Reboot refused: unlocked");   /* EV_REBOOT_REFUSED */
 #undef T
 _Static_assert(MAV_SEVERITY_CRITICAL == 2 && MAV_SEVERITY_ERROR == 3 && MAV_SEVERITY_WARNING == 4 &&
                    MAV_SEVERITY_NOTICE == 5 && MAV_SEVERITY_INFO == 6, "the severity digits above");

@@ -25,6 +25,7 @@ enum {
     EV_PARAM_RANGE,       /* a PARAM_SET out of range (arg: the parameter) */
     EV_MOTOR_TEST_REFUSED,/* MAV_CMD_DO_MOTOR_TEST while not locked on the ground */
     EV_MOTOR_TEST_NONE,   /* ...locked: the motor test is not built */
+    EV_REBOOT_REFUSED,    /* MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN while unlocked, without the force code */
     EV_COUNT
 };
 

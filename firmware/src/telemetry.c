@@ -336,6 +336,7 @@ void telemetry_tick(fc_t *fc)
         if (send(mavlink_msg_to_send_buffer(txbuf, &m))) fc->ack_pending = 0;
         packed = 1;
     }
+    if (fc->reboot_pending) return; /* a reboot waits (reboot.h): only ACKs go out, the UART empties */
     uint8_t bit = 1;
     for (uint8_t i = 0; i < T_COUNT; i++, bit <<= 1) {
         if (period[i] && --countdown[i] == 0) {

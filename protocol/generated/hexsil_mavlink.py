@@ -612,6 +612,20 @@ enums["MAV_CMD"][209].label[5] = """Motor Count"""
 enums["MAV_CMD"][209].param[6] = """Motor test order."""
 enums["MAV_CMD"][209].label[6] = """Test Order"""
 enums["MAV_CMD"][209].param[7] = """Empty"""
+MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN = 246
+enums["MAV_CMD"][246] = EnumEntry("MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN", """Request the reboot or shutdown of system components.""")
+enums["MAV_CMD"][246].param[1] = """Action to take for autopilot."""
+enums["MAV_CMD"][246].label[1] = """Autopilot"""
+enums["MAV_CMD"][246].param[2] = """Action to take for onboard computer."""
+enums["MAV_CMD"][246].label[2] = """Companion"""
+enums["MAV_CMD"][246].param[3] = """Action to take for component specified in param4."""
+enums["MAV_CMD"][246].label[3] = """Component Action"""
+enums["MAV_CMD"][246].param[4] = """MAVLink Component ID targeted in param3 (0 for all components)."""
+enums["MAV_CMD"][246].label[4] = """Component ID"""
+enums["MAV_CMD"][246].param[5] = """Reserved (set to 0)"""
+enums["MAV_CMD"][246].param[6] = """Conditions under which reboot/shutdown is allowed."""
+enums["MAV_CMD"][246].label[6] = """Conditions"""
+enums["MAV_CMD"][246].param[7] = """WIP: ID (e.g. camera ID -1 for all IDs)"""
 MAV_CMD_COMPONENT_ARM_DISARM = 400
 enums["MAV_CMD"][400] = EnumEntry("MAV_CMD_COMPONENT_ARM_DISARM", """Arms / Disarms a component""")
 enums["MAV_CMD"][400].param[1] = """Arm (MAV_BOOL_FALSE: disarm). Values not equal to 0 or 1 are invalid."""
@@ -686,6 +700,34 @@ enums["MAV_CMD"][520].param[6] = """Reserved (default:0)"""
 enums["MAV_CMD"][520].param[7] = """Reserved (default:0)"""
 MAV_CMD_ENUM_END = 521
 enums["MAV_CMD"][521] = EnumEntry("MAV_CMD_ENUM_END", """""")
+
+# REBOOT_SHUTDOWN_ACTION
+enums["REBOOT_SHUTDOWN_ACTION"] = Enum()
+enums["REBOOT_SHUTDOWN_ACTION"].bitmask = False
+REBOOT_SHUTDOWN_ACTION_NONE = 0
+enums["REBOOT_SHUTDOWN_ACTION"][0] = EnumEntry("REBOOT_SHUTDOWN_ACTION_NONE", """Do nothing.""")
+REBOOT_SHUTDOWN_ACTION_REBOOT = 1
+enums["REBOOT_SHUTDOWN_ACTION"][1] = EnumEntry("REBOOT_SHUTDOWN_ACTION_REBOOT", """Reboot component.""")
+REBOOT_SHUTDOWN_ACTION_SHUTDOWN = 2
+enums["REBOOT_SHUTDOWN_ACTION"][2] = EnumEntry("REBOOT_SHUTDOWN_ACTION_SHUTDOWN", """Shutdown component.""")
+REBOOT_SHUTDOWN_ACTION_REBOOT_TO_BOOTLOADER = 3
+enums["REBOOT_SHUTDOWN_ACTION"][3] = EnumEntry("REBOOT_SHUTDOWN_ACTION_REBOOT_TO_BOOTLOADER", """Reboot component and keep it in the bootloader until upgraded.""")
+REBOOT_SHUTDOWN_ACTION_POWER_ON = 4
+enums["REBOOT_SHUTDOWN_ACTION"][4] = EnumEntry("REBOOT_SHUTDOWN_ACTION_POWER_ON", """Power on component. Do nothing if component is already powered (ACK command with MAV_RESULT_ACCEPTED).""")
+REBOOT_SHUTDOWN_ACTION_REBOOT_TO_MASS_STORAGE = 5
+enums["REBOOT_SHUTDOWN_ACTION"][5] = EnumEntry("REBOOT_SHUTDOWN_ACTION_REBOOT_TO_MASS_STORAGE", """Reboot component into a mass storage mode if supported.""")
+REBOOT_SHUTDOWN_ACTION_ENUM_END = 6
+enums["REBOOT_SHUTDOWN_ACTION"][6] = EnumEntry("REBOOT_SHUTDOWN_ACTION_ENUM_END", """""")
+
+# REBOOT_SHUTDOWN_CONDITIONS
+enums["REBOOT_SHUTDOWN_CONDITIONS"] = Enum()
+enums["REBOOT_SHUTDOWN_CONDITIONS"].bitmask = False
+REBOOT_SHUTDOWN_CONDITIONS_SAFETY_INTERLOCKED = 0
+enums["REBOOT_SHUTDOWN_CONDITIONS"][0] = EnumEntry("REBOOT_SHUTDOWN_CONDITIONS_SAFETY_INTERLOCKED", """Reboot/Shutdown only if allowed by safety checks, such as being landed.""")
+REBOOT_SHUTDOWN_CONDITIONS_FORCE = 20190226
+enums["REBOOT_SHUTDOWN_CONDITIONS"][20190226] = EnumEntry("REBOOT_SHUTDOWN_CONDITIONS_FORCE", """Force reboot/shutdown of the autopilot/component regardless of system state.""")
+REBOOT_SHUTDOWN_CONDITIONS_ENUM_END = 20190227
+enums["REBOOT_SHUTDOWN_CONDITIONS"][20190227] = EnumEntry("REBOOT_SHUTDOWN_CONDITIONS_ENUM_END", """""")
 
 # MAV_PARAM_TYPE
 enums["MAV_PARAM_TYPE"] = Enum()
@@ -1305,6 +1347,26 @@ enums["HEXSIL_CRASH"][2] = EnumEntry("HEXSIL_CRASH_TIPPED", """Tipped over: tilt
 HEXSIL_CRASH_ENUM_END = 3
 enums["HEXSIL_CRASH"][3] = EnumEntry("HEXSIL_CRASH_ENUM_END", """""")
 
+# HEXSIL_SIM_CMD
+enums["HEXSIL_SIM_CMD"] = Enum()
+enums["HEXSIL_SIM_CMD"].bitmask = False
+HEXSIL_SIM_CMD_RESET = 1
+enums["HEXSIL_SIM_CMD"][1] = EnumEntry("HEXSIL_SIM_CMD_RESET", """The craft back home, level, at rest (the plant re-initialised to its initial state, its random streams drawn again from the seed), and the firmware rebooted on its board as after a watchdog reset. Refused while the firmware reports itself unlocked, unless flags has HEXSIL_SIM_FLAG_FORCE.""")
+HEXSIL_SIM_CMD_SET_PARAM = 2
+enums["HEXSIL_SIM_CMD"][2] = EnumEntry("HEXSIL_SIM_CMD_SET_PARAM", """Set one SIM_* environment or fault parameter (sil/plant/simparams.py): param_id its name, value its value. Refused with the reason for an unknown name or a value out of its range.""")
+HEXSIL_SIM_CMD_KEYS = 3
+enums["HEXSIL_SIM_CMD"][3] = EnumEntry("HEXSIL_SIM_CMD_KEYS", """Reserved: the keypad remote's key states (keys: bit k-1 held for key k), to reach the SIL's keypad input later. Answered UNSUPPORTED until then.""")
+HEXSIL_SIM_CMD_ENUM_END = 4
+enums["HEXSIL_SIM_CMD"][4] = EnumEntry("HEXSIL_SIM_CMD_ENUM_END", """""")
+
+# HEXSIL_SIM_FLAG
+enums["HEXSIL_SIM_FLAG"] = Enum()
+enums["HEXSIL_SIM_FLAG"].bitmask = True
+HEXSIL_SIM_FLAG_FORCE = 1
+enums["HEXSIL_SIM_FLAG"][1] = EnumEntry("HEXSIL_SIM_FLAG_FORCE", """Do it even though the craft is unlocked (a reset of a craft in flight).""")
+HEXSIL_SIM_FLAG_ENUM_END = 2
+enums["HEXSIL_SIM_FLAG"][2] = EnumEntry("HEXSIL_SIM_FLAG_ENUM_END", """""")
+
 # message IDs
 MAVLINK_MSG_ID_BAD_DATA = -1
 MAVLINK_MSG_ID_UNKNOWN = -2
@@ -1332,6 +1394,8 @@ MAVLINK_MSG_ID_STATUSTEXT = 253
 MAVLINK_MSG_ID_HEXSIL_ROTORS = 42900
 MAVLINK_MSG_ID_HEXSIL_STATE = 42901
 MAVLINK_MSG_ID_HEXSIL_TRUTH = 42902
+MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND = 42903
+MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK = 42904
 
 
 class MAVLink_heartbeat_message(MAVLink_message):
@@ -2524,6 +2588,98 @@ class MAVLink_hexsil_truth_message(MAVLink_message):
 setattr(MAVLink_hexsil_truth_message, "name", mavlink_msg_deprecated_name_property())
 
 
+class MAVLink_hexsil_sim_command_message(MAVLink_message):
+    """
+    A request to the SIL itself, on its control socket (never on the
+    radio link): what only a simulator can do. The SIL applies it at
+    the firmware's next exchange (its next 400 Hz tick, in simulated
+    time), logs it with that time, and answers HEXSIL_SIM_COMMAND_ACK
+    to the sender.
+    """
+
+    id = MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND
+    msgname = "HEXSIL_SIM_COMMAND"
+    fieldnames = ["request_id", "command", "flags", "param_id", "value", "keys"]
+    ordered_fieldnames = ["request_id", "value", "keys", "command", "flags", "param_id"]
+    fieldtypes = ["uint32_t", "uint8_t", "uint8_t", "char", "float", "uint16_t"]
+    fielddisplays_by_name: Dict[str, str] = {"flags": "bitmask"}
+    fieldenums_by_name: Dict[str, str] = {"command": "HEXSIL_SIM_CMD", "flags": "HEXSIL_SIM_FLAG"}
+    fieldunits_by_name: Dict[str, str] = {}
+    native_format = bytearray(b"<IfHBBc")
+    orders = [0, 3, 4, 5, 1, 2]
+    lengths = [1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 16]
+    crc_extra = 252
+    unpacker = struct.Struct("<IfHBB16s")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, request_id: int, command: int, flags: int, param_id: bytes, value: float, keys: int):
+        MAVLink_message.__init__(self, MAVLink_hexsil_sim_command_message.id, MAVLink_hexsil_sim_command_message.msgname)
+        self._fieldnames = MAVLink_hexsil_sim_command_message.fieldnames
+        self._instance_field = MAVLink_hexsil_sim_command_message.instance_field
+        self._instance_offset = MAVLink_hexsil_sim_command_message.instance_offset
+        self.request_id = request_id
+        self.command = command
+        self.flags = flags
+        self._param_id_raw = param_id
+        self.param_id = param_id.split(b"\x00", 1)[0].decode("ascii", errors="replace")
+        self.value = value
+        self.keys = keys
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.request_id, self.value, self.keys, self.command, self.flags, self._param_id_raw), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_hexsil_sim_command_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_hexsil_sim_command_ack_message(MAVLink_message):
+    """
+    The SIL's answer to a HEXSIL_SIM_COMMAND, sent to its sender once
+    the request was applied (or refused).
+    """
+
+    id = MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK
+    msgname = "HEXSIL_SIM_COMMAND_ACK"
+    fieldnames = ["request_id", "command", "result", "time_usec", "text"]
+    ordered_fieldnames = ["time_usec", "request_id", "command", "result", "text"]
+    fieldtypes = ["uint32_t", "uint8_t", "uint8_t", "uint64_t", "char"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {"command": "HEXSIL_SIM_CMD", "result": "MAV_RESULT"}
+    fieldunits_by_name: Dict[str, str] = {"time_usec": "us"}
+    native_format = bytearray(b"<QIBBc")
+    orders = [1, 2, 3, 0, 4]
+    lengths = [1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 50]
+    crc_extra = 81
+    unpacker = struct.Struct("<QIBB50s")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, request_id: int, command: int, result: int, time_usec: int, text: bytes):
+        MAVLink_message.__init__(self, MAVLink_hexsil_sim_command_ack_message.id, MAVLink_hexsil_sim_command_ack_message.msgname)
+        self._fieldnames = MAVLink_hexsil_sim_command_ack_message.fieldnames
+        self._instance_field = MAVLink_hexsil_sim_command_ack_message.instance_field
+        self._instance_offset = MAVLink_hexsil_sim_command_ack_message.instance_offset
+        self.request_id = request_id
+        self.command = command
+        self.result = result
+        self.time_usec = time_usec
+        self._text_raw = text
+        self.text = text.split(b"\x00", 1)[0].decode("ascii", errors="replace")
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_usec, self.request_id, self.command, self.result, self._text_raw), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_hexsil_sim_command_ack_message, "name", mavlink_msg_deprecated_name_property())
+
+
 mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_HEARTBEAT: MAVLink_heartbeat_message,
     MAVLINK_MSG_ID_SYS_STATUS: MAVLink_sys_status_message,
@@ -2549,6 +2705,8 @@ mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_HEXSIL_ROTORS: MAVLink_hexsil_rotors_message,
     MAVLINK_MSG_ID_HEXSIL_STATE: MAVLink_hexsil_state_message,
     MAVLINK_MSG_ID_HEXSIL_TRUTH: MAVLink_hexsil_truth_message,
+    MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND: MAVLink_hexsil_sim_command_message,
+    MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK: MAVLink_hexsil_sim_command_ack_message,
 }
 
 
@@ -3934,3 +4092,67 @@ class MAVLink(object):
 
         """
         self.send(self.hexsil_truth_encode(time_usec, q, x, y, z, vx, vy, vz, rollspeed, pitchspeed, yawspeed, rpm, on_ground), force_mavlink1=force_mavlink1)
+
+    def hexsil_sim_command_encode(self, request_id: int, command: int, flags: int, param_id: bytes, value: float, keys: int) -> MAVLink_hexsil_sim_command_message:
+        """
+        A request to the SIL itself, on its control socket (never on the radio
+        link): what only a simulator can do. The SIL applies it at the
+        firmware's next exchange (its next 400 Hz tick, in simulated
+        time), logs it with that time, and answers
+        HEXSIL_SIM_COMMAND_ACK to the sender.
+
+        request_id                : Chosen by the sender; the answer carries it back. (type:uint32_t)
+        command                   : What to do. (type:uint8_t, values:HEXSIL_SIM_CMD)
+        flags                     : HEXSIL_SIM_FLAG_*. (type:uint8_t, values:HEXSIL_SIM_FLAG)
+        param_id                  : SET_PARAM: the parameter's name (SIM_WIND_SPD, ...). (type:char)
+        value                     : SET_PARAM: its value. (type:float)
+        keys                      : KEYS (reserved): bit k-1 held for key k (1-9). (type:uint16_t)
+
+        """
+        return MAVLink_hexsil_sim_command_message(request_id, command, flags, param_id, value, keys)
+
+    def hexsil_sim_command_send(self, request_id: int, command: int, flags: int, param_id: bytes, value: float, keys: int, force_mavlink1: bool = False) -> None:
+        """
+        A request to the SIL itself, on its control socket (never on the radio
+        link): what only a simulator can do. The SIL applies it at the
+        firmware's next exchange (its next 400 Hz tick, in simulated
+        time), logs it with that time, and answers
+        HEXSIL_SIM_COMMAND_ACK to the sender.
+
+        request_id                : Chosen by the sender; the answer carries it back. (type:uint32_t)
+        command                   : What to do. (type:uint8_t, values:HEXSIL_SIM_CMD)
+        flags                     : HEXSIL_SIM_FLAG_*. (type:uint8_t, values:HEXSIL_SIM_FLAG)
+        param_id                  : SET_PARAM: the parameter's name (SIM_WIND_SPD, ...). (type:char)
+        value                     : SET_PARAM: its value. (type:float)
+        keys                      : KEYS (reserved): bit k-1 held for key k (1-9). (type:uint16_t)
+
+        """
+        self.send(self.hexsil_sim_command_encode(request_id, command, flags, param_id, value, keys), force_mavlink1=force_mavlink1)
+
+    def hexsil_sim_command_ack_encode(self, request_id: int, command: int, result: int, time_usec: int, text: bytes) -> MAVLink_hexsil_sim_command_ack_message:
+        """
+        The SIL's answer to a HEXSIL_SIM_COMMAND, sent to its sender once the
+        request was applied (or refused).
+
+        request_id                : The request's. (type:uint32_t)
+        command                   : The request's. (type:uint8_t, values:HEXSIL_SIM_CMD)
+        result                    : ACCEPTED: done. DENIED: refused, text says why (unlocked, an unknown name, a value out of range). UNSUPPORTED: a command this SIL does not do. (type:uint8_t, values:MAV_RESULT)
+        time_usec                 : Simulated time at which it was applied or refused. [us] (type:uint64_t)
+        text                      : What was done, or why not. (type:char)
+
+        """
+        return MAVLink_hexsil_sim_command_ack_message(request_id, command, result, time_usec, text)
+
+    def hexsil_sim_command_ack_send(self, request_id: int, command: int, result: int, time_usec: int, text: bytes, force_mavlink1: bool = False) -> None:
+        """
+        The SIL's answer to a HEXSIL_SIM_COMMAND, sent to its sender once the
+        request was applied (or refused).
+
+        request_id                : The request's. (type:uint32_t)
+        command                   : The request's. (type:uint8_t, values:HEXSIL_SIM_CMD)
+        result                    : ACCEPTED: done. DENIED: refused, text says why (unlocked, an unknown name, a value out of range). UNSUPPORTED: a command this SIL does not do. (type:uint8_t, values:MAV_RESULT)
+        time_usec                 : Simulated time at which it was applied or refused. [us] (type:uint64_t)
+        text                      : What was done, or why not. (type:char)
+
+        """
+        self.send(self.hexsil_sim_command_ack_encode(request_id, command, result, time_usec, text), force_mavlink1=force_mavlink1)

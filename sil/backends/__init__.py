@@ -38,6 +38,9 @@ class Backend(Protocol):
 
     def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply:
         """Run the firmware up to time_us; its reply, checked (a bad one raises FirmwareError)."""
+    def reboot(self, time_us: int) -> StepReply:
+        """The SIL's reset: the board reset and the firmware booted again at time_us (a control
+        tick), its clock 0 there, its EEPROM kept; the reply's wake_us is time_us, no pulse."""
     def select(self) -> None:
         """Make this firmware the one c_step talks to, before the compiled loop runs."""
     def set_spin(self, spins: int) -> None:

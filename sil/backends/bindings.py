@@ -42,7 +42,8 @@ def _load(path: Path, how: str) -> ctypes.CDLL:
 
 
 class FirmwareLibrary:
-    """libhexsil_fw.so: fw_start(baud, frame_mode, vert_mode, params, n) and fw_step (the step signature)."""
+    """libhexsil_fw.so: fw_start(baud, frame_mode, vert_mode, params, n), fw_step (the step
+    signature) and fw_reboot(time_us): the SIL's reset, the firmware started again there."""
 
     def __init__(self, path: Path) -> None:
         so = _load(path, "build_inproc")
@@ -50,6 +51,12 @@ class FirmwareLibrary:
         so.fw_start.argtypes = [ctypes.c_uint32, ctypes.c_uint8, ctypes.c_uint8, ctypes.c_char_p, ctypes.c_uint16]
         self.path = Path(path)
         self.fw_start = so.fw_start
+        try:                                       # (a stand-in library in a test may have none)
+            so.fw_reboot.restype = ctypes.c_uint64
+            so.fw_reboot.argtypes = [ctypes.c_uint64]
+            self.fw_reboot = so.fw_reboot
+        except AttributeError:
+            self.fw_reboot = None
         self.fw_step = step_function(so, "fw_step")
 
 
@@ -69,6 +76,7 @@ class PlantsideLibrary:
             "shm_error": (ctypes.c_int, [vp]),
             "shm_bad_field": (ctypes.c_int, [vp]),
             "shm_proto_seq": (u32, [vp]),
+            "shm_take_seq": (u32, [vp]),
         }
         for name, (res, args) in sig.items():
             fn = getattr(so, name)

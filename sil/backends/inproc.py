@@ -59,6 +59,17 @@ class InProcessBackend:
         self.time_us, self.wake_us = time_us, wake
         return StepReply(time_us, wake, tuple(self._pwm), bytes(self._tx[:n]) if n else b"")
 
+    def reboot(self, time_us: int) -> StepReply:
+        """The SIL's reset: the library's board reset at time_us and the firmware's init again
+        (fw_reboot: app_init, its first pass), its clock 0 there; the EEPROM stays."""
+        if time_us < self.time_us:
+            raise FirmwareError("time went back")
+        if self._so.fw_reboot is None:
+            raise FirmwareError(f"{self._so.path} has no fw_reboot: it cannot be reset (rebuild it: make -C firmware inproc)")
+        self.wake_us = self._so.fw_reboot(time_us)
+        self.time_us = time_us
+        return StepReply(time_us, self.wake_us, (0,) * PWM_CHANNELS, b"")
+
     def select(self) -> None:
         pass                                     # one library, one firmware: nothing to choose
 

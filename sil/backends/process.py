@@ -24,8 +24,8 @@ from hexsil.protocol.vert_mode import VertMode
 from .build import HOST_BINARY
 from .errors import FirmwareError
 from .lockstep import (  # noqa: F401  (the protocol's names, as users of this module know them)
-    ADC_CHANNELS, BYE, ERROR, EXIT_IO, EXIT_SEQUENCE, EXIT_VERSION, HELLO, HELLO_ACK, MAGIC, MAX_BYTES, REPLY, REQ,
-    STEP, STEP_ACK, VERSION, StepReply, encode_request,
+    ADC_CHANNELS, BYE, ERROR, EXIT_IO, EXIT_SEQUENCE, EXIT_VERSION, HELLO, HELLO_ACK, MAGIC, MAX_BYTES, REBOOT,
+    REPLY, REQ, STEP, STEP_ACK, VERSION, StepReply, encode_request,
 )
 from .reply_check import check_reply
 from .transport import TRANSPORTS, Transport, TransportFault
@@ -91,6 +91,19 @@ class FirmwareProcess:
         if bad:
             raise self._fail(bad)
         self.wake_us, self.last = r.wake_us, r
+        return r
+
+    def reboot(self, time_us: int) -> StepReply:
+        """The SIL's reset (lockstep REBOOT): the board reset at time_us and the firmware booted
+        again there, its clock 0 (the host build: app_init again in the same process; the
+        emulated AT90CAN128: a reset of the part, the ELF from its reset vector). Its EEPROM stays."""
+        if time_us < self.time_us:
+            raise ValueError(f"reboot at {time_us} us: the firmware is already at {self.time_us} us")
+        try:
+            r = self.transport.exchange(REBOOT, time_us, [0] * ADC_CHANNELS)
+        except TransportFault as f:
+            raise self._error(f) from None
+        self.time_us, self.wake_us, self.last = time_us, r.wake_us, r
         return r
 
     def select(self) -> None:

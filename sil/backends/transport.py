@@ -6,6 +6,7 @@
     t.attach(proc)
     reply = t.exchange(HELLO, 0, adc, b"baud=57600 frame=x")   # -> StepReply, framing checked
     reply = t.exchange(STEP, time_us, adc, rx)
+    reply = t.exchange(REBOOT, time_us, adc)       # the SIL's reset: the firmware boots at time_us
     t.bye(time_us); t.close()
 
 `exchange` owns the frame counter (seq): HELLO is 0, every STEP the next. A transport raises
@@ -33,9 +34,9 @@ import numpy as np
 
 from .bindings import STEP_FAILED, plantside_library
 from .lockstep import (ACK, ADC_CHANNELS, BYE, HELLO, MAILBOX_ENV, MAILBOX_FW_SPIN_FLAT_OUT, MAILBOX_MAP_BYTES,
-                       MAILBOX_OFFSET, MAX_BYTES, PLANTSIDE_BAD_FIELDS, PLANTSIDE_DIED, PLANTSIDE_HUNG, REPLY_FRAME,
-                       REPLY_HEADER, STEP, STEP_ACK, BrokeProtocol, StepReply, check_framing, encode_request,
-                       reply_header)
+                       MAILBOX_OFFSET, MAX_BYTES, PLANTSIDE_BAD_FIELDS, PLANTSIDE_DIED, PLANTSIDE_HUNG, REBOOT,
+                       REPLY_FRAME, REPLY_HEADER, STEP, STEP_ACK, BrokeProtocol, StepReply, check_framing,
+                       encode_request, reply_header)
 
 
 class TransportFault(Exception):
@@ -96,7 +97,7 @@ class PipeTransport:
             self._read_some(REPLY_HEADER + n)
             body = bytes(self._buf[REPLY_HEADER:REPLY_HEADER + n])
             del self._buf[:REPLY_HEADER + n]
-            check_framing(rkind, seq, t, body, ACK[kind], self._seq, time_us if kind == STEP else None)
+            check_framing(rkind, seq, t, body, ACK[kind], self._seq, None if kind == HELLO else time_us)
         except BrokeProtocol as e:
             raise TransportFault(str(e)) from None
         return StepReply(t, wake, pulses, body)
@@ -169,7 +170,8 @@ class ShmTransport:
     def exchange(self, kind: int, time_us: int, adc: Sequence[int], data: bytes = b"") -> StepReply:
         if kind == STEP:                              # the compiled loop's own step, from Python
             return self._step(time_us, adc, data)
-        req = encode_request(kind, self.seq, time_us, adc, data)    # HELLO: seq 0
+        seq = self._lib.shm_take_seq(self._ctx) if kind == REBOOT else self.seq    # HELLO: seq 0
+        req = encode_request(kind, seq, time_us, adc, data)
         n = self._lib.shm_exchange(self._ctx, req, len(req), self._rep, len(self._rep))
         if n < 0:
             raise self.fault()
@@ -177,9 +179,9 @@ class ShmTransport:
         try:
             if n < REPLY_HEADER:
                 raise BrokeProtocol(f"firmware broke protocol: a reply of {n} bytes")
-            rkind, seq, t, wake, pulses, m = reply_header(buf)
+            rkind, rseq, t, wake, pulses, m = reply_header(buf)
             body = buf[REPLY_HEADER:REPLY_HEADER + m]
-            check_framing(rkind, seq, t, body, ACK[kind], self.seq, None)
+            check_framing(rkind, rseq, t, body, ACK[kind], seq, time_us if kind == REBOOT else None)
         except BrokeProtocol as e:
             raise TransportFault(str(e)) from None
         return StepReply(t, wake, pulses, body)

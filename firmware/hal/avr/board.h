@@ -18,6 +18,8 @@ void board_clock_init(void);
  * boot); then it knows the CPU clock, and the clock the UART is to be set up for. */
 void board_clock_check(void);
 uint32_t board_clock_uart_hz(void);
+/* hal_reboot: interrupts off, then the calibration's wait until the watchdog resets the part */
+void board_clock_reboot(void) __attribute__((noreturn));
 void board_pwm_init(void);
 void board_adc_init(void);
 void board_adc_frame_start(void); /* from the Timer1 overflow */

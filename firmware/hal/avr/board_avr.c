@@ -42,5 +42,12 @@ void hal_eeprom_write_byte(uint16_t addr, uint8_t value) { eeprom_write_byte((ui
 
 void hal_watchdog_kick(void) { wdt_reset(); }
 
+/* hal.h: the mark first (the emulator tells this reset from a hang by it), then the watchdog */
+void hal_reboot(void)
+{
+    GPIOR0 = HAL_MARK_REBOOT;
+    board_clock_reboot();
+}
+
 /* GPIOR0 is free I/O: one OUT instruction, and the emulator stamps every write with its cycle */
 void hal_debug_mark(uint8_t what) { GPIOR0 = what; }

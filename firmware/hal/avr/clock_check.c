@@ -22,6 +22,7 @@
 #include "board.h"
 #include "hal/hal.h"
 #include <avr/power.h>
+#include <avr/interrupt.h>
 #include <avr/wdt.h>
 
 #define CAL_WDT_CYCLES 16384UL /* WDTO_15MS */
@@ -60,6 +61,15 @@ static void calibrate(void)
             cal_gray = n ^ (n >> 1);
         }
     }
+}
+
+/* hal_reboot (board_avr.c): the calibration's wait is exactly "the watchdog at its shortest
+ * period, and wait", so a reboot is one: interrupts off (no ISR clears TOV0 under the count; the
+ * UART's ring stops where it is), and the next boot reads the clock from it, with no second reset */
+void board_clock_reboot(void)
+{
+    cli();
+    calibrate();
 }
 
 /* within 12.5% of c */

@@ -5,7 +5,10 @@
  *    time each, received bytes timed by uart_timing.h;
  *  - the PWM timers' double-buffered compare registers: a width written during a frame is
  *    output from the next frame on (the reply carries the frame in progress);
- *  - ADC inputs held from one lockstep frame to the next. */
+ *  - ADC inputs held from one lockstep frame to the next;
+ *  - a reboot (hal_reboot) as the AVR's watchdog does it: the firmware stops, the outputs hold
+ *    until the watchdog resets the board WDT_REBOOT_US later, then no pulse, and the firmware
+ *    starts again from app_init at the first control tick after the reset, its clock 0 there. */
 #include "host_board.h"
 #include "hal/hal.h"
 #include "hal/uart_rate.h"
@@ -18,8 +21,13 @@
 #define TX_RING 255   /* the AVR build's TX ring holds 255 bytes (hal/avr/uart_avr.c) */
 #define TX_CAP 16384  /* the ring, UDR, the shifter, and what has left but the plant has not taken yet */
 #define PWM_FRAME_US FW_CONTROL_DT_US /* Timer1/3 frame (hal/avr/board.h: 400 Hz, the control rate) */
+/* WDTO_15MS, the shortest period: 16K cycles of the 1 MHz watchdog oscillator (its nominal rate,
+ * as the emulated part times it; the datasheet's typical 16.3 ms at 5 V) */
+#define WDT_REBOOT_US 16384U
 
 static uint64_t now_us;
+static uint64_t boot_us;      /* the simulated time this boot began: hal_micros() counts from it */
+static uint64_t wdt_reset_us; /* hal_reboot: the watchdog resets the board at this time (0: not asked) */
 static uint16_t adc[HOST_ADC_CHANNELS];
 static uint16_t pwm_written[HAL_MOTORS], pwm_frame[HAL_MOTORS];
 static uint64_t pwm_frame_index;
@@ -44,7 +52,7 @@ void host_board_configure(uint32_t b, uint8_t mode, uint8_t vert)
     frame_ns = uart_frame_ns(FW_F_CPU, b);
     frame_mode = mode;
     vert_mode = vert;
-    now_us = 0;
+    now_us = boot_us = wdt_reset_us = 0;
     rx_len = rx_pos = tx_len = 0;
     rx_last_done_ns = tx_last_done_ns = 0;
     memset(adc, 0, sizeof adc);
@@ -105,9 +113,41 @@ void hal_eeprom_write_byte(uint16_t addr, uint8_t value)
     eeprom_save();
 }
 
+void host_board_restart(uint64_t time_us)
+{
+    now_us = boot_us = time_us;
+    wdt_reset_us = 0;
+    rx_len = rx_pos = tx_len = 0; /* what the UART held and what was on its lines: lost */
+    rx_last_done_ns = tx_last_done_ns = 0;
+    memset(pwm_written, 0, sizeof pwm_written); /* the pins released: no pulse in this frame */
+    memset(pwm_frame, 0, sizeof pwm_frame);
+    pwm_frame_index = time_us / PWM_FRAME_US;
+}
+
+void hal_reboot(void)
+{
+    wdt_reset_us = now_us + WDT_REBOOT_US;
+    /* interrupts off on the AVR: the ring stops draining; the byte shifting out and the one in
+     * UDR still finish. (reboot.c waits until the ring is empty, so this is for the rule's sake) */
+    uint16_t keep = 0;
+    while (keep < tx_len && tx_done[keep] - frame_ns <= now_us * 1000ULL) keep++; /* begun */
+    if (keep < tx_len) keep++;                                                      /* in UDR */
+    tx_len = keep;
+}
+
+uint8_t host_board_rebooting(void) { return wdt_reset_us != 0; }
+
+uint64_t host_board_boot_due(uint64_t time_us)
+{
+    if (!wdt_reset_us) return 0;
+    uint64_t boot = (wdt_reset_us + PWM_FRAME_US - 1) / PWM_FRAME_US * PWM_FRAME_US; /* the first tick from the reset */
+    return time_us >= boot ? boot : 0;
+}
+
 uint16_t host_board_input(uint64_t time_us, const uint16_t a[HOST_ADC_CHANNELS], const uint8_t *data, uint16_t n)
 {
     now_us = time_us;
+    if (wdt_reset_us && time_us >= wdt_reset_us) memset(pwm_written, 0, sizeof pwm_written); /* reset: pins released */
     uint64_t frame = time_us / PWM_FRAME_US;
     if (frame != pwm_frame_index) { /* the compare registers load at the frame's start */
         memcpy(pwm_frame, pwm_written, sizeof pwm_frame);
@@ -138,16 +178,18 @@ uint16_t host_board_output(uint32_t app_wake_us, uint8_t *out, uint16_t max, uin
     memmove(tx, tx + n, (size_t)(tx_len - n));
     memmove(tx_done, tx_done + n, (size_t)(tx_len - n) * sizeof tx_done[0]);
     tx_len = (uint16_t)(tx_len - n);
-    uint64_t wake = (now_us & ~0xFFFFFFFFULL) | app_wake_us;
-    if (wake < now_us) wake += 1ULL << 32;
-    *wake_us = wake;
+    uint64_t since = now_us - boot_us; /* the firmware's clock, widened to 64 bits */
+    uint64_t wake = (since & ~0xFFFFFFFFULL) | app_wake_us;
+    if (wake < since) wake += 1ULL << 32;
+    /* waiting for the watchdog: the next frame, as the emulated board asks for every tick */
+    *wake_us = wdt_reset_us ? (now_us / PWM_FRAME_US + 1) * PWM_FRAME_US : boot_us + wake;
     return n;
 }
 
 uint64_t host_board_time(void) { return now_us; }
 const uint16_t *host_board_pwm(void) { return pwm_frame; }
 
-uint32_t hal_micros(void) { return (uint32_t)now_us; }
+uint32_t hal_micros(void) { return (uint32_t)(now_us - boot_us); }
 
 void hal_pwm_write(const uint16_t pulse_halfus[HAL_MOTORS]) { memcpy(pwm_written, pulse_halfus, sizeof pwm_written); }
 

@@ -23,6 +23,16 @@ uint16_t host_board_output(uint32_t app_wake_us, uint8_t *tx, uint16_t max, uint
 #define HOST_EEPROM_BYTES 4096
 void host_board_eeprom_load(uint16_t addr, const uint8_t *data, uint16_t n);
 int host_board_eeprom_file(const char *path, char *why, unsigned why_len);
+/* A reset of the board at time_us, the firmware's clock 0 there (the caller runs app_init next):
+ * the UART's contents, what was on its lines and the PWM outputs are gone; the EEPROM, the baud
+ * and the modes stay. The SIL's reset (lockstep REBOOT, fw_reboot) and the end of hal_reboot's
+ * watchdog wait both come here. */
+void host_board_restart(uint64_t time_us);
+/* hal_reboot was called: the firmware waits for the watchdog (the board answers without it). */
+uint8_t host_board_rebooting(void);
+/* While rebooting: the time the firmware starts again (the first control tick at or after the
+ * watchdog's reset) once time_us has reached it, else 0. */
+uint64_t host_board_boot_due(uint64_t time_us);
 uint64_t host_board_time(void);
 const uint16_t *host_board_pwm(void);
 

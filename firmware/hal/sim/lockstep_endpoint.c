@@ -183,7 +183,7 @@ void lockstep_next(lockstep_request_in_t *in)
         last_time = q.time_us;
         parse_hello(in, payload, q.n);
         in->n = 0;
-    } else if (q.type == LOCKSTEP_STEP) {
+    } else if (q.type == LOCKSTEP_STEP || q.type == LOCKSTEP_REBOOT) {
         if (!hello_seen) lockstep_fail(LOCKSTEP_EXIT_SEQUENCE, "first request must be HELLO");
         if (q.seq != seq + 1) {
             seq = q.seq;

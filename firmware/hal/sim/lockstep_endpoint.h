@@ -11,7 +11,7 @@
 #define LOCKSTEP_PARAMS_MAX 64
 
 typedef struct {
-    uint16_t type;                      /* LOCKSTEP_HELLO or LOCKSTEP_STEP (BYE and EOF exit 0) */
+    uint16_t type;                      /* LOCKSTEP_HELLO, _STEP or _REBOOT (BYE and EOF exit 0) */
     uint64_t time_us;
     uint16_t adc[LOCKSTEP_ADC_CHANNELS];
     const uint8_t *data;                /* STEP: received UART bytes (valid until the next call) */

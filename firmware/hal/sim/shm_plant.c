@@ -25,6 +25,7 @@ uint64_t shm_step(uint64_t time_us, const uint16_t adc[LOCKSTEP_ADC_CHANNELS], c
 int shm_error(shm_ctx_t *ctx);
 int shm_bad_field(shm_ctx_t *ctx);
 uint32_t shm_proto_seq(shm_ctx_t *ctx);
+uint32_t shm_take_seq(shm_ctx_t *ctx);
 uint32_t shm_ctx_size(void);
 void shm_init(shm_ctx_t *ctx, void *box, int alive_fd, double timeout_s);
 void shm_post(shm_ctx_t *ctx, const uint8_t *req, uint32_t len);
@@ -50,6 +51,9 @@ static uint64_t broke(shm_ctx_t *ctx, int field)
     return UINT64_MAX;
 }
 uint32_t shm_proto_seq(shm_ctx_t *ctx) { return ctx->proto_seq; }
+/* The next frame counter, for a request the plant sends through shm_exchange (REBOOT): the
+ * STEPs after it go on from there. */
+uint32_t shm_take_seq(shm_ctx_t *ctx) { return ++ctx->proto_seq; }
 
 static double now_s(void)
 {

@@ -19,8 +19,10 @@
 #define LOCKSTEP_HELLO 1
 #define LOCKSTEP_STEP 2
 #define LOCKSTEP_BYE 3
+#define LOCKSTEP_REBOOT 4
 #define LOCKSTEP_HELLO_ACK 0x81
 #define LOCKSTEP_STEP_ACK 0x82
+#define LOCKSTEP_REBOOT_ACK 0x84
 #define LOCKSTEP_ERROR 0x8F
 
 /* the firmware process's exit status */

@@ -23,7 +23,7 @@ extern "C" {
 #endif
 
 #ifndef MAVLINK_MESSAGE_CRCS
-#define MAVLINK_MESSAGE_CRCS {{0, 50, 9, 9, 0, 0, 0}, {1, 124, 31, 43, 0, 0, 0}, {2, 137, 12, 12, 0, 0, 0}, {20, 214, 20, 20, 3, 2, 3}, {21, 159, 2, 2, 3, 0, 1}, {22, 220, 25, 25, 0, 0, 0}, {23, 168, 23, 23, 3, 4, 5}, {27, 144, 26, 29, 0, 0, 0}, {30, 39, 28, 28, 0, 0, 0}, {36, 222, 21, 37, 0, 0, 0}, {43, 132, 2, 3, 3, 0, 1}, {66, 148, 6, 6, 3, 2, 3}, {69, 243, 11, 30, 1, 10, 0}, {70, 124, 18, 38, 3, 16, 17}, {74, 20, 20, 20, 0, 0, 0}, {76, 152, 33, 33, 3, 30, 31}, {77, 143, 3, 10, 3, 8, 9}, {109, 185, 9, 9, 0, 0, 0}, {111, 34, 16, 16, 0, 0, 0}, {148, 178, 60, 60, 0, 0, 0}, {253, 83, 51, 54, 0, 0, 0}, {42900, 163, 28, 28, 0, 0, 0}, {42901, 102, 38, 61, 0, 0, 0}, {42902, 250, 73, 73, 0, 0, 0}}
+#define MAVLINK_MESSAGE_CRCS {{0, 50, 9, 9, 0, 0, 0}, {1, 124, 31, 43, 0, 0, 0}, {2, 137, 12, 12, 0, 0, 0}, {20, 214, 20, 20, 3, 2, 3}, {21, 159, 2, 2, 3, 0, 1}, {22, 220, 25, 25, 0, 0, 0}, {23, 168, 23, 23, 3, 4, 5}, {27, 144, 26, 29, 0, 0, 0}, {30, 39, 28, 28, 0, 0, 0}, {36, 222, 21, 37, 0, 0, 0}, {43, 132, 2, 3, 3, 0, 1}, {66, 148, 6, 6, 3, 2, 3}, {69, 243, 11, 30, 1, 10, 0}, {70, 124, 18, 38, 3, 16, 17}, {74, 20, 20, 20, 0, 0, 0}, {76, 152, 33, 33, 3, 30, 31}, {77, 143, 3, 10, 3, 8, 9}, {109, 185, 9, 9, 0, 0, 0}, {111, 34, 16, 16, 0, 0, 0}, {148, 178, 60, 60, 0, 0, 0}, {253, 83, 51, 54, 0, 0, 0}, {42900, 163, 28, 28, 0, 0, 0}, {42901, 102, 38, 61, 0, 0, 0}, {42902, 250, 73, 73, 0, 0, 0}, {42903, 252, 28, 28, 0, 0, 0}, {42904, 81, 64, 64, 0, 0, 0}}
 #endif
 
 #include "../protocol.h"
@@ -193,6 +193,7 @@ typedef enum MAV_RESULT
 typedef enum MAV_CMD
 {
    MAV_CMD_DO_MOTOR_TEST=209, /* Command to perform motor test. |Motor instance number (from 1 to max number of motors on the vehicle).| Throttle type (whether the Throttle Value in param3 is a percentage, PWM value, etc.)| Throttle value.| Timeout between tests that are run in sequence.| Motor count. Number of motors to test in sequence: 0/1=one motor, 2= two motors, etc. The Timeout (param4) is used between tests.| Motor test order.| Empty|  */
+   MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN=246, /* Request the reboot or shutdown of system components. |Action to take for autopilot.| Action to take for onboard computer.| Action to take for component specified in param4.| MAVLink Component ID targeted in param3 (0 for all components).| Reserved (set to 0)| Conditions under which reboot/shutdown is allowed.| WIP: ID (e.g. camera ID -1 for all IDs)|  */
    MAV_CMD_COMPONENT_ARM_DISARM=400, /* Arms / Disarms a component |Arm (MAV_BOOL_FALSE: disarm). Values not equal to 0 or 1 are invalid.| 0: arm-disarm unless prevented by safety checks (i.e. when landed), 21196: force arming/disarming (e.g. allow arming to override preflight checks and disarming in flight)| Reserved (default:0)| Reserved (default:0)| Reserved (default:0)| Reserved (default:0)| Reserved (default:0)|  */
    MAV_CMD_GET_HOME_POSITION=410, /* Request the home position from the vehicle.
           The vehicle will ACK the command and emit the HOME_POSITION message. |Reserved| Reserved| Reserved| Reserved| Reserved| Reserved| Reserved|  */
@@ -202,6 +203,32 @@ typedef enum MAV_CMD
    MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES=520, /* Request autopilot capabilities. The receiver should ACK the command and then emit its capabilities in an AUTOPILOT_VERSION message |Request autopilot version (MAV_BOOL_TRUE). Values not equal to 0 or 1 are invalid.| Reserved (all remaining params)| Reserved (default:0)| Reserved (default:0)| Reserved (default:0)| Reserved (default:0)| Reserved (default:0)|  */
    MAV_CMD_ENUM_END=521, /*  | */
 } MAV_CMD;
+#endif
+
+/** @brief Reboot/shutdown action for selected component in MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN. */
+#ifndef HAVE_ENUM_REBOOT_SHUTDOWN_ACTION
+#define HAVE_ENUM_REBOOT_SHUTDOWN_ACTION
+typedef enum REBOOT_SHUTDOWN_ACTION
+{
+   REBOOT_SHUTDOWN_ACTION_NONE=0, /* Do nothing. | */
+   REBOOT_SHUTDOWN_ACTION_REBOOT=1, /* Reboot component. | */
+   REBOOT_SHUTDOWN_ACTION_SHUTDOWN=2, /* Shutdown component. | */
+   REBOOT_SHUTDOWN_ACTION_REBOOT_TO_BOOTLOADER=3, /* Reboot component and keep it in the bootloader until upgraded. | */
+   REBOOT_SHUTDOWN_ACTION_POWER_ON=4, /* Power on component. Do nothing if component is already powered (ACK command with MAV_RESULT_ACCEPTED). | */
+   REBOOT_SHUTDOWN_ACTION_REBOOT_TO_MASS_STORAGE=5, /* Reboot component into a mass storage mode if supported. | */
+   REBOOT_SHUTDOWN_ACTION_ENUM_END=6, /*  | */
+} REBOOT_SHUTDOWN_ACTION;
+#endif
+
+/** @brief Specifies the conditions under which the MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN command should be accepted. */
+#ifndef HAVE_ENUM_REBOOT_SHUTDOWN_CONDITIONS
+#define HAVE_ENUM_REBOOT_SHUTDOWN_CONDITIONS
+typedef enum REBOOT_SHUTDOWN_CONDITIONS
+{
+   REBOOT_SHUTDOWN_CONDITIONS_SAFETY_INTERLOCKED=0, /* Reboot/Shutdown only if allowed by safety checks, such as being landed. | */
+   REBOOT_SHUTDOWN_CONDITIONS_FORCE=20190226, /* Force reboot/shutdown of the autopilot/component regardless of system state. | */
+   REBOOT_SHUTDOWN_CONDITIONS_ENUM_END=20190227, /*  | */
+} REBOOT_SHUTDOWN_CONDITIONS;
 #endif
 
 /** @brief Specifies the datatype of a MAVLink parameter. */
@@ -602,6 +629,28 @@ typedef enum HEXSIL_CRASH
 } HEXSIL_CRASH;
 #endif
 
+/** @brief What a HEXSIL_SIM_COMMAND asks of the SIL (docs/sil.md, the control channel). Simulation only: it travels on the SIL's control socket (UDP 127.0.0.1, the truth port + 1), never on the radio link, and the firmware knows none of it. */
+#ifndef HAVE_ENUM_HEXSIL_SIM_CMD
+#define HAVE_ENUM_HEXSIL_SIM_CMD
+typedef enum HEXSIL_SIM_CMD
+{
+   HEXSIL_SIM_CMD_RESET=1, /* The craft back home, level, at rest (the plant re-initialised to its initial state, its random streams drawn again from the seed), and the firmware rebooted on its board as after a watchdog reset. Refused while the firmware reports itself unlocked, unless flags has HEXSIL_SIM_FLAG_FORCE. | */
+   HEXSIL_SIM_CMD_SET_PARAM=2, /* Set one SIM_* environment or fault parameter (sil/plant/simparams.py): param_id its name, value its value. Refused with the reason for an unknown name or a value out of its range. | */
+   HEXSIL_SIM_CMD_KEYS=3, /* Reserved: the keypad remote's key states (keys: bit k-1 held for key k), to reach the SIL's keypad input later. Answered UNSUPPORTED until then. | */
+   HEXSIL_SIM_CMD_ENUM_END=4, /*  | */
+} HEXSIL_SIM_CMD;
+#endif
+
+/** @brief HEXSIL_SIM_COMMAND.flags. */
+#ifndef HAVE_ENUM_HEXSIL_SIM_FLAG
+#define HAVE_ENUM_HEXSIL_SIM_FLAG
+typedef enum HEXSIL_SIM_FLAG
+{
+   HEXSIL_SIM_FLAG_FORCE=1, /* Do it even though the craft is unlocked (a reset of a craft in flight). | */
+   HEXSIL_SIM_FLAG_ENUM_END=2, /*  | */
+} HEXSIL_SIM_FLAG;
+#endif
+
 // MAVLINK VERSION
 
 #ifndef MAVLINK_VERSION
@@ -638,14 +687,16 @@ typedef enum HEXSIL_CRASH
 #include "./mavlink_msg_hexsil_rotors.h"
 #include "./mavlink_msg_hexsil_state.h"
 #include "./mavlink_msg_hexsil_truth.h"
+#include "./mavlink_msg_hexsil_sim_command.h"
+#include "./mavlink_msg_hexsil_sim_command_ack.h"
 
 // base include
 
 
 
 #if MAVLINK_HEXSIL_XML_HASH == MAVLINK_PRIMARY_XML_HASH
-# define MAVLINK_MESSAGE_INFO {MAVLINK_MESSAGE_INFO_HEARTBEAT, MAVLINK_MESSAGE_INFO_SYS_STATUS, MAVLINK_MESSAGE_INFO_SYSTEM_TIME, MAVLINK_MESSAGE_INFO_PARAM_REQUEST_READ, MAVLINK_MESSAGE_INFO_PARAM_REQUEST_LIST, MAVLINK_MESSAGE_INFO_PARAM_VALUE, MAVLINK_MESSAGE_INFO_PARAM_SET, MAVLINK_MESSAGE_INFO_RAW_IMU, MAVLINK_MESSAGE_INFO_ATTITUDE, MAVLINK_MESSAGE_INFO_SERVO_OUTPUT_RAW, MAVLINK_MESSAGE_INFO_MISSION_REQUEST_LIST, MAVLINK_MESSAGE_INFO_REQUEST_DATA_STREAM, MAVLINK_MESSAGE_INFO_MANUAL_CONTROL, MAVLINK_MESSAGE_INFO_RC_CHANNELS_OVERRIDE, MAVLINK_MESSAGE_INFO_VFR_HUD, MAVLINK_MESSAGE_INFO_COMMAND_LONG, MAVLINK_MESSAGE_INFO_COMMAND_ACK, MAVLINK_MESSAGE_INFO_RADIO_STATUS, MAVLINK_MESSAGE_INFO_TIMESYNC, MAVLINK_MESSAGE_INFO_AUTOPILOT_VERSION, MAVLINK_MESSAGE_INFO_STATUSTEXT, MAVLINK_MESSAGE_INFO_HEXSIL_ROTORS, MAVLINK_MESSAGE_INFO_HEXSIL_STATE, MAVLINK_MESSAGE_INFO_HEXSIL_TRUTH}
-# define MAVLINK_MESSAGE_NAMES {{ "ATTITUDE", 30 }, { "AUTOPILOT_VERSION", 148 }, { "COMMAND_ACK", 77 }, { "COMMAND_LONG", 76 }, { "HEARTBEAT", 0 }, { "HEXSIL_ROTORS", 42900 }, { "HEXSIL_STATE", 42901 }, { "HEXSIL_TRUTH", 42902 }, { "MANUAL_CONTROL", 69 }, { "MISSION_REQUEST_LIST", 43 }, { "PARAM_REQUEST_LIST", 21 }, { "PARAM_REQUEST_READ", 20 }, { "PARAM_SET", 23 }, { "PARAM_VALUE", 22 }, { "RADIO_STATUS", 109 }, { "RAW_IMU", 27 }, { "RC_CHANNELS_OVERRIDE", 70 }, { "REQUEST_DATA_STREAM", 66 }, { "SERVO_OUTPUT_RAW", 36 }, { "STATUSTEXT", 253 }, { "SYSTEM_TIME", 2 }, { "SYS_STATUS", 1 }, { "TIMESYNC", 111 }, { "VFR_HUD", 74 }}
+# define MAVLINK_MESSAGE_INFO {MAVLINK_MESSAGE_INFO_HEARTBEAT, MAVLINK_MESSAGE_INFO_SYS_STATUS, MAVLINK_MESSAGE_INFO_SYSTEM_TIME, MAVLINK_MESSAGE_INFO_PARAM_REQUEST_READ, MAVLINK_MESSAGE_INFO_PARAM_REQUEST_LIST, MAVLINK_MESSAGE_INFO_PARAM_VALUE, MAVLINK_MESSAGE_INFO_PARAM_SET, MAVLINK_MESSAGE_INFO_RAW_IMU, MAVLINK_MESSAGE_INFO_ATTITUDE, MAVLINK_MESSAGE_INFO_SERVO_OUTPUT_RAW, MAVLINK_MESSAGE_INFO_MISSION_REQUEST_LIST, MAVLINK_MESSAGE_INFO_REQUEST_DATA_STREAM, MAVLINK_MESSAGE_INFO_MANUAL_CONTROL, MAVLINK_MESSAGE_INFO_RC_CHANNELS_OVERRIDE, MAVLINK_MESSAGE_INFO_VFR_HUD, MAVLINK_MESSAGE_INFO_COMMAND_LONG, MAVLINK_MESSAGE_INFO_COMMAND_ACK, MAVLINK_MESSAGE_INFO_RADIO_STATUS, MAVLINK_MESSAGE_INFO_TIMESYNC, MAVLINK_MESSAGE_INFO_AUTOPILOT_VERSION, MAVLINK_MESSAGE_INFO_STATUSTEXT, MAVLINK_MESSAGE_INFO_HEXSIL_ROTORS, MAVLINK_MESSAGE_INFO_HEXSIL_STATE, MAVLINK_MESSAGE_INFO_HEXSIL_TRUTH, MAVLINK_MESSAGE_INFO_HEXSIL_SIM_COMMAND, MAVLINK_MESSAGE_INFO_HEXSIL_SIM_COMMAND_ACK}
+# define MAVLINK_MESSAGE_NAMES {{ "ATTITUDE", 30 }, { "AUTOPILOT_VERSION", 148 }, { "COMMAND_ACK", 77 }, { "COMMAND_LONG", 76 }, { "HEARTBEAT", 0 }, { "HEXSIL_ROTORS", 42900 }, { "HEXSIL_SIM_COMMAND", 42903 }, { "HEXSIL_SIM_COMMAND_ACK", 42904 }, { "HEXSIL_STATE", 42901 }, { "HEXSIL_TRUTH", 42902 }, { "MANUAL_CONTROL", 69 }, { "MISSION_REQUEST_LIST", 43 }, { "PARAM_REQUEST_LIST", 21 }, { "PARAM_REQUEST_READ", 20 }, { "PARAM_SET", 23 }, { "PARAM_VALUE", 22 }, { "RADIO_STATUS", 109 }, { "RAW_IMU", 27 }, { "RC_CHANNELS_OVERRIDE", 70 }, { "REQUEST_DATA_STREAM", 66 }, { "SERVO_OUTPUT_RAW", 36 }, { "STATUSTEXT", 253 }, { "SYSTEM_TIME", 2 }, { "SYS_STATUS", 1 }, { "TIMESYNC", 111 }, { "VFR_HUD", 74 }}
 # if MAVLINK_COMMAND_24BIT
 #  include "../mavlink_get_info.h"
 # endif

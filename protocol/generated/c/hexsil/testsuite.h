@@ -1630,6 +1630,133 @@ static void mavlink_test_hexsil_truth(uint8_t system_id, uint8_t component_id, m
 #endif
 }
 
+static void mavlink_test_hexsil_sim_command(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
+{
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+    mavlink_status_t *status = mavlink_get_channel_status(MAVLINK_COMM_0);
+        if ((status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) && MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND >= 256) {
+            return;
+        }
+#endif
+    mavlink_message_t msg;
+        uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
+        uint16_t i;
+    mavlink_hexsil_sim_command_t packet_in = {
+        963497464,45.0,17651,163,230,"MNOPQRSTUVWXYZA"
+    };
+    mavlink_hexsil_sim_command_t packet1, packet2;
+        memset(&packet1, 0, sizeof(packet1));
+        packet1.request_id = packet_in.request_id;
+        packet1.value = packet_in.value;
+        packet1.keys = packet_in.keys;
+        packet1.command = packet_in.command;
+        packet1.flags = packet_in.flags;
+        
+        mav_array_memcpy(packet1.param_id, packet_in.param_id, sizeof(char)*16);
+        
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+        if (status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) {
+           // cope with extensions
+           memset(MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_MIN_LEN + (char *)&packet1, 0, sizeof(packet1)-MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_MIN_LEN);
+        }
+#endif
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_sim_command_encode(system_id, component_id, &msg, &packet1);
+    mavlink_msg_hexsil_sim_command_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_sim_command_pack(system_id, component_id, &msg , packet1.request_id , packet1.command , packet1.flags , packet1.param_id , packet1.value , packet1.keys );
+    mavlink_msg_hexsil_sim_command_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_sim_command_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.request_id , packet1.command , packet1.flags , packet1.param_id , packet1.value , packet1.keys );
+    mavlink_msg_hexsil_sim_command_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+        mavlink_msg_to_send_buffer(buffer, &msg);
+        for (i=0; i<mavlink_msg_get_send_buffer_length(&msg); i++) {
+            comm_send_ch(MAVLINK_COMM_0, buffer[i]);
+        }
+    mavlink_msg_hexsil_sim_command_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+        
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_sim_command_send(MAVLINK_COMM_1 , packet1.request_id , packet1.command , packet1.flags , packet1.param_id , packet1.value , packet1.keys );
+    mavlink_msg_hexsil_sim_command_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+#ifdef MAVLINK_HAVE_GET_MESSAGE_INFO
+    MAVLINK_ASSERT(mavlink_get_message_info_by_name("HEXSIL_SIM_COMMAND") != NULL);
+    MAVLINK_ASSERT(mavlink_get_message_info_by_id(MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND) != NULL);
+#endif
+}
+
+static void mavlink_test_hexsil_sim_command_ack(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
+{
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+    mavlink_status_t *status = mavlink_get_channel_status(MAVLINK_COMM_0);
+        if ((status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) && MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK >= 256) {
+            return;
+        }
+#endif
+    mavlink_message_t msg;
+        uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
+        uint16_t i;
+    mavlink_hexsil_sim_command_ack_t packet_in = {
+        93372036854775807ULL,963497880,41,108,"OPQRSTUVWXYZABCDEFGHIJKLMNOPQRSTUVWXYZABCDEFGHIJK"
+    };
+    mavlink_hexsil_sim_command_ack_t packet1, packet2;
+        memset(&packet1, 0, sizeof(packet1));
+        packet1.time_usec = packet_in.time_usec;
+        packet1.request_id = packet_in.request_id;
+        packet1.command = packet_in.command;
+        packet1.result = packet_in.result;
+        
+        mav_array_memcpy(packet1.text, packet_in.text, sizeof(char)*50);
+        
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+        if (status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) {
+           // cope with extensions
+           memset(MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK_MIN_LEN + (char *)&packet1, 0, sizeof(packet1)-MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK_MIN_LEN);
+        }
+#endif
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_sim_command_ack_encode(system_id, component_id, &msg, &packet1);
+    mavlink_msg_hexsil_sim_command_ack_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_sim_command_ack_pack(system_id, component_id, &msg , packet1.request_id , packet1.command , packet1.result , packet1.time_usec , packet1.text );
+    mavlink_msg_hexsil_sim_command_ack_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_sim_command_ack_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.request_id , packet1.command , packet1.result , packet1.time_usec , packet1.text );
+    mavlink_msg_hexsil_sim_command_ack_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+        mavlink_msg_to_send_buffer(buffer, &msg);
+        for (i=0; i<mavlink_msg_get_send_buffer_length(&msg); i++) {
+            comm_send_ch(MAVLINK_COMM_0, buffer[i]);
+        }
+    mavlink_msg_hexsil_sim_command_ack_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+        
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_sim_command_ack_send(MAVLINK_COMM_1 , packet1.request_id , packet1.command , packet1.result , packet1.time_usec , packet1.text );
+    mavlink_msg_hexsil_sim_command_ack_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+#ifdef MAVLINK_HAVE_GET_MESSAGE_INFO
+    MAVLINK_ASSERT(mavlink_get_message_info_by_name("HEXSIL_SIM_COMMAND_ACK") != NULL);
+    MAVLINK_ASSERT(mavlink_get_message_info_by_id(MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK) != NULL);
+#endif
+}
+
 static void mavlink_test_hexsil(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
 {
     mavlink_test_heartbeat(system_id, component_id, last_msg);
@@ -1656,6 +1783,8 @@ static void mavlink_test_hexsil(uint8_t system_id, uint8_t component_id, mavlink
     mavlink_test_hexsil_rotors(system_id, component_id, last_msg);
     mavlink_test_hexsil_state(system_id, component_id, last_msg);
     mavlink_test_hexsil_truth(system_id, component_id, last_msg);
+    mavlink_test_hexsil_sim_command(system_id, component_id, last_msg);
+    mavlink_test_hexsil_sim_command_ack(system_id, component_id, last_msg);
 }
 
 #ifdef __cplusplus
