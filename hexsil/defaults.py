@@ -3,6 +3,7 @@ from __future__ import annotations
 
 PTY_PATH = "/tmp/hexsil/xbee0"        # the ground-side XBee dongle's stand-in (instance 0)
 TRUTH_PORT = 14660                    # HEXSIL_TRUTH on UDP 127.0.0.1, simulation only (instance 0)
+CONTROL_PORT = TRUTH_PORT + 1         # the SIL's control channel (HEXSIL_SIM_COMMAND), beside the truth
 UDP_OUT = ("127.0.0.1", 14550)        # MAVLink to where QGroundControl and MAVProxy listen, as ArduPilot SITL
 INSTANCE_STRIDE = 10                  # --instance N adds 10 N to every port, as ArduPilot's -I
 BAUD = 57600                          # XBee BD = 6
@@ -21,6 +22,11 @@ def udp_out(instance: int = 0) -> tuple[str, int]:
 
 def truth_port(instance: int = 0) -> int:
     return TRUTH_PORT + INSTANCE_STRIDE * instance
+
+
+def control_port(instance: int = 0) -> int:
+    """The SIL's control channel of instance N: its truth port + 1 (14661 + 10 N)."""
+    return CONTROL_PORT + INSTANCE_STRIDE * instance
 
 
 def hexsil_command() -> str:

@@ -26,6 +26,8 @@ PERSON_DEFAULTS = {
     "pacing": (defaults.PERSON_PACING, "a person at the keyboard flies in real time; batches and tests as fast "
                                        "as possible"),
     "truth_port": (defaults.TRUTH_PORT, "the instance's truth port, where the station listens; a batch sends none"),
+    "control_port": (defaults.CONTROL_PORT, "the instance's control port (its truth port + 1), where the station asks "
+                                            "for a reset; a batch opens none"),
 }
 _FROM_CONFIG = object()
 
@@ -55,6 +57,8 @@ def _value(args: argparse.Namespace, dest: str):
     v = getattr(args, dest)
     if v is None and dest == "truth_port":
         return defaults.truth_port(getattr(args, "instance", 0))
+    if v is None and dest == "control_port":
+        return defaults.control_port(getattr(args, "instance", 0))
     return SETTING_OPTIONS[dest][1] if v is None else v
 
 
@@ -131,7 +135,7 @@ def _settings(args: argparse.Namespace, given_only: bool) -> dict:
         v = _value(args, dest)
         if dest in ("param", "link_outage"):
             v = tuple(v)                      # params: NAME=VALUE pairs, on top of the scenario's (SimConfig.with_settings)
-        elif dest == "truth_port":
+        elif dest in ("truth_port", "control_port"):
             v = v or None                     # 0: off
         out[setting] = v
     avr = {field: getattr(args, dest) for dest, field in AVR_OPTIONS.items() if getattr(args, dest, None) is not None}
@@ -225,6 +229,9 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-udp", action="store_true", help="no UDP endpoint (the pty only)")
     _setting(p, "--truth-port", "truth_port", type=UDP_PORT.arg,
              help="UDP port on 127.0.0.1 for HEXSIL_TRUTH (default: {default}, +10 N for --instance N; 0: off)")
+    _setting(p, "--control-port", "control_port", type=UDP_PORT.arg,
+             help="UDP port on 127.0.0.1 for the SIL's control channel (reset, SIM_* parameters: HEXSIL_SIM_COMMAND; "
+                  "docs/sil.md) (default: {default}, the truth port + 1, +10 N for --instance N; 0: off)")
     p.add_argument("--scenario", help="run a scenario file (or a bundled name) headless and report its checks; "
                                       "the options given here override its [sim]")
 

@@ -16,7 +16,8 @@ from .gs import add_gs_only_options, checked_tlog
 NAME = "run"
 HELP = "the main job: SIL and ground station together (headless without a terminal)"
 SIM_LOG = Path("out/run/sim.log")
-HEADLESS = ("pacing", "truth_port")      # what headless runs decide for themselves: as fast as possible, no truth
+HEADLESS = ("pacing", "truth_port", "control_port")   # what headless runs decide for themselves: as fast as
+                                                     # possible, no truth, no control channel
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
@@ -34,7 +35,7 @@ def _headless(args: argparse.Namespace) -> int:
     print("hexsil run: no terminal here (CI or a pipe), so no ground station window: running headless.",
           flush=True)
     print("  1) the paper's sec. 5.1 takeoff, flown by the real firmware over the XBee link model:", flush=True)
-    cfg = replace(sim_config(args), pacing=0.0, pty_link=None, udp_out=(), truth_port=None)
+    cfg = replace(sim_config(args), pacing=0.0, pty_link=None, udp_out=(), truth_port=None, control_port=None)
     told = {k: v for k, v in explicit_settings(args).items() if k not in HEADLESS}
     result = run_scenario(load_scenario(args.scenario or "paper_5_1_takeoff"), base=cfg, overrides=told)
     print(result.report(), flush=True)

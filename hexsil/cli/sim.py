@@ -20,8 +20,12 @@ def run(args: argparse.Namespace) -> int:
     if args.scenario:
         from dataclasses import replace
         from hexsil.sil.scenarios import load_scenario, run_scenario
-        cfg = replace(cfg, udp_out=())               # a scenario flies its scripted station alone
-        result = run_scenario(load_scenario(args.scenario), base=cfg, overrides=explicit_settings(args))
+        cfg = replace(cfg, udp_out=(), control_port=None)   # a scenario flies its scripted station alone
+        told = explicit_settings(args)                      # (a control port given on purpose: open, and logged)
+        if told.get("control_port"):
+            from hexsil.sil.runner.control import run_log_path
+            told["control_log"] = str(run_log_path(instance_port=told["control_port"]))
+        result = run_scenario(load_scenario(args.scenario), base=cfg, overrides=told)
         print(result.report())
         return 0 if result.passed else 1
     from hexsil.sil.runner import serve

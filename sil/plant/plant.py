@@ -6,13 +6,14 @@
     plant.advance_steps(1)           # or plant.advance(0.01): a whole number of physics steps
     plant.adc_counts()               # ADXL335 x, y, z as the AT90CAN128 ADC reads them
     plant.truth()                    # true state, for analysis and the truth channel
+    plant.reset()                    # back to the initial state (the SIL's reset), time going on
 
 Time is the integer step count times dt: nothing here reads a wall clock.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 import numpy as np
@@ -194,12 +195,28 @@ class Plant:
         P[K.P_READ_SIGMA] = sp.SIM_ACC1_RND / g0
         P[K.P_STUCK_MASK] = sp.SIM_ACC1_STUCK
 
+    def check_params(self, sp: SimParams) -> None:
+        """ValueError if this plant cannot fly these parameters (wind in the ideal world)."""
+        worlds.check_wind(self._af, self.config.world, sp)
+
     def set_params(self, sp: SimParams) -> None:
         """Change environment and fault parameters mid-flight (a scenario's fault injection).
         Everything acts in the kernel from its next step on: the same in every loop."""
-        worlds.check_wind(self._af, self.config.world, sp)
+        self.check_params(sp)
         self.params = sp
         self._apply_params(sp)
+
+    def reset(self) -> None:
+        """Back to the initial state, as at construction: the configured initial pose and motion
+        (by default home, level, at rest, on the ground), the ESCs unarmed, the motors still, the
+        sensor's filter settled, no touchdown or crash recorded, and every random stream drawn
+        again from the seed (the same draws as at the start). The SIM_* parameters in force stay
+        (set mid-flight, they are the environment, as ArduPilot's SIM_ parameters outlive a
+        reboot); the world's draw is the seed's, so the same. Time goes on: the step count is
+        kept, so simulated time never goes back (the SIL's reset, sil/runner/sim.py)."""
+        fresh = Plant(self.airframe, replace(self.config, params=self.params))
+        for name in ("_X", "_ESC", "_AUX", "_RNG", "_inputs", "_MODE", "_P", "_MIS"):
+            getattr(self, name)[:] = getattr(fresh, name)          # in place: the kernel's handle holds these
 
     # --- inputs ------------------------------------------------------------------------------
     def set_pulses(self, pulses_us: Sequence[float]) -> None:

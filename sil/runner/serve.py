@@ -6,10 +6,12 @@ from __future__ import annotations
 import multiprocessing
 import signal
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from hexsil import defaults
 
+from .control import run_log_path
 from .sim import Sim, SimConfig
 
 READY = "ground-side XBee port: "
@@ -27,6 +29,8 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
         stop["now"] = True
 
     old = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    if cfg.control_port and not cfg.control_log:          # every run records itself (out/runs/)
+        cfg = replace(cfg, control_log=str(run_log_path(instance_port=cfg.control_port)))
     try:
         with Sim(cfg) as sim:
             where = sim.pty.path if sim.pty else "(no pty)"
@@ -44,10 +48,14 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
             say(READY + where)
             if cfg.truth_port:
                 say(f"truth channel: udp 127.0.0.1:{cfg.truth_port} (HEXSIL_TRUTH)")
+            if cfg.control_port:
+                say(f"control channel: udp 127.0.0.1:{cfg.control_port} (HEXSIL_SIM_COMMAND: reset, SIM_* parameters); "
+                    f"its log: {cfg.control_log}")
             gs = (f"{where} --baud {cfg.link.baud}" if sim.pty else
                   f"udpin:0.0.0.0:{cfg.udp_out[0][1]}" if cfg.udp_out else None)
             say(f"fly it with: {defaults.hexsil_command()} gs --port {gs}   (Ctrl-C stops)" if gs else "no pty, no UDP: nothing to fly it "
                 "with (Ctrl-C stops)")
+            told = 0
             while not stop["now"]:
                 if duration_s and sim.t_ns >= duration_s * 1e9:
                     break
@@ -55,6 +63,11 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
                 if sim.ground is not None:
                     for note in sim.ground.take_notes():
                         say(note)
+                while told < len(sim.control_results):          # the control channel's requests, as they act
+                    r = sim.control_results[told]
+                    told += 1
+                    say(f"t={r.t_ns / 1e9:.3f} s: control {r.request.describe()} from {r.request.source}: "
+                        f"{'ok' if r.ok else 'refused'}: {r.text}")
             tr = sim.truth_state()
             say(f"stopped at t={tr.t:.2f} s: altitude {tr.altitude:.2f} m, {sim.exchanges} firmware exchanges")
     finally:

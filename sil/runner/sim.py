@@ -7,6 +7,10 @@ truth sample. There the firmware gets the ADC counts and the bytes that reached 
 answers with six pulses and what it sent. Pacing to wall time is an option of this loop only
 (`pacing`: 0 = as fast as possible, 1.0 = real time); it decides when to sleep, never what
 happens, so every pacing flies the same flight.
+
+The control channel (control.py) acts between exchanges: a reset (the plant back to its initial
+state, the firmware rebooted on its board) or a SIM_* parameter, at the firmware's next exchange,
+from the control socket, a scenario or the Python API (`reset`, `set_sim_param`).
 """
 from __future__ import annotations
 
@@ -23,6 +27,8 @@ from hexsil.protocol.vert_mode import VertMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
 from hexsil.sil.backends import BACKENDS, AvrOptions, open_backend
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+from hexsil.sil.runner.control import (ACCEPTED, DENIED, UNSUPPORTED, ControlLog, ControlRequest, ControlResult,
+                                       ControlServer, FirmwareReports, queued)
 from hexsil.sil.runner.fastloop import (DOWNLINK_CAP, FIRMWARE_BROKE_PROTOCOL, FIRMWARE_FAILED, RX_MAX,
                                         STOPPED_AT_BOUNDARY, TX_MAX, make_fast_loop)
 from hexsil.sil.backends.process import StepReply
@@ -67,6 +73,8 @@ class SimConfig:
     avr: AvrOptions = AvrOptions()        # the avr backend's board: its clock, gdb server, VCD, profile
     pacing: float = 0.0                   # 0: as fast as possible; 1.0: real time
     truth_port: int | None = None         # UDP port on 127.0.0.1 for HEXSIL_TRUTH
+    control_port: int | None = None       # UDP port on 127.0.0.1 for the control channel (HEXSIL_SIM_COMMAND)
+    control_log: str | None = None        # a new file: the control requests that acted, at their simulated time
     truth_hz: float = 50.0
     pty_link: str | None = None           # symlink for the ground-side pty; None: no pty
     udp_out: tuple[tuple[str, int], ...] = ()   # UDP peers on the ground-side dongle ("HOST:PORT" or pairs)
@@ -91,6 +99,11 @@ class SimConfig:
         check_physics_step("dt", self.plant.dt)
         if self.truth_port is not None:
             UDP_PORT.check("truth_port", self.truth_port)
+        if self.control_port is not None:
+            UDP_PORT.check("control_port", self.control_port)
+            if self.control_port == self.truth_port:
+                raise ValueError(f"control_port = truth_port = {self.control_port}: the control channel needs its own "
+                                 f"port (the default is the truth port + 1)")
         TRUTH_HZ.check("truth_hz", self.truth_hz)
         MAX_STEP.check("max_step_s", self.max_step_s)
         if isinstance(self.udp_out, str):
@@ -167,6 +180,13 @@ class Sim:
         self.gcs = gcs
         self.ground: GroundDongle | None = None      # the dongle's hosts: the pty, UDP peers
         self.truth: TruthPublisher | None = None
+        self.control: ControlServer | None = None    # the control socket (control_port)
+        self.control_log: ControlLog | None = None
+        self.control_results: list[ControlResult] = []   # every request taken, in order
+        self.resets = 0                              # resets applied
+        self.fw_reports = FirmwareReports()          # the firmware's last words on its UART (armed?)
+        self._pending: list[ControlRequest] = []
+        self._serial = 0
         self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, vert_mode=cfg.vert_mode,
                                asan=cfg.asan, avr=cfg.avr, params=fw_param_block(cfg.fw_params))
         if cfg.pacing > 0:
@@ -176,6 +196,15 @@ class Sim:
                 self.ground = GroundDongle(cfg.pty_link, cfg.udp_out, cfg.link.ground_api)
             if cfg.truth_port:
                 self.truth = TruthPublisher(cfg.truth_port)
+            if cfg.control_port:
+                self.control = ControlServer(cfg.control_port)
+            if cfg.control_log:
+                try:
+                    self.control_log = ControlLog(cfg.control_log, header=self._log_header())
+                except FileExistsError:
+                    raise ValueError(f"control log {cfg.control_log}: exists already (a log is never overwritten)") from None
+                except OSError as exc:
+                    raise ValueError(f"control log {cfg.control_log}: cannot write it: {exc.strerror}") from None
         except Exception:
             self.close()
             raise
@@ -205,6 +234,12 @@ class Sim:
         if self.truth is not None:
             self.truth.close()
             self.truth = None
+        if getattr(self, "control", None) is not None:
+            self.control.close()
+            self.control = None
+        if getattr(self, "control_log", None) is not None:
+            self.control_log.close()
+            self.control_log = None
         return status
 
     def __enter__(self) -> "Sim":
@@ -233,7 +268,9 @@ class Sim:
             ev.append(self.gcs.next_event_ns())
         if self.truth is not None:
             ev.append(self._next_truth)
-        if self.ground is not None or self.cfg.pacing > 0:
+        if self._pending:                              # a control request acts at an exchange
+            ev.append(max(min(r.at_ns for r in self._pending), self.fw.wake_us * 1000))
+        if self.ground is not None or self.cfg.pacing > 0 or self.control is not None:
             ev.append(t + round(self.cfg.max_step_s * NS))
         nxt = min(ev)
         # whole physics steps, at least one
@@ -274,20 +311,26 @@ class Sim:
     def _iterate(self, t: int) -> None:
         """Everything at one event time, after physics has reached it."""
         plant, link = self.plant, self.link
+        if self.control is not None:
+            for req, request_id, addr in self.control.poll():
+                self.control.expect(self.request(replace(req, at_ns=t)).serial, request_id, addr)
         if self.gcs is not None:
             link.up.push(self.gcs.poll(t), t)
         if self.ground is not None:
             for chunk in self.ground.read(t):          # whole frames from each source, merged
                 link.up.push(chunk, t)
         if t >= self.fw.wake_us * 1000:
-            rx = self._rx_carry + link.up.pop_due(t)
-            self._rx_carry = b""
-            adc = plant.adc_counts()
-            r = self.fw.step(t // 1000, adc, rx)
-            plant.set_pulses(r.pulse_us)
-            link.down.push(r.tx, t)
-            self.last_reply = r
-            self.exchanges += 1
+            rebooted = self._pending and self._apply_due(t)
+            if not rebooted:
+                rx = self._rx_carry + link.up.pop_due(t)
+                self._rx_carry = b""
+                adc = plant.adc_counts()
+                r = self.fw.step(t // 1000, adc, rx)
+                plant.set_pulses(r.pulse_us)
+                link.down.push(r.tx, t)
+                self.fw_reports.add(r.tx)
+                self.last_reply = r
+                self.exchanges += 1
             for obs in self.observers:
                 obs(self)
         down = link.down.pop_due(t)
@@ -346,6 +389,82 @@ class Sim:
         for stop in list(cuts) + [n]:
             self.link.down.push(data[start:stop], int(times[start]))
             start = stop
+        self.fw_reports.add(data)
+
+    # --- the control channel (control.py) -------------------------------------------------
+    def request(self, req: ControlRequest) -> ControlRequest:
+        """Queue a control request: it acts at the firmware's first exchange at or after
+        req.at_ns (and not before now); returns it as queued (its serial set)."""
+        self._serial += 1
+        q = queued(req, self._serial, self.t_ns)
+        self._pending.append(q)
+        return q
+
+    def reset(self, force: bool = False) -> ControlResult:
+        """The craft back home, level, at rest (the plant's initial state, its random streams drawn
+        again from the seed) and the firmware rebooted on its board, at the firmware's next exchange
+        (this runs the simulation up to it: at most one 2.5 ms tick). Refused while the firmware
+        reports itself unlocked, unless `force`. The SIM_* parameters in force stay."""
+        return self._act(ControlRequest("reset", force=force))
+
+    def set_sim_param(self, name: str, value: float) -> ControlResult:
+        """One SIM_* parameter, by name, from the firmware's next exchange on (this runs the
+        simulation up to it). A name or value the plant refuses: ValueError, and nothing changes."""
+        self.plant.check_params(self.plant.params.with_pairs([f"{name}={value!r}"]))   # the plant's checks, now
+        return self._act(ControlRequest("param", name=str(name).strip().upper(), value=float(value)))
+
+    def _act(self, req: ControlRequest) -> ControlResult:
+        q = self.request(req)
+        while True:
+            for res in reversed(self.control_results):
+                if res.request.serial == q.serial:
+                    return res
+            self.run(self.dt_ns / NS)
+
+    def _apply_due(self, t: int) -> bool:
+        """Apply the requests due at this exchange, in order; True if a reset rebooted the
+        firmware (its REBOOT was this exchange)."""
+        due = [r for r in self._pending if r.at_ns <= t]
+        self._pending = [r for r in self._pending if r.at_ns > t]
+        rebooted = False
+        for req in due:
+            res = self._apply(req, t)
+            rebooted = rebooted or (res.ok and req.kind == "reset")
+            self.control_results.append(res)
+            if self.control_log is not None:
+                self.control_log.write(res)
+            if self.control is not None:
+                self.control.answer(res)
+        return rebooted
+
+    def _apply(self, req: ControlRequest, t: int) -> ControlResult:
+        if req.kind == "param":
+            name = req.name.strip().upper()
+            try:
+                params = self.plant.params.with_pairs([f"{name}={req.value!r}"])
+                self.plant.set_params(params)
+            except ValueError as exc:
+                return ControlResult(req, DENIED, str(exc), t)
+            return ControlResult(req, ACCEPTED, f"{name} = {getattr(params, name):g}", t)
+        if req.kind == "keys":
+            return ControlResult(req, UNSUPPORTED, "reserved for the keypad remote's key states", t)
+        unlocked, said = self.fw_reports.armed()
+        if unlocked and not req.force:
+            return ControlResult(req, DENIED, f"refused: the craft is unlocked ({said}); lock it, or force", t)
+        self.plant.reset()
+        r = self.fw.reboot(t // 1000)                  # the firmware's board reset: this exchange
+        self.plant.set_pulses(r.pulse_us)              # no pulse: the ESCs see none
+        self.fw_reports.clear()
+        self.last_reply = r
+        self.exchanges += 1
+        self.resets += 1
+        return ControlResult(req, ACCEPTED, f"home, level, at rest; firmware rebooted ({self.cfg.backend})"
+                             + (" (forced)" if req.force and unlocked else ""), t)
+
+    def _log_header(self) -> str:
+        c = self.cfg
+        return (f"run: backend {c.backend}, airframe {c.airframe}, mount {c.plant.mount}, world {c.plant.world}, "
+                f"seed {c.seed}, dt {c.plant.dt:g} s, vert {c.vert_mode.short}, baud {c.link.baud}")
 
 
 class _FastBuffers:

@@ -8,6 +8,7 @@ from hexsil.sil.runner.scripted_gcs import ScriptedGcs
 from hexsil.ranges import check_baud
 from hexsil.sil.plant import WorldDraw
 from hexsil.sil.runner import Sim, SimConfig
+from hexsil.sil.runner.control import ControlRequest
 from hexsil.sil.runner.sim import SETTINGS
 from hexsil.sil.scenarios.scenario import Scenario, ScenarioError, evaluate
 from hexsil.defaults import NS
@@ -29,6 +30,7 @@ class ScenarioResult:
     gcs: ScriptedGcs | None = None
     backend: str = ""
     world: WorldDraw | None = None          # the craft the plant's world drew
+    controls: list = field(default_factory=list)   # the control requests taken (resets), ControlResult
 
 
     @property
@@ -40,6 +42,8 @@ class ScenarioResult:
         lines = [f"scenario {self.scenario.name}: {'PASS' if self.passed else 'FAIL'}{on}"]
         if self.world is not None:
             lines += ["  " + line for line in self.world.summary().splitlines()]
+        for r in self.controls:
+            lines.append(f"  t={r.t_ns / NS:6.2f}  {r.request.describe()}: {'ok' if r.ok else 'refused'}: {r.text}")
         for c in self.checks:
             v = c.values
             lines.append(f"  t={c.t:6.2f}  {'ok  ' if c.passed else 'FAIL'}  {c.expect}   "
@@ -62,7 +66,8 @@ def names(sim: Sim, gcs: ScriptedGcs) -> dict:
              crashed=int(tr.crashed),
              phase=st.phase if st else -1, failsafe=st.failsafe if st else -1, landed=st.landed if st else -1,
              crash=st.crash if st else -1,
-             armed=int(bool(hb.base_mode & 128)) if hb else 0)
+             armed=int(bool(hb.base_mode & 128)) if hb else 0,
+             boot_ms=st.time_boot_ms if st else -1, resets=sim.resets)
     for i, w in enumerate(tr.rpm):
         d[f"rpm{i + 1}"] = w
     return d
@@ -115,6 +120,9 @@ def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_d
     with Sim(cfg, gcs) as sim:
         result.world = sim.plant.world_draw
         sim.observers.extend(observers)
+        for e in sc.events:                   # the SIL's reset acts at the firmware's first exchange from t
+            if e.do == "reset":
+                sim.request(ControlRequest("reset", force=e.force, source="scenario", at_ns=round(e.t * NS)))
         for stop in stops:
             if stop > sim.t_ns:
                 sim.run((stop - sim.t_ns) / NS)
@@ -124,6 +132,7 @@ def run_scenario(sc: Scenario, base: SimConfig = SimConfig(pacing=0.0), sample_d
             now = names(sim, gcs)
             if sample_dt > 0:
                 result.samples.append(now)
+            result.controls = list(sim.control_results)
             for c in sc.checks:
                 if round(c.t * NS) == stop:
                     try:
