@@ -73,6 +73,29 @@ class ConfirmLock(ModalScreen[bool]):
         self.dismiss(yes)
 
 
+class ConfirmReset(ModalScreen[bool]):
+    """r: the SIL's reset, asked first. Refused by the SIL while the craft is unlocked: asked
+    once more, differently, before the forced one (as the lock in flight)."""
+    BINDINGS = [Binding("y", "answer(True)", "yes"), Binding("n,escape", "answer(False)", "no")]
+    TEXT = {
+        False: "[b]Reset the SIL?[/b]\nThe craft back home, level, at rest; its firmware reboots.   "
+               "[b]y[/b] / [b]n[/b]",
+        True: "[b]Reset REFUSED: the craft is unlocked.[/b]\nFORCE it? The motors stop, it is put back home.   "
+              "[b]y[/b] / [b]n[/b]",
+    }
+
+    def __init__(self, force: bool) -> None:
+        super().__init__()
+        self.force = force
+
+    def compose(self) -> ComposeResult:
+        with Vertical(id="confirm-box"):
+            yield Static(self.TEXT[self.force])
+
+    def action_answer(self, yes: bool) -> None:
+        self.dismiss(yes)
+
+
 class SilFailed(ModalScreen[None]):
     """The SIL under `hexsil run` stopped: its exit status and the last lines of its log."""
     BINDINGS = [Binding("q,escape,enter", "dismiss_it", "close")]
@@ -135,6 +158,12 @@ class PilotLink(RadioLink):
         super().arm(unlock, force)
         self.pilot.sent(time.monotonic(), "9 " + ("unlock" if unlock else "FORCED lock" if force else "lock"))
 
+    def sim_reset(self, force: bool = False) -> bool:
+        sent = super().sim_reset(force)
+        self.pilot.sent(time.monotonic(), ("r FORCED reset (SIL)" if force else "r reset (SIL)") if sent
+                        else "r: no control channel (--control-port 0)")
+        return sent
+
     def snapshot(self) -> Snapshot:
         self._told = False           # (before the snapshot: what arrives during it wakes the UI again)
         s = super().snapshot()
@@ -149,7 +178,7 @@ class GroundStation(App):
     CSS_PATH = "gs.tcss"
     TITLE = "hexsil ground station"
     BINDINGS = [Binding("q", "quit_checked", "quit"), Binding("ctrl+c", "quit_checked", "quit", priority=True),
-                Binding("question_mark", "toggle_help", "help")]
+                Binding("question_mark", "toggle_help", "help"), Binding("r", "sim_reset", "reset the SIL")]
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (120, "-wide")]
     VERTICAL_BREAKPOINTS = [(0, "-short"), (34, "-tall")]
 
@@ -163,6 +192,7 @@ class GroundStation(App):
         self.sil_exit_code: int | None = None
         self.frames = 0
         self._lock_ack_after: int | None = None     # a plain lock in flight sent: its ACK is awaited
+        self._reset_ack_after: int | None = None    # a plain reset sent: the SIL's answer is awaited
         self._last_frame = self._last_plot = self._last_text = 0.0
         self._news = False               # something arrived since the last frame
         self._view: CraftView | None = None      # set on mount, with the panels a frame feeds
@@ -248,10 +278,14 @@ class GroundStation(App):
             self._lock_ack_after = None
             if s.ack_result == 2 and s.in_flight:              # DENIED: only now offer the force code
                 self.push_screen(ConfirmLock(force=True), self._force_lock_confirmed)
+        if self._reset_ack_after is not None and s.sim_ack_seq > self._reset_ack_after and s.sim_ack_command == 1:
+            self._reset_ack_after = None
+            if s.sim_ack_result == 2 and not isinstance(self.screen, ModalScreen):   # refused: unlocked
+                self.push_screen(ConfirmReset(force=True), self._force_reset_confirmed)
 
     def on_key(self, event) -> None:
         code = KEY_ALIASES.get(event.key)
-        if code is None or isinstance(self.screen, (ConfirmQuit, ConfirmLock, SilFailed)):
+        if code is None or isinstance(self.screen, (ConfirmQuit, ConfirmLock, ConfirmReset, SilFailed)):
             return
         event.stop()
         s = self.link.snapshot()
@@ -274,6 +308,29 @@ class GroundStation(App):
     def _force_lock_confirmed(self, yes: bool) -> None:
         if yes:
             self.link.arm(False, force=True)
+            self._command_sent()
+
+    def action_sim_reset(self) -> None:
+        """r: the SIL's reset (its control channel), asked first; only when flying a SIL."""
+        if isinstance(self.screen, ModalScreen):
+            return
+        if not self.link.snapshot().flies_sil:
+            pilot = getattr(self.link, "pilot", None)
+            if pilot is not None:
+                pilot.sent(time.monotonic(), "r: no SIL heard (no truth channel): a real craft has no reset")
+            self._command_sent()
+            return
+        self.push_screen(ConfirmReset(force=False), self._reset_confirmed)
+
+    def _reset_confirmed(self, yes: bool) -> None:
+        if yes:
+            self._reset_ack_after = self.link.snapshot().sim_ack_seq
+            self.link.sim_reset(force=False)
+            self._command_sent()
+
+    def _force_reset_confirmed(self, yes: bool) -> None:
+        if yes:
+            self.link.sim_reset(force=True)
             self._command_sent()
 
     def action_toggle_help(self) -> None:

@@ -14,6 +14,8 @@ class GsConfig:
     port: str = defaults.PTY_PATH       # a real dongle: /dev/ttyUSB0; or mavutil's udpin:/udpout:/tcp:
     baud: int = defaults.BAUD
     truth_port: int | None = defaults.TRUTH_PORT   # the SIL's truth channel (None: telemetry only)
+    control_port: int | None = defaults.CONTROL_PORT   # the SIL's control channel (reset); None: none
+    sil: bool = False                   # told it flies a SIL (hexsil run); else it knows by hearing the truth
     tlog: Path | None = None            # default: out/gs/<time>.tlog
     api_mode: int = 0                   # XBee API mode of the dongle (0 transparent)
     airframe: str = DEFAULT_AIRFRAME    # what the 3D view draws: the airframe that flies

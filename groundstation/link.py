@@ -1,5 +1,5 @@
 """The radio link, on its own thread: the MAVLink connection (pymavlink's mavutil), the truth
-socket, the .tlog.
+socket, the SIL's control socket, the .tlog.
 
 The connection is whatever `mavutil.mavlink_connection` opens: a serial port (a real XBee
 dongle, or the SIL's pty), `udpin:HOST:PORT` (listen, as QGroundControl does for the SIL's UDP
@@ -7,6 +7,10 @@ endpoint), `udpout:HOST:PORT` or `tcp:HOST:PORT`. mavutil parses, counts lost pa
 sequence number (`mav_loss`, `mav_count`) and parse errors, and reopens a vanished serial
 port (`mavserial.reset`) or TCP peer (`autoreconnect`). A dongle in XBee API mode is an
 adapter between the port and mavutil (`ApiModeSerial`): mavutil sees MAVLink only.
+
+The SIL's control channel (protocol/sim_control.py: HEXSIL_SIM_COMMAND to 127.0.0.1 at the control
+port, HEXSIL_SIM_COMMAND_ACK back) is a plain UDP socket beside the truth's, never the radio: it
+carries what only a simulator can do (the reset), and only while the station flies a SIL.
 
 Everything that can block lives here, never on the UI thread. Until the port is back the
 snapshot says link lost, with why. Sends are paced on the link clock: the SIL's simulated
@@ -31,7 +35,7 @@ import serial
 from hexsil.protocol import keys as K
 from hexsil.protocol.gcs import GcsPacer, gcs_heartbeat
 from hexsil.protocol.mav import DIALECT, GCS_COMPID, GCS_SYSID, Decoder, Encoder, install_dialect, mavlink
-from hexsil.protocol import xbee_api
+from hexsil.protocol import sim_control, xbee_api
 
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.state import RESULTS, Snapshot
@@ -91,7 +95,7 @@ class RadioLink:
     def __init__(self, cfg: GsConfig) -> None:
         self.cfg = cfg
         self._lock = threading.Lock()
-        self._snap = Snapshot()
+        self._snap = Snapshot(sil_told=cfg.sil)
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self._conn = None                            # mavutil's connection, while open
@@ -111,6 +115,17 @@ class RadioLink:
             except OSError as exc:     # another listener has it: fly on telemetry alone
                 s.close()
                 self.truth_note = f"truth port {cfg.truth_port} unavailable ({exc.strerror})"
+        self._control_sock = None
+        self._control_out: list = []                 # HEXSIL_SIM_COMMANDs to send to the SIL
+        self._control_enc = Encoder(GCS_SYSID, GCS_COMPID)
+        self._control_dec = Decoder()
+        self._control_id = 0
+        self._expect_restart = False                 # a reboot or reset accepted: the craft's sequence starts over
+        if cfg.control_port:
+            c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            c.bind(("127.0.0.1", 0))
+            c.setblocking(False)
+            self._control_sock = c
         tlog = cfg.tlog or Path("out/gs") / time.strftime("%Y%m%d-%H%M%S.tlog")
         self.tlog = TlogWriter(Path(tlog))
         self._pacer = GcsPacer(1.0, cfg.heartbeat_hz, cfg.manual_hz)   # on the link clock, seconds
@@ -143,6 +158,8 @@ class RadioLink:
         self._close_port()
         if self._truth_sock is not None:
             self._truth_sock.close()
+        if self._control_sock is not None:
+            self._control_sock.close()
         self.tlog.close()
 
     def snapshot(self) -> Snapshot:
@@ -176,6 +193,20 @@ class RadioLink:
         what = "unlock" if unlock else "FORCED lock" if force else "lock"
         note = f"9 {what}: COMMAND_LONG 400 param1={int(unlock)}" + (f" param2={K.FORCE_CODE}" if force else "")
         self._queue(K.arm_command(unlock, force=force), note)
+
+    def sim_reset(self, force: bool = False) -> bool:
+        """Ask the SIL for a reset (its control channel: the craft home, level, at rest, the
+        firmware rebooted); force: even while the craft is unlocked. False, and nothing sent,
+        without a control channel."""
+        if self._control_sock is None:
+            return False
+        with self._lock:
+            self._control_id += 1
+            self._control_out.append(sim_control.reset_request(self._control_id, force))
+            self._snap.commands.append(f"r {'FORCED ' if force else ''}reset: HEXSIL_SIM_COMMAND to the SIL "
+                                       f"(udp 127.0.0.1:{self.cfg.control_port})")
+        self._wake()
+        return True
 
     def active_keys(self) -> set[int]:
         now = time.monotonic()
@@ -308,6 +339,8 @@ class RadioLink:
             s.armed = bool(m.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
         elif kind == "ATTITUDE":
             s.roll, s.pitch, s.yaw = m.roll, m.pitch, m.yaw
+            if s.history and m.time_boot_ms / 1000.0 < s.history[-1][0] - 1.0:
+                s.history.clear()                   # the craft rebooted: its clock starts over
             alt = -s.truth.z if s.truth is not None else 0.0
             s.history.append((m.time_boot_ms / 1000.0, math.degrees(m.roll), math.degrees(m.pitch), alt))
         elif kind == "HEXSIL_ROTORS":
@@ -325,13 +358,23 @@ class RadioLink:
             s.last_ack = f"COMMAND_ACK {m.command}: {RESULTS.get(m.result, m.result)}"
             s.ack_seq, s.ack_command, s.ack_result = s.ack_seq + 1, m.command, m.result
             s.commands.append(s.last_ack)
+            if m.command == mavlink.MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN and m.result == mavlink.MAV_RESULT_ACCEPTED:
+                self._expect_restart = True
+        elif kind == "HEXSIL_SIM_COMMAND_ACK":
+            s.sim_ack_seq, s.sim_ack_command, s.sim_ack_result = s.sim_ack_seq + 1, m.command, m.result
+            s.sim_ack_text = sim_control.text_of(m.text)
+            s.commands.append(f"SIL {sim_control.NAMES.get(m.command, m.command)}: "
+                              f"{RESULTS.get(m.result, m.result)}: {s.sim_ack_text}")
+            if m.command == sim_control.RESET and m.result == mavlink.MAV_RESULT_ACCEPTED:
+                self._expect_restart = True
+                s.trail.clear()                     # back home: the old path is another flight's
 
     def _read_port(self) -> None:
         conn, msgs = self._conn, []
         try:
             while len(msgs) < MAX_MSGS_PER_READ:
                 data = conn.recv(RECV_BYTES)
-                for m in _parse(conn, data):
+                for m in _parse(conn, data, self._before_post):
                     if m.get_type() != "BAD_DATA":
                         msgs.append(m)
                 if not data:
@@ -353,6 +396,39 @@ class RadioLink:
             self._snap.rx_errors = conn.mav.total_receive_errors
             got, lost = conn.mav_count, conn.mav_loss           # mavutil's, by sequence number
             self._snap.quality = 100.0 * got / (got + lost) if got else 0.0
+
+    def _before_post(self, conn, m) -> None:
+        """A craft that rebooted numbers its messages from 0 again: after an accepted reboot or
+        reset, its first message numbered 0 starts the count over (mavutil would count the jump
+        as lost packets)."""
+        if self._expect_restart and m.get_seq() == 0 and m.get_srcSystem() == 1:
+            self._expect_restart = False
+            conn.last_seq.clear()
+
+    def _write_control(self) -> None:
+        with self._lock:
+            out, self._control_out = self._control_out, []
+        for m in out:
+            try:
+                self._control_sock.sendto(self._control_enc.pack(m), ("127.0.0.1", self.cfg.control_port))
+            except OSError as exc:
+                with self._lock:
+                    self._snap.commands.append(f"SIL control: not sent ({_reason(exc)})")
+
+    def _read_control(self) -> None:
+        while True:
+            try:
+                data = self._control_sock.recv(4096)
+            except (BlockingIOError, InterruptedError):
+                return
+            except OSError as exc:                   # ICMP: nobody at the SIL's control port
+                with self._lock:
+                    self._snap.commands.append(f"SIL control: no answer ({_reason(exc)}): is this a SIL?")
+                continue
+            m = self._control_dec.frame(data)
+            if m is not None and m.get_type() == "HEXSIL_SIM_COMMAND_ACK":
+                with self._lock:
+                    self._on_message(m)
 
     def _read_truth(self) -> None:
         """Every sample waiting; the newest is decoded (the pose shown, the trail's next point,
@@ -389,12 +465,14 @@ class RadioLink:
                 next_open = time.monotonic() + REOPEN_S
             send_wait = self._periodic()
             self._write_out()
+            if self._control_out:
+                self._write_control()
             port_fd = self._fd()
             rx_wait = last_rx + RX_EVERY_S - time.monotonic()
             if rx_wait > 0:                  # read a moment ago: only a send wakes it before then
                 fds, timeout = [], rx_wait
             else:
-                fds, timeout = [x for x in (port_fd, self._truth_sock) if x is not None], 0.01
+                fds, timeout = [x for x in (port_fd, self._truth_sock, self._control_sock) if x is not None], 0.01
             timeout = min(timeout, send_wait)     # (at high pacing a send is due sooner)
             try:
                 ready = select.select(fds + [self._wake_r], [], [], timeout)[0]
@@ -412,8 +490,10 @@ class RadioLink:
             if self._truth_sock is not None and self._truth_sock in ready:
                 last_rx = time.monotonic()
                 self._read_truth()
+            if self._control_sock is not None and self._control_sock in ready:
+                self._read_control()
 
-def _parse(conn, data) -> list:
+def _parse(conn, data, before_post=None) -> list:
     """What `data` (a read of conn) completes, as mavutil's recv_msg would give it, message by
     message: its version switch, its parser, and post_message's bookkeeping (loss by sequence,
     the last message of each type). recv_msg itself reads a few bytes a call (a header, then the
@@ -422,6 +502,8 @@ def _parse(conn, data) -> list:
         conn.auto_mavlink_version(data)
     got = conn.mav.parse_buffer(data) or []
     for m in got:
+        if before_post is not None:
+            before_post(conn, m)
         conn.post_message(m)
     return got
 

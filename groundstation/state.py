@@ -7,10 +7,13 @@ import threading
 from collections import deque
 from dataclasses import dataclass, field
 
+from hexsil.protocol.sim_control import text_of
+
 PHASES = {0: "LOCKED", 1: "ESC START", 2: "STANDBY", 3: "TAKEOFF", 4: "FLYING"}
 FAILSAFES = {0: "none", 1: "DESCENDING (link lost)", 2: "LOCKED by failsafe"}
 CRASHES = {1: "impact", 2: "tipped over"}    # HEXSIL_CRASH (firmware/src/crash.h); 0: none
 RESULTS = {0: "ACCEPTED", 1: "TEMPORARILY REJECTED", 2: "DENIED", 3: "UNSUPPORTED", 4: "FAILED"}
+SIM_COMMANDS = {1: "reset", 2: "param", 3: "keys"}      # HEXSIL_SIM_CMD (protocol/sim_control.py)
 VERT_STATES = {0: "brake", 1: "hold", 2: "climb", 3: "descent", 4: "landed"}   # HEXSIL_VERT_STATE
 
 # A value is fresh while its message came within this many seconds (the slowest telemetry, the
@@ -44,6 +47,11 @@ class Snapshot:
     ack_seq: int = 0                     # COMMAND_ACKs heard so far
     ack_command: int | None = None
     ack_result: int | None = None
+    sil_told: bool = False               # GsConfig.sil: `hexsil run` said this is a SIL
+    sim_ack_seq: int = 0                 # the SIL's control answers (HEXSIL_SIM_COMMAND_ACK) heard so far
+    sim_ack_command: int | None = None
+    sim_ack_result: int | None = None
+    sim_ack_text: str = ""
     landed: bool = True                  # HEXSIL_STATE.landed: touchdown detected
     clock_hz: int | None = None          # HEXSIL_STATE.clock_hz: the CPU clock the board measured
     clock_ok: bool = True                # ...is the one its firmware was built for (else no unlock)
@@ -85,6 +93,12 @@ class Snapshot:
     def in_flight(self) -> bool:
         """Flying or taking off, and not on the ground: the craft refuses a plain lock."""
         return self.phase in (3, 4) and not self.landed
+
+    @property
+    def flies_sil(self) -> bool:
+        """The craft is the SIL's: `hexsil run` said so, or its truth channel is heard now (a real
+        craft has none). Only then is its control channel (the reset) offered."""
+        return self.sil_told or not self.stale_truth
 
     @property
     def crash_name(self) -> str | None:
@@ -208,6 +222,10 @@ class PilotTelemetry:
                     self._free_from_ms = self._free_ms = None
             elif kind == "COMMAND_ACK":
                 self._add(now, f"ACK {m.command}: {RESULTS.get(m.result, m.result)}")
+            elif kind == "HEXSIL_SIM_COMMAND_ACK":
+                what = SIM_COMMANDS.get(m.command, f"command {m.command}")
+                verdict = "ok" if m.result == 0 else "REFUSED" if m.result == 2 else RESULTS.get(m.result, m.result)
+                self._add(now, f"SIL {what}: {verdict}: {text_of(m.text)}")
 
     def sent(self, now: float, text: str, key: int | None = None, hold_s: float = 0.6) -> None:
         """A command went out. A key pressed again (or repeated) within its hold time extends

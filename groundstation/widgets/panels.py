@@ -109,7 +109,8 @@ class StatusPanel(Panel):
         warn = []
         # the crash check stopped the motors (firmware/src/crash.h): shown until an unlock goes through
         if s.crash_name:
-            warn.append(f"[b white on red] CRASHED: {s.crash_name} [/]")
+            hint = "  r: reset the SIL" if s.flies_sil else ""
+            warn.append(f"[b white on red] CRASHED: {s.crash_name}{hint} [/]")
         if (d := descent_warning(s)) is not None:
             warn.append(f"[b white on red] {d} [/]")
         if s.failsafe:
@@ -267,6 +268,8 @@ HELP = """[b]Keys [/b](the paper's keypad; aliases)
 5 forward (up)        6 backward (down)
 7 ascend (w)          8 descend (s)
 9 unlock / lock (asks in flight)
+r reset the SIL: home, level, at rest, firmware
+  rebooted (asks first; a SIL only)
 q or ctrl+c quit      ? this help
 A motion key stays active 0.6 s after a press;
 hold it (key repeat) to keep it active."""

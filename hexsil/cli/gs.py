@@ -31,6 +31,9 @@ def add_options(p: argparse.ArgumentParser) -> None:
                    help=f"the dongle's UART rate (XBee BD; default: {GsConfig.baud})")
     p.add_argument("--truth-port", type=UDP_PORT.arg, default=None,
                    help=f"the SIL's truth channel (default: {GsConfig.truth_port}, +10 N for --instance N; 0: none)")
+    p.add_argument("--control-port", type=UDP_PORT.arg, default=None,
+                   help=f"the SIL's control channel, where r asks for a reset (default: {GsConfig.control_port}, "
+                        f"+10 N for --instance N; 0: none); used only while the SIL's truth channel is heard")
     add_instance_option(p)
     p.add_argument("--api-mode", type=int, choices=[0, 1, 2], default=None,
                    help=f"the dongle's XBee API mode (a serial port only; default: {GsConfig.api_mode})")
@@ -48,10 +51,11 @@ def gs_config(args: argparse.Namespace):
     from hexsil.groundstation.link import is_serial
     port = args.port or defaults.pty_path(args.instance)
     truth = defaults.truth_port(args.instance) if args.truth_port is None else args.truth_port
+    control = defaults.control_port(args.instance) if args.control_port is None else args.control_port
     if args.api_mode and not is_serial(port):
         raise ValueError(f"--api-mode {args.api_mode}: XBee API frames are a serial dongle's; {port} is not one")
     given = {"baud": args.baud, "api_mode": args.api_mode, "airframe": args.airframe, "frame": args.frame}
-    return GsConfig(port=port, truth_port=truth or None, tlog=checked_tlog(args.tlog),
+    return GsConfig(port=port, truth_port=truth or None, control_port=control or None, tlog=checked_tlog(args.tlog),
                     **{k: v for k, v in given.items() if v is not None})
 
 

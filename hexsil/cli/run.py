@@ -78,7 +78,8 @@ def run(args: argparse.Namespace) -> int:
             return None if code is None else (exit_status(code), log_tail(SIM_LOG))
 
         app = GroundStation(GsConfig(port=child.port, baud=cfg.link.baud, truth_port=cfg.truth_port, tlog=tlog,
-                                     api_mode=cfg.link.ground_api, airframe=cfg.airframe, frame=cfg.frame),
+                                     api_mode=cfg.link.ground_api, airframe=cfg.airframe, frame=cfg.frame,
+                                     control_port=cfg.control_port, sil=True),
                             sil_watch=sil_failed)
         app.run()
         failed = sil_failed()
