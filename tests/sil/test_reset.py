@@ -243,3 +243,31 @@ def test_refused_requests_are_logged_as_comments(tmp_path):
     text = log.read_text()
     assert "# t = 2.0025 (t_ns = 2002500000): reset from api: refused: refused: the craft is unlocked" in text
     assert load_control_log(log) == ()
+
+
+def test_a_commanded_reboot_in_the_sil_is_the_same_on_every_backend():
+    """MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN from the ground, through the link and the plant: every
+    backend reboots its firmware (the library and the process through their boards' watchdog
+    wait, the ELF through the part's watchdog), the SIL goes on, telemetry resumes from a fresh
+    boot; the pulses and the plant state at every exchange are the same on all three."""
+    cmd = mavlink.MAVLink_command_long_message(1, 1, mavlink.MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN, 0, 1.0,
+                                               0, 0, 0, 0, 0, 0)
+    runs = {}
+    for backend in BACKENDS:
+        g = ScriptedGcs()
+        g.at(1.0, "send", cmd)
+        seen: list = []
+
+        def observe(sim, seen=seen):
+            seen.append((sim.t_ns, sim.last_reply.pulse_halfus, sim.plant.state_vector().tobytes()))
+        with Sim(SimConfig.of(backend=backend), g) as sim:
+            sim.observers.append(observe)
+            sim.run(2.0)
+        acks = [(t, m.result) for t, m in g.messages if m.get_type() == "COMMAND_ACK"]
+        assert [r for _, r in acks] == [mavlink.MAV_RESULT_ACCEPTED], backend
+        boots = [t for t, p, _ in seen if t > 1_000_000_000 and p == (0,) * 6]
+        assert len(boots) == 1, (backend, boots)                          # the boot's frame: no pulse
+        st = g.last["HEXSIL_STATE"]
+        assert st.phase == 0 and st.time_boot_ms <= (2_000_000_000 - boots[0]) // 1_000_000, backend
+        runs[backend] = seen
+    assert runs["process"] == runs["inproc"] == runs["avr"]
