@@ -29,16 +29,19 @@ PHASE_LOCKED, PHASE_FLYING = 0, 4
 STANDBY_HALFUS = 2 * 1144
 
 
-def flight(seed: int, f_cpu: int | None) -> dict:
-    """Unlock by command (resent, as a ground station does), then by the keypad's '9' held 3 s,
-    then ascend; 8 s of simulated time with the faults on. Every exchange's pulses and bytes."""
+def flight(seed: int, f_cpu: int | None, keypad: bool) -> dict:
+    """Unlock by command (resent, as a ground station does), and with `keypad` by the keypad's
+    '9' held 3 s too, then ascend; 8 s of simulated time with the faults on. Every exchange's
+    pulses and bytes. (The keypad only where every unlock is refused: on a craft the command
+    unlocked, a '9' run is the lock key, and since issue 27 a heartbeat no longer breaks it.)"""
     from hexsil.sil.runner.scripted_gcs import ScriptedGcs
     from tests.support.faulty import record_flight
     g = ScriptedGcs()
-    for t in (0.5, 0.8, 1.1):
+    for t in (0.5, 0.8, 1.1, 1.4, 1.7):
         g.unlock(t)
-    for i in range(60):                      # a keypad's '9' every 50 ms for 3 s (its firmware
-        g.raw(2.0 + 0.05 * i, b"9")          # time at 8 MHz is half: 1.5 s, past the 1 s run)
+    if keypad:
+        for i in range(60):                  # a keypad's '9' every 50 ms for 3 s (its firmware
+            g.raw(2.0 + 0.05 * i, b"9")      # time at 8 MHz is half: 1.5 s, past the 1 s run)
     g.hold({7}, 5.5, 0.3)
     out = record_flight(g, 8.0, backend="avr", seed=seed, avr=AvrOptions(f_cpu=f_cpu))
     msgs = list(Decoder().feed(b"".join(out["tx"])))
@@ -55,7 +58,7 @@ def board():
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_at_16_mhz_the_clock_is_right_and_it_flies(board, seed):
-    f = flight(seed, None)
+    f = flight(seed, None, keypad=False)
     assert sum(h.lost for h in f["hops"]) > 0 and sum(h.corrupted for h in f["hops"]) > 0   # the faults were on
     assert len(f["state"]) >= 30                                            # 5 Hz, minus the lost ones
     assert {(s.clock_hz, s.clock_ok) for s in f["state"]} == {(16_000_000, 1)}
@@ -70,7 +73,7 @@ def test_at_16_mhz_the_clock_is_right_and_it_flies(board, seed):
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_at_8_mhz_the_mismatch_is_reported_and_it_never_unlocks(board, seed):
-    f = flight(seed, 8_000_000)
+    f = flight(seed, 8_000_000, keypad=True)
     assert sum(h.lost for h in f["hops"]) > 0 and sum(h.corrupted for h in f["hops"]) > 0
     # the link works at the measured clock: the firmware's time runs at half speed, so HEXSIL_STATE
     # comes at 2.5 Hz (8 s minus the boot, less the lost frames)
