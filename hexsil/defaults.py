@@ -24,8 +24,12 @@ def truth_port(instance: int = 0) -> int:
     return TRUTH_PORT + INSTANCE_STRIDE * instance
 
 
-def control_port(instance: int = 0) -> int:
-    """The SIL's control channel of instance N: its truth port + 1 (14661 + 10 N)."""
+def control_port(instance: int = 0, truth: int | None = None) -> int:
+    """The SIL's control channel, beside its truth channel: a truth port given explicitly + 1
+    (so two SILs told apart by their truth ports never share one), else instance N's
+    (14661 + 10 N)."""
+    if truth:
+        return truth + 1 if truth < 65535 else truth - 1
     return CONTROL_PORT + INSTANCE_STRIDE * instance
 
 

@@ -58,7 +58,7 @@ def _value(args: argparse.Namespace, dest: str):
     if v is None and dest == "truth_port":
         return defaults.truth_port(getattr(args, "instance", 0))
     if v is None and dest == "control_port":
-        return defaults.control_port(getattr(args, "instance", 0))
+        return defaults.control_port(getattr(args, "instance", 0), getattr(args, "truth_port", None))
     return SETTING_OPTIONS[dest][1] if v is None else v
 
 
@@ -231,7 +231,8 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
              help="UDP port on 127.0.0.1 for HEXSIL_TRUTH (default: {default}, +10 N for --instance N; 0: off)")
     _setting(p, "--control-port", "control_port", type=UDP_PORT.arg,
              help="UDP port on 127.0.0.1 for the SIL's control channel (reset, SIM_* parameters: HEXSIL_SIM_COMMAND; "
-                  "docs/sil.md) (default: {default}, the truth port + 1, +10 N for --instance N; 0: off)")
+                  "docs/sil.md) (default: {default}, the truth port + 1: +10 N for --instance N, or a --truth-port given + 1; "
+                  "0: off)")
     p.add_argument("--scenario", help="run a scenario file (or a bundled name) headless and report its checks; "
                                       "the options given here override its [sim]")
 

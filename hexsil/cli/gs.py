@@ -56,7 +56,7 @@ def gs_config(args: argparse.Namespace):
     from hexsil.groundstation.link import is_serial
     port = args.port or defaults.pty_path(args.instance)
     truth = defaults.truth_port(args.instance) if args.truth_port is None else args.truth_port
-    control = defaults.control_port(args.instance) if args.control_port is None else args.control_port
+    control = defaults.control_port(args.instance, args.truth_port) if args.control_port is None else args.control_port
     if args.api_mode and not is_serial(port):
         raise ValueError(f"--api-mode {args.api_mode}: XBee API frames are a serial dongle's; {port} is not one")
     given = {"baud": args.baud, "api_mode": args.api_mode, "airframe": args.airframe, "frame": args.frame,

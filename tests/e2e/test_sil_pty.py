@@ -159,7 +159,7 @@ def test_ctrl_c_leaves_nothing_behind(tmp_path):
 @pytest.mark.parametrize("backend", ["process", "inproc"])
 def test_hexsil_sim_runs_headless_for_a_duration(backend):
     """The compiled loop's very first exchange (no ground station, no Python step before it)."""
-    r = subprocess.run(HEXSIL + ["sim", "--no-pty", "--truth-port", "0", "--pacing", "0", "--duration", "2",
+    r = subprocess.run(HEXSIL + ["sim", "--no-pty", "--truth-port", "0", "--control-port", "0", "--pacing", "0", "--duration", "2",
                                  "--backend", backend], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "stopped at t=2.00 s" in r.stdout

@@ -274,7 +274,9 @@ def test_two_instances_side_by_side(tmp_path):
         assert not ears[b].last["HEARTBEAT"].base_mode & ARMED       # its own craft, untouched
         assert not ptys[b].last["HEARTBEAT"].base_mode & ARMED
         assert "COMMAND_ACK" not in ears[b].last and "COMMAND_ACK" not in ptys[b].last
-        assert ears[a].last["COMMAND_ACK"].result == 0
+        # the unlock's answer: IN_PROGRESS at once, ACCEPTED when the level calibration passes (1.28 s)
+        wait(lambda: "COMMAND_ACK" in ears[a].last and ears[a].last["COMMAND_ACK"].result == 0,
+             "the first instance's unlock accepted", 30)
         for e in (*ears.values(), *ptys.values()):
             e.c.close()
     finally:

@@ -39,6 +39,14 @@ def test_what_is_given_is_taken_as_given_even_with_an_instance():
     assert c.truth_port == 15999 and c.control_port == 15998
     assert cfg("--no-udp", "--no-pty").udp_out == () and cfg("--no-pty").pty_link is None
     assert cfg("--control-port", "0").control_port is None                    # 0: off
+    # a truth port given moves the control channel beside it: SILs (and test runs) told apart by
+    # their truth ports never share one (a CI run beside another SIL found 14661 taken)
+    assert cfg("--truth-port", "15010").control_port == 15011
+    assert cfg("-I", "3", "--truth-port", "15010").control_port == 15011
+    assert cfg("--truth-port", "0").control_port == 14661                     # no truth: the instance's
+    from hexsil.cli import build_parser
+    from hexsil.cli.gs import gs_config
+    assert gs_config(build_parser().parse_args(["gs", "--truth-port", "15010"])).control_port == 15011
 
 
 @pytest.mark.parametrize("argv, needle", [
