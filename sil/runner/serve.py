@@ -21,7 +21,14 @@ class SilStartError(RuntimeError):
     """The SIL's child process did not come up; the message carries its log's tail."""
 
 
-def serve(cfg: SimConfig, duration_s: float = 0.0, say=print) -> None:
+def _say(*text) -> None:
+    """A line out at once: a reader on a pipe (a test, `| tee`, hexsil run's log) waits for the
+    banner, and a pipe is block-buffered unless the environment says otherwise (PYTHONUNBUFFERED:
+    set on the developers' machines, not on a new one)."""
+    print(*text, flush=True)
+
+
+def serve(cfg: SimConfig, duration_s: float = 0.0, say=_say) -> None:
     """Run the SIL, printing where to connect, until stopped; the pty and its lock go with it."""
     stop = {"now": False}
 

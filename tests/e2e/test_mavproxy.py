@@ -13,7 +13,7 @@ def test_mavproxy_arms_the_craft(tmp_path):
     mavproxy = Path(sys.executable).parent / "mavproxy.py"
     assert mavproxy.exists(), "MAVProxy is a test dependency (pyproject [test])"
     sil = SilProcess(tmp_path, "--backend", "process", pacing=1.0)
-    mp = subprocess.Popen([sys.executable, str(mavproxy), f"--master={sil.pty}", "--baudrate", "57600", "--nodtr",
+    mp = subprocess.Popen([sys.executable, "-u", str(mavproxy), f"--master={sil.pty}", "--baudrate", "57600", "--nodtr",
                            "--mav20", "--non-interactive", "--cmd=arm throttle"], cwd=tmp_path,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     out_mp = LineReader(mp.stdout, "MAVProxy")
@@ -35,7 +35,7 @@ class MavProxy:
         import queue
         import threading
         mavproxy = Path(sys.executable).parent / "mavproxy.py"
-        self.proc = subprocess.Popen([sys.executable, str(mavproxy), f"--master={master}", "--baudrate", "57600",
+        self.proc = subprocess.Popen([sys.executable, "-u", str(mavproxy), f"--master={master}", "--baudrate", "57600",
                                       "--nodtr", "--mav20"], cwd=tmp_path, stdin=subprocess.PIPE,
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         self.lines: "queue.Queue[str]" = queue.Queue()

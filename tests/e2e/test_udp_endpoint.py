@@ -152,7 +152,7 @@ def test_mavproxy_watches_over_udp_while_the_pty_flies(udp_and_pty, tmp_path):
     sil, udp, pty, port = udp_and_pty
     udp.c.close()                                 # MAVProxy takes the port
     mavproxy = Path(sys.executable).parent / "mavproxy.py"
-    mp = subprocess.Popen([sys.executable, str(mavproxy), f"--master=udpin:127.0.0.1:{port}", "--non-interactive"],
+    mp = subprocess.Popen([sys.executable, "-u", str(mavproxy), f"--master=udpin:127.0.0.1:{port}", "--non-interactive"],
                           cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     seen, buf, sent = [], b"", False
     try:
