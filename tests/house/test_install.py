@@ -37,6 +37,7 @@ USED = {
     "make": lambda: shutil.which("make"),
     "avrdude": lambda: shutil.which("avrdude"),
     "avr-gdb": lambda: shutil.which("avr-gdb"),
+    "pgrep": lambda: shutil.which("pgrep"),          # procps: not in a minimal Debian (./dev fresh found it)
 }
 
 
