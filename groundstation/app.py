@@ -38,62 +38,45 @@ KEY_ALIASES = {"1": 1, "2": 2, "3": 3, "4": 4, "5": 5, "6": 6, "7": 7, "8": 8, "
 # (no alias for 9: the lock is the one key that must be meant)
 
 
-class ConfirmQuit(ModalScreen[bool]):
+class Confirm(ModalScreen[bool]):
+    """A y/n question before an action that cannot be taken back; a subclass is its text. Those
+    asked twice (a plain try first, then the forced one) give a text for each: TEXT[force]."""
     BINDINGS = [Binding("y", "answer(True)", "yes"), Binding("n,escape", "answer(False)", "no")]
+    TEXT: dict[bool, str] = {}
+
+    def __init__(self, force: bool = False) -> None:
+        super().__init__()
+        self.force = force
 
     def compose(self) -> ComposeResult:
         with Vertical(id="confirm-box"):
-            yield Static("[b]The craft is UNLOCKED.[/b]\nQuit anyway? It keeps its last command\n"
-                         "until its link-loss failsafe acts.   [b]y[/b] / [b]n[/b]")
+            yield Static(self.TEXT[self.force] + "   [b]y[/b] / [b]n[/b]")
 
     def action_answer(self, yes: bool) -> None:
         self.dismiss(yes)
 
 
-class ConfirmLock(ModalScreen[bool]):
+class ConfirmQuit(Confirm):
+    TEXT = {False: "[b]The craft is UNLOCKED.[/b]\nQuit anyway? It keeps its last command\n"
+                   "until its link-loss failsafe acts."}
+
+
+class ConfirmLock(Confirm):
     """Lock in flight: asked once before a plain lock (which the craft refuses unless it has
     landed), and once more, differently, before the force code that stops the motors."""
-    BINDINGS = [Binding("y", "answer(True)", "yes"), Binding("n,escape", "answer(False)", "no")]
     TEXT = {
-        False: "[b]The craft is FLYING.[/b]\nSend lock? It is refused unless the craft has landed.   "
-               "[b]y[/b] / [b]n[/b]",
-        True: "[b]Lock REFUSED: the craft is flying.[/b]\nFORCE-STOP the motors? It will fall.   "
-              "[b]y[/b] / [b]n[/b]",
+        False: "[b]The craft is FLYING.[/b]\nSend lock? It is refused unless the craft has landed.",
+        True: "[b]Lock REFUSED: the craft is flying.[/b]\nFORCE-STOP the motors? It will fall.",
     }
 
-    def __init__(self, force: bool) -> None:
-        super().__init__()
-        self.force = force
 
-    def compose(self) -> ComposeResult:
-        with Vertical(id="confirm-box"):
-            yield Static(self.TEXT[self.force])
-
-    def action_answer(self, yes: bool) -> None:
-        self.dismiss(yes)
-
-
-class ConfirmReset(ModalScreen[bool]):
+class ConfirmReset(Confirm):
     """r: the SIL's reset, asked first. Refused by the SIL while the craft is unlocked: asked
     once more, differently, before the forced one (as the lock in flight)."""
-    BINDINGS = [Binding("y", "answer(True)", "yes"), Binding("n,escape", "answer(False)", "no")]
     TEXT = {
-        False: "[b]Reset the SIL?[/b]\nThe craft back home, level, at rest; its firmware reboots.   "
-               "[b]y[/b] / [b]n[/b]",
-        True: "[b]Reset REFUSED: the craft is unlocked.[/b]\nFORCE it? The motors stop, it is put back home.   "
-              "[b]y[/b] / [b]n[/b]",
+        False: "[b]Reset the SIL?[/b]\nThe craft back home, level, at rest; its firmware reboots.",
+        True: "[b]Reset REFUSED: the craft is unlocked.[/b]\nFORCE it? The motors stop, it is put back home.",
     }
-
-    def __init__(self, force: bool) -> None:
-        super().__init__()
-        self.force = force
-
-    def compose(self) -> ComposeResult:
-        with Vertical(id="confirm-box"):
-            yield Static(self.TEXT[self.force])
-
-    def action_answer(self, yes: bool) -> None:
-        self.dismiss(yes)
 
 
 class SilFailed(ModalScreen[None]):
