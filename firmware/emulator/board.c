@@ -49,8 +49,8 @@
 #include "hal/sim/lockstep_endpoint.h"
 #include "hal/sim/uart_timing.h"
 #include "hal/uart_rate.h"
-#include "src/generated/fw_config.h"
-#include "src/generated/fw_params.h"
+#include "generated/fw_config.h"
+#include "generated/fw_params.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -4,7 +4,7 @@
 #                   $(B)/emulator/hexsil-avr-probe  runs a test ELF and prints its pin events
 #   make selftest   $(B)/selftest/*.elf              one small ELF per peripheral (tests/emulator)
 EMU_DIR    := emulator
-EMU_CFLAGS := -O2 -g -std=gnu11 -D_GNU_SOURCE $(WARN) -Wno-missing-field-initializers -I. -isystem /usr/include/simavr \
+EMU_CFLAGS := -O2 -g -std=gnu11 -D_GNU_SOURCE $(WARN) -Wno-missing-field-initializers -I. -Icommon -I.. -isystem /usr/include/simavr \
               -isystem ../protocol/generated/c
 EMU_LIBS   := -lsimavr -lelf -lm
 EMU_COMMON := $(EMU_DIR)/at90can128.c $(EMU_DIR)/harness.c

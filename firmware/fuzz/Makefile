@@ -31,11 +31,11 @@ OBJ_CMP   := $(patsubst $(FW)/src/%.c,$(O)/src_%.o,$(SRC_CMP))
 OBJ_PLAIN := $(patsubst $(FW)/src/%.c,$(O)/src_%.o,$(SRC_PLAIN)) $(O)/host_board.o $(O)/hal_lib.o
 FW_OBJ    := $(OBJ_CMP) $(OBJ_PLAIN)
 
-HDRS := $(wildcard $(FW)/src/*.h $(FW)/src/generated/*.h $(FW)/hal/*.h $(FW)/hal/*/*.h \
+HDRS := $(wildcard $(FW)/src/*.h $(FW)/common/*.h $(FW)/common/generated/*.h $(FW)/hal/*.h $(FW)/hal/*/*.h \
           $(FW)/../protocol/generated/c/*.h $(FW)/../protocol/generated/c/hexsil/*.h)
 
 # as firmware/Makefile, from this directory
-INCLUDES := -I$(FW) -I$(FW)/src -isystem $(FW)/../protocol/generated/c
+INCLUDES := -I$(FW) -I$(FW)/src -I$(FW)/common -I$(FW)/.. -isystem $(FW)/../protocol/generated/c
 WARN     := -Wall -Wextra -Werror -Wshadow -Wpointer-arith -Wstrict-prototypes -Wmissing-prototypes -Wundef
 SAN      := -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 CFLAGS_FUZZ := -O1 -g -std=c11 -D_GNU_SOURCE $(SAN) $(WARN) $(INCLUDES)

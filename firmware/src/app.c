@@ -14,7 +14,7 @@
 #include "reboot.h"
 #include "statustext.h"
 #include "telemetry.h"
-#include "../../protocol/generated/c/hexsil_keys.h"
+#include <hexsil_keys.h>
 #include <string.h>
 
 static fc_t fc;

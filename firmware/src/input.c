@@ -1,7 +1,7 @@
 /* Held and released keys, in simulated time (the rules are in input.h). */
 #include "input.h"
 #include "arming.h"
-#include "../../protocol/generated/c/hexsil_keys.h"
+#include <hexsil_keys.h>
 
 /* fc_t.raw_pending: the digit 1..9, or */
 #define RAW_LOOSE 0x7Fu    /* a loose byte that is no digit alone: noise, a bad frame, a digit in a burst */

@@ -5,7 +5,7 @@
 #include "params.h"
 #include "statustext.h"
 #include "telemetry.h"
-#include "../../protocol/generated/c/hexsil_keys.h"
+#include <hexsil_keys.h>
 
 #include <string.h>
 

@@ -1,5 +1,5 @@
 /* The parameters: MAVLink's parameter protocol (PARAM_REQUEST_LIST, _READ, _SET, _VALUE) over
- * the table generated from firmware/config.toml [params] (src/generated/fw_params.h: names,
+ * the table generated from firmware/config.toml [params] (common/generated/fw_params.h: names,
  * defaults, ranges; Python's twin protocol/generated/params.py).
  *  - Live values are float32 in RAM (4 B each), as MAVLink carries them; params_apply derives
  *    what they drive into fc_t (fs_timeout_us, rc_hold_us, tilt_per_unit, yaw_per_unit, gcs_bound), which

@@ -61,7 +61,7 @@ def test_isqrt_is_floor_sqrt(core):
 def test_isqrt_is_exact_for_every_value_the_accelerometer_gives(core):
     """attitude_from_accel's argument, ay^2 + az^2, for every pair of 10-bit counts (x16, around
     the zero-g count): the table seed and its correction give floor(sqrt) at each of them."""
-    cfg = (FW / "src" / "generated" / "fw_config.h").read_text()
+    cfg = (FW / "common" / "generated" / "fw_config.h").read_text()
     zero = int(re.search(r"#define FW_ACC_ZERO_COUNT_X16 (\d+)", cfg).group(1))
     c = np.arange(1024, dtype=np.int64) * 16 + 8 - zero
     sq = c * c
@@ -168,7 +168,7 @@ def test_the_bounds_that_keep_motor_d_in_16_bits(core):
     """attitude.c keeps motor_d_q4 in 16 bits by a bound (its _Static_assert) that takes two
     facts from here: the rpm -> pulse -> rpm round trip moves an rpm by at most
     CURVE_ROUND_TRIP_RPM (16) anywhere in [idle, max], and no pattern factor exceeds 2 halves."""
-    cfg = (FW / "src" / "generated" / "fw_config.h").read_text()
+    cfg = (FW / "common" / "generated" / "fw_config.h").read_text()
     idle, top = (int(re.search(rf"#define {n} (\d+)", cfg).group(1)) for n in ("FW_IDLE_RPM", "FW_MAX_RPM"))
     worst = max(abs(core.mixer_rpm_for_pulse(core.mixer_pulse_for_rpm(w)) - w) for w in range(idle, top + 1))
     assert worst <= 16

@@ -52,7 +52,7 @@ def top(tmp_path_factory):
     config.write_text(text.replace('airframe = "paper_table1"', f'airframe = "{airframe}"', 1))
     subprocess.run([sys.executable, str(TOP / "tools" / "generate.py"), "--fw-config", str(config), "--out", str(tree)],
                    check=True, capture_output=True, text=True)
-    header = (tree / "firmware" / "src" / "generated" / "fw_config.h").read_text()
+    header = (tree / "firmware" / "common" / "generated" / "fw_config.h").read_text()
     assert "#define FW_ACC_SIGN_Y -1" in header and "#define FW_ACC_SIGN_Z -1" in header
     build = tmp / "build"
     r = subprocess.run(["make", "-s", "-C", str(tree / "firmware"), f"B={build}", "host"], capture_output=True, text=True)

@@ -41,7 +41,7 @@ def c_values(tmp_path_factory):
     (tmp / "probe.c").write_text("\n".join(src))
     exe = tmp / "probe"
     subprocess.run(["cc", "-std=c11", "-Wall", "-Wextra", "-Werror", "-Wundef", "-Wconversion",
-                    "-I", str(TOP / "firmware"), "-I", str(TOP / "firmware" / "src"),
+                    "-I", str(TOP / "firmware"), "-I", str(TOP / "firmware" / "src"), "-I", str(TOP / "firmware" / "common"),
                     "-o", str(exe), str(tmp / "probe.c")], check=True)
     lines = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.splitlines()
     head = lines[0].split()

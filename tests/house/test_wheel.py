@@ -259,12 +259,12 @@ def test_the_wheel_holds_the_package_data(wheel):
     assert len(want) >= 20 and want <= names, sorted(want - names)
     assert "hexsil/groundstation/gs.tcss" in names
     # the firmware: its Makefile and every source it compiles, the generated config header too
-    assert {"hexsil/firmware/Makefile", "hexsil/firmware/src/main.c", "hexsil/firmware/src/generated/fw_config.h",
+    assert {"hexsil/firmware/Makefile", "hexsil/firmware/src/main.c", "hexsil/firmware/common/generated/fw_config.h",
             "hexsil/firmware/hal/hal.h", "hexsil/firmware/hal/host/hal_host.c",
             "hexsil/firmware/hal/sim/shm_plant.c", "hexsil/firmware/hal/lib/hal_lib.c",
             "hexsil/firmware/hal/avr/board_avr.c"} <= names
     sources = {f"hexsil/firmware/{p.relative_to(ROOT / 'firmware')}"
-               for pat in ("src/*.[ch]", "src/generated/*.h", "hal/*.h", "hal/*/*.[ch]")
+               for pat in ("src/*.[ch]", "common/*.h", "common/generated/*.h", "hal/*.h", "hal/*/*.[ch]")
                for p in (ROOT / "firmware").glob(pat)}
     assert len(sources) >= 30 and sources <= names, sorted(sources - names)
     assert not under("hexsil/firmware/build/"), "a build of the checkout went into the wheel"

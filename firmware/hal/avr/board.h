@@ -4,7 +4,7 @@
 
 #include <avr/io.h>
 
-#include "../../src/generated/fw_config.h"
+#include "generated/fw_config.h"
 
 #define BOARD_F_CPU FW_F_CPU /* firmware/config.toml [board] f_cpu */
 #if F_CPU != FW_F_CPU

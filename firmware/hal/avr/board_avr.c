@@ -3,7 +3,7 @@
 #include "board.h"
 #include "hal/hal.h"
 #include "hal/board_config.h"
-#include "../../src/generated/fw_config.h"
+#include "generated/fw_config.h"
 #include <avr/eeprom.h>
 #include <avr/interrupt.h>
 #include <avr/sleep.h>

@@ -1,7 +1,7 @@
 /* USART0 to the XBee: interrupt-driven RX and TX rings, so telemetry never blocks control. */
 #include "board.h"
 #include "hal/hal.h"
-#include "../../src/ring.h"
+#include "ring.h"
 #include "hal/uart_rate.h"
 #include <avr/interrupt.h>
 

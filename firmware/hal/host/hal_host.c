@@ -8,10 +8,10 @@
  * after hal_reboot when the board's watchdog wait is over. hal_wait then returns to main's loop,
  * whose app_poll is the new boot's first pass (as main's first). */
 #include "hal/hal.h"
-#include "host_board.h"
-#include "../sim/lockstep_endpoint.h"
-#include "../../src/app.h"
-#include "../../src/generated/fw_params.h"
+#include "hal/host/host_board.h"
+#include "hal/sim/lockstep_endpoint.h"
+#include "app.h"
+#include "generated/fw_params.h"
 #include <stdlib.h>
 
 _Static_assert(HOST_ADC_CHANNELS == LOCKSTEP_ADC_CHANNELS, "the board's ADC channels are the request's");

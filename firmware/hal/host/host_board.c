@@ -9,11 +9,11 @@
  *  - a reboot (hal_reboot) as the AVR's watchdog does it: the firmware stops, the outputs hold
  *    until the watchdog resets the board WDT_REBOOT_US later, then no pulse, and the firmware
  *    starts again from app_init at the first control tick after the reset, its clock 0 there. */
-#include "host_board.h"
+#include "hal/host/host_board.h"
 #include "hal/hal.h"
 #include "hal/uart_rate.h"
-#include "../sim/uart_timing.h"
-#include "../../src/generated/fw_config.h"
+#include "hal/sim/uart_timing.h"
+#include "generated/fw_config.h"
 #include <stdio.h>
 #include <string.h>
 

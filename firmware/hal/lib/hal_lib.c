@@ -1,9 +1,9 @@
 /* The host board as a shared library, for the SIL's fast in-process backend: the same
  * board (host_board.c) and the same portable code as the lockstep process, called directly. */
 #include "hal/hal.h"
-#include "../host/host_board.h"
-#include "../../src/app.h"
-#include "../../src/generated/fw_params.h"
+#include "hal/host/host_board.h"
+#include "app.h"
+#include "generated/fw_params.h"
 
 void hal_init(void) {}
 void hal_wait(uint32_t wake_us) { (void)wake_us; }

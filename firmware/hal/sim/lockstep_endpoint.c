@@ -1,5 +1,5 @@
-#include "lockstep_endpoint.h"
-#include "../../src/generated/fw_config.h"
+#include "hal/sim/lockstep_endpoint.h"
+#include "generated/fw_config.h"
 #include "shm_wait.h"
 #include <stdio.h>
 #include <stdlib.h>

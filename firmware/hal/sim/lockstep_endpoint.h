@@ -6,7 +6,7 @@
 #define LOCKSTEP_ENDPOINT_H
 
 #include <stdint.h>
-#include "../../../protocol/lockstep.h"
+#include "protocol/lockstep.h"
 
 #define LOCKSTEP_PARAMS_MAX 64
 

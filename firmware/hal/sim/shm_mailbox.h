@@ -8,7 +8,7 @@
 #ifndef SHM_MAILBOX_H
 #define SHM_MAILBOX_H
 
-#include "../../../protocol/lockstep.h"
+#include "protocol/lockstep.h"
 
 typedef lockstep_mailbox_t shm_mailbox_t;
 

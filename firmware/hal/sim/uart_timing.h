@@ -15,7 +15,7 @@
 #define UART_TIMING_H
 
 #include <stdint.h>
-#include "../../src/generated/fw_config.h"
+#include "generated/fw_config.h"
 
 #define UART_TICK_NS ((uint64_t)FW_CONTROL_DT_US * 1000ULL)
 #define UART_RX_LEAD_NS 100000ULL /* > the AVR's tick-to-UART-read time (~10 us measured) */
