@@ -130,7 +130,7 @@ def test_the_firmware_includes_only_protocol_and_its_own_tree():
             continue
         for kind, name in INCLUDE.findall(path.read_text()):
             if kind == '"':
-                found = [d / name for d in (path.parent, fw, fw / "src") if (d / name).exists()]
+                found = [d / name for d in (path.parent, fw, fw / "src", fw / "common", TOP) if (d / name).exists()]
                 if not found:
                     bad.append(f"{path.relative_to(TOP)}: \"{name}\" not found")
                     continue
