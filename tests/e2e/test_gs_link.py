@@ -12,6 +12,7 @@ import pytest
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.link import RadioLink
 from hexsil.protocol.generated import hexsil_mavlink as mavlink
+from tests.support.sil_process import free_udp_port
 
 
 def wait_until(cond, timeout: float = 10.0) -> bool:
@@ -21,6 +22,14 @@ def wait_until(cond, timeout: float = 10.0) -> bool:
             return True
         time.sleep(0.005)
     return cond()
+
+
+def _pty_and_truth_port() -> tuple[int, int, int]:
+    """A pty for the radio (its master end non-blocking, as the fake SIL's side) and a free UDP
+    port for the truth channel."""
+    master, slave = os.openpty()
+    os.set_blocking(master, False)
+    return master, slave, free_udp_port()
 
 
 def test_split_frames_garbage_and_gaps_are_read_as_mavutil_would(tmp_path):
@@ -85,12 +94,7 @@ def test_manual_control_keeps_20_hz_of_sim_time_at_any_pacing(tmp_path, pacing):
     20 Hz of the SIL's time (a link paced on wall time would give 10 at 2x). Kept to paces whose
     send period (50 ms / pacing of wall time) a loaded machine's thread wakes within; higher
     pacings, and late wakes, are the next test's, on a simulated clock."""
-    master, slave = os.openpty()
-    os.set_blocking(master, False)
-    probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    probe.bind(("127.0.0.1", 0))
-    port = probe.getsockname()[1]
-    probe.close()
+    master, slave, port = _pty_and_truth_port()
     link = RadioLink(GsConfig(port=os.ttyname(slave), tlog=tmp_path / "t.tlog", truth_port=port, key_hold_s=60.0))
     sim = {"t": 0.0}
     stop = threading.Event()
@@ -194,12 +198,7 @@ def test_manual_control_keeps_20_hz_of_sim_time_on_a_simulated_busy_machine(tmp_
     rng = random.Random(26)
     clock = {"wall": 10.0}
     monkeypatch.setattr(link_mod, "time", SimpleNamespace(monotonic=lambda: clock["wall"], strftime=time.strftime))
-    master, slave = os.openpty()
-    os.set_blocking(master, False)
-    probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    probe.bind(("127.0.0.1", 0))
-    port = probe.getsockname()[1]
-    probe.close()
+    master, slave, port = _pty_and_truth_port()
     link = RadioLink(GsConfig(port=os.ttyname(slave), tlog=tmp_path / "t.tlog", truth_port=port, key_hold_s=1e9))
     enc = mavlink.MAVLink(None, srcSystem=1, srcComponent=1)
     dec = mavlink.MAVLink(None)
