@@ -336,6 +336,16 @@
         <param index="6" label="Test Order" enum="MOTOR_TEST_ORDER">Motor test order.</param>
         <param index="7">Empty</param>
       </entry>
+      <entry value="245" name="MAV_CMD_PREFLIGHT_STORAGE" hasLocation="false" isDestination="false">
+        <description>Request storage of different parameter values and logs. This command will be only accepted if in pre-flight mode. hexsil: param1 2 (reset to defaults) only, and only locked.</description>
+        <param index="1" label="Parameter Storage">Parameter storage: 0: read from EEPROM, 1: write current to EEPROM, 2: reset to defaults.</param>
+        <param index="2" label="Mission Storage">Mission storage (unused here).</param>
+        <param index="3" label="Logging Rate">Onboard logging (unused here).</param>
+        <param index="4">Reserved</param>
+        <param index="5">Empty</param>
+        <param index="6">Empty</param>
+        <param index="7">Empty</param>
+      </entry>
       <entry value="246" name="MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN" hasLocation="false" isDestination="false">
         <description>Request the reboot or shutdown of system components.</description>
         <param index="1" label="Autopilot" enum="REBOOT_SHUTDOWN_ACTION">Action to take for autopilot.</param>

@@ -39,6 +39,9 @@ def checked(name: str, value: float) -> float:
         raise ValueError(f"{name} = {value:g}: out of its range {spec.min:g}..{spec.max:g} {spec.units}")
     if spec.integer and not v.is_integer():
         raise ValueError(f"{name} = {value:g}: a whole number of {spec.units}")
+    if spec.values and v not in {code for code, _ in spec.values}:
+        raise ValueError(f"{name} = {value:g}: not one of its values "
+                         f"({', '.join(f'{code} {meaning}' for code, meaning in spec.values)})")
     return v
 
 

@@ -9,6 +9,7 @@
                             -> firmware/src/generated/fw_config.h (fixed-point constants)
   firmware/config.toml [params] -> firmware/src/generated/fw_params.h (the parameter table)
                             -> protocol/generated/params.py (the same, and the EEPROM block's layout)
+                            -> protocol/generated/hexsil.pdef.xml (the metadata: MAVProxy, QGroundControl)
 
 tests/firmware/test_generated.py regenerates into a temporary folder and fails on any difference.
 """
@@ -176,6 +177,17 @@ VERT_H_SHIFT = 12
 VERT_E_SHIFT = 10
 
 
+def _vz_per_stick_q24(cm_s: float) -> int:
+    """src/params.c: a climb rate (whole cm/s) as Q24 m/s per unit of stick (1000 full):
+    round(cm 2^24 / 10^5) = (cm 2^19 + 1562) / 3125, in 32 bits (no 64-bit divide on the AVR)."""
+    return (int(cm_s) * (1 << 19) + 1562) // 3125
+
+
+def _cms_q24(cm_s: float) -> int:
+    """src/params.c: a speed (whole cm/s) as Q24 m/s: round(cm 2^24 / 100) = (cm 2^22 + 12) / 25."""
+    return (int(cm_s) * (1 << 22) + 12) // 25
+
+
 def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, counts_per_g: float) -> None:
     v = cfg.get("vertical")
     if not isinstance(v, dict):
@@ -190,8 +202,12 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     g = 9.80665
     rpm_per_mps2 = hover / (2 * g)                 # the law's thrust model, linear about hover
     h_per_m = (1 << (24 - VERT_H_SHIFT)) / dt      # h units a metre
-    climb = num("climb_rate_mps", 0, 3)
-    d["FW_VZ_PER_STICK_Q24"] = round(climb * Q24 / 1000)
+    # the climb, descent and landing rates are parameters (cm/s, whole): their conversions are
+    # src/params.c's (integer, exact): the defaults' here, for the tests and the hold's bound
+    prm = _params(cfg, config)
+    climb = prm["PILOT_SPEED_UP"]["default"] / 100
+    d["FW_VZ_PER_STICK_Q24"] = _vz_per_stick_q24(prm["PILOT_SPEED_UP"]["default"])
+    d["FW_VZ_DN_PER_STICK_Q24"] = _vz_per_stick_q24(prm["PILOT_SPEED_DN"]["default"])
     d["FW_VZ_PER_X16_Q8"] = round(g / (counts_per_g * 16) * dt * Q24 * 256)   # a count x16 for a tick
     d["FW_H_UNITS_PER_M"] = round(h_per_m)
     d["FW_VERT_H_SHIFT"] = VERT_H_SHIFT
@@ -209,13 +225,13 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     d["FW_VERT_P_MAX_RPM"] = round(num("accel_max_mps2", 0, 9) * rpm_per_mps2)
     # height hold: climb rate Q24 = (height error >> 6) x this
     d["FW_VZ_PER_H64"] = round(num("height_gain_per_s", 0, 10) * Q24 / h_per_m * 64)
-    d["FW_VERT_HOLD_ERR_MAX_U"] = round(climb / v["height_gain_per_s"] * h_per_m)
+    d["FW_VERT_HOLD_ERR_MAX_U"] = round(climb / v["height_gain_per_s"] * h_per_m)   # the hold: PILOT_SPEED_UP's default
     d["FW_VERT_SETTLE_Q24"] = round(num("brake_settle_mps", 0, 1) * Q24)
     d["FW_VERT_BRAKE_MAX_MS"] = round(num("brake_max_s", 0, 10) * 1000)
-    d["FW_VERT_DESCENT_Q24"] = round(num("descent_rate_mps", 0, 3) * Q24)
+    d["FW_VERT_DESCENT_Q24"] = _cms_q24(prm["LAND_SPEED_HIGH"]["default"])
     # the descent's integral: rpm Q20 a tick per Q14 m/s of error
     d["FW_VERT_DESCENT_KI_Q20"] = max(1, round(num("descent_integral_per_s2", 0, 10) * rpm_per_mps2 * dt / e_one * (1 << 20)))
-    d["FW_VERT_LANDING_Q24"] = round(num("landing_rate_mps", 0, 1.5) * Q24)
+    d["FW_VERT_LANDING_Q24"] = _cms_q24(prm["LAND_SPEED"]["default"])
     d["FW_VERT_LANDING_H_U"] = round(num("landing_height_m", 0, 100) * h_per_m)
     d["FW_VERT_SAT_X16"] = round(num("saturated_g", 1.5, 3.6) * counts_per_g * 16)
     # the fallback: the model's climb rate, Q24, a tick per rpm of collective above the trim
@@ -239,8 +255,67 @@ def _gen_vertical(d: dict, cfg: dict, config: Path, hover: float, dt: float, cou
     d["FW_FB_BRAKE_RPM"] = round(num("fallback_brake_mps2", 0, 5) * rpm_per_mps2)
     # the fallback's trim, bounded under its push: the cap stays under the model's hover
     d["FW_FB_TRIM_MAX_RPM"] = d["FW_FB_PUSH_RPM"] - 1
-    if v["descent_rate_mps"] < v["landing_rate_mps"]:
-        raise ValueError(f"{config}: [vertical] descent_rate_mps is below landing_rate_mps")
+    for name in ("PILOT_SPEED_UP", "PILOT_SPEED_DN", "LAND_SPEED", "LAND_SPEED_HIGH"):
+        p = prm[name]
+        if not (p["integer"] and p["units"] == "cm/s" and p["min"] >= 1):
+            raise ValueError(f"{config}: [params.{name}]: whole cm/s from 1 (src/params.c converts it exactly)")
+        if _vz_per_stick_q24(p["max"]) >= 65536 or p["max"] * (1 << 22) >= 1 << 32:
+            raise ValueError(f"{config}: [params.{name}] max = {p['max']:g}: past the law's 16-bit factor")
+
+
+# --- the parameters' conversions: the firmware's (src/params.c params_derive), in float32 ---------
+def _f32(x: float) -> "np.float32":
+    import numpy as np
+    return np.float32(x)
+
+
+def _f32lit(x: float) -> str:
+    """A C float literal that is exactly float32(x): the compilers of both boards parse it to the
+    same float, and the emulation below starts from the same one."""
+    return f"{float(_f32(x))!r}f"
+
+
+def _round_f32(x) -> int:
+    """(int32_t)(x + 0.5f) for x >= 0: the firmware's rounding (one float32 add, then truncation)."""
+    import numpy as np
+    return int(np.float32(x) + np.float32(0.5))
+
+
+def _attitude_gains(prm: dict, axis: str, per_acc: float, dt: float, lo_hi: str | None,
+                    values: dict | None = None) -> tuple[int, int, int]:
+    """kp, kd (whole rpm per rad, per rad/s) and ki of one axis, as src/params.c computes them:
+    kd = BW x rpm_per_acc; kp = kd x P; ki = kp x I x dt 2^3 (float32 products, each rounded
+    to the nearest once); yaw: kd only (its law has no angle error: kp 0, ki 0)."""
+    ax = {"roll": "RLL", "pitch": "PIT", "yaw": "YAW"}[axis]
+
+    def val(name):
+        if values is not None and name in values:
+            return values[name]
+        return prm[name]["default" if lo_hi is None else lo_hi]
+    kd_f = _f32(val(f"HX_RAT_{ax}_BW")) * _f32(per_acc)
+    if axis == "yaw":
+        return 0, _round_f32(kd_f), 0
+    kp_f = kd_f * _f32(val(f"ATC_ANG_{ax}_P"))
+    ki_f = kp_f * _f32(val(f"HX_ANG_{ax}_I")) * _f32(dt * 8)
+    return _round_f32(kp_f), _round_f32(kd_f), _round_f32(ki_f)
+
+
+def _check_attitude_gains(prm: dict, axis: str, per_acc: float, dt: float, config: Path, what: str) -> None:
+    """The largest gains the ranges allow must fit attitude.c's law: int16 factors, kp + kd under
+    2^16 (kp e - kd r in an int32)."""
+    kp, kd, ki = _attitude_gains(prm, axis, per_acc, dt, "max")
+    if kp > 32767 or kd > 32767 or ki > 32767 or kp + kd >= 65535:
+        raise ValueError(f"{config}: [params] the attitude gains' ranges give {what} kp {kp}, kd {kd}, ki {ki} "
+                         f"rpm at their max: past attitude.c's 16-bit factors")
+
+
+def _observer_gains(lam: float, acc: float, obs: dict) -> tuple[int, int, int, int]:
+    """L1, L2, L3 and the free flight's K as src/params.c: lambda x K1, (lambda lambda) x K2,
+    (lambda lambda lambda) x K3, p x K4, in float32, rounded once."""
+    l = _f32(lam)
+    l2 = l * l
+    return (_round_f32(l * _f32(obs["FW_OBS_L1_PER_BW"])), _round_f32(l2 * _f32(obs["FW_OBS_L2_PER_BW2"])),
+            _round_f32(l2 * l * _f32(obs["FW_OBS_L3_PER_BW3"])), _round_f32(_f32(acc) * _f32(obs["FW_ACC_K_PER_P"])))
 
 
 def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
@@ -309,11 +384,14 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     table = "#define FW_RPM_BY_HALFUS { \\\n    " + ", \\\n    ".join(rows) + " }"
     d["FW_TAKEOFF_RPM"] = round(float(__import__("numpy").interp(pul["takeoff_us"], us, rpm)))
     d["FW_IDLE_RPM"] = round(float(__import__("numpy").interp(pul["standby_us"], us, rpm)))
-    # attitude reference model and PD gains, per frame mode and axis
+    # attitude PID gains, per frame mode and axis: from the parameters (ATC_ANG_*_P, HX_RAT_*_BW,
+    # HX_ANG_*_I) and each axis's rpm per rad/s^2 (1/b: the frame's geometry over the inertia), as
+    # src/params.c converts them (float32, in the same order); the defaults' here
     inertia = af.body.inertia_kgm2
-    wn, zeta = mo["attitude_bandwidth_rad_s"], mo["attitude_damping"]
+    prm = _params(cfg, config)
     blocks = []
     dist_max = 0.0
+    d["FW_KI_PER_KP"] = _f32lit(dt * 8)     # ki: rpm Q16 per tick per Q13 rad, = kp x I x dt x 2^3
     for mode in FrameMode:
         afg = af.with_geometry(mode)                    # its rotors and motion patterns (frames/*.toml)
         tag = mode.tag
@@ -322,12 +400,16 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
             pattern = afg.patterns.axis(axis)
             g = _pattern_gain(afg, pattern, i, inertia[i], dt)          # rad/s per tick per rpm^2
             b = g * hover / dt                                                # rad/s^2 per rpm at hover
-            d[f"FW_{tag}_KP_{axis.upper()}"] = round(wn * wn / b * 256)       # rpm per rad, Q8
-            d[f"FW_{tag}_KD_{axis.upper()}"] = round(2 * zeta * wn / b * 256) # rpm per rad/s, Q8
-            if axis != "yaw":   # integral: rpm per tick per rad of error, Q3 (the error is Q13 rad: Q16 rpm)
-                d[f"FW_{tag}_KI_{axis.upper()}"] = round(wn * wn / b * mo["attitude_integral_rate_rad_s"] * dt * 8)
+            per_acc = f"FW_{tag}_RPM_PER_ACC_{axis.upper()}"
+            d[per_acc] = _f32lit(1.0 / b)                                     # rpm per rad/s^2
+            gains = _attitude_gains(prm, axis, 1.0 / b, dt, lo_hi=None)
+            d[f"FW_{tag}_KP_{axis.upper()}"] = gains[0]        # rpm per rad (yaw: 0, it has no angle loop)
+            d[f"FW_{tag}_KD_{axis.upper()}"] = gains[1]        # rpm per rad/s
+            if axis != "yaw":   # integral: rpm Q16 per tick per Q13 rad of error
+                d[f"FW_{tag}_KI_{axis.upper()}"] = gains[2]
                 # the largest rate change a tick the axis's differential makes: the observer's bound
                 dist_max = max(dist_max, g * hover * mo[f"{axis}_delta_max_rpm"])
+            _check_attitude_gains(prm, axis, 1.0 / b, dt, config, f"{mode.name} {axis}")
             pat_rows.append("{" + ", ".join(str(v) for v in pattern) + "}")
         blocks.append(f"#define FW_{tag}_PATTERN {{ {', '.join(pat_rows)} }}")
         # the attitude model's torque table: rate change per tick (Q24 rad/s, scaled 2^20)
@@ -344,17 +426,25 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     # accelerometer's tilt e with gains that put its three poles at -lambda (per tick, for
     # lambda dt << 1: angle += 3 lambda dt e, rate += 3 lambda^2 dt e, the disturbance's rate
     # change per tick += lambda^3 dt^2 e)
-    lam = mo["observer_bandwidth_rad_s"]
-    d["FW_OBS_L1_Q16"] = round(3 * lam * dt * 65536)
-    d["FW_OBS_L2_Q16"] = round(3 * lam * lam * dt * 65536)
-    d["FW_OBS_L3_Q24"] = round(lam ** 3 * dt * dt * Q24)
+    # the observer's gains from HX_OBS_BW, the free flight's pull from AHRS_RP_P, as src/params.c
+    # converts them (float32): the defaults' here, and the largest in range must stay 16-bit factors
+    obs = {"FW_OBS_L1_PER_BW": 3 * dt * 65536, "FW_OBS_L2_PER_BW2": 3 * dt * 65536,
+           "FW_OBS_L3_PER_BW3": dt * dt * Q24, "FW_ACC_K_PER_P": dt * 65536}
+    d.update({k: _f32lit(v) for k, v in obs.items()})
+    for which in ("default", "max"):
+        lam, acc = prm["HX_OBS_BW"][which], prm["AHRS_RP_P"][which]
+        got = _observer_gains(lam, acc, obs)
+        if which == "default":
+            d["FW_OBS_L1_Q16"], d["FW_OBS_L2_Q16"], d["FW_OBS_L3_Q24"], d["FW_ACC_K_Q16"] = got
+        elif max(got) >= 65536:
+            raise ValueError(f"{config}: [params.HX_OBS_BW] / [params.AHRS_RP_P] max: the observer's gains "
+                             f"{got} pass 16 bits (attitude.c's 16-bit factors)")
     d["FW_HELD_GATE_Q24"] = round(math.radians(mo["held_gate_deg"]) * Q24)
     d["FW_OBS_RESYNC_TICKS"] = n_resync = round(mo["held_resync_s"] / dt)
     # the rate over the excursion: its angle / (n dt) = (angle K >> 16) << SHL
     shl = max(0, math.ceil(math.log2(1.0 / (n_resync * dt))))
     d["FW_RESYNC_RATE_K"], d["FW_RESYNC_RATE_SHL"] = round(1.0 / (n_resync * dt) / (1 << shl) * 65536), shl
     d["FW_HELD_MAX_X16"] = round(mo["held_max_g"] * counts_per_g * 16)
-    d["FW_ACC_K_Q16"] = round(mo["accel_correction_per_s"] * dt * 65536)
     d["FW_ACC_GATE_Q24"] = round(math.radians(mo["accel_gate_deg"]) * Q24)
     # level calibration at unlock: the mean of `samples` readings, less the level reading
     lev = cfg.get("level")
@@ -425,7 +515,9 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
 PARAM_NAME = re.compile(r"[A-Z][A-Z0-9_]{0,15}")
 PARAMS_ADDR = 16            # in the EEPROM: after the settings block (hal/board_config.h, 11 bytes)
 PARAMS_MAGIC = b"HP"
-PARAMS_MAX = 16             # the firmware keeps which are waiting to be sent in 16 bits
+PARAMS_MAX = 64             # params_find's int8_t index; the pending bitmap grows a byte per 8
+PARAM_KEYS = {"default", "min", "max", "units", "integer", "doc"}
+PARAM_OPTIONAL = {"values", "title"}
 
 
 def _params(cfg: dict, config: Path) -> dict:
@@ -439,15 +531,28 @@ def _params(cfg: dict, config: Path) -> dict:
     for name, p in table.items():
         if not PARAM_NAME.fullmatch(name):
             raise ValueError(f"{config}: [params.{name}]: a name of 1-16 capitals, digits and _ (MAVLink's param_id)")
-        if not isinstance(p, dict) or set(p) != {"default", "min", "max", "units", "integer", "doc"}:
-            raise ValueError(f"{config}: [params.{name}] needs exactly default, min, max, units, integer, doc")
+        if not isinstance(p, dict) or not PARAM_KEYS <= set(p) <= PARAM_KEYS | PARAM_OPTIONAL:
+            raise ValueError(f"{config}: [params.{name}] needs default, min, max, units, integer, doc "
+                             f"(and may have values, title)")
         lo, hi, dflt = p["min"], p["max"], p["default"]
         if not (all(_number(v) for v in (lo, hi, dflt)) and lo <= dflt <= hi and lo < hi):
             raise ValueError(f"{config}: [params.{name}]: numbers with min <= default <= max and min < max")
         if p["integer"] is not False and not (p["integer"] is True and all(float(v).is_integer() for v in (lo, hi, dflt))):
             raise ValueError(f"{config}: [params.{name}] integer: true or false; an integer's bounds and default are whole")
+        values = p.get("values", {})
+        if values:
+            try:
+                codes = sorted(int(k) for k in values)
+            except ValueError:
+                codes = []
+            if not (p["integer"] and codes and all(lo <= c <= hi for c in codes) and 0 <= lo and hi < 16 and dflt in codes and
+                    all(isinstance(t, str) and t for t in values.values())):
+                raise ValueError(f"{config}: [params.{name}] values: whole numbers within a range inside 0..15, the "
+                                 f"default among them, each with its meaning")
+            values = {int(k): str(t) for k, t in sorted(values.items(), key=lambda kv: int(kv[0]))}
         out[name] = {"default": float(dflt), "min": float(lo), "max": float(hi), "units": str(p["units"]),
-                     "integer": p["integer"], "doc": str(p["doc"])}
+                     "integer": p["integer"], "doc": str(p["doc"]), "values": values,
+                     "title": str(p.get("title", name))}
     return out
 
 
@@ -464,16 +569,20 @@ def _params_c(params: dict, src: str) -> str:
              " * before it, little-endian, at FW_PARAMS_ADDR. */",
              "#ifndef FW_PARAMS_H", "#define FW_PARAMS_H", "",
              f"#define FW_PARAM_COUNT {n}",
+             f"#define FW_PARAM_PENDING_BYTES {(n + 7) // 8}",
              f"#define FW_PARAMS_ADDR {PARAMS_ADDR}",
              f"#define FW_PARAMS_MAGIC0 '{chr(PARAMS_MAGIC[0])}'", f"#define FW_PARAMS_MAGIC1 '{chr(PARAMS_MAGIC[1])}'",
              f"#define FW_PARAMS_TABLE_ID 0x{_params_table_id(params):04X}u",
              f"#define FW_PARAMS_BYTES {6 + 4 * n}", "",
              "enum {"]
     lines += [f"    PARAM_{name}," for name in params] + ["};", "",
-              "/* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max, integer */",
+              "/* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max (float32, exact), integer,",
+              " * values (bit v: v may be set; 0: any in the range) */",
               "#define FW_PARAM_TABLE { \\"]
     for name, p in params.items():
-        lines.append(f'    {{"{name}", {p["default"]!r}f, {p["min"]!r}f, {p["max"]!r}f, {int(p["integer"])}}}, /* {p["units"]} */ \\')
+        mask = sum(1 << c for c in p["values"])
+        lines.append(f'    {{"{name}", {_f32lit(p["default"])}, {_f32lit(p["min"])}, {_f32lit(p["max"])}, '
+                     f'{int(p["integer"])}, 0x{mask:04X}u}}, /* {p["default"]:g} {p["units"]} */ \\')
     lines += ["}", "", "#endif", ""]
     return "\n".join(lines)
 
@@ -492,16 +601,71 @@ def gen_params_py(out: Path, config: Path = FW_CONFIG) -> None:
              "from typing import NamedTuple", "", "",
              "class ParamSpec(NamedTuple):",
              "    name: str", "    default: float", "    min: float", "    max: float", "    units: str",
-             "    integer: bool", "    doc: str", "", "",
+             "    integer: bool", "    doc: str", "    values: tuple = ()   # (code, meaning): the only values a set takes",
+             "    title: str = \"\"", "", "",
              "PARAMS = ("]
     for name, p in params.items():
         lines.append(f"    ParamSpec({name!r}, {p['default']!r}, {p['min']!r}, {p['max']!r}, {p['units']!r}, "
-                     f"{p['integer']!r},\n              {p['doc']!r}),")
+                     f"{p['integer']!r},\n              {p['doc']!r},\n              "
+                     f"{tuple(p['values'].items())!r}, {p['title']!r}),")
     lines += [")", f"ADDR = {PARAMS_ADDR}", f"MAGIC = {PARAMS_MAGIC!r}", f"TABLE_ID = 0x{_params_table_id(params):04X}",
               f"BLOCK_BYTES = {6 + 4 * len(params)}", f"CONTROL_TICK_NS = {int(tick_ns)}", ""]
     path = out / "protocol" / "generated" / "params.py"
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines))
+
+
+# --- the parameters' metadata: ArduPilot's apm.pdef.xml format (MAVProxy, QGroundControl) ------
+PDEF = "protocol/generated/hexsil.pdef.xml"
+PDEF_VEHICLE = "hexsil"
+# ArduPilot keeps these groups' parameters in its libraries (AC_AttitudeControl, AP_AHRS)
+PDEF_LIBRARIES = ("ATC_", "AHRS_")
+PDEF_UNIT_TEXT = {"s": "seconds", "cdeg": "centidegrees", "deg/s": "degrees per second", "cm/s": "centimeters per second",
+                  "1/s": "per second", "rad/s": "radians per second", "sysid": "MAVLink system id"}
+
+
+def _pdef_param(parent, name: str, p: dict, qualified: str):
+    from xml.etree import ElementTree as ET
+    e = ET.SubElement(parent, "param", {"humanName": p["title"], "name": qualified,
+                                         "documentation": p["doc"], "user": "Standard"})
+    ET.SubElement(e, "field", {"name": "Range"}).text = f"{p['min']:g} {p['max']:g}"
+    if p["integer"]:
+        ET.SubElement(e, "field", {"name": "Increment"}).text = "1"
+    if p["units"]:
+        ET.SubElement(e, "field", {"name": "Units"}).text = p["units"]
+        ET.SubElement(e, "field", {"name": "UnitText"}).text = PDEF_UNIT_TEXT.get(p["units"], p["units"])
+    ET.SubElement(e, "field", {"name": "Default"}).text = f"{p['default']:g}"
+    if p["values"]:
+        vs = ET.SubElement(e, "values")
+        for code, meaning in p["values"].items():
+            ET.SubElement(vs, "value", {"code": str(code)}).text = meaning
+
+
+def gen_pdef(out: Path, config: Path = FW_CONFIG) -> None:
+    """The parameters' metadata (units, ranges, values, descriptions) as ArduPilot publishes them
+    (apm.pdef.xml): MAVProxy's `param help` / `param check` load it (`param set_xml_filepath`), and
+    QGroundControl's APM metadata parser reads the same layout. The vehicle's own parameters are
+    "hexsil:NAME"; the ATC_ and AHRS_ groups sit under <libraries>, as ArduPilot's do."""
+    from xml.etree import ElementTree as ET
+    params = _params(tomllib.loads(config.read_text()), config)
+    root = ET.Element("paramfile")
+    veh = ET.SubElement(ET.SubElement(root, "vehicles"), "parameters", {"name": PDEF_VEHICLE})
+    libs = ET.SubElement(root, "libraries")
+    groups = {prefix: None for prefix in PDEF_LIBRARIES}
+    for name, p in params.items():
+        prefix = next((g for g in PDEF_LIBRARIES if name.startswith(g)), None)
+        if prefix is None:
+            _pdef_param(veh, name, p, f"{PDEF_VEHICLE}:{name}")
+        else:
+            if groups[prefix] is None:
+                groups[prefix] = ET.SubElement(libs, "parameters", {"name": prefix})
+            _pdef_param(groups[prefix], name, p, name)
+    ET.indent(root)
+    path = out / PDEF
+    path.parent.mkdir(parents=True, exist_ok=True)
+    body = ET.tostring(root, encoding="unicode")
+    path.write_text('<?xml version="1.0" encoding="utf-8"?>\n<!-- GENERATED by tools/generate.py from firmware/config.toml '
+                    '[params]. Do not edit. -->\n' + body + "\n")
 
 
 # --- the lockstep frame layout ---------------------------------------------------------------
@@ -672,6 +836,7 @@ def generate(out: Path) -> None:
     gen_lockstep(out)
     gen_fw_config(out)
     gen_params_py(out)
+    gen_pdef(out)
 
 
 def main(argv: list[str] | None = None) -> int:

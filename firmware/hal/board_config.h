@@ -14,6 +14,7 @@
 #define BOARD_CONFIG_H
 
 #include <stdint.h>
+#include "common/crc16.h"
 
 #define BOARD_CONFIG_ADDR 0
 #define BOARD_CONFIG_BYTES 11
@@ -21,16 +22,8 @@
 #define BOARD_CONFIG_CRC_AT 9    /* the CRC-16 covers the bytes before it */
 #define BOARD_CONFIG_V1_CRC_AT 8
 
-/* CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF) over the first n bytes */
-static inline uint16_t board_config_crc(const uint8_t *p, uint8_t n)
-{
-    uint16_t crc = 0xFFFF;
-    while (n--) {
-        crc ^= (uint16_t)(*p++) << 8;
-        for (uint8_t b = 0; b < 8; b++) crc = (uint16_t)((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
-    }
-    return crc;
-}
+/* CRC-16/CCITT-FALSE over the first n bytes (common/crc16.h: the parameters' block uses it too) */
+static inline uint16_t board_config_crc(const uint8_t *p, uint8_t n) { return crc16(p, n); }
 
 static inline void board_config_pack(uint8_t out[BOARD_CONFIG_BYTES], uint32_t baud, uint8_t frame_mode,
                                      uint8_t vert_mode)

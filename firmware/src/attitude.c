@@ -14,37 +14,17 @@ static int32_t wrap_pi(int32_t a)
     return a;
 }
 
-/* PD gains in whole rpm per rad (per rad/s), from the generated Q8: 16-bit factors, so the law
- * needs two 16x32 products instead of 64-bit ones (the rounding is 0.01% of a gain) */
-typedef struct {
-    int16_t kp, kd;
-    int16_t ki;          /* rpm Q16 per tick per Q13 rad of error */
-    int16_t delta_max;
-    int16_t integ_max;   /* anti-windup: the integral's bound, rpm */
-} axis_gains_t;
-
-#define G(q8) (int16_t)(((q8) + 128) >> 8)
-/* yaw has no integral: nothing on the paper's board measures it, so its model agrees with itself */
-static const axis_gains_t gains[2][3] = {
-    {{G(FW_X_KP_ROLL), G(FW_X_KD_ROLL), FW_X_KI_ROLL, FW_DELTA_MAX_ROLL, FW_INTEGRAL_MAX_ROLL},
-     {G(FW_X_KP_PITCH), G(FW_X_KD_PITCH), FW_X_KI_PITCH, FW_DELTA_MAX_PITCH, FW_INTEGRAL_MAX_PITCH},
-     {G(FW_X_KP_YAW), G(FW_X_KD_YAW), 0, FW_DELTA_MAX_YAW, 0}},
-    {{G(FW_PLUS_KP_ROLL), G(FW_PLUS_KD_ROLL), FW_PLUS_KI_ROLL, FW_DELTA_MAX_ROLL, FW_INTEGRAL_MAX_ROLL},
-     {G(FW_PLUS_KP_PITCH), G(FW_PLUS_KD_PITCH), FW_PLUS_KI_PITCH, FW_DELTA_MAX_PITCH, FW_INTEGRAL_MAX_PITCH},
-     {G(FW_PLUS_KP_YAW), G(FW_PLUS_KD_YAW), 0, FW_DELTA_MAX_YAW, 0}},
-};
+/* PD gains in whole rpm per rad (per rad/s): 16-bit factors, so the law needs two 16x32 products
+ * instead of 64-bit ones. They are the parameters' (axis_gains_t, fc->tune.gains: params.h, for
+ * this frame mode), converted when set; tools/generate.py checks that the largest in range fit:
+ * int16, and kp + kd under 2^16 (the PD's inputs are int16 Q13, +-4 rad (rad/s): 16x16
+ * products, kp e - kd r fits an int32). Yaw has no integral: nothing on the paper's board
+ * measures it, so its model agrees with itself. */
 _Static_assert(FW_INTEGRAL_MAX_ROLL < FW_DELTA_MAX_ROLL && FW_INTEGRAL_MAX_PITCH < FW_DELTA_MAX_PITCH,
                "the integral leaves the law room to act");
 _Static_assert(FW_DELTA_MAX_ROLL + FW_INTEGRAL_MAX_ROLL <= 4096 && FW_DELTA_MAX_PITCH + FW_INTEGRAL_MAX_PITCH <= 4096 &&
                    FW_DELTA_MAX_YAW < 4096,
                "pid clamps its PD to +-4096 rpm before the integral: it must not cut a reachable command");
-#undef G
-/* the PD's inputs are int16 Q13, +-4 rad (rad/s): 16x16 products, kp e - kd r fits an int32 */
-#define FITS(kp, kd) (((kp) + (kd) + 256) >> 8 < 65536)
-_Static_assert(FITS(FW_X_KP_ROLL, FW_X_KD_ROLL) && FITS(FW_X_KP_PITCH, FW_X_KD_PITCH) && FITS(FW_X_KP_YAW, FW_X_KD_YAW) &&
-               FITS(FW_PLUS_KP_ROLL, FW_PLUS_KD_ROLL) && FITS(FW_PLUS_KP_PITCH, FW_PLUS_KD_PITCH) &&
-               FITS(FW_PLUS_KP_YAW, FW_PLUS_KD_YAW), "PD gains too large for the int32 law");
-#undef FITS
 /* int16 (a value out of range fails the build, -Woverflow): 16x32 products in the model */
 static const int16_t torque_q44[2][3][6] = {FW_X_TORQUE_Q44, FW_PLUS_TORQUE_Q44};
 _Static_assert(1023 * 16 + 8 - FW_ACC_ZERO_COUNT_X16 < 16384 && FW_ACC_ZERO_COUNT_X16 - 8 < 16384,
@@ -125,7 +105,7 @@ static int16_t pid(const axis_gains_t *g, axis_state_t *st, int32_t err_q24, int
 
 void attitude_control(fc_t *fc)
 {
-    const axis_gains_t *g = gains[fc->frame_mode ? 1 : 0];
+    const axis_gains_t *g = fc->tune.gains;
     /* targets: keys held -> tilt (forward = nose down), released -> level, yaw rate 0.
      * (per unit of stick, so an int32 multiply: no 64-bit divide on the AVR) */
     int32_t roll_t = fix_mul_ss(fc->tilt_per_unit, fc->in_axis[IN_Y]);
@@ -164,7 +144,7 @@ static void resync(axis_state_t *st, int32_t acc_q24)
     st->outside_ticks = 0;
 }
 
-static void correct(axis_state_t *st, int32_t acc_q24, uint8_t held)
+static void correct(const tune_t *t, axis_state_t *st, int32_t acc_q24, uint8_t held)
 {
     int32_t e = acc_q24 - st->angle_q24;
     int32_t gate = held ? FW_HELD_GATE_Q24 : FW_ACC_GATE_Q24;
@@ -176,18 +156,18 @@ static void correct(axis_state_t *st, int32_t acc_q24, uint8_t held)
     }
     st->outside_ticks = 0;
     if (!held) {
-        st->angle_q24 += fix_mul_u16(e, FW_ACC_K_Q16, 16);
+        st->angle_q24 += fix_mul_u16(e, t->acc_k_q16, 16);
         return;
     }
-    st->angle_q24 += fix_mul_u16(e, FW_OBS_L1_Q16, 16);
-    st->rate_q24 += fix_mul_u16(e, FW_OBS_L2_Q16, 16);
+    st->angle_q24 += fix_mul_u16(e, t->obs_l1_q16, 16);
+    st->rate_q24 += fix_mul_u16(e, t->obs_l2_q16, 16);
     /* no larger than the differentials can answer: beyond that the craft is lost anyway, and
      * the bound keeps every sum in 32 bits */
-    st->dist_q24 = fix_clamp(st->dist_q24 + fix_mul_u16(e, FW_OBS_L3_Q24, 24), -FW_DIST_MAX_Q24, FW_DIST_MAX_Q24);
+    st->dist_q24 = fix_clamp(st->dist_q24 + fix_mul_u16(e, t->obs_l3_q24, 24), -FW_DIST_MAX_Q24, FW_DIST_MAX_Q24);
 }
 _Static_assert(FW_OBS_RESYNC_TICKS < 255, "outside_ticks counts to it");
-_Static_assert(FW_OBS_L1_Q16 < 65536L && FW_OBS_L2_Q16 < 65536L && FW_OBS_L3_Q24 < 65536L && FW_ACC_K_Q16 < 65536L,
-               "the observer's gains are 16-bit factors");
+/* the observer's gains (HX_OBS_BW) and the free flight's (AHRS_RP_P) are 16-bit factors by their
+ * type (tune_t); tools/generate.py checks that the largest in range fit */
 
 /* motor_d_q4 fits 16 bits, so the model's 18 products are 16x16. The lag keeps each motor
  * between its last value and its target (d + floor((t - d) K / 2^16) lies in [min, max] of d and
@@ -236,6 +216,6 @@ void attitude_propagate(fc_t *fc)
         st->angle_q24 = wrap_pi(st->angle_q24 + fix_mul_u16(st->rate_q24, DT_Q24, 24));
     }
     /* the accelerometer's view corrects the model where it can see gravity */
-    correct(&fc->att[AX_ROLL], fc->roll_acc_q24, fc->held);
-    correct(&fc->att[AX_PITCH], fc->pitch_acc_q24, fc->held);
+    correct(&fc->tune, &fc->att[AX_ROLL], fc->roll_acc_q24, fc->held);
+    correct(&fc->tune, &fc->att[AX_PITCH], fc->pitch_acc_q24, fc->held);
 }

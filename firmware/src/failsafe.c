@@ -35,6 +35,7 @@ void failsafe_step(fc_t *fc)
         break;
     }
     if (fc->phase == PHASE_FLYING || fc->phase == PHASE_TAKEOFF) {
+        if (!fc->tune.fs_action) return; /* FS_GCS_ENABLE 0: nothing in flight (the keys expire, the height holds) */
         fc->failsafe = FS_DESCENDING;
         fc->failsafe_since_us = fc->now_us;
         input_clear(fc);

@@ -8,6 +8,11 @@
  *                                                         a crash, which sets fc->landed: crash.h)
  *   LOCKED --unlocked again---------------> NONE
  *
+ * FS_GCS_ENABLE (the parameter) chooses the flying branch: 1 or 5 (ArduPilot's "always land")
+ * descend as above; 0 does nothing in flight (the pilot's keys expire, the height holds: the pilot
+ * has the craft back when the link is). Whatever its value, motors spinning on the ground are
+ * locked, a descent begun goes on to its touchdown, and nothing stops the motors in the air.
+ *
  * "Link lost": no valid MAVLink frame for FS_GCS_TIMEOUT (the parameter, params.h: 5 s by
  * default, 1..60 s; fc->fs_timeout_us). It arms once a ground station's frame has been received: the
  * paper's keypad sends nothing between key runs, so its silence cannot mean link loss, and a

@@ -5,6 +5,7 @@
 
 #include <stdint.h>
 #include "generated/fw_config.h"
+#include "generated/fw_params.h"
 
 enum { AX_ROLL = 0, AX_PITCH = 1, AX_YAW = 2 };
 enum { IN_X = 0, IN_Y = 1, IN_Z = 2, IN_R = 3 };
@@ -23,6 +24,26 @@ typedef struct {
     uint8_t outside_ticks; /* held: ticks in a row the accelerometer disagreed past the gate */
     int32_t outside_from_q24; /* ...and what it read when that began */
 } axis_state_t;
+
+/* The balance law's gains of one axis (attitude.c), derived from the parameters (params.h) */
+typedef struct {
+    int16_t kp, kd;      /* whole rpm per rad (per rad/s): 16-bit factors, two 16x32 products */
+    int16_t ki;          /* rpm Q16 per tick per Q13 rad of error */
+    int16_t delta_max;
+    int16_t integ_max;   /* anti-windup: the integral's bound, rpm */
+} axis_gains_t;
+
+/* What the tunable parameters drive, converted once when set (params.h: params_derive) */
+typedef struct {
+    axis_gains_t gains[3];          /* ATC_ANG_*_P, HX_RAT_*_BW, HX_ANG_*_I, for this frame mode */
+    uint16_t obs_l1_q16, obs_l2_q16, obs_l3_q24; /* HX_OBS_BW: the held observer's gains */
+    uint16_t acc_k_q16;             /* AHRS_RP_P: free flight's pull of the accelerometer */
+    uint16_t vz_up_per_stick_q24;   /* PILOT_SPEED_UP: Q24 m/s per unit of stick */
+    uint16_t vz_dn_per_stick_q24;   /* PILOT_SPEED_DN */
+    int32_t descent_q24;            /* LAND_SPEED_HIGH: the failsafe's descent, Q24 m/s */
+    int32_t landing_q24;            /* LAND_SPEED: every descent below the landing height */
+    uint8_t fs_action;              /* FS_GCS_ENABLE: 1 the failsafe lands in flight, 0 it does nothing there */
+} tune_t;
 
 typedef struct {
     /* time */
@@ -69,7 +90,7 @@ typedef struct {
     uint8_t unlock_ack;       /* UNLOCK_ACK_* (arming.h): an unlock answered IN_PROGRESS, its outcome */
     uint8_t unlock_result;    /* ...the final MAV_RESULT, once decided */
     uint8_t unlock_sysid, unlock_compid; /* ...and who asked */
-    uint16_t param_pending;   /* bit i: PARAM_VALUE of parameter i to send (params.h) */
+    uint8_t param_pending[FW_PARAM_PENDING_BYTES]; /* bit i: PARAM_VALUE of parameter i to send (params.h) */
     uint8_t version_pending;  /* AUTOPILOT_VERSION asked for */
     uint8_t ev_q[4], ev_arg[4]; /* STATUSTEXT events waiting to be sent (statustext.h) */
     uint8_t ev_head, ev_n;
@@ -82,6 +103,7 @@ typedef struct {
     uint32_t rc_hold_us;      /* RC_OVERRIDE_TIME */
     int16_t tilt_per_unit;    /* ANGLE_MAX: Q24 rad per unit of stick */
     int16_t yaw_per_unit;     /* PILOT_Y_RATE: Q24 rad/s per unit of stick */
+    tune_t tune;              /* the gains, the rates, the failsafe's action */
 
     /* arming and failsafe */
     uint8_t phase;

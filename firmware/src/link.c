@@ -92,6 +92,17 @@ static void on_command_long(fc_t *fc, const mavlink_message_t *msg)
     case MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN: /* reboot.h: ACK first, then the watchdog's reset */
         result = reboot_request(fc, cmd.param1, cmd.param6, cmd.target_component);
         break;
+    case MAV_CMD_PREFLIGHT_STORAGE:
+        /* param1 2: every parameter to its default (ArduPilot's reset), applied at once and written
+         * back; only locked (on the ground): in the air it would change the gains and the bound
+         * station under the pilot. Storage is always written back: 0 and 1 are not served */
+        if (cmd.param1 != 2.0f) result = MAV_RESULT_UNSUPPORTED;
+        else if (fc->phase != PHASE_LOCKED) result = MAV_RESULT_DENIED;
+        else {
+            params_reset(fc);
+            result = MAV_RESULT_ACCEPTED;
+        }
+        break;
     case MAV_CMD_SET_MESSAGE_INTERVAL:
         result = cmd.param1 >= 0.0f && cmd.param1 < 16777216.0f && cmd.param2 == cmd.param2
                      ? telemetry_set_interval((uint32_t)cmd.param1, cmd.param2)
@@ -109,14 +120,14 @@ static void on_param(fc_t *fc, const mavlink_message_t *msg)
     switch (msg->msgid) {
     case MAVLINK_MSG_ID_PARAM_REQUEST_LIST:
         if (for_us(mavlink_msg_param_request_list_get_target_system(msg)))
-            fc->param_pending = (uint16_t)((1ul << FW_PARAM_COUNT) - 1);
+            params_mark_all(fc);
         break;
     case MAVLINK_MSG_ID_PARAM_REQUEST_READ: {
         mavlink_param_request_read_t r;
         mavlink_msg_param_request_read_decode(msg, &r);
         if (!for_us(r.target_system)) break;
         int16_t i = r.param_index >= 0 ? r.param_index : params_find(r.param_id);
-        if (i >= 0 && i < FW_PARAM_COUNT) fc->param_pending |= (uint16_t)(1u << i);
+        if (i >= 0 && i < FW_PARAM_COUNT) params_mark(fc, (uint8_t)i);
         break;
     }
     default: { /* PARAM_SET: the value set, or unchanged if refused, comes back as PARAM_VALUE */
@@ -127,7 +138,7 @@ static void on_param(fc_t *fc, const mavlink_message_t *msg)
         int8_t i = params_find(s.param_id);
         if (i < 0) break; /* no such parameter: nothing to answer (as ArduPilot) */
         if (obey && !params_set(fc, (uint8_t)i, s.param_value)) status_post(fc, EV_PARAM_RANGE, (uint8_t)i);
-        fc->param_pending |= (uint16_t)(1u << i);
+        params_mark(fc, (uint8_t)i);
         break;
     }
     }

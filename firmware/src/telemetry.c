@@ -283,10 +283,9 @@ static void on_demand(fc_t *fc, mavlink_message_t *m)
     if (fc->ev_n) {
         what = 0;
         len = MAVLINK_MSG_ID_STATUSTEXT_LEN;
-    } else if (fc->param_pending) {
+    } else if ((i = params_first_pending(fc)) < FW_PARAM_COUNT) {
         what = 1;
         len = MAVLINK_MSG_ID_PARAM_VALUE_LEN;
-        while (!(fc->param_pending & (1u << i))) i++;
     } else if (fc->version_pending) {
         what = 2;
         len = MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN;
@@ -313,7 +312,7 @@ static void on_demand(fc_t *fc, mavlink_message_t *m)
     }
     if (!send(mavlink_msg_to_send_buffer(txbuf, m))) return;
     if (what == 0) status_pop(fc);
-    else if (what == 1) fc->param_pending &= (uint16_t)~(1u << i);
+    else if (what == 1) params_sent(fc, i);
     else fc->version_pending = 0;
 }
 

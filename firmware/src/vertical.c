@@ -4,7 +4,7 @@
 
 _Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "c K fits 32 bits");
 _Static_assert(FW_VZ_PER_X16_Q8 < 65536 && FW_VERT_KP_Q16 < 65536 && FW_VZ_PER_H64 < 65536 &&
-                   FW_FB_V_PER_RPM_Q24 < 65536 && FW_VERT_TRIM_K_Q20 < 65536 && FW_VZ_PER_STICK_Q24 < 65536 &&
+                   FW_FB_V_PER_RPM_Q24 < 65536 && FW_VERT_TRIM_K_Q20 < 65536 &&
                    FW_VERT_DESCENT_KI_Q20 < 65536 && FW_FB_FLOOR_PER_DEPTH_Q24 < 65536,
                "16-bit factors: 16x16 products");
 _Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048 && FW_VERT_P_MAX_RPM < 2048,
@@ -185,13 +185,14 @@ static int32_t target(fc_t *fc)
     int32_t z = fc->in_axis[IN_Z];
     if (fc->failsafe == FS_DESCENDING || z < 0) {
         if (fc->vert_state != VS_DESCENT) fallback_begin(fc);
-        int32_t vt = fc->failsafe == FS_DESCENDING ? -FW_VERT_DESCENT_Q24 : fix_mul_su((int16_t)z, FW_VZ_PER_STICK_Q24);
-        if (fc->h_u < FW_VERT_LANDING_H_U && vt < -FW_VERT_LANDING_Q24) vt = -FW_VERT_LANDING_Q24;
+        /* the rates are parameters (fc->tune: LAND_SPEED_HIGH, PILOT_SPEED_DN, LAND_SPEED; params.h) */
+        int32_t vt = fc->failsafe == FS_DESCENDING ? -fc->tune.descent_q24 : fix_mul_su((int16_t)z, fc->tune.vz_dn_per_stick_q24);
+        if (fc->h_u < FW_VERT_LANDING_H_U && vt < -fc->tune.landing_q24) vt = -fc->tune.landing_q24;
         return vt;
     }
     if (z > 0) {
         if (fc->vert_state != VS_CLIMB) enter(fc, VS_CLIMB);
-        return fix_mul_su((int16_t)z, FW_VZ_PER_STICK_Q24);
+        return fix_mul_su((int16_t)z, fc->tune.vz_up_per_stick_q24); /* PILOT_SPEED_UP */
     }
     if (fc->vert_state == VS_CLIMB || fc->vert_state == VS_DESCENT) enter(fc, VS_BRAKE);
     if (fc->vert_state == VS_BRAKE) {

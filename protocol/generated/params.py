@@ -14,22 +14,71 @@ class ParamSpec(NamedTuple):
     units: str
     integer: bool
     doc: str
+    values: tuple = ()   # (code, meaning): the only values a set takes
+    title: str = ""
 
 
 PARAMS = (
     ParamSpec('FS_GCS_TIMEOUT', 5.0, 1.0, 60.0, 's', False,
-              'no valid MAVLink frame from the bound ground station (SYSID_MYGCS) for this long: the link-loss failsafe (failsafe.h)'),
+              'no valid MAVLink frame from the bound ground station (SYSID_MYGCS) for this long: the link-loss failsafe (failsafe.h)',
+              (), 'GCS failsafe timeout'),
     ParamSpec('RC_OVERRIDE_TIME', 3.0, 0.2, 10.0, 's', False,
-              'an RC_CHANNELS_OVERRIDE holds its sticks this long (MAVProxy resends it every second); MANUAL_CONTROL holds 0.3 s'),
+              'an RC_CHANNELS_OVERRIDE holds its sticks this long (MAVProxy resends it every second); MANUAL_CONTROL holds 0.3 s',
+              (), 'RC override timeout'),
     ParamSpec('ANGLE_MAX', 1000.0, 300.0, 2500.0, 'cdeg', True,
-              'the tilt a full roll or pitch stick (keys 3-6) asks for'),
+              'the tilt a full roll or pitch stick (keys 3-6) asks for',
+              (), 'Angle Max'),
     ParamSpec('PILOT_Y_RATE', 30.0, 5.0, 90.0, 'deg/s', False,
-              'the yaw rate a full yaw stick (keys 1, 2) asks for'),
+              'the yaw rate a full yaw stick (keys 1, 2) asks for',
+              (), 'Pilot controlled yaw rate'),
     ParamSpec('SYSID_MYGCS', 255.0, 1.0, 255.0, 'sysid', True,
-              "the one ground station obeyed, by its MAVLink system id (255: MAVProxy's and QGroundControl's); any other may watch and read, its commands are refused and counted (HEXSIL_STATE.ignored_commands), and only this one's frames hold off the failsafe"),
+              "the one ground station obeyed, by its MAVLink system id (255: MAVProxy's and QGroundControl's); any other may watch and read, its commands are refused and counted (HEXSIL_STATE.ignored_commands), and only this one's frames hold off the failsafe",
+              (), 'My ground station number'),
+    ParamSpec('FS_GCS_ENABLE', 1.0, 0.0, 5.0, '', True,
+              'what the link-loss failsafe does in flight (FS_GCS_TIMEOUT without a frame from SYSID_MYGCS): 1 or 5 descend at LAND_SPEED_HIGH, then LAND_SPEED, and lock on the touchdown; 0 nothing (the keys expire, the height holds; the pilot has it back with the link). Whatever the value, motors spinning on the ground are locked, and nothing stops them in the air',
+              ((0, 'Disabled'), (1, 'Enabled: land (no RTL without a position: it lands, as ArduCopter does when RTL cannot fly)'), (5, 'Enabled: always land')), 'Ground station failsafe enable'),
+    ParamSpec('PILOT_SPEED_UP', 100.0, 10.0, 300.0, 'cm/s', True,
+              'the climb rate key 7 (a full throttle stick) asks for, vert_mode rate',
+              (), 'Pilot maximum vertical speed ascending'),
+    ParamSpec('PILOT_SPEED_DN', 100.0, 10.0, 300.0, 'cm/s', True,
+              'the descent rate key 8 (a low throttle stick) asks for, vert_mode rate; below the landing height at most LAND_SPEED',
+              (), 'Pilot maximum vertical speed descending'),
+    ParamSpec('LAND_SPEED', 40.0, 20.0, 100.0, 'cm/s', True,
+              "every descent below the landing height (3 m, estimated) at most this fast: the failsafe's and key 8's (the touchdown check and the crash check's 3 g want a slow arrival)",
+              (), 'Land speed'),
+    ParamSpec('LAND_SPEED_HIGH', 70.0, 20.0, 300.0, 'cm/s', True,
+              "the failsafe's descent above the landing height (below it: LAND_SPEED)",
+              (), 'Land speed high'),
+    ParamSpec('ATC_ANG_RLL_P', 2.2222222, 0.5, 6.0, '1/s', False,
+              "the roll rate asked per rad of roll error (ArduPilot's angle P): the PD's kp / kd. With HX_RAT_RLL_BW: kp = this x HX_RAT_RLL_BW x the axis's rpm per rad/s^2 (the frame mode's, X or +). Default: bandwidth 4 rad/s, damping 0.9 (4 / 1.8)",
+              (), 'Roll axis angle controller P gain'),
+    ParamSpec('ATC_ANG_PIT_P', 2.2222222, 0.5, 6.0, '1/s', False,
+              "the pitch rate asked per rad of pitch error (ArduPilot's angle P): the PD's kp / kd, as ATC_ANG_RLL_P",
+              (), 'Pitch axis angle controller P gain'),
+    ParamSpec('HX_RAT_RLL_BW', 7.2, 1.0, 20.0, '1/s', False,
+              "the roll rate error's decay rate: the angular acceleration the differential asks per rad/s of rate error. kd = this x the axis's rpm per rad/s^2 (the frame mode's, from the airframe's inertia and geometry), so it means the same in X and +. Default 2 x 0.9 x 4 rad/s",
+              (), 'Roll rate loop bandwidth'),
+    ParamSpec('HX_RAT_PIT_BW', 7.2, 1.0, 20.0, '1/s', False,
+              "the pitch rate error's decay rate, as HX_RAT_RLL_BW",
+              (), 'Pitch rate loop bandwidth'),
+    ParamSpec('HX_RAT_YAW_BW', 7.2, 1.0, 20.0, '1/s', False,
+              "the yaw rate error's decay rate (yaw is a rate loop on the model alone, toward the rate PILOT_Y_RATE asks), as HX_RAT_RLL_BW",
+              (), 'Yaw rate loop bandwidth'),
+    ParamSpec('HX_ANG_RLL_I', 0.8, 0.0, 3.0, '1/s', False,
+              "the roll PID's integral: ki = kp x this (it removes a weak motor's tilt; only while held, where the accelerometer sees gravity); 0: none",
+              (), 'Roll integral rate'),
+    ParamSpec('HX_ANG_PIT_I', 0.8, 0.0, 3.0, '1/s', False,
+              "the pitch PID's integral, as HX_ANG_RLL_I",
+              (), 'Pitch integral rate'),
+    ParamSpec('HX_OBS_BW', 5.0, 1.0, 8.0, 'rad/s', False,
+              "held (the lab seat, on the ground): the tilt observer's triple pole (angle, rate, disturbance torque), corrected by the accelerometer's tilt",
+              (), 'Tilt observer bandwidth'),
+    ParamSpec('AHRS_RP_P', 0.5, 0.05, 5.0, '1/s', False,
+              'free flight: how fast the accelerometer pulls the roll and pitch estimate (the angle only), while it agrees with the model within the gate (2 deg)',
+              (), 'AHRS roll/pitch correction'),
 )
 ADDR = 16
 MAGIC = b'HP'
-TABLE_ID = 0x33DE
-BLOCK_BYTES = 26
+TABLE_ID = 0x00A4
+BLOCK_BYTES = 82
 CONTROL_TICK_NS = 2500000

@@ -6,12 +6,13 @@
 #ifndef FW_PARAMS_H
 #define FW_PARAMS_H
 
-#define FW_PARAM_COUNT 5
+#define FW_PARAM_COUNT 19
+#define FW_PARAM_PENDING_BYTES 3
 #define FW_PARAMS_ADDR 16
 #define FW_PARAMS_MAGIC0 'H'
 #define FW_PARAMS_MAGIC1 'P'
-#define FW_PARAMS_TABLE_ID 0x33DEu
-#define FW_PARAMS_BYTES 26
+#define FW_PARAMS_TABLE_ID 0x00A4u
+#define FW_PARAMS_BYTES 82
 
 enum {
     PARAM_FS_GCS_TIMEOUT,
@@ -19,15 +20,44 @@ enum {
     PARAM_ANGLE_MAX,
     PARAM_PILOT_Y_RATE,
     PARAM_SYSID_MYGCS,
+    PARAM_FS_GCS_ENABLE,
+    PARAM_PILOT_SPEED_UP,
+    PARAM_PILOT_SPEED_DN,
+    PARAM_LAND_SPEED,
+    PARAM_LAND_SPEED_HIGH,
+    PARAM_ATC_ANG_RLL_P,
+    PARAM_ATC_ANG_PIT_P,
+    PARAM_HX_RAT_RLL_BW,
+    PARAM_HX_RAT_PIT_BW,
+    PARAM_HX_RAT_YAW_BW,
+    PARAM_HX_ANG_RLL_I,
+    PARAM_HX_ANG_PIT_I,
+    PARAM_HX_OBS_BW,
+    PARAM_AHRS_RP_P,
 };
 
-/* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max, integer */
+/* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max (float32, exact), integer,
+ * values (bit v: v may be set; 0: any in the range) */
 #define FW_PARAM_TABLE { \
-    {"FS_GCS_TIMEOUT", 5.0f, 1.0f, 60.0f, 0}, /* s */ \
-    {"RC_OVERRIDE_TIME", 3.0f, 0.2f, 10.0f, 0}, /* s */ \
-    {"ANGLE_MAX", 1000.0f, 300.0f, 2500.0f, 1}, /* cdeg */ \
-    {"PILOT_Y_RATE", 30.0f, 5.0f, 90.0f, 0}, /* deg/s */ \
-    {"SYSID_MYGCS", 255.0f, 1.0f, 255.0f, 1}, /* sysid */ \
+    {"FS_GCS_TIMEOUT", 5.0f, 1.0f, 60.0f, 0, 0x0000u}, /* 5 s */ \
+    {"RC_OVERRIDE_TIME", 3.0f, 0.20000000298023224f, 10.0f, 0, 0x0000u}, /* 3 s */ \
+    {"ANGLE_MAX", 1000.0f, 300.0f, 2500.0f, 1, 0x0000u}, /* 1000 cdeg */ \
+    {"PILOT_Y_RATE", 30.0f, 5.0f, 90.0f, 0, 0x0000u}, /* 30 deg/s */ \
+    {"SYSID_MYGCS", 255.0f, 1.0f, 255.0f, 1, 0x0000u}, /* 255 sysid */ \
+    {"FS_GCS_ENABLE", 1.0f, 0.0f, 5.0f, 1, 0x0023u}, /* 1  */ \
+    {"PILOT_SPEED_UP", 100.0f, 10.0f, 300.0f, 1, 0x0000u}, /* 100 cm/s */ \
+    {"PILOT_SPEED_DN", 100.0f, 10.0f, 300.0f, 1, 0x0000u}, /* 100 cm/s */ \
+    {"LAND_SPEED", 40.0f, 20.0f, 100.0f, 1, 0x0000u}, /* 40 cm/s */ \
+    {"LAND_SPEED_HIGH", 70.0f, 20.0f, 300.0f, 1, 0x0000u}, /* 70 cm/s */ \
+    {"ATC_ANG_RLL_P", 2.222222089767456f, 0.5f, 6.0f, 0, 0x0000u}, /* 2.22222 1/s */ \
+    {"ATC_ANG_PIT_P", 2.222222089767456f, 0.5f, 6.0f, 0, 0x0000u}, /* 2.22222 1/s */ \
+    {"HX_RAT_RLL_BW", 7.199999809265137f, 1.0f, 20.0f, 0, 0x0000u}, /* 7.2 1/s */ \
+    {"HX_RAT_PIT_BW", 7.199999809265137f, 1.0f, 20.0f, 0, 0x0000u}, /* 7.2 1/s */ \
+    {"HX_RAT_YAW_BW", 7.199999809265137f, 1.0f, 20.0f, 0, 0x0000u}, /* 7.2 1/s */ \
+    {"HX_ANG_RLL_I", 0.800000011920929f, 0.0f, 3.0f, 0, 0x0000u}, /* 0.8 1/s */ \
+    {"HX_ANG_PIT_I", 0.800000011920929f, 0.0f, 3.0f, 0, 0x0000u}, /* 0.8 1/s */ \
+    {"HX_OBS_BW", 5.0f, 1.0f, 8.0f, 0, 0x0000u}, /* 5 rad/s */ \
+    {"AHRS_RP_P", 0.5f, 0.05000000074505806f, 5.0f, 0, 0x0000u}, /* 0.5 1/s */ \
 }
 
 #endif
