@@ -515,7 +515,7 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
 PARAM_NAME = re.compile(r"[A-Z][A-Z0-9_]{0,15}")
 PARAMS_ADDR = 16            # in the EEPROM: after the settings block (hal/board_config.h, 11 bytes)
 PARAMS_MAGIC = b"HP"
-PARAMS_MAX = 64             # params_find's int8_t index; the pending bitmap grows a byte per 8
+PARAMS_MAX = 62             # the block within 255 bytes (params.c wr_pos) and the HELLO's 256 (lockstep_endpoint.h)
 PARAM_KEYS = {"default", "min", "max", "units", "integer", "doc"}
 PARAM_OPTIONAL = {"values", "title"}
 

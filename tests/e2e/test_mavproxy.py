@@ -5,8 +5,11 @@ import sys
 import time
 from pathlib import Path
 
+from hexsil.protocol import params as P
 from tests.support.pipes import LineReader
 from tests.support.sil_process import SilProcess, end_process
+
+TOP = Path(__file__).resolve().parents[2]
 
 
 def test_mavproxy_arms_the_craft(tmp_path):
@@ -101,7 +104,7 @@ def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
         mp.expect(r"Detected vehicle 1:1 on link 0")
         mp.expect(r"Mode ALT_HOLD")                                    # vert_mode rate: ArduCopter's 2
         mp.send("param fetch")
-        mp.expect(r"Received 5 parameters")
+        mp.expect(rf"Received {len(P.PARAMS)} parameters")
         mp.send("param show FS_GCS_TIMEOUT")
         mp.expect(r"FS_GCS_TIMEOUT\s+5\.0\b")
         mp.send("param set FS_GCS_TIMEOUT 7")
@@ -109,6 +112,15 @@ def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
         mp.send("param set ANGLE_MAX 9000")                            # out of its range: refused
         mp.expect(r"AP: Out of range: ANGLE_MAX")
         mp.until("param show ANGLE_MAX", r"ANGLE_MAX\s+1000\.0\b")
+        # the metadata (tools/generate.py: ArduPilot's apm.pdef.xml layout), and the reset to defaults
+        mp.send(f"param set_xml_filepath {TOP / 'protocol' / 'generated' / 'hexsil.pdef.xml'}")
+        mp.send("param help FS_GCS_ENABLE")
+        mp.expect(r"5 : Enabled: always land")
+        mp.send("param show HX_RAT_RLL_BW")
+        mp.expect(r"HX_RAT_RLL_BW\s+7\.2")
+        mp.send("long PREFLIGHT_STORAGE 2")
+        mp.expect(r"Got COMMAND_ACK: PREFLIGHT_STORAGE: ACCEPTED")
+        mp.until("param show FS_GCS_TIMEOUT", r"FS_GCS_TIMEOUT\s+5\.0\b")
         assert not any("fence breach" in line for line in mp.seen)    # SYS_STATUS: no fence, none breached
         mp.send("arm throttle")
         mp.expect(r"^ARMED")

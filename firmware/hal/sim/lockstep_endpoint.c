@@ -136,7 +136,7 @@ static void parse_hello(lockstep_request_in_t *in, const uint8_t *p, uint16_t n)
         } else if (strncmp(tok, "params=", 7) == 0) {
             const char *h = tok + 7;
             size_t digits = strlen(h);
-            if (digits % 2 || digits / 2 > LOCKSTEP_PARAMS_MAX) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: params= wants up to 64 bytes in hex");
+            if (digits % 2 || digits / 2 > LOCKSTEP_PARAMS_MAX) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: params= wants up to 256 bytes in hex");
             for (size_t i = 0; i < digits / 2; i++) {
                 char pair[3] = {h[2 * i], h[2 * i + 1], 0}, *end;
                 unsigned long v = strtoul(pair, &end, 16);

@@ -8,7 +8,7 @@
 #include <stdint.h>
 #include "../../../protocol/lockstep.h"
 
-#define LOCKSTEP_PARAMS_MAX 64
+#define LOCKSTEP_PARAMS_MAX 256
 
 typedef struct {
     uint16_t type;                      /* LOCKSTEP_HELLO, _STEP or _REBOOT (BYE and EOF exit 0) */
