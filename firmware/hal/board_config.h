@@ -14,7 +14,7 @@
 #define BOARD_CONFIG_H
 
 #include <stdint.h>
-#include "common/crc16.h"
+#include "common/crc16_ccitt.h"
 
 #define BOARD_CONFIG_ADDR 0
 #define BOARD_CONFIG_BYTES 11
@@ -22,7 +22,7 @@
 #define BOARD_CONFIG_CRC_AT 9    /* the CRC-16 covers the bytes before it */
 #define BOARD_CONFIG_V1_CRC_AT 8
 
-/* CRC-16/CCITT-FALSE over the first n bytes (common/crc16.h: the parameters' block uses it too) */
+/* CRC-16/CCITT-FALSE over the first n bytes (common/crc16_ccitt.h: the parameters' block uses it too) */
 static inline uint16_t board_config_crc(const uint8_t *p, uint8_t n) { return crc16(p, n); }
 
 static inline void board_config_pack(uint8_t out[BOARD_CONFIG_BYTES], uint32_t baud, uint8_t frame_mode,

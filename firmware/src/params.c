@@ -1,5 +1,5 @@
 #include "params.h"
-#include "common/crc16.h"
+#include "common/crc16_ccitt.h"
 #include "hal/hal.h"
 #include "rom.h"
 #include <stddef.h>

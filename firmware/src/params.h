@@ -11,7 +11,7 @@
  *    integers on both boards (tools/generate.py emulates them: the defaults' give fw_config.h's
  *    FW_X_KP_ROLL ... exactly).
  *  - Stored in the EEPROM at FW_PARAMS_ADDR, after the settings block (hal/board_config.h):
- *    magic "HP", the table id (a change of names or order), the values, CRC-16 (common/crc16.h).
+ *    magic "HP", the table id (a change of names or order), the values, CRC-16 (common/crc16_ccitt.h).
  *    A block that fails any of these (blank, another table's, torn by a reset mid-write) gives
  *    every default; a value outside its range (a range narrowed since) gives its default.
  *  - A set outside [min, max] (or NaN, or not whole for an integer parameter, or not one of its

@@ -274,8 +274,8 @@ static uint8_t send(uint16_t len)
 #define BOARD_VERSION 1UL
 #endif
 
-/* One on-demand message, if the credit leaves ON_DEMAND_RESERVE after it: a STATUSTEXT, then a
- * PARAM_VALUE, then AUTOPILOT_VERSION. */
+/* One on-demand message, if the credit leaves ON_DEMAND_RESERVE after it: a STATUSTEXT, then
+ * AUTOPILOT_VERSION, then a PARAM_VALUE. */
 static void on_demand(fc_t *fc, mavlink_message_t *m)
 {
     char text[50];
@@ -283,12 +283,12 @@ static void on_demand(fc_t *fc, mavlink_message_t *m)
     if (fc->ev_n) {
         what = 0;
         len = MAVLINK_MSG_ID_STATUSTEXT_LEN;
+    } else if (fc->version_pending) { /* one message, before a list of them (a tool waits on it) */
+        what = 2;
+        len = MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN;
     } else if ((i = params_first_pending(fc)) < FW_PARAM_COUNT) {
         what = 1;
         len = MAVLINK_MSG_ID_PARAM_VALUE_LEN;
-    } else if (fc->version_pending) {
-        what = 2;
-        len = MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN;
     } else {
         return;
     }

@@ -117,7 +117,7 @@ def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
         mp.send("param help FS_GCS_ENABLE")
         mp.expect(r"5 : Enabled: always land")
         mp.send("param show HX_RAT_RLL_BW")
-        mp.expect(r"HX_RAT_RLL_BW\s+7\.2")
+        mp.expect(r"HX_RAT_RLL_BW\s+7\.(2\b|19999)")                     # float32 7.2, as MAVProxy prints it
         mp.send("long PREFLIGHT_STORAGE 2")
         mp.expect(r"Got COMMAND_ACK: PREFLIGHT_STORAGE: ACCEPTED")
         mp.until("param show FS_GCS_TIMEOUT", r"FS_GCS_TIMEOUT\s+5\.0\b")

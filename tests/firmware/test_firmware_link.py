@@ -6,6 +6,7 @@ import pytest
 from pymavlink.dialects.v20 import ardupilotmega as apm
 
 from hexsil.protocol import keys as K
+from hexsil.protocol import params as P
 from hexsil.protocol.mav import Encoder, mavlink
 from tests.support.fw_harness import Harness, in_flight
 
@@ -148,11 +149,11 @@ def test_mavproxy_traffic_is_answered_harmlessly(fw_binary):
                 h.send(f)
             h.run(0.1)
         h.wait_line()
-        h.run(0.3)                                       # the next HEXSIL_STATE (5 Hz) counts them
+        h.run(0.6)                                       # the next HEXSIL_STATE (5 Hz) counts them; the list's rest goes out
         assert all(p == (1880,) * 6 for _, p in h.pulses)
         acks = h.messages("COMMAND_ACK")
         assert len(acks) == 20 and all(a.command == 512 and a.result == mavlink.MAV_RESULT_ACCEPTED for a in acks)
-        assert h.messages("AUTOPILOT_VERSION") and {m.param_index for m in h.messages("PARAM_VALUE")} == {0, 1, 2, 3, 4}
+        assert h.messages("AUTOPILOT_VERSION") and {m.param_index for m in h.messages("PARAM_VALUE")} == set(range(len(P.PARAMS)))
         st = h.last("HEXSIL_STATE")
         # all in the dialect now but FTP, which cannot be checked here: counted apart, not an error
         assert st.rx_frames >= 4 * 20

@@ -75,7 +75,7 @@ def test_the_eeprom_outlives_a_reboot(harness):
     h.send(mavlink.MAVLink_param_set_message(1, 1, b"FS_GCS_TIMEOUT", 7.5, mavlink.MAV_PARAM_TYPE_REAL32))
     h.idle(0.3)
     assert [m.param_value for m in h.messages("PARAM_VALUE")] == [7.5]
-    h.idle(0.2)                                      # the EEPROM's bytes written (8.5 ms each on the part)
+    h.idle(0.8)                                      # the block's 82 bytes written (8.5 ms each on the part)
     reboot(h)
     t = h.t_us
     h.send(mavlink.MAVLink_param_request_read_message(1, 1, b"FS_GCS_TIMEOUT", -1))

@@ -159,10 +159,10 @@ def test_the_generator_refuses_a_range_past_the_fixed_point(tmp_path):
 
 
 def test_the_one_crc16_is_crc16_ccitt_false_for_every_byte(tmp_path):
-    """firmware/common/crc16.h's byte-at-once update against protocol/crc16.py's bit loop, for every
+    """firmware/common/crc16_ccitt.h's byte-at-once update against protocol/crc16.py's bit loop, for every
     CRC state and byte; hal/ (board_config.h) and src/ (params.c) both use it."""
     src = tmp_path / "crc.c"
-    src.write_text('#include <stdio.h>\n#include "common/crc16.h"\n'
+    src.write_text('#include <stdio.h>\n#include "common/crc16_ccitt.h"\n'
                    "int main(int argc, char **argv) { (void)argv; if (argc > 1) {"
                    ' printf("%u\\n", crc16((const uint8_t *)"123456789", 9)); return 0; }'
                    " static uint16_t out[256]; for (unsigned c = 0; c < 65536; c++) {"
@@ -190,7 +190,7 @@ def test_the_one_crc16_is_crc16_ccitt_false_for_every_byte(tmp_path):
     assert int(check) == crc16(b"123456789") == 0x29B1                      # CRC-16/CCITT-FALSE's check value
     # nothing else computes it: one definition in the firmware
     hits = [p for p in FW.rglob("*.[ch]") if "0x1021" in p.read_text() and "build" not in p.parts]
-    assert hits == [FW / "common" / "crc16.h"], hits
+    assert hits == [FW / "common" / "crc16_ccitt.h"], hits
 
 
 def _flight(fw: Firmware, changed: dict) -> list:

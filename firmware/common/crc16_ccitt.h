@@ -2,8 +2,8 @@
  * EEPROM's blocks, the board's settings (hal/board_config.h) and the parameters (src/params.c);
  * its Python twin is protocol/crc16.py. common/ holds what hal/ and src/ both use, and includes
  * nothing of either. */
-#ifndef COMMON_CRC16_H
-#define COMMON_CRC16_H
+#ifndef COMMON_CRC16_CCITT_H
+#define COMMON_CRC16_CCITT_H
 
 #include <stdint.h>
 
