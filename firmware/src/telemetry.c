@@ -274,8 +274,8 @@ static uint8_t send(uint16_t len)
 #define BOARD_VERSION 1UL
 #endif
 
-/* One on-demand message, if the credit leaves ON_DEMAND_RESERVE after it: a STATUSTEXT, then a
- * PARAM_VALUE, then AUTOPILOT_VERSION. */
+/* One on-demand message, if the credit leaves ON_DEMAND_RESERVE after it: a STATUSTEXT, then
+ * AUTOPILOT_VERSION, then a PARAM_VALUE. */
 static void on_demand(fc_t *fc, mavlink_message_t *m)
 {
     char text[50];
@@ -283,13 +283,12 @@ static void on_demand(fc_t *fc, mavlink_message_t *m)
     if (fc->ev_n) {
         what = 0;
         len = MAVLINK_MSG_ID_STATUSTEXT_LEN;
-    } else if (fc->param_pending) {
-        what = 1;
-        len = MAVLINK_MSG_ID_PARAM_VALUE_LEN;
-        while (!(fc->param_pending & (1u << i))) i++;
-    } else if (fc->version_pending) {
+    } else if (fc->version_pending) { /* one message, before a list of them (a tool waits on it) */
         what = 2;
         len = MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN;
+    } else if ((i = params_first_pending(fc)) < FW_PARAM_COUNT) {
+        what = 1;
+        len = MAVLINK_MSG_ID_PARAM_VALUE_LEN;
     } else {
         return;
     }
@@ -313,7 +312,7 @@ static void on_demand(fc_t *fc, mavlink_message_t *m)
     }
     if (!send(mavlink_msg_to_send_buffer(txbuf, m))) return;
     if (what == 0) status_pop(fc);
-    else if (what == 1) fc->param_pending &= (uint16_t)~(1u << i);
+    else if (what == 1) params_sent(fc, i);
     else fc->version_pending = 0;
 }
 
