@@ -59,7 +59,7 @@ def _generator():
 
 
 def _constants() -> dict[str, int]:
-    text = (FW / "src" / "generated" / "fw_config.h").read_text()
+    text = (FW / "common" / "generated" / "fw_config.h").read_text()
     return {k: int(v) for k, v in re.findall(r"#define (FW_\w+) (-?\d+)\s*$", text, re.M)}
 
 
@@ -117,7 +117,7 @@ def test_a_changed_value_converts_as_the_generator_computes(derive, changed):
     gen = _generator()
     prm = gen._params(__import__("tomllib").loads((FW / "config.toml").read_text()), FW / "config.toml")
     c = {k: v for k, v in re.findall(r"#define (FW_\w+) ([-\d.e]+)f\s*$",
-                                     (FW / "src" / "generated" / "fw_config.h").read_text(), re.M)}
+                                     (FW / "common" / "generated" / "fw_config.h").read_text(), re.M)}
     vals = {k: P.checked(k, v) for k, v in changed.items()}
     obs = {k: float(c[k]) for k in ("FW_OBS_L1_PER_BW", "FW_OBS_L2_PER_BW2", "FW_OBS_L3_PER_BW3", "FW_ACC_K_PER_P")}
     for mode, tag in ((0, "X"), (1, "PLUS")):
