@@ -34,6 +34,11 @@ AVR_CC    := avr-gcc
 AVR_OPT   := -Os -mcall-prologues -mrelax
 AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL $(AVR_OPT) -gdwarf-2 -gstrict-dwarf -std=gnu11 -ffunction-sections -fdata-sections \
              $(WARN) $(INCLUDES)
+# The fast loop's files (sensors, estimate, control, mixer) at -O2, without the prologues' calls:
+# ~950 cycles a flying tick for ~1.8 KB of flash (README). Only the speed changes: the C is the same.
+FAST_SRC  := src/fixmath.c src/attitude.c src/mixer.c src/vertical.c src/accel.c src/crash.c src/touchdown.c
+AVR_FAST_OPT := -O2 -mrelax
+AVR_FAST_OBJ := $(patsubst src/%.c,$(B)/avr/fast/%.o,$(FAST_SRC))
 HOST_CC    ?= cc
 HOST_FLAGS := -O2 -g -std=c11 -D_GNU_SOURCE $(WARN) $(INCLUDES)
 ASAN_FLAGS := -O1 -g -std=c11 -D_GNU_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=all \
@@ -44,9 +49,13 @@ all: avr host
 
 avr: $(B)/avr/hexsil.hex size
 
-$(B)/avr/hexsil.elf: $(AVR_SRC) $(HDRS) Makefile
+$(B)/avr/fast/%.o: src/%.c $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	$(AVR_CC) $(AVR_FLAGS) -Wl,--gc-sections -Wl,-Map,$(B)/avr/hexsil.map -o $@ $(AVR_SRC)
+	$(AVR_CC) $(filter-out $(AVR_OPT),$(AVR_FLAGS)) $(AVR_FAST_OPT) -c -o $@ $<
+
+$(B)/avr/hexsil.elf: $(AVR_SRC) $(AVR_FAST_OBJ) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(AVR_CC) $(AVR_FLAGS) -Wl,--gc-sections -Wl,-Map,$(B)/avr/hexsil.map -o $@ $(filter-out $(FAST_SRC),$(AVR_SRC)) $(AVR_FAST_OBJ)
 	@if avr-nm $@ | grep -qwE 'malloc|free|calloc|realloc'; then echo "error: dynamic allocation linked in" >&2; rm -f $@; exit 1; fi
 
 $(B)/avr/hexsil.hex: $(B)/avr/hexsil.elf
@@ -121,10 +130,14 @@ $(B)/lib/libhexsil_core.so: $(LIB_SRC) $(HDRS) Makefile
 # AT90CAN128; the benchmark touches no peripheral but USART0 and Timer1).
 avr-bench: $(B)/bench/avr_step.elf
 	simavr -m atmega1281 -f 16000000 $< 2>&1 | grep "avr control step" | sed 's/\x1b\[[0-9;]*m//g'
-$(B)/bench/avr_step.elf: bench/avr_step.c $(filter-out src/main.c,$(SRC)) $(HDRS) Makefile
+BENCH_CFLAGS := -mmcu=atmega1281 -DF_CPU=16000000UL -std=gnu11 -ffunction-sections -fdata-sections $(WARN) $(INCLUDES)
+BENCH_FAST_OBJ := $(patsubst src/%.c,$(B)/bench/fast/%.o,$(FAST_SRC))
+$(B)/bench/fast/%.o: src/%.c $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	avr-gcc -mmcu=atmega1281 -DF_CPU=16000000UL $(AVR_OPT) -std=gnu11 -ffunction-sections -fdata-sections $(WARN) \
-	  $(INCLUDES) -Wl,--gc-sections -o $@ bench/avr_step.c $(filter-out src/main.c,$(SRC))
+	avr-gcc $(BENCH_CFLAGS) $(AVR_FAST_OPT) -c -o $@ $<
+$(B)/bench/avr_step.elf: bench/avr_step.c $(filter-out src/main.c,$(SRC)) $(BENCH_FAST_OBJ) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	avr-gcc $(BENCH_CFLAGS) $(AVR_OPT) -Wl,--gc-sections -o $@ bench/avr_step.c $(filter-out src/main.c $(FAST_SRC),$(SRC)) $(BENCH_FAST_OBJ)
 .PHONY: avr-bench
 
 # Host cost of one control step (a benchmark; figures in the README).

@@ -227,8 +227,14 @@ void attitude_propagate(fc_t *fc)
         fc->motor_d_q4[i] = (int16_t)(d + step);
     }
     for (uint8_t a = 0; a < 3; a++) {
-        int32_t s = 0; /* |k| < 2^15, |d| < 2^15: 16x16 products, six terms fit in 32 bits */
-        for (uint8_t i = 0; i < 6; i++) s += fix_mul_ss(k[a][i], fc->motor_d_q4[i]);
+        /* |k| < 2^15, |d| < 2^15: 16x16 products, six terms fit in 32 bits; summed in place */
+        const int16_t *ka = k[a], *d = fc->motor_d_q4;
+        int32_t s = fix_mul_ss(ka[0], d[0]);
+        s = fix_mac_ss(s, ka[1], d[1]);
+        s = fix_mac_ss(s, ka[2], d[2]);
+        s = fix_mac_ss(s, ka[3], d[3]);
+        s = fix_mac_ss(s, ka[4], d[4]);
+        s = fix_mac_ss(s, ka[5], d[5]);
         axis_state_t *st = &fc->att[a];
         /* the estimate stays an attitude whatever the inputs (the fuzzer's ADC and timing): a
          * rate within +-RATE_MAX and an angle within +-pi, so every sum with it fits 32 bits */

@@ -65,10 +65,84 @@ __attribute__((always_inline)) static inline int32_t fix_mul_ss(int16_t a, int16
             : [p] "=&r"(p), [z] "=&r"(z) : [a] "r"(a), [b] "r"(b));
     return p;
 }
+/* s + a b, a sum of signed 16x16 products (it must fit 32 bits, as in C): the AVR's signed
+ * multiplies (MULS, MULSU) added into the sum in place, no sign corrections and no product in
+ * between. MULSU leaves the product's sign in C: "sbc high, zero" extends it into the top byte. */
+__attribute__((always_inline)) static inline int32_t fix_mac_ss(int32_t s, int16_t a, int16_t b)
+{
+    uint8_t z;
+    __asm__("clr %[z]\n\t"
+            "muls %B[a], %B[b]\n\t"
+            "add %C[s], __tmp_reg__\n\t"
+            "adc %D[s], __zero_reg__\n\t"
+            "mul %A[a], %A[b]\n\t"
+            "add %A[s], __tmp_reg__\n\t"
+            "adc %B[s], __zero_reg__\n\t"
+            "adc %C[s], %[z]\n\t"
+            "adc %D[s], %[z]\n\t"
+            "mulsu %B[a], %A[b]\n\t"
+            "sbc %D[s], %[z]\n\t"
+            "add %B[s], __tmp_reg__\n\t"
+            "adc %C[s], __zero_reg__\n\t"
+            "adc %D[s], %[z]\n\t"
+            "mulsu %B[b], %A[a]\n\t"
+            "sbc %D[s], %[z]\n\t"
+            "add %B[s], __tmp_reg__\n\t"
+            "adc %C[s], __zero_reg__\n\t"
+            "adc %D[s], %[z]\n\t"
+            "clr __zero_reg__\n\t"
+            : [s] "+r"(s), [z] "=&r"(z) : [a] "a"(a), [b] "a"(b));
+    return s;
+}
 #else
 __attribute__((always_inline)) static inline uint32_t fix_mul_uu(uint16_t a, uint16_t b) { return (uint32_t)a * b; }
 __attribute__((always_inline)) static inline int32_t fix_mul_su(int16_t a, uint16_t b) { return (int32_t)a * b; }
 __attribute__((always_inline)) static inline int32_t fix_mul_ss(int16_t a, int16_t b) { return (int32_t)a * b; }
+__attribute__((always_inline)) static inline int32_t fix_mac_ss(int32_t s, int16_t a, int16_t b) { return s + (int32_t)a * b; }
+#endif
+
+/* v >> n (0..31), arithmetic (fix_asr32) or logical (fix_lsr32): exactly C's shift.
+ * avr-gcc (-Os and -O2 alike) shifts an int32 by a constant other than 8, 16 or 24 in a loop,
+ * one bit a step (~6 cycles a bit). Here, for a count known at compile time, whole bytes are
+ * register moves and the rest is unrolled, 4 cycles a bit; for 5..7 bits, one byte further and
+ * back left with the dropped byte's bits rotated in: floor(v / 2^(8b + r)) =
+ * floor(v / 2^(8b + 8)) * 2^(8 - r) + (byte b of v) >> r. A count known only at run time takes
+ * C's shift. Checked against C's shift for every count on the AVR (tests/firmware). */
+#ifdef __AVR__
+#define FIX_SHR_BITS_ASM(first) \
+    ".rept %[k]\n\t" first " %D[x]\n\tror %C[x]\n\tror %B[x]\n\tror %A[x]\n\t.endr"
+#define FIX_ROL_IN_ASM ".rept %[k]\n\tlsl %[l]\n\trol %A[x]\n\trol %B[x]\n\trol %C[x]\n\trol %D[x]\n\t.endr"
+__attribute__((always_inline)) static inline int32_t fix_asr32(int32_t v, uint8_t n)
+{
+    if (!__builtin_constant_p(n)) return v >> n; /* a count known only at run time: C's loop */
+    uint8_t b = (uint8_t)(n / 8U), r = (uint8_t)(n % 8U);
+    if (r >= 5 && b < 3) {
+        uint8_t lo = (uint8_t)(v >> (8U * b));
+        v >>= 8U * (b + 1U);
+        __asm__(FIX_ROL_IN_ASM : [x] "+r"(v), [l] "+r"(lo) : [k] "n"(8 - r));
+    } else {
+        v >>= 8U * b;
+        if (r) __asm__(FIX_SHR_BITS_ASM("asr") : [x] "+r"(v) : [k] "n"(r));
+    }
+    return v;
+}
+__attribute__((always_inline)) static inline uint32_t fix_lsr32(uint32_t v, uint8_t n)
+{
+    if (!__builtin_constant_p(n)) return v >> n; /* a count known only at run time: C's loop */
+    uint8_t b = (uint8_t)(n / 8U), r = (uint8_t)(n % 8U);
+    if (r >= 5 && b < 3) {
+        uint8_t lo = (uint8_t)(v >> (8U * b));
+        v >>= 8U * (b + 1U);
+        __asm__(FIX_ROL_IN_ASM : [x] "+r"(v), [l] "+r"(lo) : [k] "n"(8 - r));
+    } else {
+        v >>= 8U * b;
+        if (r) __asm__(FIX_SHR_BITS_ASM("lsr") : [x] "+r"(v) : [k] "n"(r));
+    }
+    return v;
+}
+#else
+__attribute__((always_inline)) static inline int32_t fix_asr32(int32_t v, uint8_t n) { return v >> n; }
+__attribute__((always_inline)) static inline uint32_t fix_lsr32(uint32_t v, uint8_t n) { return v >> n; }
 #endif
 
 /* atan2(y, x) in Q24 radians (-pi..pi], by a 64-segment table. |error| < 4e-5 rad (checked by
@@ -92,7 +166,7 @@ __attribute__((always_inline)) static inline int32_t fix_mul_u16(int32_t a, uint
     uint16_t al = (uint16_t)a;
     int32_t hi = fix_mul_su(ah, b);   /* |hi| < 2^31 - 2^16 */
     uint32_t lo = fix_mul_uu(al, b);
-    return (hi + (int32_t)(lo >> 16)) >> (shift - 16);
+    return fix_asr32(hi + (int32_t)(lo >> 16), (uint8_t)(shift - 16));
 }
 
 #endif

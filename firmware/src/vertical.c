@@ -12,7 +12,7 @@ _Static_assert((uint32_t)FW_VERT_TRIM_MAX_Q20 >> 20 < 2048 && FW_VERT_P_MAX_RPM 
 _Static_assert(FW_VERT_HOLD_ERR_MAX_U >> 6 < 32768, "the height error >> 6 fits 16 bits");
 _Static_assert(FW_LEVEL_SAMPLES_LOG2 <= 9, "the calibration's remainder (< 2^LOG2) times FW_VZ_PER_X16_Q8 fits 32 bits");
 
-#define TRIM_RPM(f) ((int32_t)FW_HOVER_RPM + ((f)->trim_q20 >> 20))
+#define TRIM_RPM(f) ((int32_t)FW_HOVER_RPM + fix_asr32((f)->trim_q20, 20))
 #define VZ_MAX_Q24 (100L << 24)            /* 100 m/s: past any fall from the heights flown */
 #define E_MAX_Q24 ((32767L << FW_VERT_E_SHIFT))  /* the law's error, +-2 m/s: Q14 in 16 bits */
 #define H_MAX_U (1L << 30)                 /* +-655 m: the heights stay far from int32's ends */
@@ -100,14 +100,14 @@ void vertical_estimate(fc_t *fc)
                                  FW_VERT_TRIM_MAX_Q20);
     }
     /* cos(roll) cos(pitch) ~ 1 - (roll^2 + pitch^2) / 2, Q15 (within 0.3% to 30 degrees) */
-    int16_t r = (int16_t)(fc->att[AX_ROLL].angle_q24 >> 12), p = (int16_t)(fc->att[AX_PITCH].angle_q24 >> 12);
+    int16_t r = (int16_t)fix_asr32(fc->att[AX_ROLL].angle_q24, 12), p = (int16_t)fix_asr32(fc->att[AX_PITCH].angle_q24, 12);
     uint32_t sq = (uint32_t)fix_mul_ss(r, r) + (uint32_t)fix_mul_ss(p, p); /* Q24 */
-    int32_t c15 = 32768L - (int32_t)(sq >> 10);
+    int32_t c15 = 32768L - (int32_t)fix_lsr32(sq, 10);
     if (c15 < 16384) c15 = 16384; /* past 60 degrees: nothing holds the height anyway */
-    int32_t up = ((fix_mul_su((int16_t)fz, (uint16_t)c15) + (1L << 14)) >> 15) - FW_ACC_COUNTS_PER_G_X16; /* rounded */
+    int32_t up = fix_asr32(fix_mul_su((int16_t)fz, (uint16_t)c15) + (1L << 14), 15) - FW_ACC_COUNTS_PER_G_X16; /* rounded */
     fc->vz_q24 = fix_clamp(fc->vz_q24 + (fix_mul_su((int16_t)up, FW_VZ_PER_X16_Q8) >> 8) + fc->vz_fix_q24, -VZ_MAX_Q24,
                            VZ_MAX_Q24);
-    fc->h_u = fix_clamp(fc->h_u + ((fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
+    fc->h_u = fix_clamp(fc->h_u + fix_asr32(fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1)), FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
     /* how far the estimate may be off by now, at the worst bias since the takeoff (where the craft
      * stood still): the fallback starts from it */
     /* capped: the bound's width grows with the flight's time, and after a long one the honest
@@ -115,14 +115,14 @@ void vertical_estimate(fc_t *fc)
      * a descent from the ground (past ~4.7 m/s); past the caps the escalation under the ground
      * answers for what is left */
     fc->drift_v_q24 = fix_clamp(fc->drift_v_q24 + FW_FB_BIAS_Q24, 0, FW_FB_DRIFT_V_MAX_Q24);
-    fc->drift_h_u = fix_clamp(fc->drift_h_u + ((fc->drift_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), 0,
+    fc->drift_h_u = fix_clamp(fc->drift_h_u + fix_asr32(fc->drift_v_q24 + (1L << (FW_VERT_H_SHIFT - 1)), FW_VERT_H_SHIFT), 0,
                               FW_FB_DRIFT_H_MAX_U);
 }
 
 static void fallback_begin(fc_t *fc)
 {
     /* bounded: a trim run away (a stuck reading) must not lift the cap past the push */
-    fc->fb_trim_rpm = (int16_t)fix_clamp(fc->trim_q20 >> 20, -FW_FB_TRIM_MAX_RPM, FW_FB_TRIM_MAX_RPM);
+    fc->fb_trim_rpm = (int16_t)fix_clamp(fix_asr32(fc->trim_q20, 20), -FW_FB_TRIM_MAX_RPM, FW_FB_TRIM_MAX_RPM);
     /* from the estimate, and as high and as fast up as its drift may leave the truth: a hold
      * that drifted climbs unseen (a bias of 0.01 m/s^2 is 0.6 m/s after a minute) */
     fc->fb_v_q24 = fix_clamp(fc->vz_q24 + fc->drift_v_q24, -VZ_MAX_Q24, VZ_MAX_Q24);
@@ -135,7 +135,7 @@ static void fallback_begin(fc_t *fc)
 /* The floor's growth for a depth under the ground (height units, the ground's margin off). */
 static int32_t growth(int32_t depth)
 {
-    return depth <= 0 ? 0 : fix_mul_su((int16_t)fix_clamp(depth >> FW_FB_DEPTH_SHIFT, 0, 32767), FW_FB_FLOOR_PER_DEPTH_Q24);
+    return depth <= 0 ? 0 : fix_mul_su((int16_t)fix_clamp(fix_asr32(depth, FW_FB_DEPTH_SHIFT), 0, 32767), FW_FB_FLOOR_PER_DEPTH_Q24);
 }
 
 /* The cap the fallback puts on a descent's collective this tick (vertical.h). */
@@ -176,7 +176,7 @@ static void fallback_follow(fc_t *fc)
     int16_t d = (int16_t)(((fc->c_lag_q8 + 128) >> 8) - FW_HOVER_RPM - fc->fb_trim_rpm);
     fc->fb_v_q24 = fix_clamp(fc->fb_v_q24 + fix_mul_su(d, FW_FB_V_PER_RPM_Q24) + FW_FB_BIAS_Q24, /* the bias against it */
                              -VZ_MAX_Q24, VZ_MAX_Q24);
-    fc->fb_h_u = fix_clamp(fc->fb_h_u + ((fc->fb_v_q24 + (1L << (FW_VERT_H_SHIFT - 1))) >> FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
+    fc->fb_h_u = fix_clamp(fc->fb_h_u + fix_asr32(fc->fb_v_q24 + (1L << (FW_VERT_H_SHIFT - 1)), FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
 }
 
 /* The climb rate asked for this tick (Q24), and the law's state. */
@@ -201,7 +201,7 @@ static int32_t target(fc_t *fc)
         enter(fc, VS_HOLD);
     }
     int32_t e = fix_clamp(fc->h_hold_u - fc->h_u, -FW_VERT_HOLD_ERR_MAX_U, FW_VERT_HOLD_ERR_MAX_U);
-    return fix_mul_su((int16_t)(e >> 6), FW_VZ_PER_H64);
+    return fix_mul_su((int16_t)fix_asr32(e, 6), FW_VZ_PER_H64);
 }
 
 void vertical_leave(fc_t *fc)
@@ -220,7 +220,7 @@ uint16_t vertical_collective(fc_t *fc)
     if (fc->vert_state == VS_LANDED) enter(fc, VS_BRAKE);
     int32_t vt = target(fc);
     fc->vz_target_q24 = vt;
-    int16_t e = (int16_t)(fix_clamp(vt - fc->vz_q24, -E_MAX_Q24, E_MAX_Q24) >> FW_VERT_E_SHIFT);
+    int16_t e = (int16_t)fix_asr32(fix_clamp(vt - fc->vz_q24, -E_MAX_Q24, E_MAX_Q24), FW_VERT_E_SHIFT);
     int32_t p = fix_mul_su(e, FW_VERT_KP_Q16) >> 16;
     fc->vert_p_clamped = p >= FW_VERT_P_MAX_RPM || p <= -FW_VERT_P_MAX_RPM;
     p = fix_clamp(p, -FW_VERT_P_MAX_RPM, FW_VERT_P_MAX_RPM);
@@ -231,7 +231,7 @@ uint16_t vertical_collective(fc_t *fc)
          * goes on down until the touchdown shows (as ArduPilot's throttle reaches its lower limit) */
         fc->descent_i_q20 = fix_clamp(fc->descent_i_q20 + fix_mul_su(e, FW_VERT_DESCENT_KI_Q20),
                                       -((int32_t)FW_VERT_P_MAX_RPM << 20), 0);
-        c += fc->descent_i_q20 >> 20;
+        c += fix_asr32(fc->descent_i_q20, 20);
         hi = fallback_cap(fc);
         fallback_follow(fc);
     }

@@ -1,0 +1,68 @@
+/* fixmath.h's inline asm against plain C, on the AVR (the asm runs there only; the host takes the
+ * C): fix_asr32 / fix_lsr32 against C's shift for every count 0..31, and fix_mac_ss (s + a b)
+ * against the 32-bit sum of the product. Values from a linear congruential
+ * sequence and the edges, through a volatile so nothing folds at compile time. Prints
+ * "fixmath check: N bad of M" on USART0 (simavr shows it), then sleeps with interrupts off. */
+#include "fixmath.h"
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <avr/sleep.h>
+#include <stdio.h>
+
+static volatile uint32_t src;
+static uint32_t bad, checked;
+
+#define ONE(n) \
+    do { \
+        int32_t x = (int32_t)src; \
+        uint32_t u = src; \
+        if (fix_asr32(x, (n)) != (x >> (n))) bad++; \
+        if (fix_lsr32(u, (n)) != (u >> (n))) bad++; \
+        checked += 2; \
+    } while (0)
+/* a sum that stays within int32 (|s| < 2^30, |a b| <= 2^30), as the firmware's sums do */
+static void mac(uint32_t r)
+{
+    int16_t a = (int16_t)r, b = (int16_t)(r >> 16);
+    int32_t s0 = (int32_t)(src >> 2) - 0x20000000L;
+    if (fix_mac_ss(s0, a, b) != s0 + (int32_t)a * b) bad++;
+    checked++;
+}
+#define EIGHT(b) ONE(b); ONE((b) + 1); ONE((b) + 2); ONE((b) + 3); ONE((b) + 4); ONE((b) + 5); ONE((b) + 6); ONE((b) + 7)
+
+static void out(const char *s)
+{
+    while (*s) {
+        while (!(UCSR0A & _BV(UDRE0))) {
+        }
+        UDR0 = (uint8_t)*s++;
+    }
+}
+
+int main(void)
+{
+    static const uint32_t edges[] = {0, 1, 0xFFFFFFFFUL, 0x80000000UL, 0x7FFFFFFFUL, 0x00FF00FFUL, 0xFF00FF00UL, 0x12345678UL};
+    char line[64];
+    UCSR0B = _BV(TXEN0);
+    uint32_t s = 12345;
+    for (uint16_t i = 0; i < 4000; i++) {
+        s = s * 1664525UL + 1013904223UL;
+        src = i < sizeof edges / sizeof edges[0] ? edges[i] : s;
+        EIGHT(0);
+        EIGHT(8);
+        EIGHT(16);
+        EIGHT(24);
+        mac(i < sizeof edges / sizeof edges[0] ? edges[i] : s ^ 0x5A5AA5A5UL);
+    }
+    static const int16_t ends[] = {0, 1, -1, INT16_MAX, INT16_MIN, 255, 256, -256, -255};
+    for (uint8_t i = 0; i < sizeof ends / sizeof ends[0]; i++)
+        for (uint8_t j = 0; j < sizeof ends / sizeof ends[0]; j++) mac((uint16_t)ends[i] | (uint32_t)(uint16_t)ends[j] << 16);
+    snprintf(line, sizeof line, "fixmath check: %lu bad of %lu\n", (unsigned long)bad, (unsigned long)checked);
+    out(line);
+    while (!(UCSR0A & _BV(TXC0))) {
+    }
+    cli();
+    sleep_cpu();
+    for (;;) {
+    }
+}
