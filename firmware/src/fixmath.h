@@ -112,34 +112,25 @@ __attribute__((always_inline)) static inline int32_t fix_mac_ss(int32_t s, int16
 #define FIX_SHR_BITS_ASM(first) \
     ".rept %[k]\n\t" first " %D[x]\n\tror %C[x]\n\tror %B[x]\n\tror %A[x]\n\t.endr"
 #define FIX_ROL_IN_ASM ".rept %[k]\n\tlsl %[l]\n\trol %A[x]\n\trol %B[x]\n\trol %C[x]\n\trol %D[x]\n\t.endr"
-__attribute__((always_inline)) static inline int32_t fix_asr32(int32_t v, uint8_t n)
-{
-    if (!__builtin_constant_p(n)) return v >> n; /* a count known only at run time: C's loop */
-    uint8_t b = (uint8_t)(n / 8U), r = (uint8_t)(n % 8U);
-    if (r >= 5 && b < 3) {
-        uint8_t lo = (uint8_t)(v >> (8U * b));
-        v >>= 8U * (b + 1U);
-        __asm__(FIX_ROL_IN_ASM : [x] "+r"(v), [l] "+r"(lo) : [k] "n"(8 - r));
-    } else {
-        v >>= 8U * b;
-        if (r) __asm__(FIX_SHR_BITS_ASM("asr") : [x] "+r"(v) : [k] "n"(r));
+/* one body for both: T the type, first the top byte's shift (asr keeps the sign, lsr brings 0) */
+#define FIX_SHIFT_RIGHT(name, T, first) \
+    __attribute__((always_inline)) static inline T name(T v, uint8_t n) \
+    { \
+        if (!__builtin_constant_p(n)) return v >> n; /* a count known only at run time: C's loop */ \
+        uint8_t b = (uint8_t)(n / 8U), r = (uint8_t)(n % 8U); \
+        if (r >= 5 && b < 3) { \
+            uint8_t lo = (uint8_t)(v >> (8U * b)); \
+            v >>= 8U * (b + 1U); \
+            __asm__(FIX_ROL_IN_ASM : [x] "+r"(v), [l] "+r"(lo) : [k] "n"(8 - r)); \
+        } else { \
+            v >>= 8U * b; \
+            if (r) __asm__(FIX_SHR_BITS_ASM(first) : [x] "+r"(v) : [k] "n"(r)); \
+        } \
+        return v; \
     }
-    return v;
-}
-__attribute__((always_inline)) static inline uint32_t fix_lsr32(uint32_t v, uint8_t n)
-{
-    if (!__builtin_constant_p(n)) return v >> n; /* a count known only at run time: C's loop */
-    uint8_t b = (uint8_t)(n / 8U), r = (uint8_t)(n % 8U);
-    if (r >= 5 && b < 3) {
-        uint8_t lo = (uint8_t)(v >> (8U * b));
-        v >>= 8U * (b + 1U);
-        __asm__(FIX_ROL_IN_ASM : [x] "+r"(v), [l] "+r"(lo) : [k] "n"(8 - r));
-    } else {
-        v >>= 8U * b;
-        if (r) __asm__(FIX_SHR_BITS_ASM("lsr") : [x] "+r"(v) : [k] "n"(r));
-    }
-    return v;
-}
+FIX_SHIFT_RIGHT(fix_asr32, int32_t, "asr")
+FIX_SHIFT_RIGHT(fix_lsr32, uint32_t, "lsr")
+#undef FIX_SHIFT_RIGHT
 #else
 __attribute__((always_inline)) static inline int32_t fix_asr32(int32_t v, uint8_t n) { return v >> n; }
 __attribute__((always_inline)) static inline uint32_t fix_lsr32(uint32_t v, uint8_t n) { return v >> n; }
