@@ -90,10 +90,10 @@ void attitude_reset(fc_t *fc)
  * moves and 16-bit shifts (-Os shifts an int32 one bit at a time). */
 static int16_t pd_q13(int32_t q24)
 {
-    int32_t h = q24 >> 16;
+    int16_t h = (int16_t)(q24 >> 16); /* exact: an int32 >> 16 fits 16 bits; 16-bit compares */
     if (h > 1023) return INT16_MAX;
     if (h < -1024) return INT16_MIN;
-    return (int16_t)((int16_t)h * 32 + ((uint16_t)q24 >> 11));
+    return (int16_t)(h * 32 + ((uint16_t)q24 >> 11));
 }
 
 /* kp e - kd r + the integral, clamped to +-delta_max. The integral grows by ki e a tick within
@@ -106,8 +106,8 @@ static int16_t pid(const axis_gains_t *g, axis_state_t *st, int32_t err_q24, int
     int16_t e = pd_q13(err_q24);
     int32_t u = fix_mul_ss(g->kp, e) - fix_mul_ss(g->kd, pd_q13(rate_q24)); /* Q13 rpm */
     /* u >> 13 the same way; past +-4096 rpm it saturates anyway (delta_max < 4096) */
-    int32_t h = u >> 16;
-    int16_t v = h > 511 ? 4096 : h < -512 ? -4096 : (int16_t)((int16_t)h * 8 + ((uint16_t)u >> 13));
+    int16_t h = (int16_t)(u >> 16);
+    int16_t v = h > 511 ? 4096 : h < -512 ? -4096 : (int16_t)(h * 8 + ((uint16_t)u >> 13));
     /* |v| <= 4096 and |integral| < delta_max < 4096: the sum fits, and past delta_max it clamps */
     v = (int16_t)(v + (int16_t)(st->integ_q16 >> 16));
     uint8_t high = v >= g->delta_max, low = v <= -g->delta_max;
@@ -214,27 +214,24 @@ void attitude_propagate(fc_t *fc)
     const int16_t (*k)[6] = torque_q44[fc->frame_mode ? 1 : 0];
     uint16_t c = fc->collective_rpm;
     /* each motor follows the speed its quantised pulse settles at, with the motor lag */
+    const uint16_t *pulse = fc->pulse_halfus;
+    int16_t *md = fc->motor_d_q4;
     for (uint8_t i = 0; i < 6; i++) {
         /* within +-MOTOR_D_MAX_Q4 (above): the 16-bit difference and shift are exact */
-        int16_t target_q4 = (int16_t)((uint16_t)(mixer_rpm_for_pulse(fc->pulse_halfus[i]) - c) << 4);
-        int16_t d = fc->motor_d_q4[i];
+        int16_t target_q4 = (int16_t)((uint16_t)(mixer_rpm_for_pulse_inline(pulse[i]) - c) << 4);
+        int16_t d = md[i];
         /* d + floor((target - d) K / 2^16), as the int32 product gives it: target - d lies within
          * +-2^16, so its high half is 0 or -1 (target < d) and that half's product 0 or -K; the low
-         * half is the 16-bit difference. One 16x16 product. */
+         * half is the 16-bit difference. One 16x16 product; the sum is kept to its low 16 bits,
+         * all the int16 result holds, so it is summed in 16 bits. */
         uint16_t diff_lo = (uint16_t)((uint16_t)target_q4 - (uint16_t)d);
-        int32_t step = (int32_t)(fix_mul_uu(diff_lo, FW_LAG_K_Q16) >> 16);
-        if (target_q4 < d) step -= FW_LAG_K_Q16;
-        fc->motor_d_q4[i] = (int16_t)(d + step);
+        uint16_t step = (uint16_t)(fix_mul_uu(diff_lo, FW_LAG_K_Q16) >> 16);
+        if (target_q4 < d) step = (uint16_t)(step - FW_LAG_K_Q16);
+        md[i] = (int16_t)(uint16_t)((uint16_t)d + step);
     }
     for (uint8_t a = 0; a < 3; a++) {
         /* |k| < 2^15, |d| < 2^15: 16x16 products, six terms fit in 32 bits; summed in place */
-        const int16_t *ka = k[a], *d = fc->motor_d_q4;
-        int32_t s = fix_mul_ss(ka[0], d[0]);
-        s = fix_mac_ss(s, ka[1], d[1]);
-        s = fix_mac_ss(s, ka[2], d[2]);
-        s = fix_mac_ss(s, ka[3], d[3]);
-        s = fix_mac_ss(s, ka[4], d[4]);
-        s = fix_mac_ss(s, ka[5], d[5]);
+        int32_t s = fix_dot6_ss(k[a], fc->motor_d_q4);
         axis_state_t *st = &fc->att[a];
         /* the estimate stays an attitude whatever the inputs (the fuzzer's ADC and timing): a
          * rate within +-RATE_MAX and an angle within +-pi, so every sum with it fits 32 bits */

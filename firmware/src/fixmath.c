@@ -47,7 +47,17 @@ int32_t fix_atan2(int32_t y, int32_t x)
         lo >>= 1;
     }
     uint16_t h16 = (uint16_t)hi, l16 = (uint16_t)lo; /* lo <= hi < 2^16: 16-bit shifts from here */
-    while (h16 < 32768U) { /* scale up for a full-precision ratio */
+    /* scale up for a full-precision ratio: a byte, then a nibble, where at least that many bits
+     * are to go (h16 < 2^(16 - n)), then a bit at a time: the same shifts as bit by bit alone */
+    if (h16 < 256U) {
+        h16 = (uint16_t)(h16 << 8);
+        l16 = (uint16_t)(l16 << 8);
+    }
+    if (h16 < 4096U) {
+        h16 = (uint16_t)(h16 << 4);
+        l16 = (uint16_t)(l16 << 4);
+    }
+    while (h16 < 32768U) {
         h16 = (uint16_t)(h16 << 1);
         l16 = (uint16_t)(l16 << 1);
     }
@@ -55,13 +65,13 @@ int32_t fix_atan2(int32_t y, int32_t x)
     /* (t >> 8) >> 2 and the like: -Os shifts a 32-bit value bit by bit, a byte for free */
     uint8_t k = (uint8_t)((uint16_t)(t >> 8) >> 2);
     uint16_t f = (uint16_t)(t & 1023U);
-    int32_t a = (int32_t)ROM_U16(&atan_q16[k]); /* angle in [0, pi/4], Q16 */
+    uint16_t a16 = ROM_U16(&atan_q16[k]); /* angle in [0, pi/4], Q16: < 2^16 with its step */
     if (f) { /* t = 1 has k = FW_ATAN_N and f = 0: no entry past the table */
         uint16_t a1 = ROM_U16(&atan_q16[k + 1]);
-        uint32_t d = (uint32_t)(uint16_t)(a1 - (uint16_t)a) * f + 512U; /* < 2^20 */
-        a += (uint16_t)(d >> 8) >> 2;
+        uint32_t d = fix_mul_uu((uint16_t)(a1 - a16), f) + 512U; /* < 2^20 */
+        a16 = (uint16_t)(a16 + ((uint16_t)(d >> 8) >> 2)); /* <= a1 */
     }
-    a *= 256; /* Q24 */
+    int32_t a = (int32_t)((uint32_t)a16 << 8); /* Q24 */
     if (steep) a = Q24_HALF_PI - a;
     if (x < 0) a = Q24_PI - a;
     return y < 0 ? -a : a;

@@ -94,7 +94,107 @@ __attribute__((always_inline)) static inline int32_t fix_mac_ss(int32_t s, int16
             : [s] "+r"(s), [z] "=&r"(z) : [a] "a"(a), [b] "a"(b));
     return s;
 }
+/* floor(a b / 2^16) for a signed 32-bit a and an unsigned 16-bit b (|a b| < 2^47: it fits 32
+ * bits), exactly the 64-bit product's bits 16..47: the eight 8x8 products of a's four bytes and b's
+ * two, unsigned, added into place (the lowest byte, a0 b0's low half, carries nothing and is
+ * dropped), then the sign: a = ua - 2^32 when a < 0, so a b = ua b - 2^32 b. */
+__attribute__((always_inline)) static inline int32_t fix_mul_s32u16_hi(int32_t a, uint16_t b)
+{
+    int32_t p;
+    uint8_t z, t;
+    __asm__("clr %[z]\n\t"
+            "mul %A[a], %A[b]\n\t"
+            "mov %[t], __zero_reg__\n\t"
+            "mul %B[a], %B[b]\n\t"
+            "movw %A[p], __tmp_reg__\n\t"
+            "mul %D[a], %B[b]\n\t"
+            "movw %C[p], __tmp_reg__\n\t"
+            "mul %A[a], %B[b]\n\t"
+            "add %[t], __tmp_reg__\n\t"
+            "adc %A[p], __zero_reg__\n\t"
+            "adc %B[p], %[z]\n\t"
+            "adc %C[p], %[z]\n\t"
+            "adc %D[p], %[z]\n\t"
+            "mul %B[a], %A[b]\n\t"
+            "add %[t], __tmp_reg__\n\t"
+            "adc %A[p], __zero_reg__\n\t"
+            "adc %B[p], %[z]\n\t"
+            "adc %C[p], %[z]\n\t"
+            "adc %D[p], %[z]\n\t"
+            "mul %C[a], %A[b]\n\t"
+            "add %A[p], __tmp_reg__\n\t"
+            "adc %B[p], __zero_reg__\n\t"
+            "adc %C[p], %[z]\n\t"
+            "adc %D[p], %[z]\n\t"
+            "mul %C[a], %B[b]\n\t"
+            "add %B[p], __tmp_reg__\n\t"
+            "adc %C[p], __zero_reg__\n\t"
+            "adc %D[p], %[z]\n\t"
+            "mul %D[a], %A[b]\n\t"
+            "add %B[p], __tmp_reg__\n\t"
+            "adc %C[p], __zero_reg__\n\t"
+            "adc %D[p], %[z]\n\t"
+            "clr __zero_reg__\n\t"
+            "sbrs %D[a], 7\n\t"
+            "rjmp 1f\n\t"
+            "sub %C[p], %A[b]\n\t"
+            "sbc %D[p], %B[b]\n\t"
+            "1:\n\t"
+            : [p] "=&r"(p), [z] "=&r"(z), [t] "=&r"(t) : [a] "r"(a), [b] "r"(b));
+    return p;
+}
+/* the sum of six signed 16x16 products k[i] d[i] (it must fit 32 bits, as in C): fix_mac_ss's
+ * body six times, the factors read by post-increment (no reloads of the pointers between terms) */
+#define FIX_MAC_ASM \
+    "ld %[k0], %a[kp]+\n\t" \
+    "ld %[k1], %a[kp]+\n\t" \
+    "ld %[d0], %a[dp]+\n\t" \
+    "ld %[d1], %a[dp]+\n\t" \
+    "muls %[k1], %[d1]\n\t" \
+    "add %C[s], __tmp_reg__\n\t" \
+    "adc %D[s], __zero_reg__\n\t" \
+    "mul %[k0], %[d0]\n\t" \
+    "add %A[s], __tmp_reg__\n\t" \
+    "adc %B[s], __zero_reg__\n\t" \
+    "adc %C[s], %[z]\n\t" \
+    "adc %D[s], %[z]\n\t" \
+    "mulsu %[k1], %[d0]\n\t" \
+    "sbc %D[s], %[z]\n\t" \
+    "add %B[s], __tmp_reg__\n\t" \
+    "adc %C[s], __zero_reg__\n\t" \
+    "adc %D[s], %[z]\n\t" \
+    "mulsu %[d1], %[k0]\n\t" \
+    "sbc %D[s], %[z]\n\t" \
+    "add %B[s], __tmp_reg__\n\t" \
+    "adc %C[s], __zero_reg__\n\t" \
+    "adc %D[s], %[z]\n\t"
+__attribute__((always_inline)) static inline int32_t fix_dot6_ss(const int16_t k[6], const int16_t d[6])
+{
+    int32_t s;
+    uint8_t z, k0, k1, d0, d1;
+    __asm__("clr %[z]\n\t"
+            "clr %A[s]\n\t"
+            "clr %B[s]\n\t"
+            "movw %C[s], %A[s]\n\t"
+            FIX_MAC_ASM FIX_MAC_ASM FIX_MAC_ASM FIX_MAC_ASM FIX_MAC_ASM FIX_MAC_ASM
+            "clr __zero_reg__\n\t"
+            : [s] "=&r"(s), [z] "=&r"(z), [k0] "=&a"(k0), [k1] "=&a"(k1), [d0] "=&a"(d0), [d1] "=&a"(d1),
+              [kp] "+e"(k), [dp] "+e"(d)
+            : "m"(*(const int16_t(*)[6])k), "m"(*(const int16_t(*)[6])d));
+    return s;
+}
+#undef FIX_MAC_ASM
 #else
+__attribute__((always_inline)) static inline int32_t fix_mul_s32u16_hi(int32_t a, uint16_t b)
+{
+    return (int32_t)(((int64_t)a * b) >> 16);
+}
+__attribute__((always_inline)) static inline int32_t fix_dot6_ss(const int16_t k[6], const int16_t d[6])
+{
+    int32_t s = 0;
+    for (uint8_t i = 0; i < 6; i++) s += (int32_t)k[i] * d[i];
+    return s;
+}
 __attribute__((always_inline)) static inline uint32_t fix_mul_uu(uint16_t a, uint16_t b) { return (uint32_t)a * b; }
 __attribute__((always_inline)) static inline int32_t fix_mul_su(int16_t a, uint16_t b) { return (int32_t)a * b; }
 __attribute__((always_inline)) static inline int32_t fix_mul_ss(int16_t a, int16_t b) { return (int32_t)a * b; }
@@ -149,15 +249,11 @@ static inline int32_t fix_clamp(int32_t v, int32_t lo, int32_t hi)
  * costs a fraction of avr-libc's ~650-cycle 32-bit divide */
 uint32_t fix_udiv(uint32_t n, uint32_t d);
 /* (a * b) >> shift for 16 <= shift <= 47: exactly what the 64-bit product gives (rounding
- * toward -infinity), from two 16x16 -> 32 products instead of __muldi3 and a 64-bit shift.
- * a = ah * 2^16 + al: the low 16 bits of al * b cannot carry past 2^shift. */
+ * toward -infinity), from fix_mul_s32u16_hi (eight 8x8 products) instead of __muldi3 and a
+ * 64-bit shift. */
 __attribute__((always_inline)) static inline int32_t fix_mul_u16(int32_t a, uint16_t b, uint8_t shift)
 {
-    int16_t ah = (int16_t)(a >> 16);
-    uint16_t al = (uint16_t)a;
-    int32_t hi = fix_mul_su(ah, b);   /* |hi| < 2^31 - 2^16 */
-    uint32_t lo = fix_mul_uu(al, b);
-    return fix_asr32(hi + (int32_t)(lo >> 16), (uint8_t)(shift - 16));
+    return fix_asr32(fix_mul_s32u16_hi(a, b), (uint8_t)(shift - 16));
 }
 
 #endif

@@ -9,7 +9,7 @@ static const uint16_t curve_halfus[FW_CURVE_N] = FW_CURVE_HALFUS;
 /* uint16: a slope of 2^16 or more fails the build (-Woverflow), so one 16x16 product is exact */
 static const uint16_t halfus_per_rpm_q16[FW_CURVE_N - 1] = FW_CURVE_HALFUS_PER_RPM_Q16;
 /* the ESC curve at every pulse in (first, last], from the generator's interpolation */
-static const uint16_t rpm_by_halfus[FW_RPM_BY_HALFUS_N] ROM_TABLE = FW_RPM_BY_HALFUS;
+const uint16_t mixer_rpm_by_halfus[FW_RPM_BY_HALFUS_N] ROM_TABLE = FW_RPM_BY_HALFUS; /* and this */
 _Static_assert(FW_RPM_BY_HALFUS_N == FW_CURVE_HALFUS_LAST - FW_CURVE_HALFUS_FIRST, "one entry a pulse step");
 
 int8_t mixer_pattern(uint8_t frame_mode, uint8_t axis, uint8_t motor)
@@ -17,18 +17,33 @@ int8_t mixer_pattern(uint8_t frame_mode, uint8_t axis, uint8_t motor)
     return patterns[frame_mode ? 1 : 0][axis][motor];
 }
 
+/* One motor's differential, the pattern's factors constants (the frame's branch below inlines
+ * this for each frame and motor: products by 0, +-1, +-2 fold to nothing, a move, an add), and
+ * its square into the sum: the same integers as the loop over the table gave. */
+#define MIX_MOTOR(P, i) \
+    do { \
+        /* |p| <= 2, |u| < 1000: within 16 bits */ \
+        int16_t d2 = (int16_t)((P)[0][i] * u0 + (P)[1][i] * u1 + (P)[2][i] * u2); \
+        d[i] = (int16_t)(d2 >> 1); /* the patterns are in halves; a shift, not a ~650-cycle divide */ \
+        sum_d2 += fix_mul_ss(d[i], d[i]); /* 16x16 -> 32 */ \
+    } while (0)
+#define MIX_FRAME(P) \
+    do { \
+        MIX_MOTOR(P, 0); \
+        MIX_MOTOR(P, 1); \
+        MIX_MOTOR(P, 2); \
+        MIX_MOTOR(P, 3); \
+        MIX_MOTOR(P, 4); \
+        MIX_MOTOR(P, 5); \
+    } while (0)
+
 void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint16_t rpm[6])
 {
-    const int8_t (*p)[6] = patterns[frame_mode ? 1 : 0];
     int16_t d[6];
     int32_t sum_d2 = 0;
     const int16_t u0 = u[0], u1 = u[1], u2 = u[2]; /* the three axes in registers, not a loop */
-    for (uint8_t i = 0; i < 6; i++) {
-        /* |p| <= 2, |u| < 1000: within 16 bits */
-        int16_t d2 = (int16_t)(p[0][i] * u0 + p[1][i] * u1 + p[2][i] * u2);
-        d[i] = (int16_t)(d2 >> 1); /* the patterns are in halves; a shift, not a ~650-cycle divide */
-        sum_d2 += fix_mul_ss(d[i], d[i]); /* 16x16 -> 32 */
-    }
+    if (frame_mode) MIX_FRAME(patterns[1]);
+    else MIX_FRAME(patterns[0]);
     /* Thrust goes with the sum of squares: sum (c' + d_i)^2 = 6 c^2 needs c' = c - sum d_i^2 / 12c
      * (the differentials cancel to first order). Without this, yaw at +-735 rpm would climb. */
     int32_t c = collective;
@@ -59,7 +74,5 @@ uint16_t mixer_pulse_for_rpm(uint16_t rpm)
  * flying tick, in the model; tests/firmware/test_firmware_math.py checks every input). */
 uint16_t mixer_rpm_for_pulse(uint16_t halfus)
 {
-    if (halfus <= FW_CURVE_HALFUS_FIRST) return curve_rpm[0];
-    if (halfus > FW_CURVE_HALFUS_LAST) return curve_rpm[FW_CURVE_N - 1];
-    return ROM_U16(&rpm_by_halfus[halfus - FW_CURVE_HALFUS_FIRST - 1]);
+    return mixer_rpm_for_pulse_inline(halfus);
 }

@@ -1,6 +1,7 @@
 /* fixmath.h's inline asm against plain C, on the AVR (the asm runs there only; the host takes the
- * C): fix_asr32 / fix_lsr32 against C's shift for every count 0..31, and fix_mac_ss (s + a b)
- * against the 32-bit sum of the product. Values from a linear congruential
+ * C): fix_asr32 / fix_lsr32 against C's shift for every count 0..31, fix_mac_ss (s + a b)
+ * against the 32-bit sum of the product, fix_mul_s32u16_hi against the 64-bit product's bits
+ * 16..47, and fix_dot6_ss against C's sum of six products. Values from a linear congruential
  * sequence and the edges, through a volatile so nothing folds at compile time. Prints
  * "fixmath check: N bad of M" on USART0 (simavr shows it), then sleeps with interrupts off. */
 #include "fixmath.h"
@@ -28,6 +29,27 @@ static void mac(uint32_t r)
     if (fix_mac_ss(s0, a, b) != s0 + (int32_t)a * b) bad++;
     checked++;
 }
+/* floor(a b / 2^16) against the 64-bit product, a any int32, b any uint16 */
+static void mul_hi(uint32_t r, uint16_t b)
+{
+    int32_t a = (int32_t)r;
+    if (fix_mul_s32u16_hi(a, b) != (int32_t)(((int64_t)a * b) >> 16)) bad++;
+    checked++;
+}
+/* six products summed against C's sum: factors within +-2^14, so any six fit int32 */
+static void dot6(uint32_t r)
+{
+    int16_t k[6], d[6];
+    int32_t want = 0;
+    for (uint8_t i = 0; i < 6; i++) {
+        r = r * 1664525UL + 1013904223UL;
+        k[i] = (int16_t)((int16_t)(r >> 8) >> 1);
+        d[i] = (int16_t)((int16_t)(r >> 16) >> 1);
+        want += (int32_t)k[i] * d[i];
+    }
+    if (fix_dot6_ss(k, d) != want) bad++;
+    checked++;
+}
 #define EIGHT(b) ONE(b); ONE((b) + 1); ONE((b) + 2); ONE((b) + 3); ONE((b) + 4); ONE((b) + 5); ONE((b) + 6); ONE((b) + 7)
 
 static void out(const char *s)
@@ -53,6 +75,26 @@ int main(void)
         EIGHT(16);
         EIGHT(24);
         mac(i < sizeof edges / sizeof edges[0] ? edges[i] : s ^ 0x5A5AA5A5UL);
+        mul_hi(src, (uint16_t)(s >> 7));
+        dot6(s ^ 0x3C3CC3C3UL);
+    }
+    static const uint16_t bs[] = {0, 1, 0x7FFF, 0x8000, 0xFFFF, 0x00FF, 0xFF00, 41943U, 3196U};
+    for (uint8_t i = 0; i < sizeof edges / sizeof edges[0]; i++)
+        for (uint8_t j = 0; j < sizeof bs / sizeof bs[0]; j++) mul_hi(edges[i], bs[j]);
+    {   /* the extremes of six terms: +-2^14 each way (the sum stays within int32) */
+        static const int16_t ext[] = {16384, -16384, 16383, -16383, 0, 1, -1};
+        for (uint8_t i = 0; i < sizeof ext / sizeof ext[0]; i++)
+            for (uint8_t j = 0; j < sizeof ext / sizeof ext[0]; j++) {
+                int16_t k[6], d[6];
+                int32_t want = 0;
+                for (uint8_t m = 0; m < 6; m++) {
+                    k[m] = ext[(i + m) % (sizeof ext / sizeof ext[0])];
+                    d[m] = ext[(j + 2 * m) % (sizeof ext / sizeof ext[0])];
+                    want += (int32_t)k[m] * d[m];
+                }
+                if (fix_dot6_ss(k, d) != want) bad++;
+                checked++;
+            }
     }
     static const int16_t ends[] = {0, 1, -1, INT16_MAX, INT16_MIN, 255, 256, -256, -255};
     for (uint8_t i = 0; i < sizeof ends / sizeof ends[0]; i++)
