@@ -101,7 +101,7 @@ static int16_t pd_q13(int32_t q24)
  * (conditional integration: a held tilt against the stops does not wind it up). Only while the
  * estimate is the truth's (held: the accelerometer sees gravity); in free flight the error it
  * would integrate is the model's own, and the integral would turn it into a steady torque. */
-static int16_t pid(const axis_gains_t *g, axis_state_t *st, int32_t err_q24, int32_t rate_q24, uint8_t integrate)
+__attribute__((always_inline)) static inline int16_t pid(const axis_gains_t *g, axis_state_t *st, int32_t err_q24, int32_t rate_q24, uint8_t integrate)
 {
     int16_t e = pd_q13(err_q24);
     int32_t u = fix_mul_ss(g->kp, e) - fix_mul_ss(g->kd, pd_q13(rate_q24)); /* Q13 rpm */

@@ -59,16 +59,26 @@ void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint
 /* Piecewise-linear interpolation with the generator's Q16 slopes, rounded to nearest, clamped:
  * one 16x16 -> 32 product (dx and the slope both fit 16 bits; dx * slope + 2^15 < 2^32), no
  * divide. The segment is the first whose upper end is >= rpm. */
+#define PULSE_SEGMENT(k) \
+    if (rpm <= curve_rpm[k]) { \
+        uint32_t p = fix_mul_uu((uint16_t)(rpm - curve_rpm[(k) - 1]), halfus_per_rpm_q16[(k) - 1]) + 32768U; \
+        return (uint16_t)(curve_halfus[(k) - 1] + (uint16_t)(p >> 16)); \
+    }
 uint16_t mixer_pulse_for_rpm(uint16_t rpm)
 {
     if (rpm <= curve_rpm[0]) return curve_halfus[0];
-    for (uint8_t k = 1; k < FW_CURVE_N; k++)
-        if (rpm <= curve_rpm[k]) {
-            uint32_t p = fix_mul_uu((uint16_t)(rpm - curve_rpm[k - 1]), halfus_per_rpm_q16[k - 1]) + 32768U;
-            return (uint16_t)(curve_halfus[k - 1] + (uint16_t)(p >> 16));
-        }
+    /* the loop over the segments, its first three unrolled: the tables' entries fold into constants */
+    PULSE_SEGMENT(1)
+#if FW_CURVE_N > 2
+    PULSE_SEGMENT(2)
+#endif
+#if FW_CURVE_N > 3
+    PULSE_SEGMENT(3)
+#endif
+    for (uint8_t k = 4; k < FW_CURVE_N; k++) PULSE_SEGMENT(k)
     return curve_halfus[FW_CURVE_N - 1];
 }
+#undef PULSE_SEGMENT
 
 /* The same interpolation the other way, read from the generator's table (it runs six times a
  * flying tick, in the model; tests/firmware/test_firmware_math.py checks every input). */

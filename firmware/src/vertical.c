@@ -31,7 +31,16 @@ int32_t vertical_predicted_x16(fc_t *fc)
 {
     if (fc->predicted_tick != fc->ticks || !fc->predicted_valid) { /* once a tick: touchdown.c asks too */
         uint16_t c = (uint16_t)((fc->c_lag_q8 + 128) >> 8);
-        fc->predicted_x16 = thrust_x16(c) + FW_ACC_COUNTS_PER_G_X16 - thrust_x16((uint16_t)TRIM_RPM(fc));
+        /* the trim's thrust, kept with the whole rpm it was computed for: the trim moves a few rpm
+         * a flight, so this is one compare most ticks; a pure function's value, the same result */
+        static uint16_t trim_c = 0;
+        static int32_t trim_thrust = 0; /* thrust_x16(0) */
+        uint16_t tc = (uint16_t)TRIM_RPM(fc);
+        if (tc != trim_c) {
+            trim_c = tc;
+            trim_thrust = thrust_x16(tc);
+        }
+        fc->predicted_x16 = thrust_x16(c) + FW_ACC_COUNTS_PER_G_X16 - trim_thrust;
         fc->predicted_tick = fc->ticks;
         fc->predicted_valid = 1;
     }
