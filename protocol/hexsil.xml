@@ -1540,6 +1540,23 @@
       <field type="uint16_t[6]" name="rpm" units="rpm">True rotor speeds m1..m6.</field>
       <field type="uint8_t" name="on_ground">1 while resting on the ground.</field>
     </message>
+    <message id="42905" name="HEXSIL_PM">
+      <description>The firmware's loop statistics, as ArduPilot's PM log: the scheduler's fast loop, each scheduled task and the whole tick, in CPU cycles measured by the board (the AT90CAN128's Timer1; the host builds report their model, the nominal budgets), over the last window of a second (each row's window closes at its own tick of the second). Sent at 1 Hz (the budgets are in tasks.c and docs/firmware.md; the payload must stay within the firmware's 64-byte MAVLINK_MAX_PAYLOAD_LEN). The task order is the firmware's table (firmware/src/tasks.c): 0 parser, 1 telemetry, 2 on-demand messages, 3 parameters' EEPROM write-back, 4 the statistics.</description>
+      <field type="uint32_t" name="time_boot_ms" units="ms">Firmware time.</field>
+      <field type="uint16_t" name="load" units="d%">The whole tick's mean over the tick period (SYS_STATUS.load).</field>
+      <field type="uint16_t" name="fast_mean">The fast loop's mean cycles.</field>
+      <field type="uint16_t" name="fast_max">The fast loop's worst cycles.</field>
+      <field type="uint16_t" name="fast_runs">Fast loops (ticks) in the window.</field>
+      <field type="uint16_t" name="tick_mean">The whole tick's mean cycles: the fast loop, the tasks and the scheduler's bookkeeping, interrupts included.</field>
+      <field type="uint16_t" name="tick_max">The whole tick's worst cycles.</field>
+      <field type="uint16_t" name="late_ticks">Fast loops that started more than 100 us after their tick's time, since boot (saturates).</field>
+      <field type="uint16_t" name="late_max_us" units="us">The latest fast loop's start after its tick's time, in the window.</field>
+      <field type="uint16_t[5]" name="task_mean">Each task's mean cycles a run.</field>
+      <field type="uint16_t[5]" name="task_max">Each task's worst cycles.</field>
+      <field type="uint16_t[5]" name="task_runs">Each task's runs in the window.</field>
+      <field type="uint16_t[5]" name="task_overruns">Each task's runs past its budget, since boot (saturates): ArduPilot's long loops.</field>
+      <field type="uint8_t" name="n_tasks">Tasks in the table (the arrays' entries used). Never 0: it keeps the frame's length fixed.</field>
+    </message>
     <message id="42903" name="HEXSIL_SIM_COMMAND">
       <description>A request to the SIL itself, on its control socket (never on the radio link): what only a simulator can do. The SIL applies it at the firmware's next exchange (its next 400 Hz tick, in simulated time), logs it with that time, and answers HEXSIL_SIM_COMMAND_ACK to the sender.</description>
       <field type="uint32_t" name="request_id">Chosen by the sender; the answer carries it back.</field>

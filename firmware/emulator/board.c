@@ -92,6 +92,13 @@ static uint64_t tick_begin, tick_last;
 static uint64_t tick_count, tick_cycles_sum, tick_cycles_max;
 static int in_tick;
 static int stats;
+/* ...and their parts, from the scheduler's markers (hal.h): the fast loop (from HAL_MARK_TICK),
+ * the scheduler's bookkeeping (HAL_MARK_FAST_DONE, several a tick, summed), task i (from
+ * HAL_MARK_TASK0 + i), each until the next marker: per tick, then over the run */
+#define SEG_N 32
+static int seg_mark;
+static uint64_t seg_begin, seg_tick[SEG_N], seg_count[SEG_N], seg_sum[SEG_N], seg_max[SEG_N];
+static uint8_t seg_seen[SEG_N];
 
 /* reboots: HAL_MARK_REBOOT seen (the next watchdog reset is asked for), and how many so far */
 static int reboot_marked;
@@ -156,13 +163,29 @@ static void on_gpior0(void *ctx, uint8_t value, uint64_t cycle)
         reboot_marked = 1;
         emu_allow_resets(emu, 1);
     }
+    if (in_tick && value != HAL_MARK_REBOOT) { /* a part ends */
+        seg_tick[seg_mark] += cycle - seg_begin;
+        seg_seen[seg_mark] = 1;
+        seg_mark = value < SEG_N ? value : HAL_MARK_FAST_DONE;
+        seg_begin = cycle;
+    }
     if (value == HAL_MARK_TICK && !in_tick) {
         in_tick = 1;
         tick_begin = cycle;
         tick_last = cycle;
+        seg_mark = HAL_MARK_TICK;
+        seg_begin = cycle;
     } else if (value == HAL_MARK_IDLE && in_tick) {
         uint64_t d = cycle - tick_begin;
         in_tick = 0;
+        for (int v = 0; v < SEG_N; v++) {
+            if (!seg_seen[v]) continue;
+            seg_count[v]++;
+            seg_sum[v] += seg_tick[v];
+            if (seg_tick[v] > seg_max[v]) seg_max[v] = seg_tick[v];
+            seg_tick[v] = 0;
+            seg_seen[v] = 0;
+        }
         tick_count++;
         tick_cycles_sum += d;
         if (d > tick_cycles_max) tick_cycles_max = d;
@@ -222,6 +245,18 @@ static void report(void)
                 run ? 100.0 * (double)emu_sleep_cycles(emu) / (double)run : 0.0, (unsigned long long)tick_count,
                 tick_count ? (double)tick_cycles_sum / (double)tick_count : 0.0,
                 (unsigned long long)tick_cycles_max, emu_stack_peak(emu), emu_static_ram(emu), tx_lost, reboots);
+        /* the parts, on a line of their own: fast_, sched_ (bookkeeping), task<i>_ runs, mean, max */
+        fprintf(stderr, "hexsil-avr-board parts:");
+        for (int v = 0; v < SEG_N; v++) {
+            if (!seg_count[v]) continue;
+            char name[16];
+            if (v == HAL_MARK_TICK) snprintf(name, sizeof name, "fast");
+            else if (v >= HAL_MARK_TASK0) snprintf(name, sizeof name, "task%d", v - HAL_MARK_TASK0);
+            else snprintf(name, sizeof name, "sched");
+            fprintf(stderr, " %s_runs=%llu %s_mean_cycles=%.1f %s_max_cycles=%llu", name, (unsigned long long)seg_count[v],
+                    name, (double)seg_sum[v] / (double)seg_count[v], name, (unsigned long long)seg_max[v]);
+        }
+        fprintf(stderr, "\n");
     }
     emu_close(emu);
     emu = NULL;

@@ -25,6 +25,19 @@ uint16_t hal_uart_read(uint8_t *buf, uint16_t max);
 uint16_t hal_uart_write(const uint8_t *buf, uint16_t len);
 uint16_t hal_uart_tx_free(void);
 uint32_t hal_uart_baud(void);
+/* Received bytes waiting now (that hal_uart_read would return). Counted first thing in a tick,
+ * so that a parser that runs later in the tick reads only those: on the AVR more arrive as it
+ * runs, which the host board's tick never sees (src/app.c, hal/sim/uart_timing.h). */
+uint16_t hal_uart_available(void);
+
+/* CPU cycles since start, wrapping at 2^32; compare differences. For the loop statistics
+ * (src/scheduler.h) only: nothing decides on it. The AT90CAN128 reads Timer1 (8-cycle steps).
+ * The host boards have no CPU to count and model it: the current tick's time (in cycles of
+ * FW_F_CPU) plus what hal_cycles_model has spent since, never behind that, so a modelled tick
+ * that runs past its period makes the next one start late as a real one would. */
+uint32_t hal_cycles(void);
+/* The host boards' model: n cycles spent (a piece of work's nominal cost); the AVR ignores it. */
+void hal_cycles_model(uint16_t n);
 
 /* The CPU clock the board measured at start, in Hz rounded to 100 kHz, and whether it is the
  * clock the firmware was built for (FW_F_CPU). On a mismatch the AVR board sends no ESC
@@ -67,6 +80,8 @@ void hal_reboot(void);
 #define HAL_MARK_IDLE 0
 #define HAL_MARK_TICK 1
 #define HAL_MARK_REBOOT 2 /* hal_reboot: the watchdog reset that follows is asked for, not a hang */
+#define HAL_MARK_FAST_DONE 3 /* the fast loop is done: the scheduler's bookkeeping, until a task's mark */
+#define HAL_MARK_TASK0 16 /* HAL_MARK_TASK0 + i: scheduled task i begins (src/tasks.c) */
 void hal_debug_mark(uint8_t what);
 
 /* Idle until wake_us, the next time the firmware must run: on the board asleep, through the

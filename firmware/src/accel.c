@@ -2,6 +2,7 @@
 
 #include "attitude.h"
 #include "hal/hal.h"
+#include "statustext.h"
 
 #define LEVEL_SAMPLES (1U << FW_LEVEL_SAMPLES_LOG2)
 static const int16_t level_max_x16[3] = FW_LEVEL_MAX_X16;
@@ -52,6 +53,8 @@ uint8_t accel_level_step(fc_t *f)
         int32_t o = mean - level_x16[a];
         if (o > level_max_x16[a] || o < -level_max_x16[a]) {
             accel_level_begin(f); /* the next unlock starts afresh */
+            status_post(f, EV_LEVEL_REFUSED, 0);
+            if (f->level_refusals < UINT16_MAX) f->level_refusals++;
             return LEVEL_FAILED;
         }
         off[a] = (int16_t)o;
@@ -59,5 +62,6 @@ uint8_t accel_level_step(fc_t *f)
     for (uint8_t a = 0; a < 3; a++) f->acc_offset_x16[a] = off[a];
     f->level_ok = 1;
     convert(f);
+    status_post(f, EV_CALIBRATED, 0);
     return LEVEL_DONE;
 }

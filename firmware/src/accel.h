@@ -16,7 +16,8 @@ void accel_read(fc_t *fc);
 /* Start a calibration (at unlock): it runs on the next FW_LEVEL_SAMPLES reads. */
 void accel_level_begin(fc_t *fc);
 enum { LEVEL_RUNNING, LEVEL_DONE, LEVEL_READY, LEVEL_FAILED };
-/* One calibration sample from the last read. LEVEL_DONE: this sample finished it, and
+/* One calibration sample from the last read; it posts its outcome's STATUSTEXT ("Calibrated:
+ * standby", or "Unlock refused: not level" and counts fc->level_refusals). LEVEL_DONE: this sample finished it, and
  * fc->acc_x16 and the tilt are already the calibrated ones; LEVEL_READY: finished earlier. */
 uint8_t accel_level_step(fc_t *fc);
 

@@ -1,5 +1,6 @@
 #include "crash.h"
 #include "arming.h"
+#include "statustext.h"
 
 /* Full scale about the part's own zero, as ADC counts: a count n reads n * 16 + 8 - zero (x16,
  * accel.c; the mounting's sign flips it, the bounds are symmetric): past +T above HI, past -T
@@ -57,6 +58,7 @@ void crash_step(fc_t *fc)
     if (cause == CRASH_NONE) return;
     arming_lock(fc); /* PHASE_LOCKED: the phase switch writes the start pulse in this tick */
     fc->crash = cause;
+    status_post(fc, cause == CRASH_TIPPED ? EV_CRASH_TIPPED : EV_CRASH_IMPACT, 0);
     if (fc->crash_count < UINT16_MAX) fc->crash_count++;
     fc->landed = 1; /* it is on the ground: nothing refuses, a failsafe descent ends (failsafe.h) */
     fc->crash_reads = 0;

@@ -6,10 +6,11 @@
 #include "mavlink_cfg.h"
 #include "arming.h"
 #include "params.h"
+#include "scheduler.h"
 #include "statustext.h"
 #include "vertical.h"
 
-enum { T_HEARTBEAT, T_ATTITUDE, T_ROTORS, T_STATE, T_VFR_HUD, T_SYS_STATUS, T_RAW_IMU, T_SERVO, T_COUNT };
+enum { T_HEARTBEAT, T_ATTITUDE, T_ROTORS, T_STATE, T_VFR_HUD, T_SYS_STATUS, T_RAW_IMU, T_SERVO, T_PM, T_COUNT };
 
 #define TICKS_PER_S (1000000UL / FW_CONTROL_DT_US)
 _Static_assert(FW_CONTROL_DT_US % 500 == 0, "a tick is a whole number of half milliseconds");
@@ -22,11 +23,11 @@ _Static_assert(FW_CONTROL_DT_US % 500 == 0, "a tick is a whole number of half mi
 /* full-rate periods in control ticks, and the worst-case frame length in bytes */
 static const uint16_t base_period[T_COUNT] = {
     TICKS_PER_S, TICKS_PER_S / 10, TICKS_PER_S / 10, TICKS_PER_S / 5, TICKS_PER_S / 2, TICKS_PER_S, TICKS_PER_S / 5,
-    TICKS_PER_S / 5};
+    TICKS_PER_S / 5, TICKS_PER_S};
 /* their message ids, for MAV_CMD_SET_MESSAGE_INTERVAL and MAV_CMD_REQUEST_MESSAGE */
 static const uint16_t msg_id[T_COUNT] = {MAVLINK_MSG_ID_HEARTBEAT, MAVLINK_MSG_ID_ATTITUDE, MAVLINK_MSG_ID_HEXSIL_ROTORS,
     MAVLINK_MSG_ID_HEXSIL_STATE, MAVLINK_MSG_ID_VFR_HUD, MAVLINK_MSG_ID_SYS_STATUS, MAVLINK_MSG_ID_RAW_IMU,
-    MAVLINK_MSG_ID_SERVO_OUTPUT_RAW};
+    MAVLINK_MSG_ID_SERVO_OUTPUT_RAW, MAVLINK_MSG_ID_HEXSIL_PM};
 /* a message longer than the burst could never be sent, and would block those after it */
 #define FITS(len) _Static_assert((len) + MAVLINK_NUM_NON_PAYLOAD_BYTES < TX_BURST_MAX, "a telemetry frame exceeds TX_BURST_MAX")
 FITS(MAVLINK_MSG_ID_HEARTBEAT_LEN);
@@ -41,6 +42,9 @@ FITS(MAVLINK_MSG_ID_VFR_HUD_LEN);
 FITS(MAVLINK_MSG_ID_STATUSTEXT_LEN);
 FITS(MAVLINK_MSG_ID_PARAM_VALUE_LEN);
 FITS(MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN);
+FITS(MAVLINK_MSG_ID_HEXSIL_PM_LEN);
+_Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "HEXSIL_PM fits the firmware's payload buffer");
+_Static_assert(sizeof(((mavlink_hexsil_pm_t *)0)->task_mean) / sizeof(uint16_t) == SCHED_MAX_TASKS, "HEXSIL_PM has a slot a task");
 #undef FITS
 _Static_assert((int)CRASH_NONE == (int)HEXSIL_CRASH_NONE && (int)CRASH_IMPACT == (int)HEXSIL_CRASH_IMPACT &&
                    (int)CRASH_TIPPED == (int)HEXSIL_CRASH_TIPPED,
@@ -55,6 +59,7 @@ static const uint8_t frame_len[T_COUNT] = {
     MAVLINK_MSG_ID_SYS_STATUS_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_RAW_IMU_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_HEXSIL_PM_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
 };
 
 /* What is sent on demand (STATUSTEXT, PARAM_VALUE, AUTOPILOT_VERSION) goes only when nothing
@@ -62,13 +67,14 @@ static const uint8_t frame_len[T_COUNT] = {
  * takes only the budget's spare and never delays the rates above (COMMAND_ACK, short and
  * awaited, goes first) */
 #define ON_DEMAND_RESERVE (MAVLINK_MSG_ID_HEXSIL_STATE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES)
+_Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= MAVLINK_MSG_ID_HEXSIL_STATE_LEN, "HEXSIL_STATE is the longest periodic frame");
 _Static_assert(ON_DEMAND_RESERVE + MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES <= TX_BURST_MAX,
                "an on-demand frame can be sent under the credit's cap");
 
 static uint16_t period[T_COUNT];    /* 0: switched off (MAV_CMD_SET_MESSAGE_INTERVAL -1) */
 static uint16_t countdown[T_COUNT];
-static uint8_t due;                  /* bit i: message i is due */
-_Static_assert(T_COUNT <= 8, "due is a byte");
+static uint16_t due;                 /* bit i: message i is due */
+_Static_assert(T_COUNT <= 16, "due is 16 bits");
 static uint8_t divisor = 1;
 /* The send credit and the budget a tick adds, as whole bytes and TICKS_PER_S-ths of a byte:
  * 8-bit compares, where bytes x TICKS_PER_S took a 32-bit multiply for each message a tick */
@@ -94,7 +100,7 @@ uint8_t telemetry_request(uint32_t id)
 {
     int8_t i = slot_of(id);
     if (i < 0) return 0;
-    due |= (uint8_t)(1u << i);
+    due |= (uint16_t)(1u << i);
     return 1;
 }
 
@@ -181,6 +187,14 @@ __attribute__((noinline)) static int16_t scaled(int32_t a, uint16_t b, uint8_t s
 /* Q24 rad -> centidegrees: x * 18000 / pi / 2^24 (18000/pi, x1) */
 static int16_t cdeg(int32_t q24) { return scaled(q24, 5730, 24); }
 
+/* HEXSIL_STATE.link_age_ms: one 32-bit divide (it was two, ~600 cycles each) */
+static uint16_t link_age_ms(const fc_t *fc)
+{
+    uint32_t age_us = fc->now_us - fc->link_rx_us;
+    if (!fc->link_ever || age_us >= 65535000UL) return 65535U;
+    return (uint16_t)(age_us / 1000UL);
+}
+
 /* out of line (gcc would inline it): its registers would make every tick save them all */
 __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_message_t *m)
 {
@@ -212,7 +226,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
     case T_STATE: {
         mavlink_msg_hexsil_state_pack(FC_SYSID, FC_COMPID, m, ms, fc->collective_rpm,
             cdeg(fc->att[AX_ROLL].angle_q24), cdeg(fc->att[AX_PITCH].angle_q24), cdeg(fc->roll_acc_q24), cdeg(fc->pitch_acc_q24),
-            fc->keys, (uint16_t)(fc->link_ever ? ((fc->now_us - fc->link_rx_us) / 1000UL > 65535UL ? 65535U : (fc->now_us - fc->link_rx_us) / 1000UL) : 65535U),
+            fc->keys, link_age_ms(fc),
             fc->parse_errors, fc->rx_noise, fc->rx_frames, fc->lock_refusals, fc->landed, fc->tx_dropped, fc->phase,
             fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals, fc->vert_mode,
             /* |climb| <= 100 m/s (vertical.c) and |height| < 2^31 units (1,310 m): both fit 16 bits */
@@ -235,7 +249,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
         uint32_t acc = MAV_SYS_STATUS_SENSOR_3D_ACCEL;
         /* health: the accelerometer, and no fence breached (there is none; MAVProxy says "fence
          * breach" for a health bit clear, present or not) */
-        mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, acc, acc, acc | MAV_SYS_STATUS_GEOFENCE, 0, UINT16_MAX, -1, -1, 0,
+        mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, acc, acc, acc | MAV_SYS_STATUS_GEOFENCE, sched_load_permille(), UINT16_MAX, -1, -1, 0,
                                     (uint16_t)(fc->parse_errors > 0xFFFFu ? 0xFFFFu : fc->parse_errors),
                                     (uint16_t)(fc->rx_unknown > 0xFFFFu ? 0xFFFFu : fc->rx_unknown), 0, 0, 0, 0, 0, 0);
         break;
@@ -244,6 +258,22 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
         mavlink_msg_raw_imu_pack(FC_SYSID, FC_COMPID, m, (uint64_t)ms * 1000ULL, (int16_t)fc->adc_raw[0],
                                  (int16_t)fc->adc_raw[1], (int16_t)fc->adc_raw[2], 0, 0, 0, 0, 0, 0, 0, 0);
         break;
+    case T_PM: { /* the loop statistics (scheduler.h), as ArduPilot's PM log */
+        uint16_t mean[SCHED_MAX_TASKS], max[SCHED_MAX_TASKS], runs[SCHED_MAX_TASKS], over[SCHED_MAX_TASKS];
+        uint8_t n = sched_task_count();
+        for (uint8_t i = 0; i < SCHED_MAX_TASKS; i++) {
+            const sched_row_t *r = sched_row((uint8_t)(SCHED_ROW_TASK0 + i));
+            uint8_t in = i < n;
+            mean[i] = in ? r->mean : 0;
+            max[i] = in ? r->max : 0;
+            runs[i] = in ? r->runs : 0;
+            over[i] = sched_overruns(i);
+        }
+        const sched_row_t *fast = sched_row(SCHED_ROW_FAST), *tick = sched_row(SCHED_ROW_TICK(n));
+        mavlink_msg_hexsil_pm_pack(FC_SYSID, FC_COMPID, m, ms, sched_load_permille(), fast->mean, fast->max, fast->runs,
+                                   tick->mean, tick->max, sched_late_ticks(), sched_late_max_us(), mean, max, runs, over, n);
+        break;
+    }
     default: {
         uint16_t us[6];
         for (uint8_t i = 0; i < 6; i++) us[i] = (uint16_t)(fc->pulse_halfus[i] / 2);
@@ -274,8 +304,10 @@ static uint8_t send(uint16_t len)
 #define BOARD_VERSION 1UL
 #endif
 
+static mavlink_message_t msg; /* the frame being packed */
+
 /* One on-demand message, if the credit leaves ON_DEMAND_RESERVE after it: a STATUSTEXT, then a
- * PARAM_VALUE, then AUTOPILOT_VERSION. */
+ * PARAM_VALUE, then AUTOPILOT_VERSION; only when nothing periodic is due. */
 static void on_demand(fc_t *fc, mavlink_message_t *m)
 {
     char text[50];
@@ -317,10 +349,11 @@ static void on_demand(fc_t *fc, mavlink_message_t *m)
     else fc->version_pending = 0;
 }
 
+/* One frame a call at most: a COMMAND_ACK first, else the first periodic message due that the
+ * credit allows (priority order), else with nothing due one on demand. */
 void telemetry_tick(fc_t *fc)
 {
-    static mavlink_message_t m;
-    uint8_t packed = 0; /* a frame packed this tick: then nothing on demand (the worst tick stays as it was) */
+    mavlink_message_t *m = &msg;
     credit_frac += budget_frac;
     if (credit_frac >= TICKS_PER_S) {
         credit_frac -= TICKS_PER_S;
@@ -331,34 +364,34 @@ void telemetry_tick(fc_t *fc)
         credit = TX_BURST_MAX;
         credit_frac = 0;
     }
-    if (fc->ack_pending) {
-        mavlink_msg_command_ack_pack(FC_SYSID, FC_COMPID, &m, fc->ack_command, fc->ack_result, 0, 0,
-                                     fc->gcs_sysid, fc->gcs_compid);
-        if (send(mavlink_msg_to_send_buffer(txbuf, &m))) fc->ack_pending = 0;
-        packed = 1;
-    } else if (fc->unlock_ack == UNLOCK_ACK_DUE) { /* an unlock's outcome, after its IN_PROGRESS (arming.h) */
-        mavlink_msg_command_ack_pack(FC_SYSID, FC_COMPID, &m, MAV_CMD_COMPONENT_ARM_DISARM, fc->unlock_result, 0, 0,
-                                     fc->unlock_sysid, fc->unlock_compid);
-        if (send(mavlink_msg_to_send_buffer(txbuf, &m))) fc->unlock_ack = UNLOCK_ACK_NONE;
-        packed = 1;
-    }
-    if (fc->reboot_pending) return; /* a reboot waits (reboot.h): only ACKs go out, the UART empties */
-    uint8_t bit = 1;
-    for (uint8_t i = 0; i < T_COUNT; i++, bit <<= 1) {
-        if (period[i] && --countdown[i] == 0) {
-            countdown[i] = period[i];
-            if (due & bit) fc->tx_dropped++; /* still unsent from last time: skip one */
-            due |= bit;
+    uint16_t bit = 1;
+    if (!fc->reboot_pending) /* a reboot waits (reboot.h): only ACKs go out, the UART empties */
+        for (uint8_t i = 0; i < T_COUNT; i++, bit <<= 1) {
+            if (period[i] && --countdown[i] == 0) {
+                countdown[i] = period[i];
+                if (due & bit) fc->tx_dropped++; /* still unsent from last time: skip one */
+                due |= bit;
+            }
         }
+    if (fc->ack_pending) {
+        mavlink_msg_command_ack_pack(FC_SYSID, FC_COMPID, m, fc->ack_command, fc->ack_result, 0, 0,
+                                     fc->gcs_sysid, fc->gcs_compid);
+        if (send(mavlink_msg_to_send_buffer(txbuf, m))) fc->ack_pending = 0;
+        return;
     }
+    if (fc->unlock_ack == UNLOCK_ACK_DUE) { /* an unlock's outcome, after its IN_PROGRESS (arming.h) */
+        mavlink_msg_command_ack_pack(FC_SYSID, FC_COMPID, m, MAV_CMD_COMPONENT_ARM_DISARM, fc->unlock_result, 0, 0,
+                                     fc->unlock_sysid, fc->unlock_compid);
+        if (send(mavlink_msg_to_send_buffer(txbuf, m))) fc->unlock_ack = UNLOCK_ACK_NONE;
+        return;
+    }
+    if (fc->reboot_pending) return;
     bit = 1;
     for (uint8_t i = 0; due >= bit && i < T_COUNT; i++, bit <<= 1) { /* most ticks: none due */
         if (!(due & bit)) continue;
-        if (frame_len[i] > credit) break; /* keep priority order */
-        uint16_t len = pack(fc, i, &m);
-        if (!send(len)) break;
-        due &= (uint8_t)~bit;
-        packed = 1;
+        if (frame_len[i] > credit) return; /* keep priority order */
+        if (send(pack(fc, i, m))) due &= (uint16_t)~bit;
+        return;
     }
-    if (!due && !packed) on_demand(fc, &m);
+    if (!due) on_demand(fc, m);
 }

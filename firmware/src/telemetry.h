@@ -7,6 +7,9 @@
 #include "fc.h"
 
 void telemetry_init(fc_t *fc, uint32_t baud);
+/* The telemetry task (tasks.c): the credit, the periodic messages' countdowns, and one frame a
+ * call at most: a COMMAND_ACK, else the first periodic message due that fits, else with
+ * nothing periodic due one on demand (STATUSTEXT, PARAM_VALUE, AUTOPILOT_VERSION). */
 void telemetry_tick(fc_t *fc);
 /* The rate divisor chosen for this baud (1 = full rates). */
 uint8_t telemetry_rate_divisor(void);

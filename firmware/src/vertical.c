@@ -237,3 +237,22 @@ uint16_t vertical_collective(fc_t *fc)
     }
     return (uint16_t)fix_clamp(c, FW_IDLE_RPM, hi);
 }
+
+/* The flying collective: the vertical law for a free craft; the paper's open loop for a held one
+ * (the seat, a rig: nothing to climb), and for the pilot in vert_mode "paper". Climb rpm per
+ * unit of stick, Q20, just above the true ratio: (|z| M) >> 20 is exactly |z| CLIMB / 1000
+ * truncated for |z| <= 1000 (its excess, under 1000 / 2^20, never reaches the next multiple of
+ * 1/1000), without an int32 divide (~650 cycles). (It was app.c's collective().) */
+#include "../../protocol/generated/c/hexsil_keys.h"
+#define CLIMB_PER_UNIT_Q20 (((uint32_t)FW_CLIMB_DELTA_RPM << 20) / 1000UL + 1UL)
+_Static_assert(KEY_AXIS_FULL_SCALE <= 1000 && FW_CLIMB_DELTA_RPM < 4096, "CLIMB_PER_UNIT_Q20 is exact");
+uint16_t vertical_flying_collective(fc_t *f)
+{
+    if (!f->held && (f->vert_mode == VERT_RATE || f->failsafe == FS_DESCENDING)) return vertical_collective(f);
+    vertical_leave(f);
+    if (f->landed) return FW_IDLE_RPM; /* down, in every mode: nothing lifts it but the pilot's ascend */
+    if (f->failsafe == FS_DESCENDING) return FW_HOVER_RPM - FW_DESCENT_DELTA_RPM;
+    int32_t z = f->in_axis[IN_Z];
+    uint16_t dz = (uint16_t)(((uint32_t)(z < 0 ? -z : z) * CLIMB_PER_UNIT_Q20) >> 16) >> 4; /* >> 20: bytes, then 4 */
+    return (uint16_t)(z < 0 ? FW_HOVER_RPM - dz : FW_HOVER_RPM + dz);
+}

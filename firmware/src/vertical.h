@@ -48,5 +48,8 @@ void vertical_follow(fc_t *fc, uint16_t flown_rpm);
 /* The thrust model's |f_z| now, counts x16: the lagged collective's, trimmed so that the learned
  * hover reads 1 g (touchdown.c compares the accelerometer with it). */
 int32_t vertical_predicted_x16(fc_t *fc);
+/* A flying craft's collective, rpm: the law above for a free craft (vert_mode rate, or the
+ * failsafe's descent), else the paper's open loop (a held craft, vert_mode paper). */
+uint16_t vertical_flying_collective(fc_t *fc);
 
 #endif

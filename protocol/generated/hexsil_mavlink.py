@@ -1394,6 +1394,7 @@ MAVLINK_MSG_ID_STATUSTEXT = 253
 MAVLINK_MSG_ID_HEXSIL_ROTORS = 42900
 MAVLINK_MSG_ID_HEXSIL_STATE = 42901
 MAVLINK_MSG_ID_HEXSIL_TRUTH = 42902
+MAVLINK_MSG_ID_HEXSIL_PM = 42905
 MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND = 42903
 MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK = 42904
 
@@ -2589,6 +2590,66 @@ class MAVLink_hexsil_truth_message(MAVLink_message):
 setattr(MAVLink_hexsil_truth_message, "name", mavlink_msg_deprecated_name_property())
 
 
+class MAVLink_hexsil_pm_message(MAVLink_message):
+    """
+    The firmware's loop statistics, as ArduPilot's PM log: the
+    scheduler's fast loop, each scheduled task and the whole tick, in
+    CPU cycles measured by the board (the AT90CAN128's Timer1; the
+    host builds report their model, the nominal budgets), over the
+    last window of a second (each row's window closes at its own tick
+    of the second). Sent at 1 Hz (the budgets are in tasks.c and
+    docs/firmware.md; the payload must stay within the firmware's
+    64-byte MAVLINK_MAX_PAYLOAD_LEN). The task order is the firmware's
+    table (firmware/src/tasks.c): 0 parser, 1 telemetry, 2 on-demand
+    messages, 3 parameters' EEPROM write-back, 4 the statistics.
+    """
+
+    id = MAVLINK_MSG_ID_HEXSIL_PM
+    msgname = "HEXSIL_PM"
+    fieldnames = ["time_boot_ms", "load", "fast_mean", "fast_max", "fast_runs", "tick_mean", "tick_max", "late_ticks", "late_max_us", "task_mean", "task_max", "task_runs", "task_overruns", "n_tasks"]
+    ordered_fieldnames = ["time_boot_ms", "load", "fast_mean", "fast_max", "fast_runs", "tick_mean", "tick_max", "late_ticks", "late_max_us", "task_mean", "task_max", "task_runs", "task_overruns", "n_tasks"]
+    fieldtypes = ["uint32_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint8_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "load": "d%", "late_max_us": "us"}
+    native_format = bytearray(b"<IHHHHHHHHHHHHB")
+    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 5, 5, 5, 5, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 5, 5, 5, 5, 0]
+    crc_extra = 121
+    unpacker = struct.Struct("<IHHHHHHHH5H5H5H5HB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, time_boot_ms: int, load: int, fast_mean: int, fast_max: int, fast_runs: int, tick_mean: int, tick_max: int, late_ticks: int, late_max_us: int, task_mean: Sequence[int], task_max: Sequence[int], task_runs: Sequence[int], task_overruns: Sequence[int], n_tasks: int):
+        MAVLink_message.__init__(self, MAVLink_hexsil_pm_message.id, MAVLink_hexsil_pm_message.msgname)
+        self._fieldnames = MAVLink_hexsil_pm_message.fieldnames
+        self._instance_field = MAVLink_hexsil_pm_message.instance_field
+        self._instance_offset = MAVLink_hexsil_pm_message.instance_offset
+        self.time_boot_ms = time_boot_ms
+        self.load = load
+        self.fast_mean = fast_mean
+        self.fast_max = fast_max
+        self.fast_runs = fast_runs
+        self.tick_mean = tick_mean
+        self.tick_max = tick_max
+        self.late_ticks = late_ticks
+        self.late_max_us = late_max_us
+        self.task_mean = task_mean
+        self.task_max = task_max
+        self.task_runs = task_runs
+        self.task_overruns = task_overruns
+        self.n_tasks = n_tasks
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.load, self.fast_mean, self.fast_max, self.fast_runs, self.tick_mean, self.tick_max, self.late_ticks, self.late_max_us, self.task_mean[0], self.task_mean[1], self.task_mean[2], self.task_mean[3], self.task_mean[4], self.task_max[0], self.task_max[1], self.task_max[2], self.task_max[3], self.task_max[4], self.task_runs[0], self.task_runs[1], self.task_runs[2], self.task_runs[3], self.task_runs[4], self.task_overruns[0], self.task_overruns[1], self.task_overruns[2], self.task_overruns[3], self.task_overruns[4], self.n_tasks), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_hexsil_pm_message, "name", mavlink_msg_deprecated_name_property())
+
+
 class MAVLink_hexsil_sim_command_message(MAVLink_message):
     """
     A request to the SIL itself, on its control socket (never on the
@@ -2706,6 +2767,7 @@ mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_HEXSIL_ROTORS: MAVLink_hexsil_rotors_message,
     MAVLINK_MSG_ID_HEXSIL_STATE: MAVLink_hexsil_state_message,
     MAVLINK_MSG_ID_HEXSIL_TRUTH: MAVLink_hexsil_truth_message,
+    MAVLINK_MSG_ID_HEXSIL_PM: MAVLink_hexsil_pm_message,
     MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND: MAVLink_hexsil_sim_command_message,
     MAVLINK_MSG_ID_HEXSIL_SIM_COMMAND_ACK: MAVLink_hexsil_sim_command_ack_message,
 }
@@ -4095,6 +4157,70 @@ class MAVLink(object):
 
         """
         self.send(self.hexsil_truth_encode(time_usec, q, x, y, z, vx, vy, vz, rollspeed, pitchspeed, yawspeed, rpm, on_ground), force_mavlink1=force_mavlink1)
+
+    def hexsil_pm_encode(self, time_boot_ms: int, load: int, fast_mean: int, fast_max: int, fast_runs: int, tick_mean: int, tick_max: int, late_ticks: int, late_max_us: int, task_mean: Sequence[int], task_max: Sequence[int], task_runs: Sequence[int], task_overruns: Sequence[int], n_tasks: int) -> MAVLink_hexsil_pm_message:
+        """
+        The firmware's loop statistics, as ArduPilot's PM log: the scheduler's
+        fast loop, each scheduled task and the whole tick, in CPU
+        cycles measured by the board (the AT90CAN128's Timer1; the
+        host builds report their model, the nominal budgets), over the
+        last window of a second (each row's window closes at its own
+        tick of the second). Sent at 1 Hz (the budgets are in tasks.c
+        and docs/firmware.md; the payload must stay within the
+        firmware's 64-byte MAVLINK_MAX_PAYLOAD_LEN). The task order is
+        the firmware's table (firmware/src/tasks.c): 0 parser, 1
+        telemetry, 2 on-demand messages, 3 parameters' EEPROM write-
+        back, 4 the statistics.
+
+        time_boot_ms              : Firmware time. [ms] (type:uint32_t)
+        load                      : The whole tick's mean over the tick period (SYS_STATUS.load). [d%] (type:uint16_t)
+        fast_mean                 : The fast loop's mean cycles. (type:uint16_t)
+        fast_max                  : The fast loop's worst cycles. (type:uint16_t)
+        fast_runs                 : Fast loops (ticks) in the window. (type:uint16_t)
+        tick_mean                 : The whole tick's mean cycles: the fast loop, the tasks and the scheduler's bookkeeping, interrupts included. (type:uint16_t)
+        tick_max                  : The whole tick's worst cycles. (type:uint16_t)
+        late_ticks                : Fast loops that started more than 100 us after their tick's time, since boot (saturates). (type:uint16_t)
+        late_max_us               : The latest fast loop's start after its tick's time, in the window. [us] (type:uint16_t)
+        task_mean                 : Each task's mean cycles a run. (type:uint16_t)
+        task_max                  : Each task's worst cycles. (type:uint16_t)
+        task_runs                 : Each task's runs in the window. (type:uint16_t)
+        task_overruns             : Each task's runs past its budget, since boot (saturates): ArduPilot's long loops. (type:uint16_t)
+        n_tasks                   : Tasks in the table (the arrays' entries used). Never 0: it keeps the frame's length fixed. (type:uint8_t)
+
+        """
+        return MAVLink_hexsil_pm_message(time_boot_ms, load, fast_mean, fast_max, fast_runs, tick_mean, tick_max, late_ticks, late_max_us, task_mean, task_max, task_runs, task_overruns, n_tasks)
+
+    def hexsil_pm_send(self, time_boot_ms: int, load: int, fast_mean: int, fast_max: int, fast_runs: int, tick_mean: int, tick_max: int, late_ticks: int, late_max_us: int, task_mean: Sequence[int], task_max: Sequence[int], task_runs: Sequence[int], task_overruns: Sequence[int], n_tasks: int, force_mavlink1: bool = False) -> None:
+        """
+        The firmware's loop statistics, as ArduPilot's PM log: the scheduler's
+        fast loop, each scheduled task and the whole tick, in CPU
+        cycles measured by the board (the AT90CAN128's Timer1; the
+        host builds report their model, the nominal budgets), over the
+        last window of a second (each row's window closes at its own
+        tick of the second). Sent at 1 Hz (the budgets are in tasks.c
+        and docs/firmware.md; the payload must stay within the
+        firmware's 64-byte MAVLINK_MAX_PAYLOAD_LEN). The task order is
+        the firmware's table (firmware/src/tasks.c): 0 parser, 1
+        telemetry, 2 on-demand messages, 3 parameters' EEPROM write-
+        back, 4 the statistics.
+
+        time_boot_ms              : Firmware time. [ms] (type:uint32_t)
+        load                      : The whole tick's mean over the tick period (SYS_STATUS.load). [d%] (type:uint16_t)
+        fast_mean                 : The fast loop's mean cycles. (type:uint16_t)
+        fast_max                  : The fast loop's worst cycles. (type:uint16_t)
+        fast_runs                 : Fast loops (ticks) in the window. (type:uint16_t)
+        tick_mean                 : The whole tick's mean cycles: the fast loop, the tasks and the scheduler's bookkeeping, interrupts included. (type:uint16_t)
+        tick_max                  : The whole tick's worst cycles. (type:uint16_t)
+        late_ticks                : Fast loops that started more than 100 us after their tick's time, since boot (saturates). (type:uint16_t)
+        late_max_us               : The latest fast loop's start after its tick's time, in the window. [us] (type:uint16_t)
+        task_mean                 : Each task's mean cycles a run. (type:uint16_t)
+        task_max                  : Each task's worst cycles. (type:uint16_t)
+        task_runs                 : Each task's runs in the window. (type:uint16_t)
+        task_overruns             : Each task's runs past its budget, since boot (saturates): ArduPilot's long loops. (type:uint16_t)
+        n_tasks                   : Tasks in the table (the arrays' entries used). Never 0: it keeps the frame's length fixed. (type:uint8_t)
+
+        """
+        self.send(self.hexsil_pm_encode(time_boot_ms, load, fast_mean, fast_max, fast_runs, tick_mean, tick_max, late_ticks, late_max_us, task_mean, task_max, task_runs, task_overruns, n_tasks), force_mavlink1=force_mavlink1)
 
     def hexsil_sim_command_encode(self, request_id: int, command: int, flags: int, param_id: bytes, value: float, keys: int) -> MAVLink_hexsil_sim_command_message:
         """

@@ -7,10 +7,12 @@
 #include <util/atomic.h>
 
 static volatile uint32_t overflow_us;
+static volatile uint32_t overflow_cycles; /* hal_cycles: 40,000 a frame (16 MHz) */
 
 ISR(TIMER1_OVF_vect)
 {
     overflow_us += 2500UL;
+    overflow_cycles += 40000UL;
     board_adc_frame_start(); /* the accelerometer's burst is timed from each frame start */
 }
 
@@ -31,6 +33,24 @@ uint32_t hal_micros(void)
     }
     return base + count / 2U;
 }
+
+/* Cycles: Timer1 counts at clk/8 (BOARD_PWM_TOP + 1 counts a 2.5 ms frame), and the overflows
+ * add a frame's 40,000: the same clock as hal_micros x 16, in 8-cycle steps (~30 cycles a call) */
+_Static_assert(BOARD_F_CPU == 16000000UL && (BOARD_PWM_TOP + 1UL) * 8UL == 40000UL, "hal_cycles: 16 cycles a microsecond");
+uint32_t hal_cycles(void)
+{
+    uint32_t base;
+    uint16_t count;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+        base = overflow_cycles;
+        count = TCNT1;
+        if ((TIFR1 & _BV(TOV1)) && count < BOARD_PWM_TOP / 2) base += 40000UL; /* overflow pending */
+    }
+    return base + (uint16_t)(count << 3);
+}
+
+void hal_cycles_model(uint16_t n) { (void)n; }
 
 /* Idle sleep until wake_us. Every interrupt wakes the CPU (the Timer1 overflow every 2.5 ms,
  * the ADC burst, Timer0, each UART byte: ~2,000 a second at 57600 baud); it checks and sleeps

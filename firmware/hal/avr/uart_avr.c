@@ -56,4 +56,5 @@ uint16_t hal_uart_write(const uint8_t *buf, uint16_t len)
 }
 
 uint16_t hal_uart_tx_free(void) { return ring_free(&tx); }
+uint16_t hal_uart_available(void) { return ring_used(&rx); }
 uint32_t hal_uart_baud(void) { return current_baud; }

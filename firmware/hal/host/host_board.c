@@ -27,6 +27,7 @@
 
 static uint64_t now_us;
 static uint64_t boot_us;      /* the simulated time this boot began: hal_micros() counts from it */
+static uint32_t model_cycles; /* hal.h: the modelled cycle counter, FW_F_CPU / 1e6 cycles a us of the board's clock */
 static uint64_t wdt_reset_us; /* hal_reboot: the watchdog resets the board at this time (0: not asked) */
 static uint16_t adc[HOST_ADC_CHANNELS];
 static uint16_t pwm_written[HAL_MOTORS], pwm_frame[HAL_MOTORS];
@@ -53,6 +54,7 @@ void host_board_configure(uint32_t b, uint8_t mode, uint8_t vert)
     frame_mode = mode;
     vert_mode = vert;
     now_us = boot_us = wdt_reset_us = 0;
+    model_cycles = 0;
     rx_len = rx_pos = tx_len = 0;
     rx_last_done_ns = tx_last_done_ns = 0;
     memset(adc, 0, sizeof adc);
@@ -117,6 +119,7 @@ void host_board_restart(uint64_t time_us)
 {
     now_us = boot_us = time_us;
     wdt_reset_us = 0;
+    model_cycles = 0;
     rx_len = rx_pos = tx_len = 0; /* what the UART held and what was on its lines: lost */
     rx_last_done_ns = tx_last_done_ns = 0;
     memset(pwm_written, 0, sizeof pwm_written); /* the pins released: no pulse in this frame */
@@ -194,6 +197,24 @@ uint32_t hal_micros(void) { return (uint32_t)(now_us - boot_us); }
 void hal_pwm_write(const uint16_t pulse_halfus[HAL_MOTORS]) { memcpy(pwm_written, pulse_halfus, sizeof pwm_written); }
 
 uint16_t hal_adc_read(uint8_t channel) { return channel < HOST_ADC_CHANNELS ? adc[channel] : 0; }
+
+uint16_t hal_uart_available(void)
+{
+    uint64_t tick_ns = now_us / PWM_FRAME_US * PWM_FRAME_US * 1000ULL;
+    uint16_t n = 0;
+    while (rx_pos + n < rx_len && rx_done[rx_pos + n] <= tick_ns) n++;
+    return n;
+}
+
+uint32_t hal_cycles(void)
+{
+    /* from the tick the firmware works in (the last due by now, as hal_uart_read): a request
+     * that comes late runs its tick then, and the model must not count that as the firmware's */
+    uint32_t clock = hal_micros() / PWM_FRAME_US * PWM_FRAME_US * (uint32_t)(FW_F_CPU / 1000000UL);
+    if ((int32_t)(model_cycles - clock) < 0) model_cycles = clock; /* idle until now */
+    return model_cycles;
+}
+void hal_cycles_model(uint16_t n) { model_cycles = hal_cycles() + n; }
 
 uint16_t hal_uart_read(uint8_t *buf, uint16_t max)
 {

@@ -1631,6 +1631,78 @@ static void mavlink_test_hexsil_truth(uint8_t system_id, uint8_t component_id, m
 #endif
 }
 
+static void mavlink_test_hexsil_pm(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
+{
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+    mavlink_status_t *status = mavlink_get_channel_status(MAVLINK_COMM_0);
+        if ((status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) && MAVLINK_MSG_ID_HEXSIL_PM >= 256) {
+            return;
+        }
+#endif
+    mavlink_message_t msg;
+        uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
+        uint16_t i;
+    mavlink_hexsil_pm_t packet_in = {
+        963497464,17443,17547,17651,17755,17859,17963,18067,18171,{ 18275, 18276, 18277, 18278, 18279 },{ 18795, 18796, 18797, 18798, 18799 },{ 19315, 19316, 19317, 19318, 19319 },{ 19835, 19836, 19837, 19838, 19839 },185
+    };
+    mavlink_hexsil_pm_t packet1, packet2;
+        memset(&packet1, 0, sizeof(packet1));
+        packet1.time_boot_ms = packet_in.time_boot_ms;
+        packet1.load = packet_in.load;
+        packet1.fast_mean = packet_in.fast_mean;
+        packet1.fast_max = packet_in.fast_max;
+        packet1.fast_runs = packet_in.fast_runs;
+        packet1.tick_mean = packet_in.tick_mean;
+        packet1.tick_max = packet_in.tick_max;
+        packet1.late_ticks = packet_in.late_ticks;
+        packet1.late_max_us = packet_in.late_max_us;
+        packet1.n_tasks = packet_in.n_tasks;
+        
+        mav_array_memcpy(packet1.task_mean, packet_in.task_mean, sizeof(uint16_t)*5);
+        mav_array_memcpy(packet1.task_max, packet_in.task_max, sizeof(uint16_t)*5);
+        mav_array_memcpy(packet1.task_runs, packet_in.task_runs, sizeof(uint16_t)*5);
+        mav_array_memcpy(packet1.task_overruns, packet_in.task_overruns, sizeof(uint16_t)*5);
+        
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+        if (status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) {
+           // cope with extensions
+           memset(MAVLINK_MSG_ID_HEXSIL_PM_MIN_LEN + (char *)&packet1, 0, sizeof(packet1)-MAVLINK_MSG_ID_HEXSIL_PM_MIN_LEN);
+        }
+#endif
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_pm_encode(system_id, component_id, &msg, &packet1);
+    mavlink_msg_hexsil_pm_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_pm_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.load , packet1.fast_mean , packet1.fast_max , packet1.fast_runs , packet1.tick_mean , packet1.tick_max , packet1.late_ticks , packet1.late_max_us , packet1.task_mean , packet1.task_max , packet1.task_runs , packet1.task_overruns , packet1.n_tasks );
+    mavlink_msg_hexsil_pm_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_pm_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.load , packet1.fast_mean , packet1.fast_max , packet1.fast_runs , packet1.tick_mean , packet1.tick_max , packet1.late_ticks , packet1.late_max_us , packet1.task_mean , packet1.task_max , packet1.task_runs , packet1.task_overruns , packet1.n_tasks );
+    mavlink_msg_hexsil_pm_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+        mavlink_msg_to_send_buffer(buffer, &msg);
+        for (i=0; i<mavlink_msg_get_send_buffer_length(&msg); i++) {
+            comm_send_ch(MAVLINK_COMM_0, buffer[i]);
+        }
+    mavlink_msg_hexsil_pm_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+        
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_hexsil_pm_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.load , packet1.fast_mean , packet1.fast_max , packet1.fast_runs , packet1.tick_mean , packet1.tick_max , packet1.late_ticks , packet1.late_max_us , packet1.task_mean , packet1.task_max , packet1.task_runs , packet1.task_overruns , packet1.n_tasks );
+    mavlink_msg_hexsil_pm_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+#ifdef MAVLINK_HAVE_GET_MESSAGE_INFO
+    MAVLINK_ASSERT(mavlink_get_message_info_by_name("HEXSIL_PM") != NULL);
+    MAVLINK_ASSERT(mavlink_get_message_info_by_id(MAVLINK_MSG_ID_HEXSIL_PM) != NULL);
+#endif
+}
+
 static void mavlink_test_hexsil_sim_command(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
 {
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -1784,6 +1856,7 @@ static void mavlink_test_hexsil(uint8_t system_id, uint8_t component_id, mavlink
     mavlink_test_hexsil_rotors(system_id, component_id, last_msg);
     mavlink_test_hexsil_state(system_id, component_id, last_msg);
     mavlink_test_hexsil_truth(system_id, component_id, last_msg);
+    mavlink_test_hexsil_pm(system_id, component_id, last_msg);
     mavlink_test_hexsil_sim_command(system_id, component_id, last_msg);
     mavlink_test_hexsil_sim_command_ack(system_id, component_id, last_msg);
 }

@@ -1,0 +1,49 @@
+/* The scheduler's task table (scheduler.h): what runs after the fast loop, in this order, at
+ * which rate, and its nominal budget in cycles. The budgets are the worst measured on the
+ * AT90CAN128 in the bench flight (bench/bench_avr.py, HEXSIL_PM's task_max, which holds the
+ * scheduler's checks before each task) with a margin of ~5%; an overrun is counted. Their sum
+ * with the fast loop's (30,600) fits SCHED_TICK_BUDGET, so every task that is due runs in its
+ * tick: the rule decides only when a table is over-subscribed (or a budget grows). */
+#include "tasks.h"
+#include "hal/hal.h"
+#include "link.h"
+#include "params.h"
+#include "rom.h"
+#include "telemetry.h"
+
+/* Keeps up with a line full of bytes at up to 115200 baud (10 bits a byte: 28.8 a tick); at
+ * 230400, the fastest a board accepts (hal/board_config.h), with an uplink up to 55% of the line
+ * (a ground station sends a few percent). A burst waits in the ring (255 B) for the next calls. */
+_Static_assert((uint32_t)TASK_PARSE_MAX * 10UL * SCHED_TICKS_PER_S >= 115200UL, "the parser keeps up with 115200 baud");
+
+static uint16_t rx_left; /* bytes there at this tick's start, not parsed yet */
+
+void tasks_rx_snapshot(void) { rx_left = hal_uart_available(); }
+
+/* MAVLink frames and the keypad's bytes in (link.c), at most TASK_PARSE_MAX a call; while a
+ * reboot waits they are dropped, as ArduPilot ignores MAVLink during its reboot (reboot.h) */
+static void parser_task(fc_t *fc)
+{
+    uint8_t buf[TASK_PARSE_MAX];
+    uint16_t n = hal_uart_read(buf, rx_left < TASK_PARSE_MAX ? rx_left : TASK_PARSE_MAX);
+    rx_left = (uint16_t)(rx_left - n);
+    if (fc->reboot_pending) return;
+    for (uint16_t i = 0; i < n; i++) link_rx_byte(fc, buf[i]);
+}
+
+/* the parameters' EEPROM write-back, a byte a call when the part is ready */
+static void params_task(fc_t *fc)
+{
+    (void)fc;
+    params_tick();
+}
+
+/*                                       task                rate Hz  budget cycles */
+const sched_task_t sched_tasks[] ROM_TABLE = {
+    SCHED_TASK(parser_task,          400, 8400), /* the MAVLink parser and the keypad bytes */
+    SCHED_TASK(telemetry_tick,       400, 8400), /* one frame a call: an ACK, periodic, or on demand */
+    SCHED_TASK(params_task,          400,  500), /* EEPROM write-back */
+    SCHED_TASK(sched_stats_task,      50, 1300), /* the loop statistics' windows */
+};
+const uint8_t sched_task_n = sizeof sched_tasks / sizeof sched_tasks[0];
+_Static_assert(sizeof sched_tasks / sizeof sched_tasks[0] <= SCHED_MAX_TASKS, "HEXSIL_PM reports every task");
