@@ -76,6 +76,24 @@ $(B)/host-asan/hexsil-fw: $(HOST_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
 	$(HOST_CC) $(ASAN_FLAGS) -o $@ $(HOST_SRC)
 
+# Test builds only: the scheduler's task OVR_TASK runs OVR_CYCLES past its budget every OVR_EVERY
+# ticks (src/scheduler.c, SCHED_TEST_OVERRUN_*), to show that the overrun is counted and what it
+# does to the next tick's start (tests/emulator/test_scheduler.py). Into $(B)/overrun-OVR_CYCLES/.
+OVR_TASK  ?= 1
+OVR_CYCLES ?= 6000
+OVR_EVERY ?= 40
+OVR_DIR   := $(B)/overrun-$(OVR_CYCLES)
+OVR_DEFS  := -DSCHED_TEST_OVERRUN_TASK=$(OVR_TASK) -DSCHED_TEST_OVERRUN_CYCLES=$(OVR_CYCLES)U -DSCHED_TEST_OVERRUN_EVERY=$(OVR_EVERY)U
+.PHONY: avr-overrun host-overrun
+avr-overrun: $(OVR_DIR)/hexsil.elf
+host-overrun: $(OVR_DIR)/hexsil-fw
+$(OVR_DIR)/hexsil.elf: $(AVR_SRC) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(AVR_CC) $(AVR_FLAGS) $(OVR_DEFS) -Wl,--gc-sections -o $@ $(AVR_SRC)
+$(OVR_DIR)/hexsil-fw: $(HOST_SRC) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(HOST_FLAGS) $(OVR_DEFS) -o $@ $(HOST_SRC)
+
 flash: $(B)/avr/hexsil.hex
 	avrdude -p c128 -c $(PROGRAMMER) -P $(PORT) -U flash:w:$<:i
 

@@ -99,6 +99,12 @@ static int stats;
 static int seg_mark;
 static uint64_t seg_begin, seg_tick[SEG_N], seg_count[SEG_N], seg_sum[SEG_N], seg_max[SEG_N];
 static uint8_t seg_seen[SEG_N];
+/* how late each tick's marker comes after its PWM frame's start (the firmware's tick time) */
+static uint64_t tick_late_max, tick_late_over;
+#define TICK_LATE_US 100U /* src/scheduler.h: SCHED_LATE_US */
+/* the fast loops' cycles through the last whole second of ticks (the 400 k + 1 first), the
+ * windows the firmware's HEXSIL_PM has reported by then (src/scheduler.c) */
+static uint64_t sec_ticks, sec_fast_sum, sec_fast_max;
 
 /* reboots: HAL_MARK_REBOOT seen (the next watchdog reset is asked for), and how many so far */
 static int reboot_marked;
@@ -170,6 +176,9 @@ static void on_gpior0(void *ctx, uint8_t value, uint64_t cycle)
         seg_begin = cycle;
     }
     if (value == HAL_MARK_TICK && !in_tick) {
+        uint64_t late = cycle > c0 ? (cycle - c0) % frame_cycles : 0; /* (a tick late by a frame reads early) */
+        if (late > tick_late_max) tick_late_max = late;
+        if (late > (uint64_t)TICK_LATE_US * cyc_per_us) tick_late_over++;
         in_tick = 1;
         tick_begin = cycle;
         tick_last = cycle;
@@ -185,6 +194,11 @@ static void on_gpior0(void *ctx, uint8_t value, uint64_t cycle)
             if (seg_tick[v] > seg_max[v]) seg_max[v] = seg_tick[v];
             seg_tick[v] = 0;
             seg_seen[v] = 0;
+        }
+        if ((tick_count + 1) % (1000000ULL / FW_CONTROL_DT_US) == 1) { /* (tick_count counts this one below) */
+            sec_ticks = tick_count + 1;
+            sec_fast_sum = seg_sum[HAL_MARK_TICK];
+            sec_fast_max = seg_max[HAL_MARK_TICK];
         }
         tick_count++;
         tick_cycles_sum += d;
@@ -246,7 +260,9 @@ static void report(void)
                 tick_count ? (double)tick_cycles_sum / (double)tick_count : 0.0,
                 (unsigned long long)tick_cycles_max, emu_stack_peak(emu), emu_static_ram(emu), tx_lost, reboots);
         /* the parts, on a line of their own: fast_, sched_ (bookkeeping), task<i>_ runs, mean, max */
-        fprintf(stderr, "hexsil-avr-board parts:");
+        fprintf(stderr, "hexsil-avr-board parts: tick_late_max_cycles=%llu tick_late_over_100us=%llu sec_ticks=%llu "
+                "sec_fast_sum=%llu sec_fast_max=%llu", (unsigned long long)tick_late_max, (unsigned long long)tick_late_over,
+                (unsigned long long)sec_ticks, (unsigned long long)sec_fast_sum, (unsigned long long)sec_fast_max);
         for (int v = 0; v < SEG_N; v++) {
             if (!seg_count[v]) continue;
             char name[16];

@@ -6,6 +6,11 @@ change that must not change behaviour (a refactoring) is proven not to, bit for 
 A trace holds, for each firmware exchange: its time, the six pulses and the bytes the firmware
 sent (all telemetry); the plant's full state vector every 20th exchange, and a SHA-256 over the
 state after every exchange. tests/sil/test_golden.py replays and compares.
+
+What the board measures of itself is masked in the telemetry bytes kept (`mask_measured`): the
+loop statistics (HEXSIL_PM's payload) and SYS_STATUS.load, with those frames' CRCs. They are
+the AVR's cycle counts, or the host's model of them, and differ between the boards by design
+(docs/firmware.md, Scheduler); every other byte must be the same on every backend.
 """
 from __future__ import annotations
 
@@ -28,6 +33,32 @@ def scenarios() -> list[str]:
     return sorted(p.stem for p in SCENARIO_DIR.glob("*.toml"))
 
 
+PM_ID, SYS_STATUS_ID = 42905, 1
+SYS_STATUS_LOAD = slice(12, 14)   # its payload's bytes: three uint32 bitmaps, then load
+
+
+def mask_measured(tx: bytes) -> bytes:
+    """The telemetry stream with the board's own measurements zeroed (MAVLink 2 frames, as the
+    firmware sends them: STX, len, flags, seq, ids, the 3-byte msgid, payload, CRC)."""
+    out = bytearray(tx)
+    i = 0
+    while i + 12 <= len(out):
+        if out[i] != 0xFD:
+            i += 1
+            continue
+        n = out[i + 1]
+        msgid = out[i + 7] | out[i + 8] << 8 | out[i + 9] << 16
+        body, end = i + 10, i + 10 + n
+        if msgid == PM_ID or msgid == SYS_STATUS_ID:
+            if msgid == PM_ID:
+                out[body:end] = bytes(n)
+            else:
+                out[body + SYS_STATUS_LOAD.start:body + SYS_STATUS_LOAD.stop] = b"\0\0"
+            out[end:end + 2] = b"\0\0"
+        i = end + 2 + (13 if out[i + 2] & 1 else 0)
+    return bytes(out)
+
+
 def record(name: str, backend: str) -> dict[str, np.ndarray]:
     t, pwm, ntx, tx, states = [], [], [], [], []
     digest = hashlib.sha256()
@@ -45,7 +76,7 @@ def record(name: str, backend: str) -> dict[str, np.ndarray]:
 
     result = run_scenario(load_scenario(name), base=SimConfig.of(backend=backend, pacing=0.0), observers=[observe])
     return {"t_ns": np.array(t, dtype=np.int64), "pwm_halfus": np.array(pwm, dtype=np.uint16),
-            "n_tx": np.array(ntx, dtype=np.uint16), "tx": np.frombuffer(b"".join(tx), dtype=np.uint8),
+            "n_tx": np.array(ntx, dtype=np.uint16), "tx": np.frombuffer(mask_measured(b"".join(tx)), dtype=np.uint8),
             "state_every_20": np.array(states), "state_sha256": np.frombuffer(digest.digest(), dtype=np.uint8),
             "checks_passed": np.array([c.passed for c in result.checks])}
 
