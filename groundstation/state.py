@@ -75,6 +75,7 @@ class Snapshot:
     vert_state: int | None = None
     vert_mode: int | None = None
     trim_rpm: int | None = None
+    load_pct: float | None = None        # SYS_STATUS.load: the board's main-loop load (firmware/src/scheduler.h)
     craft_keys: frozenset = frozenset()  # HEXSIL_STATE.keys: what the craft takes as held
     ground_keys: frozenset = frozenset() # what this ground station is sending
     roll_est: float | None = None        # HEXSIL_STATE roll/pitch estimate, rad
@@ -211,6 +212,7 @@ class PilotTelemetry:
         self._lock = threading.Lock()
         self.heard: dict[str, float] = {}
         self.state = None
+        self.load = None                 # SYS_STATUS.load, permille
         self._free_from_ms: int | None = None
         self._free_ms: int | None = None
         self.log: deque = deque(maxlen=log_len)
@@ -229,6 +231,8 @@ class PilotTelemetry:
                     self._free_ms = m.time_boot_ms - self._free_from_ms
                 else:
                     self._free_from_ms = self._free_ms = None
+            elif kind == "SYS_STATUS":
+                self.load = m.load
             elif kind == "COMMAND_ACK":
                 self._ack(now, m)
             elif kind == "HEXSIL_SIM_COMMAND_ACK":
@@ -277,6 +281,7 @@ class PilotTelemetry:
             s.log = list(self.log)
             m = self.state
             free = self._free_ms
+            load = self.load
         s.hb_armed = s.armed if "HEARTBEAT" in s.ages else None
         st_age, hb_age = s.ages.get("HEXSIL_STATE"), s.ages.get("HEARTBEAT")
         if m is not None and s.phase is not None and (hb_age is None or st_age <= hb_age):
@@ -288,4 +293,5 @@ class PilotTelemetry:
                 s.climb_est, s.height_est = m.climb_est_cms / 100, m.height_est_dm / 10
                 s.vert_state, s.vert_mode, s.trim_rpm = m.vert_state, m.vert_mode, m.trim_rpm
         s.free_flight_s = None if free is None else free / 1000
+        s.load_pct = None if load is None else load / 10
         return s

@@ -148,6 +148,12 @@ class StatusPanel(Panel):
         else:   # the board's clock check failed (docs/bring-up.md): it refuses to unlock
             clock = f"[b red]{s.clock_hz / 1e6:.1f} MHz: WRONG CLOCK (fuses?), unlock refused[/]"
         trim = f"  trim {s.trim_rpm:+d}" if s.trim_rpm is not None else ""
+        # the board's main-loop load (SYS_STATUS.load, its scheduler's measure: docs/firmware.md);
+        # past 80% a tick's slack for an overrun or the interrupts is nearly gone
+        if s.load_pct is None:
+            load = ""
+        else:
+            load = aged(s, "SYS_STATUS", f"load {s.load_pct:.1f}%" if s.load_pct < 80 else f"[b red]load {s.load_pct:.1f}%[/]")
         if s.level_refused and s.phase_name == "LOCKED":    # the level calibration refused it
             tilt = "[b red]unlock refused: tilted, or the sensor past its limits[/]"
         elif s.held or s.phase_name != "FLYING":
@@ -155,7 +161,7 @@ class StatusPanel(Panel):
         else:   # free flight on the paper's board: the tilt is the model's (docs/firmware.md)
             tilt = "[b yellow]model only (free flight)[/]"
         self.put("\n".join([*warn, head, *table, aged(s, st, f"failsafe {fs}  {clock}{trim}"),
-                            f"tilt   {tilt}"]))
+                            f"tilt   {tilt}" + (f"  {load}" if load else "")]))
 
 
 class RotorPanel(Panel):

@@ -137,6 +137,7 @@ async def test_9_then_7_unlocks_and_climbs_and_5_pitches_forward(sil, tmp_path):
         assert await wait_for(pilot, lambda: "ACK 400: ACCEPTED" in text(app, LinkPanel))   # the log
         assert await wait_for(pilot, lambda: "STANDBY" in text(app, StatusPanel))
         assert "16.0 MHz" in text(app, StatusPanel)                # HEXSIL_STATE.clock_hz, the check passed
+        assert re.search(r"load \d+\.\d%", text(app, StatusPanel))   # SYS_STATUS.load, the board's scheduler
         s0 = app.link.snapshot()
         assert s0.altitude is not None and s0.altitude < 0.01 and max(s0.rpm) <= 1500
         await pilot.press("7")
@@ -386,3 +387,23 @@ def test_the_link_reads_the_crash_from_hexsil_state(tmp_path):
     assert state(mavlink.HEXSIL_CRASH_IMPACT, 1) == ("impact", 1)
     assert state(mavlink.HEXSIL_CRASH_TIPPED, 2) == ("tipped over", 2)
     assert state(0, 2) == (None, 2)            # an unlock went through: the cause is cleared
+
+
+def test_the_status_panel_shows_the_boards_load():
+    """SYS_STATUS.load (permille of the firmware's main loop, its scheduler's measure:
+    docs/firmware.md, Scheduler) through the station's telemetry into the status panel; past 80% in red."""
+    from hexsil.groundstation.state import PilotTelemetry, Snapshot
+    from hexsil.protocol.mav import mavlink
+    tel = PilotTelemetry()
+    tel.feed(mavlink.MAVLink_sys_status_message(1, 1, 1, 354, 65535, -1, -1, 0, 0, 0, 0, 0, 0), 10.0)
+    s = tel.fill(Snapshot(), 10.2)
+    assert s.load_pct == pytest.approx(35.4)
+    shown = []
+    panel = StatusPanel()
+    panel.update = shown.append
+    panel.show(s)
+    panel.show(Snapshot(load_pct=85.0, ages={"SYS_STATUS": 0.1}))
+    panel.show(Snapshot())
+    assert "load 35.4%" in shown[0]
+    assert "[b red]load 85.0%[/]" in shown[1]
+    assert "load" not in shown[2]
