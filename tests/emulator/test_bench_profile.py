@@ -49,11 +49,13 @@ def test_the_profile_accounts_for_the_whole_step(profiled):
 def test_calls_and_inclusive_cycles_follow_the_call_tree(profiled):
     _, head, rows = profiled
     mean = int(head[2])
-    for fn in ("app_control_tick", "telemetry_tick", "hal_pwm_write", "input_poll"):
+    for fn in ("app_control_tick", "telemetry_tick", "parser_task", "hal_pwm_write", "input_poll"):
         assert rows[fn][0] == pytest.approx(1.0, abs=0.01), fn          # once a step
-    calls, incl, self_, _ = rows["app_control_tick"]
-    children = ("telemetry_tick", "hal_pwm_write", "arming_step", "failsafe_step", "touchdown_step")
+    calls, incl, self_, _ = rows["app_control_tick"]                    # the fast loop
+    children = ("hal_pwm_write", "arming_step", "failsafe_step", "touchdown_step", "input_poll")
     assert incl >= self_ + sum(rows[c][1] for c in children)           # it called them
+    # (sched_tick, the scheduler, marks the tick itself: the profile opens inside it, and counts
+    # no call to it, only its own cycles and what it calls: the fast loop and the tasks)
     assert incl < mean
 
 
