@@ -12,6 +12,12 @@ sits locked), medians of 3 runs of 20 simulated s:
   - the board's own figures from its tick markers and paint (HEXSIL_AVR_STATS): the control
     step's mean and worst cycles against the goals (mean <= 8,000, worst <= 12,000), the CPU
     load (cycles not asleep), the peak stack and the RAM left;
+  - the scheduler's figures (firmware/src/scheduler.h), against issue 28's goals: the fast loop's
+    mean and worst (<= 8,000 / 12,000), the whole tick's worst (<= 24,000), each task's mean,
+    worst and overruns (0 in the bench flight), the late ticks and the load, from the emulator's
+    own markers and from the board's HEXSIL_PM (which must agree), the interrupts in a row of
+    their own (--profile's __vector_* rows: inside the figures above, as the cycle counter sees
+    them);
   - where the step's cycles go: the heaviest functions of --profile.
 Wall-clock time is read here only, to time the runs.
 """
@@ -37,20 +43,27 @@ SIM_S = 20.0
 F_CPU = 16_000_000
 TICK = 40_000
 RAM = 4096
-GOAL_RTF, GOAL_MEAN, GOAL_WORST = 20.0, 8_000, 12_000
+GOAL_RTF, GOAL_MEAN, GOAL_WORST, GOAL_TICK = 20.0, 8_000, 12_000, 24_000
+TASKS = ("parser", "telemetry", "parameters", "statistics")   # firmware/src/tasks.c's table
+
+
+PMS: list = []
 
 
 def run(backend: str, avr: AvrOptions = AvrOptions()) -> tuple[float, dict, int]:
     os.environ["HEXSIL_AVR_STATS"] = "1"
-    with Sim(SimConfig.of(backend=backend, avr=avr, world=WORLD), script()) as sim:
+    g = script()
+    with Sim(SimConfig.of(backend=backend, avr=avr, world=WORLD), g) as sim:
         t0 = time.perf_counter()
         sim.run(SIM_S)
         wall = time.perf_counter() - t0
         fw, exchanges = sim.fw, sim.exchanges
     stats = {}
     if backend == "avr":
-        m = re.search(r"stats: (.*)", fw.stderr_text)
-        stats = dict(kv.split("=") for kv in m.group(1).split())
+        for what in ("stats", "parts"):
+            m = re.search(rf"{what}: (.*)", fw.stderr_text)
+            stats.update(dict(kv.split("=") for kv in m.group(1).split()))
+        PMS[:] = [m for _, m in g.messages if m.get_type() == "HEXSIL_PM"]
     return wall, stats, exchanges
 
 
@@ -83,15 +96,36 @@ def main() -> int:
     mean, worst = float(s["tick_mean_cycles"]), int(s["tick_max_cycles"])
     print(f"  control step: mean {mean:,.0f} cycles ({100 * mean / TICK:.0f}% of the 40,000-cycle tick; goal <= {GOAL_MEAN:,}), "
           f"worst {worst:,} ({100 * worst / TICK:.0f}%; goal <= {GOAL_WORST:,}), over {int(s['ticks']):,} ticks")
+    pms = PMS[2:]
+    fast_max, tick_max = int(float(s["fast_max_cycles"])), int(s["tick_max_cycles"])
+    print(f"  scheduler (issue 28), the emulator's markers | the board's HEXSIL_PM over {len(pms)} windows:")
+    print(f"    fast loop   mean {float(s['fast_mean_cycles']):8,.0f} (goal <= {GOAL_MEAN:,}) | "
+          f"{sum(m.fast_mean for m in pms) / len(pms):8,.0f};  worst {fast_max:,} (goal <= {GOAL_WORST:,}) | "
+          f"{max(m.fast_max for m in pms):,}")
+    print(f"    whole tick  mean {mean:8,.0f}                 | {sum(m.tick_mean for m in pms) / len(pms):8,.0f};  "
+          f"worst {tick_max:,} (goal <= {GOAL_TICK:,}) | {max(m.tick_max for m in pms):,}")
+    print(f"    bookkeeping mean {float(s['sched_mean_cycles']):8,.0f}, worst {int(float(s['sched_max_cycles'])):,} "
+          f"(between the tasks; in the board's task figures)")
+    for i, name in enumerate(TASKS):
+        print(f"    task {i} {name:<11} mean {float(s[f'task{i}_mean_cycles']):6,.0f} | "
+              f"{sum(m.task_mean[i] for m in pms) / len(pms):6,.0f}, worst {int(float(s[f'task{i}_max_cycles'])):6,} | "
+              f"{max(m.task_max[i] for m in pms):6,}, overruns {pms[-1].task_overruns[i]} (goal 0), "
+              f"{pms[-1].task_runs[i]} runs a second")
+    print(f"    late ticks {pms[-1].late_ticks} (the emulator: {s['tick_late_over_100us']}); latest start "
+          f"{int(s['tick_late_max_cycles']) / 16:.1f} us after its tick; load {sum(m.load for m in pms) / len(pms) / 10:.1f}% "
+          f"(SYS_STATUS.load)")
     print(f"  stack: peak {s['stack_peak']} B; static RAM {s['static_ram']} B; left {RAM - int(s['static_ram']) - int(s['stack_peak'])} B of {RAM}")
     with tempfile.TemporaryDirectory() as d:
         prof = Path(d) / "step.txt"
         run("avr", AvrOptions(profile=prof))
         lines = prof.read_text().splitlines()
     print("  where the step's cycles go (--profile, per step; inclusive, self):")
-    for line in lines[3:13]:
-        name, calls, incl, self_, pct = line.split()
+    rows = [line.split() for line in lines[3:]]
+    for name, calls, incl, self_, pct in rows[:10]:
         print(f"    {name:<34} {float(incl):8,.0f} {float(self_):8,.0f}  ({calls} calls)")
+    isr = [r for r in rows if r[0].startswith("__vector_")]
+    print(f"    interrupts (inside the figures above): {sum(float(r[3]) for r in isr):,.0f} cycles a tick: "
+          + ", ".join(f"{r[0]} {float(r[3]):,.0f}" for r in isr))
     return 0
 
 
