@@ -16,6 +16,7 @@
 #include "statustext.h"
 #include "tasks.h"
 #include "telemetry.h"
+#include <hexsil_keys.h>
 #include <string.h>
 
 static fc_t fc;

@@ -1,6 +1,7 @@
 #include "vertical.h"
 
 #include "fixmath.h"
+#include <hexsil_keys.h>
 
 _Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "c K fits 32 bits");
 _Static_assert(FW_VZ_PER_X16_Q8 < 65536 && FW_VERT_KP_Q16 < 65536 && FW_VZ_PER_H64 < 65536 &&
@@ -243,7 +244,6 @@ uint16_t vertical_collective(fc_t *fc)
  * unit of stick, Q20, just above the true ratio: (|z| M) >> 20 is exactly |z| CLIMB / 1000
  * truncated for |z| <= 1000 (its excess, under 1000 / 2^20, never reaches the next multiple of
  * 1/1000), without an int32 divide (~650 cycles). (It was app.c's collective().) */
-#include "../../protocol/generated/c/hexsil_keys.h"
 #define CLIMB_PER_UNIT_Q20 (((uint32_t)FW_CLIMB_DELTA_RPM << 20) / 1000UL + 1UL)
 _Static_assert(KEY_AXIS_FULL_SCALE <= 1000 && FW_CLIMB_DELTA_RPM < 4096, "CLIMB_PER_UNIT_Q20 is exact");
 uint16_t vertical_flying_collective(fc_t *f)
