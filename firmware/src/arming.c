@@ -1,5 +1,6 @@
 #include "arming.h"
 #include "accel.h"
+#include "hal/hal.h"
 #include "mavlink_cfg.h"
 #include "statustext.h"
 
@@ -33,6 +34,14 @@ void arming_lock(fc_t *fc)
     /* locked with the calibration still running (a lock, the failsafe): that unlock failed */
     if (fc->phase == PHASE_ESC_START) unlock_decided(fc, MAV_RESULT_FAILED);
     enter(fc, PHASE_LOCKED);
+    /* the stopped pulses at once, wherever the lock is taken: in the fast loop (the crash check,
+     * the failsafe) or in the parser task after it (a lock or forced stop by command), so a
+     * lock never holds the running pulses until the next tick's fast loop, on either board */
+    for (uint8_t i = 0; i < 6; i++) {
+        fc->pulse_halfus[i] = FW_PULSE_START_HALFUS;
+        fc->rpm_cmd[i] = 0;
+    }
+    hal_pwm_write(fc->pulse_halfus);
 }
 
 uint8_t arming_in_flight(const fc_t *fc)
