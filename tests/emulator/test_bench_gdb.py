@@ -48,7 +48,7 @@ def test_gdb_breaks_in_a_tick_steps_and_reads_variables_while_the_plant_waits(el
         "print fc->now_us",
         "next", "next",                   # by source line, in the control law
         "finish",                         # back in app_control_tick
-        "finish",                         # ...and out of it, in app_poll: the tick is counted
+        "finish",                         # ...and out of it, in sched_tick (the fast loop first): the tick is counted
         "print fc.ticks",
         "print/d fc.pulse_halfus",
     ]
@@ -67,7 +67,7 @@ def test_gdb_breaks_in_a_tick_steps_and_reads_variables_while_the_plant_waits(el
     # the first tick in flight: the takeoff key at 2.5 s (the scenario), a tick every 2.5 ms
     assert 2.0e6 < now_us < 3.5e6 and now_us == 2500 * (ticks + 1)
     assert ticks_after == ticks + 1                    # finish ran the rest of that tick
-    assert re.search(r"app_control_tick \(f=.*\) at src/app\.c:\d+", text) and re.search(r"app_poll \(\) at src/app\.c:\d+", text), text
+    assert re.search(r"app_control_tick \(f=.*\) at src/app\.c:\d+", text) and re.search(r"sched_tick \(fc=.*\) at src/scheduler\.c:\d+", text), text
     assert re.search(r"^\$\d+ = \{(\d+, ){5}\d+\}", g.stdout, re.M)   # six pulses, in half-microseconds
     assert p.returncode == 0, err[-2000:]
     # the plant waited while gdb held the core: the flight is the same as an undisturbed one

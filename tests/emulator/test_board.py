@@ -13,6 +13,8 @@ from hexsil.sil.backends.lockstep import EXIT_FAULT, EXIT_LOAD
 from hexsil.sil.backends.process import FirmwareProcess
 from tests.emulator.conftest import SELFTEST, make
 from tests.support.fw_harness import Firmware, Harness
+from tests.support.board_stats import board_line
+from tests.support.golden_trace import mask_measured
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +57,7 @@ def test_host_and_avr_send_the_same_pulses_and_bytes(avr, baud):
     assert avr_pulses == host_pulses
     assert len({p for p in avr_pulses}) > 20                # it flew: many distinct outputs
     # the same bytes: the AVR's, which leave later (below), are the host's up to where the flight ends
-    avr_all, host_all = b"".join(avr_tx), b"".join(host_tx)
+    avr_all, host_all = mask_measured(b"".join(avr_tx)), mask_measured(b"".join(host_tx))
     assert len(avr_all) > 0.9 * len(host_all) and host_all.startswith(avr_all)
     # The AVR writes each message as it packs it, after the control law (~1.5 ms into the tick
     # and later), the host all at the tick: a byte reaches the plant later, by at most two
@@ -111,7 +113,7 @@ def test_the_board_reports_its_figures(avr, tmp_path):
     for _ in range(400):                                   # 1 s, locked
         t = fw.step(t, [511, 512, 409, 0, 0, 0, 0, 0]).wake_us
     assert fw.close() == 0
-    stats = dict(kv.split("=") for kv in fw.stderr_text.split("stats:")[1].split())
+    stats = board_line(fw.stderr_text)
     assert int(stats["ticks"]) >= 398
     assert 0 < float(stats["tick_mean_cycles"]) <= int(stats["tick_max_cycles"]) < 40_000
     assert 30 < float(stats["sleep_pct"]) < 100
@@ -152,7 +154,7 @@ def test_with_faults_on_the_real_elf_flies_the_host_builds_flight(seed):
     import numpy as np
     host, avr = faulty_flight("process", seed), faulty_flight("avr", seed)
     assert avr["pwm"] == host["pwm"]
-    assert b"".join(avr["tx"]) == b"".join(host["tx"])
+    assert mask_measured(b"".join(avr["tx"])) == mask_measured(b"".join(host["tx"]))
     assert np.array_equal(avr["plant"], host["plant"])
     # the faults were there, and the firmware flew through them
     assert sum(h.lost for h in host["hops"]) > 0 and sum(h.corrupted for h in host["hops"]) > 0

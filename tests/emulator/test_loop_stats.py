@@ -3,12 +3,12 @@ and SYS_STATUS.load) against the emulator's own cycle counts (firmware/emulator/
 GPIOR0 markers, stamped with the core's cycle), on the real ELF through the SIL; and the host
 build's figures, its model of the nominal budgets."""
 import os
-import re
 
 import pytest
 
 from hexsil.sil.runner import Sim, SimConfig
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+from tests.support.board_stats import board_figures
 
 SIM_S = 12.5        # the last HEXSIL_PM (~22 ms after 12 s) reports the windows through tick 4,800
 FAST_BUDGET, TASK_BUDGETS, STATS_HZ = 12000, (8400, 8400, 500, 1300), 50
@@ -33,10 +33,7 @@ def flight(backend: str) -> tuple:
     loads = [m.load for _, m in g.messages if m.get_type() == "SYS_STATUS"]
     parts = {}
     if backend == "avr":
-        m = re.search(r"parts: (.*)", fw.stderr_text)
-        parts = {k: float(v) for k, v in (kv.split("=") for kv in m.group(1).split())}
-        m = re.search(r"stats: (.*)", fw.stderr_text)
-        parts.update({k: float(v) for k, v in (kv.split("=") for kv in m.group(1).split())})
+        parts = board_figures(fw.stderr_text)
     return pms, loads, parts
 
 

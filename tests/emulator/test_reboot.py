@@ -11,6 +11,8 @@ from hexsil.sil.backends.build import build_host
 from hexsil.sil.backends.process import FirmwareProcess
 from tests.emulator.test_board import avr, hovering  # noqa: F401  (the module's fixture)
 from tests.support.fw_harness import CONTROL_DT_US, Harness
+from tests.support.board_stats import board_line
+from tests.support.golden_trace import mask_measured
 
 LEVEL = [511, 512, 409, 0, 0, 0, 0, 0]
 
@@ -26,7 +28,7 @@ def locked_reboot(fw, baud):
         h.idle(0.7)
         h.send(reboot_command())
         h.idle(1.0)
-        return [p for _, p in h.pulses], b"".join(h.tx_log), h
+        return [p for _, p in h.pulses], mask_measured(b"".join(h.tx_log)), h
     finally:
         assert h.close() == 0
 
@@ -81,7 +83,7 @@ def test_the_board_counts_its_reboots(avr):  # noqa: F811
     h.t_us = t
     h.idle(0.3)
     assert h.close() == 0
-    stats = dict(kv.split("=") for kv in h.fw.stderr_text.split("stats:")[1].split())
+    stats = board_line(h.fw.stderr_text)
     assert stats["reboots"] == "2"
 
 
@@ -106,7 +108,7 @@ def test_the_sils_reset_reboots_every_board_alike(avr):  # noqa: F811
     host = run(FirmwareProcess(build_host()))
     part = run(FirmwareProcess(avr.binary, args=avr.args))
     assert [x[:3] for x in host] == [x[:3] for x in part]
-    assert b"".join(x[3] for x in host) == b"".join(x[3] for x in part)
+    assert mask_measured(b"".join(x[3] for x in host)) == mask_measured(b"".join(x[3] for x in part))
     at = [x for x in host if x[0] >= 1_000_000]
     assert at[0][1:3] == (1_000_000, (0,) * 6)                 # REBOOT_ACK: wakes at once, no pulse
     assert at[1][2] == (0,) * 6 and at[2][2] == (1880,) * 6     # the boot's frame, then 940 us

@@ -5,13 +5,13 @@ while the overrun fits in the tick's slack; past the tick's end the next fast lo
 that is counted too. The emulator's own clock (the tick markers against the PWM frames' starts)
 says the same as the board's."""
 import os
-import re
 import subprocess
 
 import pytest
 
 from hexsil.sil.backends.build import BUILD_DIR, FIRMWARE_DIR, build_avr
 from tests.support.fw_harness import CONTROL_DT_US, Firmware, Harness
+from tests.support.board_stats import board_figures
 
 TELEMETRY = 1           # the task made to overrun (src/tasks.c: the table's second row)
 EVERY = 40              # ...every 40 ticks: 10 times a second
@@ -37,8 +37,7 @@ def fly(fw: Firmware, seconds: float = 3.0) -> tuple:
 
 
 def parts(h) -> dict:
-    m = re.search(r"parts: (.*)", h.fw.stderr_text)
-    return {k: float(v) for k, v in (kv.split("=") for kv in m.group(1).split())}
+    return board_figures(h.fw.stderr_text, "parts")
 
 
 @pytest.fixture(scope="module")

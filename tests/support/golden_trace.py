@@ -50,11 +50,12 @@ def mask_measured(tx: bytes) -> bytes:
         msgid = out[i + 7] | out[i + 8] << 8 | out[i + 9] << 16
         body, end = i + 10, i + 10 + n
         if msgid == PM_ID or msgid == SYS_STATUS_ID:
-            if msgid == PM_ID:
-                out[body:end] = bytes(n)
-            else:
-                out[body + SYS_STATUS_LOAD.start:body + SYS_STATUS_LOAD.stop] = b"\0\0"
-            out[end:end + 2] = b"\0\0"
+            # a stream cut inside a frame (a prefix compared with a longer run) is masked as far
+            # as it goes, never lengthened
+            lo, hi = (body, end) if msgid == PM_ID else (body + SYS_STATUS_LOAD.start, body + SYS_STATUS_LOAD.stop)
+            for j in (*range(lo, hi), end, end + 1):
+                if j < len(out):
+                    out[j] = 0
         i = end + 2 + (13 if out[i + 2] & 1 else 0)
     return bytes(out)
 
