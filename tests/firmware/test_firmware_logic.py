@@ -84,32 +84,37 @@ def test_each_key_gives_the_papers_pattern(harness, key):
     h = harness
     h.fly()
     since = h.t_us + 2 * 2500      # the tick after the key crossed the UART (hal/sim/uart_timing.h)
+    att = h.last("ATTITUDE")       # the estimate as the key comes
     h.hold({key}, 0.12)
     rot = h.messages("HEXSIL_ROTORS", since)[0]
     offsets = tuple(r - HOVER for r in rot.rpm_cmd)
+    # The balance law's own answer on top: the tilt estimate holds a residue of the takeoff, under
+    # 1e-4 rad, as the harness's level readings dither a count between ticks (which parity a
+    # phase change meets moves with a frame's tick: MAVLink acts from the tick after its parse).
+    # It is at most 2 rpm on a motor, and cancels over the six (the thrust stays).
+    assert abs(att.roll) < 1e-4 and abs(att.pitch) < 1e-4
+    rest = [o - p for o, p in zip(offsets, PATTERNS[key])]
     # all six drop together by sum(d^2) / 12c, which keeps the thrust (sum of squares): -54 rpm
     # for the yaw pattern, -1 or -2 for pitch and roll (docs/firmware.md)
-    comp = round(offsets[0] - PATTERNS[key][0]) if key not in (3, 4) else None
-    if key in (7, 8):
-        assert comp == 0
-    elif key in (1, 2, 5, 6):
-        d = PATTERNS[key]
-        assert comp == -((sum(x * x for x in d) + 6 * HOVER) // (12 * HOVER))
-        offsets = tuple(o - comp for o in offsets)
-        w = [HOVER + comp + x for x in d]
-        assert abs(sum(v * v for v in w) / (6 * HOVER ** 2) - 1) < 2 / HOVER   # thrust kept, to 1 rpm
+    comp = round(sum(rest) / 6)
     if key in (3, 4):
         # m2 against m5 as the paper says, saturated at its 256 rpm; on top, the yaw loop
         # cancels the yaw torque this pattern makes (c_Q (w5^2 - w2^2), docs/plant.md): a
         # few rpm on the yaw pattern (m1, m3, m5 against m2, m4, m6), opposing the roll's yaw
-        rest = [o - p for o, p in zip(offsets, PATTERNS[key])]       # yaw pattern plus a common shift
-        yaw = (rest[0] - rest[3]) // 2
-        shift = rest[0] - yaw
+        yaw = round((sum(rest[0::2]) - sum(rest[1::2])) / 6)
         assert 0 < abs(yaw) <= 20 and (yaw > 0) == (key == 3)
-        assert -4 <= shift <= 0
-        assert rest == [shift + yaw * s for s in (1, -1, 1, -1, 1, -1)]
+        assert -4 <= comp <= 0
+        balance = [r - comp - yaw * s for r, s in zip(rest, (1, -1, 1, -1, 1, -1))]
     else:
-        assert offsets == PATTERNS[key]
+        if key in (7, 8):
+            assert comp == 0
+        else:
+            d = PATTERNS[key]
+            assert comp == -((sum(x * x for x in d) + 6 * HOVER) // (12 * HOVER))
+            w = [HOVER + comp + x for x in d]
+            assert abs(sum(v * v for v in w) / (6 * HOVER ** 2) - 1) < 2 / HOVER   # thrust kept, to 1 rpm
+        balance = [r - comp for r in rest]
+    assert max(abs(b) for b in balance) <= 2 and abs(sum(balance)) <= 3, (offsets, balance)
     # pulses follow the rpm through the ESC curve: faster motor, longer pulse
     order = sorted(range(6), key=lambda i: rot.rpm_cmd[i])
     assert [rot.pulse_us[i] for i in order] == sorted(rot.pulse_us)
