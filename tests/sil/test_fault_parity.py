@@ -15,6 +15,7 @@ from hexsil.sil.backends import BACKENDS
 from hexsil.sil.plant.simparams import SimParams
 from hexsil.sil.runner import Sim, SimConfig
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+from tests.support.golden_trace import mask_measured
 from tests.support.helpers import airborne
 
 CHUNK_S = 0.25          # the flight is sampled (and parameters set) at these boundaries
@@ -104,7 +105,8 @@ def test_faults_fly_the_same_in_both_loops_on_every_backend(reference, backend, 
     for k, (a, b) in enumerate(zip(got["states"], reference["states"])):
         assert a == b, f"the plant state differs at t = {(k + 1) * CHUNK_S:g} s"
     assert got["pulses"] == reference["pulses"]
-    assert got["telemetry"] == reference["telemetry"] and len(reference["telemetry"]) > 1000
+    # the board's own measurements (HEXSIL_PM, SYS_STATUS.load) differ by board, by design
+    assert mask_measured(got["telemetry"]) == mask_measured(reference["telemetry"]) and len(reference["telemetry"]) > 1000
 
 
 @pytest.fixture(scope="module")
