@@ -91,6 +91,7 @@ typedef struct {
     uint8_t unlock_result;    /* ...the final MAV_RESULT, once decided */
     uint8_t unlock_sysid, unlock_compid; /* ...and who asked */
     uint8_t param_pending[FW_PARAM_PENDING_BYTES]; /* bit i: PARAM_VALUE of parameter i to send (params.h) */
+    uint8_t param_pending_n;  /* ...how many bits are set: 0, the common case, is one compare */
     uint8_t version_pending;  /* AUTOPILOT_VERSION asked for */
     uint8_t ev_q[4], ev_arg[4]; /* STATUSTEXT events waiting to be sent (statustext.h) */
     uint8_t ev_head, ev_n;

@@ -173,22 +173,43 @@ void params_reset(fc_t *fc)
     params_mark_all(fc);
 }
 
-void params_mark(fc_t *fc, uint8_t i) { fc->param_pending[i >> 3] |= (uint8_t)(1u << (i & 7)); }
+/* the bitmap and its count of set bits kept together: a bit set or cleared once */
+void params_mark(fc_t *fc, uint8_t i)
+{
+    uint8_t *b = &fc->param_pending[i >> 3], m = (uint8_t)(1u << (i & 7));
+    if (*b & m) return;
+    *b |= m;
+    fc->param_pending_n++;
+}
 
 void params_mark_all(fc_t *fc)
 {
     for (uint8_t i = 0; i < FW_PARAM_COUNT; i++) params_mark(fc, i);
 }
+_Static_assert(FW_PARAM_COUNT <= 255, "param_pending_n counts the set bits");
 
+/* none pending (every tick but a list's): one compare. Else the first in index order: whole
+ * zero bytes skipped, then the byte's lowest set bit (bits past FW_PARAM_COUNT are never set). */
 uint8_t params_first_pending(const fc_t *fc)
 {
-    uint8_t i = 0;
-    for (; i < FW_PARAM_COUNT; i++)
-        if (fc->param_pending[i >> 3] & (1u << (i & 7))) break;
+    if (fc->param_pending_n == 0) return FW_PARAM_COUNT;
+    uint8_t k = 0;
+    while (fc->param_pending[k] == 0) k++; /* a bit is set: the count says so */
+    uint8_t b = fc->param_pending[k], i = (uint8_t)(k << 3);
+    while (!(b & 1u)) {
+        b >>= 1;
+        i++;
+    }
     return i;
 }
 
-void params_sent(fc_t *fc, uint8_t i) { fc->param_pending[i >> 3] &= (uint8_t)~(1u << (i & 7)); }
+void params_sent(fc_t *fc, uint8_t i)
+{
+    uint8_t *b = &fc->param_pending[i >> 3], m = (uint8_t)(1u << (i & 7));
+    if (!(*b & m)) return;
+    *b &= (uint8_t)~m;
+    fc->param_pending_n--;
+}
 
 void params_tick(void)
 {

@@ -2,7 +2,7 @@
  * which rate, and its nominal budget in cycles. The budgets are the worst measured on the
  * AT90CAN128 in the bench flight (bench/bench_avr.py, HEXSIL_PM's task_max, which holds the
  * scheduler's checks before each task) with a margin of ~5%; an overrun is counted. Their sum
- * with the fast loop's (30,600) fits SCHED_TICK_BUDGET, so every task that is due runs in its
+ * with the fast loop's (30,630) fits SCHED_TICK_BUDGET, so every task that is due runs in its
  * tick: the rule decides only when a table is over-subscribed (or a budget grows). */
 #include "tasks.h"
 #include "hal/hal.h"
@@ -42,7 +42,7 @@ static void params_task(fc_t *fc)
 const sched_task_t sched_tasks[] ROM_TABLE = {
     SCHED_TASK(parser_task,          400, 8400), /* the MAVLink parser and the keypad bytes */
     SCHED_TASK(telemetry_tick,       400, 8400), /* one frame a call: an ACK, periodic, or on demand */
-    SCHED_TASK(params_task,          400,  500), /* EEPROM write-back */
+    SCHED_TASK(params_task,          400,  530), /* EEPROM write-back (504 measured) */
     SCHED_TASK(sched_stats_task,      50, 1300), /* the loop statistics' windows */
 };
 const uint8_t sched_task_n = sizeof sched_tasks / sizeof sched_tasks[0];

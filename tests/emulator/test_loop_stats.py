@@ -11,7 +11,7 @@ from hexsil.sil.runner.scripted_gcs import ScriptedGcs
 from tests.support.board_stats import board_figures
 
 SIM_S = 12.5        # the last HEXSIL_PM (~22 ms after 12 s) reports the windows through tick 4,800
-FAST_BUDGET, TASK_BUDGETS, STATS_HZ = 12000, (8400, 8400, 500, 1300), 50
+FAST_BUDGET, TASK_BUDGETS, STATS_HZ = 12000, (8400, 8400, 530, 1300), 50
 
 
 def script() -> ScriptedGcs:           # bench/bench_sil.py's flight: unlock, take off, forward, yaw

@@ -83,7 +83,7 @@ def test_an_overrun_past_the_tick_makes_the_next_fast_loop_late_and_it_is_counte
     # the emulator saw them too, and those of the flight's last second, after the last HEXSIL_PM
     assert pm.late_ticks <= p["tick_late_over_100us"] <= pm.late_ticks + 12, p
     assert p["tick_late_max_cycles"] > 100 * 16
-    # the host build's model spends its nominal budgets (30,600 a tick): 60,600 with the
+    # the host build's model spends its nominal budgets (30,630 a tick): 60,630 with the
     # overrun, and the lateness takes a few ticks to drain; counted as late as well
     hh, hpm = fly(Firmware(host))
     assert hpm.late_ticks >= injections(hh) - 1 and abs(hpm.task_overruns[TELEMETRY] - injections(hh)) <= 1
