@@ -108,7 +108,7 @@ void app_control_tick(fc_t *f)
         attitude_control(f);
         int16_t u[3] = {f->att[AX_ROLL].u_rpm, f->att[AX_PITCH].u_rpm, f->att[AX_YAW].u_rpm};
         mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
-        for (uint8_t i = 0; i < 6; i++) f->pulse_halfus[i] = mixer_pulse_for_rpm(f->rpm_cmd[i]);
+        mixer_pulses(f->rpm_cmd, f->pulse_halfus);
         attitude_propagate(f);
         break;
     }

@@ -35,11 +35,13 @@ void attitude_from_accel(const int32_t acc_x16[3], int32_t *roll_q24, int32_t *p
 {
     int32_t ax = acc_x16[0], ay = acc_x16[1], az = acc_x16[2];
     /* specific force of a body at rest is -g: level reads (0, 0, -1 g) */
-    *roll_q24 = fix_atan2(-ay, -az);
-    /* |counts x16| < 2^14 (a 10-bit count x16 around its zero): 16x16 squares, not 32x32 */
+    /* |counts x16| < 2^14 (a 10-bit count x16 around its zero): 16-bit atan2 inputs (their
+     * negations too) and 16x16 squares, not 32x32 */
     int16_t ay16 = (int16_t)ay, az16 = (int16_t)az;
-    uint32_t yz = fix_isqrt((uint32_t)fix_mul_ss(ay16, ay16) + (uint32_t)fix_mul_ss(az16, az16));
-    *pitch_q24 = fix_atan2(ax, (int32_t)yz);
+    *roll_q24 = fix_atan2_s16((int16_t)-ay16, (int16_t)-az16);
+    /* sqrt(2 (2^14)^2) < 2^15: an int16 */
+    uint16_t yz = (uint16_t)fix_isqrt((uint32_t)fix_mul_ss(ay16, ay16) + (uint32_t)fix_mul_ss(az16, az16));
+    *pitch_q24 = fix_atan2_s16((int16_t)ax, (int16_t)yz);
 }
 
 void attitude_level(fc_t *fc)

@@ -34,21 +34,11 @@ static uint32_t ratio_q16(uint16_t lo, uint16_t hi)
     return (uint32_t)q + (r >= (uint16_t)(hi - (uint16_t)r)); /* 2 r >= hi: round up */
 }
 
-/* Octant reduction to t = min/max in [0, 1], then the table: no multiply-heavy CORDIC (its 32
- * shifts by a variable count cost ~3,200 cycles a call on the AVR) */
-int32_t fix_atan2(int32_t y, int32_t x)
+/* The angle of (lo, hi), 0 < hi, lo <= hi < 2^16, then to its octant: steep, x < 0, y < 0.
+ * Scaled up for a full-precision ratio: a byte, then a nibble, where at least that many bits
+ * are to go (h16 < 2^(16 - n)), then a bit at a time: the same shifts as bit by bit alone. */
+__attribute__((always_inline)) static inline int32_t atan2_octant(uint16_t h16, uint16_t l16, uint8_t steep, uint8_t xneg, uint8_t yneg)
 {
-    if (x == 0 && y == 0) return 0;
-    uint32_t ax = x < 0 ? 0UL - (uint32_t)x : (uint32_t)x, ay = y < 0 ? 0UL - (uint32_t)y : (uint32_t)y;
-    uint8_t steep = ay > ax;
-    uint32_t hi = steep ? ay : ax, lo = steep ? ax : ay;
-    while (hi >= 65536UL) { /* only inputs far above accelerometer sizes lose low bits */
-        hi >>= 1;
-        lo >>= 1;
-    }
-    uint16_t h16 = (uint16_t)hi, l16 = (uint16_t)lo; /* lo <= hi < 2^16: 16-bit shifts from here */
-    /* scale up for a full-precision ratio: a byte, then a nibble, where at least that many bits
-     * are to go (h16 < 2^(16 - n)), then a bit at a time: the same shifts as bit by bit alone */
     if (h16 < 256U) {
         h16 = (uint16_t)(h16 << 8);
         l16 = (uint16_t)(l16 << 8);
@@ -73,8 +63,33 @@ int32_t fix_atan2(int32_t y, int32_t x)
     }
     int32_t a = (int32_t)((uint32_t)a16 << 8); /* Q24 */
     if (steep) a = Q24_HALF_PI - a;
-    if (x < 0) a = Q24_PI - a;
-    return y < 0 ? -a : a;
+    if (xneg) a = Q24_PI - a;
+    return yneg ? -a : a;
+}
+
+/* Octant reduction to t = min/max in [0, 1], then the table: no multiply-heavy CORDIC (its 32
+ * shifts by a variable count cost ~3,200 cycles a call on the AVR) */
+int32_t fix_atan2(int32_t y, int32_t x)
+{
+    if (x == 0 && y == 0) return 0;
+    uint32_t ax = x < 0 ? 0UL - (uint32_t)x : (uint32_t)x, ay = y < 0 ? 0UL - (uint32_t)y : (uint32_t)y;
+    uint8_t steep = ay > ax;
+    uint32_t hi = steep ? ay : ax, lo = steep ? ax : ay;
+    while (hi >= 65536UL) { /* only inputs far above accelerometer sizes lose low bits */
+        hi >>= 1;
+        lo >>= 1;
+    }
+    /* lo <= hi < 2^16: 16-bit shifts from here */
+    return atan2_octant((uint16_t)hi, (uint16_t)lo, steep, x < 0, y < 0);
+}
+
+/* fix_atan2 of 16-bit inputs: the same steps in 16 bits (|v| < 2^16 never loses a bit there) */
+int32_t fix_atan2_s16(int16_t y, int16_t x)
+{
+    if (x == 0 && y == 0) return 0;
+    uint16_t ax = x < 0 ? (uint16_t)(0U - (uint16_t)x) : (uint16_t)x, ay = y < 0 ? (uint16_t)(0U - (uint16_t)y) : (uint16_t)y;
+    uint8_t steep = ay > ax;
+    return atan2_octant(steep ? ay : ax, steep ? ax : ay, steep, x < 0, y < 0);
 }
 
 /* sqrt(j * 256), j = 64..256, Q7: <= 32768 */

@@ -239,6 +239,8 @@ __attribute__((always_inline)) static inline uint32_t fix_lsr32(uint32_t v, uint
 /* atan2(y, x) in Q24 radians (-pi..pi], by a 64-segment table. |error| < 4e-5 rad (checked by
  * tests/firmware/test_firmware_math.py). */
 int32_t fix_atan2(int32_t y, int32_t x);
+/* fix_atan2(y, x), the same result, for inputs that fit 16 bits (the accelerometer's) */
+int32_t fix_atan2_s16(int16_t y, int16_t x);
 /* floor(sqrt(v)) */
 uint32_t fix_isqrt(uint32_t v);
 static inline int32_t fix_clamp(int32_t v, int32_t lo, int32_t hi)

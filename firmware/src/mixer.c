@@ -64,7 +64,7 @@ void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint
         uint32_t p = fix_mul_uu((uint16_t)(rpm - curve_rpm[(k) - 1]), halfus_per_rpm_q16[(k) - 1]) + 32768U; \
         return (uint16_t)(curve_halfus[(k) - 1] + (uint16_t)(p >> 16)); \
     }
-uint16_t mixer_pulse_for_rpm(uint16_t rpm)
+__attribute__((always_inline)) static inline uint16_t pulse_for_rpm(uint16_t rpm)
 {
     if (rpm <= curve_rpm[0]) return curve_halfus[0];
     /* the loop over the segments, its first three unrolled: the tables' entries fold into constants */
@@ -79,6 +79,14 @@ uint16_t mixer_pulse_for_rpm(uint16_t rpm)
     return curve_halfus[FW_CURVE_N - 1];
 }
 #undef PULSE_SEGMENT
+
+uint16_t mixer_pulse_for_rpm(uint16_t rpm) { return pulse_for_rpm(rpm); }
+
+/* the six in one loop, the interpolation inlined: no call a motor */
+void mixer_pulses(const uint16_t rpm[6], uint16_t halfus[6])
+{
+    for (uint8_t i = 0; i < 6; i++) halfus[i] = pulse_for_rpm(rpm[i]);
+}
 
 /* The same interpolation the other way, read from the generator's table (it runs six times a
  * flying tick, in the model; tests/firmware/test_firmware_math.py checks every input). */

@@ -8,6 +8,8 @@
 void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint16_t rpm[6]);
 /* Inverse of the ESC curve: the pulse (0.5 us steps) that settles at this rpm. */
 uint16_t mixer_pulse_for_rpm(uint16_t rpm);
+/* mixer_pulse_for_rpm of each of the six */
+void mixer_pulses(const uint16_t rpm[6], uint16_t halfus[6]);
 /* The ESC curve: the rpm a pulse (0.5 us steps) settles at. */
 uint16_t mixer_rpm_for_pulse(uint16_t halfus);
 /* mixer_rpm_for_pulse, inlined where it runs six times a tick (the model): the same table */

@@ -21,6 +21,9 @@ def core():
     lib = ctypes.CDLL(str(FW / "build" / "lib" / "libhexsil_core.so"))
     lib.fix_atan2.restype = ctypes.c_int32
     lib.fix_atan2.argtypes = [ctypes.c_int32, ctypes.c_int32]
+    lib.fix_atan2_s16.restype = ctypes.c_int32
+    lib.fix_atan2_s16.argtypes = [ctypes.c_int16, ctypes.c_int16]
+    lib.mixer_pulses.argtypes = [ctypes.POINTER(ctypes.c_uint16 * 6), ctypes.POINTER(ctypes.c_uint16 * 6)]
     lib.fix_isqrt.restype = ctypes.c_uint32
     lib.fix_isqrt.argtypes = [ctypes.c_uint32]
     lib.attitude_from_accel.argtypes = [ctypes.POINTER(ctypes.c_int32 * 3), ctypes.POINTER(ctypes.c_int32),
@@ -48,6 +51,26 @@ def test_atan2_matches_float_everywhere(core):
         err = abs((got - math.atan2(y, x) + math.pi) % (2 * math.pi) - math.pi)
         worst = max(worst, err)
     assert worst < BOUND_RAD
+
+
+def test_atan2_s16_is_atan2(core):
+    # the 16-bit variant attitude_from_accel calls: fix_atan2's result for every 16-bit input
+    rng = np.random.default_rng(11)
+    edges = [-32768, -32767, -16384, -1, 0, 1, 255, 256, 4095, 4096, 16383, 32767]
+    pts = [(y, x) for y in edges for x in edges]
+    pts += [tuple(int(v) for v in rng.integers(-32768, 32768, 2)) for _ in range(20000)]
+    pts += [tuple(int(v) for v in rng.integers(-300, 300, 2)) for _ in range(5000)]
+    for y, x in pts:
+        assert core.fix_atan2_s16(y, x) == core.fix_atan2(y, x), (y, x)
+
+
+def test_mixer_pulses_is_pulse_for_rpm(core):
+    rng = np.random.default_rng(13)
+    for _ in range(2000):
+        rpm = (ctypes.c_uint16 * 6)(*(int(v) for v in rng.integers(0, 65536, 6)))
+        out = (ctypes.c_uint16 * 6)()
+        core.mixer_pulses(ctypes.byref(rpm), ctypes.byref(out))
+        assert list(out) == [core.mixer_pulse_for_rpm(r) for r in rpm]
 
 
 def test_isqrt_is_floor_sqrt(core):
