@@ -18,7 +18,8 @@
  *    values) is refused: the value stays, the reply says so. An accepted set is written back in
  *    the background, one byte a tick while the EEPROM is ready (8.5 ms a byte on the part): the
  *    control loop never waits for it. The block is made as it is written (no image in RAM).
- *  - Which PARAM_VALUEs wait to be sent: a bitmap, a bit a parameter (fc->param_pending). */
+ *  - Which PARAM_VALUEs wait to be sent: a bitmap, a bit a parameter (fc->param_pending), and
+ *    how many (fc->param_pending_n: none waiting is one compare). */
 #ifndef PARAMS_H
 #define PARAMS_H
 
