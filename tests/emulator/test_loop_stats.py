@@ -57,7 +57,10 @@ def test_the_board_measures_what_the_emulator_counts(avr):
     # cycles), in Timer1's 8-cycle steps, each window's mean rounded down
     emu_fast = emu["sec_fast_sum"] / n
     assert emu_fast - 100 <= fast <= emu_fast, (fast, emu_fast)
-    assert emu["sec_fast_max"] - 100 <= max(m.fast_max for m in pms) <= emu["sec_fast_max"]
+    # the worst tick may also hold an interrupt that came between the emulator's marker and the
+    # board's counter read (a UART or ADC vector, ~100 cycles with its entry and exit): it is in
+    # the emulator's window alone
+    assert emu["sec_fast_max"] - 250 <= max(m.fast_max for m in pms) <= emu["sec_fast_max"]
     # the whole tick's windows close 40 ticks later (the statistics task's run 5 of 50); the
     # emulator's figure holds the last half second too, flown (dearer than the ground's ticks)
     tick, _ = weighted(pms, lambda m: m.tick_mean, lambda m: m.fast_runs)
@@ -71,7 +74,8 @@ def test_the_board_measures_what_the_emulator_counts(avr):
         assert emu[f"task{i}_mean_cycles"] <= mean <= emu[f"task{i}_mean_cycles"] + 250, i
     # the emulator's own clock: no tick marker more than 100 us after its frame's start
     assert emu["tick_late_over_100us"] == 0 and all(m.late_ticks == 0 for m in pms)
-    assert max(m.late_max_us for m in pms) * 16 <= emu["tick_late_max_cycles"] + 16
+    # (the board reads its clock after the emulator's marker: by the same 20-80 cycles, in whole us)
+    assert emu["tick_late_max_cycles"] - 16 <= max(m.late_max_us for m in pms) * 16 <= emu["tick_late_max_cycles"] + 80
 
 
 def test_the_load_is_the_whole_ticks_share_of_the_period(avr):
