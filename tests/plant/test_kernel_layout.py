@@ -1,6 +1,7 @@
 """The kernel's layout, handle and input mode (sil/plant/kernel.py): offsets built once from
 (name, width) lists, one handle sharing the plant's arrays, the input mode an integer."""
 import importlib.util
+import sys
 import uuid
 
 import numba
@@ -98,8 +99,13 @@ def test_the_kernels_cache_is_keyed_by_the_whole_package():
 
 def _twice(path):
     """A fresh function object from the file at path (a new dispatcher each time)."""
-    spec = importlib.util.spec_from_file_location(f"twice_{uuid.uuid4().hex}", path)
+    name = f"twice_{uuid.uuid4().hex}"
+    spec = importlib.util.spec_from_file_location(name, path)
     mod = importlib.util.module_from_spec(spec)
+    # importable by name: a cache hit rebuilds the kernel's environment by importing its module
+    # once the first dispatcher's is collected (else numba's '<dynamic>' import fails, as the
+    # garbage collector's timing has it in a long session)
+    sys.modules[name] = mod
     spec.loader.exec_module(mod)
     return mod.twice
 
