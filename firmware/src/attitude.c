@@ -146,7 +146,9 @@ static void resync(axis_state_t *st, int32_t acc_q24)
     st->outside_ticks = 0;
 }
 
-static void correct(const tune_t *t, axis_state_t *st, int32_t acc_q24, uint8_t held)
+/* inlined (twice a tick, in attitude_propagate): no call, and no registers saved for it */
+__attribute__((always_inline)) static inline void correct(const tune_t *t, axis_state_t *st, int32_t acc_q24,
+                                                          uint8_t held)
 {
     int32_t e = acc_q24 - st->angle_q24;
     int32_t gate = held ? FW_HELD_GATE_Q24 : FW_ACC_GATE_Q24;
@@ -191,13 +193,30 @@ _Static_assert(COLLECTIVE_MIN_RPM >= FW_IDLE_RPM && FW_HOVER_RPM + FW_CLIMB_DELT
 
 _Static_assert(FW_LAG_K_Q16 > 0 && FW_LAG_K_Q16 < 65536L, "the lag's K is a 16-bit factor");
 
-void attitude_propagate(fc_t *fc)
+/* one row of the model's torque: sum over i of k[f][a][i] d[i], for a frame mode f and axis a
+ * known at compile time (each call below), so each factor is a constant: a zero factor's term
+ * (its product 0) is left out, the others take the factor as an immediate. The same sum. */
+#define TQ(f, a, i) torque_q44[f][a][i]
+#define TORQUE_ROW(f, a, d) fix_dot6_ks(TQ(f, a, 0), TQ(f, a, 1), TQ(f, a, 2), TQ(f, a, 3), TQ(f, a, 4), TQ(f, a, 5), d)
+/* the three sums for the frame mode: a function of their own, so that their registers are not
+ * the model's (the frame mode picks a path; each path's factors are constants) */
+__attribute__((noinline)) static void torque_sums(uint8_t frame_mode, const int16_t d[6], int32_t out[3])
 {
-    const int16_t (*k)[6] = torque_q44[fc->frame_mode ? 1 : 0];
-    uint16_t c = fc->collective_rpm;
-    /* each motor follows the speed its quantised pulse settles at, with the motor lag */
-    const uint16_t *pulse = fc->pulse_halfus;
-    int16_t *md = fc->motor_d_q4;
+    if (frame_mode) {
+        out[0] = TORQUE_ROW(1, 0, d);
+        out[1] = TORQUE_ROW(1, 1, d);
+        out[2] = TORQUE_ROW(1, 2, d);
+    } else {
+        out[0] = TORQUE_ROW(0, 0, d);
+        out[1] = TORQUE_ROW(0, 1, d);
+        out[2] = TORQUE_ROW(0, 2, d);
+    }
+}
+
+/* each motor follows the speed its quantised pulse settles at, with the motor lag: a function of
+ * its own, its pointers and the collective held in registers through the loop */
+__attribute__((noinline)) static void motor_lag(const uint16_t pulse[6], int16_t md[6], uint16_t c)
+{
     for (uint8_t i = 0; i < 6; i++) {
         /* within +-MOTOR_D_MAX_Q4 (above): the 16-bit difference and shift are exact */
         int16_t target_q4 = (int16_t)((uint16_t)(mixer_rpm_for_pulse_inline(pulse[i]) - c) << 4);
@@ -211,9 +230,17 @@ void attitude_propagate(fc_t *fc)
         if (target_q4 < d) step = (uint16_t)(step - FW_LAG_K_Q16);
         md[i] = (int16_t)(uint16_t)((uint16_t)d + step);
     }
+}
+
+void attitude_propagate(fc_t *fc)
+{
+    uint16_t c = fc->collective_rpm;
+    motor_lag(fc->pulse_halfus, fc->motor_d_q4, c);
+    /* |k| < 2^15, |d| < 2^15: 16x16 products, six terms fit in 32 bits */
+    int32_t sum[3];
+    torque_sums(fc->frame_mode, fc->motor_d_q4, sum);
     for (uint8_t a = 0; a < 3; a++) {
-        /* |k| < 2^15, |d| < 2^15: 16x16 products, six terms fit in 32 bits; summed in place */
-        int32_t s = fix_dot6_ss(k[a], fc->motor_d_q4);
+        int32_t s = sum[a];
         axis_state_t *st = &fc->att[a];
         /* the estimate stays an attitude whatever the inputs (the fuzzer's ADC and timing): a
          * rate within +-RATE_MAX and an angle within +-pi, so every sum with it fits 32 bits */

@@ -184,6 +184,51 @@ __attribute__((always_inline)) static inline int32_t fix_dot6_ss(const int16_t k
     return s;
 }
 #undef FIX_MAC_ASM
+/* the same sum for six factors known at compile time (the "n" operands: the caller's constants,
+ * folded where it is inlined): each factor is an immediate (LDI), d[i] read at its displacement
+ * from one pointer, and a zero factor's term (its product 0) left out by the assembler (.if) */
+#define FIX_MACK_ASM(n) \
+    ".if %[k" #n "]\n\t" \
+    "ldd %[d0], %a[dp]+2*" #n "\n\t" \
+    "ldd %[d1], %a[dp]+2*" #n "+1\n\t" \
+    "ldi %[c0], lo8(%[k" #n "])\n\t" \
+    "ldi %[c1], hi8(%[k" #n "])\n\t" \
+    "muls %[c1], %[d1]\n\t" \
+    "add %C[s], __tmp_reg__\n\t" \
+    "adc %D[s], __zero_reg__\n\t" \
+    "mul %[c0], %[d0]\n\t" \
+    "add %A[s], __tmp_reg__\n\t" \
+    "adc %B[s], __zero_reg__\n\t" \
+    "adc %C[s], %[z]\n\t" \
+    "adc %D[s], %[z]\n\t" \
+    "mulsu %[c1], %[d0]\n\t" \
+    "sbc %D[s], %[z]\n\t" \
+    "add %B[s], __tmp_reg__\n\t" \
+    "adc %C[s], __zero_reg__\n\t" \
+    "adc %D[s], %[z]\n\t" \
+    "mulsu %[d1], %[c0]\n\t" \
+    "sbc %D[s], %[z]\n\t" \
+    "add %B[s], __tmp_reg__\n\t" \
+    "adc %C[s], __zero_reg__\n\t" \
+    "adc %D[s], %[z]\n\t" \
+    ".endif\n\t"
+__attribute__((always_inline)) static inline int32_t fix_dot6_ks(int16_t k0, int16_t k1, int16_t k2, int16_t k3, int16_t k4,
+                                                                 int16_t k5, const int16_t d[6])
+{
+    int32_t s;
+    uint8_t z, c0, c1, d0, d1;
+    __asm__("clr %[z]\n\t"
+            "clr %A[s]\n\t"
+            "clr %B[s]\n\t"
+            "movw %C[s], %A[s]\n\t"
+            FIX_MACK_ASM(0) FIX_MACK_ASM(1) FIX_MACK_ASM(2) FIX_MACK_ASM(3) FIX_MACK_ASM(4) FIX_MACK_ASM(5)
+            "clr __zero_reg__\n\t"
+            : [s] "=&r"(s), [z] "=&r"(z), [c0] "=&a"(c0), [c1] "=&a"(c1), [d0] "=&a"(d0), [d1] "=&a"(d1)
+            : [dp] "b"(d), "m"(*(const int16_t(*)[6])d), [k0] "n"(k0), [k1] "n"(k1), [k2] "n"(k2), [k3] "n"(k3),
+              [k4] "n"(k4), [k5] "n"(k5));
+    return s;
+}
+#undef FIX_MACK_ASM
 #else
 __attribute__((always_inline)) static inline int32_t fix_mul_s32u16_hi(int32_t a, uint16_t b)
 {
@@ -194,6 +239,12 @@ __attribute__((always_inline)) static inline int32_t fix_dot6_ss(const int16_t k
     int32_t s = 0;
     for (uint8_t i = 0; i < 6; i++) s += (int32_t)k[i] * d[i];
     return s;
+}
+__attribute__((always_inline)) static inline int32_t fix_dot6_ks(int16_t k0, int16_t k1, int16_t k2, int16_t k3, int16_t k4,
+                                                                 int16_t k5, const int16_t d[6])
+{
+    const int16_t k[6] = {k0, k1, k2, k3, k4, k5};
+    return fix_dot6_ss(k, d);
 }
 __attribute__((always_inline)) static inline uint32_t fix_mul_uu(uint16_t a, uint16_t b) { return (uint32_t)a * b; }
 __attribute__((always_inline)) static inline int32_t fix_mul_su(int16_t a, uint16_t b) { return (int32_t)a * b; }

@@ -28,23 +28,28 @@ static int32_t thrust_x16(uint16_t c)
     return (int32_t)((fix_mul_uu(c, (uint16_t)(ck >> 16)) + (fix_mul_uu(c, (uint16_t)ck) >> 16)) >> 16);
 }
 
+/* the tick's model value, computed (the call below's slow path: the cached answer, the other
+ * calls in a tick, need not save and restore this one's registers) */
+__attribute__((noinline)) static void predict(fc_t *fc)
+{
+    uint16_t c = (uint16_t)((fc->c_lag_q8 + 128) >> 8);
+    /* the trim's thrust, kept with the whole rpm it was computed for: the trim moves a few rpm
+     * a flight, so this is one compare most ticks; a pure function's value, the same result */
+    static uint16_t trim_c = 0;
+    static int32_t trim_thrust = 0; /* thrust_x16(0) */
+    uint16_t tc = (uint16_t)TRIM_RPM(fc);
+    if (tc != trim_c) {
+        trim_c = tc;
+        trim_thrust = thrust_x16(tc);
+    }
+    fc->predicted_x16 = thrust_x16(c) + FW_ACC_COUNTS_PER_G_X16 - trim_thrust;
+    fc->predicted_tick = fc->ticks;
+    fc->predicted_valid = 1;
+}
+
 int32_t vertical_predicted_x16(fc_t *fc)
 {
-    if (fc->predicted_tick != fc->ticks || !fc->predicted_valid) { /* once a tick: touchdown.c asks too */
-        uint16_t c = (uint16_t)((fc->c_lag_q8 + 128) >> 8);
-        /* the trim's thrust, kept with the whole rpm it was computed for: the trim moves a few rpm
-         * a flight, so this is one compare most ticks; a pure function's value, the same result */
-        static uint16_t trim_c = 0;
-        static int32_t trim_thrust = 0; /* thrust_x16(0) */
-        uint16_t tc = (uint16_t)TRIM_RPM(fc);
-        if (tc != trim_c) {
-            trim_c = tc;
-            trim_thrust = thrust_x16(tc);
-        }
-        fc->predicted_x16 = thrust_x16(c) + FW_ACC_COUNTS_PER_G_X16 - trim_thrust;
-        fc->predicted_tick = fc->ticks;
-        fc->predicted_valid = 1;
-    }
+    if (fc->predicted_tick != fc->ticks || !fc->predicted_valid) predict(fc); /* once a tick: touchdown.c asks too */
     return fc->predicted_x16;
 }
 
