@@ -21,9 +21,12 @@ static int16_t body_x16(fc_t *f, uint8_t a)
     return sign[a] < 0 ? (int16_t)-v : v;
 }
 
+/* the three axes written out: each axis's sign a constant (no table read, no branch) */
 static void convert(fc_t *f)
 {
-    for (uint8_t a = 0; a < 3; a++) f->acc_x16[a] = (int32_t)body_x16(f, a) - f->acc_offset_x16[a];
+    f->acc_x16[0] = (int32_t)body_x16(f, 0) - f->acc_offset_x16[0];
+    f->acc_x16[1] = (int32_t)body_x16(f, 1) - f->acc_offset_x16[1];
+    f->acc_x16[2] = (int32_t)body_x16(f, 2) - f->acc_offset_x16[2];
     attitude_from_accel(f->acc_x16, &f->roll_acc_q24, &f->pitch_acc_q24);
 }
 
