@@ -94,8 +94,8 @@ def main() -> int:
           f"(the plant, {exchanges / SIM_S:.0f} lockstep exchanges, the link model, the runner and the ground script; "
           f"the plant's kernel alone: {per(plant):.1f})")
     mean, worst = float(s["tick_mean_cycles"]), int(s["tick_max_cycles"])
-    print(f"  control step: mean {mean:,.0f} cycles ({100 * mean / TICK:.0f}% of the 40,000-cycle tick; goal <= {GOAL_MEAN:,}), "
-          f"worst {worst:,} ({100 * worst / TICK:.0f}%; goal <= {GOAL_WORST:,}), over {int(s['ticks']):,} ticks")
+    print(f"  the tick (marker to marker): mean {mean:,.0f} cycles ({100 * mean / TICK:.0f}% of the 40,000-cycle tick), "
+          f"worst {worst:,} ({100 * worst / TICK:.0f}%; goal <= {GOAL_TICK:,}), over {int(s['ticks']):,} ticks")
     pms = PMS[2:]
     fast_max, tick_max = int(float(s["fast_max_cycles"])), int(s["tick_max_cycles"])
     print(f"  scheduler (issue 28), the emulator's markers | the board's HEXSIL_PM over {len(pms)} windows:")
