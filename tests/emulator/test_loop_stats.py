@@ -14,7 +14,7 @@ SIM_S = 12.5        # the last HEXSIL_PM (~22 ms after 12 s) reports the windows
 FAST_BUDGET, TASK_BUDGETS, STATS_HZ = 12000, (8400, 8400, 530, 1300), 50
 
 
-def script() -> ScriptedGcs:           # bench/bench_sil.py's flight: unlock, take off, forward, yaw
+def script() -> ScriptedGcs:           # bench/bench_sil.py's kind of flight, in 12.5 s: unlock, take off, forward, yaw
     g = ScriptedGcs()
     g.unlock(0.5)
     g.hold({7}, 2.5, 0.05)
