@@ -34,8 +34,11 @@ void failsafe_step(fc_t *fc)
         if (!lost) return;
         break;
     }
-    if (fc->phase == PHASE_FLYING || fc->phase == PHASE_TAKEOFF) {
-        if (!fc->tune.fs_action) return; /* FS_GCS_ENABLE 0: nothing in flight (the keys expire, the height holds) */
+    /* FS_GCS_ENABLE 0: nothing in flight (the keys expire, the height holds); but a craft seen
+     * landed, its motors spinning on the ground, is locked as in standby, whatever the value */
+    uint8_t in_air = (fc->phase == PHASE_FLYING || fc->phase == PHASE_TAKEOFF) && !(fc->landed && !fc->tune.fs_action);
+    if (in_air) {
+        if (!fc->tune.fs_action) return;
         fc->failsafe = FS_DESCENDING;
         fc->failsafe_since_us = fc->now_us;
         input_clear(fc);
