@@ -1,25 +1,34 @@
 """FS_GCS_ENABLE 0 does nothing in the air, but motors spinning on the ground are locked whatever
 its value (firmware/src/failsafe.h): a craft flown up, landed with 8 (seen landed, idling, the
 phase still flying) and then left by its station is locked within FS_GCS_TIMEOUT. Over seeds in
-the realistic world, on the seat (where the paper's board balances) and in the ideal world free;
-the firmware's view is its telemetry, in simulated time."""
+the realistic world with faults on (a weak motor, wind and turbulence, a lossy, corrupting link),
+on the mast (where the paper's board flies up and down), on the seat, and in the ideal world
+free; the firmware's view is its telemetry, in simulated time."""
 import pytest
 
 from hexsil.protocol.mav import mavlink
+from hexsil.sil.link.xbee import LinkConfig
+from hexsil.sil.plant.simparams import SimParams
 from hexsil.sil.runner import Sim, SimConfig
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
 
 TIMEOUT_S = 5.0                 # FS_GCS_TIMEOUT's default
+# as tests/sil/test_failsafe_in_the_air.py: motor 4 at 90% thrust, wind and turbulence, a lossy link
+FAULTS = SimParams(SIM_ENGINE_FAIL=4, SIM_ENGINE_MUL=0.9, SIM_WIND_SPD=4.0, SIM_WIND_DIR=30.0, SIM_WIND_TURB=1.0)
+LINK = LinkConfig(loss=0.002, corrupt=0.002)
+CASES = [("realistic", "mast", s, True) for s in (1, 2, 3)] + [("realistic", "seat", 1, False),
+         ("ideal", None, 1, False), ("ideal", None, 2, False)]
 
 
-@pytest.mark.parametrize("world,mount,seed", [("realistic", "seat", 1), ("realistic", "seat", 2),
-                                              ("ideal", None, 1), ("ideal", None, 2)])
-def test_a_landed_craft_left_by_its_station_is_locked_with_the_failsafe_disabled(world, mount, seed):
+@pytest.mark.parametrize("world,mount,seed,faults", CASES)
+def test_a_landed_craft_left_by_its_station_is_locked_with_the_failsafe_disabled(world, mount, seed, faults):
     g = ScriptedGcs()
     g.unlock(0.5)
     g.hold({7}, 2.5, 2.0)                     # up (on the seat: the takeoff, then the hover)
     g.hold({8}, 6.0, 14.0)                    # down, held until the touchdown is seen
     kw = {"mount": mount} if mount else {}
+    if faults:
+        kw.update(params=FAULTS, link=LINK)
     cfg = SimConfig.of(backend="inproc", world=world, seed=seed, fw_params={"FS_GCS_ENABLE": 0}, **kw)
     with Sim(cfg, g) as sim:
         while True:
