@@ -30,7 +30,7 @@ def _state(g: ScriptedGcs):
 
 
 # Seed 2 (since MAVLink acts a tick after its parse, issue 28's scheduler) drifts 3.5 km and meets
-# the ground at 2.7 m/s after 285 s: an impact, which the crash check locks (test_crash_check.py)
+# the ground at 2.7 m/s after 285 s: an impact, the next test's
 @pytest.mark.parametrize("seed", [0, 1, 3, 4, 5])
 def test_a_hands_off_hold_that_sinks_is_seen_landed_and_can_be_locked(seed):
     g = ScriptedGcs()
@@ -60,6 +60,24 @@ def test_a_hands_off_hold_that_sinks_is_seen_landed_and_can_be_locked(seed):
         ack = [m for _, m in g.messages if m.get_type() == "COMMAND_ACK" and m.command == 400][-1]
         assert ack.result == mavlink.MAV_RESULT_ACCEPTED and _state(g).phase == LOCKED
         assert max(sim.truth_state().rpm) < 100
+
+
+def test_a_hands_off_sink_that_meets_the_ground_hard_is_stopped_by_the_crash_check():
+    """Seed 2's sink ends in an impact (2.7 m/s after 285 s, past the crash check's 3 g): the
+    motors stop at once, as ArduPilot's crash check disarms, and the craft is locked."""
+    g = ScriptedGcs()
+    g.unlock(0.5)
+    g.hold({7}, 3.0, 7.0)
+    with Sim(SimConfig.of(backend="inproc", world="ideal", seed=2), g) as sim:
+        while not sim.truth_state().touchdowns:
+            sim.run(0.05)
+            assert sim.truth_state().t < 300, "it never came down"
+        contact = sim.truth_state()
+        sim.run(1.0)
+        st, tr = _state(g), sim.truth_state()
+        assert contact.worst_touchdown_speed > 2.0
+        assert st.phase == LOCKED and st.crash == mavlink.HEXSIL_CRASH_IMPACT and st.crash_count == 1
+        assert max(tr.rpm) < 100
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2, 3])
