@@ -95,7 +95,6 @@ typedef struct {
     uint8_t version_pending;  /* AUTOPILOT_VERSION asked for */
     uint8_t ev_q[4], ev_arg[4]; /* STATUSTEXT events waiting to be sent (statustext.h) */
     uint8_t ev_head, ev_n;
-    uint16_t crash_seen;      /* crash_count when the last crash was reported */
     uint8_t reboot_pending;   /* MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN accepted (reboot.h) */
     uint16_t reboot_wait;     /* ...ticks still to give the UART once its ACK went out */
 
