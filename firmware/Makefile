@@ -23,7 +23,7 @@ HASH_STAMP := $(B)/build_hash
 $(shell mkdir -p $(B) && { [ "$$(cat $(HASH_STAMP) 2>/dev/null)" = "$(BUILD_HASH)" ] || echo "$(BUILD_HASH)" > $(HASH_STAMP); })
 SRC      := $(wildcard src/*.c)
 AVR_SRC  := $(SRC) $(wildcard hal/avr/*.c)
-HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c
+HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c hal/sim/lockstep_hello.c
 HDRS     := $(wildcard src/*.h common/*.h common/generated/*.h hal/*.h hal/*/*.h ../protocol/*.h ../protocol/generated/c/*.h ../protocol/generated/c/hexsil/*.h) $(HASH_STAMP)
 
 INCLUDES := -I. -Isrc -Icommon -I.. -isystem ../protocol/generated/c -DFW_BUILD_HASH='"$(BUILD_HASH)"'
@@ -123,7 +123,7 @@ clean:
 	rm -rf $(B)
 
 # The whole firmware as a shared library: the SIL's fast in-process backend (ctypes).
-INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/lib/hal_lib.c
+INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/lib/hal_lib.c hal/sim/lockstep_hello.c
 inproc: $(B)/lib/libhexsil_fw.so
 $(B)/lib/libhexsil_fw.so: $(INPROC_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)

@@ -685,7 +685,8 @@ def _lockstep_fields(spec: list[dict], counts: dict[str, tuple[int, str]], align
         if aligned and offset % size:
             raise SystemExit(f"protocol/lockstep.toml: {f['name']} at offset {offset} is not {size}-aligned")
         out.append({"name": f["name"], "offset": offset, "code": code, "size": size, "ctype": ctype,
-                    "count": n, "c_count": c_count, "array": "count" in f, "doc": f.get("doc", "")})
+                    "count": n, "c_count": c_count, "array": "count" in f, "doc": f.get("doc", ""),
+                    "block": f.get("block")})
         offset += size * n
     return out
 
@@ -704,11 +705,29 @@ def _c_struct(ctype: str, fields: list[dict]) -> list[str]:
     return lines + [f"}} {ctype};", ""]
 
 
-def _c_header_codec(tag: str, cname: str, fields: list[dict]) -> list[str]:
-    """A header's offsets, its struct and static inline pack/unpack (little-endian)."""
+def _block(fields: list[dict], name: str, frame: str) -> list[dict]:
+    """A frame's block (its fields marked block = name, laid end to end), with offsets from the
+    block's start; the block's first field keeps its frame offset as "at"."""
+    mine = [f for f in fields if f["block"] == name]
+    if not mine:
+        raise SystemExit(f"protocol/lockstep.toml: the {frame} has no {name} block")
+    first, last = fields.index(mine[0]), fields.index(mine[-1])
+    if fields[first:last + 1] != mine:
+        raise SystemExit(f"protocol/lockstep.toml: the {frame}'s {name} fields must be laid end to end")
+    start = mine[0]["offset"]
+    out = [{**f, "offset": f["offset"] - start, "at": start} for f in mine]
+    for f in out:
+        if f["offset"] % f["size"]:
+            raise SystemExit(f"protocol/lockstep.toml: {f['name']} is not {f['size']}-aligned in its block")
+    return out
+
+
+def _c_header_codec(tag: str, cname: str, fields: list[dict], size: str | None = None) -> list[str]:
+    """A header's (or block's) offsets, its struct and static inline pack/unpack (little-endian)."""
     lines = [f"/* {cname}: field offsets, then the header as a struct and its (un)packing */"]
     lines += [f"#define LOCKSTEP_{tag}_{f['name'].upper()}_OFFSET {f['offset']}" for f in fields]
     lines += _c_struct(f"lockstep_{cname}_t", fields)
+    size = size or f"LOCKSTEP_{tag}_HEADER"
     pack, unpack = [], []
     for f in fields:
         at, bits = f"LOCKSTEP_{tag}_{f['name'].upper()}_OFFSET", 8 * f["size"]
@@ -719,18 +738,21 @@ def _c_header_codec(tag: str, cname: str, fields: list[dict]) -> list[str]:
         else:
             pack.append(f"    lockstep_put{bits}(p + {at}, h->{f['name']});")
             unpack.append(f"    h->{f['name']} = lockstep_get{bits}(p + {at});")
-    lines += [f"static inline void lockstep_{cname}_pack(uint8_t p[LOCKSTEP_{tag}_HEADER], const lockstep_{cname}_t *h)",
+    lines += [f"static inline void lockstep_{cname}_pack(uint8_t p[{size}], const lockstep_{cname}_t *h)",
               "{", *pack, "}", "",
-              f"static inline void lockstep_{cname}_unpack(const uint8_t p[LOCKSTEP_{tag}_HEADER], lockstep_{cname}_t *h)",
+              f"static inline void lockstep_{cname}_unpack(const uint8_t p[{size}], lockstep_{cname}_t *h)",
               "{", *unpack, "}", ""]
     return lines
 
 
 def gen_lockstep(out: Path) -> None:
     spec = tomllib.loads((TOP / "protocol" / "lockstep.toml").read_text())
-    counts = {k: (spec[k], f"LOCKSTEP_{k.upper()}") for k in ("adc_channels", "pwm_channels", "max_bytes")}
+    sizes = ("adc_channels", "imu_words", "baro_words", "pwm_channels", "part_cfg_bytes", "max_bytes")
+    counts = {k: (spec[k], f"LOCKSTEP_{k.upper()}") for k in sizes}
     req = _lockstep_fields(spec["request"], counts)
     rep = _lockstep_fields(spec["reply"], counts)
+    sense, outb = _block(req, "sense", "request"), _block(rep, "out", "reply")
+    sense_size, out_size = _lockstep_size(sense), _lockstep_size(outb)
     req_size, rep_size = _lockstep_size(req), _lockstep_size(rep)
     counts["request_frame"] = (req_size + spec["max_bytes"], "LOCKSTEP_REQ_FRAME")
     counts["reply_frame"] = (rep_size + spec["max_bytes"], "LOCKSTEP_REPLY_FRAME")
@@ -755,9 +777,7 @@ def gen_lockstep(out: Path) -> None:
          "#include <stddef.h>", "#include <stdint.h>", "",
          f"#define LOCKSTEP_MAGIC 0x{spec['magic']:08X}UL",
          f"#define LOCKSTEP_VERSION {spec['version']}",
-         f"#define LOCKSTEP_ADC_CHANNELS {spec['adc_channels']}",
-         f"#define LOCKSTEP_PWM_CHANNELS {spec['pwm_channels']}",
-         f"#define LOCKSTEP_MAX_BYTES {spec['max_bytes']}", "",
+         *[f"#define LOCKSTEP_{k.upper()} {spec[k]}" for k in sizes], "",
          "/* message kinds: requests (plant -> firmware), then replies */"]
     c += [f"#define LOCKSTEP_{k} {num(v)}" for k, v in kinds.items()]
     c += ["", "/* the firmware process's exit status */"]
@@ -766,6 +786,8 @@ def gen_lockstep(out: Path) -> None:
           f"#define LOCKSTEP_REQ_HEADER {req_size}", f"#define LOCKSTEP_REPLY_HEADER {rep_size}",
           "#define LOCKSTEP_REQ_FRAME (LOCKSTEP_REQ_HEADER + LOCKSTEP_MAX_BYTES)",
           "#define LOCKSTEP_REPLY_FRAME (LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES)", "",
+          "static inline void lockstep_put8(uint8_t *p, uint8_t v) { p[0] = v; }",
+          "static inline uint8_t lockstep_get8(const uint8_t *p) { return p[0]; }",
           "static inline void lockstep_put16(uint8_t *p, uint16_t v) { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); }",
           "static inline void lockstep_put32(uint8_t *p, uint32_t v) { lockstep_put16(p, (uint16_t)v); lockstep_put16(p + 2, (uint16_t)(v >> 16)); }",
           "static inline void lockstep_put64(uint8_t *p, uint64_t v) { lockstep_put32(p, (uint32_t)v); lockstep_put32(p + 4, (uint32_t)(v >> 32)); }",
@@ -775,6 +797,14 @@ def gen_lockstep(out: Path) -> None:
           ""]
     c += _c_header_codec("REQ", "request", req)
     c += _c_header_codec("REPLY", "reply", rep)
+    c += ["/* The request's sense block and the reply's out block: what the step functions of the",
+          " * in-process backends take and give (fw_step, shm_step), as bytes in the frame's layout. */",
+          f"#define LOCKSTEP_SENSE_AT {sense[0]['at']} /* the block's offset in the request */",
+          f"#define LOCKSTEP_SENSE_BYTES {sense_size}",
+          f"#define LOCKSTEP_OUT_AT {outb[0]['at']} /* the block's offset in the reply */",
+          f"#define LOCKSTEP_OUT_BYTES {out_size}", ""]
+    c += _c_header_codec("SENSE", "sense", sense, "LOCKSTEP_SENSE_BYTES")
+    c += _c_header_codec("OUT", "out", outb, "LOCKSTEP_OUT_BYTES")
     c += ["/* the shared-memory mailbox (the transport of firmware/hal/sim/shm_mailbox.h) */",
           f"#define LOCKSTEP_MAILBOX_ENV \"{mb['env']}\"",
           f"#define LOCKSTEP_MAILBOX_MAP_BYTES {mb['map_bytes']}",
@@ -809,8 +839,7 @@ def gen_lockstep(out: Path) -> None:
           'struct code, count), in order. The C side is protocol/generated/c/lockstep_layout.h."""',
           "import struct", "",
           f"MAGIC = 0x{spec['magic']:08X}", f"VERSION = {spec['version']}",
-          f"ADC_CHANNELS = {spec['adc_channels']}", f"PWM_CHANNELS = {spec['pwm_channels']}",
-          f"MAX_BYTES = {spec['max_bytes']}", ""]
+          *[f"{k.upper()} = {spec[k]}" for k in sizes], ""]
     py += [f"{k} = {num(v)}" for k, v in kinds.items()]
     py += [""] + [f"EXIT_{k} = {v}" for k, v in exits.items()]
     py += ["", f"REQ_FIELDS = {py_fields(req)}", f"REQ_FORMAT = {fmt(req)!r}", "REQ = struct.Struct(REQ_FORMAT)",
@@ -819,6 +848,11 @@ def gen_lockstep(out: Path) -> None:
            "", f"REPLY_FIELDS = {py_fields(rep)}", f"REPLY_FORMAT = {fmt(rep)!r}",
            "REPLY = struct.Struct(REPLY_FORMAT)", f"REPLY_HEADER = {rep_size}", "REPLY_FRAME = REPLY_HEADER + MAX_BYTES",
            "REPLY_OFFSET = {name: offset for name, offset, _, _ in REPLY_FIELDS}", "",
+           "# the request's sense block and the reply's out block (offsets from the block's start)",
+           f"SENSE_AT = {sense[0]['at']}", f"SENSE_BYTES = {sense_size}", f"SENSE_FIELDS = {py_fields(sense)}",
+           "SENSE_OFFSET = {name: offset for name, offset, _, _ in SENSE_FIELDS}",
+           f"OUT_AT = {outb[0]['at']}", f"OUT_BYTES = {out_size}", f"OUT_FIELDS = {py_fields(outb)}",
+           "OUT_OFFSET = {name: offset for name, offset, _, _ in OUT_FIELDS}", "",
            "assert REQ.size == REQ_HEADER and REPLY.size == REPLY_HEADER", "",
            f"MAILBOX_ENV = {mb['env']!r}", f"MAILBOX_MAP_BYTES = {mb['map_bytes']}",
            f"MAILBOX_PLANT_SPIN = {mb['plant_spin']}", f"MAILBOX_FW_SPIN_FLAT_OUT = {mb['fw_spin_flat_out']}",

@@ -372,23 +372,34 @@ static void run_to(uint64_t t_us)
 static void boot(const lockstep_request_in_t *in)
 {
     uint8_t block[BOARD_CONFIG_BYTES];
-    board_config_pack(block, in->baud, in->frame_mode, in->vert_mode);
+    board_config_pack(block, in->hello.baud, in->hello.frame_mode, in->hello.vert_mode);
     emu_eeprom_write(emu, BOARD_CONFIG_ADDR, block, sizeof block);
-    if (in->params_n) emu_eeprom_write(emu, FW_PARAMS_ADDR, in->params, in->params_n); /* a run's --params */
+    if (in->hello.params_n) emu_eeprom_write(emu, FW_PARAMS_ADDR, in->hello.params, in->hello.params_n); /* a run's --params */
     emu_return_on_reset(emu, 1); /* a reset stops the run there: a reboot's boot is this board's */
     uint64_t t1 = run_boot();
     if (in->time_us % FW_CONTROL_DT_US != 0 || in->time_us > 1000000ULL)
         lockstep_fail(LOCKSTEP_EXIT_SEQUENCE, "HELLO: the emulated board starts at a control tick within the first second");
     anchor(t1, in->time_us);
-    frame_ns = uart_frame_ns(emu_f_cpu(emu), in->baud);
+    frame_ns = uart_frame_ns(emu_f_cpu(emu), in->hello.baud);
 }
 
-static void set_adc(const uint16_t counts[LOCKSTEP_ADC_CHANNELS])
+/* A request's sensor values, held while the CPU runs to the next request: the ADC inputs as
+ * voltages, the SPI parts' words */
+static void set_sense(const lockstep_sense_t *s)
 {
     for (int ch = 0; ch < LOCKSTEP_ADC_CHANNELS; ch++) {
-        uint32_t c = counts[ch] > 1023 ? 1023 : counts[ch];
+        uint32_t c = s->adc[ch] > 1023 ? 1023 : s->adc[ch];
         emu_set_adc_mv(emu, ch, (c * AREF_MV + 1022U) / 1023U); /* ceil: the count round-trips */
     }
+}
+
+/* A reply: its pulses (NULL: none), the parts' configuration */
+static void reply(uint16_t type, uint64_t t_us, uint64_t wake_us, const uint16_t *pulse, const uint8_t *tx, uint16_t n)
+{
+    lockstep_out_t o;
+    memset(&o, 0, sizeof o);
+    if (pulse) memcpy(o.pulse, pulse, sizeof o.pulse);
+    lockstep_reply(type, t_us, wake_us, &o, tx, n);
 }
 
 /* The firmware's UBRR must give the rate the link times bytes at; checked once it has run. */
@@ -432,7 +443,7 @@ static void reply_step(uint64_t t_us)
     uint64_t by = cycle_of_us(t_us);
     while (tx_tail != tx_head && n < LOCKSTEP_MAX_BYTES && tx_done[tx_tail % TX_QUEUE] <= by)
         out[n++] = tx_byte[tx_tail++ % TX_QUEUE];
-    lockstep_reply(LOCKSTEP_STEP_ACK, t_us, (frame + 1) * FW_CONTROL_DT_US, pulse, out, n);
+    reply(LOCKSTEP_STEP_ACK, t_us, (frame + 1) * FW_CONTROL_DT_US, pulse, out, n);
 }
 
 static void usage(const char *why)
@@ -507,17 +518,17 @@ int main(int argc, char **argv)
     cyc_per_us = emu_f_cpu(emu) / 1000000U;
     frame_cycles = (uint64_t)FW_CONTROL_DT_US * cyc_per_us;
     boot(&in);
-    set_adc(in.adc);
-    lockstep_reply(LOCKSTEP_HELLO_ACK, in.time_us, in.time_us, NULL, NULL, 0);
+    set_sense(&in.sense);
+    reply(LOCKSTEP_HELLO_ACK, in.time_us, in.time_us, NULL, NULL, 0);
     for (;;) {
         lockstep_next(&in);
         if (in.type == LOCKSTEP_REBOOT) {
             sil_reboot(&in);
-            set_adc(in.adc);
-            lockstep_reply(LOCKSTEP_REBOOT_ACK, in.time_us, in.time_us, NULL, NULL, 0);
+            set_sense(&in.sense);
+            reply(LOCKSTEP_REBOOT_ACK, in.time_us, in.time_us, NULL, NULL, 0);
             continue;
         }
-        set_adc(in.adc);
+        set_sense(&in.sense);
         receive(in.data, in.n, in.time_us);
         /* to LEAD_US past the start of the frame that holds t: the next tick's conversions then
          * sample the next request's inputs, however the plant's steps fall */

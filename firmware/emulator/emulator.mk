@@ -12,9 +12,9 @@ EMU_HDRS   := $(wildcard $(EMU_DIR)/*.h) $(HDRS)
 
 emulator: $(B)/emulator/hexsil-avr-board $(B)/emulator/hexsil-avr-probe
 EMU_BENCH  := $(EMU_DIR)/vcd.c $(EMU_DIR)/profile.c
-$(B)/emulator/hexsil-avr-board: $(EMU_DIR)/board.c hal/sim/lockstep_endpoint.c $(EMU_COMMON) $(EMU_BENCH) $(EMU_HDRS) Makefile $(EMU_DIR)/emulator.mk
+$(B)/emulator/hexsil-avr-board: $(EMU_DIR)/board.c hal/sim/lockstep_endpoint.c hal/sim/lockstep_hello.c $(EMU_COMMON) $(EMU_BENCH) $(EMU_HDRS) Makefile $(EMU_DIR)/emulator.mk
 	@mkdir -p $(dir $@)
-	$(HOST_CC) $(EMU_CFLAGS) -o $@ $(EMU_DIR)/board.c hal/sim/lockstep_endpoint.c $(EMU_COMMON) $(EMU_BENCH) $(EMU_LIBS)
+	$(HOST_CC) $(EMU_CFLAGS) -o $@ $(EMU_DIR)/board.c hal/sim/lockstep_endpoint.c hal/sim/lockstep_hello.c $(EMU_COMMON) $(EMU_BENCH) $(EMU_LIBS)
 $(B)/emulator/hexsil-avr-probe: $(EMU_DIR)/probe.c $(EMU_COMMON) $(EMU_HDRS) Makefile $(EMU_DIR)/emulator.mk
 	@mkdir -p $(dir $@)
 	$(HOST_CC) $(EMU_CFLAGS) -o $@ $(EMU_DIR)/probe.c $(EMU_COMMON) $(EMU_LIBS)

@@ -28,7 +28,7 @@ SRC_ALL   := $(filter-out $(FW)/src/main.c,$(wildcard $(FW)/src/*.c))
 SRC_CMP   := $(filter $(addprefix $(FW)/src/,$(addsuffix .c,$(CMP_NAMES))),$(SRC_ALL))
 SRC_PLAIN := $(filter-out $(SRC_CMP),$(SRC_ALL))
 OBJ_CMP   := $(patsubst $(FW)/src/%.c,$(O)/src_%.o,$(SRC_CMP))
-OBJ_PLAIN := $(patsubst $(FW)/src/%.c,$(O)/src_%.o,$(SRC_PLAIN)) $(O)/host_board.o $(O)/hal_lib.o
+OBJ_PLAIN := $(patsubst $(FW)/src/%.c,$(O)/src_%.o,$(SRC_PLAIN)) $(O)/host_board.o $(O)/hal_lib.o $(O)/lockstep_hello.o
 FW_OBJ    := $(OBJ_CMP) $(OBJ_PLAIN)
 
 HDRS := $(wildcard $(FW)/src/*.h $(FW)/common/*.h $(FW)/common/generated/*.h $(FW)/hal/*.h $(FW)/hal/*/*.h \
@@ -54,6 +54,10 @@ $(O)/src_%.o: $(FW)/src/%.c $(HDRS) Makefile
 	$(CLANG) $(CFLAGS_FUZZ) $(NO_CMP) -c -o $@ $<
 
 $(O)/host_board.o: $(FW)/hal/host/host_board.c $(HDRS) Makefile
+	@mkdir -p $(O)
+	$(CLANG) $(CFLAGS_FUZZ) $(NO_CMP) -c -o $@ $<
+
+$(O)/lockstep_hello.o: $(FW)/hal/sim/lockstep_hello.c $(HDRS) Makefile
 	@mkdir -p $(O)
 	$(CLANG) $(CFLAGS_FUZZ) $(NO_CMP) -c -o $@ $<
 

@@ -107,10 +107,32 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-/* the library's exports (hal/lib/hal_lib.c has no header of its own) */
-void fw_start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode, const uint8_t *params, uint16_t n);
-uint64_t fw_step(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
-                 uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
+#include "hal/lib/hal_lib.h"
+
+/* fw_step with the ADC counts and the pulses as arrays (the frame's blocks around them) */
+static uint64_t step_adc(uint64_t time_us, const uint16_t adc_in[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
+                         uint16_t pwm[HAL_MOTORS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx)
+{
+    lockstep_sense_t s;
+    lockstep_out_t o;
+    uint8_t sense[LOCKSTEP_SENSE_BYTES], out[LOCKSTEP_OUT_BYTES];
+    memset(&s, 0, sizeof s);
+    memcpy(s.adc, adc_in, sizeof s.adc);
+    lockstep_sense_pack(sense, &s);
+    uint64_t wake = fw_step(time_us, sense, rx, n_rx, out, tx, tx_max, n_tx);
+    lockstep_out_unpack(out, &o);
+    memcpy(pwm, o.pulse, sizeof o.pulse);
+    return wake;
+}
+
+/* fw_start from the settings, as a HELLO says them */
+static void start(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode)
+{
+    char hello[64];
+    int n = snprintf(hello, sizeof hello, "baud=%lu frame=%s vert=%s", (unsigned long)baud, frame_mode ? "plus" : "x",
+                     vert_mode ? "paper" : "rate");
+    if (fw_start((const uint8_t *)hello, (uint16_t)n) != NULL) abort();
+}
 
 #define SIM_CAP_US (30ULL * 1000000ULL)  /* a flight, a link loss (5 s) and a descent, twice over */
 #define STEP_CAP 20000u
@@ -467,7 +489,7 @@ static void one_step(const uint8_t *rx, uint16_t n_rx, uint64_t *wake)
     uint8_t arm_pending = h.arm_until_us && h.prev_us <= h.arm_until_us;
     uint8_t force_pending = h.force_until_us && h.prev_us <= h.force_until_us;
     h.step_no++;
-    *wake = fw_step(sim_us, adc, rx, n_rx, pwm, tx, sizeof tx, &n_tx);
+    *wake = step_adc(sim_us, adc, rx, n_rx, pwm, tx, sizeof tx, &n_tx);
 
     uint8_t phase = fc->phase;
     /* I6 */
@@ -539,7 +561,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     prescan_bindable(data, size);
     h.frame_mode = (cfg >> 4) & 1;
     h.vert_mode = (cfg >> 5) & 1;
-    fw_start(bauds[(cfg & 0x0F) % 9], h.frame_mode, h.vert_mode, NULL, 0);
+    start(bauds[(cfg & 0x0F) % 9], h.frame_mode, h.vert_mode);
     h.byte_us = uart_frame_ns(FW_F_CPU, bauds[(cfg & 0x0F) % 9]) / 1000U + 1U;
     const fc_t *fc = app_state();
     h.prev_phase = fc->phase;

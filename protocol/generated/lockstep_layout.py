@@ -6,9 +6,12 @@ struct code, count), in order. The C side is protocol/generated/c/lockstep_layou
 import struct
 
 MAGIC = 0x534C5848
-VERSION = 1
+VERSION = 2
 ADC_CHANNELS = 8
+IMU_WORDS = 7
+BARO_WORDS = 2
 PWM_CHANNELS = 6
+PART_CFG_BYTES = 8
 MAX_BYTES = 1024
 
 HELLO = 1
@@ -33,11 +36,14 @@ REQ_FIELDS = (
     ('seq', 8, 'I', 1),
     ('time_us', 12, 'Q', 1),
     ('adc', 20, 'H', 8),
-    ('n', 36, 'H', 1),
+    ('baro', 36, 'I', 2),
+    ('imu', 44, 'H', 7),
+    ('parts', 58, 'H', 1),
+    ('n', 60, 'H', 1),
 )
-REQ_FORMAT = '<IHHIQ8HH'
+REQ_FORMAT = '<IHHIQ8H2I7HHH'
 REQ = struct.Struct(REQ_FORMAT)
-REQ_HEADER = 38
+REQ_HEADER = 62
 REQ_FRAME = REQ_HEADER + MAX_BYTES
 REQ_OFFSET = {name: offset for name, offset, _, _ in REQ_FIELDS}
 
@@ -49,13 +55,32 @@ REPLY_FIELDS = (
     ('time_us', 12, 'Q', 1),
     ('wake_us', 20, 'Q', 1),
     ('pulse', 28, 'H', 6),
-    ('n', 40, 'H', 1),
+    ('part_cfg', 40, 'B', 8),
+    ('n', 48, 'H', 1),
 )
-REPLY_FORMAT = '<IHHIQQ6HH'
+REPLY_FORMAT = '<IHHIQQ6H8BH'
 REPLY = struct.Struct(REPLY_FORMAT)
-REPLY_HEADER = 42
+REPLY_HEADER = 50
 REPLY_FRAME = REPLY_HEADER + MAX_BYTES
 REPLY_OFFSET = {name: offset for name, offset, _, _ in REPLY_FIELDS}
+
+# the request's sense block and the reply's out block (offsets from the block's start)
+SENSE_AT = 20
+SENSE_BYTES = 40
+SENSE_FIELDS = (
+    ('adc', 0, 'H', 8),
+    ('baro', 16, 'I', 2),
+    ('imu', 24, 'H', 7),
+    ('parts', 38, 'H', 1),
+)
+SENSE_OFFSET = {name: offset for name, offset, _, _ in SENSE_FIELDS}
+OUT_AT = 28
+OUT_BYTES = 20
+OUT_FIELDS = (
+    ('pulse', 0, 'H', 6),
+    ('part_cfg', 12, 'B', 8),
+)
+OUT_OFFSET = {name: offset for name, offset, _, _ in OUT_FIELDS}
 
 assert REQ.size == REQ_HEADER and REPLY.size == REPLY_HEADER
 
@@ -63,7 +88,7 @@ MAILBOX_ENV = 'HEXSIL_LOCKSTEP_SHM_FD'
 MAILBOX_MAP_BYTES = 8192
 MAILBOX_PLANT_SPIN = 20000
 MAILBOX_FW_SPIN_FLAT_OUT = 400000
-MAILBOX_SIZE = 2192
+MAILBOX_SIZE = 2224
 MAILBOX_FIELDS = (
     ('req_seq', 0, 'I', 1),
     ('rep_seq', 4, 'I', 1),
@@ -73,8 +98,8 @@ MAILBOX_FIELDS = (
     ('rep_len', 20, 'I', 1),
     ('fw_spin', 24, 'I', 1),
     ('pad', 28, 'B', 36),
-    ('req', 64, 'B', 1062),
-    ('rep', 1126, 'B', 1066),
+    ('req', 64, 'B', 1086),
+    ('rep', 1150, 'B', 1074),
 )
 MAILBOX_OFFSET = {name: offset for name, offset, _, _ in MAILBOX_FIELDS}
 

@@ -18,8 +18,10 @@ from pathlib import Path
 from .build import PLANTSIDE_LIB
 from .errors import FirmwareError
 
-# uint64 step(uint64 t_us, const uint16 adc[8], const uint8 *rx, uint16 n_rx,
-#             uint16 pwm[6], uint8 *tx, uint16 tx_max, uint16 *n_tx)   -> wake_us
+# uint64 step(uint64 t_us, const uint8 sense[SENSE_BYTES], const uint8 *rx, uint16 n_rx,
+#             uint8 out[OUT_BYTES], uint8 *tx, uint16 tx_max, uint16 *n_tx)   -> wake_us
+# sense: the request's sense block (ADC counts, the parts' words), out: the reply's out block
+# (pulses, the parts' configuration), each as bytes in the frame's layout (protocol/lockstep.toml)
 STEP_RESTYPE = ctypes.c_uint64
 STEP_ARGTYPES = (ctypes.c_uint64, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint16,
                  ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint16, ctypes.c_void_p)
@@ -42,13 +44,14 @@ def _load(path: Path, how: str) -> ctypes.CDLL:
 
 
 class FirmwareLibrary:
-    """libhexsil_fw.so: fw_start(baud, frame_mode, vert_mode, params, n), fw_step (the step
-    signature) and fw_reboot(time_us): the SIL's reset, the firmware started again there."""
+    """libhexsil_fw.so: fw_start(hello, n) (HELLO's key=value pairs; returns NULL or why it refused
+    them), fw_step (the step signature) and fw_reboot(time_us): the SIL's reset, the firmware
+    started again there."""
 
     def __init__(self, path: Path) -> None:
         so = _load(path, "build_inproc")
-        so.fw_start.restype = None
-        so.fw_start.argtypes = [ctypes.c_uint32, ctypes.c_uint8, ctypes.c_uint8, ctypes.c_char_p, ctypes.c_uint16]
+        so.fw_start.restype = ctypes.c_char_p
+        so.fw_start.argtypes = [ctypes.c_char_p, ctypes.c_uint16]
         self.path = Path(path)
         self.fw_start = so.fw_start
         try:                                       # (a stand-in library in a test may have none)

@@ -5,6 +5,7 @@ same."""
 from __future__ import annotations
 
 import ctypes
+import struct
 from pathlib import Path
 from typing import Sequence
 
@@ -15,7 +16,7 @@ from hexsil.protocol.vert_mode import VertMode
 from .bindings import FirmwareLibrary
 from .build import INPROC_LIB
 from .errors import FirmwareError
-from .lockstep import ADC_CHANNELS, MAX_BYTES, PWM_CHANNELS, StepReply
+from .lockstep import MAX_BYTES, OUT_BYTES, OUT_OFFSET, PWM_CHANNELS, SENSE_BYTES, Sense, StepReply, as_sense, hello_text
 from .reply_check import check_reply
 
 
@@ -27,37 +28,44 @@ class InProcessBackend:
     _lib: FirmwareLibrary | None = None          # loaded once; reset to None to load another library
 
     def __init__(self, *, baud: int = defaults.BAUD, frame: FrameMode = FrameMode.X, vert_mode: VertMode = VertMode.RATE,
-                 lib: Path = INPROC_LIB, params: bytes = b"") -> None:
+                 lib: Path = INPROC_LIB, params: bytes = b"", board_id: int = 0, prom: Sequence[int] | None = None) -> None:
         if InProcessBackend._open:
             raise FirmwareError("only one in-process firmware can run at a time; use the process backend")
         if InProcessBackend._lib is None:
             InProcessBackend._lib = FirmwareLibrary(lib)
         InProcessBackend._open = True
         self._so = InProcessBackend._lib
-        self._adc = (ctypes.c_uint16 * ADC_CHANNELS)()
-        self._pwm = (ctypes.c_uint16 * PWM_CHANNELS)()
+        self._sense = (ctypes.c_uint8 * SENSE_BYTES)()
+        self._out = (ctypes.c_uint8 * OUT_BYTES)()
         self._tx = (ctypes.c_uint8 * MAX_BYTES)()
         self._ntx = ctypes.c_uint16()
-        self._ptrs = tuple(ctypes.addressof(b) for b in (self._adc, self._pwm, self._tx, self._ntx))
-        self._so.fw_start(baud, FrameMode.parse(frame).code, VertMode.parse(vert_mode).code, params or None, len(params))
+        self._ptrs = tuple(ctypes.addressof(b) for b in (self._sense, self._out, self._tx, self._ntx))
+        hello = hello_text(baud=baud, frame=FrameMode.parse(frame).short, vert=VertMode.parse(vert_mode).short,
+                           params=params, board_id=board_id, prom=prom)
+        why = self._so.fw_start(hello, len(hello))
+        if why is not None:
+            InProcessBackend._open = False
+            raise FirmwareError(f"the firmware refused its start: {why.decode(errors='replace')}")
         self.c_step = self._so.fw_step          # for the compiled loop (sil/runner/fastloop.py) too
         self.wake_us = 0
         self.time_us = 0
 
     # --- the Backend API (sil/backends/__init__.py) ----------------------------------------
-    def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply:
+    def step(self, time_us: int, sense: Sense, rx: bytes = b"") -> StepReply:
         if time_us < self.time_us:
             raise FirmwareError("time went back")
-        a = self._adc
-        a[0], a[1], a[2] = adc[0], adc[1], adc[2]
-        adc_p, pwm_p, tx_p, ntx_p = self._ptrs
-        wake = self.c_step(time_us, adc_p, rx, len(rx), pwm_p, tx_p, MAX_BYTES, ntx_p)
+        ctypes.memmove(self._sense, as_sense(sense), SENSE_BYTES)
+        sense_p, out_p, tx_p, ntx_p = self._ptrs
+        wake = self.c_step(time_us, sense_p, rx, len(rx), out_p, tx_p, MAX_BYTES, ntx_p)
         n = self._ntx.value
-        bad = check_reply(time_us, wake, self._pwm, n, MAX_BYTES)
+        out = bytes(self._out)
+        pulses = struct.unpack_from(f"<{PWM_CHANNELS}H", out, OUT_OFFSET["pulse"])
+        bad = check_reply(time_us, wake, pulses, n, MAX_BYTES)
         if bad:
             raise FirmwareError(bad)
         self.time_us, self.wake_us = time_us, wake
-        return StepReply(time_us, wake, tuple(self._pwm), bytes(self._tx[:n]) if n else b"")
+        cfg = out[OUT_OFFSET["part_cfg"]:]
+        return StepReply(time_us, wake, pulses, bytes(self._tx[:n]) if n else b"", cfg)
 
     def reboot(self, time_us: int) -> StepReply:
         """The SIL's reset: the library's board reset at time_us and the firmware's init again

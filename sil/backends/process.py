@@ -25,7 +25,7 @@ from .build import HOST_BINARY
 from .errors import FirmwareError
 from .lockstep import (  # noqa: F401  (the protocol's names, as users of this module know them)
     ADC_CHANNELS, BYE, ERROR, EXIT_IO, EXIT_SEQUENCE, EXIT_VERSION, HELLO, HELLO_ACK, MAGIC, MAX_BYTES, REBOOT,
-    REPLY, REQ, STEP, STEP_ACK, VERSION, StepReply, encode_request,
+    REPLY, REQ, STEP, STEP_ACK, VERSION, Sense, StepReply, encode_request, hello_text,
 )
 from .reply_check import check_reply
 from .transport import TRANSPORTS, Transport, TransportFault
@@ -41,7 +41,8 @@ class FirmwareProcess:
 
     def __init__(self, binary: Path | str = HOST_BINARY, *, baud: int = defaults.BAUD, frame: FrameMode = FrameMode.X,
                  vert_mode: VertMode = VertMode.RATE, timeout_s: float = 5.0, env: dict | None = None,
-                 transport: str | type = "shm", args: Sequence[str] = (), params: bytes = b"") -> None:
+                 transport: str | type = "shm", args: Sequence[str] = (), params: bytes = b"", board_id: int = 0,
+                 prom: Sequence[int] | None = None) -> None:
         self.binary = Path(binary)
         if not self.binary.exists():
             raise FirmwareError(f"firmware binary {self.binary} not found; build it with hexsil.sil.backends.build.build_host()")
@@ -61,11 +62,10 @@ class FirmwareProcess:
         self.time_us = 0
         self.wake_us = 0
         self.last = StepReply(0, 0, (0,) * 6, b"")
-        hello = f"baud={baud} frame={FrameMode.parse(frame).short} vert={VertMode.parse(vert_mode).short}".encode()
-        if params:          # the parameter block (protocol/params.py) the board writes into its EEPROM first
-            hello += b" params=" + params.hex().encode()
+        hello = hello_text(baud=baud, frame=FrameMode.parse(frame).short, vert=VertMode.parse(vert_mode).short,
+                           params=params, board_id=board_id, prom=prom)
         try:
-            r = self.transport.exchange(HELLO, 0, [0] * ADC_CHANNELS, hello)
+            r = self.transport.exchange(HELLO, 0, (), hello)
         except TransportFault as f:
             err = self._error(f)
             self.close()
@@ -78,13 +78,14 @@ class FirmwareProcess:
         return self.transport.seq
 
     # --- the Backend API (sil/backends/__init__.py) ----------------------------------------
-    def step(self, time_us: int, adc: Sequence[int], rx: bytes = b"") -> StepReply:
-        """Run the firmware up to time_us with these ADC counts and received UART bytes."""
+    def step(self, time_us: int, sense: Sense, rx: bytes = b"") -> StepReply:
+        """Run the firmware up to time_us with what its sensors give (a sense block, or the ADC
+        counts alone: lockstep.Sense) and the received UART bytes."""
         if len(rx) > MAX_BYTES:
             raise ValueError(f"at most {MAX_BYTES} bytes per request, got {len(rx)}")
         self.time_us = time_us
         try:
-            r = self.transport.exchange(STEP, time_us, adc, rx)
+            r = self.transport.exchange(STEP, time_us, sense, rx)
         except TransportFault as f:
             raise self._error(f) from None
         bad = check_reply(time_us, r.wake_us, r.pulse_halfus, len(r.tx), MAX_BYTES)
@@ -100,7 +101,7 @@ class FirmwareProcess:
         if time_us < self.time_us:
             raise ValueError(f"reboot at {time_us} us: the firmware is already at {self.time_us} us")
         try:
-            r = self.transport.exchange(REBOOT, time_us, [0] * ADC_CHANNELS)
+            r = self.transport.exchange(REBOOT, time_us, ())
         except TransportFault as f:
             raise self._error(f) from None
         self.time_us, self.wake_us, self.last = time_us, r.wake_us, r

@@ -4,9 +4,9 @@
     fds = t.child(env)                    # what the child inherits: env vars set, fds to pass
     proc = subprocess.Popen(..., env=env, pass_fds=fds)
     t.attach(proc)
-    reply = t.exchange(HELLO, 0, adc, b"baud=57600 frame=x")   # -> StepReply, framing checked
-    reply = t.exchange(STEP, time_us, adc, rx)
-    reply = t.exchange(REBOOT, time_us, adc)       # the SIL's reset: the firmware boots at time_us
+    reply = t.exchange(HELLO, 0, sense, b"baud=57600 frame=x")   # -> StepReply, framing checked
+    reply = t.exchange(STEP, time_us, sense, rx)    # sense: a sense block, or ADC counts (lockstep.Sense)
+    reply = t.exchange(REBOOT, time_us, sense)      # the SIL's reset: the firmware boots at time_us
     t.bye(time_us); t.close()
 
 `exchange` owns the frame counter (seq): HELLO is 0, every STEP the next. A transport raises
@@ -28,15 +28,23 @@ import mmap
 import os
 import select as _select
 import subprocess
-from typing import Protocol, Sequence
+from typing import Protocol
 
 import numpy as np
 
 from .bindings import STEP_FAILED, plantside_library
-from .lockstep import (ACK, ADC_CHANNELS, BYE, HELLO, MAILBOX_ENV, MAILBOX_FW_SPIN_FLAT_OUT, MAILBOX_MAP_BYTES,
-                       MAILBOX_OFFSET, MAX_BYTES, PLANTSIDE_BAD_FIELDS, PLANTSIDE_DIED, PLANTSIDE_HUNG, REBOOT,
-                       REPLY_FRAME, REPLY_HEADER, STEP, STEP_ACK, BrokeProtocol, StepReply, check_framing,
-                       encode_request, reply_header)
+from .lockstep import (ACK, BYE, HELLO, MAILBOX_ENV, MAILBOX_FW_SPIN_FLAT_OUT, MAILBOX_MAP_BYTES,
+                       MAILBOX_OFFSET, MAX_BYTES, OUT_BYTES, OUT_OFFSET, PART_CFG_BYTES, PLANTSIDE_BAD_FIELDS,
+                       PLANTSIDE_DIED, PLANTSIDE_HUNG, PWM_CHANNELS, REBOOT, REPLY_FRAME, REPLY_HEADER, SENSE_BYTES,
+                       STEP, STEP_ACK, BrokeProtocol, Sense, StepReply, as_sense, check_framing, encode_request,
+                       reply_header)
+
+
+def out_reply(time_us: int, wake: int, out: np.ndarray, tx: bytes) -> StepReply:
+    """A StepReply from a step function's out block (the reply's layout: pulses, part_cfg)."""
+    pulses = out[OUT_OFFSET["pulse"]:OUT_OFFSET["pulse"] + 2 * PWM_CHANNELS].view("<u2")
+    cfg = out[OUT_OFFSET["part_cfg"]:OUT_OFFSET["part_cfg"] + PART_CFG_BYTES]
+    return StepReply(time_us, wake, tuple(int(v) for v in pulses), tx, cfg.tobytes())
 
 
 class TransportFault(Exception):
@@ -55,7 +63,7 @@ class Transport(Protocol):
     def seq(self) -> int: ...
     def child(self, env: dict) -> tuple[int, ...]: ...
     def attach(self, proc: subprocess.Popen) -> None: ...
-    def exchange(self, kind: int, time_us: int, adc: Sequence[int], data: bytes = b"") -> StepReply: ...
+    def exchange(self, kind: int, time_us: int, sense: Sense, data: bytes = b"") -> StepReply: ...
     def bye(self, time_us: int) -> None: ...
     def select(self) -> None: ...
     def set_spin(self, spins: int) -> None: ...
@@ -88,22 +96,22 @@ class PipeTransport:
         self._poll = _select.poll()
         self._poll.register(self._fd, _select.POLLIN)
 
-    def exchange(self, kind: int, time_us: int, adc: Sequence[int], data: bytes = b"") -> StepReply:
+    def exchange(self, kind: int, time_us: int, sense: Sense, data: bytes = b"") -> StepReply:
         self._seq = 0 if kind == HELLO else self._seq + 1
-        self._write(encode_request(kind, self._seq, time_us, adc, data))
+        self._write(encode_request(kind, self._seq, time_us, sense, data))
         self._read_some(REPLY_HEADER)
         try:
-            rkind, seq, t, wake, pulses, n = reply_header(self._buf)
+            rkind, seq, t, wake, pulses, cfg, n = reply_header(self._buf)
             self._read_some(REPLY_HEADER + n)
             body = bytes(self._buf[REPLY_HEADER:REPLY_HEADER + n])
             del self._buf[:REPLY_HEADER + n]
             check_framing(rkind, seq, t, body, ACK[kind], self._seq, None if kind == HELLO else time_us)
         except BrokeProtocol as e:
             raise TransportFault(str(e)) from None
-        return StepReply(t, wake, pulses, body)
+        return StepReply(t, wake, pulses, body, cfg)
 
     def bye(self, time_us: int) -> None:
-        self._proc.stdin.write(encode_request(BYE, self._seq + 1, time_us, [0] * ADC_CHANNELS))
+        self._proc.stdin.write(encode_request(BYE, self._seq + 1, time_us, ()))
 
     def select(self) -> None:
         pass
@@ -149,11 +157,11 @@ class ShmTransport:
         self._ctx = ctypes.create_string_buffer(self._lib.shm_ctx_size())
         self._box_addr = ctypes.addressof(ctypes.c_char.from_buffer(self._mm))
         self._rep = ctypes.create_string_buffer(REPLY_FRAME)
-        self._adc = np.zeros(ADC_CHANNELS, dtype=np.uint16)
-        self._pwm = np.zeros(6, dtype=np.uint16)
+        self._sense = np.zeros(SENSE_BYTES, dtype=np.uint8)
+        self._out = np.zeros(OUT_BYTES, dtype=np.uint8)
         self._tx = np.zeros(MAX_BYTES, dtype=np.uint8)
         self._ntx = np.zeros(1, dtype=np.uint16)
-        self._ptrs = (self._adc.ctypes.data, self._pwm.ctypes.data, self._tx.ctypes.data, self._ntx.ctypes.data)
+        self._ptrs = (self._sense.ctypes.data, self._out.ctypes.data, self._tx.ctypes.data, self._ntx.ctypes.data)
         self.c_step = self._lib.shm_step
 
     @property
@@ -167,11 +175,11 @@ class ShmTransport:
     def attach(self, proc: subprocess.Popen) -> None:
         self._lib.shm_init(self._ctx, self._box_addr, proc.stdout.fileno(), self.timeout_s)
 
-    def exchange(self, kind: int, time_us: int, adc: Sequence[int], data: bytes = b"") -> StepReply:
+    def exchange(self, kind: int, time_us: int, sense: Sense, data: bytes = b"") -> StepReply:
         if kind == STEP:                              # the compiled loop's own step, from Python
-            return self._step(time_us, adc, data)
+            return self._step(time_us, sense, data)
         seq = self._lib.shm_take_seq(self._ctx) if kind == REBOOT else self.seq    # HELLO: seq 0
-        req = encode_request(kind, seq, time_us, adc, data)
+        req = encode_request(kind, seq, time_us, sense, data)
         n = self._lib.shm_exchange(self._ctx, req, len(req), self._rep, len(self._rep))
         if n < 0:
             raise self.fault()
@@ -179,26 +187,25 @@ class ShmTransport:
         try:
             if n < REPLY_HEADER:
                 raise BrokeProtocol(f"firmware broke protocol: a reply of {n} bytes")
-            rkind, rseq, t, wake, pulses, m = reply_header(buf)
+            rkind, rseq, t, wake, pulses, cfg, m = reply_header(buf)
             body = buf[REPLY_HEADER:REPLY_HEADER + m]
             check_framing(rkind, rseq, t, body, ACK[kind], seq, time_us if kind == REBOOT else None)
         except BrokeProtocol as e:
             raise TransportFault(str(e)) from None
-        return StepReply(t, wake, pulses, body)
+        return StepReply(t, wake, pulses, body, cfg)
 
-    def _step(self, time_us: int, adc: Sequence[int], rx: bytes) -> StepReply:
-        a = self._adc
-        a[0], a[1], a[2] = adc[0], adc[1], adc[2]
-        adc_p, pwm_p, tx_p, ntx_p = self._ptrs
+    def _step(self, time_us: int, sense: Sense, rx: bytes) -> StepReply:
+        self._sense[:] = np.frombuffer(as_sense(sense), dtype=np.uint8)
+        sense_p, out_p, tx_p, ntx_p = self._ptrs
         self._lib.shm_select(self._ctx)
-        wake = self.c_step(time_us, adc_p, rx, len(rx), pwm_p, tx_p, MAX_BYTES, ntx_p)
+        wake = self.c_step(time_us, sense_p, rx, len(rx), out_p, tx_p, MAX_BYTES, ntx_p)
         if wake == STEP_FAILED:
             raise self.fault()
         n = int(self._ntx[0])
-        return StepReply(time_us, wake, tuple(int(v) for v in self._pwm), self._tx[:n].tobytes())
+        return out_reply(time_us, wake, self._out, self._tx[:n].tobytes())
 
     def bye(self, time_us: int) -> None:
-        bye = encode_request(BYE, self.seq + 1, time_us, [0] * ADC_CHANNELS)
+        bye = encode_request(BYE, self.seq + 1, time_us, ())
         self._lib.shm_post(self._ctx, bye, len(bye))
 
     def select(self) -> None:

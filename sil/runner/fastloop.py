@@ -14,6 +14,7 @@ from numba import njit
 
 from hexsil.sil.plant import kernel as K
 from hexsil.sil.backends.reply_check import reply_fault
+from hexsil.sil.runner.framing import apply_out, fill_sense, take_pulses
 
 # what the loop returns
 STOPPED_AT_BOUNDARY, DOWNLINK_FULL, FIRMWARE_FAILED, FIRMWARE_BROKE_PROTOCOL = 0, 1, 2, 3
@@ -32,7 +33,7 @@ def make_fast_loop(step_fn):
     It takes the plant as one handle, `Plant.kernel_state` (sil/plant/kernel.py KernelState)."""
 
     @njit(cache=False)
-    def fast_loop(stop_ns, dt_ns, S, wake_ns, up_t, up_b, up_pos, adc, rx, pwm, tx, ntx, down_t, down_b,
+    def fast_loop(stop_ns, dt_ns, S, wake_ns, up_t, up_b, up_pos, sense, rx, out, pwm, tx, ntx, down_t, down_b,
                   down_n, exchanges, fault):
         W = K.workspace()
         STEP, AUX, MODE, inputs = S.STEP, S.AUX, S.MODE, S.inputs
@@ -50,18 +51,17 @@ def make_fast_loop(step_fn):
                     rx[n] = up_b[up_pos[0]]
                     n += 1
                     up_pos[0] += 1
-                for a in range(3):
-                    adc[a] = np.uint16(AUX[K.A_COUNTS + a])
-                w = step_fn(np.uint64(t // 1000), adc.ctypes.data, rx.ctypes.data, np.uint16(n),
-                            pwm.ctypes.data, tx.ctypes.data, np.uint16(TX_MAX), ntx.ctypes.data)
+                fill_sense(S, sense)
+                w = step_fn(np.uint64(t // 1000), sense.ctypes.data, rx.ctypes.data, np.uint16(n),
+                            out.ctypes.data, tx.ctypes.data, np.uint16(TX_MAX), ntx.ctypes.data)
                 if w == STEP_FAILED:
                     return FIRMWARE_FAILED             # died, hung or broke protocol: Python reports it
+                take_pulses(out, pwm)
                 f = reply_fault(np.uint64(t // 1000), w, pwm, ntx[0], np.uint16(TX_MAX))
                 if f != 0:                             # never trust it: Python names the field
                     fault[0], fault[1], fault[2] = f, np.uint64(t // 1000), w
                     return FIRMWARE_BROKE_PROTOCOL
-                for i in range(6):
-                    inputs[i] = pwm[i] * 0.5
+                apply_out(out, pwm, inputs)
                 MODE[0] = K.INPUT_PULSES
                 m = int(ntx[0])
                 for j in range(m):

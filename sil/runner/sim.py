@@ -26,6 +26,7 @@ from hexsil.protocol.params import CONTROL_TICK_NS, block_of as fw_param_block
 from hexsil.protocol.vert_mode import VertMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
 from hexsil.sil.backends import BACKENDS, AvrOptions, open_backend
+from hexsil.sil.runner import framing
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
 from hexsil.sil.runner.control import (ACCEPTED, DENIED, UNSUPPORTED, ControlLog, ControlRequest, ControlResult,
                                        ControlServer, FirmwareReports, queued)
@@ -217,6 +218,7 @@ class Sim:
         self.observers: list = []          # callables (sim) run after every exchange (Python loop)
         self._rx_carry_t = np.zeros(0, dtype=np.int64)
         self._rx_carry = b""
+        self._sense = framing.buffers()[0]          # the Python path's sense block
         self._fast = None
         if cfg.fast and self.fw.c_step is not None:
             self._fast = _fast_loop_for(self.fw.c_step)
@@ -324,8 +326,8 @@ class Sim:
             if not rebooted:
                 rx = self._rx_carry + link.up.pop_due(t)
                 self._rx_carry = b""
-                adc = plant.adc_counts()
-                r = self.fw.step(t // 1000, adc, rx)
+                framing.fill_sense(plant.kernel_state, self._sense)
+                r = self.fw.step(t // 1000, self._sense.tobytes(), rx)
                 plant.set_pulses(r.pulse_us)
                 link.down.push(r.tx, t)
                 self.fw_reports.add(r.tx)
@@ -361,7 +363,7 @@ class Sim:
             fb.down_n[0] = 0
             fb.exchanges[0] = 0
             status = self._fast(boundary, self.dt_ns, p.kernel_state, fb.wake, up_t, up_arr, fb.up_pos,
-                                fb.adc, fb.rx, fb.pwm, fb.tx, fb.ntx, fb.down_t, fb.down_b, fb.down_n,
+                                fb.sense, fb.rx, fb.out, fb.pwm, fb.tx, fb.ntx, fb.down_t, fb.down_b, fb.down_n,
                                 fb.exchanges, fb.fault)
             self._flush_downlink(fb)
             if fb.exchanges[0]:
@@ -473,9 +475,8 @@ class _FastBuffers:
     def __init__(self) -> None:
         self.wake = np.zeros(1, dtype=np.int64)
         self.up_pos = np.zeros(1, dtype=np.int64)
-        self.adc = np.zeros(8, dtype=np.uint16)
+        self.sense, self.out, self.pwm = framing.buffers()
         self.rx = np.zeros(RX_MAX, dtype=np.uint8)
-        self.pwm = np.zeros(6, dtype=np.uint16)
         self.tx = np.zeros(TX_MAX, dtype=np.uint8)
         self.ntx = np.zeros(1, dtype=np.uint16)
         self.down_t = np.zeros(DOWNLINK_CAP, dtype=np.int64)

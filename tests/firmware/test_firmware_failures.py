@@ -38,7 +38,7 @@ def test_a_firmware_that_talks_garbage_is_reported(tmp_path):
     fake = tmp_path / "fake-fw"
     fake.write_text(f"#!{sys.executable}\nimport sys\nsys.stdin.buffer.read(38)\n"
                     "sys.stderr.write('fake firmware: about to misbehave\\n')\n"
-                    "sys.stdout.buffer.write(b'NOT A LOCKSTEP FRAME AT ALL, SORRY!!!!!!!!!')\nsys.stdout.flush()\n")
+                    "sys.stdout.buffer.write(b'NOT A LOCKSTEP FRAME AT ALL, SORRY!!!!!!!!!' * 2)\nsys.stdout.flush()\n")
     fake.chmod(0o755)
     with pytest.raises(L.FirmwareError) as exc:
         L.FirmwareProcess(fake, transport="pipe")
@@ -51,7 +51,8 @@ def _raw(host_binary, frames: bytes) -> subprocess.CompletedProcess:
 
 
 def test_version_mismatch_and_lost_frames_exit_with_documented_status(host_binary):
-    bad_version = L.REQ.pack(L.MAGIC, 2, L.HELLO, 0, 0, *[0] * 8, 0)
+    bad_version = bytearray(L.encode_request(L.HELLO, 0, 0, [0] * 8))
+    bad_version[4:6] = (L.VERSION - 1).to_bytes(2, "little")          # the version before this one
     r = _raw(host_binary, bad_version)
     assert r.returncode == L.EXIT_VERSION
     assert b"version mismatch" in r.stderr

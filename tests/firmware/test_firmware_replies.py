@@ -8,6 +8,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from hexsil.protocol.generated import lockstep_layout as LAYOUT
 from hexsil.sil.backends import process as L
 from hexsil.sil.backends import InProcessBackend
 from hexsil.sil.backends.reply_check import MAX_PULSE_HALFUS, MAX_WAKE_AHEAD_US, check_reply
@@ -17,7 +18,7 @@ FAKE = textwrap.dedent("""\
     #!{python}
     # A firmware that answers HELLO properly, then breaks one field of its STEP replies.
     import struct, sys
-    REQ, REPLY = struct.Struct("<IHHIQ8HH"), struct.Struct("<IHHIQQ6HH")
+    REQ, REPLY = struct.Struct("{req}"), struct.Struct("{rep}")
     bad = sys.argv[1]
     inp, out = sys.stdin.buffer, sys.stdout.buffer
     while True:
@@ -34,7 +35,7 @@ FAKE = textwrap.dedent("""\
         if kind == 2 and bad == "wake-past": wake = t
         if kind == 2 and bad == "pulse": pulses[3] = 9000
         if kind == 2 and bad == "time": t_echo = t + 1
-        out.write(REPLY.pack(magic, ver, 0x81 if kind == 1 else 0x82, seq, t_echo, wake, *pulses, 0))
+        out.write(REPLY.pack(magic, ver, 0x81 if kind == 1 else 0x82, seq, t_echo, wake, *pulses, *[0] * {cfg}, 0))
         out.flush()
     """)
 
@@ -51,7 +52,8 @@ CASES = {
 def test_a_bad_reply_over_the_pipe_is_broke_protocol_naming_the_field(bad, tmp_path):
     fake = tmp_path / "fake-fw"
     fake.write_text("#!/bin/sh\nexec " + sys.executable + " " + str(tmp_path / "fake.py") + " " + bad + "\n")
-    (tmp_path / "fake.py").write_text(FAKE.format(python=sys.executable))
+    (tmp_path / "fake.py").write_text(FAKE.format(python=sys.executable, req=LAYOUT.REQ_FORMAT, rep=LAYOUT.REPLY_FORMAT,
+                                                  cfg=LAYOUT.PART_CFG_BYTES))
     fake.chmod(0o755)
     fw = L.FirmwareProcess(fake, transport="pipe")
     with pytest.raises(L.FirmwareError) as exc:
@@ -71,12 +73,12 @@ FAKE_LIB = r"""
 #include <stdint.h>
 /* An in-process "firmware" with fw_step's signature whose 200th reply wakes at 2^50. */
 static uint64_t calls;
-void fw_start(uint32_t baud, uint8_t frame) { (void)baud; (void)frame; calls = 0; }
-uint64_t fw_step(uint64_t t, const uint16_t *adc, const uint8_t *rx, uint16_t n_rx, uint16_t *pwm,
+const char *fw_start(const uint8_t *hello, uint16_t n) { (void)hello; (void)n; calls = 0; return 0; }
+uint64_t fw_step(uint64_t t, const uint8_t *sense, const uint8_t *rx, uint16_t n_rx, uint8_t *out,
                  uint8_t *tx, uint16_t tx_max, uint16_t *n_tx)
 {
-    (void)adc; (void)rx; (void)n_rx; (void)tx; (void)tx_max;
-    for (int i = 0; i < 6; i++) pwm[i] = 1880;
+    (void)sense; (void)rx; (void)n_rx; (void)tx; (void)tx_max;
+    for (int i = 0; i < 6; i++) { out[2 * i] = 1880 & 0xFF; out[2 * i + 1] = 1880 >> 8; } /* the out block's pulses */
     *n_tx = 0;
     return ++calls == 200 ? (1ULL << 50) : t + 2500;
 }

@@ -30,6 +30,8 @@ static uint64_t boot_us;      /* the simulated time this boot began: hal_micros(
 static uint32_t model_cycles; /* hal.h: the modelled cycle counter, FW_F_CPU / 1e6 cycles a us of the board's clock */
 static uint64_t wdt_reset_us; /* hal_reboot: the watchdog resets the board at this time (0: not asked) */
 static uint16_t adc[HOST_ADC_CHANNELS];
+_Static_assert(HOST_ADC_CHANNELS == LOCKSTEP_ADC_CHANNELS, "the board's ADC channels are the request's");
+_Static_assert(HAL_MOTORS == LOCKSTEP_PWM_CHANNELS, "the board's PWM outputs are the reply's");
 static uint16_t pwm_written[HAL_MOTORS], pwm_frame[HAL_MOTORS];
 static uint64_t pwm_frame_index;
 static uint8_t rx[RX_CAP];
@@ -47,12 +49,12 @@ static uint8_t vert_mode = FW_DEFAULT_VERT_MODE;
 static uint8_t eeprom[HOST_EEPROM_BYTES];
 static const char *eeprom_path;
 
-void host_board_configure(uint32_t b, uint8_t mode, uint8_t vert)
+void host_board_configure(const lockstep_hello_t *h)
 {
-    baud = b;
-    frame_ns = uart_frame_ns(FW_F_CPU, b);
-    frame_mode = mode;
-    vert_mode = vert;
+    baud = h->baud;
+    frame_ns = uart_frame_ns(FW_F_CPU, h->baud);
+    frame_mode = h->frame_mode;
+    vert_mode = h->vert_mode;
     now_us = boot_us = wdt_reset_us = 0;
     model_cycles = 0;
     rx_len = rx_pos = tx_len = 0;
@@ -147,7 +149,7 @@ uint64_t host_board_boot_due(uint64_t time_us)
     return time_us >= boot ? boot : 0;
 }
 
-uint16_t host_board_input(uint64_t time_us, const uint16_t a[HOST_ADC_CHANNELS], const uint8_t *data, uint16_t n)
+uint16_t host_board_input(uint64_t time_us, const lockstep_sense_t *sense, const uint8_t *data, uint16_t n)
 {
     now_us = time_us;
     if (wdt_reset_us && time_us >= wdt_reset_us) memset(pwm_written, 0, sizeof pwm_written); /* reset: pins released */
@@ -156,7 +158,8 @@ uint16_t host_board_input(uint64_t time_us, const uint16_t a[HOST_ADC_CHANNELS],
         memcpy(pwm_frame, pwm_written, sizeof pwm_frame);
         pwm_frame_index = frame;
     }
-    memcpy(adc, a, sizeof adc);
+    if (sense) memcpy(adc, sense->adc, sizeof adc);
+    else memset(adc, 0, sizeof adc);
     if (rx_pos) { /* drop what the firmware has read */
         memmove(rx, rx + rx_pos, (size_t)(rx_len - rx_pos));
         memmove(rx_done, rx_done + rx_pos, (size_t)(rx_len - rx_pos) * sizeof rx_done[0]);
@@ -190,7 +193,11 @@ uint16_t host_board_output(uint32_t app_wake_us, uint8_t *out, uint16_t max, uin
 }
 
 uint64_t host_board_time(void) { return now_us; }
-const uint16_t *host_board_pwm(void) { return pwm_frame; }
+void host_board_out(lockstep_out_t *out)
+{
+    memset(out, 0, sizeof *out);
+    memcpy(out->pulse, pwm_frame, sizeof out->pulse);
+}
 
 uint32_t hal_micros(void) { return (uint32_t)(now_us - boot_us); }
 

@@ -5,12 +5,16 @@
 #define HOST_BOARD_H
 
 #include <stdint.h>
+#include "protocol/lockstep.h"
+#include "hal/sim/lockstep_hello.h"
 
 #define HOST_ADC_CHANNELS 8
 
-void host_board_configure(uint32_t baud, uint8_t frame_mode, uint8_t vert_mode);
-/* A new simulated time with its ADC values and received bytes (returns bytes accepted). */
-uint16_t host_board_input(uint64_t time_us, const uint16_t adc[HOST_ADC_CHANNELS], const uint8_t *rx, uint16_t n);
+/* A new board from HELLO's settings: the baud, the modes, which board it is (its parts). */
+void host_board_configure(const lockstep_hello_t *hello);
+/* A new simulated time with what its sensors give (NULL: all zero) and the received bytes
+ * (returns bytes accepted). */
+uint16_t host_board_input(uint64_t time_us, const lockstep_sense_t *sense, const uint8_t *rx, uint16_t n);
 /* After the firmware ran: the bytes the UART has shifted out by now (at most max), and the
  * firmware's wake-up time widened to 64 bits. Bytes still in the shifter wait for the next
  * exchange (at most one control period): the link re-times them at the baud anyway. */
@@ -34,6 +38,7 @@ uint8_t host_board_rebooting(void);
  * watchdog's reset) once time_us has reached it, else 0. */
 uint64_t host_board_boot_due(uint64_t time_us);
 uint64_t host_board_time(void);
-const uint16_t *host_board_pwm(void);
+/* What the board drives now: the PWM frame's pulses, the parts' configuration. */
+void host_board_out(lockstep_out_t *out);
 
 #endif

@@ -3,7 +3,6 @@
 #include "shm_wait.h"
 #include <stdio.h>
 #include <stdlib.h>
-#include <ctype.h>
 #include <string.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -89,14 +88,15 @@ void lockstep_open(const char *who)
     }
 }
 
-void lockstep_reply(uint16_t type, uint64_t time_us, uint64_t wake_us, const uint16_t pulse[LOCKSTEP_PWM_CHANNELS],
+void lockstep_reply(uint16_t type, uint64_t time_us, uint64_t wake_us, const lockstep_out_t *o,
                     const uint8_t *data, uint16_t n)
 {
     static uint8_t out[LOCKSTEP_REPLY_FRAME];
+    static const lockstep_out_t none;
     lockstep_reply_t r = {.magic = LOCKSTEP_MAGIC, .version = LOCKSTEP_VERSION, .type = type, .seq = seq,
                           .time_us = time_us, .wake_us = wake_us, .n = n};
-    for (int i = 0; i < LOCKSTEP_PWM_CHANNELS; i++) r.pulse[i] = pulse ? pulse[i] : 0;
     lockstep_reply_pack(out, &r);
+    lockstep_out_pack(out + LOCKSTEP_OUT_AT, o ? o : &none);
     if (n) memcpy(out + LOCKSTEP_REPLY_HEADER, data, n);
     send_frame(out, LOCKSTEP_REPLY_HEADER + (size_t)n);
 }
@@ -105,50 +105,6 @@ void lockstep_fail(int status, const char *why)
 {
     lockstep_reply(LOCKSTEP_ERROR, last_time, 0, NULL, (const uint8_t *)why, (uint16_t)strlen(why));
     die(status, why);
-}
-
-/* A mode's token, key=name: the name's code (its place in names, as protocol/setting_mode.py
- * numbers them) into *mode; another key or an unknown name leaves *mode alone */
-static void mode_token(const char *tok, const char *key, const char *const names[2], uint8_t *mode)
-{
-    size_t k = strlen(key);
-    if (strncmp(tok, key, k) != 0 || tok[k] != '=') return;
-    for (uint8_t code = 0; code < 2; code++)
-        if (strcmp(tok + k + 1, names[code]) == 0) *mode = code;
-}
-
-static void parse_hello(lockstep_request_in_t *in, const uint8_t *p, uint16_t n)
-{
-    static const char *const frames[2] = {"x", "plus"}, *const verts[2] = {"rate", "paper"};
-    char text[256];
-    size_t len = n < sizeof text - 1 ? n : sizeof text - 1;
-    memcpy(text, p, len);
-    text[len] = 0;
-    in->baud = FW_DEFAULT_BAUD;
-    in->frame_mode = FW_DEFAULT_FRAME_MODE;
-    in->vert_mode = FW_DEFAULT_VERT_MODE;
-    in->params_n = 0;
-    for (char *tok = strtok(text, " "); tok; tok = strtok(NULL, " ")) {
-        if (strncmp(tok, "baud=", 5) == 0) {
-            long b = strtol(tok + 5, NULL, 10);
-            if (b < 1200 || b > 1000000) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: baud out of range 1200..1000000");
-            in->baud = (uint32_t)b;
-        } else if (strncmp(tok, "params=", 7) == 0) {
-            const char *h = tok + 7;
-            size_t digits = strlen(h);
-            if (digits % 2 || digits / 2 > LOCKSTEP_PARAMS_MAX) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: params= wants up to 256 bytes in hex");
-            for (size_t i = 0; i < digits / 2; i++) {
-                char pair[3] = {h[2 * i], h[2 * i + 1], 0}, *end;
-                unsigned long v = strtoul(pair, &end, 16);
-                if (*end || !isxdigit((unsigned char)pair[0])) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: params= wants hex digits");
-                in->params[i] = (uint8_t)v;
-            }
-            in->params_n = (uint8_t)(digits / 2);
-        } else { /* unknown keys and values are ignored: newer plants may say more */
-            mode_token(tok, "frame", frames, &in->frame_mode);
-            mode_token(tok, "vert", verts, &in->vert_mode);
-        }
-    }
 }
 
 void lockstep_next(lockstep_request_in_t *in)
@@ -172,7 +128,7 @@ void lockstep_next(lockstep_request_in_t *in)
     if (q.type == LOCKSTEP_BYE) exit(0);
     in->type = q.type;
     in->time_us = q.time_us;
-    memcpy(in->adc, q.adc, sizeof in->adc);
+    lockstep_sense_unpack(h + LOCKSTEP_SENSE_AT, &in->sense);
     in->data = payload;
     in->n = q.n;
     if (q.type == LOCKSTEP_HELLO) {
@@ -181,7 +137,8 @@ void lockstep_next(lockstep_request_in_t *in)
         seq = 0;
         hello_seen = 1;
         last_time = q.time_us;
-        parse_hello(in, payload, q.n);
+        const char *why = lockstep_hello_parse(&in->hello, payload, q.n);
+        if (why) lockstep_fail(LOCKSTEP_EXIT_VERSION, why);
         in->n = 0;
     } else if (q.type == LOCKSTEP_STEP || q.type == LOCKSTEP_REBOOT) {
         if (!hello_seen) lockstep_fail(LOCKSTEP_EXIT_SEQUENCE, "first request must be HELLO");

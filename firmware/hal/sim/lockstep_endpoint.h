@@ -7,20 +7,15 @@
 
 #include <stdint.h>
 #include "protocol/lockstep.h"
-
-#define LOCKSTEP_PARAMS_MAX 256
+#include "hal/sim/lockstep_hello.h"
 
 typedef struct {
     uint16_t type;                      /* LOCKSTEP_HELLO, _STEP or _REBOOT (BYE and EOF exit 0) */
     uint64_t time_us;
-    uint16_t adc[LOCKSTEP_ADC_CHANNELS];
+    lockstep_sense_t sense;             /* what the board's sensors give: ADC counts, the parts' words */
     const uint8_t *data;                /* STEP: received UART bytes (valid until the next call) */
     uint16_t n;
-    uint32_t baud;                      /* HELLO: baud= (default FW_DEFAULT_BAUD) */
-    uint8_t frame_mode;                 /* HELLO: frame=x (0) or frame=plus (1) */
-    uint8_t vert_mode;                  /* HELLO: vert=rate (0) or vert=paper (1) */
-    uint8_t params[LOCKSTEP_PARAMS_MAX];/* HELLO: params=HEX, the parameter block (src/params.h) the */
-    uint8_t params_n;                   /* board writes into its EEPROM before the firmware starts */
+    lockstep_hello_t hello;             /* HELLO: its key=value pairs (lockstep_hello.h) */
 } lockstep_request_in_t;
 
 /* Map the mailbox if the plant handed one over (else frames go over stdin/stdout). `who`
@@ -29,7 +24,8 @@ void lockstep_open(const char *who);
 /* The next request, checked: magic, version, seq, time order, size; HELLO first. A bad one
  * gets an ERROR reply and exits with the protocol's status. */
 void lockstep_next(lockstep_request_in_t *in);
-void lockstep_reply(uint16_t type, uint64_t time_us, uint64_t wake_us, const uint16_t pulse[LOCKSTEP_PWM_CHANNELS],
+/* out: the pulses and the parts' configuration (NULL: none, zeros) */
+void lockstep_reply(uint16_t type, uint64_t time_us, uint64_t wake_us, const lockstep_out_t *out,
                     const uint8_t *data, uint16_t n);
 /* An ERROR reply with this reason, then exit(status). */
 void lockstep_fail(int status, const char *why) __attribute__((noreturn));

@@ -20,8 +20,8 @@ static shm_ctx_t *current;
 /* Exported API */
 void shm_select(shm_ctx_t *ctx);
 int shm_exchange(shm_ctx_t *ctx, const uint8_t *req, uint32_t len, uint8_t *rep, uint32_t max);
-uint64_t shm_step(uint64_t time_us, const uint16_t adc[LOCKSTEP_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
-                  uint16_t pwm[LOCKSTEP_PWM_CHANNELS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
+uint64_t shm_step(uint64_t time_us, const uint8_t sense[LOCKSTEP_SENSE_BYTES], const uint8_t *rx, uint16_t n_rx,
+                  uint8_t out[LOCKSTEP_OUT_BYTES], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx);
 int shm_error(shm_ctx_t *ctx);
 int shm_bad_field(shm_ctx_t *ctx);
 uint32_t shm_proto_seq(shm_ctx_t *ctx);
@@ -106,8 +106,8 @@ got:
 
 
 /* One STEP for the current context (shm_select); UINT64_MAX on failure (see shm_error). */
-uint64_t shm_step(uint64_t time_us, const uint16_t adc[LOCKSTEP_ADC_CHANNELS], const uint8_t *rx, uint16_t n_rx,
-                  uint16_t pwm[LOCKSTEP_PWM_CHANNELS], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx)
+uint64_t shm_step(uint64_t time_us, const uint8_t sense[LOCKSTEP_SENSE_BYTES], const uint8_t *rx, uint16_t n_rx,
+                  uint8_t out[LOCKSTEP_OUT_BYTES], uint8_t *tx, uint16_t tx_max, uint16_t *n_tx)
 {
     static uint8_t req[LOCKSTEP_REQ_FRAME];
     static uint8_t rep[LOCKSTEP_REPLY_FRAME];
@@ -116,8 +116,8 @@ uint64_t shm_step(uint64_t time_us, const uint16_t adc[LOCKSTEP_ADC_CHANNELS], c
     if (n_rx > LOCKSTEP_MAX_BYTES) n_rx = LOCKSTEP_MAX_BYTES;
     lockstep_request_t q = {.magic = LOCKSTEP_MAGIC, .version = LOCKSTEP_VERSION, .type = LOCKSTEP_STEP,
                             .seq = ++ctx->proto_seq, .time_us = time_us, .n = n_rx};
-    for (int i = 0; i < LOCKSTEP_ADC_CHANNELS; i++) q.adc[i] = adc[i];
     lockstep_request_pack(req, &q);
+    memcpy(req + LOCKSTEP_SENSE_AT, sense, LOCKSTEP_SENSE_BYTES); /* the block, as it sits in the frame */
     if (n_rx) memcpy(req + LOCKSTEP_REQ_HEADER, rx, n_rx);
     int n = shm_exchange(ctx, req, LOCKSTEP_REQ_HEADER + n_rx, rep, sizeof rep);
     if (n < 0) return UINT64_MAX;
@@ -130,7 +130,7 @@ uint64_t shm_step(uint64_t time_us, const uint16_t adc[LOCKSTEP_ADC_CHANNELS], c
     if (r.seq != q.seq) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_SEQ);
     if (r.time_us != time_us) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_TIME);
     if (r.n > tx_max || LOCKSTEP_REPLY_HEADER + r.n > n) return broke(ctx, LOCKSTEP_PLANTSIDE_BAD_SIZE);
-    for (int i = 0; i < LOCKSTEP_PWM_CHANNELS; i++) pwm[i] = r.pulse[i];
+    memcpy(out, rep + LOCKSTEP_OUT_AT, LOCKSTEP_OUT_BYTES);
     if (r.n) memcpy(tx, rep + LOCKSTEP_REPLY_HEADER, r.n);
     *n_tx = r.n;
     return r.wake_us;

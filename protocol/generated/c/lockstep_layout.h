@@ -10,9 +10,12 @@
 #include <stdint.h>
 
 #define LOCKSTEP_MAGIC 0x534C5848UL
-#define LOCKSTEP_VERSION 1
+#define LOCKSTEP_VERSION 2
 #define LOCKSTEP_ADC_CHANNELS 8
+#define LOCKSTEP_IMU_WORDS 7
+#define LOCKSTEP_BARO_WORDS 2
 #define LOCKSTEP_PWM_CHANNELS 6
+#define LOCKSTEP_PART_CFG_BYTES 8
 #define LOCKSTEP_MAX_BYTES 1024
 
 /* message kinds: requests (plant -> firmware), then replies */
@@ -33,11 +36,13 @@
 #define LOCKSTEP_EXIT_LOAD 6
 
 /* header sizes; a whole frame's largest size */
-#define LOCKSTEP_REQ_HEADER 38
-#define LOCKSTEP_REPLY_HEADER 42
+#define LOCKSTEP_REQ_HEADER 62
+#define LOCKSTEP_REPLY_HEADER 50
 #define LOCKSTEP_REQ_FRAME (LOCKSTEP_REQ_HEADER + LOCKSTEP_MAX_BYTES)
 #define LOCKSTEP_REPLY_FRAME (LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES)
 
+static inline void lockstep_put8(uint8_t *p, uint8_t v) { p[0] = v; }
+static inline uint8_t lockstep_get8(const uint8_t *p) { return p[0]; }
 static inline void lockstep_put16(uint8_t *p, uint16_t v) { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); }
 static inline void lockstep_put32(uint8_t *p, uint32_t v) { lockstep_put16(p, (uint16_t)v); lockstep_put16(p + 2, (uint16_t)(v >> 16)); }
 static inline void lockstep_put64(uint8_t *p, uint64_t v) { lockstep_put32(p, (uint32_t)v); lockstep_put32(p + 4, (uint32_t)(v >> 32)); }
@@ -52,7 +57,10 @@ static inline uint64_t lockstep_get64(const uint8_t *p) { return lockstep_get32(
 #define LOCKSTEP_REQ_SEQ_OFFSET 8
 #define LOCKSTEP_REQ_TIME_US_OFFSET 12
 #define LOCKSTEP_REQ_ADC_OFFSET 20
-#define LOCKSTEP_REQ_N_OFFSET 36
+#define LOCKSTEP_REQ_BARO_OFFSET 36
+#define LOCKSTEP_REQ_IMU_OFFSET 44
+#define LOCKSTEP_REQ_PARTS_OFFSET 58
+#define LOCKSTEP_REQ_N_OFFSET 60
 
 typedef struct {
     uint32_t magic;
@@ -61,6 +69,9 @@ typedef struct {
     uint32_t seq; /* 0 for HELLO, then +1 every request */
     uint64_t time_us; /* simulated time; never goes back */
     uint16_t adc[LOCKSTEP_ADC_CHANNELS]; /* ADC counts of channels 0-7 */
+    uint32_t baro[LOCKSTEP_BARO_WORDS]; /* the MS5611's raw D1 (pressure) and D2 (temperature) at the OSR of its last D1 and D2 commands */
+    uint16_t imu[LOCKSTEP_IMU_WORDS]; /* the MPU-6000's data registers 0x3B-0x48 (accel x y z, temp, gyro x y z), big-endian pairs as words */
+    uint16_t parts; /* bit 0: the MPU-6000 answers, bit 1: the MS5611 (0: not fitted, or failed) */
     uint16_t n; /* payload bytes that follow (<= max_bytes) */
 } lockstep_request_t;
 
@@ -72,6 +83,9 @@ static inline void lockstep_request_pack(uint8_t p[LOCKSTEP_REQ_HEADER], const l
     lockstep_put32(p + LOCKSTEP_REQ_SEQ_OFFSET, h->seq);
     lockstep_put64(p + LOCKSTEP_REQ_TIME_US_OFFSET, h->time_us);
     for (int i = 0; i < LOCKSTEP_ADC_CHANNELS; i++) lockstep_put16(p + LOCKSTEP_REQ_ADC_OFFSET + 2 * i, h->adc[i]);
+    for (int i = 0; i < LOCKSTEP_BARO_WORDS; i++) lockstep_put32(p + LOCKSTEP_REQ_BARO_OFFSET + 4 * i, h->baro[i]);
+    for (int i = 0; i < LOCKSTEP_IMU_WORDS; i++) lockstep_put16(p + LOCKSTEP_REQ_IMU_OFFSET + 2 * i, h->imu[i]);
+    lockstep_put16(p + LOCKSTEP_REQ_PARTS_OFFSET, h->parts);
     lockstep_put16(p + LOCKSTEP_REQ_N_OFFSET, h->n);
 }
 
@@ -83,6 +97,9 @@ static inline void lockstep_request_unpack(const uint8_t p[LOCKSTEP_REQ_HEADER],
     h->seq = lockstep_get32(p + LOCKSTEP_REQ_SEQ_OFFSET);
     h->time_us = lockstep_get64(p + LOCKSTEP_REQ_TIME_US_OFFSET);
     for (int i = 0; i < LOCKSTEP_ADC_CHANNELS; i++) h->adc[i] = lockstep_get16(p + LOCKSTEP_REQ_ADC_OFFSET + 2 * i);
+    for (int i = 0; i < LOCKSTEP_BARO_WORDS; i++) h->baro[i] = lockstep_get32(p + LOCKSTEP_REQ_BARO_OFFSET + 4 * i);
+    for (int i = 0; i < LOCKSTEP_IMU_WORDS; i++) h->imu[i] = lockstep_get16(p + LOCKSTEP_REQ_IMU_OFFSET + 2 * i);
+    h->parts = lockstep_get16(p + LOCKSTEP_REQ_PARTS_OFFSET);
     h->n = lockstep_get16(p + LOCKSTEP_REQ_N_OFFSET);
 }
 
@@ -94,7 +111,8 @@ static inline void lockstep_request_unpack(const uint8_t p[LOCKSTEP_REQ_HEADER],
 #define LOCKSTEP_REPLY_TIME_US_OFFSET 12
 #define LOCKSTEP_REPLY_WAKE_US_OFFSET 20
 #define LOCKSTEP_REPLY_PULSE_OFFSET 28
-#define LOCKSTEP_REPLY_N_OFFSET 40
+#define LOCKSTEP_REPLY_PART_CFG_OFFSET 40
+#define LOCKSTEP_REPLY_N_OFFSET 48
 
 typedef struct {
     uint32_t magic;
@@ -104,6 +122,7 @@ typedef struct {
     uint64_t time_us; /* the firmware's time after running (the request's) */
     uint64_t wake_us; /* the next simulated time the firmware needs to run */
     uint16_t pulse[LOCKSTEP_PWM_CHANNELS]; /* the six PWM outputs, in 0.5 us steps */
+    uint8_t part_cfg[LOCKSTEP_PART_CFG_BYTES]; /* the parts' configuration the plant models them at (protocol/lockstep.md) */
     uint16_t n; /* payload bytes that follow (<= max_bytes) */
 } lockstep_reply_t;
 
@@ -116,6 +135,7 @@ static inline void lockstep_reply_pack(uint8_t p[LOCKSTEP_REPLY_HEADER], const l
     lockstep_put64(p + LOCKSTEP_REPLY_TIME_US_OFFSET, h->time_us);
     lockstep_put64(p + LOCKSTEP_REPLY_WAKE_US_OFFSET, h->wake_us);
     for (int i = 0; i < LOCKSTEP_PWM_CHANNELS; i++) lockstep_put16(p + LOCKSTEP_REPLY_PULSE_OFFSET + 2 * i, h->pulse[i]);
+    for (int i = 0; i < LOCKSTEP_PART_CFG_BYTES; i++) lockstep_put8(p + LOCKSTEP_REPLY_PART_CFG_OFFSET + 1 * i, h->part_cfg[i]);
     lockstep_put16(p + LOCKSTEP_REPLY_N_OFFSET, h->n);
 }
 
@@ -128,7 +148,65 @@ static inline void lockstep_reply_unpack(const uint8_t p[LOCKSTEP_REPLY_HEADER],
     h->time_us = lockstep_get64(p + LOCKSTEP_REPLY_TIME_US_OFFSET);
     h->wake_us = lockstep_get64(p + LOCKSTEP_REPLY_WAKE_US_OFFSET);
     for (int i = 0; i < LOCKSTEP_PWM_CHANNELS; i++) h->pulse[i] = lockstep_get16(p + LOCKSTEP_REPLY_PULSE_OFFSET + 2 * i);
+    for (int i = 0; i < LOCKSTEP_PART_CFG_BYTES; i++) h->part_cfg[i] = lockstep_get8(p + LOCKSTEP_REPLY_PART_CFG_OFFSET + 1 * i);
     h->n = lockstep_get16(p + LOCKSTEP_REPLY_N_OFFSET);
+}
+
+/* The request's sense block and the reply's out block: what the step functions of the
+ * in-process backends take and give (fw_step, shm_step), as bytes in the frame's layout. */
+#define LOCKSTEP_SENSE_AT 20 /* the block's offset in the request */
+#define LOCKSTEP_SENSE_BYTES 40
+#define LOCKSTEP_OUT_AT 28 /* the block's offset in the reply */
+#define LOCKSTEP_OUT_BYTES 20
+
+/* sense: field offsets, then the header as a struct and its (un)packing */
+#define LOCKSTEP_SENSE_ADC_OFFSET 0
+#define LOCKSTEP_SENSE_BARO_OFFSET 16
+#define LOCKSTEP_SENSE_IMU_OFFSET 24
+#define LOCKSTEP_SENSE_PARTS_OFFSET 38
+
+typedef struct {
+    uint16_t adc[LOCKSTEP_ADC_CHANNELS]; /* ADC counts of channels 0-7 */
+    uint32_t baro[LOCKSTEP_BARO_WORDS]; /* the MS5611's raw D1 (pressure) and D2 (temperature) at the OSR of its last D1 and D2 commands */
+    uint16_t imu[LOCKSTEP_IMU_WORDS]; /* the MPU-6000's data registers 0x3B-0x48 (accel x y z, temp, gyro x y z), big-endian pairs as words */
+    uint16_t parts; /* bit 0: the MPU-6000 answers, bit 1: the MS5611 (0: not fitted, or failed) */
+} lockstep_sense_t;
+
+static inline void lockstep_sense_pack(uint8_t p[LOCKSTEP_SENSE_BYTES], const lockstep_sense_t *h)
+{
+    for (int i = 0; i < LOCKSTEP_ADC_CHANNELS; i++) lockstep_put16(p + LOCKSTEP_SENSE_ADC_OFFSET + 2 * i, h->adc[i]);
+    for (int i = 0; i < LOCKSTEP_BARO_WORDS; i++) lockstep_put32(p + LOCKSTEP_SENSE_BARO_OFFSET + 4 * i, h->baro[i]);
+    for (int i = 0; i < LOCKSTEP_IMU_WORDS; i++) lockstep_put16(p + LOCKSTEP_SENSE_IMU_OFFSET + 2 * i, h->imu[i]);
+    lockstep_put16(p + LOCKSTEP_SENSE_PARTS_OFFSET, h->parts);
+}
+
+static inline void lockstep_sense_unpack(const uint8_t p[LOCKSTEP_SENSE_BYTES], lockstep_sense_t *h)
+{
+    for (int i = 0; i < LOCKSTEP_ADC_CHANNELS; i++) h->adc[i] = lockstep_get16(p + LOCKSTEP_SENSE_ADC_OFFSET + 2 * i);
+    for (int i = 0; i < LOCKSTEP_BARO_WORDS; i++) h->baro[i] = lockstep_get32(p + LOCKSTEP_SENSE_BARO_OFFSET + 4 * i);
+    for (int i = 0; i < LOCKSTEP_IMU_WORDS; i++) h->imu[i] = lockstep_get16(p + LOCKSTEP_SENSE_IMU_OFFSET + 2 * i);
+    h->parts = lockstep_get16(p + LOCKSTEP_SENSE_PARTS_OFFSET);
+}
+
+/* out: field offsets, then the header as a struct and its (un)packing */
+#define LOCKSTEP_OUT_PULSE_OFFSET 0
+#define LOCKSTEP_OUT_PART_CFG_OFFSET 12
+
+typedef struct {
+    uint16_t pulse[LOCKSTEP_PWM_CHANNELS]; /* the six PWM outputs, in 0.5 us steps */
+    uint8_t part_cfg[LOCKSTEP_PART_CFG_BYTES]; /* the parts' configuration the plant models them at (protocol/lockstep.md) */
+} lockstep_out_t;
+
+static inline void lockstep_out_pack(uint8_t p[LOCKSTEP_OUT_BYTES], const lockstep_out_t *h)
+{
+    for (int i = 0; i < LOCKSTEP_PWM_CHANNELS; i++) lockstep_put16(p + LOCKSTEP_OUT_PULSE_OFFSET + 2 * i, h->pulse[i]);
+    for (int i = 0; i < LOCKSTEP_PART_CFG_BYTES; i++) lockstep_put8(p + LOCKSTEP_OUT_PART_CFG_OFFSET + 1 * i, h->part_cfg[i]);
+}
+
+static inline void lockstep_out_unpack(const uint8_t p[LOCKSTEP_OUT_BYTES], lockstep_out_t *h)
+{
+    for (int i = 0; i < LOCKSTEP_PWM_CHANNELS; i++) h->pulse[i] = lockstep_get16(p + LOCKSTEP_OUT_PULSE_OFFSET + 2 * i);
+    for (int i = 0; i < LOCKSTEP_PART_CFG_BYTES; i++) h->part_cfg[i] = lockstep_get8(p + LOCKSTEP_OUT_PART_CFG_OFFSET + 1 * i);
 }
 
 /* the shared-memory mailbox (the transport of firmware/hal/sim/shm_mailbox.h) */
@@ -136,7 +214,7 @@ static inline void lockstep_reply_unpack(const uint8_t p[LOCKSTEP_REPLY_HEADER],
 #define LOCKSTEP_MAILBOX_MAP_BYTES 8192
 #define LOCKSTEP_MAILBOX_PLANT_SPIN 20000
 #define LOCKSTEP_MAILBOX_FW_SPIN_FLAT_OUT 400000
-#define LOCKSTEP_MAILBOX_SIZE 2192
+#define LOCKSTEP_MAILBOX_SIZE 2224
 #define LOCKSTEP_MAILBOX_REQ_SEQ_OFFSET 0
 #define LOCKSTEP_MAILBOX_REP_SEQ_OFFSET 4
 #define LOCKSTEP_MAILBOX_FW_SLEEPING_OFFSET 8
@@ -146,7 +224,7 @@ static inline void lockstep_reply_unpack(const uint8_t p[LOCKSTEP_REPLY_HEADER],
 #define LOCKSTEP_MAILBOX_FW_SPIN_OFFSET 24
 #define LOCKSTEP_MAILBOX_PAD_OFFSET 28
 #define LOCKSTEP_MAILBOX_REQ_OFFSET 64
-#define LOCKSTEP_MAILBOX_REP_OFFSET 1126
+#define LOCKSTEP_MAILBOX_REP_OFFSET 1150
 
 typedef struct {
     uint32_t req_seq; /* plant -> firmware: bumped after a request is written */
