@@ -7,6 +7,8 @@ compiled code takes, and `run_with`, which steps the models in order:
     ground.py      the mount or the ground: contact, friction, skids, the touchdown's pulse
     adxl335.py     the ADXL335: specific force (and that pulse), noise, RC filter, the AVR's ADC counts (with
                    the SIM_ACC1_RND read noise and SIM_ACC1_STUCK held axes)
+    parts.py       the gyro board's parts, only on a board with them: the board temperature,
+                   mpu6000.py (gyro and accelerometer registers), ms5611.py (raw D1, D2)
     (rng.py        the splitmix64 streams the models draw from, one per model)
 
 Why numba: one RK4 step of this model is a few hundred flops. As plain numpy it costs
@@ -73,6 +75,17 @@ A_FIELDS = (
     ("SF", 3),            # true specific force, body FRD, m/s^2
     ("FRAME_IDX", 1),     # index of the last ESC frame processed
     ("COUNTS", 3),        # ADC counts of the sensor's three outputs, as the AVR would read them now
+    # the gyro board's parts (sil/plant/parts.py; untouched on a board without them)
+    ("BOARD_T", 1),       # board temperature, degC: ambient + self-heating + drift
+    ("BOARD_HEAT", 1),    # ...its self-heating so far, K
+    ("BOARD_DRIFT", 1),   # ...its slow drift, K
+    ("MPU_G", 3),         # MPU-6000 gyro DLPF output, deg/s (sensor axes)
+    ("MPU_GPREV", 3),     # ...its previous internal sample (the DLPF's one-sample delay)
+    ("MPU_A", 3),         # MPU-6000 accelerometer DLPF output, g (sensor axes)
+    ("MPU_APREV", 3),
+    ("MPU_REG", 7),       # the data registers 0x3B-0x48: accel x y z, temp, gyro x y z (int16 values)
+    ("BARO_D", 2),        # MS5611 D1, D2: what a conversion started now would return
+    ("ALIVE", 1),         # bit 0 the MPU-6000 answers, bit 1 the MS5611 (fitted and not failed)
 )
 # --- parameters (float64[P_LEN]) ------------------------------------------------------------------
 P_FIELDS = (
@@ -98,6 +111,25 @@ P_FIELDS = (
     ("STUCK_MASK", 1),                              # SIM_ACC1_STUCK: held axes, bit 0 = x
     ("G0", 1),                                      # standard gravity, for the sensor's "g"
     ("VS", 1), ("VREF", 1), ("ADC_FULL", 1),        # supply, ADC reference (V), 2^bits
+    # the gyro board's parts (sil/plant/parts.py): all 0 on the paper board
+    ("PARTS", 1),                                   # parts fitted: bit 0 MPU-6000, bit 1 MS5611
+    ("PART_FAIL", 1),                               # SIM_GYR_FAIL_MSK / SIM_BARO_DISABLE: bit as PARTS
+    ("TB_AMBIENT", 1), ("TB_HEAT", 1),              # board temperature: ambient (degC), self-heating (K)
+    ("TB_K", 1), ("TB_DRIFT_A", 1), ("TB_DRIFT_B", 1),  # ...per step: heating's 1 - exp(-dt/tau), the drift's pole and kick
+    ("PART_CFG", 8),                                # the last reply's part_cfg (the spec's byte order)
+    ("MPU_GM", 9), ("MPU_AM", 9),                   # body -> sensor axes: mounting, scale, cross-axis (row-major)
+    ("MPU_GOFF", 3), ("MPU_GTC", 3),                # gyro zero-rate offset at 25 degC (deg/s), its tempco (/K)
+    ("MPU_AOFF", 3), ("MPU_ATC", 3),                # accel zero-g offset at 25 degC (g), its tempco (/K)
+    ("MPU_GND", 1), ("MPU_AND", 1),                 # noise densities: deg/s/rtHz, g/rtHz
+    ("MPU_GLSB", 4), ("MPU_ALSB", 4),               # LSB per deg/s (FS_SEL 0-3), per g (AFS_SEL 0-3)
+    ("MPU_TLSB", 1), ("MPU_TZERO", 1),              # temperature: LSB/K, degC at 0 LSB
+    ("MPU_GBW", 8), ("MPU_GDLY", 8),                # DLPF_CFG 0-7: gyro -3 dB Hz, delay in internal samples
+    ("MPU_ABW", 8), ("MPU_ADLY", 8),                # ...accelerometer (1 kHz samples)
+    ("MPU_SEL", 8),                                 # configure()'s: GLSB, ALSB, galpha, aalpha, gdly, adly, div, dlpf
+    ("MS_C", 6),                                    # MS5611 PROM C1..C6
+    ("MS_PSIG", 5), ("MS_TSIG", 5),                 # RMS noise per OSR index: Pa, K
+    ("MS_POFF", 1), ("MS_TOFF", 1),                 # the part's errors: Pa, K (realistic world)
+    ("HOME_ALT", 1), ("QNH", 1),                    # home altitude above mean sea level (m), QNH (Pa)
 )
 
 # --- random streams (uint64[RNG_LEN]): one splitmix64 state per model ----------------------------
@@ -105,6 +137,10 @@ RNG_FIELDS = (
     ("SENSOR", 1),        # the ADXL335's white noise
     ("TURB", 1),          # the turbulence
     ("READ", 1),          # SIM_ACC1_RND, the extra noise on each reading
+    ("GYRO", 1),          # the MPU-6000's gyro noise (new streams go after: the ones above keep their bits)
+    ("ACCEL", 1),         # ...its accelerometer noise
+    ("BARO", 1),          # the MS5611's noise
+    ("BOARD_T", 1),       # the board temperature's drift
 )
 
 LAYOUT: dict[str, int] = {**_layout("X_", X_FIELDS), **_layout("E_", E_FIELDS),
@@ -120,7 +156,7 @@ INPUT_RPM = 1         # rotor speed commands, rpm: the ESCs bypassed, the motors
 INPUT_RPM_IDEAL = 2   # rotor speed commands, and ideal motors: no lag (the paper's model)
 
 # The sub-steps import the offsets above from here, so they come after them.
-from hexsil.sil.plant import adxl335, esc, ground, rigid_body, wind  # noqa: E402
+from hexsil.sil.plant import adxl335, esc, ground, parts, rigid_body, wind  # noqa: E402
 
 
 # --- the handle ------------------------------------------------------------------------------------
@@ -188,4 +224,6 @@ def run_with(nsteps, S, W):
         rigid_body.rk4_step(X, target, P, POS, SPIN, wind_ned, R, F, k1, k2, k3, k4, xt, dt)
         constrained = ground.constrain(X, AUX, P)
         adxl335.measure(X, AUX, RNG, P, POS, MIS, wind_ned, R, F, constrained)
+        if P[P_PARTS] != 0.0:                           # the gyro board's parts (paper board: never)
+            parts.step(k + 1, X, AUX, RNG, P)           # at the step's end time, after A_SF is set
         STEP[0] = k + 1

@@ -5,6 +5,8 @@
     plant.set_pulses([940] * 6)      # six ESC pulse widths, us
     plant.advance_steps(1)           # or plant.advance(0.01): a whole number of physics steps
     plant.adc_counts()               # ADXL335 x, y, z as the AT90CAN128 ADC reads them
+    plant.part_words()               # the gyro board's parts: (imu 7 words, baro D1 D2, alive bits)
+    plant.set_part_config(cfg)       # a reply's part_cfg (8 bytes): the parts' registers and OSRs
     plant.truth()                    # true state, for analysis and the truth channel
     plant.reset()                    # back to the initial state (the SIL's reset), time going on
 
@@ -19,10 +21,11 @@ from typing import Sequence
 import numpy as np
 
 from hexsil.sil.airframe import Airframe
+from hexsil.sil.airframe.board import load_board
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
-from hexsil.sil.plant import adxl335, kernel as K, rigid_body, world as worlds
+from hexsil.sil.plant import adxl335, kernel as K, ms5611, parts, rigid_body, world as worlds
 from hexsil.sil.plant.simparams import SimParams
-from hexsil.sil.plant.world import WorldDraw
+from hexsil.sil.plant.world import PartsDraw, WorldDraw
 
 MOUNTS = {"free": K.MOUNT_FREE, "seat": K.MOUNT_SEAT, "rig-roll": K.MOUNT_RIG_X,
           "rig-pitch": K.MOUNT_RIG_Y, "rig-yaw": K.MOUNT_RIG_Z, "mast": K.MOUNT_MAST}
@@ -43,9 +46,14 @@ class PlantConfig:
     initial_rpm: tuple[float, ...] = (0.0,) * 6
     ideal_motors: bool = False         # with set_rpm: rotor speeds jump to the command (paper's model)
     world: str = worlds.DEFAULT_WORLD   # realistic | ideal (the paper's): sil/plant/world.py
+    board: str = "paper"               # paper | gyro (sil/airframe/boards): which parts the plant models
+    ambient_c: float = 20.0            # air temperature at the board, degC (the board runs warmer)
+    home_alt_m: float = 0.0            # home's height above mean sea level, m (the MS5611's pressure)
+    qnh_hpa: float = 1013.25           # sea-level pressure, hPa (ISA's by default)
 
     def __post_init__(self) -> None:
         worlds.check_world(self.world)
+        load_board(self.board)                          # BoardError (a ValueError) naming the boards
         if self.mount not in MOUNTS:
             raise ValueError(f"mount {self.mount!r} unknown; choose one of {', '.join(MOUNTS)}")
         if not (1e-6 <= self.dt <= 0.01):
@@ -145,6 +153,16 @@ class Plant:
         P[K.P_G0] = adxl335.STANDARD_G
         P[K.P_VS], P[K.P_VREF], P[K.P_ADC_FULL] = s.supply_v, s.adc_vref_v, float(1 << s.adc_bits)
         self._P = P
+        board = load_board(config.board)
+        fitted = (parts.MPU6000 if board.has("mpu6000") else 0) | (parts.MS5611 if board.has("ms5611") else 0)
+        # the parts' own draw (its own stream): None on a board without them, which draws nothing new
+        self.parts_draw: PartsDraw | None = None
+        if fitted:
+            table = parts.load_table()
+            self.parts_draw = worlds.draw_parts(table, config.world, worlds.parts_seed(config.seed))
+            signs = board.part("mpu6000").axis_signs if board.has("mpu6000") else (1, 1, 1)
+            parts.set_up(P, fitted, table, self.parts_draw, signs, P[K.P_DT], config.ambient_c,
+                         config.home_alt_m, 100.0 * config.qnh_hpa, config.world)
         self._POS = rotor_positions(af)
         self._SPIN = spin_signs(af)
         self._CURVE_US = np.array(af.esc.curve_us, dtype=float)
@@ -171,6 +189,8 @@ class Plant:
         # prime the sensor filter with the initial specific force so it starts settled
         self._AUX[K.A_SENS:K.A_SENS + 3] = self._initial_sensor_g()
         adxl335.output(self._AUX, self._RNG, self._P)               # and its counts (the kernel's own)
+        if fitted:
+            self._prime_parts()
         # the one handle compiled code takes (kernel.run, the SIL's loop): these same arrays,
         # shared, so they are only ever changed in place
         self._state = K.KernelState(X=self._X, ESC=self._ESC, AUX=self._AUX, STEP=self._STEP, RNG=self._RNG,
@@ -194,6 +214,8 @@ class Plant:
                                                    (sp.SIM_ACC1_SCAL_X, sp.SIM_ACC1_SCAL_Y, sp.SIM_ACC1_SCAL_Z))
         P[K.P_READ_SIGMA] = sp.SIM_ACC1_RND / g0
         P[K.P_STUCK_MASK] = sp.SIM_ACC1_STUCK
+        P[K.P_PART_FAIL] = ((parts.MPU6000 if sp.SIM_GYR_FAIL_MSK & 1 else 0)
+                            | (parts.MS5611 if sp.SIM_BARO_DISABLE else 0))
 
     def check_params(self, sp: SimParams) -> None:
         """ValueError if this plant cannot fly these parameters (wind in the ideal world)."""
@@ -275,6 +297,26 @@ class Plant:
         c = self._AUX
         return (int(c[K.A_COUNTS]), int(c[K.A_COUNTS + 1]), int(c[K.A_COUNTS + 2]))
 
+    def part_words(self) -> tuple[tuple[int, ...], tuple[int, int], int]:
+        """The gyro board's parts for the lockstep frame: (the MPU-6000's seven data registers
+        0x3B-0x48 as u16, the MS5611's D1 and D2, the alive bitmask: bit 0 MPU-6000, bit 1 MS5611).
+        All zero on a board without them. The kernel's own parts.sense: it draws nothing."""
+        imu, baro = np.zeros(7, dtype=np.uint16), np.zeros(2, dtype=np.uint32)
+        alive = parts.sense(self._AUX, self._P, imu, baro)
+        return tuple(int(v) for v in imu), (int(baro[0]), int(baro[1])), int(alive)
+
+    def set_part_config(self, cfg: bytes) -> None:
+        """A reply's part_cfg (8 bytes, the spec's order): acts from the parts' next sample on."""
+        if len(cfg) != 8:
+            raise ValueError(f"part_cfg is 8 bytes, got {len(cfg)}")
+        parts.configure(self._P, np.frombuffer(bytes(cfg), dtype=np.uint8), False)
+
+    def ms5611_prom(self) -> tuple[int, ...]:
+        """The MS5611's eight PROM words (word 0 first; the CRC-4 in word 7's low nibble)."""
+        if self.parts_draw is None:
+            raise ValueError(f"board {self.config.board!r} has no MS5611")
+        return ms5611.prom_words(self.parts_draw.prom_c, self.parts_draw.prom_serial)
+
     def truth(self) -> Truth:
         X, A = self._X, self._AUX
         q = tuple(float(v) for v in X[K.X_QUAT:K.X_QUAT + 4])
@@ -301,8 +343,25 @@ class Plant:
         """A copy of the raw state (pos, vel, quat, rates, rpm), for bit-exact comparisons."""
         return self._X.copy()
 
-    def _initial_sensor_g(self) -> np.ndarray:
-        """The ADXL335 filter starts settled on the initial specific force."""
+    def _prime_parts(self) -> None:
+        """The parts at power-on: the board at ambient, the MPU-6000's filters settled on the
+        initial rates and specific force (its registers 0 until it is woken), the MS5611's D1, D2."""
+        A, P = self._AUX, self._P
+        A[K.A_BOARD_T] = P[K.P_TB_AMBIENT]
+        tb = A[K.A_BOARD_T] - 25.0
+        gm, am = P[K.P_MPU_GM:K.P_MPU_GM + 9].reshape(3, 3), P[K.P_MPU_AM:K.P_MPU_AM + 9].reshape(3, 3)
+        g = gm @ np.degrees(self._X[K.X_RATE:K.X_RATE + 3]) + P[K.P_MPU_GOFF:K.P_MPU_GOFF + 3] \
+            + P[K.P_MPU_GTC:K.P_MPU_GTC + 3] * tb
+        a = am @ (self._initial_specific_force() / P[K.P_G0]) + P[K.P_MPU_AOFF:K.P_MPU_AOFF + 3] \
+            + P[K.P_MPU_ATC:K.P_MPU_ATC + 3] * tb
+        A[K.A_MPU_G:K.A_MPU_G + 3] = A[K.A_MPU_GPREV:K.A_MPU_GPREV + 3] = g
+        A[K.A_MPU_A:K.A_MPU_A + 3] = A[K.A_MPU_APREV:K.A_MPU_APREV + 3] = a
+        if int(P[K.P_PARTS]) & parts.MS5611:
+            ms5611.raw(self._X, A, self._RNG, P)
+        A[K.A_ALIVE] = parts.alive(P)
+
+    def _initial_specific_force(self) -> np.ndarray:
+        """The specific force at the start, body axes, m/s^2."""
         q = self._X[K.X_QUAT:K.X_QUAT + 4]
         R = np.empty((3, 3))
         rigid_body.rotation(q, R)
@@ -314,5 +373,10 @@ class Plant:
             sf = F / self.airframe.body.mass_kg
         else:                                        # at rest: a = 0, so f = R^T (0, 0, -g)
             sf = -R[2, :] * self.airframe.body.gravity_mps2
+        return sf
+
+    def _initial_sensor_g(self) -> np.ndarray:
+        """The ADXL335 filter starts settled on the initial specific force."""
+        sf = self._initial_specific_force()
         g = self._MIS @ (sf / adxl335.STANDARD_G) + self._P[K.P_SENS_BIAS:K.P_SENS_BIAS + 3]
         return np.clip(g, -self._P[K.P_SENS_FS], self._P[K.P_SENS_FS])

@@ -31,6 +31,9 @@ class SimParams:
     SIM_ACC1_SCAL_Y: float = _p(0.0, -0.5, 0.5, "fraction", "accelerometer scale error, y")
     SIM_ACC1_SCAL_Z: float = _p(0.0, -0.5, 0.5, "fraction", "accelerometer scale error, z")
     SIM_ACC1_STUCK: int = _p(0, 0, 7, "bitmask", "axes whose reading holds from when the bit is set: bit 0 = x")
+    SIM_GYR_FAIL_MSK: int = _p(0, 0, 1, "bitmask",
+                               "failed gyros: bit 0 = the MPU-6000 (gyro board), which stops answering on the bus")
+    SIM_BARO_DISABLE: int = _p(0, 0, 1, "0/1", "1: the MS5611 (gyro board) stops answering on the bus")
 
     @classmethod
     def names(cls) -> list[str]:

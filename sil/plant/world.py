@@ -16,6 +16,13 @@ changes the craft a seed draws. Each
 tolerance is a limit L: normal with sigma = L / 3, clipped at +-L, independent per motor and
 per axis, drawn in a fixed order (c_T, c_Q, ESC offsets: m1..m6; offsets, sensitivities: x, y, z).
 
+The gyro board's parts (sil/plant/parts.py) are drawn apart, by `draw_parts`, from a stream of
+their own (SeedSequence(seed, spawn_key=(PARTS_SPAWN_KEY,))), so the paper board's craft, drawn
+above, is the same bits whichever board it flies: the MPU-6000's offsets, their tempcos,
+sensitivity and cross-axis errors, and the MS5611's PROM (each of C1..C6 around the datasheet's
+example) and its pressure and temperature errors, limits from sil/airframe/board_parts.toml, by
+the same rule. The ideal world draws none of them: the example PROM, no offsets or errors.
+
 Wind acts only through drag, so wind asked of a world without drag (the ideal world, or an
 airframe with none) is an error (`check_wind`), at set-up and at every set_params; and the
 realistic world's own turbulence is not run on an airframe without drag (it could move nothing:
@@ -39,6 +46,7 @@ DEFAULT_WORLD = "realistic"
 # key, far past any number of kernel streams (whose keys are (0,), (1,), ...: SeedSequence.spawn).
 # Changing it changes every seed's craft.
 WORLD_SPAWN_KEY = 0x574F524C44
+PARTS_SPAWN_KEY = 0x5041525453     # "PARTS": the gyro board's parts' draw (draw_parts)
 DRAG_FIELDS = tuple(f"aero.{name}" for name in Aero.__dataclass_fields__)
 
 
@@ -98,6 +106,59 @@ def draw(af: Airframe, world: str, seed: int) -> WorldDraw:
     sens = clipped(t.adxl335_sensitivity_limit)
     return WorldDraw("realistic", tuple(1.0 + d for d in ct), tuple(1.0 + d for d in cq), esc, offset, sens,
                      drag=af.aero.has_drag)
+
+
+@dataclass(frozen=True)
+class PartsDraw:
+    """The gyro board's parts as the world drew them (all 0 and the example PROM in the ideal world)."""
+    gyro_offset_dps: tuple[float, float, float]              # zero-rate offset at 25 degC, sensor axes
+    gyro_offset_tempco_dps_per_c: tuple[float, float, float]
+    gyro_sensitivity_error: tuple[float, float, float]
+    gyro_cross_axis: tuple[float, ...]                       # xy, xz, yx, yz, zx, zy
+    accel_offset_g: tuple[float, float, float]               # zero-g offset at 25 degC
+    accel_offset_tempco_g_per_c: tuple[float, float, float]
+    accel_sensitivity_error: tuple[float, float, float]
+    accel_cross_axis: tuple[float, ...]
+    prom_c: tuple[int, ...]                                  # the MS5611's C1..C6
+    prom_serial: int                                         # the byte beside its CRC in word 7
+    pressure_offset_mbar: float
+    temperature_offset_c: float
+
+    def summary(self) -> str:
+        f = lambda v, fmt: " ".join(format(x, fmt) for x in v)  # noqa: E731
+        return (f"  MPU-6000 gyro offsets [{f(self.gyro_offset_dps, '+.2f')}] deg/s, accel offsets "
+                f"[{f((1e3 * v for v in self.accel_offset_g), '+.1f')}] mg; MS5611 C1..C6 [{f(self.prom_c, 'd')}], "
+                f"errors {self.pressure_offset_mbar:+.2f} mbar {self.temperature_offset_c:+.2f} degC")
+
+
+def parts_seed(seed: int) -> int:
+    """The 64-bit seed of the parts' draw for the plant's seed (see PARTS_SPAWN_KEY)."""
+    ss = np.random.SeedSequence(seed, spawn_key=(PARTS_SPAWN_KEY,))
+    return int(ss.generate_state(1, dtype=np.uint64)[0])
+
+
+def draw_parts(table, world: str, seed: int) -> PartsDraw:
+    """The parts' draw (table: parts.PartsTable) from a 64-bit seed, in a fixed order: the gyro's
+    offsets, tempcos, sensitivities, cross-axis (x, y, z / xy .. zy), the same for the
+    accelerometer, then C1..C6, the serial, the pressure and temperature errors."""
+    t = table
+    if check_world(world) == "ideal":
+        return PartsDraw((0.0,) * 3, (0.0,) * 3, (0.0,) * 3, (0.0,) * 6, (0.0,) * 3, (0.0,) * 3, (0.0,) * 3,
+                         (0.0,) * 6, tuple(t.prom_c), 0, 0.0, 0.0)
+    rng = np.array([seed], dtype=np.uint64)
+
+    def clipped(limits) -> tuple[float, ...]:
+        return tuple(float(min(max(lim / 3.0 * gauss(rng, 0), -lim), lim)) for lim in limits)
+
+    g = (clipped((t.gyro_offset_limit_dps,) * 3), clipped((t.gyro_offset_tempco_limit_dps_per_c,) * 3),
+         clipped((t.gyro_sensitivity_limit,) * 3), clipped((t.gyro_cross_axis_limit,) * 6))
+    a = (clipped(t.accel_offset_limit_g), clipped(t.accel_offset_tempco_limit_g_per_c),
+         clipped((t.accel_sensitivity_limit,) * 3), clipped((t.accel_cross_axis_limit,) * 6))
+    prom = tuple(min(max(int(round(c * (1.0 + d))), 0), 0xFFFF)
+                 for c, d in zip(t.prom_c, clipped((t.prom_coefficient_limit,) * 6)))
+    serial = int(abs(gauss(rng, 0)) * 1e6) & 0xFF
+    errors = clipped((t.pressure_offset_limit_mbar, t.temperature_offset_limit_c))
+    return PartsDraw(*g, *a, prom, serial, *errors)
 
 
 def in_world(af: Airframe, world: str) -> Airframe:
