@@ -9,8 +9,9 @@ import math
 from dataclasses import dataclass, field, fields, replace
 
 
-def _p(default: float, lo: float, hi: float, unit: str, doc: str) -> float:
-    return field(default=default, metadata={"range": (lo, hi), "unit": unit, "doc": doc})
+def _p(default: float, lo: float, hi: float, unit: str, doc: str, board: str = "") -> float:
+    """board: the board whose part the parameter acts on ("": every board)."""
+    return field(default=default, metadata={"range": (lo, hi), "unit": unit, "doc": doc, "board": board})
 
 
 @dataclass(frozen=True)
@@ -32,8 +33,9 @@ class SimParams:
     SIM_ACC1_SCAL_Z: float = _p(0.0, -0.5, 0.5, "fraction", "accelerometer scale error, z")
     SIM_ACC1_STUCK: int = _p(0, 0, 7, "bitmask", "axes whose reading holds from when the bit is set: bit 0 = x")
     SIM_GYR_FAIL_MSK: int = _p(0, 0, 1, "bitmask",
-                               "failed gyros: bit 0 = the MPU-6000 (gyro board), which stops answering on the bus")
-    SIM_BARO_DISABLE: int = _p(0, 0, 1, "0/1", "1: the MS5611 (gyro board) stops answering on the bus")
+                               "failed gyros: bit 0 = the MPU-6000 (gyro board), which stops answering on the bus",
+                               board="gyro")
+    SIM_BARO_DISABLE: int = _p(0, 0, 1, "0/1", "1: the MS5611 (gyro board) stops answering on the bus", board="gyro")
 
     @classmethod
     def names(cls) -> list[str]:

@@ -36,9 +36,16 @@ def non_default(name: str):
     return v
 
 
+def board_of(name: str) -> str:
+    """The board a parameter's part is on ("": every board; the SIL flights here fly the paper's)."""
+    return next(f for f in fields(SimParams) if f.name == name).metadata["board"]
+
+
 def families() -> dict[str, list[str]]:
     out: dict[str, list[str]] = {}
     for name in SimParams.names():
+        if board_of(name):                 # a gyro-board part's: flown by the plant alone, below
+            continue
         out.setdefault(name.split("_")[1], []).append(name)
     return out
 
@@ -90,7 +97,7 @@ def reference():
 
 
 def test_every_parameter_is_in_a_family_and_set_away_from_its_default():
-    named = [n for names in FAMILIES.values() for n in names]
+    named = [n for names in FAMILIES.values() for n in names] + [n for n in SimParams.names() if board_of(n)]
     assert sorted(named) == sorted(SimParams.names()) and len(FAMILIES) >= 3
     sp = SimParams().with_pairs([p for pairs in schedule().values() for p in pairs])   # in range, all of them
     for f in fields(SimParams):
@@ -138,11 +145,11 @@ def test_what_a_parameter_needs_is_a_parameter_and_needs_nothing_itself():
     assert non_default("SIM_WIND_TURB") > 0 and non_default("SIM_ENGINE_FAIL") != 0
 
 
-def plant_flight(pairs: list[str]) -> tuple[bytes, bytes]:
+def plant_flight(pairs: list[str], board: str = "paper") -> tuple[bytes, bytes]:
     """The plant alone (no firmware: cheap), in the air at hover speeds in the realistic world:
     0.5 s, then the pairs set, then 0.5 s more; its whole state at the set and at the end."""
     af = load_airframe()
-    p = airborne(af, hover_rpm(af), seed=SEED)
+    p = airborne(af, hover_rpm(af), seed=SEED, board=board)
     p.advance(0.5)
     at_set = plant_state(p)
     p.set_params(SimParams().with_pairs(pairs))
@@ -155,7 +162,8 @@ def test_each_parameter_alone_changes_the_flight(name):
     """Set alone (with what it acts through, NEEDS, in both flights), away from its default."""
     need = NEEDS.get(name)
     base = [f"{need}={non_default(need)}"] if need else []
-    set_ref, end_ref = plant_flight(base)
-    set_alone, end_alone = plant_flight(base + [f"{name}={non_default(name)}"])
+    board = board_of(name) or "paper"
+    set_ref, end_ref = plant_flight(base, board)
+    set_alone, end_alone = plant_flight(base + [f"{name}={non_default(name)}"], board)
     assert set_alone == set_ref                                        # the same flight until the set...
     assert end_alone != end_ref, f"{name} = {non_default(name)} changed nothing"      # ...then not
