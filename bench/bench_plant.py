@@ -6,6 +6,7 @@ Three ways of calling it:
                 every call: how a firmware backend drives it;
   - per-step:   2,000 calls per simulated second, one step each, with adc_counts().
 Prints medians of 7 runs. Wall-clock time is read here only, never in the SIL.
+`--board gyro` adds the gyro board's parts (MPU-6000 awake at 1 kHz, MS5611: sil/plant/parts.py).
 """
 from __future__ import annotations
 
@@ -21,8 +22,13 @@ from hexsil.sil.plant.simparams import SimParams
 SIM_SECONDS = 10.0
 
 
+BOARD = sys.argv[sys.argv.index("--board") + 1] if "--board" in sys.argv else "paper"
+
+
 def make() -> Plant:
-    p = Plant(load_airframe(), PlantConfig(seed=1, params=SimParams(SIM_WIND_SPD=3.0, SIM_WIND_TURB=1.0)))
+    p = Plant(load_airframe(), PlantConfig(seed=1, board=BOARD, params=SimParams(SIM_WIND_SPD=3.0, SIM_WIND_TURB=1.0)))
+    if BOARD != "paper":
+        p.set_part_config(bytes((0, 3, 0x18, 0x10, 0x00, 4, 4, 0)))   # as a driver leaves it: awake, 42 Hz
     p.set_pulses([940] * 6)
     p.advance(1.2)
     p.set_pulses([1330] * 6)
@@ -70,7 +76,7 @@ def main() -> int:
     results = {name: measure(fn) for name, fn in
                (("batch", run_batch), ("per-tick", run_per_tick), ("per-step", run_per_step))}
     for name, r in results.items():
-        print(f"plant {name:9s}: {r['us_per_step']:6.2f} us/step  real-time factor {r['rtf']:7.0f}x  "
+        print(f"plant {BOARD} {name:9s}: {r['us_per_step']:6.2f} us/step  real-time factor {r['rtf']:7.0f}x  "
               f"(median of 7, {SIM_SECONDS:g} s simulated, {r['steps']} steps)")
     if "--json" in sys.argv:
         print(json.dumps(results))
