@@ -23,7 +23,9 @@ HASH_STAMP := $(B)/build_hash
 $(shell mkdir -p $(B) && { [ "$$(cat $(HASH_STAMP) 2>/dev/null)" = "$(BUILD_HASH)" ] || echo "$(BUILD_HASH)" > $(HASH_STAMP); })
 SRC      := $(wildcard src/*.c)
 AVR_SRC  := $(SRC) $(wildcard hal/avr/*.c)
-HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c
+# the gyro board's SPI parts, modelled once for the host build and the emulator (hal/sim/spi_parts.h)
+PARTS_SRC := hal/sim/spi_parts.c hal/sim/mpu6000_model.c hal/sim/ms5611_model.c
+HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c $(PARTS_SRC)
 HDRS     := $(wildcard src/*.h common/*.h common/generated/*.h hal/*.h hal/*/*.h ../protocol/*.h ../protocol/generated/c/*.h ../protocol/generated/c/hexsil/*.h) $(HASH_STAMP)
 
 INCLUDES := -I. -Isrc -Icommon -I.. -isystem ../protocol/generated/c -DFW_BUILD_HASH='"$(BUILD_HASH)"'
@@ -123,7 +125,7 @@ clean:
 	rm -rf $(B)
 
 # The whole firmware as a shared library: the SIL's fast in-process backend (ctypes).
-INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/lib/hal_lib.c
+INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/host/spi_host.c hal/lib/hal_lib.c $(PARTS_SRC)
 inproc: $(B)/lib/libhexsil_fw.so
 $(B)/lib/libhexsil_fw.so: $(INPROC_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
@@ -136,6 +138,14 @@ $(B)/lib/libhexsil_plantside.so: hal/sim/shm_plant.c $(HDRS) Makefile
 	@mkdir -p $(dir $@)
 	$(HOST_CC) $(HOST_FLAGS) -D_GNU_SOURCE -shared -fPIC -o $@ hal/sim/shm_plant.c
 .PHONY: plantside
+
+# The parts' register models behind the host board's SPI door, for ctypes tests
+# (tests/firmware/test_parts_models.py): the models, spi_host.c and the host board's clock.
+partslib: $(B)/lib/libhexsil_parts.so
+$(B)/lib/libhexsil_parts.so: $(PARTS_SRC) hal/host/spi_host.c hal/host/host_board.c $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(PARTS_SRC) hal/host/spi_host.c hal/host/host_board.c
+.PHONY: partslib
 
 # The portable pieces with no HAL calls, as a shared library for ctypes tests.
 LIB_SRC := src/fixmath.c src/attitude.c src/mixer.c

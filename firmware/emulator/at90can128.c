@@ -159,6 +159,12 @@ typedef struct at90 {
         uint8_t tim_h; /* CANTIMH latched when CANTIML is read */
     } can;
     avr_cycle_timer_t spi_raise; /* simavr's SPI completion timer, found by its param */
+    struct {
+        uint8_t busy;          /* a master transfer is shifting */
+        uint8_t rx;            /* the receive buffer: the byte MISO carried in the last transfer */
+        uint64_t start, end;   /* the last transfer's SPDR write and timed end (SPIF) cycles */
+        uint32_t early;        /* slave answers that arrived while a transfer was still shifting */
+    } spim;
     char last_error[256];
 } at90_t;
 
@@ -1188,7 +1194,27 @@ static void ee_write(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
         avr_raise_interrupt(avr, &p->ready); /* EE_READY is a level: ready now */
 }
 
-/* ---- SPI: the transfer time from SPR1:0 and SPI2X (simavr uses 100 us) -------------------- */
+/* ---- SPI: the transfer time from SPR1:0 and SPI2X (simavr uses 100 us) --------------------
+ * A master transfer takes 8 SCK periods (datasheet §18.5: SCK = f/4, 16, 64, 128 from SPR1:0,
+ * doubled by SPI2X). At its end simavr's completion callback sets SPIF and raises
+ * SPI_IRQ_OUTPUT with the byte sent; a slave (emulator/spi_bus.c) answers from that notify by
+ * raising SPI_IRQ_INPUT, so the byte it shifted out arrives at the same cycle, the transfer's end.
+ * simavr 1.6 sets SPIF whenever SPI_IRQ_INPUT is raised: an answer that arrived while the
+ * transfer is still shifting would set SPIF early. Such answers are counted (an error in the
+ * slave: at90can128_spi_early_answers) and noted as the core's last error.
+ * simavr 1.6 also returns 0 for a second read of SPDR (it empties its input register); the part
+ * keeps the received byte in its receive buffer until the next transfer ends (§18.5.3): SPDR reads
+ * return the byte last received. */
+static avr_cycle_count_t spi_done(avr_t *avr, avr_cycle_count_t when, void *param)
+{
+    at90_t *m = param;
+    m->spim.busy = 0;
+    m->spim.end = when;
+    if (m->spi_raise)
+        m->spi_raise(avr, when, &m->spi); /* SPIF, and SPI_IRQ_OUTPUT: the slave answers now */
+    return 0;
+}
+
 static void spi_data_write(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
 {
     at90_t *m = param;
@@ -1199,12 +1225,37 @@ static void spi_data_write(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *para
         m->spi_raise = find_timer(avr, &m->spi, 0);
     if (!m->spi_raise)
         return;
+    avr_cycle_timer_cancel(avr, m->spi_raise, &m->spi); /* simavr's 100 us: replaced by ours */
     static const uint16_t div[4] = {4, 16, 64, 128};
     uint8_t spcr = rd(avr, SPCR);
     uint32_t d = div[spcr & 3];
     if (rd(avr, SPSR) & BIT(SPI2X))
         d /= 2;
-    avr_cycle_timer_register(avr, 8 * d, m->spi_raise, &m->spi);
+    m->spim.busy = 1;
+    m->spim.start = avr->cycle;
+    avr_cycle_timer_register(avr, 8 * d, spi_done, m);
+}
+
+static uint8_t spi_data_read(avr_t *avr, avr_io_addr_t addr, void *param)
+{
+    at90_t *m = param;
+    (void)orig_read(m, addr); /* simavr clears SPIF on an SPDR read */
+    (void)avr;
+    return m->spim.rx;
+}
+
+static void spi_input_notify(avr_irq_t *irq, uint32_t value, void *param)
+{
+    (void)irq;
+    at90_t *m = param;
+    avr_t *avr = &m->core;
+    m->spim.rx = (uint8_t)value;
+    if (m->spim.busy) {
+        m->spim.early++;
+        snprintf(m->last_error, sizeof m->last_error,
+                 "SPI: a slave answered at cycle %llu, before the transfer's end (SPIF early)",
+                 (unsigned long long)avr->cycle);
+    }
 }
 
 /* ---- the CAN controller stub -------------------------------------------------------------- */
@@ -1372,6 +1423,8 @@ static void at90_fixup_reset(avr_io_t *io)
 {
     at90_t *m = (at90_t *)((char *)io - offsetof(at90_t, fixup));
     avr_t *avr = &m->core;
+    m->spim.busy = 0; /* avr_reset dropped the transfer's timer; SPDR resets to 0 */
+    m->spim.rx = 0;
     /* level-triggered INTn pins are not polled every cycle (OC3B/C share PE4/5 with INT4/5) */
     for (uint8_t n = 0; n < 8; n++)
         avr_extint_set_strict_lvl_trig(avr, n, 0);
@@ -1529,6 +1582,8 @@ static void at90_init(avr_t *avr)
     wrap_write(m, EECR, ee_write); /* replaces simavr's EEPROM control handler */
     m->orig_w[AVR_DATA_TO_IO(EECR)].c = NULL;
     wrap_write(m, SPDR, spi_data_write);
+    wrap_read(m, SPDR, spi_data_read);
+    avr_irq_register_notify(m->spi.io.irq + SPI_IRQ_INPUT, spi_input_notify, m);
     for (uint16_t a = CANGCON; a <= CANMSG; a++) {
         if (a == CANGIE || a == CANIE2 || a == CANIE1 || a == CANBT1 || a == CANBT2 || a == CANBT3 ||
             a == CANTCON || a == CANPAGE)
@@ -1593,3 +1648,9 @@ avr_timer_t *at90can128_timer(avr_t *avr, int n)
 avr_adc_t *at90can128_adc(avr_t *avr) { return &AT90(avr)->adc; }
 uint64_t at90can128_sleep_cycles(avr_t *avr) { return AT90(avr)->sleep_cycles; }
 const char *at90can128_last_error(avr_t *avr) { return AT90(avr)->last_error; }
+uint32_t at90can128_spi_early_answers(avr_t *avr) { return AT90(avr)->spim.early; }
+void at90can128_spi_last_transfer(avr_t *avr, uint64_t *start_cycle, uint64_t *end_cycle)
+{
+    *start_cycle = AT90(avr)->spim.start;
+    *end_cycle = AT90(avr)->spim.end;
+}

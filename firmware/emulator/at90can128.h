@@ -118,4 +118,10 @@ void at90can128_uart_rx_flush(avr_t *avr, int n);
 /* The watchdog timeout now in CPU cycles (0 if disabled). */
 uint64_t at90can128_watchdog_period(avr_t *avr);
 
+/* SPI (master): slave answers that arrived while a transfer was still shifting (they would set
+ * SPIF early: none from emulator/spi_bus.c, which answers at the transfer's timed end), and the
+ * last transfer's SPDR-write and timed-end (SPIF) cycles. */
+uint32_t at90can128_spi_early_answers(avr_t *avr);
+void at90can128_spi_last_transfer(avr_t *avr, uint64_t *start_cycle, uint64_t *end_cycle);
+
 #endif

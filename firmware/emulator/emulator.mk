@@ -7,7 +7,7 @@ EMU_DIR    := emulator
 EMU_CFLAGS := -O2 -g -std=gnu11 -D_GNU_SOURCE $(WARN) -Wno-missing-field-initializers -I. -Icommon -I.. -isystem /usr/include/simavr \
               -isystem ../protocol/generated/c
 EMU_LIBS   := -lsimavr -lelf -lm
-EMU_COMMON := $(EMU_DIR)/at90can128.c $(EMU_DIR)/harness.c
+EMU_COMMON := $(EMU_DIR)/at90can128.c $(EMU_DIR)/harness.c $(EMU_DIR)/spi_bus.c $(PARTS_SRC)
 EMU_HDRS   := $(wildcard $(EMU_DIR)/*.h) $(HDRS)
 
 emulator: $(B)/emulator/hexsil-avr-board $(B)/emulator/hexsil-avr-probe

@@ -6,6 +6,9 @@
  *   gpior0 <value> <cycle>                      the firmware wrote GPIOR0 (a cycle marker)
  *   adc <channel> <cycle>                       an ADC conversion started on that channel
  *   reset watchdog <pc, hex> <cycle>            the watchdog timed out there
+ *   spi <part> <mosi> <miso> <start_cycle> <end_cycle> <sck_hz>
+ *                                               with --parts: a byte on the SPI bus (part -1:
+ *                                               none selected), SPDR write and SPIF cycles
  *   end <cycle> fault=<name> sleep=<cycles> stack_peak=<bytes> static_ram=<bytes> resets=<n>
  *       rx_dropped=<uart0>,<uart1> rx_overruns=<uart0>,<uart1> timer1_start=<cycle>  (one line)
  *
@@ -18,6 +21,7 @@
 #include <string.h>
 
 #include "harness.h"
+#include "spi_bus.h"
 
 #define PROG "hexsil-avr-probe"
 
@@ -34,6 +38,12 @@ static void usage(FILE *f)
             "                      first start bit at US microseconds, back to back (repeatable)\n"
             "  --eeprom FILE       raw 4096-byte EEPROM image: loaded if it exists, saved at the end\n"
             "  --allow-resets      a watchdog reset is counted, not a fault\n"
+            "  --parts ID          the board's SPI parts (hal/sim/spi_parts.h) for board id ID (1: gyro,\n"
+            "                      MPU-6000 CS PB0, MS5611 CS PG1; strap PA0, PA1), powered on at 0\n"
+            "  --prom HEX          the MS5611's eight PROM words (32 hex digits, word 0 first)\n"
+            "  --imu A,B,...       the seven MPU-6000 data words (decimal, 0-65535)\n"
+            "  --baro D1,D2        the MS5611's D1 and D2 (decimal, 24-bit)\n"
+            "  --alive MASK        the parts that answer (bit 0 MPU-6000, bit 1 MS5611; default 3)\n"
             "exit status: 0 no fault, 1 fault, 2 usage or load error\n");
 }
 
@@ -137,6 +147,34 @@ static void on_watchdog(void *ctx, uint32_t pc, uint64_t cycle)
     printf("reset watchdog 0x%04" PRIx32 " %" PRIu64 "\n", pc, cycle);
 }
 
+static void on_spi(void *ctx, int part, uint8_t mosi, uint8_t miso, uint64_t start, uint64_t end, uint32_t sck)
+{
+    (void)ctx;
+    printf("spi %d %u %u %" PRIu64 " %" PRIu64 " %" PRIu32 "\n", part, mosi, miso, start, end, sck);
+}
+
+static int parse_list(const char *s, uint32_t *out, int n)
+{
+    for (int i = 0; i < n; i++) {
+        char *end;
+        if (!s || *s < '0' || *s > '9')
+            return -1;
+        errno = 0;
+        unsigned long v = strtoul(s, &end, 10);
+        if (errno || v > 0xFFFFFFFFul)
+            return -1;
+        out[i] = (uint32_t)v;
+        if (i + 1 < n) {
+            if (*end != ',')
+                return -1;
+            s = end + 1;
+        } else if (*end) {
+            return -1;
+        }
+    }
+    return 0;
+}
+
 static int cmp_rx(const void *a, const void *b)
 {
     const struct rx_spec *x = a, *y = b;
@@ -151,6 +189,10 @@ int main(int argc, char **argv)
     int allow_resets = 0;
     struct rx_spec *rx = NULL;
     size_t nrx = 0;
+    int parts = -1;
+    uint16_t prom[8] = {0};
+    uint16_t imu[7] = {0};
+    uint32_t baro[2] = {0}, alive = 3;
 
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -192,6 +234,37 @@ int main(int argc, char **argv)
             rx = n;
             rx[nrx++] = r;
             i++;
+        } else if (!strcmp(a, "--parts")) {
+            uint32_t id;
+            if (parse_u32(v, &id) || id > 3)
+                die_usage("--parts wants a board id 0-3, got '%s'", v ? v : "");
+            parts = (int)id;
+            i++;
+        } else if (!strcmp(a, "--prom")) {
+            if (!v || strlen(v) != 32)
+                die_usage("--prom wants 32 hex digits, got '%s'", v ? v : "");
+            for (int k = 0; k < 32; k++) {
+                int h = hexval(v[k]);
+                if (h < 0)
+                    die_usage("--prom wants 32 hex digits, got '%s'", v);
+                prom[k / 4] = (uint16_t)(prom[k / 4] << 4 | h);
+            }
+            i++;
+        } else if (!strcmp(a, "--imu")) {
+            uint32_t w[7];
+            if (parse_list(v, w, 7))
+                die_usage("--imu wants seven words A,B,C,D,E,F,G, got '%s'", v ? v : "");
+            for (int k = 0; k < 7; k++)
+                imu[k] = (uint16_t)w[k];
+            i++;
+        } else if (!strcmp(a, "--baro")) {
+            if (parse_list(v, baro, 2))
+                die_usage("--baro wants D1,D2, got '%s'", v ? v : "");
+            i++;
+        } else if (!strcmp(a, "--alive")) {
+            if (parse_u32(v, &alive) || alive > 3)
+                die_usage("--alive wants a mask 0-3, got '%s'", v ? v : "");
+            i++;
         } else if (!strcmp(a, "--eeprom")) {
             if (!v || !*v)
                 die_usage("--eeprom wants a file name%s", "");
@@ -220,6 +293,16 @@ int main(int argc, char **argv)
         return 2;
     }
     emu_allow_resets(e, allow_resets);
+    if (parts >= 0) {
+        const spi_bus_pin_t cs[SPI_PARTS_COUNT] = {{'B', 0}, {'G', 1}}, strap[2] = {{'A', 0}, {'A', 1}};
+        if (spi_bus_attach(e, cs, strap, (uint8_t)parts)) {
+            fprintf(stderr, PROG ": error: the core has no SPI or port for the parts\n");
+            return 2;
+        }
+        spi_bus_set_monitor(on_spi, NULL);
+        spi_parts_attach((uint8_t)parts, prom);
+        spi_parts_sense(0, imu, baro, (uint8_t)alive);
+    }
     for (int ch = 0; ch < 8; ch++)
         emu_set_adc_mv(e, ch, adc_mv[ch]);
     uint32_t f = emu_f_cpu(e);

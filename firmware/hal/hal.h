@@ -88,4 +88,16 @@ void hal_debug_mark(uint8_t what);
  * interrupts that come meanwhile (hal/avr/clock_avr.c); on the host, the next lockstep frame. */
 void hal_wait(uint32_t wake_us);
 
+/* The firmware's SPI door (issue 29, /work/study/gyro-spec.md; declared by the driver engineer:
+ * this text is the spec's). On the AVR hal/avr/spi_avr.c, on the host boards hal/host/spi_host.c
+ * over the parts' models (hal/sim/spi_parts.h). */
+#define HAL_SPI_MPU6000 0
+#define HAL_SPI_MS5611  1
+#define HAL_SPI_SLOW 0      /* 1 MHz SCK (F_CPU/16): the MPU-6000's configuration writes */
+#define HAL_SPI_FAST 1      /* 8 MHz SCK (F_CPU/2, SPI2X): data reads, the MS5611 */
+void hal_spi_begin(uint8_t device, uint8_t speed);   /* chip select low */
+uint8_t hal_spi_transfer(uint8_t out);               /* one byte out, one in; waits for SPIF */
+void hal_spi_end(void);                              /* chip select high */
+uint8_t hal_board_id(void);                          /* the board id strap (host: HELLO's board=) */
+
 #endif
