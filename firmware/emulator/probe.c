@@ -9,6 +9,8 @@
  *   spi <part> <mosi> <miso> <start_cycle> <end_cycle> <sck_hz>
  *                                               with --parts: a byte on the SPI bus (part -1:
  *                                               none selected), SPDR write and SPIF cycles
+ *   spi_early <n>                               with --parts, after the end line: slave answers
+ *                                               that came before a transfer's end (0)
  *   end <cycle> fault=<name> sleep=<cycles> stack_peak=<bytes> static_ram=<bytes> resets=<n>
  *       rx_dropped=<uart0>,<uart1> rx_overruns=<uart0>,<uart1> timer1_start=<cycle>  (one line)
  *
@@ -22,6 +24,7 @@
 
 #include "harness.h"
 #include "spi_bus.h"
+#include "at90can128.h"
 
 #define PROG "hexsil-avr-probe"
 
@@ -322,6 +325,8 @@ int main(int argc, char **argv)
            emu_cycle(e), emu_fault_name(fault), emu_sleep_cycles(e), emu_stack_peak(e), emu_static_ram(e),
            emu_watchdog_resets(e), emu_uart_rx_dropped(e, 0), emu_uart_rx_dropped(e, 1),
            emu_uart_rx_overruns(e, 0), emu_uart_rx_overruns(e, 1), emu_timer1_start_cycle(e));
+    if (parts >= 0) /* the end line's last field, with --parts only */
+        printf("spi_early %" PRIu32 "\n", at90can128_spi_early_answers(emu_avr(e)));
     fflush(stdout);
     if (fault)
         fprintf(stderr, PROG ": fault: %s\n", emu_fault_text(e));

@@ -33,6 +33,7 @@ class Run:
     gpior0: list = dataclasses.field(default_factory=list)                        # [(value, cycle)]
     adc: list = dataclasses.field(default_factory=list)                           # [(channel, cycle)]
     resets: list = dataclasses.field(default_factory=list)                        # [(pc, cycle)]
+    spi: list = dataclasses.field(default_factory=list)  # [(part, mosi, miso, start, end, sck_hz)] (--parts)
     end: dict = dataclasses.field(default_factory=dict)
 
     def rises(self, ch: int) -> list[int]:
@@ -63,6 +64,10 @@ def parse(r: subprocess.CompletedProcess) -> Run:
             run.gpior0.append((int(f[1]), int(f[2])))
         elif f[0] == "adc":
             run.adc.append((int(f[1]), int(f[2])))
+        elif f[0] == "spi_early":
+            run.end["spi_early"] = f[1]
+        elif f[0] == "spi":
+            run.spi.append(tuple(int(x) for x in f[1:7]))
         elif f[0] == "reset" and f[1] == "watchdog":
             run.resets.append((int(f[2], 16), int(f[3])))
         elif f[0] == "end":
