@@ -36,7 +36,7 @@ static const uint64_t conv_ns[5] = {600000ULL, 1170000ULL, 2280000ULL, 4540000UL
 
 static uint16_t prom[8];
 static uint64_t ready_ns;        /* answers from this time on (reset reload) */
-static uint8_t converting, spoiled_conv, conv_d2, conv_osr;
+static uint8_t converting, spoiled_conv;
 static uint64_t conv_end_ns;
 static uint32_t conv_value;      /* latched at the conversion's start */
 static uint8_t result_valid;     /* a finished, unspoiled conversion not yet read */
@@ -107,8 +107,6 @@ static void command(uint8_t c, uint64_t t_ns)
             return;
         }
         converting = 1;
-        conv_d2 = d2;
-        conv_osr = osr;
         conv_end_ns = t_ns + conv_ns[osr];
         conv_value = spi_parts_sense_at(t_ns)->baro[d2] & 0xFFFFFFu;
         result_valid = 0; /* a new conversion: the old result is gone */
@@ -146,8 +144,6 @@ static void command(uint8_t c, uint64_t t_ns)
 uint8_t ms5611_exchange(uint8_t mosi, uint64_t t_ns, uint32_t sck_hz)
 {
     (void)sck_hz; /* up to 20 MHz (Features): the AVR's SPI tops out at 8 MHz */
-    (void)conv_d2;
-    (void)conv_osr;
     if (t_ns < ready_ns)
         return 0xFF; /* reloading the PROM: not answering */
     advance(t_ns);

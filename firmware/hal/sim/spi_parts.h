@@ -9,7 +9,18 @@
  * Time is the board's, in ns (the host's tick time; the emulator's cycle-derived time). The parts
  * power on at t = 0 in spi_parts_attach and keep their state across an AVR reset. A part that is
  * not on the board, not alive (spi_parts_sense) or not answering (starting up) leaves MISO
- * undriven: the byte reads 0xFF. */
+ * undriven: the byte reads 0xFF.
+ *
+ * Wiring (for the lockstep frame v2; not done here):
+ *  - host (hal/host): at HELLO, host_board_set_board(id) (hal/host/spi_host.h) and
+ *    spi_parts_attach(id, prom) once (not again on REBOOT: the parts keep their state); in
+ *    host_board_input (or beside it) spi_parts_sense(time_us * 1000, imu, baro, parts) before the
+ *    firmware's tick; the reply's part_cfg from spi_parts_config() after it.
+ *  - emulator (emulator/board.c): after emu_open, spi_bus_attach(emu, cs, strap, id) with the
+ *    board's CS pins (gyro: MPU-6000 PB0, MS5611 PG1; strap PA0, PA1) and spi_parts_attach(id,
+ *    prom) once; spi_bus_set_clock() with the board's cycle -> ns (c0, cyc_per_us), monotonic;
+ *    at each request spi_parts_sense(t_ns of the request, on that clock, ...) before running the
+ *    frame; part_cfg from spi_parts_config() when the reply is built. */
 #ifndef SPI_PARTS_H
 #define SPI_PARTS_H
 
