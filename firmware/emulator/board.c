@@ -47,6 +47,8 @@
 #include "hal/board_config.h"
 #include "hal/hal.h"
 #include "hal/sim/lockstep_endpoint.h"
+#include "hal/sim/spi_parts.h"
+#include "spi_bus.h"
 #include "hal/sim/uart_timing.h"
 #include "hal/uart_rate.h"
 #include "generated/fw_config.h"
@@ -71,6 +73,7 @@ _Static_assert(FW_F_CPU % 2000000UL == 0, "the board counts whole cycles a half-
 
 static emu_t *emu;
 static uint64_t c0;        /* the cycle of simulated time 0 */
+static int anchored;       /* c0 is known: the first boot is over */
 static uint32_t cyc_per_us;
 static uint64_t frame_cycles; /* one control period (a PWM frame) */
 static uint32_t frame_ns;     /* one UART frame */
@@ -306,6 +309,7 @@ static void anchor(uint64_t timer1_cycle, uint64_t t_us)
 {
     if (timer1_cycle < t_us * cyc_per_us) lockstep_fail(LOCKSTEP_EXIT_FAULT, "the boot's clock would start before cycle 0");
     c0 = timer1_cycle - t_us * cyc_per_us;
+    anchored = 1;
 }
 
 /* What a reset takes from the UART: the bytes queued for the line and the one on it (lost), and
@@ -385,12 +389,35 @@ static void boot(const lockstep_request_in_t *in)
 
 /* A request's sensor values, held while the CPU runs to the next request: the ADC inputs as
  * voltages, the SPI parts' words */
-static void set_sense(const lockstep_sense_t *s)
+static void set_sense(const lockstep_sense_t *s, uint64_t t_us)
 {
     for (int ch = 0; ch < LOCKSTEP_ADC_CHANNELS; ch++) {
         uint32_t c = s->adc[ch] > 1023 ? 1023 : s->adc[ch];
         emu_set_adc_mv(emu, ch, (c * AREF_MV + 1022U) / 1023U); /* ceil: the count round-trips */
     }
+    spi_parts_sense(t_us * 1000ULL, s->imu, s->baro, (uint8_t)s->parts);
+}
+
+/* The parts' clock: simulated time in ns, as the host boards give theirs (host_board_time), never
+ * going back (a boot runs outside simulated time, before the anchor that follows it) */
+static uint64_t parts_clock(void *ctx, uint64_t cycle)
+{
+    static uint64_t last;
+    (void)ctx;
+    uint64_t ns = anchored && cycle > c0 ? (cycle - c0) * 1000ULL / cyc_per_us : 0; /* the first boot: at 0, as the host's */
+    if (ns < last) ns = last;
+    return last = ns;
+}
+
+/* The board's SPI parts, joined to the core, powered on (once: they keep their state across the
+ * AVR's resets), with the board's chip selects and id strap (sil/airframe/boards) */
+static void attach_parts(const lockstep_hello_t *h)
+{
+    static const uint16_t no_prom[LOCKSTEP_PROM_WORDS];
+    const spi_bus_pin_t cs[SPI_PARTS_COUNT] = {{'B', 0}, {'G', 1}}, strap[2] = {{'A', 0}, {'A', 1}};
+    if (spi_bus_attach(emu, cs, strap, h->board_id) != 0) lockstep_fail(LOCKSTEP_EXIT_LOAD, "the core has no SPI for the board's parts");
+    spi_parts_attach(h->board_id, h->prom_given ? h->prom : no_prom);
+    spi_bus_set_clock(parts_clock, NULL);
 }
 
 /* A reply: its pulses (NULL: none), the parts' configuration */
@@ -399,6 +426,7 @@ static void reply(uint16_t type, uint64_t t_us, uint64_t wake_us, const uint16_t
     lockstep_out_t o;
     memset(&o, 0, sizeof o);
     if (pulse) memcpy(o.pulse, pulse, sizeof o.pulse);
+    spi_parts_config(o.part_cfg);
     lockstep_reply(type, t_us, wake_us, &o, tx, n);
 }
 
@@ -517,18 +545,19 @@ int main(int argc, char **argv)
     }
     cyc_per_us = emu_f_cpu(emu) / 1000000U;
     frame_cycles = (uint64_t)FW_CONTROL_DT_US * cyc_per_us;
+    attach_parts(&in.hello);
     boot(&in);
-    set_sense(&in.sense);
+    set_sense(&in.sense, in.time_us);
     reply(LOCKSTEP_HELLO_ACK, in.time_us, in.time_us, NULL, NULL, 0);
     for (;;) {
         lockstep_next(&in);
         if (in.type == LOCKSTEP_REBOOT) {
             sil_reboot(&in);
-            set_sense(&in.sense);
+            set_sense(&in.sense, in.time_us);
             reply(LOCKSTEP_REBOOT_ACK, in.time_us, in.time_us, NULL, NULL, 0);
             continue;
         }
-        set_sense(&in.sense);
+        set_sense(&in.sense, in.time_us);
         receive(in.data, in.n, in.time_us);
         /* to LEAD_US past the start of the frame that holds t: the next tick's conversions then
          * sample the next request's inputs, however the plant's steps fall */

@@ -13,6 +13,8 @@
 #include "hal/hal.h"
 #include "hal/uart_rate.h"
 #include "hal/sim/uart_timing.h"
+#include "hal/sim/spi_parts.h"
+#include "hal/host/spi_host.h"
 #include "generated/fw_config.h"
 #include <stdio.h>
 #include <string.h>
@@ -55,6 +57,10 @@ void host_board_configure(const lockstep_hello_t *h)
     frame_ns = uart_frame_ns(FW_F_CPU, h->baud);
     frame_mode = h->frame_mode;
     vert_mode = h->vert_mode;
+    /* the board's SPI parts power on with it (once: a reboot of the AVR leaves them as they are) */
+    static const uint16_t no_prom[LOCKSTEP_PROM_WORDS];
+    host_board_set_board(h->board_id);
+    spi_parts_attach(h->board_id, h->prom_given ? h->prom : no_prom);
     now_us = boot_us = wdt_reset_us = 0;
     model_cycles = 0;
     rx_len = rx_pos = tx_len = 0;
@@ -158,8 +164,10 @@ uint16_t host_board_input(uint64_t time_us, const lockstep_sense_t *sense, const
         memcpy(pwm_frame, pwm_written, sizeof pwm_frame);
         pwm_frame_index = frame;
     }
-    if (sense) memcpy(adc, sense->adc, sizeof adc);
-    else memset(adc, 0, sizeof adc);
+    static const lockstep_sense_t none;
+    if (!sense) sense = &none;
+    memcpy(adc, sense->adc, sizeof adc);
+    spi_parts_sense(time_us * 1000ULL, sense->imu, sense->baro, (uint8_t)sense->parts); /* from now on */
     if (rx_pos) { /* drop what the firmware has read */
         memmove(rx, rx + rx_pos, (size_t)(rx_len - rx_pos));
         memmove(rx_done, rx_done + rx_pos, (size_t)(rx_len - rx_pos) * sizeof rx_done[0]);
@@ -197,6 +205,7 @@ void host_board_out(lockstep_out_t *out)
 {
     memset(out, 0, sizeof *out);
     memcpy(out->pulse, pwm_frame, sizeof out->pulse);
+    spi_parts_config(out->part_cfg);
 }
 
 uint32_t hal_micros(void) { return (uint32_t)(now_us - boot_us); }
