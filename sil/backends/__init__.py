@@ -54,16 +54,22 @@ class Backend(Protocol):
 
 
 def open_backend(kind: str, *, baud: int, frame: FrameMode, vert_mode: VertMode = VertMode.RATE,
-                 asan: bool = False, avr: AvrOptions = AvrOptions(), params: bytes = b"") -> Backend:
-    """params: a parameter block (protocol/params.py) for the board's EEPROM; none: the defaults."""
+                 asan: bool = False, avr: AvrOptions = AvrOptions(), params: bytes = b"",
+                 firmware_board: str = "paper", board_id: int = 0, prom: Sequence[int] | None = None) -> Backend:
+    """params: a parameter block (protocol/params.py) for the board's EEPROM; none: the defaults.
+    firmware_board: the board the firmware is built for (sil/airframe/boards); board_id and prom:
+    the board it runs on (its id, the MS5611's PROM), told in the HELLO. The two may differ: a
+    build for one board must find out that it sits on the other."""
     if avr.active and kind != "avr":
         raise ValueError("the emulated board's options (its clock, --gdb, --vcd, --profile) need --backend avr")
+    on_board = dict(params=params, board_id=board_id, prom=prom)
     if kind == "process":
-        return FirmwareProcess(build_host(asan=asan), baud=baud, frame=frame, vert_mode=vert_mode, params=params)
+        return FirmwareProcess(build_host(asan=asan, board=firmware_board), baud=baud, frame=frame, vert_mode=vert_mode,
+                               **on_board)
     if kind == "avr":
-        board, elf = build_avr()
-        return FirmwareProcess(board, baud=baud, frame=frame, vert_mode=vert_mode, args=[*avr.args(), elf],
-                               timeout_s=avr.timeout_s, params=params)
+        emulated, elf = build_avr(firmware_board)
+        return FirmwareProcess(emulated, baud=baud, frame=frame, vert_mode=vert_mode, args=[*avr.args(), elf],
+                               timeout_s=avr.timeout_s, **on_board)
     if kind == "inproc":
-        return InProcessBackend(baud=baud, frame=frame, vert_mode=vert_mode, lib=build_inproc(), params=params)
+        return InProcessBackend(baud=baud, frame=frame, vert_mode=vert_mode, lib=build_inproc(firmware_board), **on_board)
     raise ValueError(f"backend {kind!r} unknown; choose one of {', '.join(BACKENDS)}")

@@ -33,34 +33,53 @@ PLANTSIDE_LIB = BUILD_DIR / "lib" / "libhexsil_plantside.so"
 INPROC_LIB = BUILD_DIR / "lib" / "libhexsil_fw.so"
 AVR_ELF = BUILD_DIR / "avr" / "hexsil.elf"
 AVR_BOARD = BUILD_DIR / "emulator" / "hexsil-avr-board"
+DEFAULT_BOARD = "paper"     # sil/airframe/board.py's: its firmware builds into BUILD_DIR itself
 
 
-def make(*targets: str) -> None:
-    """make -C firmware TARGETS into BUILD_DIR; a failure is a FirmwareError with make's output."""
+def board_build_dir(board: str = DEFAULT_BOARD) -> Path:
+    """Where the firmware for a board builds (make BOARD=...): the paper's board into BUILD_DIR,
+    as `make -C firmware` does, another into BUILD_DIR/<board>. The emulator and the plant's side
+    of the mailbox serve every board: they live in BUILD_DIR."""
+    return BUILD_DIR if board == DEFAULT_BOARD else BUILD_DIR / board
+
+
+def firmware_paths(board: str = DEFAULT_BOARD) -> dict[str, Path]:
+    """The firmware artefacts built for a board: host, asan, inproc, elf."""
+    d = board_build_dir(board)
+    return {"host": d / "host" / "hexsil-fw", "asan": d / "host-asan" / "hexsil-fw",
+            "inproc": d / "lib" / "libhexsil_fw.so", "elf": d / "avr" / "hexsil.elf"}
+
+
+def make(*targets: str, board: str = DEFAULT_BOARD) -> None:
+    """make -C firmware TARGETS BOARD=board into its build folder; a failure is a FirmwareError
+    with make's output."""
     if not (FIRMWARE_DIR / "Makefile").exists():
         raise FirmwareError(f"the firmware sources are missing: no {FIRMWARE_DIR / 'Makefile'}")
     try:
-        r = subprocess.run(["make", "-s", "-C", str(FIRMWARE_DIR), f"B={BUILD_DIR}", *targets],
-                           capture_output=True, text=True)
+        r = subprocess.run(["make", "-s", "-C", str(FIRMWARE_DIR), f"B={board_build_dir(board)}", f"BOARD={board}",
+                            *targets], capture_output=True, text=True)
     except FileNotFoundError:
         raise FirmwareError("make is not installed (tools/apt-packages.txt lists what the firmware needs)") from None
     if r.returncode != 0:
         raise FirmwareError(f"make {' '.join(targets)} failed", r.returncode, r.stdout + r.stderr)
 
 
-def build_host(asan: bool = False) -> Path:
-    """The host firmware (and the plant side of its mailbox); returns the binary."""
-    make("host-asan" if asan else "host", "plantside")
-    return ASAN_BINARY if asan else HOST_BINARY
+def build_host(asan: bool = False, board: str = DEFAULT_BOARD) -> Path:
+    """The host firmware for a board (and the plant side of its mailbox); returns the binary."""
+    make("plantside")
+    make("host-asan" if asan else "host", board=board)
+    return firmware_paths(board)["asan" if asan else "host"]
 
 
-def build_inproc() -> Path:
-    """The firmware as a shared library; returns it."""
-    make("inproc")
-    return INPROC_LIB
+def build_inproc(board: str = DEFAULT_BOARD) -> Path:
+    """The firmware for a board as a shared library; returns it."""
+    make("inproc", board=board)
+    return firmware_paths(board)["inproc"]
 
 
-def build_avr() -> tuple[Path, Path]:
-    """The real AT90CAN128 ELF and the emulated board that runs it; returns (board, elf)."""
-    make("avr", "emulator", "plantside")
-    return AVR_BOARD, AVR_ELF
+def build_avr(board: str = DEFAULT_BOARD) -> tuple[Path, Path]:
+    """The real AT90CAN128 ELF for a board and the emulated board that runs it; returns
+    (the emulated board, the ELF)."""
+    make("emulator", "plantside")
+    make("avr", board=board)
+    return AVR_BOARD, firmware_paths(board)["elf"]

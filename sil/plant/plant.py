@@ -153,7 +153,7 @@ class Plant:
         P[K.P_G0] = adxl335.STANDARD_G
         P[K.P_VS], P[K.P_VREF], P[K.P_ADC_FULL] = s.supply_v, s.adc_vref_v, float(1 << s.adc_bits)
         self._P = P
-        board = load_board(config.board)
+        self.board = board = load_board(config.board)     # what the craft carries (sil/airframe/boards)
         fitted = (parts.MPU6000 if board.has("mpu6000") else 0) | (parts.MS5611 if board.has("ms5611") else 0)
         # the parts' own draw (its own stream): None on a board without them, which draws nothing new
         self.parts_draw: PartsDraw | None = None

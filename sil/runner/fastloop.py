@@ -61,7 +61,7 @@ def make_fast_loop(step_fn):
                 if f != 0:                             # never trust it: Python names the field
                     fault[0], fault[1], fault[2] = f, np.uint64(t // 1000), w
                     return FIRMWARE_BROKE_PROTOCOL
-                apply_out(out, pwm, inputs)
+                apply_out(out, pwm, S)
                 MODE[0] = K.INPUT_PULSES
                 m = int(ntx[0])
                 for j in range(m):

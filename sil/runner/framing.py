@@ -9,10 +9,10 @@ import numpy as np
 
 from hexsil.protocol.generated.lockstep_layout import (OUT_BYTES, OUT_OFFSET, PART_CFG_BYTES, PWM_CHANNELS,
                                                        SENSE_BYTES, SENSE_OFFSET)
-from hexsil.sil.plant import kernel as K
+from hexsil.sil.plant import kernel as K, parts
 from hexsil.sil.plant.jit import kernel_jit
 
-SENSE_ADC = SENSE_OFFSET["adc"]
+SENSE_ADC, SENSE_IMU, SENSE_BARO, SENSE_PARTS = (SENSE_OFFSET[k] for k in ("adc", "imu", "baro", "parts"))
 OUT_PULSE, OUT_PART_CFG = OUT_OFFSET["pulse"], OUT_OFFSET["part_cfg"]
 
 
@@ -31,10 +31,20 @@ def _put16(buf, at, v):
 @kernel_jit
 def fill_sense(S, sense):
     """The sense block from the plant S (a KernelState) now: the ADXL335's counts on ADC0-2
-    (the other channels 0)."""
-    AUX = S.AUX
+    (the other channels 0); on a board with SPI parts, their words and which of them answer
+    (sil/plant/parts.py; on the paper's board these bytes stay 0)."""
+    AUX, P = S.AUX, S.P
     for a in range(3):
         _put16(sense, SENSE_ADC + 2 * a, np.uint16(AUX[K.A_COUNTS + a]))
+    if P[K.P_PARTS] != 0.0:
+        imu, baro = np.empty(7, np.int64), np.empty(2, np.int64)
+        alive = parts.sense(AUX, P, imu, baro)
+        for i in range(7):
+            _put16(sense, SENSE_IMU + 2 * i, imu[i])
+        for i in range(2):
+            _put16(sense, SENSE_BARO + 4 * i, baro[i] & 0xFFFF)
+            _put16(sense, SENSE_BARO + 4 * i + 2, (baro[i] >> 16) & 0xFFFF)
+        _put16(sense, SENSE_PARTS, alive)
 
 
 @kernel_jit
@@ -45,10 +55,13 @@ def take_pulses(out, pwm):
 
 
 @kernel_jit
-def apply_out(out, pwm, inputs):
-    """A checked reply into the plant: the pulses to its ESC inputs (us)."""
+def apply_out(out, pwm, S):
+    """A checked reply into the plant S: the pulses to its ESC inputs (us), the parts'
+    configuration to their models (from their next sample)."""
     for i in range(PWM_CHANNELS):
-        inputs[i] = pwm[i] * 0.5
+        S.inputs[i] = pwm[i] * 0.5
+    if S.P[K.P_PARTS] != 0.0:
+        parts.configure(S.P, out[OUT_PART_CFG:OUT_PART_CFG + PART_CFG_BYTES], False)
 
 
 assert PART_CFG_BYTES == OUT_BYTES - OUT_PART_CFG

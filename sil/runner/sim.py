@@ -25,6 +25,7 @@ from hexsil.protocol.frame_mode import FrameMode
 from hexsil.protocol.params import CONTROL_TICK_NS, block_of as fw_param_block
 from hexsil.protocol.vert_mode import VertMode
 from hexsil.sil.airframe import DEFAULT_AIRFRAME, load_airframe
+from hexsil.sil.airframe.board import load_board
 from hexsil.sil.backends import BACKENDS, AvrOptions, open_backend
 from hexsil.sil.runner import framing
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
@@ -82,6 +83,7 @@ class SimConfig:
     max_step_s: float = 0.005             # with a pty: look at it at least this often (simulated)
     fast: bool = True                     # the compiled inner loop where the backend allows it
     fw_params: tuple = ()                 # firmware parameters (NAME, VALUE) for its EEPROM (--params FILE); (): defaults
+    firmware_board: str = ""              # the board the firmware is built for; "": the craft's (plant.board)
 
     def __post_init__(self) -> None:
         if self.backend not in BACKENDS:
@@ -94,6 +96,8 @@ class SimConfig:
             object.__setattr__(self, "frame", FrameMode.parse(self.frame))
         object.__setattr__(self, "vert_mode", VertMode.parse(self.vert_mode))
         object.__setattr__(self, "fw_params", tuple(dict(self.fw_params).items()))
+        if self.firmware_board:
+            load_board(self.firmware_board)            # an unknown board: BoardError (a ValueError) naming the boards
         fw_param_block(self.fw_params)                  # a name or value the firmware would refuse: ValueError now
         PACING.check("pacing", self.pacing)
         SEED.check("seed", self.plant.seed)
@@ -188,8 +192,11 @@ class Sim:
         self.fw_reports = FirmwareReports()          # the firmware's last words on its UART (armed?)
         self._pending: list[ControlRequest] = []
         self._serial = 0
+        board = self.plant.board
         self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, vert_mode=cfg.vert_mode,
-                               asan=cfg.asan, avr=cfg.avr, params=fw_param_block(cfg.fw_params))
+                               asan=cfg.asan, avr=cfg.avr, params=fw_param_block(cfg.fw_params),
+                               firmware_board=cfg.firmware_board or board.name, board_id=board.id,
+                               prom=self.plant.ms5611_prom() if board.has("ms5611") else None)
         if cfg.pacing > 0:
             self.fw.set_spin(0)                # paced: the firmware sleeps between exchanges
         try:
@@ -219,6 +226,7 @@ class Sim:
         self._rx_carry_t = np.zeros(0, dtype=np.int64)
         self._rx_carry = b""
         self._sense = framing.buffers()[0]          # the Python path's sense block
+        self._has_parts = bool(self.plant.board.spi_parts)
         self._fast = None
         if cfg.fast and self.fw.c_step is not None:
             self._fast = _fast_loop_for(self.fw.c_step)
@@ -329,6 +337,8 @@ class Sim:
                 framing.fill_sense(plant.kernel_state, self._sense)
                 r = self.fw.step(t // 1000, self._sense.tobytes(), rx)
                 plant.set_pulses(r.pulse_us)
+                if self._has_parts:
+                    plant.set_part_config(r.part_cfg)
                 link.down.push(r.tx, t)
                 self.fw_reports.add(r.tx)
                 self.last_reply = r
@@ -369,7 +379,8 @@ class Sim:
             if fb.exchanges[0]:
                 self.exchanges += int(fb.exchanges[0])
                 self.fw.wake_us = int(fb.wake[0]) // 1000
-                self.last_reply = StepReply(int(p.time_ns // 1000), self.fw.wake_us, tuple(int(v) for v in fb.pwm), b"")
+                self.last_reply = StepReply(int(p.time_ns // 1000), self.fw.wake_us, tuple(int(v) for v in fb.pwm), b"",
+                                            fb.out[framing.OUT_PART_CFG:].tobytes())
             if status == FIRMWARE_FAILED:
                 raise self.fw.failure()
             if status == FIRMWARE_BROKE_PROTOCOL:
@@ -456,6 +467,8 @@ class Sim:
         self.plant.reset()
         r = self.fw.reboot(t // 1000)                  # the firmware's board reset: this exchange
         self.plant.set_pulses(r.pulse_us)              # no pulse: the ESCs see none
+        if self._has_parts:
+            self.plant.set_part_config(r.part_cfg)     # the parts kept theirs through the reboot
         self.fw_reports.clear()
         self.last_reply = r
         self.exchanges += 1
