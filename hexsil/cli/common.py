@@ -89,6 +89,7 @@ def _udp_out(text: str) -> str:
 
 def add_plant_options(p: argparse.ArgumentParser) -> None:
     from hexsil.sil.airframe import list_airframes
+    from hexsil.sil.airframe.board import list_boards
     from hexsil.sil.plant import MOUNTS, WORLDS, SimParams
     from hexsil.sil.runner.sim import setting_default
     _setting(p, "--airframe", "airframe",
@@ -97,6 +98,9 @@ def add_plant_options(p: argparse.ArgumentParser) -> None:
              help="quasi-* (x) or * (plus) (default: {default}: the airframe's)")
     _setting(p, "--mount", "mount", choices=list(MOUNTS),
              help="free flight, the paper's lab seat (Fig. 16), or a one-axis rig (default: {default})")
+    _setting(p, "--board", "board", choices=list_boards(),
+             help="the flight controller board (sil/airframe/boards): paper, the paper's ADXL335 alone; gyro, with an "
+                  "MPU-6000 and an MS5611 on SPI as on APM 2.x (default: {default})")
     _setting(p, "--world", "world", choices=WORLDS,
              help="realistic: motor spread, drag, sensor offsets, light turbulence drawn from the seed; "
                   "ideal: the paper's (default: {default})")
@@ -120,7 +124,8 @@ def plant_setup(args: argparse.Namespace):
     if args.frame:
         af = af.with_geometry(args.frame)
     cfg = PlantConfig(dt=_value(args, "dt"), mount=_value(args, "mount"), seed=_value(args, "seed"),
-                      params=SimParams().with_pairs(_value(args, "param")), world=_value(args, "world"))
+                      params=SimParams().with_pairs(_value(args, "param")), world=_value(args, "world"),
+                      board=_value(args, "board"))
     check_wind(in_world(af, cfg.world), cfg.world, cfg.params)      # now, not in the SIL's child process
     return af, cfg
 
@@ -183,6 +188,7 @@ def _fw_params(path: str) -> tuple:
 
 
 def add_sim_options(p: argparse.ArgumentParser) -> None:
+    from hexsil.sil.airframe.board import list_boards
     from hexsil.sil.backends import BACKENDS
     add_plant_options(p)
     _setting(p, "--backend", "backend", choices=BACKENDS,
@@ -194,6 +200,9 @@ def add_sim_options(p: argparse.ArgumentParser) -> None:
     _setting(p, "--params", "fw_params", type=_fw_params, metavar="FILE",
              help="the firmware's parameters from this file (NAME VALUE lines, as MAVProxy's `param save` writes; "
                   "docs/firmware.md); default: {default}, a SIL run starts from the firmware's defaults")
+    _setting(p, "--firmware-board", "firmware_board", choices=["", *list_boards()], metavar="BOARD",
+             help="run the firmware built for this board instead of the craft's (--board): it must find out at boot "
+                  "that it sits on another board and refuse to unlock (default: the craft's)")
     _setting(p, "--asan", "asan", action="store_true",
              help="run the AddressSanitizer/UBSan firmware build (default: {default}: the plain build)")
     board = p.add_argument_group("the emulated board (--backend avr; docs/emulator.md)")
