@@ -1,5 +1,7 @@
 # hexsil firmware. One source, two boards:
 #   make avr        build/avr/hexsil.elf .hex .map + size report; fails over budget
+#   make avr BOARD=gyro   the same for another board (sil/airframe/boards/<board>.toml), into
+#                   build/<board>/; BOARD defaults to paper, which builds into build/ as always
 #   make host       build/host/hexsil-fw, the lockstep process the plant drives
 #   make host-asan  the same with AddressSanitizer and UBSan
 #   make flash PORT=/dev/ttyUSB0 PROGRAMMER=avrisp2   avrdude -p c128
@@ -9,12 +11,19 @@
 
 # 48 KB: a tripwire on growth, well under 64 KB, past which PROGMEM data would need ELPM (far
 # pointers). It was 32 KB until issue 16's parameters and MAVLink services (+3.7 KB) met issue 15's law.
-FLASH_BUDGET ?= 49152
+# The gyro board's drivers and messages have their own tripwire, still under the 64 KB line.
+BOARD        ?= paper
+BOARD_HDR    := common/generated/fw_board_$(BOARD).h
+$(if $(wildcard $(BOARD_HDR)),,$(error BOARD=$(BOARD): no $(BOARD_HDR); boards are sil/airframe/boards/*.toml, run ./dev generate))
+FLASH_BUDGET_paper := 49152
+FLASH_BUDGET_gyro  := 61440
+FLASH_BUDGET ?= $(or $(FLASH_BUDGET_$(BOARD)),49152)
 RAM_BUDGET   ?= 2048
 PROGRAMMER   ?= avrisp2
 PORT         ?= usb
 
-B ?= build
+# paper keeps build/ (every test and tool knows it); another board its own folder
+B ?= build$(if $(filter-out paper,$(BOARD)),/$(BOARD))
 
 # the commit built, for AUTOPILOT_VERSION (8 hex digits; "unknown" outside git); a stamp file that
 # changes with it, so a new commit rebuilds what reports it
@@ -23,10 +32,17 @@ HASH_STAMP := $(B)/build_hash
 $(shell mkdir -p $(B) && { [ "$$(cat $(HASH_STAMP) 2>/dev/null)" = "$(BUILD_HASH)" ] || echo "$(BUILD_HASH)" > $(HASH_STAMP); })
 SRC      := $(wildcard src/*.c)
 AVR_SRC  := $(SRC) $(wildcard hal/avr/*.c)
-HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c
+# The host boards' SPI side (hal/host/spi_host.c over the parts' register models in hal/sim/) is
+# built in once it exists; until then a host build reads no strap (FW_HAL_BOARD_ID 0, fw_board.h)
+# and a board with SPI parts does not link on the host.
+HOST_SPI := $(wildcard hal/host/spi_host.c)
+SIM_PARTS := $(wildcard hal/sim/spi_parts.c hal/sim/mpu6000_model.c hal/sim/ms5611_model.c)
+HOST_BOARD_ID := -DFW_HAL_BOARD_ID=$(if $(HOST_SPI),1,0)
+HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c $(SIM_PARTS)
 HDRS     := $(wildcard src/*.h common/*.h common/generated/*.h hal/*.h hal/*/*.h ../protocol/*.h ../protocol/generated/c/*.h ../protocol/generated/c/hexsil/*.h) $(HASH_STAMP)
 
-INCLUDES := -I. -Isrc -Icommon -I.. -isystem ../protocol/generated/c -DFW_BUILD_HASH='"$(BUILD_HASH)"'
+INCLUDES := -I. -Isrc -Icommon -I.. -isystem ../protocol/generated/c -DFW_BUILD_HASH='"$(BUILD_HASH)"' \
+            -DFW_BOARD_HEADER='"generated/fw_board_$(BOARD).h"'
 WARN     := -Wall -Wextra -Werror -Wshadow -Wpointer-arith -Wstrict-prototypes -Wmissing-prototypes -Wundef
 
 AVR_CC    := avr-gcc
@@ -37,13 +53,13 @@ AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL $(AVR_OPT) -gdwarf-2 -gstrict-d
 # The fast loop's files (sensors, estimate, control, mixer) at -O2, without the prologues' calls:
 # ~950 cycles a flying tick for ~1.8 KB of flash (README). Only the speed changes: the C is the same.
 FAST_SRC  := src/fixmath.c src/attitude.c src/mixer.c src/vertical.c src/accel.c src/crash.c src/touchdown.c \
-             src/app.c src/failsafe.c src/arming.c src/input.c src/scheduler.c
+             src/app.c src/failsafe.c src/arming.c src/input.c src/scheduler.c src/mpu6000.c
 AVR_FAST_OPT := -O2 -mrelax
 AVR_FAST_OBJ := $(patsubst src/%.c,$(B)/avr/fast/%.o,$(FAST_SRC))
 HOST_CC    ?= cc
-HOST_FLAGS := -O2 -g -std=c11 -D_GNU_SOURCE $(WARN) $(INCLUDES)
+HOST_FLAGS := -O2 -g -std=c11 -D_GNU_SOURCE $(WARN) $(INCLUDES) $(HOST_BOARD_ID)
 ASAN_FLAGS := -O1 -g -std=c11 -D_GNU_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=all \
-              -fno-omit-frame-pointer $(WARN) $(INCLUDES)
+              -fno-omit-frame-pointer $(WARN) $(INCLUDES) $(HOST_BOARD_ID)
 
 .PHONY: all avr host host-asan flash fuses fuses-show clean size
 all: avr host
@@ -69,7 +85,7 @@ size: $(B)/avr/hexsil.elf
 	 data=$$(awk '$$1==".data"{print $$2}' $(B)/avr/size.txt); \
 	 bss=$$(awk '$$1==".bss"{print $$2}' $(B)/avr/size.txt); \
 	 flash=$$((text + data)); ram=$$((data + bss)); \
-	 echo "flash $$flash B of $(FLASH_BUDGET) budget (128 KB part); static RAM $$ram B of $(RAM_BUDGET) budget (4 KB part)"; \
+	 echo "board $(BOARD): flash $$flash B of $(FLASH_BUDGET) budget (128 KB part); static RAM $$ram B of $(RAM_BUDGET) budget (4 KB part)"; \
 	 echo "flash=$$flash ram=$$ram" > $(B)/avr/budget.txt; \
 	 if [ $$flash -gt $(FLASH_BUDGET) ]; then echo "error: flash over budget" >&2; exit 1; fi; \
 	 if [ $$ram -gt $(RAM_BUDGET) ]; then echo "error: static RAM over budget" >&2; exit 1; fi
@@ -123,7 +139,7 @@ clean:
 	rm -rf $(B)
 
 # The whole firmware as a shared library: the SIL's fast in-process backend (ctypes).
-INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/lib/hal_lib.c
+INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/lib/hal_lib.c $(HOST_SPI) $(SIM_PARTS)
 inproc: $(B)/lib/libhexsil_fw.so
 $(B)/lib/libhexsil_fw.so: $(INPROC_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)

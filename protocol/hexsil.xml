@@ -1308,6 +1308,15 @@
       <field type="int16_t" name="temperature" units="cdegC">Temperature, 0: IMU does not provide temperature values. If the IMU is at 0C it must send 1 (0.01C).</field>
     </message>
     
+<message id="29" name="SCALED_PRESSURE">
+      <description>The pressure readings for the typical setup of one absolute and differential pressure sensor. The units are as specified in each field.</description>
+      <field type="uint32_t" name="time_boot_ms" units="ms">Timestamp (time since system boot).</field>
+      <field type="float" name="press_abs" units="hPa">Absolute pressure</field>
+      <field type="float" name="press_diff" units="hPa">Differential pressure 1</field>
+      <field type="int16_t" name="temperature" units="cdegC">Absolute pressure temperature</field>
+      <extensions />
+      <field type="int16_t" name="temperature_press_diff" units="cdegC">Differential pressure temperature (0, if not available). Report values of 0 (or 1) as 1 cdegC.</field>
+    </message>
 <message id="30" name="ATTITUDE">
       <description>The attitude in the aeronautical frame (right-handed, Z-down, Y-right, X-front, ZYX, intrinsic).</description>
       <field type="uint32_t" name="time_boot_ms" units="ms">Timestamp (time since system boot).</field>
@@ -1468,6 +1477,21 @@
       <field type="int64_t" name="ts1" units="ns">Time sync timestamp 2. Timestamp of syncing component (mirrored in response).</field>
     </message>
     
+<message id="116" name="SCALED_IMU2">
+      <description>The RAW IMU readings for secondary 9DOF sensor setup. This message should contain the scaled values to the described units</description>
+      <field type="uint32_t" name="time_boot_ms" units="ms">Timestamp (time since system boot).</field>
+      <field type="int16_t" name="xacc" units="mG">X acceleration</field>
+      <field type="int16_t" name="yacc" units="mG">Y acceleration</field>
+      <field type="int16_t" name="zacc" units="mG">Z acceleration</field>
+      <field type="int16_t" name="xgyro" units="mrad/s">Angular speed around X axis</field>
+      <field type="int16_t" name="ygyro" units="mrad/s">Angular speed around Y axis</field>
+      <field type="int16_t" name="zgyro" units="mrad/s">Angular speed around Z axis</field>
+      <field type="int16_t" name="xmag" units="mgauss">X Magnetic field</field>
+      <field type="int16_t" name="ymag" units="mgauss">Y Magnetic field</field>
+      <field type="int16_t" name="zmag" units="mgauss">Z Magnetic field</field>
+      <extensions />
+      <field type="int16_t" name="temperature" units="cdegC">Temperature, 0: IMU does not provide temperature values. If the IMU is at 0C it must send 1 (0.01C).</field>
+    </message>
 <message id="148" name="AUTOPILOT_VERSION">
       <description>Version and capability of autopilot software. This should be emitted in response to a request with MAV_CMD_REQUEST_MESSAGE.</description>
       <field type="uint64_t" name="capabilities" enum="MAV_PROTOCOL_CAPABILITY">Bitmap of capabilities</field>
@@ -1533,6 +1557,7 @@
       <field type="uint16_t" name="crash_count">Crashes detected since start.</field>
       <field type="uint32_t" name="rx_unknown">Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.</field>
       <field type="uint16_t" name="ignored_commands">Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.</field>
+      <field type="uint8_t" name="board">The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes.</field>
     </message>
     <message id="42902" name="HEXSIL_TRUTH">
       <description>Simulator truth (never on the radio link): the plant's true state, for the 3D view and analysis.</description>

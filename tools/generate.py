@@ -10,6 +10,8 @@
   firmware/config.toml [params] -> firmware/common/generated/fw_params.h (the parameter table)
                             -> protocol/generated/params.py (the same, and the EEPROM block's layout)
                             -> protocol/generated/hexsil.pdef.xml (the metadata: MAVProxy, QGroundControl)
+  sil/airframe/boards/*.toml -> firmware/common/generated/fw_board_<name>.h (one board's build: its parts, pins)
+                            -> firmware/common/generated/fw_boards.h (every board: the emulator's and host's table)
 
 tests/firmware/test_generated.py regenerates into a temporary folder and fails on any difference.
 """
@@ -830,6 +832,53 @@ def gen_lockstep(out: Path) -> None:
     (out / "protocol" / "generated" / "lockstep_layout.py").write_text("\n".join(py))
 
 
+def _port_bit(pin: str) -> tuple[str, int]:
+    return pin[1], int(pin[2])
+
+
+def gen_boards(out: Path) -> None:
+    """One header a board (the firmware's build for it: -DFW_BOARD_HEADER, firmware/common/fw_board.h)
+    and one table of every board (the emulator and the host boards attach its parts)."""
+    from hexsil.sil.airframe.board import list_boards, load_board
+    gdir = out / "firmware" / "common" / "generated"
+    gdir.mkdir(parents=True, exist_ok=True)
+    boards = [load_board(n) for n in list_boards()]
+    spi_names = ("mpu6000", "ms5611")
+    for b in boards:
+        src = f"sil/airframe/boards/{b.name}.toml"
+        guard = f"FW_BOARD_{b.name.upper()}_H"
+        lines = [HEADER.format(src=src), f"#ifndef {guard}", f"#define {guard}", "",
+                 f"#define FW_BOARD_ID {b.id}", f'#define FW_BOARD_NAME "{b.name}"']
+        for n in spi_names:
+            lines.append(f"#define FW_BOARD_HAS_{n.upper()} {1 if b.has(n) else 0}")
+        for n in spi_names:
+            if b.has(n):
+                port, bit = _port_bit(b.part(n).cs)
+                lines += [f"#define FW_BOARD_{n.upper()}_CS_PORT {port}", f"#define FW_BOARD_{n.upper()}_CS_BIT {bit}"]
+        for i, pin in enumerate(b.strap_pins):
+            port, bit = _port_bit(pin)
+            lines += [f"#define FW_BOARD_STRAP{i}_PORT {port}", f"#define FW_BOARD_STRAP{i}_BIT {bit}"]
+        lines += ["", "#endif", ""]
+        (gdir / f"fw_board_{b.name}.h").write_text("\n".join(lines))
+    lines = [HEADER.format(src="sil/airframe/boards/*.toml"), "#ifndef FW_BOARDS_H", "#define FW_BOARDS_H", "",
+             "/* Every board, by id: which SPI parts it carries and their chip selects (port letter, bit;",
+             " * 0 and 0 for a part the board lacks). */",
+             "typedef struct {", "    unsigned char id;", "    const char *name;",
+             "    unsigned char has_mpu6000, has_ms5611;", "    char mpu6000_cs_port, ms5611_cs_port;",
+             "    unsigned char mpu6000_cs_bit, ms5611_cs_bit;", "} fw_board_entry_t;", "",
+             f"#define FW_BOARD_COUNT {len(boards)}", "#define FW_BOARD_TABLE { \\"]
+    for b in sorted(boards, key=lambda b: b.id):
+        cs = {n: _port_bit(b.part(n).cs) if b.has(n) else None for n in spi_names}
+        def port(n):
+            return f"'{cs[n][0]}'" if cs[n] else "0"
+        def bit(n):
+            return str(cs[n][1]) if cs[n] else "0"
+        lines.append(f'    {{{b.id}, "{b.name}", {int(b.has("mpu6000"))}, {int(b.has("ms5611"))}, '
+                     f'{port("mpu6000")}, {port("ms5611")}, {bit("mpu6000")}, {bit("ms5611")}}}, \\')
+    lines += ["}", "", "#endif", ""]
+    (gdir / "fw_boards.h").write_text("\n".join(lines))
+
+
 def generate(out: Path) -> None:
     gen_mavlink(out)
     gen_keys(out)
@@ -837,6 +886,7 @@ def generate(out: Path) -> None:
     gen_fw_config(out)
     gen_params_py(out)
     gen_pdef(out)
+    gen_boards(out)
 
 
 def main(argv: list[str] | None = None) -> int:

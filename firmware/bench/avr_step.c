@@ -19,6 +19,7 @@ uint16_t hal_adc_read(uint8_t ch) { return ch == 2 ? 409 : (uint16_t)(511 + (fak
 uint16_t hal_uart_read(uint8_t *buf, uint16_t max) { (void)buf; (void)max; return 0; }
 uint16_t hal_uart_write(const uint8_t *buf, uint16_t len) { (void)buf; return len; }
 uint16_t hal_uart_tx_free(void) { return 255; }
+uint16_t hal_uart_available(void) { return 0; }
 uint32_t hal_uart_baud(void) { return 57600; }
 uint8_t hal_frame_mode(void) { return 0; }
 uint8_t hal_vert_mode(void) { return 0; }
@@ -31,6 +32,11 @@ uint8_t hal_eeprom_ready(void) { return 1; }
 void hal_eeprom_read(uint16_t addr, uint8_t *buf, uint16_t n) { (void)addr; for (uint16_t i = 0; i < n; i++) buf[i] = 0xFF; }
 void hal_eeprom_write_byte(uint16_t addr, uint8_t value) { (void)addr; (void)value; }
 void hal_debug_mark(uint8_t what) { (void)what; }
+/* no SPI parts on the bench: a part that is not there reads 0xFF */
+void hal_spi_begin(uint8_t device, uint8_t speed) { (void)device; (void)speed; }
+uint8_t hal_spi_transfer(uint8_t out) { (void)out; return 0xFF; }
+void hal_spi_end(void) {}
+uint8_t hal_board_id(void) { return FW_BOARD_ID; }
 void hal_wait(uint32_t wake_us) { (void)wake_us; }
 
 static void out(const char *s)

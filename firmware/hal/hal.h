@@ -75,6 +75,23 @@ void hal_watchdog_kick(void);
  * contents across the reboot on every board. */
 void hal_reboot(void);
 
+
+/* The SPI bus (the gyro board's MPU-6000 and MS5611; docs/bring-up.md wires it). One device at a
+ * time: begin pulls its chip select low and sets the clock, transfer clocks one byte out and
+ * returns the byte that came in (it waits for the transfer's end, SPIF), end pulls the chip
+ * select high. A device the board lacks, or one that does not answer, reads 0xFF. */
+#define HAL_SPI_MPU6000 0
+#define HAL_SPI_MS5611 1
+#define HAL_SPI_SLOW 0 /* 1 MHz SCK (F_CPU/16): the MPU-6000's configuration writes (<= 1 MHz) */
+#define HAL_SPI_FAST 1 /* 8 MHz SCK (F_CPU/2, SPI2X): data reads, the MS5611 */
+void hal_spi_begin(uint8_t device, uint8_t speed);
+uint8_t hal_spi_transfer(uint8_t out);
+void hal_spi_end(void);
+
+/* The board id strap (two pins pulled up, a pin tied to ground is a 1 bit: paper 0, gyro 1); the
+ * host boards answer the HELLO's board= */
+uint8_t hal_board_id(void);
+
 /* A marker for profilers (HAL_MARK_*): the AVR writes it to GPIOR0, where the emulator stamps
  * it with the cycle count; the host boards ignore it. */
 #define HAL_MARK_IDLE 0

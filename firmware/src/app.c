@@ -13,6 +13,7 @@
 #include "params.h"
 #include "reboot.h"
 #include "scheduler.h"
+#include "sensors.h"
 #include "statustext.h"
 #include "tasks.h"
 #include "telemetry.h"
@@ -37,6 +38,7 @@ void app_init(void)
     fc.clock_ok = hal_clock_ok();
     params_init(&fc);
     if (!fc.clock_ok) status_post(&fc, EV_CLOCK_MISMATCH, 0);
+    sensors_init(&fc); /* the strap; the parts are met in the ticks (sensors.h) */
     arming_lock(&fc);
     link_init(&fc);
     telemetry_init(&fc, hal_uart_baud());
@@ -61,6 +63,7 @@ void app_control_tick(fc_t *f)
     tasks_rx_snapshot();
     input_poll(f);
     accel_read(f);
+    sensors_fast(f);
     crash_step(f); /* first: a crash's lock writes stopped pulses in this very tick */
     touchdown_step(f);
     failsafe_step(f);

@@ -2,6 +2,7 @@
 #include "accel.h"
 #include "hal/hal.h"
 #include "mavlink_cfg.h"
+#include "sensors.h"
 #include "statustext.h"
 
 static void enter(fc_t *fc, uint8_t phase)
@@ -66,6 +67,11 @@ uint8_t arming_request(fc_t *fc, uint8_t unlock, uint8_t force)
     if (fc->phase != PHASE_LOCKED) return MAV_RESULT_ACCEPTED; /* already unlocked */
     if (!fc->clock_ok) { /* wrong clock: wrong pulse widths */
         status_post(fc, EV_UNLOCK_CLOCK, 0);
+        return MAV_RESULT_DENIED;
+    }
+    uint8_t why = sensors_unlock_refusal(fc); /* another board, a part missing, failed or not up yet */
+    if (why) {
+        status_post(fc, why, 0);
         return MAV_RESULT_DENIED;
     }
     if (fc->in_axis[IN_Z] > 0) { /* collective not at minimum */

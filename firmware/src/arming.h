@@ -1,6 +1,7 @@
 /* Unlock, ESC start, standby, takeoff, flying, lock (paper sec. 5.1), with ArduPilot's rules:
- *  - unlock is refused while the collective input is above minimum, and always when the clock
- *    self-check failed (fc->clock_ok, hal_clock_ok: the ESC pulses would be mistimed);
+ *  - unlock is refused while the collective input is above minimum, always when the clock
+ *    self-check failed (fc->clock_ok, hal_clock_ok: the ESC pulses would be mistimed), and while
+ *    the board or its sensors refuse it (sensors.h: another board, a part missing or failed);
  *  - lock is refused while the craft flies (takeoff or flying) unless touchdown is detected
  *    (fc->landed) or the request is forced: COMMAND_LONG param2 = ARMING_FORCE_CODE, or the
  *    keypad's emergency stop ('9' held for KEY_RAW_ESTOP_RUN_MS);

@@ -6,6 +6,7 @@
 #include <stdint.h>
 #include "generated/fw_config.h"
 #include "generated/fw_params.h"
+#include "fw_board.h"
 
 enum { AX_ROLL = 0, AX_PITCH = 1, AX_YAW = 2 };
 enum { IN_X = 0, IN_Y = 1, IN_Z = 2, IN_R = 3 };
@@ -44,6 +45,35 @@ typedef struct {
     int32_t landing_q24;            /* LAND_SPEED: every descent below the landing height */
     uint8_t fs_action;              /* FS_GCS_ENABLE: 1 the failsafe lands in flight, 0 it does nothing there */
 } tune_t;
+
+#if FW_BOARD_HAS_MPU6000
+/* The MPU-6000 (mpu6000.h): its driver's state and the last sample, as the part gives it */
+typedef struct {
+    int16_t raw[7];       /* ACCEL_X, _Y, _Z, TEMP, GYRO_X, _Y, _Z: the sensor's axes (0x3B-0x48) */
+    uint32_t since_us;    /* the current step began (the waits) */
+    uint8_t state;        /* MPU_* (mpu6000.c) */
+    uint8_t step;         /* the configuration's register, or the probes tried */
+    uint8_t bad_reads;    /* bursts in a row of all 0x00 or all 0xFF */
+    uint8_t same_reads;   /* bursts in a row equal to the one before */
+    uint8_t fail;         /* MPU_FAIL_*: why it failed (0: it has not) */
+    uint8_t samples;      /* good bursts since the configuration (saturating): ready at 1 */
+} mpu_state_t;
+#endif
+#if FW_BOARD_HAS_MS5611
+/* The MS5611 (ms5611.h): its calibration, the D1/D2 cycle, the compensated results */
+typedef struct {
+    uint16_t prom[8];     /* PROM words 0-7 as read (C1..C6 in 1-6; the CRC-4 in 7's low nibble) */
+    int64_t off, sens;    /* the last D2's offset and sensitivity (first and second order) */
+    int32_t press_pa;     /* compensated pressure, Pa (the datasheet's 0.01 mbar) */
+    int16_t temp_cdeg;    /* compensated temperature, 0.01 degC */
+    uint8_t state;        /* BARO_* (ms5611.c) */
+    uint8_t tries;        /* resets tried for a good PROM */
+    uint8_t zero_reads;   /* ADC reads in a row that gave 0 (no conversion) or 0xFFFFFF */
+    uint8_t fail;         /* BARO_FAIL_*: why it failed (0: it has not) */
+    uint8_t have_t;       /* a D2 compensated: a D1 can be */
+    uint8_t samples;      /* pressures computed (saturating): ready at 1 */
+} baro_state_t;
+#endif
 
 typedef struct {
     /* time */
@@ -163,6 +193,17 @@ typedef struct {
     uint16_t collective_rpm;
     uint16_t rpm_cmd[6];
     uint16_t pulse_halfus[6];
+
+    /* the board and its SPI parts (sensors.h): last, so that the paper board's fields keep their
+     * offsets, its code and its cycles (the AVR's golden traces hold when each byte goes out) */
+    uint8_t board_id;         /* the board id strap read at start (hal_board_id) */
+    uint8_t board_ok;         /* ...is the board the firmware was built for (FW_BOARD_ID): else no unlock */
+#if FW_BOARD_HAS_MPU6000
+    mpu_state_t mpu;
+#endif
+#if FW_BOARD_HAS_MS5611
+    baro_state_t baro;
+#endif
 } fc_t;
 
 #define TIME_AFTER(a, b) ((int32_t)((a) - (b)) >= 0)

@@ -26,7 +26,21 @@ static const char texts[] ROM_TABLE =
     T(4, "Out of range: ")                   /* EV_PARAM_RANGE, then the name */
     T(4, "Motor test refused")   /* EV_MOTOR_TEST_REFUSED */
     T(4, "Motor test: none")            /* EV_MOTOR_TEST_NONE */
-    T(4, "Reboot refused: unlocked");   /* EV_REBOOT_REFUSED */
+    T(4, "Reboot refused: unlocked")   /* EV_REBOOT_REFUSED */
+    T(3, "Board mismatch: built for " FW_BOARD_NAME) /* EV_BOARD_MISMATCH */
+    T(4, "Unlock refused: sensors")    /* EV_UNLOCK_SENSORS */
+#if FW_BOARD_HAS_MPU6000
+    T(2, "MPU6000: not found")         /* EV_MPU_WHOAMI */
+    T(2, "MPU6000: config failed")     /* EV_MPU_CONFIG */
+    T(2, "MPU6000: no data")           /* EV_MPU_DEAD */
+    T(2, "MPU6000: frozen")            /* EV_MPU_FROZEN */
+#endif
+#if FW_BOARD_HAS_MS5611
+    T(2, "MS5611: not found")          /* EV_BARO_PROM */
+    T(2, "MS5611: PROM CRC bad")       /* EV_BARO_CRC */
+    T(2, "MS5611: no data")            /* EV_BARO_DEAD */
+#endif
+    ;
 #undef T
 _Static_assert(MAV_SEVERITY_CRITICAL == 2 && MAV_SEVERITY_ERROR == 3 && MAV_SEVERITY_WARNING == 4 &&
                    MAV_SEVERITY_NOTICE == 5 && MAV_SEVERITY_INFO == 6, "the severity digits above");

@@ -26,6 +26,19 @@ enum {
     EV_MOTOR_TEST_REFUSED,/* MAV_CMD_DO_MOTOR_TEST while not locked on the ground */
     EV_MOTOR_TEST_NONE,   /* ...locked: the motor test is not built */
     EV_REBOOT_REFUSED,    /* MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN while unlocked, without the force code */
+    EV_BOARD_MISMATCH,    /* the strap names another board than the build's (at start, and at each unlock refused) */
+    EV_UNLOCK_SENSORS,    /* unlock refused: a sensor failed, or is still coming up (sensors.h) */
+#if FW_BOARD_HAS_MPU6000
+    EV_MPU_WHOAMI,        /* in MPU_FAIL_* order (mpu6000.h): WHO_AM_I wrong, no part */
+    EV_MPU_CONFIG,        /* a configuration register did not read back */
+    EV_MPU_DEAD,          /* bursts of all 0x00 or 0xFF */
+    EV_MPU_FROZEN,        /* the same sample, read after read */
+#endif
+#if FW_BOARD_HAS_MS5611
+    EV_BARO_PROM,         /* in BARO_FAIL_* order (ms5611.h): a PROM of all 0 or all 1, no part */
+    EV_BARO_CRC,          /* the PROM's CRC-4 is wrong */
+    EV_BARO_DEAD,         /* no conversion results */
+#endif
     EV_COUNT
 };
 

@@ -7,6 +7,7 @@
 #include "tasks.h"
 #include "hal/hal.h"
 #include "link.h"
+#include "ms5611.h"
 #include "params.h"
 #include "rom.h"
 #include "telemetry.h"
@@ -40,6 +41,13 @@ static void params_task(fc_t *fc)
 
 /*                                       task                rate Hz  budget cycles */
 const sched_task_t sched_tasks[] ROM_TABLE = {
+#if FW_BOARD_HAS_MS5611
+    /* first after the fast loop, so its reads and commands fall at the same point of every 4th
+     * tick; an estimate until measured on the emulated part (bench/bench_avr.py --board gyro):
+     * ~300 cycles of bus, ~1,500 of the 64-bit compensation. Over the 1,370 left of the tick's
+     * budget, it pushes params_task (and at times the statistics) to the next tick in its ticks */
+    SCHED_TASK(ms5611_task, SCHED_TICKS_PER_S / BARO_EVERY_TICKS, 2400), /* the barometer's D1/D2 cycle */
+#endif
     SCHED_TASK(parser_task,          400, 8400), /* the MAVLink parser and the keypad bytes */
     SCHED_TASK(telemetry_tick,       400, 8400), /* one frame a call: an ACK, periodic, or on demand */
     SCHED_TASK(params_task,          400,  530), /* EEPROM write-back (504 measured) */

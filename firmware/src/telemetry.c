@@ -7,10 +7,21 @@
 #include "arming.h"
 #include "params.h"
 #include "scheduler.h"
+#include "sensors.h"
 #include "statustext.h"
 #include "vertical.h"
 
-enum { T_HEARTBEAT, T_ATTITUDE, T_ROTORS, T_STATE, T_VFR_HUD, T_SYS_STATUS, T_RAW_IMU, T_SERVO, T_PM, T_COUNT };
+/* The gyro board adds its own at the end: the paper's board keeps its table, and its bytes */
+enum {
+    T_HEARTBEAT, T_ATTITUDE, T_ROTORS, T_STATE, T_VFR_HUD, T_SYS_STATUS, T_RAW_IMU, T_SERVO, T_PM,
+#if FW_BOARD_HAS_SPI
+    T_SCALED_IMU2, T_SCALED_PRESSURE,
+#endif
+    T_COUNT
+};
+/* HEXSIL_STATE's last field is the board (an extension): the paper board's 0 is truncated on the
+ * wire, so its frame is one byte shorter, as it was before the field, and the rates it fits stay */
+#define STATE_WIRE_LEN (MAVLINK_MSG_ID_HEXSIL_STATE_LEN - (FW_BOARD_ID == 0 ? 1 : 0))
 
 #define TICKS_PER_S (1000000UL / FW_CONTROL_DT_US)
 _Static_assert(FW_CONTROL_DT_US % 500 == 0, "a tick is a whole number of half milliseconds");
@@ -23,11 +34,21 @@ _Static_assert(FW_CONTROL_DT_US % 500 == 0, "a tick is a whole number of half mi
 /* full-rate periods in control ticks, and the worst-case frame length in bytes */
 static const uint16_t base_period[T_COUNT] = {
     TICKS_PER_S, TICKS_PER_S / 10, TICKS_PER_S / 10, TICKS_PER_S / 5, TICKS_PER_S / 2, TICKS_PER_S, TICKS_PER_S / 5,
-    TICKS_PER_S / 5, TICKS_PER_S};
+    TICKS_PER_S / 5, TICKS_PER_S,
+#if FW_BOARD_HAS_SPI
+    /* the ADXL335 at 2 Hz (the second IMU, for a look), the baro at 5 Hz (a height to watch):
+     * 72 + 140 B/s more, ~2,030 of the 3,456 B/s that 60% of 57600 baud gives; cut at 9600 */
+    TICKS_PER_S / 2, TICKS_PER_S / 5,
+#endif
+};
 /* their message ids, for MAV_CMD_SET_MESSAGE_INTERVAL and MAV_CMD_REQUEST_MESSAGE */
 static const uint16_t msg_id[T_COUNT] = {MAVLINK_MSG_ID_HEARTBEAT, MAVLINK_MSG_ID_ATTITUDE, MAVLINK_MSG_ID_HEXSIL_ROTORS,
     MAVLINK_MSG_ID_HEXSIL_STATE, MAVLINK_MSG_ID_VFR_HUD, MAVLINK_MSG_ID_SYS_STATUS, MAVLINK_MSG_ID_RAW_IMU,
-    MAVLINK_MSG_ID_SERVO_OUTPUT_RAW, MAVLINK_MSG_ID_HEXSIL_PM};
+    MAVLINK_MSG_ID_SERVO_OUTPUT_RAW, MAVLINK_MSG_ID_HEXSIL_PM,
+#if FW_BOARD_HAS_SPI
+    MAVLINK_MSG_ID_SCALED_IMU2, MAVLINK_MSG_ID_SCALED_PRESSURE,
+#endif
+};
 /* a message longer than the burst could never be sent, and would block those after it */
 #define FITS(len) _Static_assert((len) + MAVLINK_NUM_NON_PAYLOAD_BYTES < TX_BURST_MAX, "a telemetry frame exceeds TX_BURST_MAX")
 FITS(MAVLINK_MSG_ID_HEARTBEAT_LEN);
@@ -43,6 +64,8 @@ FITS(MAVLINK_MSG_ID_STATUSTEXT_LEN);
 FITS(MAVLINK_MSG_ID_PARAM_VALUE_LEN);
 FITS(MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN);
 FITS(MAVLINK_MSG_ID_HEXSIL_PM_LEN);
+FITS(MAVLINK_MSG_ID_SCALED_IMU2_LEN);
+FITS(MAVLINK_MSG_ID_SCALED_PRESSURE_LEN);
 _Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "HEXSIL_PM fits the firmware's payload buffer");
 _Static_assert(sizeof(((mavlink_hexsil_pm_t *)0)->task_mean) / sizeof(uint16_t) == SCHED_MAX_TASKS, "HEXSIL_PM has a slot a task");
 #undef FITS
@@ -54,20 +77,25 @@ static const uint8_t frame_len[T_COUNT] = {
     MAVLINK_MSG_ID_HEARTBEAT_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_ATTITUDE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_HEXSIL_ROTORS_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
-    MAVLINK_MSG_ID_HEXSIL_STATE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    STATE_WIRE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_VFR_HUD_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_SYS_STATUS_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_RAW_IMU_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_HEXSIL_PM_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+#if FW_BOARD_HAS_SPI
+    MAVLINK_MSG_ID_SCALED_IMU2_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_SCALED_PRESSURE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+#endif
 };
 
 /* What is sent on demand (STATUSTEXT, PARAM_VALUE, AUTOPILOT_VERSION) goes only when nothing
  * periodic is due and the credit keeps this much after it: the longest periodic frame, so it
  * takes only the budget's spare and never delays the rates above (COMMAND_ACK, short and
  * awaited, goes first) */
-#define ON_DEMAND_RESERVE (MAVLINK_MSG_ID_HEXSIL_STATE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES)
-_Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= MAVLINK_MSG_ID_HEXSIL_STATE_LEN, "HEXSIL_STATE is the longest periodic frame");
+#define ON_DEMAND_RESERVE (STATE_WIRE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES)
+_Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= STATE_WIRE_LEN && MAVLINK_MSG_ID_SCALED_IMU2_LEN <= STATE_WIRE_LEN,
+               "HEXSIL_STATE is the longest periodic frame");
 _Static_assert(ON_DEMAND_RESERVE + MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES <= TX_BURST_MAX,
                "an on-demand frame can be sent under the credit's cap");
 
@@ -187,6 +215,21 @@ __attribute__((noinline)) static int16_t scaled(int32_t a, uint16_t b, uint8_t s
 /* Q24 rad -> centidegrees: x * 18000 / pi / 2^24 (18000/pi, x1) */
 static int16_t cdeg(int32_t q24) { return scaled(q24, 5730, 24); }
 
+#if FW_BOARD_HAS_SPI
+/* ADXL335 counts x16 to mg: x 1000 / FW_ACC_COUNTS_PER_G_X16, as (x K) >> 16 */
+#define ACC_MG_K_Q16 ((uint16_t)((1000UL << 16) / FW_ACC_COUNTS_PER_G_X16))
+_Static_assert((1000UL << 16) / FW_ACC_COUNTS_PER_G_X16 < 65536UL, "ACC_MG_K_Q16 fits 16 bits");
+#endif
+#if FW_BOARD_HAS_MPU6000
+/* RAW_IMU.temperature, cdegC: TEMP_OUT / 340 + 36.53 degC (register map sec. 4.18), as
+ * raw x 100 / 340 + 3653 = (raw x 19275) >> 16 + 3653; 0 is sent as 1 (MAVLink: 0 is none) */
+static int16_t mpu_cdeg(const fc_t *fc)
+{
+    int16_t c = (int16_t)(scaled(fc->mpu.raw[3], 19275, 16) + 3653);
+    return c ? c : 1;
+}
+#endif
+
 /* HEXSIL_STATE.link_age_ms: one 32-bit divide (it was two, ~600 cycles each) */
 static uint16_t link_age_ms(const fc_t *fc)
 {
@@ -231,7 +274,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
             fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals, fc->vert_mode,
             /* |climb| <= 100 m/s (vertical.c) and |height| < 2^31 units (1,310 m): both fit 16 bits */
             scaled(fc->vz_q24, 100, 24), scaled(fc->h_u, H_DM_K, 33), fc->vert_state,
-            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count, fc->rx_unknown, fc->ignored_commands);
+            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count, fc->rx_unknown, fc->ignored_commands, FW_BOARD_ID);
         break;
     }
     case T_VFR_HUD: {
@@ -246,18 +289,46 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
         break;
     }
     case T_SYS_STATUS: {
-        uint32_t acc = MAV_SYS_STATUS_SENSOR_3D_ACCEL;
-        /* health: the accelerometer, and no fence breached (there is none; MAVProxy says "fence
+#if FW_BOARD_HAS_SPI
+        uint32_t present, enabled, health;
+        sensors_sys_status(fc, &present, &enabled, &health);
+#else
+        const uint32_t present = MAV_SYS_STATUS_SENSOR_3D_ACCEL, enabled = present, health = present;
+#endif
+        /* health: the sensors', and no fence breached (there is none; MAVProxy says "fence
          * breach" for a health bit clear, present or not) */
-        mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, acc, acc, acc | MAV_SYS_STATUS_GEOFENCE, sched_load_permille(), UINT16_MAX, -1, -1, 0,
+        mavlink_msg_sys_status_pack(FC_SYSID, FC_COMPID, m, present, enabled, health | MAV_SYS_STATUS_GEOFENCE, sched_load_permille(), UINT16_MAX, -1, -1, 0,
                                     (uint16_t)(fc->parse_errors > 0xFFFFu ? 0xFFFFu : fc->parse_errors),
                                     (uint16_t)(fc->rx_unknown > 0xFFFFu ? 0xFFFFu : fc->rx_unknown), 0, 0, 0, 0, 0, 0);
         break;
     }
+#if FW_BOARD_HAS_MPU6000
+    case T_RAW_IMU: { /* the MPU-6000's counts as read (sensor axes), and its temperature */
+        const int16_t *r = fc->mpu.raw;
+        mavlink_msg_raw_imu_pack(FC_SYSID, FC_COMPID, m, (uint64_t)ms * 1000ULL, r[0], r[1], r[2], r[4], r[5], r[6],
+                                 0, 0, 0, 0, mpu_cdeg(fc));
+        break;
+    }
+#else
     case T_RAW_IMU:
         mavlink_msg_raw_imu_pack(FC_SYSID, FC_COMPID, m, (uint64_t)ms * 1000ULL, (int16_t)fc->adc_raw[0],
                                  (int16_t)fc->adc_raw[1], (int16_t)fc->adc_raw[2], 0, 0, 0, 0, 0, 0, 0, 0);
         break;
+#endif
+#if FW_BOARD_HAS_SPI
+    case T_SCALED_IMU2: /* the ADXL335 in body axes, mg about its calibrated zero */
+        mavlink_msg_scaled_imu2_pack(FC_SYSID, FC_COMPID, m, ms, scaled(fc->acc_x16[0], ACC_MG_K_Q16, 16),
+                                     scaled(fc->acc_x16[1], ACC_MG_K_Q16, 16), scaled(fc->acc_x16[2], ACC_MG_K_Q16, 16),
+                                     0, 0, 0, 0, 0, 0, 0);
+        break;
+    case T_SCALED_PRESSURE:
+#if FW_BOARD_HAS_MS5611
+        /* Pa to hPa: an integer under 2^24 converts exactly on both compilers */
+        mavlink_msg_scaled_pressure_pack(FC_SYSID, FC_COMPID, m, ms, (float)fc->baro.press_pa * 0.01f, 0.0f,
+                                         fc->baro.temp_cdeg, 0);
+#endif
+        break;
+#endif
     case T_PM: { /* the loop statistics (scheduler.h), as ArduPilot's PM log */
         uint16_t mean[SCHED_MAX_TASKS], max[SCHED_MAX_TASKS], runs[SCHED_MAX_TASKS], over[SCHED_MAX_TASKS];
         uint8_t n = sched_task_count();
@@ -303,6 +374,15 @@ static uint8_t send(uint16_t len)
 #define BOARD_NAME "HOST"
 #define BOARD_VERSION 1UL
 #endif
+/* board_version: the MCU (or the host) in the low 16 bits, the board id above, as ArduPilot puts
+ * a board's subtype over its type; os_custom_version: the board's name, but on the paper's board
+ * the MCU's as before (its bytes unchanged) */
+#define BOARD_VERSION_ID (BOARD_VERSION | ((uint32_t)FW_BOARD_ID << 16))
+#if FW_BOARD_ID == 0
+#define BOARD_OS_NAME BOARD_NAME
+#else
+#define BOARD_OS_NAME FW_BOARD_NAME
+#endif
 
 static mavlink_message_t msg; /* the frame being packed */
 
@@ -335,12 +415,12 @@ static void on_demand(fc_t *fc, mavlink_message_t *m)
                                      FW_PARAM_COUNT, i);
     } else {
         /* flight_custom_version: the git commit built (8 chars); os_custom_version: the board */
-        static const char hash[] = FW_BUILD_HASH, board[] = BOARD_NAME;
+        static const char hash[] = FW_BUILD_HASH, board[] = BOARD_OS_NAME;
         for (uint8_t k = 0; k < 8 && hash[k]; k++) text[k] = hash[k];
         for (uint8_t k = 0; k < 8 && board[k]; k++) text[16 + k] = board[k];
         mavlink_msg_autopilot_version_pack(FC_SYSID, FC_COMPID, m,
             MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT | MAV_PROTOCOL_CAPABILITY_MAVLINK2, FW_SW_VERSION, 0, 0,
-            BOARD_VERSION, (const uint8_t *)text, (const uint8_t *)text + 8, (const uint8_t *)text + 16, 0, 0, 0);
+            BOARD_VERSION_ID, (const uint8_t *)text, (const uint8_t *)text + 8, (const uint8_t *)text + 16, 0, 0, 0);
     }
     if (!send(mavlink_msg_to_send_buffer(txbuf, m))) return;
     if (what == 0) status_pop(fc);

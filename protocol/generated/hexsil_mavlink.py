@@ -1390,6 +1390,7 @@ MAVLINK_MSG_ID_PARAM_REQUEST_LIST = 21
 MAVLINK_MSG_ID_PARAM_VALUE = 22
 MAVLINK_MSG_ID_PARAM_SET = 23
 MAVLINK_MSG_ID_RAW_IMU = 27
+MAVLINK_MSG_ID_SCALED_PRESSURE = 29
 MAVLINK_MSG_ID_ATTITUDE = 30
 MAVLINK_MSG_ID_SERVO_OUTPUT_RAW = 36
 MAVLINK_MSG_ID_MISSION_REQUEST_LIST = 43
@@ -1401,6 +1402,7 @@ MAVLINK_MSG_ID_COMMAND_LONG = 76
 MAVLINK_MSG_ID_COMMAND_ACK = 77
 MAVLINK_MSG_ID_RADIO_STATUS = 109
 MAVLINK_MSG_ID_TIMESYNC = 111
+MAVLINK_MSG_ID_SCALED_IMU2 = 116
 MAVLINK_MSG_ID_AUTOPILOT_VERSION = 148
 MAVLINK_MSG_ID_STATUSTEXT = 253
 MAVLINK_MSG_ID_HEXSIL_ROTORS = 42900
@@ -1800,6 +1802,50 @@ class MAVLink_raw_imu_message(MAVLink_message):
 # Define name on the class for backwards compatibility (it is now msgname).
 # Done with setattr to hide the class variable from mypy.
 setattr(MAVLink_raw_imu_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_scaled_pressure_message(MAVLink_message):
+    """
+    The pressure readings for the typical setup of one absolute and
+    differential pressure sensor. The units are as specified in each
+    field.
+    """
+
+    id = MAVLINK_MSG_ID_SCALED_PRESSURE
+    msgname = "SCALED_PRESSURE"
+    fieldnames = ["time_boot_ms", "press_abs", "press_diff", "temperature", "temperature_press_diff"]
+    ordered_fieldnames = ["time_boot_ms", "press_abs", "press_diff", "temperature", "temperature_press_diff"]
+    fieldtypes = ["uint32_t", "float", "float", "int16_t", "int16_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "press_abs": "hPa", "press_diff": "hPa", "temperature": "cdegC", "temperature_press_diff": "cdegC"}
+    native_format = bytearray(b"<Iffhh")
+    orders = [0, 1, 2, 3, 4]
+    lengths = [1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0]
+    crc_extra = 115
+    unpacker = struct.Struct("<Iffhh")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, time_boot_ms: int, press_abs: float, press_diff: float, temperature: int, temperature_press_diff: int = 0):
+        MAVLink_message.__init__(self, MAVLink_scaled_pressure_message.id, MAVLink_scaled_pressure_message.msgname)
+        self._fieldnames = MAVLink_scaled_pressure_message.fieldnames
+        self._instance_field = MAVLink_scaled_pressure_message.instance_field
+        self._instance_offset = MAVLink_scaled_pressure_message.instance_offset
+        self.time_boot_ms = time_boot_ms
+        self.press_abs = press_abs
+        self.press_diff = press_diff
+        self.temperature = temperature
+        self.temperature_press_diff = temperature_press_diff
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.press_abs, self.press_diff, self.temperature, self.temperature_press_diff), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_scaled_pressure_message, "name", mavlink_msg_deprecated_name_property())
 
 
 class MAVLink_attitude_message(MAVLink_message):
@@ -2348,6 +2394,55 @@ class MAVLink_timesync_message(MAVLink_message):
 setattr(MAVLink_timesync_message, "name", mavlink_msg_deprecated_name_property())
 
 
+class MAVLink_scaled_imu2_message(MAVLink_message):
+    """
+    The RAW IMU readings for secondary 9DOF sensor setup. This message
+    should contain the scaled values to the described units
+    """
+
+    id = MAVLINK_MSG_ID_SCALED_IMU2
+    msgname = "SCALED_IMU2"
+    fieldnames = ["time_boot_ms", "xacc", "yacc", "zacc", "xgyro", "ygyro", "zgyro", "xmag", "ymag", "zmag", "temperature"]
+    ordered_fieldnames = ["time_boot_ms", "xacc", "yacc", "zacc", "xgyro", "ygyro", "zgyro", "xmag", "ymag", "zmag", "temperature"]
+    fieldtypes = ["uint32_t", "int16_t", "int16_t", "int16_t", "int16_t", "int16_t", "int16_t", "int16_t", "int16_t", "int16_t", "int16_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "xacc": "mG", "yacc": "mG", "zacc": "mG", "xgyro": "mrad/s", "ygyro": "mrad/s", "zgyro": "mrad/s", "xmag": "mgauss", "ymag": "mgauss", "zmag": "mgauss", "temperature": "cdegC"}
+    native_format = bytearray(b"<Ihhhhhhhhhh")
+    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    crc_extra = 76
+    unpacker = struct.Struct("<Ihhhhhhhhhh")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, time_boot_ms: int, xacc: int, yacc: int, zacc: int, xgyro: int, ygyro: int, zgyro: int, xmag: int, ymag: int, zmag: int, temperature: int = 0):
+        MAVLink_message.__init__(self, MAVLink_scaled_imu2_message.id, MAVLink_scaled_imu2_message.msgname)
+        self._fieldnames = MAVLink_scaled_imu2_message.fieldnames
+        self._instance_field = MAVLink_scaled_imu2_message.instance_field
+        self._instance_offset = MAVLink_scaled_imu2_message.instance_offset
+        self.time_boot_ms = time_boot_ms
+        self.xacc = xacc
+        self.yacc = yacc
+        self.zacc = zacc
+        self.xgyro = xgyro
+        self.ygyro = ygyro
+        self.zgyro = zgyro
+        self.xmag = xmag
+        self.ymag = ymag
+        self.zmag = zmag
+        self.temperature = temperature
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.xacc, self.yacc, self.zacc, self.xgyro, self.ygyro, self.zgyro, self.xmag, self.ymag, self.zmag, self.temperature), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_scaled_imu2_message, "name", mavlink_msg_deprecated_name_property())
+
+
 class MAVLink_autopilot_version_message(MAVLink_message):
     """
     Version and capability of autopilot software. This should be
@@ -2491,22 +2586,22 @@ class MAVLink_hexsil_state_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_HEXSIL_STATE
     msgname = "HEXSIL_STATE"
-    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands"]
-    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands"]
-    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "int16_t", "int16_t", "uint8_t", "int16_t", "uint8_t", "uint16_t", "uint32_t", "uint16_t"]
+    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands", "board"]
+    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands", "board"]
+    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "int16_t", "int16_t", "uint8_t", "int16_t", "uint8_t", "uint16_t", "uint32_t", "uint16_t", "uint8_t"]
     fielddisplays_by_name: Dict[str, str] = {}
     fieldenums_by_name: Dict[str, str] = {"phase": "HEXSIL_PHASE", "failsafe": "HEXSIL_FAILSAFE", "vert_state": "HEXSIL_VERT_STATE", "crash": "HEXSIL_CRASH"}
     fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "collective_rpm": "rpm", "roll_est_cdeg": "cdeg", "pitch_est_cdeg": "cdeg", "roll_acc_cdeg": "cdeg", "pitch_acc_cdeg": "cdeg", "link_age_ms": "ms", "clock_hz": "Hz", "climb_est_cms": "cm/s", "height_est_dm": "dm", "trim_rpm": "rpm"}
-    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIH")
-    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIHB")
+    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
     crc_extra = 102
-    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIH")
+    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIHB")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0):
+    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0):
         MAVLink_message.__init__(self, MAVLink_hexsil_state_message.id, MAVLink_hexsil_state_message.msgname)
         self._fieldnames = MAVLink_hexsil_state_message.fieldnames
         self._instance_field = MAVLink_hexsil_state_message.instance_field
@@ -2541,9 +2636,10 @@ class MAVLink_hexsil_state_message(MAVLink_message):
         self.crash_count = crash_count
         self.rx_unknown = rx_unknown
         self.ignored_commands = ignored_commands
+        self.board = board
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.vert_mode, self.climb_est_cms, self.height_est_dm, self.vert_state, self.trim_rpm, self.crash, self.crash_count, self.rx_unknown, self.ignored_commands), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.vert_mode, self.climb_est_cms, self.height_est_dm, self.vert_state, self.trim_rpm, self.crash, self.crash_count, self.rx_unknown, self.ignored_commands, self.board), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -2763,6 +2859,7 @@ mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_PARAM_VALUE: MAVLink_param_value_message,
     MAVLINK_MSG_ID_PARAM_SET: MAVLink_param_set_message,
     MAVLINK_MSG_ID_RAW_IMU: MAVLink_raw_imu_message,
+    MAVLINK_MSG_ID_SCALED_PRESSURE: MAVLink_scaled_pressure_message,
     MAVLINK_MSG_ID_ATTITUDE: MAVLink_attitude_message,
     MAVLINK_MSG_ID_SERVO_OUTPUT_RAW: MAVLink_servo_output_raw_message,
     MAVLINK_MSG_ID_MISSION_REQUEST_LIST: MAVLink_mission_request_list_message,
@@ -2774,6 +2871,7 @@ mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_COMMAND_ACK: MAVLink_command_ack_message,
     MAVLINK_MSG_ID_RADIO_STATUS: MAVLink_radio_status_message,
     MAVLINK_MSG_ID_TIMESYNC: MAVLink_timesync_message,
+    MAVLINK_MSG_ID_SCALED_IMU2: MAVLink_scaled_imu2_message,
     MAVLINK_MSG_ID_AUTOPILOT_VERSION: MAVLink_autopilot_version_message,
     MAVLINK_MSG_ID_STATUSTEXT: MAVLink_statustext_message,
     MAVLINK_MSG_ID_HEXSIL_ROTORS: MAVLink_hexsil_rotors_message,
@@ -3494,6 +3592,36 @@ class MAVLink(object):
         """
         self.send(self.raw_imu_encode(time_usec, xacc, yacc, zacc, xgyro, ygyro, zgyro, xmag, ymag, zmag, id, temperature), force_mavlink1=force_mavlink1)
 
+    def scaled_pressure_encode(self, time_boot_ms: int, press_abs: float, press_diff: float, temperature: int, temperature_press_diff: int = 0) -> MAVLink_scaled_pressure_message:
+        """
+        The pressure readings for the typical setup of one absolute and
+        differential pressure sensor. The units are as specified in
+        each field.
+
+        time_boot_ms              : Timestamp (time since system boot). [ms] (type:uint32_t)
+        press_abs                 : Absolute pressure [hPa] (type:float)
+        press_diff                : Differential pressure 1 [hPa] (type:float)
+        temperature               : Absolute pressure temperature [cdegC] (type:int16_t)
+        temperature_press_diff        : Differential pressure temperature (0, if not available). Report values of 0 (or 1) as 1 cdegC. [cdegC] (type:int16_t)
+
+        """
+        return MAVLink_scaled_pressure_message(time_boot_ms, press_abs, press_diff, temperature, temperature_press_diff)
+
+    def scaled_pressure_send(self, time_boot_ms: int, press_abs: float, press_diff: float, temperature: int, temperature_press_diff: int = 0, force_mavlink1: bool = False) -> None:
+        """
+        The pressure readings for the typical setup of one absolute and
+        differential pressure sensor. The units are as specified in
+        each field.
+
+        time_boot_ms              : Timestamp (time since system boot). [ms] (type:uint32_t)
+        press_abs                 : Absolute pressure [hPa] (type:float)
+        press_diff                : Differential pressure 1 [hPa] (type:float)
+        temperature               : Absolute pressure temperature [cdegC] (type:int16_t)
+        temperature_press_diff        : Differential pressure temperature (0, if not available). Report values of 0 (or 1) as 1 cdegC. [cdegC] (type:int16_t)
+
+        """
+        self.send(self.scaled_pressure_encode(time_boot_ms, press_abs, press_diff, temperature, temperature_press_diff), force_mavlink1=force_mavlink1)
+
     def attitude_encode(self, time_boot_ms: int, roll: float, pitch: float, yaw: float, rollspeed: float, pitchspeed: float, yawspeed: float) -> MAVLink_attitude_message:
         """
         The attitude in the aeronautical frame (right-handed, Z-down, Y-right,
@@ -3952,6 +4080,46 @@ class MAVLink(object):
         """
         self.send(self.timesync_encode(tc1, ts1), force_mavlink1=force_mavlink1)
 
+    def scaled_imu2_encode(self, time_boot_ms: int, xacc: int, yacc: int, zacc: int, xgyro: int, ygyro: int, zgyro: int, xmag: int, ymag: int, zmag: int, temperature: int = 0) -> MAVLink_scaled_imu2_message:
+        """
+        The RAW IMU readings for secondary 9DOF sensor setup. This message
+        should contain the scaled values to the described units
+
+        time_boot_ms              : Timestamp (time since system boot). [ms] (type:uint32_t)
+        xacc                      : X acceleration [mG] (type:int16_t)
+        yacc                      : Y acceleration [mG] (type:int16_t)
+        zacc                      : Z acceleration [mG] (type:int16_t)
+        xgyro                     : Angular speed around X axis [mrad/s] (type:int16_t)
+        ygyro                     : Angular speed around Y axis [mrad/s] (type:int16_t)
+        zgyro                     : Angular speed around Z axis [mrad/s] (type:int16_t)
+        xmag                      : X Magnetic field [mgauss] (type:int16_t)
+        ymag                      : Y Magnetic field [mgauss] (type:int16_t)
+        zmag                      : Z Magnetic field [mgauss] (type:int16_t)
+        temperature               : Temperature, 0: IMU does not provide temperature values. If the IMU is at 0C it must send 1 (0.01C). [cdegC] (type:int16_t)
+
+        """
+        return MAVLink_scaled_imu2_message(time_boot_ms, xacc, yacc, zacc, xgyro, ygyro, zgyro, xmag, ymag, zmag, temperature)
+
+    def scaled_imu2_send(self, time_boot_ms: int, xacc: int, yacc: int, zacc: int, xgyro: int, ygyro: int, zgyro: int, xmag: int, ymag: int, zmag: int, temperature: int = 0, force_mavlink1: bool = False) -> None:
+        """
+        The RAW IMU readings for secondary 9DOF sensor setup. This message
+        should contain the scaled values to the described units
+
+        time_boot_ms              : Timestamp (time since system boot). [ms] (type:uint32_t)
+        xacc                      : X acceleration [mG] (type:int16_t)
+        yacc                      : Y acceleration [mG] (type:int16_t)
+        zacc                      : Z acceleration [mG] (type:int16_t)
+        xgyro                     : Angular speed around X axis [mrad/s] (type:int16_t)
+        ygyro                     : Angular speed around Y axis [mrad/s] (type:int16_t)
+        zgyro                     : Angular speed around Z axis [mrad/s] (type:int16_t)
+        xmag                      : X Magnetic field [mgauss] (type:int16_t)
+        ymag                      : Y Magnetic field [mgauss] (type:int16_t)
+        zmag                      : Z Magnetic field [mgauss] (type:int16_t)
+        temperature               : Temperature, 0: IMU does not provide temperature values. If the IMU is at 0C it must send 1 (0.01C). [cdegC] (type:int16_t)
+
+        """
+        self.send(self.scaled_imu2_encode(time_boot_ms, xacc, yacc, zacc, xgyro, ygyro, zgyro, xmag, ymag, zmag, temperature), force_mavlink1=force_mavlink1)
+
     def autopilot_version_encode(self, capabilities: int, flight_sw_version: int, middleware_sw_version: int, os_sw_version: int, board_version: int, flight_custom_version: Sequence[int], middleware_custom_version: Sequence[int], os_custom_version: Sequence[int], vendor_id: int, product_id: int, uid: int) -> MAVLink_autopilot_version_message:
         """
         Version and capability of autopilot software. This should be emitted
@@ -4050,7 +4218,7 @@ class MAVLink(object):
         """
         self.send(self.hexsil_rotors_encode(time_boot_ms, rpm_cmd, pulse_us), force_mavlink1=force_mavlink1)
 
-    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0) -> MAVLink_hexsil_state_message:
+    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0) -> MAVLink_hexsil_state_message:
         """
         Flight state of the firmware.
 
@@ -4084,11 +4252,12 @@ class MAVLink(object):
         crash_count               : Crashes detected since start. (type:uint16_t)
         rx_unknown                : Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1. (type:uint32_t)
         ignored_commands          : Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535. (type:uint16_t)
+        board                     : The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes. (type:uint8_t)
 
         """
-        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands)
+        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands, board)
 
-    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, force_mavlink1: bool = False) -> None:
+    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0, force_mavlink1: bool = False) -> None:
         """
         Flight state of the firmware.
 
@@ -4122,9 +4291,10 @@ class MAVLink(object):
         crash_count               : Crashes detected since start. (type:uint16_t)
         rx_unknown                : Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1. (type:uint32_t)
         ignored_commands          : Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535. (type:uint16_t)
+        board                     : The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes. (type:uint8_t)
 
         """
-        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands), force_mavlink1=force_mavlink1)
+        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands, board), force_mavlink1=force_mavlink1)
 
     def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int) -> MAVLink_hexsil_truth_message:
         """

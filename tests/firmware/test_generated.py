@@ -49,7 +49,7 @@ def test_standard_messages_match_mavlink_common():
     from pymavlink.dialects.v20 import common
     from hexsil.protocol.mav import mavlink as ours
     standard = ["HEARTBEAT", "SYS_STATUS", "RAW_IMU", "ATTITUDE", "SERVO_OUTPUT_RAW", "MANUAL_CONTROL",
-                "COMMAND_LONG", "COMMAND_ACK", "RADIO_STATUS"]
+                "COMMAND_LONG", "COMMAND_ACK", "RADIO_STATUS", "SCALED_PRESSURE", "SCALED_IMU2"]
     for name in standard:
         a = getattr(ours, f"MAVLink_{name.lower()}_message")
         b = getattr(common, f"MAVLink_{name.lower()}_message")

@@ -24,5 +24,6 @@ void board_pwm_init(void);
 void board_adc_init(void);
 void board_adc_frame_start(void); /* from the Timer1 overflow */
 void board_uart_init(uint32_t baud);
+void board_spi_init(void); /* spi_avr.c: the strap's pull-ups, and the SPI master where the board has parts */
 
 #endif

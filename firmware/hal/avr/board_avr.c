@@ -25,6 +25,7 @@ void hal_init(void)
         frame_mode = FW_DEFAULT_FRAME_MODE;
         vert_mode = FW_DEFAULT_VERT_MODE;
     }
+    board_spi_init(); /* before the PWM: SS (PB0) an output before anything else on port B */
     board_pwm_init();
     board_clock_init();
     board_adc_init();

@@ -541,6 +541,69 @@ static void mavlink_test_raw_imu(uint8_t system_id, uint8_t component_id, mavlin
 #endif
 }
 
+static void mavlink_test_scaled_pressure(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
+{
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+    mavlink_status_t *status = mavlink_get_channel_status(MAVLINK_COMM_0);
+        if ((status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) && MAVLINK_MSG_ID_SCALED_PRESSURE >= 256) {
+            return;
+        }
+#endif
+    mavlink_message_t msg;
+        uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
+        uint16_t i;
+    mavlink_scaled_pressure_t packet_in = {
+        963497464,45.0,73.0,17859,17963
+    };
+    mavlink_scaled_pressure_t packet1, packet2;
+        memset(&packet1, 0, sizeof(packet1));
+        packet1.time_boot_ms = packet_in.time_boot_ms;
+        packet1.press_abs = packet_in.press_abs;
+        packet1.press_diff = packet_in.press_diff;
+        packet1.temperature = packet_in.temperature;
+        packet1.temperature_press_diff = packet_in.temperature_press_diff;
+        
+        
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+        if (status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) {
+           // cope with extensions
+           memset(MAVLINK_MSG_ID_SCALED_PRESSURE_MIN_LEN + (char *)&packet1, 0, sizeof(packet1)-MAVLINK_MSG_ID_SCALED_PRESSURE_MIN_LEN);
+        }
+#endif
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_scaled_pressure_encode(system_id, component_id, &msg, &packet1);
+    mavlink_msg_scaled_pressure_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_scaled_pressure_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.press_abs , packet1.press_diff , packet1.temperature , packet1.temperature_press_diff );
+    mavlink_msg_scaled_pressure_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_scaled_pressure_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.press_abs , packet1.press_diff , packet1.temperature , packet1.temperature_press_diff );
+    mavlink_msg_scaled_pressure_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+        mavlink_msg_to_send_buffer(buffer, &msg);
+        for (i=0; i<mavlink_msg_get_send_buffer_length(&msg); i++) {
+            comm_send_ch(MAVLINK_COMM_0, buffer[i]);
+        }
+    mavlink_msg_scaled_pressure_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+        
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_scaled_pressure_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.press_abs , packet1.press_diff , packet1.temperature , packet1.temperature_press_diff );
+    mavlink_msg_scaled_pressure_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+#ifdef MAVLINK_HAVE_GET_MESSAGE_INFO
+    MAVLINK_ASSERT(mavlink_get_message_info_by_name("SCALED_PRESSURE") != NULL);
+    MAVLINK_ASSERT(mavlink_get_message_info_by_id(MAVLINK_MSG_ID_SCALED_PRESSURE) != NULL);
+#endif
+}
+
 static void mavlink_test_attitude(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
 {
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -1280,6 +1343,75 @@ static void mavlink_test_timesync(uint8_t system_id, uint8_t component_id, mavli
 #endif
 }
 
+static void mavlink_test_scaled_imu2(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
+{
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+    mavlink_status_t *status = mavlink_get_channel_status(MAVLINK_COMM_0);
+        if ((status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) && MAVLINK_MSG_ID_SCALED_IMU2 >= 256) {
+            return;
+        }
+#endif
+    mavlink_message_t msg;
+        uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
+        uint16_t i;
+    mavlink_scaled_imu2_t packet_in = {
+        963497464,17443,17547,17651,17755,17859,17963,18067,18171,18275,18379
+    };
+    mavlink_scaled_imu2_t packet1, packet2;
+        memset(&packet1, 0, sizeof(packet1));
+        packet1.time_boot_ms = packet_in.time_boot_ms;
+        packet1.xacc = packet_in.xacc;
+        packet1.yacc = packet_in.yacc;
+        packet1.zacc = packet_in.zacc;
+        packet1.xgyro = packet_in.xgyro;
+        packet1.ygyro = packet_in.ygyro;
+        packet1.zgyro = packet_in.zgyro;
+        packet1.xmag = packet_in.xmag;
+        packet1.ymag = packet_in.ymag;
+        packet1.zmag = packet_in.zmag;
+        packet1.temperature = packet_in.temperature;
+        
+        
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+        if (status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) {
+           // cope with extensions
+           memset(MAVLINK_MSG_ID_SCALED_IMU2_MIN_LEN + (char *)&packet1, 0, sizeof(packet1)-MAVLINK_MSG_ID_SCALED_IMU2_MIN_LEN);
+        }
+#endif
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_scaled_imu2_encode(system_id, component_id, &msg, &packet1);
+    mavlink_msg_scaled_imu2_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_scaled_imu2_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.xacc , packet1.yacc , packet1.zacc , packet1.xgyro , packet1.ygyro , packet1.zgyro , packet1.xmag , packet1.ymag , packet1.zmag , packet1.temperature );
+    mavlink_msg_scaled_imu2_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_scaled_imu2_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.xacc , packet1.yacc , packet1.zacc , packet1.xgyro , packet1.ygyro , packet1.zgyro , packet1.xmag , packet1.ymag , packet1.zmag , packet1.temperature );
+    mavlink_msg_scaled_imu2_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+        mavlink_msg_to_send_buffer(buffer, &msg);
+        for (i=0; i<mavlink_msg_get_send_buffer_length(&msg); i++) {
+            comm_send_ch(MAVLINK_COMM_0, buffer[i]);
+        }
+    mavlink_msg_scaled_imu2_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+        
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_scaled_imu2_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.xacc , packet1.yacc , packet1.zacc , packet1.xgyro , packet1.ygyro , packet1.zgyro , packet1.xmag , packet1.ymag , packet1.zmag , packet1.temperature );
+    mavlink_msg_scaled_imu2_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+#ifdef MAVLINK_HAVE_GET_MESSAGE_INFO
+    MAVLINK_ASSERT(mavlink_get_message_info_by_name("SCALED_IMU2") != NULL);
+    MAVLINK_ASSERT(mavlink_get_message_info_by_id(MAVLINK_MSG_ID_SCALED_IMU2) != NULL);
+#endif
+}
+
 static void mavlink_test_autopilot_version(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
 {
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -1484,7 +1616,7 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
         uint16_t i;
     mavlink_hexsil_state_t packet_in = {
-        963497464,963497672,963497880,963498088,18067,18171,18275,18379,18483,18587,18691,18795,18899,235,46,113,180,963499440,3,70,19523,15,19679,19783,94,19939,39,20095,963500428,20407
+        963497464,963497672,963497880,963498088,18067,18171,18275,18379,18483,18587,18691,18795,18899,235,46,113,180,963499440,3,70,19523,15,19679,19783,94,19939,39,20095,963500428,20407,130
     };
     mavlink_hexsil_state_t packet1, packet2;
         memset(&packet1, 0, sizeof(packet1));
@@ -1518,6 +1650,7 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         packet1.crash_count = packet_in.crash_count;
         packet1.rx_unknown = packet_in.rx_unknown;
         packet1.ignored_commands = packet_in.ignored_commands;
+        packet1.board = packet_in.board;
         
         
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -1532,12 +1665,12 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands );
+    mavlink_msg_hexsil_state_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board );
     mavlink_msg_hexsil_state_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands );
+    mavlink_msg_hexsil_state_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board );
     mavlink_msg_hexsil_state_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
@@ -1550,7 +1683,7 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
         
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands );
+    mavlink_msg_hexsil_state_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board );
     mavlink_msg_hexsil_state_decode(last_msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
@@ -1840,6 +1973,7 @@ static void mavlink_test_hexsil(uint8_t system_id, uint8_t component_id, mavlink
     mavlink_test_param_value(system_id, component_id, last_msg);
     mavlink_test_param_set(system_id, component_id, last_msg);
     mavlink_test_raw_imu(system_id, component_id, last_msg);
+    mavlink_test_scaled_pressure(system_id, component_id, last_msg);
     mavlink_test_attitude(system_id, component_id, last_msg);
     mavlink_test_servo_output_raw(system_id, component_id, last_msg);
     mavlink_test_mission_request_list(system_id, component_id, last_msg);
@@ -1851,6 +1985,7 @@ static void mavlink_test_hexsil(uint8_t system_id, uint8_t component_id, mavlink
     mavlink_test_command_ack(system_id, component_id, last_msg);
     mavlink_test_radio_status(system_id, component_id, last_msg);
     mavlink_test_timesync(system_id, component_id, last_msg);
+    mavlink_test_scaled_imu2(system_id, component_id, last_msg);
     mavlink_test_autopilot_version(system_id, component_id, last_msg);
     mavlink_test_statustext(system_id, component_id, last_msg);
     mavlink_test_hexsil_rotors(system_id, component_id, last_msg);

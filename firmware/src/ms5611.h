@@ -1,0 +1,33 @@
+/* The MS5611 driver (gyro board): portable, over hal.h's SPI door, a task of the scheduler
+ * (tasks.c: first after the fast loop, every BARO_EVERY_TICKS ticks). MS5611-01BA03 datasheet:
+ *  - a call's work: the RESET (0x1E; 2.8 ms to reload the PROM), then the PROM (0xA0-0xAE, eight
+ *    words) with AN520's CRC-4, then the D2/D1 cycle: each call reads the ADC (0x00) of the
+ *    conversion started by the call before and starts the next, read then command in the same
+ *    call, so every conversion has the call period (10 ms) against its 9.04 ms maximum;
+ *  - OSR 4096 (0x48, 0x58): 0.012 mbar RMS (about 10 cm) where 2048 gives 0.018 for half the time;
+ *    at a 10 ms call period the slowest OSR costs no more bus time than the fastest, and a pair
+ *    (a pressure with its temperature) comes every 20 ms, 50 Hz, well over a height loop's needs;
+ *  - D2 gives TEMP, OFF and SENS (ms5611_calc.h); the D1 after it the pressure: the 64-bit work
+ *    split over the two calls, so neither carries it all;
+ *  - failures, reported and refusing the unlock: a PROM of all 0x0000 / 0xFFFF (no part) or a bad
+ *    CRC after BARO_RESETS resets, BARO_DEAD_READS ADC reads in a row of 0 (the part returns 0
+ *    for a read with no finished conversion) or 0xFFFFFF (MISO undriven). */
+#ifndef MS5611_H
+#define MS5611_H
+
+#include "fc.h"
+
+#if FW_BOARD_HAS_MS5611
+#define BARO_EVERY_TICKS 4   /* 10 ms: OSR 4096's 9.04 ms + 0.96 ms */
+#define BARO_RESETS 3
+#define BARO_DEAD_READS 5
+
+enum { BARO_FAIL_NONE, BARO_FAIL_PROM, BARO_FAIL_CRC, BARO_FAIL_DEAD };
+
+void ms5611_init(fc_t *fc);         /* app_init: the state only, no bus */
+void ms5611_task(fc_t *fc);         /* the scheduler's task */
+uint8_t ms5611_ready(const fc_t *fc);
+uint8_t ms5611_failed(const fc_t *fc);
+#endif
+
+#endif

@@ -1,0 +1,65 @@
+/* The board's sensors (sensors.h). */
+#include "sensors.h"
+#include "hal/hal.h"
+#include "mavlink_cfg.h"
+#include "mpu6000.h"
+#include "ms5611.h"
+#include "statustext.h"
+
+void sensors_init(fc_t *fc)
+{
+#if FW_HAL_BOARD_ID
+    fc->board_id = hal_board_id();
+#else
+    fc->board_id = FW_BOARD_ID; /* a host board without its SPI side reads no strap */
+#endif
+    fc->board_ok = fc->board_id == FW_BOARD_ID;
+    if (!fc->board_ok) status_post(fc, EV_BOARD_MISMATCH, 0);
+#if FW_BOARD_HAS_MPU6000
+    mpu6000_init(fc);
+#endif
+#if FW_BOARD_HAS_MS5611
+    ms5611_init(fc);
+#endif
+}
+
+uint8_t sensors_unlock_refusal(const fc_t *fc)
+{
+    if (!fc->board_ok) return EV_BOARD_MISMATCH;
+#if FW_BOARD_HAS_MPU6000
+    if (!mpu6000_ready(fc)) return EV_UNLOCK_SENSORS; /* failed, or still coming up */
+#endif
+#if FW_BOARD_HAS_MS5611
+    if (!ms5611_ready(fc) || ms5611_failed(fc)) return EV_UNLOCK_SENSORS;
+#endif
+    return 0;
+}
+
+#if FW_BOARD_HAS_SPI
+void sensors_fast(fc_t *fc)
+{
+#if FW_BOARD_HAS_MPU6000
+    mpu6000_step(fc);
+#else
+    (void)fc;
+#endif
+}
+
+/* the MPU-6000 is the first IMU, the ADXL335 the second (SCALED_IMU2), the MS5611 the baro */
+void sensors_sys_status(const fc_t *fc, uint32_t *present, uint32_t *enabled, uint32_t *health)
+{
+    (void)fc;
+    uint32_t p = MAV_SYS_STATUS_SENSOR_3D_ACCEL2, h = MAV_SYS_STATUS_SENSOR_3D_ACCEL2;
+#if FW_BOARD_HAS_MPU6000
+    p |= MAV_SYS_STATUS_SENSOR_3D_GYRO | MAV_SYS_STATUS_SENSOR_3D_ACCEL;
+    if (mpu6000_ready(fc)) h |= MAV_SYS_STATUS_SENSOR_3D_GYRO | MAV_SYS_STATUS_SENSOR_3D_ACCEL;
+#endif
+#if FW_BOARD_HAS_MS5611
+    p |= MAV_SYS_STATUS_SENSOR_ABSOLUTE_PRESSURE;
+    if (ms5611_ready(fc) && !ms5611_failed(fc)) h |= MAV_SYS_STATUS_SENSOR_ABSOLUTE_PRESSURE;
+#endif
+    *present = p;
+    *enabled = p;
+    *health = h;
+}
+#endif
