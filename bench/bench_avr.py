@@ -44,7 +44,11 @@ F_CPU = 16_000_000
 TICK = 40_000
 RAM = 4096
 GOAL_RTF, GOAL_MEAN, GOAL_WORST, GOAL_TICK = 20.0, 8_000, 12_000, 24_000
-TASKS = ("parser", "telemetry", "parameters", "statistics")   # firmware/src/tasks.c's table
+# `--board gyro` (issue 29): the ELF built for that board (make avr BOARD=gyro) against its
+# emulated parts, once the SIL takes `board=`; its table puts the barometer first (tasks.c)
+BOARD = sys.argv[sys.argv.index("--board") + 1] if "--board" in sys.argv else "paper"
+TASKS = (("baro",) if BOARD == "gyro" else ()) + ("parser", "telemetry", "parameters", "statistics")   # tasks.c's table
+BOARD_SETTING = {} if BOARD == "paper" else {"board": BOARD}
 
 
 PMS: list = []
@@ -53,7 +57,7 @@ PMS: list = []
 def run(backend: str, avr: AvrOptions = AvrOptions()) -> tuple[float, dict, int]:
     os.environ["HEXSIL_AVR_STATS"] = "1"
     g = script()
-    with Sim(SimConfig.of(backend=backend, avr=avr, world=WORLD), g) as sim:
+    with Sim(SimConfig.of(backend=backend, avr=avr, world=WORLD, **BOARD_SETTING), g) as sim:
         t0 = time.perf_counter()
         sim.run(SIM_S)
         wall = time.perf_counter() - t0

@@ -15,9 +15,11 @@
 BOARD        ?= paper
 BOARD_HDR    := common/generated/fw_board_$(BOARD).h
 $(if $(wildcard $(BOARD_HDR)),,$(error BOARD=$(BOARD): no $(BOARD_HDR); boards are sil/airframe/boards/*.toml, run ./dev generate))
-FLASH_BUDGET_paper := 49152
-FLASH_BUDGET_gyro  := 61440
-FLASH_BUDGET ?= $(or $(FLASH_BUDGET_$(BOARD)),49152)
+FLASH_BUDGET_gyro := 61440
+ifneq ($(FLASH_BUDGET_$(BOARD)),)
+FLASH_BUDGET ?= $(FLASH_BUDGET_$(BOARD))
+endif
+FLASH_BUDGET ?= 49152
 RAM_BUDGET   ?= 2048
 PROGRAMMER   ?= avrisp2
 PORT         ?= usb
@@ -174,6 +176,16 @@ $(B)/bench/avr_step.elf: bench/avr_step.c $(filter-out src/main.c,$(SRC)) $(BENC
 	@mkdir -p $(dir $@)
 	avr-gcc $(BENCH_CFLAGS) $(AVR_OPT) -Wl,--gc-sections -o $@ bench/avr_step.c $(filter-out src/main.c $(FAST_SRC),$(SRC)) $(BENCH_FAST_OBJ)
 .PHONY: avr-bench
+
+# The gyro board's drivers on the AVR core over a modelled bus (bench/avr_drivers.c): the cycles
+# of the MPU-6000's steps and the MS5611's task calls, until the emulated parts measure the ELF.
+#   make avr-bench-drivers BOARD=gyro
+avr-bench-drivers: $(B)/bench/avr_drivers.elf
+	simavr -m atmega1281 -f 16000000 $< 2>&1 | sed 's/\x1b\[[0-9;]*m//g' | grep -E "(mpu6000|ms5611|model bus) "
+$(B)/bench/avr_drivers.elf: bench/avr_drivers.c $(filter-out src/main.c,$(SRC)) $(BENCH_FAST_OBJ) $(HDRS) Makefile
+	@mkdir -p $(dir $@)
+	avr-gcc $(BENCH_CFLAGS) $(AVR_OPT) -Wl,--gc-sections -o $@ bench/avr_drivers.c $(filter-out src/main.c $(FAST_SRC),$(SRC)) $(BENCH_FAST_OBJ)
+.PHONY: avr-bench-drivers
 
 # Host cost of one control step (a benchmark; figures in the README).
 bench: $(B)/bench/bench_step

@@ -19,7 +19,8 @@ _Static_assert(BARO_EVERY_TICKS * FW_CONTROL_DT_US >= 2800U + 900U, "the reset's
 
 _Static_assert(EV_BARO_DEAD - EV_BARO_PROM == BARO_FAIL_DEAD - BARO_FAIL_PROM, "the events in BARO_FAIL_* order");
 
-enum { BARO_RESET, BARO_PROM, BARO_D2, BARO_D1, BARO_FAILED };
+/* the PROM read and its check in two calls: the CRC-4 alone takes ~1,800 cycles on the AVR */
+enum { BARO_RESET, BARO_PROM, BARO_CHECK, BARO_D2, BARO_D1, BARO_FAILED };
 
 static void command(uint8_t cmd)
 {
@@ -63,6 +64,13 @@ static void read_prom(fc_t *fc)
         hal_spi_end();
         b->prom[i] = w;
     }
+    b->state = BARO_CHECK;
+}
+
+/* the PROM's check; good, the first conversion (D2: the temperature the pressures need) */
+static void check_prom(fc_t *fc)
+{
+    baro_state_t *b = &fc->baro;
     if (ms5611_prom_ok(b->prom)) {
         command(CMD_D2_4096);
         b->state = BARO_D2;
@@ -108,6 +116,7 @@ void ms5611_task(fc_t *fc)
         fc->baro.state = BARO_PROM;
         break;
     case BARO_PROM: read_prom(fc); break;
+    case BARO_CHECK: check_prom(fc); break;
     case BARO_D2:
     case BARO_D1: cycle(fc); break;
     default: break; /* failed: reported once, the bus left alone */

@@ -1,7 +1,7 @@
 /* The MS5611 driver (gyro board): portable, over hal.h's SPI door, a task of the scheduler
  * (tasks.c: first after the fast loop, every BARO_EVERY_TICKS ticks). MS5611-01BA03 datasheet:
  *  - a call's work: the RESET (0x1E; 2.8 ms to reload the PROM), then the PROM (0xA0-0xAE, eight
- *    words) with AN520's CRC-4, then the D2/D1 cycle: each call reads the ADC (0x00) of the
+ *    words), then AN520's CRC-4 over it, then the D2/D1 cycle: each call reads the ADC (0x00) of the
  *    conversion started by the call before and starts the next, read then command in the same
  *    call, so every conversion has the call period (10 ms) against its 9.04 ms maximum;
  *  - OSR 4096 (0x48, 0x58): 0.012 mbar RMS (about 10 cm) where 2048 gives 0.018 for half the time;

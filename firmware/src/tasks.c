@@ -43,10 +43,12 @@ static void params_task(fc_t *fc)
 const sched_task_t sched_tasks[] ROM_TABLE = {
 #if FW_BOARD_HAS_MS5611
     /* first after the fast loop, so its reads and commands fall at the same point of every 4th
-     * tick; an estimate until measured on the emulated part (bench/bench_avr.py --board gyro):
-     * ~300 cycles of bus, ~1,500 of the 64-bit compensation. Over the 1,370 left of the tick's
-     * budget, it pushes params_task (and at times the statistics) to the next tick in its ticks */
-    SCHED_TASK(ms5611_task, SCHED_TICKS_PER_S / BARO_EVERY_TICKS, 2400), /* the barometer's D1/D2 cycle */
+     * tick. The budget is measured over a modelled bus (make avr-bench-drivers BOARD=gyro, less
+     * the model's cost a byte): the CRC call ~2,120, a D2 ~1,620 (~2,510 below 20 degC, the
+     * second order), a D1 ~1,320, the PROM ~750; to confirm on the emulated part (bench_avr.py
+     * --board gyro). At most 3,200 keeps the parser and telemetry in its ticks; over the 1,370
+     * left of the tick's budget it moves params_task, and at times the statistics, to the next tick */
+    SCHED_TASK(ms5611_task, SCHED_TICKS_PER_S / BARO_EVERY_TICKS, 2700), /* the barometer's D1/D2 cycle */
 #endif
     SCHED_TASK(parser_task,          400, 8400), /* the MAVLink parser and the keypad bytes */
     SCHED_TASK(telemetry_tick,       400, 8400), /* one frame a call: an ACK, periodic, or on demand */
@@ -55,3 +57,8 @@ const sched_task_t sched_tasks[] ROM_TABLE = {
 };
 const uint8_t sched_task_n = sizeof sched_tasks / sizeof sched_tasks[0];
 _Static_assert(sizeof sched_tasks / sizeof sched_tasks[0] <= SCHED_MAX_TASKS, "HEXSIL_PM reports every task");
+#if FW_BOARD_HAS_MS5611
+/* the parser's and telemetry's budgets still fit beside the barometer's: telemetry counts its
+ * periods in calls, so it must run in every tick */
+_Static_assert(2700U + 8400U + 8400U <= SCHED_TICK_BUDGET - SCHED_FAST_BUDGET, "the baro leaves room for the parser and telemetry");
+#endif
