@@ -177,7 +177,7 @@ $(B)/bench/avr_step.elf: bench/avr_step.c $(filter-out src/main.c,$(SRC)) $(BENC
 	avr-gcc $(BENCH_CFLAGS) $(AVR_OPT) -Wl,--gc-sections -o $@ bench/avr_step.c $(filter-out src/main.c $(FAST_SRC),$(SRC)) $(BENCH_FAST_OBJ)
 .PHONY: avr-bench
 
-# The gyro board's drivers on the AVR core over a modelled bus (bench/avr_drivers.c): the cycles
+# The gyro board's drivers on the AVR core over a modelled bus (firmware/bench/avr_drivers.c): the cycles
 # of the MPU-6000's steps and the MS5611's task calls, until the emulated parts measure the ELF.
 #   make avr-bench-drivers BOARD=gyro
 avr-bench-drivers: $(B)/bench/avr_drivers.elf

@@ -10,7 +10,7 @@
   firmware/config.toml [params] -> firmware/common/generated/fw_params.h (the parameter table)
                             -> protocol/generated/params.py (the same, and the EEPROM block's layout)
                             -> protocol/generated/hexsil.pdef.xml (the metadata: MAVProxy, QGroundControl)
-  sil/airframe/boards/*.toml -> firmware/common/generated/fw_board_<name>.h (one board's build: its parts, pins)
+  sil/airframe/boards/*.toml -> firmware/common/generated/fw_board_paper.h, fw_board_gyro.h (one a board: its build)
                             -> firmware/common/generated/fw_boards.h (every board: the emulator's and host's table)
 
 tests/firmware/test_generated.py regenerates into a temporary folder and fails on any difference.

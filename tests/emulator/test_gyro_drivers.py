@@ -1,6 +1,6 @@
 """AFTER THE MERGE (issue 29): the gyro board's drivers on the real ELF against the emulated parts.
 
-Needs the pieces built in parallel: the parts' register models (firmware/hal/sim/spi_parts.h),
+Needs the pieces built in parallel: the parts' register models (spi_parts.h in firmware/hal/sim/),
 the emulator's SPI slaves, the lockstep frame v2 and `board=` in SimConfig. Until all are on the
 branch these tests skip; the lead runs them after the merge. What they expect of the drivers
 (firmware/src/mpu6000.h, ms5611.h, sensors.h):

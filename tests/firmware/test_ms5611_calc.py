@@ -1,7 +1,7 @@
 """The MS5611's arithmetic (firmware/src/ms5611_calc.c) against the datasheet (MS5611-01BA03,
 "Pressure and temperature calculation", its typical values as the worked example, and the second
 order below 20 degC) and AN520's CRC-4, on the host (ctypes) and on the AVR core (the gyro
-board's driver bench on simavr, bench/avr_drivers.c, which also runs the drivers over a modelled
+board's driver bench on simavr, firmware/bench/avr_drivers.c, which also runs the drivers over a modelled
 bus to the datasheet's example)."""
 import ctypes
 import random
