@@ -414,7 +414,10 @@ static uint64_t parts_clock(void *ctx, uint64_t cycle)
 static void attach_parts(const lockstep_hello_t *h)
 {
     static const uint16_t no_prom[LOCKSTEP_PROM_WORDS];
-    const spi_bus_pin_t cs[SPI_PARTS_COUNT] = {{'B', 0}, {'G', 1}}, strap[2] = {{'A', 0}, {'A', 1}};
+    const fw_board_entry_t *b = spi_parts_board(h->board_id);
+    if (!b) lockstep_fail(LOCKSTEP_EXIT_VERSION, "HELLO: a board id this emulator does not know (sil/airframe/boards)");
+    const spi_bus_pin_t cs[SPI_PARTS_COUNT] = {{b->mpu6000_cs_port, b->mpu6000_cs_bit}, {b->ms5611_cs_port, b->ms5611_cs_bit}};
+    const spi_bus_pin_t strap[2] = {{b->strap_port[0], b->strap_bit[0]}, {b->strap_port[1], b->strap_bit[1]}};
     if (spi_bus_attach(emu, cs, strap, h->board_id) != 0) lockstep_fail(LOCKSTEP_EXIT_LOAD, "the core has no SPI for the board's parts");
     spi_parts_attach(h->board_id, h->prom_given ? h->prom : no_prom);
     spi_bus_set_clock(parts_clock, NULL);

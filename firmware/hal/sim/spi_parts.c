@@ -1,5 +1,5 @@
 /* The SPI bus of the board's parts: which parts the board carries, the chip selects, the
- * request's sensor values, and the reply's part_cfg (spi_parts.h, /work/study/gyro-spec.md). */
+ * request's sensor values, and the reply's part_cfg (spi_parts.h, protocol/lockstep.md). */
 #include "hal/sim/spi_parts.h"
 
 #include <string.h>
@@ -8,11 +8,20 @@ static uint8_t present;        /* bit SPI_PART_*: on this board */
 static int selected = -1;      /* the part whose chip select is low, -1 none */
 static spi_parts_sense_t cur, prev; /* the latest request's values and the one before */
 
+const fw_board_entry_t *spi_parts_board(uint8_t board_id)
+{
+    static const fw_board_entry_t boards[FW_BOARD_COUNT] = FW_BOARD_TABLE; /* sil/airframe/boards */
+    for (int i = 0; i < FW_BOARD_COUNT; i++)
+        if (boards[i].id == board_id) return &boards[i];
+    return NULL;
+}
+
 uint8_t spi_parts_board_mask(uint8_t board_id)
 {
-    /* sil/airframe/boards: paper (id 0) has no SPI part; gyro (id 1) the MPU-6000 (CS PB0) and
-       the MS5611 (CS PG1). Another id: a board this build does not know, no part. */
-    return board_id == 1 ? (uint8_t)((1u << SPI_PART_MPU6000) | (1u << SPI_PART_MS5611)) : 0;
+    /* a board this build does not know carries no part */
+    const fw_board_entry_t *b = spi_parts_board(board_id);
+    if (!b) return 0;
+    return (uint8_t)((b->has_mpu6000 ? 1u << SPI_PART_MPU6000 : 0u) | (b->has_ms5611 ? 1u << SPI_PART_MS5611 : 0u));
 }
 
 void spi_parts_attach(uint8_t board_id, const uint16_t prom[8])

@@ -1,6 +1,7 @@
 /* The gyro board's SPI parts as register models, written once (plain C11, no simavr): the host
  * build (hal/host/spi_host.c) and the emulator (emulator/spi_bus.c) both put the firmware's SPI
- * bytes through these, so the two builds see the same bytes (/work/study/gyro-spec.md).
+ * bytes through these, so the two builds see the same bytes (protocol/lockstep.md: the frame
+ * carries the plant's values for them and their configuration back).
  *
  *   mpu6000_model.c  the MPU-6000's register subset a driver uses (InvenSense RM-MPU-6000A-00
  *                    rev 4.2, PS-MPU-6000A-00 rev 3.4)
@@ -11,7 +12,7 @@
  * not on the board, not alive (spi_parts_sense) or not answering (starting up) leaves MISO
  * undriven: the byte reads 0xFF.
  *
- * Wiring (for the lockstep frame v2; not done here):
+ * Where the boards call them:
  *  - host (hal/host): at HELLO, host_board_set_board(id) (hal/host/spi_host.h) and
  *    spi_parts_attach(id, prom) once (not again on REBOOT: the parts keep their state); in
  *    host_board_input (or beside it) spi_parts_sense(time_us * 1000, imu, baro, parts) before the
@@ -25,6 +26,7 @@
 #define SPI_PARTS_H
 
 #include <stdint.h>
+#include "generated/fw_boards.h"
 
 #define SPI_PART_MPU6000 0
 #define SPI_PART_MS5611 1
@@ -37,7 +39,9 @@ uint8_t spi_parts_exchange(uint8_t mosi, uint64_t t_ns, uint32_t sck_hz); /* one
 void spi_parts_config(uint8_t part_cfg[8]);                       /* the reply's part_cfg */
 
 /* ---- for tests and the models (not part of the spec's interface) ---- */
-/* Which parts board_id carries (bit SPI_PART_*): paper (0) none, gyro (1) both. */
+/* A board by id (the generated table of sil/airframe/boards: its parts, chip selects and strap),
+ * NULL for an id this build does not know; which parts it carries (bit SPI_PART_*). */
+const fw_board_entry_t *spi_parts_board(uint8_t board_id);
 uint8_t spi_parts_board_mask(uint8_t board_id);
 /* MPU-6000 register writes not taken because a byte of the write was clocked above 1 MHz
  * (PS-MPU-6000A-00 §6.4: all registers read/write at up to 1 MHz), and reads of registers other
