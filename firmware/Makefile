@@ -155,9 +155,9 @@ $(B)/lib/libhexsil_plantside.so: hal/sim/shm_plant.c $(HDRS) Makefile
 # The parts' register models behind the host board's SPI door, for ctypes tests
 # (tests/firmware/test_parts_models.py): the models, spi_host.c and the host board's clock.
 partslib: $(B)/lib/libhexsil_parts.so
-$(B)/lib/libhexsil_parts.so: $(PARTS_SRC) hal/host/spi_host.c hal/host/host_board.c $(HDRS) Makefile
+$(B)/lib/libhexsil_parts.so: $(PARTS_SRC) hal/host/spi_host.c hal/host/host_board.c hal/sim/lockstep_hello.c $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(PARTS_SRC) hal/host/spi_host.c hal/host/host_board.c
+	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(PARTS_SRC) hal/host/spi_host.c hal/host/host_board.c hal/sim/lockstep_hello.c
 .PHONY: partslib
 
 # The portable pieces with no HAL calls, as a shared library for ctypes tests.

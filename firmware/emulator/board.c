@@ -290,9 +290,10 @@ static uint64_t run_boot(void)
     uint64_t limit = emu_cycle(emu) + emu_f_cpu(emu) / 2; /* half a second of start-up is plenty */
     uint32_t resets0 = emu_watchdog_resets(emu);
     emu_allow_resets(emu, 1);
+    spi_bus_after_reset(); /* every boot follows a reset (or the power-on) */
     while (emu_timer1_start_cycle(emu) == 0) {
         if (emu_cycle(emu) > limit) lockstep_fail(LOCKSTEP_EXIT_FAULT, "the firmware did not start Timer1 (its clock) in 0.5 s");
-        (void)emu_took_reset(emu); /* the calibration's reset, or the one that began this boot */
+        if (emu_took_reset(emu)) spi_bus_after_reset(); /* the calibration's reset, or the one that began this boot */
         if (emu_run_until(emu, emu_cycle(emu) + 1000) != EMU_OK) lockstep_fail(LOCKSTEP_EXIT_FAULT, emu_fault_text(emu));
         if (emu_watchdog_resets(emu) - resets0 > 1)
             lockstep_fail(LOCKSTEP_EXIT_FAULT, "a second watchdog reset before Timer1 started (one is the clock check's)");

@@ -13,6 +13,8 @@ static struct {
     avr_irq_t *spi_in;
     spi_bus_pin_t cs[SPI_PARTS_COUNT];
     int selected; /* the part whose chip select is low (-1 none) */
+    spi_bus_pin_t strap[2];
+    uint8_t strap_level[2]; /* what each strap pin reads: 0 tied to ground, 1 open (the pull-up) */
     spi_bus_clock_fn clock;
     void *clock_ctx;
     spi_bus_monitor_fn monitor;
@@ -141,10 +143,25 @@ int spi_bus_attach(emu_t *e, const spi_bus_pin_t cs[SPI_PARTS_COUNT], const spi_
         ext.value = val;
         if (avr_ioctl(avr, AVR_IOCTL_IOPORT_SET_EXTERNAL(strap[k].port), &ext))
             return -1;
-        /* and the PIN bit now, before any PORT/DDR write */
-        avr_irq_t *pin = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ(strap[k].port), strap[k].bit);
-        if (pin)
-            avr_raise_irq(pin, (board_id >> k & 1u) ? 0 : 1);
+        bus.strap[k] = strap[k];
+        bus.strap_level[k] = (board_id >> k & 1u) ? 0 : 1;
     }
+    spi_bus_after_reset();
     return 0;
+}
+
+void spi_bus_after_reset(void)
+{
+    /* The PIN bits now, before any PORT/DDR write. A reset clears the PIN register, but a pin's IRQ
+       keeps its last value and simavr does not notify a raise to the same value: so raise the
+       other level first, then the strap's. */
+    for (int k = 0; k < 2; k++) {
+        if (!bus.strap[k].port)
+            continue;
+        avr_irq_t *pin = avr_io_getirq(bus.avr, AVR_IOCTL_IOPORT_GETIRQ(bus.strap[k].port), bus.strap[k].bit);
+        if (pin) {
+            avr_raise_irq(pin, !bus.strap_level[k]);
+            avr_raise_irq(pin, bus.strap_level[k]);
+        }
+    }
 }

@@ -33,6 +33,8 @@ typedef void (*spi_bus_monitor_fn)(void *ctx, int part, uint8_t mosi, uint8_t mi
  * -1 if the core has no such SPI or port. */
 int spi_bus_attach(emu_t *e, const spi_bus_pin_t cs[SPI_PARTS_COUNT], const spi_bus_pin_t strap[2],
                    uint8_t board_id);
+/* After a reset of the part: the strap pins read as the board ties them again (a reset clears PINx). */
+void spi_bus_after_reset(void);
 /* The models' time from now on (NULL: the default, cycles from 0). */
 void spi_bus_set_clock(spi_bus_clock_fn fn, void *ctx);
 void spi_bus_set_monitor(spi_bus_monitor_fn fn, void *ctx);

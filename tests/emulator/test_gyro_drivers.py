@@ -1,8 +1,5 @@
-"""AFTER THE MERGE (issue 29): the gyro board's drivers on the real ELF against the emulated parts.
-
-Needs the pieces built in parallel: the parts' register models (spi_parts.h in firmware/hal/sim/),
-the emulator's SPI slaves, the lockstep frame v2 and `board=` in SimConfig. Until all are on the
-branch these tests skip; the lead runs them after the merge. What they expect of the drivers
+"""The gyro board's drivers on the real ELF against the emulated parts (the register models of
+firmware/hal/sim/ on the emulated AT90CAN128's SPI). What they expect of the drivers
 (firmware/src/mpu6000.h, ms5611.h, sensors.h):
   - the MPU-6000's WHO_AM_I accepted and its configuration read back: SYS_STATUS shows the gyro
     and accelerometer present and healthy, RAW_IMU carries its counts;
@@ -12,33 +9,38 @@ branch these tests skip; the lead runs them after the merge. What they expect of
     (STATUSTEXT) and refuses the unlock (COMMAND_ACK DENIED), SYS_STATUS shows them unhealthy;
   - the paper ELF on the gyro board (the strap reads 1) refuses the unlock, saying why.
 """
-import dataclasses
-from pathlib import Path
-
 import pytest
 
 from hexsil.sil.runner import Sim, SimConfig
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
 
-FW = Path(__file__).resolve().parents[2] / "firmware"
-MERGED = (FW / "hal" / "sim" / "spi_parts.h").exists() and "board" in {f.name for f in dataclasses.fields(SimConfig)}
-pytestmark = pytest.mark.skipif(not MERGED, reason="after the merge: the emulated parts, lockstep v2 and SimConfig.board")
-
 GYRO, ACCEL, BARO = 1, 2, 8            # MAV_SYS_STATUS_SENSOR_3D_GYRO, _3D_ACCEL, _ABSOLUTE_PRESSURE
 UP_S = 1.0                             # the drivers' bring-up: ~0.43 s for the MPU-6000 (mpu6000.c), 20 ms the baro
 UNLOCK_S = 1.5
+SEEDS = (1, 2, 3)
+# beside the parts' own faults: a late link and wind (the craft stands on the ground; a lost unlock would test the link)
+FAULTS = dict(latency_ms=20.0, params=["SIM_WIND_SPD=4"])
 
 
-def fly(board: str, firmware_board: str | None = None, seconds: float = 2.5, unlock: bool = False) -> ScriptedGcs:
+def fly(board: str, firmware_board: str | None = None, seconds: float = 4.0, unlock: bool = False, seed: int = 1,
+        params: tuple[str, ...] = (), fail_at_s: float | None = None) -> ScriptedGcs:
     g = ScriptedGcs()
     if unlock:
         g.unlock(UNLOCK_S)
-    settings = dict(pacing=0.0, backend="avr", board=board, mount="free", world="ideal")
+    settings = dict(pacing=0.0, backend="avr", board=board, mount="free", world="realistic", seed=seed, **FAULTS)
+    settings["params"] = [*FAULTS["params"], *params]
     if firmware_board is not None:  # the ELF built for another board than the one it sits on
         settings["firmware_board"] = firmware_board
     with Sim(SimConfig.of(**settings), g) as sim:
         sim.observers.append(lambda s: None)
-        sim.run(seconds)
+        if fail_at_s is None:
+            sim.run(seconds)
+        else:                       # a part fails after the bring-up
+            sim.run(fail_at_s)
+            for p in params:
+                name, value = p.split("=")
+                sim.set_sim_param(name, float(value))
+            sim.run(seconds - fail_at_s)
     return g
 
 
@@ -48,9 +50,17 @@ def last(g: ScriptedGcs, kind: str, after_s: float = 0.0):
     return ms[-1]
 
 
-@pytest.fixture(scope="module")
-def gyro():
-    return fly("gyro", unlock=True)
+def texts(g: ScriptedGcs) -> list[str]:
+    return [m.text for _, m in g.messages if m.get_type() == "STATUSTEXT"]
+
+
+def unlock_acks(g: ScriptedGcs) -> list[int]:
+    return [m.result for _, m in g.messages if m.get_type() == "COMMAND_ACK" and m.command == 400]
+
+
+@pytest.fixture(scope="module", params=SEEDS)
+def gyro(request):
+    return fly("gyro", unlock=True, seed=request.param)
 
 
 def test_whoami_accepted_and_the_imu_healthy(gyro):
@@ -65,39 +75,58 @@ def test_whoami_accepted_and_the_imu_healthy(gyro):
 
 
 def test_prom_crc_good_and_the_pressure_at_sea_level(gyro):
-    texts = [m.text for _, m in gyro.messages if m.get_type() == "STATUSTEXT"]
-    assert not any(t.startswith(("MS5611", "MPU6000")) for t in texts), texts
+    assert not any(t.startswith(("MS5611", "MPU6000")) for t in texts(gyro)), texts(gyro)
     p = last(gyro, "SCALED_PRESSURE", UP_S)
-    assert abs(p.press_abs * 100.0 - 101325.0) < 150.0   # Pa: within about 12 m of 0 m
-    assert 0 < p.temperature < 6000
+    # Pa: 101325 at 0 m, the part's drawn error (+-1.5 mbar) and its noise
+    assert abs(p.press_abs * 100.0 - 101325.0) < 300.0
+    assert 1500 < p.temperature < 4500       # cdegC: ambient 20 degC and the board's self-heating
 
 
 def test_the_unlock_goes_through_on_its_own_board(gyro):
-    acks = [m for _, m in gyro.messages if m.get_type() == "COMMAND_ACK" and m.command == 400]
-    assert acks and acks[-1].result == 0  # MAV_RESULT_ACCEPTED after the level calibration
+    acks = unlock_acks(gyro)
+    assert acks and acks[-1] == 0  # MAV_RESULT_ACCEPTED after the level calibration
 
 
 def test_state_and_version_name_the_board(gyro):
     assert last(gyro, "HEXSIL_STATE").board == 1
+    v = [m for _, m in gyro.messages if m.get_type() == "AUTOPILOT_VERSION"]
+    assert not v or bytes(v[-1].os_custom_version).rstrip(b"\0") == b"gyro"
 
 
-def test_a_missing_part_is_reported_and_unlock_refused():
+@pytest.mark.parametrize("seed", SEEDS[:2])
+def test_a_missing_part_is_reported_and_unlock_refused(seed):
     """The gyro ELF on the paper board: no MPU-6000, no MS5611 (MISO reads 0xFF), and the strap
     says paper: each said in a STATUSTEXT, the unlock refused."""
-    g = fly("paper", firmware_board="gyro", unlock=True)
-    texts = [m.text for _, m in g.messages if m.get_type() == "STATUSTEXT"]
-    assert "MPU6000: not found" in texts and "MS5611: not found" in texts, texts
-    assert "Board mismatch: built for gyro" in texts, texts
-    acks = [m for _, m in g.messages if m.get_type() == "COMMAND_ACK" and m.command == 400]
-    assert acks and all(a.result == 2 for a in acks)  # MAV_RESULT_DENIED
+    g = fly("paper", firmware_board="gyro", unlock=True, seed=seed)
+    said = texts(g)
+    assert "MPU6000: not found" in said and "MS5611: not found" in said, said
+    assert "Board mismatch: built for gyro" in said, said
+    acks = unlock_acks(g)
+    assert acks and all(a == 2 for a in acks)  # MAV_RESULT_DENIED
     s = last(g, "SYS_STATUS", UP_S)
     assert s.onboard_control_sensors_health & (GYRO | ACCEL | BARO) == 0
     assert last(g, "HEARTBEAT").base_mode & 128 == 0  # never armed
 
 
-def test_the_paper_elf_on_the_gyro_board_refuses_the_unlock():
-    g = fly("gyro", firmware_board="paper", unlock=True)
-    texts = [m.text for _, m in g.messages if m.get_type() == "STATUSTEXT"]
-    assert "Board mismatch: built for paper" in texts, texts
-    acks = [m for _, m in g.messages if m.get_type() == "COMMAND_ACK" and m.command == 400]
-    assert acks and all(a.result == 2 for a in acks)
+@pytest.mark.parametrize("seed", SEEDS[:2])
+def test_the_paper_elf_on_the_gyro_board_refuses_the_unlock(seed):
+    g = fly("gyro", firmware_board="paper", unlock=True, seed=seed)
+    assert "Board mismatch: built for paper" in texts(g), texts(g)
+    acks = unlock_acks(g)
+    assert acks and all(a == 2 for a in acks)
+
+
+@pytest.mark.parametrize("fault, sensor, said", [("SIM_GYR_FAIL_MSK=1", GYRO | ACCEL, "MPU6000: "),
+                                                 ("SIM_BARO_DISABLE=1", BARO, "MS5611: ")])
+@pytest.mark.parametrize("seed", SEEDS[:2])
+def test_a_part_that_fails_after_its_bring_up_is_reported_and_not_flown(fault, sensor, said, seed):
+    """A part that stops answering (the plant's fault) once the drivers had it: the firmware says
+    so, shows it unhealthy and refuses the unlock that follows."""
+    g = fly("gyro", unlock=True, seed=seed, params=(fault,), fail_at_s=1.0)
+    assert any(t.startswith(said) for t in texts(g)), texts(g)
+    s = last(g, "SYS_STATUS", UNLOCK_S)
+    assert s.onboard_control_sensors_present & sensor == sensor
+    assert s.onboard_control_sensors_health & sensor == 0
+    acks = unlock_acks(g)
+    assert acks and all(a == 2 for a in acks)
+    assert last(g, "HEARTBEAT").base_mode & 128 == 0

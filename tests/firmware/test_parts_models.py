@@ -5,6 +5,8 @@ emulator's bus test (tests/emulator/test_spi_bus.py) checks on the real AVR."""
 from __future__ import annotations
 
 import ctypes
+
+from hexsil.sil.backends.lockstep import sense_block
 import subprocess
 from pathlib import Path
 
@@ -34,16 +36,28 @@ PROM = [0x0C4E] + C + [0x0D00]
 PROM[7] |= crc4(PROM)
 
 
+def configure(lib, board_id: int) -> None:
+    """The host board from a HELLO's settings, as the lockstep process takes them (it attaches the
+    board's parts, powered on at 0)."""
+    hello = (f"baud=57600 board={board_id} prom=" + "".join(f"{w:04x}" for w in PROM)).encode()
+    h = ctypes.create_string_buffer(4096)              # a lockstep_hello_t (hal/sim/lockstep_hello.h)
+    assert lib.lockstep_hello_parse(h, hello, len(hello)) is None
+    lib.host_board_configure(h)
+
+
 class Board:
+    """The host board at a time with a sense block, as a lockstep request hands it over."""
+
     def __init__(self, lib):
         self.lib = lib
-        self.adc = (ctypes.c_uint16 * 8)()
+        self.block = sense_block()                      # nothing answers until sense() says so
 
     def at(self, us: int) -> None:
-        self.lib.host_board_input(us, self.adc, None, 0)
+        self.lib.host_board_input(us, self.block, None, 0)
 
     def sense(self, us, imu=IMU, baro=(D1, D2), alive=3):
-        self.lib.spi_parts_sense(us * 1000, (ctypes.c_uint16 * 7)(*imu), (ctypes.c_uint32 * 2)(*baro), alive)
+        self.block = sense_block(imu=imu, baro=baro, parts=alive)
+        self.lib.host_board_input(us, self.block, None, 0)
 
     def txn(self, dev, speed, out):
         self.lib.hal_spi_begin(dev, speed)
@@ -74,9 +88,10 @@ class Board:
 def lib():
     subprocess.run(["make", "-s", "-C", str(FW), "partslib"], check=True)
     lib = ctypes.CDLL(str(FW / "build" / "lib" / "libhexsil_parts.so"))
-    lib.host_board_configure.argtypes = [ctypes.c_uint32, ctypes.c_uint8, ctypes.c_uint8]
-    lib.host_board_input.argtypes = [ctypes.c_uint64, ctypes.POINTER(ctypes.c_uint16 * 8), ctypes.c_void_p,
-                                     ctypes.c_uint16]
+    lib.lockstep_hello_parse.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_uint16]
+    lib.lockstep_hello_parse.restype = ctypes.c_char_p
+    lib.host_board_configure.argtypes = [ctypes.c_void_p]
+    lib.host_board_input.argtypes = [ctypes.c_uint64, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint16]
     lib.host_board_set_board.argtypes = [ctypes.c_uint8]
     lib.hal_board_id.restype = ctypes.c_uint8
     lib.spi_parts_attach.argtypes = [ctypes.c_uint8, ctypes.POINTER(ctypes.c_uint16 * 8)]
@@ -94,7 +109,7 @@ def lib():
 
 @pytest.fixture
 def board(lib):
-    lib.host_board_configure(57600, 0, 0)
+    configure(lib, 1)
     lib.host_board_set_board(1)
     lib.spi_parts_attach(1, (ctypes.c_uint16 * 8)(*PROM))
     b = Board(lib)
@@ -104,7 +119,7 @@ def board(lib):
 
 
 def test_board_id_and_no_parts_on_paper(lib):
-    lib.host_board_configure(57600, 0, 0)
+    configure(lib, 0)
     lib.host_board_set_board(0)
     lib.spi_parts_attach(0, None)
     b = Board(lib)

@@ -60,7 +60,8 @@ def mask_measured(tx: bytes) -> bytes:
     return bytes(out)
 
 
-def record(name: str, backend: str) -> dict[str, np.ndarray]:
+def record(name: str, backend: str, overrides: dict | None = None) -> dict[str, np.ndarray]:
+    """One scenario's trace on one backend; overrides: flat settings over its [sim] (board="gyro")."""
     t, pwm, ntx, tx, states = [], [], [], [], []
     digest = hashlib.sha256()
 
@@ -75,7 +76,8 @@ def record(name: str, backend: str) -> dict[str, np.ndarray]:
         if len(t) % STATE_EVERY == 1:
             states.append(x.copy())
 
-    result = run_scenario(load_scenario(name), base=SimConfig.of(backend=backend, pacing=0.0), observers=[observe])
+    result = run_scenario(load_scenario(name), base=SimConfig.of(backend=backend, pacing=0.0), observers=[observe],
+                          overrides=overrides)
     return {"t_ns": np.array(t, dtype=np.int64), "pwm_halfus": np.array(pwm, dtype=np.uint16),
             "n_tx": np.array(ntx, dtype=np.uint16), "tx": np.frombuffer(mask_measured(b"".join(tx)), dtype=np.uint8),
             "state_every_20": np.array(states), "state_sha256": np.frombuffer(digest.digest(), dtype=np.uint8),
