@@ -12,23 +12,17 @@ from pathlib import Path
 
 import pytest
 
+from hexsil.sil.plant.ms5611 import crc4
+
 FW = Path(__file__).resolve().parents[2] / "firmware"
 # the datasheet's typical values: C1..C6, D1, D2 -> dT 2366, TEMP 2007 (20.07 degC), P 100009 (1000.09 mbar)
 C = [0, 40127, 36924, 23317, 23282, 33464, 28312, 0]
 D1, D2 = 9085466, 8569150
 
 
-def ref_crc4(prom):
-    """AN520's CRC-4, written from its description: the 16 bytes high first, word 7's low byte out."""
-    words = list(prom)
-    words[7] &= 0xFF00
-    rem = 0
-    for i in range(16):
-        rem ^= (words[i >> 1] & 0xFF) if i & 1 else (words[i >> 1] >> 8)
-        for _ in range(8):
-            rem = ((rem << 1) ^ 0x3000) if rem & 0x8000 else (rem << 1)
-            rem &= 0xFFFF
-    return (rem >> 12) & 0xF
+# the CRC-4 of AN520, the one the plant gives its PROM (the firmware is checked against it)
+ref_crc4 = crc4
+
 
 
 def ref(prom, d1, d2):

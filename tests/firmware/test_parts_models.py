@@ -7,6 +7,7 @@ from __future__ import annotations
 import ctypes
 
 from hexsil.sil.backends.lockstep import sense_block
+from hexsil.sil.plant.ms5611 import crc4  # AN520's CRC-4, the one the plant gives its PROM
 import subprocess
 from pathlib import Path
 
@@ -19,17 +20,6 @@ C = [40127, 36924, 23317, 23282, 33464, 28312]  # the MS5611 datasheet's example
 D1, D2 = 9085466, 8569150
 IMU = [1000, 0xF830, 16384, 0x1234, 7, 0xFFFF, 0x8000]
 
-
-def crc4(words):
-    """MEAS AN520's CRC-4 of the PROM (word 7's low byte taken as 0): the remainder's top nibble."""
-    n = list(words)
-    n[7] &= 0xFF00
-    rem = 0
-    for cnt in range(16):
-        rem ^= (n[cnt >> 1] & 0xFF) if cnt & 1 else (n[cnt >> 1] >> 8)
-        for _ in range(8):
-            rem = (((rem << 1) ^ 0x3000) if rem & 0x8000 else (rem << 1)) & 0xFFFF
-    return rem >> 12
 
 
 PROM = [0x0C4E] + C + [0x0D00]
