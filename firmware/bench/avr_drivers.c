@@ -95,6 +95,11 @@ uint8_t hal_spi_transfer(uint8_t out)
     return in;
 }
 
+void hal_spi_read(uint8_t *in, uint8_t n)
+{
+    while (n--) *in++ = hal_spi_transfer(0x00);
+}
+
 static void out(const char *s)
 {
     while (*s) {

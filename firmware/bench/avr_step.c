@@ -35,6 +35,7 @@ void hal_debug_mark(uint8_t what) { (void)what; }
 /* no SPI parts on the bench: a part that is not there reads 0xFF */
 void hal_spi_begin(uint8_t device, uint8_t speed) { (void)device; (void)speed; }
 uint8_t hal_spi_transfer(uint8_t out) { (void)out; return 0xFF; }
+void hal_spi_read(uint8_t *in, uint8_t n) { while (n--) *in++ = 0xFF; }
 void hal_spi_end(void) {}
 uint8_t hal_board_id(void) { return FW_BOARD_ID; }
 void hal_wait(uint32_t wake_us) { (void)wake_us; }

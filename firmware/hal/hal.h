@@ -85,6 +85,9 @@ void hal_reboot(void);
 #define HAL_SPI_FAST 1 /* 8 MHz SCK (F_CPU/2, SPI2X): data reads, the MS5611 */
 void hal_spi_begin(uint8_t device, uint8_t speed);
 uint8_t hal_spi_transfer(uint8_t out);
+/* n bytes in (n >= 1) while 0x00 goes out: a burst read, each byte's transfer started as soon as
+ * the last one ends (on the AVR the store of one overlaps the next's clocking) */
+void hal_spi_read(uint8_t *in, uint8_t n);
 void hal_spi_end(void);
 
 /* The board id strap (two pins pulled up, a pin tied to ground is a 1 bit: paper 0, gyro 1); the

@@ -87,13 +87,12 @@ static void burst(fc_t *fc)
     uint8_t b[14], all_or = 0, all_and = 0xFF;
     hal_spi_begin(HAL_SPI_MPU6000, HAL_SPI_FAST);
     hal_spi_transfer(REG_ACCEL_XOUT_H | READ);
-    for (uint8_t i = 0; i < sizeof b; i++) {
-        uint8_t v = hal_spi_transfer(0);
-        b[i] = v;
-        all_or |= v;
-        all_and &= v;
-    }
+    hal_spi_read(b, sizeof b);
     hal_spi_end();
+    for (uint8_t i = 0; i < sizeof b; i++) {
+        all_or |= b[i];
+        all_and &= b[i];
+    }
     mpu_state_t *m = &fc->mpu;
     if (all_or == 0 || all_and == 0xFF) {
         if (++m->bad_reads >= MPU_DEAD_READS) fail(fc, MPU_FAIL_DEAD);
@@ -114,9 +113,12 @@ static void burst(fc_t *fc)
 void mpu6000_step(fc_t *fc)
 {
     mpu_state_t *m = &fc->mpu;
+    if (m->state == MPU_RUN) { /* the common case, every tick: no dispatch */
+        burst(fc);
+        return;
+    }
     uint32_t waited = fc->now_us - m->since_us;
     switch (m->state) {
-    case MPU_RUN: burst(fc); break; /* first: the common case */
     case MPU_POWER:                 /* the part's start-up after power-on, counted from app_init */
         if (waited >= WAIT_100MS) enter(fc, MPU_PROBE);
         break;

@@ -76,6 +76,21 @@ uint8_t hal_spi_transfer(uint8_t out)
     return SPDR;
 }
 
+void hal_spi_read(uint8_t *in, uint8_t n)
+{
+    SPDR = 0;
+    while (--n) {
+        while (!(SPSR & _BV(SPIF))) {
+        }
+        uint8_t v = SPDR; /* SPSR then SPDR: SPIF cleared */
+        SPDR = 0;         /* the next byte clocks out while this one is stored */
+        *in++ = v;
+    }
+    while (!(SPSR & _BV(SPIF))) {
+    }
+    *in = SPDR;
+}
+
 void hal_spi_end(void)
 {
     cs_high(selected);

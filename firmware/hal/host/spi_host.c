@@ -25,4 +25,9 @@ void hal_spi_begin(uint8_t device, uint8_t speed)
 
 uint8_t hal_spi_transfer(uint8_t out) { return spi_parts_exchange(out, now_ns(), sck_hz); }
 
+void hal_spi_read(uint8_t *in, uint8_t n)
+{
+    for (uint8_t i = 0; i < n; i++) in[i] = spi_parts_exchange(0x00, now_ns(), sck_hz);
+}
+
 void hal_spi_end(void) { spi_parts_select(-1, now_ns()); }
