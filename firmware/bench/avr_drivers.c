@@ -124,7 +124,7 @@ int main(void)
         uint16_t dt = (uint16_t)(TCNT1 - t0);
         if (running && dt > mpu_run_max) mpu_run_max = dt;
         if (!running && dt > mpu_cfg_max) mpu_cfg_max = dt;
-        if (i % BARO_EVERY_TICKS == 0) {
+        if (i % FW_BARO_EVERY_TICKS == 0) {
             uint8_t st = fc->baro.state;
             t0 = TCNT1;
             ms5611_task(fc);

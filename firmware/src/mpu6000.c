@@ -19,7 +19,6 @@
 #define READ 0x80                /* bit 7 of the address: a read (product spec sec. 6.6) */
 #define WHO_AM_I_VALUE 0x68
 #define DEVICE_RESET 0x80
-#define CLKSEL_PLL_ZGYRO 0x03    /* PWR_MGMT_1: the gyro's PLL, SLEEP cleared (register map 4.28) */
 #define PATHS_RESET 0x07         /* GYRO_, ACCEL_, TEMP_RESET */
 #define I2C_IF_DIS 0x10
 #define PROBES 3
@@ -39,8 +38,8 @@ typedef struct {
     uint8_t reg, value, verify;
 } mpu_write_t;
 static const mpu_write_t config[] ROM_TABLE = {
-    {REG_PWR_MGMT_1, CLKSEL_PLL_ZGYRO, 1}, {REG_USER_CTRL, I2C_IF_DIS, 0}, {REG_SMPLRT_DIV, MPU_SMPLRT_DIV, 1},
-    {REG_CONFIG, MPU_CONFIG, 1},           {REG_GYRO_CONFIG, MPU_GYRO_CONFIG, 1}, {REG_ACCEL_CONFIG, MPU_ACCEL_CONFIG, 1},
+    {REG_PWR_MGMT_1, FW_MPU_PWR_MGMT_1, 1}, {REG_USER_CTRL, I2C_IF_DIS, 0}, {REG_SMPLRT_DIV, FW_MPU_SMPLRT_DIV, 1},
+    {REG_CONFIG, FW_MPU_CONFIG, 1},        {REG_GYRO_CONFIG, FW_MPU_GYRO_CONFIG, 1}, {REG_ACCEL_CONFIG, FW_MPU_ACCEL_CONFIG, 1},
 };
 #define CONFIG_N (sizeof config / sizeof config[0])
 

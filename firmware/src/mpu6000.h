@@ -15,16 +15,9 @@
 #include "fc.h"
 
 #if FW_BOARD_HAS_MPU6000
-/* The configuration (register map sec. 4.2-4.5): the DLPF at 42 Hz gyro / 44 Hz accel (DLPF_CFG
- * 3, delay 4.8 / 4.9 ms, 1 kHz output) against a 400 Hz read whose 200 Hz Nyquist lies near the
- * rotors' 175 Hz and whose 350 Hz blade pass would fold to 50 Hz; SMPLRT_DIV 0: 1 kHz; +-2000
- * deg/s (16.4 LSB per deg/s) and +-8 g (4096 LSB per g), as ArduPilot sets it. */
-#define MPU_SMPLRT_DIV 0x00
-#define MPU_CONFIG 0x03
-#define MPU_GYRO_CONFIG 0x18  /* FS_SEL 3 */
-#define MPU_ACCEL_CONFIG 0x10 /* AFS_SEL 2 */
-#define MPU_GYRO_LSB_PER_DPS_X10 164
-#define MPU_ACCEL_LSB_PER_G 4096
+/* The configuration (register map sec. 4.2-4.5): firmware/config.toml [gyro_board] says which and
+ * why; fw_config.h gives the registers' bytes (FW_MPU_SMPLRT_DIV, _CONFIG, _GYRO_CONFIG,
+ * _ACCEL_CONFIG, _PWR_MGMT_1) and the LSB sizes (FW_MPU_GYRO_LSB_PER_DPS_X10, _ACCEL_LSB_PER_G). */
 #define MPU_FROZEN_READS 40   /* 100 ms of bursts all alike: the noise alone never does that */
 #define MPU_DEAD_READS 8
 

@@ -10,12 +10,10 @@
 #define CMD_RESET 0x1E
 #define CMD_ADC_READ 0x00
 #define CMD_PROM 0xA0        /* + 2 x word */
-#define CMD_D1_4096 0x48
-#define CMD_D2_4096 0x58
 
 /* The period between calls covers each wait with the rules' 0.9 ms margin */
-_Static_assert(BARO_EVERY_TICKS * FW_CONTROL_DT_US >= 9040U + 900U, "OSR 4096's conversion (9.04 ms max) in a call period");
-_Static_assert(BARO_EVERY_TICKS * FW_CONTROL_DT_US >= 2800U + 900U, "the reset's PROM reload (2.8 ms) in a call period");
+_Static_assert(FW_BARO_EVERY_TICKS * FW_CONTROL_DT_US >= FW_BARO_CONV_MAX_US + 900U, "the OSR's conversion in a call period");
+_Static_assert(FW_BARO_EVERY_TICKS * FW_CONTROL_DT_US >= FW_BARO_RESET_US + 900U, "the reset's PROM reload in a call period");
 
 _Static_assert(EV_BARO_DEAD - EV_BARO_PROM == BARO_FAIL_DEAD - BARO_FAIL_PROM, "the events in BARO_FAIL_* order");
 
@@ -72,7 +70,7 @@ static void check_prom(fc_t *fc)
 {
     baro_state_t *b = &fc->baro;
     if (ms5611_prom_ok(b->prom)) {
-        command(CMD_D2_4096);
+        command(FW_BARO_CMD_D2);
         b->state = BARO_D2;
     } else if (++b->tries >= BARO_RESETS) {
         uint16_t all_or = 0, all_and = 0xFFFFu;
@@ -92,7 +90,7 @@ static void cycle(fc_t *fc)
     baro_state_t *b = &fc->baro;
     uint8_t was_d2 = b->state == BARO_D2;
     uint32_t d = adc_read();
-    command(was_d2 ? CMD_D1_4096 : CMD_D2_4096);
+    command(was_d2 ? FW_BARO_CMD_D1 : FW_BARO_CMD_D2);
     b->state = was_d2 ? BARO_D1 : BARO_D2;
     if (d == 0 || d == 0xFFFFFFUL) {
         if (++b->zero_reads >= BARO_DEAD_READS) fail(fc, BARO_FAIL_DEAD);

@@ -1,12 +1,12 @@
 /* The MS5611 driver (gyro board): portable, over hal.h's SPI door, a task of the scheduler
- * (tasks.c: first after the fast loop, every BARO_EVERY_TICKS ticks). MS5611-01BA03 datasheet:
+ * (tasks.c: first after the fast loop, every FW_BARO_EVERY_TICKS ticks). MS5611-01BA03 datasheet:
  *  - a call's work: the RESET (0x1E; 2.8 ms to reload the PROM), then the PROM (0xA0-0xAE, eight
  *    words), then AN520's CRC-4 over it, then the D2/D1 cycle: each call reads the ADC (0x00) of the
  *    conversion started by the call before and starts the next, read then command in the same
  *    call, so every conversion has the call period (10 ms) against its 9.04 ms maximum;
- *  - OSR 4096 (0x48, 0x58): 0.012 mbar RMS (about 10 cm) where 2048 gives 0.018 for half the time;
- *    at a 10 ms call period the slowest OSR costs no more bus time than the fastest, and a pair
- *    (a pressure with its temperature) comes every 20 ms, 50 Hz, well over a height loop's needs;
+ *  - the OSR: firmware/config.toml [gyro_board] baro_osr (4096) says which and why; fw_config.h
+ *    gives its commands (FW_BARO_CMD_D1, _D2: 0x48, 0x58), its maximum conversion time and the
+ *    call period (FW_BARO_EVERY_TICKS: the conversion or the reset's 2.8 ms, + 0.9 ms, in ticks);
  *  - D2 gives TEMP, OFF and SENS (ms5611_calc.h); the D1 after it the pressure: the 64-bit work
  *    split over the two calls, so neither carries it all;
  *  - failures, reported and refusing the unlock: a PROM of all 0x0000 / 0xFFFF (no part) or a bad
@@ -18,7 +18,6 @@
 #include "fc.h"
 
 #if FW_BOARD_HAS_MS5611
-#define BARO_EVERY_TICKS 4   /* 10 ms: OSR 4096's 9.04 ms + 0.96 ms */
 #define BARO_RESETS 3
 #define BARO_DEAD_READS 5
 

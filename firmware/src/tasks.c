@@ -48,7 +48,7 @@ const sched_task_t sched_tasks[] ROM_TABLE = {
      * second order), a D1 ~1,320, the PROM ~750; to confirm on the emulated part (bench_avr.py
      * --board gyro). At most 3,200 keeps the parser and telemetry in its ticks; over the 1,370
      * left of the tick's budget it moves params_task, and at times the statistics, to the next tick */
-    SCHED_TASK(ms5611_task, SCHED_TICKS_PER_S / BARO_EVERY_TICKS, 2700), /* the barometer's D1/D2 cycle */
+    SCHED_TASK(ms5611_task, SCHED_TICKS_PER_S / FW_BARO_EVERY_TICKS, 2700), /* the barometer's D1/D2 cycle */
 #endif
     SCHED_TASK(parser_task,          400, 8400), /* the MAVLink parser and the keypad bytes */
     SCHED_TASK(telemetry_tick,       400, 8400), /* one frame a call: an ACK, periodic, or on demand */

@@ -59,6 +59,8 @@ class PartsTable:
     prom_c: tuple[int, ...]
     pressure_rms_mbar: tuple[float, ...]
     temperature_rms_c: tuple[float, ...]
+    conversion_max_ms: tuple[float, ...]
+    reset_ms: float
     pressure_offset_limit_mbar: float
     temperature_offset_limit_c: float
     prom_coefficient_limit: float

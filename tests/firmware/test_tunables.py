@@ -383,3 +383,34 @@ def test_the_metadata_loads_with_mavproxys_own_parser(capsys):
 
 def BY(name: str):
     return P.BY_NAME[name]
+
+
+def test_the_gyro_board_section_gives_the_registers_the_commands_and_the_baro_period(tmp_path):
+    """[gyro_board]: the datasheets' choices only; the register bytes, LSB sizes, the MS5611's commands and
+    its period (the conversion or the reset's 2.8 ms, + 0.9 ms, in 2.5 ms ticks) follow from it."""
+    gen = _generator()
+    base = (FW / "config.toml").read_text()
+
+    def derived(**changes):
+        text = base
+        for key, value in changes.items():
+            at = text.index(f"\n{key} = ", text.index("[gyro_board]")) + 1
+            text = text[:at] + f"{key} = {value}" + text[text.index("\n", at):]
+        cfg = tmp_path / "config.toml"
+        cfg.write_text(text)
+        return gen._gyro_board(__import__("tomllib").loads(text), cfg)
+
+    g = derived()        # the drivers' choice: as the hand-written values were
+    assert (g["smplrt_div"], g["config"], g["gyro_config"], g["accel_config"], g["pwr_mgmt_1"]) == (0, 3, 0x18, 0x10, 3)
+    assert (g["cmd_d1"], g["cmd_d2"], g["baro_every_ticks"], g["gyro_lsb_per_dps"], g["accel_lsb_per_g"]) == \
+        (0x48, 0x58, 4, 16.4, 4096.0)
+    # OSR 2048: 4.54 + 0.9 ms -> 3 ticks; OSR 256: the reset's 2.8 + 0.9 ms (over 0.60 + 0.9) -> 2
+    assert [(derived(baro_osr=o)["cmd_d1"], derived(baro_osr=o)["baro_every_ticks"]) for o in (2048, 256)] == \
+        [(0x46, 3), (0x40, 2)]
+    g = derived(gyro_full_scale_dps=250, accel_full_scale_g=16, dlpf_cfg=6)
+    assert (g["gyro_config"], g["accel_config"], g["config"], g["gyro_lsb_per_dps"], g["accel_lsb_per_g"]) == \
+        (0, 0x18, 6, 131.0, 2048.0)
+    for key, value in [("gyro_full_scale_dps", 300), ("accel_full_scale_g", 6), ("dlpf_cfg", 7), ("baro_osr", 8192),
+                       ("sample_rate_div", 256), ("dlpf_cfg", "true")]:
+        with pytest.raises(ValueError, match=rf"\[gyro_board\] {key} = "):
+            derived(**{key: value})
