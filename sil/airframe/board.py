@@ -8,7 +8,7 @@ firmware reads at boot), and its parts with their bus, pins, chip selects and mo
 
 The SIL attaches the board's parts to the emulated bus (firmware/hal/sim/), the plant models them
 (sil/plant/mpu6000.py, ms5611.py), and tools/generate.py writes each board's header for its
-firmware build (firmware/common/generated/fw_board_<name>.h).
+firmware build (firmware/common/generated/fw_board_paper.h, fw_board_gyro.h: one a board).
 """
 from __future__ import annotations
 

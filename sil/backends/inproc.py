@@ -25,16 +25,18 @@ class InProcessBackend:
     can be open at a time; start() resets it completely."""
 
     _open = False
-    _lib: FirmwareLibrary | None = None          # loaded once; reset to None to load another library
+    # each library loaded once, by its path: a board's build is another library (its own C state)
+    _libs: dict[Path, FirmwareLibrary] = {}
 
     def __init__(self, *, baud: int = defaults.BAUD, frame: FrameMode = FrameMode.X, vert_mode: VertMode = VertMode.RATE,
                  lib: Path = INPROC_LIB, params: bytes = b"", board_id: int = 0, prom: Sequence[int] | None = None) -> None:
         if InProcessBackend._open:
             raise FirmwareError("only one in-process firmware can run at a time; use the process backend")
-        if InProcessBackend._lib is None:
-            InProcessBackend._lib = FirmwareLibrary(lib)
+        key = Path(lib).resolve()
+        if key not in InProcessBackend._libs:
+            InProcessBackend._libs[key] = FirmwareLibrary(lib)
         InProcessBackend._open = True
-        self._so = InProcessBackend._lib
+        self._so = InProcessBackend._libs[key]
         self._sense = (ctypes.c_uint8 * SENSE_BYTES)()
         self._out = (ctypes.c_uint8 * OUT_BYTES)()
         self._tx = (ctypes.c_uint8 * MAX_BYTES)()

@@ -10,7 +10,6 @@ import pytest
 
 from hexsil.protocol.generated import lockstep_layout as LAYOUT
 from hexsil.sil.backends import process as L
-from hexsil.sil.backends import InProcessBackend
 from hexsil.sil.backends.reply_check import MAX_PULSE_HALFUS, MAX_WAKE_AHEAD_US, check_reply
 from hexsil.sil.runner import Sim, SimConfig
 
@@ -89,12 +88,10 @@ def test_the_compiled_loop_stops_on_a_bad_reply(tmp_path, monkeypatch):
     src, lib = tmp_path / "fake.c", tmp_path / "libfake.so"
     src.write_text(FAKE_LIB)
     subprocess.run(["gcc", "-shared", "-fPIC", "-O1", "-o", str(lib), str(src)], check=True)
-    monkeypatch.setattr(InProcessBackend, "_lib", None)
     import hexsil.sil.backends as B
-    monkeypatch.setattr(B, "build_inproc", lambda: lib)         # open_backend opens this library
+    monkeypatch.setattr(B, "build_inproc", lambda board="paper": lib)   # open_backend opens this library (by its path)
     with Sim(SimConfig.of(backend="inproc")) as sim:
         assert sim._fast is not None                      # the compiled loop is the one under test
         with pytest.raises(L.FirmwareError, match=rf"firmware broke protocol: wake_us = {2 ** 50} at time_us = "):
             sim.run(5.0)
         assert sim.exchanges == 199 and sim.t_ns < 1e9    # stopped at the bad reply, not after it
-    monkeypatch.setattr(InProcessBackend, "_lib", None)

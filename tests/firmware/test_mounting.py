@@ -62,7 +62,7 @@ def top(tmp_path_factory):
 
 def _with_binary(monkeypatch, binary: Path | None) -> None:
     if binary is not None:
-        monkeypatch.setattr(backends, "build_host", lambda asan=False: binary)
+        monkeypatch.setattr(backends, "build_host", lambda asan=False, board="paper": binary)   # a paper build
 
 
 def test_the_top_build_balances_a_top_mounted_part_on_the_seat(top, monkeypatch):
