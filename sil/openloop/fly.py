@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from hexsil.protocol.generated.gyro_board import PART_CFG
 from hexsil.sil.airframe import Airframe
 from hexsil.sil.plant import Plant, PlantConfig, WorldDraw
 from hexsil.sil.openloop.schedule import Schedule
@@ -33,7 +34,13 @@ class FlightResult:
 def fly_schedule(airframe: Airframe, config: PlantConfig, schedule: Schedule,
                  sample_dt: float = 0.01, csv_path: Path | None = None, label: str = "") -> FlightResult:
     plant = Plant(airframe, config)
-    rec = Recorder(csv_path)
+    prom = None
+    if plant.parts_draw is not None:
+        # no firmware here: configure the parts as the drivers do (the MPU-6000 powers on asleep);
+        # the first row (t = 0) comes before their first sample at it
+        plant.set_part_config(PART_CFG)
+        prom = plant.ms5611_prom()
+    rec = Recorder(csv_path, prom)
     per_sample = plant.steps_for(sample_dt)
     try:
         for seg in schedule.segments:
