@@ -38,7 +38,7 @@ from hexsil.protocol.mav import DIALECT, GCS_COMPID, GCS_SYSID, Decoder, Encoder
 from hexsil.protocol import sim_control, xbee_api
 
 from hexsil.groundstation.config import GsConfig
-from hexsil.groundstation.state import IN_PROGRESS, RESULTS, Snapshot, ack_text
+from hexsil.groundstation.state import GYRO_BOARD, IN_PROGRESS, RESULTS, Snapshot, ack_text, gyro_dps
 from hexsil.groundstation.tlog import TlogWriter
 
 install_dialect()                     # mavutil on the hexsil dialect (before mavutil makes any port)
@@ -362,6 +362,16 @@ class RadioLink:
                     s.level_refusals_ok = m.level_refusals
                 s.level_refused = m.level_refusals > s.level_refusals_ok
                 s.crash, s.crash_count = m.crash, m.crash_count     # 0: none, or no crash check
+                s.board = m.board          # the paper board's 0 is truncated on the wire: still 0
+            else:
+                s.board = None
+        elif kind == "SYS_STATUS":
+            s.sensors_present, s.sensors_health = m.onboard_control_sensors_present, m.onboard_control_sensors_health
+        elif kind == "SCALED_PRESSURE":
+            s.press_hpa, s.baro_temp_c = m.press_abs, m.temperature / 100
+        elif kind == "RAW_IMU":
+            # the gyro board's MPU-6000; on the paper's the ADXL335's counts (its accel only)
+            s.gyro_dps = gyro_dps(m) if s.board == GYRO_BOARD else None
         elif kind == "COMMAND_ACK":
             text = "COMMAND_ACK " + ack_text(m, self.cfg.sysid)
             mine = m.target_system in (0, self.cfg.sysid)    # an answer to this station

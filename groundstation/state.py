@@ -7,7 +7,9 @@ import threading
 from collections import deque
 from dataclasses import dataclass, field
 
+from hexsil.protocol.generated.gyro_board import GYRO_LSB_PER_DPS
 from hexsil.protocol.sim_control import text_of
+from hexsil.sil.airframe.board import list_boards, load_board
 
 PHASES = {0: "LOCKED", 1: "ESC START", 2: "STANDBY", 3: "TAKEOFF", 4: "FLYING"}
 FAILSAFES = {0: "none", 1: "DESCENDING (link lost)", 2: "LOCKED by failsafe"}
@@ -15,6 +17,11 @@ CRASHES = {1: "impact", 2: "tipped over"}    # HEXSIL_CRASH (firmware/src/crash.
 RESULTS = {0: "ACCEPTED", 1: "TEMPORARILY REJECTED", 2: "DENIED", 3: "UNSUPPORTED", 4: "FAILED", 5: "IN PROGRESS"}
 IN_PROGRESS = 5          # MAV_RESULT_IN_PROGRESS: an unlock the level calibration decides; its outcome follows
 SIM_COMMANDS = {1: "reset", 2: "param", 3: "keys"}      # HEXSIL_SIM_CMD (protocol/sim_control.py)
+BOARDS = {b.id: b.name for b in map(load_board, list_boards())}   # HEXSIL_STATE.board (sil/airframe/boards)
+GYRO_BOARD = load_board("gyro").id   # its RAW_IMU carries the MPU-6000
+# SYS_STATUS's sensor bits (MAV_SYS_STATUS_SENSOR_*): the gyro board's MPU-6000 and MS5611
+SENSOR_GYRO, SENSOR_ACCEL, SENSOR_BARO = 1, 2, 8
+SENSOR_IMU = SENSOR_GYRO | SENSOR_ACCEL
 VERT_STATES = {0: "brake", 1: "hold", 2: "climb", 3: "descent", 4: "landed"}   # HEXSIL_VERT_STATE
 
 # A value is fresh while its message came within this many seconds (the slowest telemetry, the
@@ -62,6 +69,12 @@ class Snapshot:
     level_refusals_ok: int = 0           # the count when an unlock last went through
     crash: int = 0                       # HEXSIL_STATE.crash: the crash check stopped the motors (CRASHES)
     crash_count: int = 0                 # HEXSIL_STATE.crash_count: crashes since the craft started
+    board: int | None = None             # HEXSIL_STATE.board (BOARDS); None: a firmware without it
+    sensors_present: int = 0             # SYS_STATUS onboard_control_sensors_present / _health
+    sensors_health: int = 0
+    press_hpa: float | None = None       # SCALED_PRESSURE: the MS5611's, hPa and degC
+    baro_temp_c: float | None = None
+    gyro_dps: tuple[float, float, float] | None = None   # RAW_IMU on the gyro board: the MPU-6000's, sensor axes
     roll: float = 0.0                    # rad, telemetry
     pitch: float = 0.0
     yaw: float = 0.0
@@ -108,6 +121,10 @@ class Snapshot:
         return CRASHES.get(self.crash, f"cause {self.crash}") if self.crash else None
 
     @property
+    def board_name(self) -> str:
+        return "unknown" if self.board is None else BOARDS.get(self.board, f"id {self.board}")
+
+    @property
     def phase_name(self) -> str:
         return PHASES.get(self.phase, "unknown") if self.phase is not None else "no data"
 
@@ -132,6 +149,11 @@ class Snapshot:
     @property
     def true_euler(self) -> tuple[float, float, float] | None:
         return euler_from_quat(self.truth.q) if self.truth is not None else None
+
+
+def gyro_dps(m) -> tuple[float, float, float]:
+    """RAW_IMU's gyro counts (the gyro board: the MPU-6000's, at the drivers' full scale) in deg/s."""
+    return (m.xgyro / GYRO_LSB_PER_DPS, m.ygyro / GYRO_LSB_PER_DPS, m.zgyro / GYRO_LSB_PER_DPS)
 
 
 def ack_text(m, sysid: int) -> str:

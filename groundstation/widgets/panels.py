@@ -15,8 +15,8 @@ from textual.strip import Strip
 from textual.widgets import Static
 from textual_plotext import PlotextPlot
 
-from hexsil.groundstation.state import (FAILSAFES, VERT_STATES, Snapshot, age_style, descent_warning, stale_note,
-                                        tilt_warning)
+from hexsil.groundstation.state import (FAILSAFES, GYRO_BOARD, SENSOR_BARO, SENSOR_IMU, VERT_STATES, Snapshot,
+                                        age_style, descent_warning, stale_note, tilt_warning)
 from hexsil.groundstation.widgets.rows import RowWidget, refresh_rows, text_segments
 
 BAR = "█"
@@ -100,9 +100,40 @@ class Panel(RowWidget):
 
 
 
+def part_state(s: Snapshot, name: str, bits: int) -> str | None:
+    """A part as SYS_STATUS gives it: None while healthy, else why in bold red (absent: the firmware
+    does not find it; failed: found but unhealthy); '--' before the first SYS_STATUS."""
+    if s.age("SYS_STATUS") is None:
+        return f"{name} --"
+    if s.sensors_present & bits != bits:
+        return aged(s, "SYS_STATUS", f"[b red]{name} ABSENT[/]")
+    if s.sensors_health & bits != bits:
+        return aged(s, "SYS_STATUS", f"[b red]{name} FAILED[/]")
+    return None
+
+
+def board_lines(s: Snapshot) -> list[str]:
+    """The board the firmware was built for and, on the gyro board, its parts: the IMU's health and
+    the barometer's pressure and temperature (SCALED_PRESSURE); a line more with the gyro's rates
+    (RAW_IMU, sensor axes) while the IMU is healthy."""
+    head = aged(s, "HEXSIL_STATE", f"board {s.board_name}")
+    if s.board != GYRO_BOARD:
+        return [head]
+    imu_bad = part_state(s, "IMU", SENSOR_IMU)
+    baro = part_state(s, "baro", SENSOR_BARO)
+    if baro is None:
+        baro = ("baro --" if s.press_hpa is None else
+                aged(s, "SCALED_PRESSURE", f"baro {s.press_hpa:.1f} hPa {s.baro_temp_c:.1f} degC"))
+    lines = [f"{head}  {imu_bad or aged(s, 'SYS_STATUS', 'IMU ok')}  {baro}"]
+    if s.gyro_dps is not None and imu_bad is None:
+        lines.append(aged(s, "RAW_IMU", "gyro   " + " ".join(f"{v:+.1f}" for v in s.gyro_dps) + " deg/s"))
+    return lines
+
+
 class StatusPanel(Panel):
     """Warnings first (crash, descent, failsafe, free-flight tilt), then lock and phase, the
-    estimated and true values side by side, failsafe and clock, where the tilt comes from."""
+    estimated and true values side by side, failsafe and clock, where the tilt comes from, the
+    board and its parts."""
 
     def show(self, s: Snapshot) -> None:
         st = "HEXSIL_STATE"
@@ -161,7 +192,7 @@ class StatusPanel(Panel):
         else:   # free flight on the paper's board: the tilt is the model's (docs/firmware.md)
             tilt = "[b yellow]model only (free flight)[/]"
         self.put("\n".join([*warn, head, *table, aged(s, st, f"failsafe {fs}  {clock}{trim}"),
-                            f"tilt   {tilt}" + (f"  {load}" if load else "")]))
+                            f"tilt   {tilt}" + (f"  {load}" if load else ""), *board_lines(s)]))
 
 
 class RotorPanel(Panel):
