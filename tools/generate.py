@@ -349,6 +349,8 @@ def _gyro_board(cfg: dict, config: Path) -> dict:
     osr = BARO_OSRS.index(pick("baro_osr", BARO_OSRS))
     parts = tomllib.loads(BOARD_PARTS.read_text())
     mpu, ms = parts["mpu6000"], parts["ms5611"]
+    if len(ms["conversion_max_ms"]) != len(BARO_OSRS):
+        raise ValueError(f"{BOARD_PARTS}: [ms5611] conversion_max_ms: one a OSR, {', '.join(map(str, BARO_OSRS))}")
     dt_ms = 1000 / cfg["timing"]["control_hz"]
     conv_ms = ms["conversion_max_ms"][osr]
     # each call reads the conversion the call before started (and the first after a reset the PROM)
@@ -976,6 +978,11 @@ def gen_boards(out: Path) -> None:
              "    unsigned char mpu6000_cs_bit, ms5611_cs_bit;", "    char strap_port[2];",
              "    unsigned char strap_bit[2];", "} fw_board_entry_t;", "",
              f"#define FW_BOARD_COUNT {len(boards)}", "#define FW_BOARD_TABLE { \\"]
+    ms = tomllib.loads(BOARD_PARTS.read_text())["ms5611"]
+    parts_lines = ["", "/* The MS5611's model (hal/sim/ms5611_model.c): the datasheet's maximum conversion time for",
+                   " * OSR 256..4096 and the reset's PROM reload, ns (sil/airframe/board_parts.toml) */",
+                   "#define FW_MS5611_CONV_MAX_NS { " + ", ".join(f"{round(v * 1e6)}ULL" for v in ms["conversion_max_ms"]) + " }",
+                   f"#define FW_MS5611_RESET_NS {round(ms['reset_ms'] * 1e6)}ULL"]
     for b in sorted(boards, key=lambda b: b.id):
         cs = {n: _port_bit(b.part(n).cs) if b.has(n) else None for n in spi_names}
         def port(n):
@@ -986,7 +993,7 @@ def gen_boards(out: Path) -> None:
         lines.append(f'    {{{b.id}, "{b.name}", {int(b.has("mpu6000"))}, {int(b.has("ms5611"))}, '
                      f'{port("mpu6000")}, {port("ms5611")}, {bit("mpu6000")}, {bit("ms5611")}, '
                      f"{{'{strap[0][0]}', '{strap[1][0]}'}}, {{{strap[0][1]}, {strap[1][1]}}}}}, \\")
-    lines += ["}", "", "#endif", ""]
+    lines += ["}", *parts_lines, "", "#endif", ""]
     (gdir / "fw_boards.h").write_text("\n".join(lines))
 
 

@@ -21,4 +21,9 @@ typedef struct {
     {1, "gyro", 1, 1, 'B', 'G', 0, 1, {'A', 'A'}, {0, 1}}, \
 }
 
+/* The MS5611's model (hal/sim/ms5611_model.c): the datasheet's maximum conversion time for
+ * OSR 256..4096 and the reset's PROM reload, ns (sil/airframe/board_parts.toml) */
+#define FW_MS5611_CONV_MAX_NS { 600000ULL, 1170000ULL, 2280000ULL, 4540000ULL, 9040000ULL }
+#define FW_MS5611_RESET_NS 2800000ULL
+
 #endif

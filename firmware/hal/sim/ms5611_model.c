@@ -12,7 +12,8 @@
  *    reset too (the datasheet asks for a RESET after power-on to be sure the PROM is loaded; the
  *    driver does it). A reset abandons a conversion in progress.
  *  - Conversion time (Electrical characteristics, "ADC conversion time", max): 0.60 / 1.17 /
- *    2.28 / 4.54 / 9.04 ms for OSR 256 / 512 / 1024 / 2048 / 4096. The model ends a conversion
+ *    2.28 / 4.54 / 9.04 ms for OSR 256 / 512 / 1024 / 2048 / 4096 (FW_MS5611_CONV_MAX_NS, from
+ *    sil/airframe/board_parts.toml). The model ends a conversion
  *    at the maximum. Its value is latched at the start (the command byte's last clock) from the
  *    request current then (the spec's TIMING RULES); the 24-bit D1 / D2 come from the plant.
  *  - "If the conversion is not executed before the ADC read command, or the ADC read command is
@@ -30,9 +31,9 @@
 
 #include <string.h>
 
-#define RESET_NS 2800000ULL /* 2.8 ms PROM reload */
+#define RESET_NS FW_MS5611_RESET_NS /* 2.8 ms PROM reload (fw_boards.h, from board_parts.toml) */
 
-static const uint64_t conv_ns[5] = {600000ULL, 1170000ULL, 2280000ULL, 4540000ULL, 9040000ULL};
+static const uint64_t conv_ns[5] = FW_MS5611_CONV_MAX_NS;
 
 static uint16_t prom[8];
 static uint64_t ready_ns;        /* answers from this time on (reset reload) */
