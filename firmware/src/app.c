@@ -71,10 +71,20 @@ void app_control_tick(fc_t *f)
     switch (f->phase) {
     case PHASE_ESC_START: /* the motors stand still: the time to find the sensor's level */
         switch (accel_level_step(f)) { /* it posts its outcome */
-        case LEVEL_DONE:
+        case LEVEL_DONE: {
+#if FW_BOARD_HAS_SPI
+            uint8_t why = sensors_unlock_refusal(f); /* a part that failed while the level was found */
+            if (why) {                               /* no standby on it: the motors still stand */
+                status_post(f, why, 0);
+                arming_level_decided(f, 0); /* ...DENIED */
+                arming_lock(f);
+                break;
+            }
+#endif
             attitude_level(f);
             arming_level_decided(f, 1); /* the unlock's final answer: ACCEPTED */
             break;
+        }
         case LEVEL_FAILED:
             arming_level_decided(f, 0); /* ...DENIED */
             arming_lock(f);

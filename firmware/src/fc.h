@@ -53,7 +53,7 @@ typedef struct {
     uint32_t since_us;    /* the current step began (the waits) */
     uint8_t state;        /* MPU_* (mpu6000.c) */
     uint8_t step;         /* the configuration's register, or the probes tried */
-    uint8_t bad_reads;    /* bursts in a row of all 0x00 or all 0xFF */
+    uint8_t bad_reads;    /* bursts of all 0x00 or all 0xFF, counted leakily (mpu6000.h: MPU_BAD_STEP) */
     uint8_t same_reads;   /* bursts in a row equal to the one before */
     uint8_t fail;         /* MPU_FAIL_*: why it failed (0: it has not) */
     uint8_t samples;      /* good bursts since the configuration (saturating): ready at 1 */
@@ -68,7 +68,7 @@ typedef struct {
     int16_t temp_cdeg;    /* compensated temperature, 0.01 degC */
     uint8_t state;        /* BARO_* (ms5611.c) */
     uint8_t tries;        /* resets tried for a good PROM */
-    uint8_t zero_reads;   /* ADC reads in a row that gave 0 (no conversion) or 0xFFFFFF */
+    uint8_t zero_reads;   /* ADC reads of 0 (no conversion) or 0xFFFFFF, counted leakily (ms5611.h) */
     uint8_t fail;         /* BARO_FAIL_*: why it failed (0: it has not) */
     uint8_t have_t;       /* a D2 compensated: a D1 can be */
     uint8_t samples;      /* pressures computed (saturating): ready at 1 */

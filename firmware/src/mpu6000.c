@@ -94,10 +94,11 @@ static void burst(fc_t *fc)
     }
     mpu_state_t *m = &fc->mpu;
     if (all_or == 0 || all_and == 0xFF) {
-        if (++m->bad_reads >= MPU_DEAD_READS) fail(fc, MPU_FAIL_DEAD);
+        m->bad_reads = (uint8_t)(m->bad_reads + MPU_BAD_STEP);
+        if (m->bad_reads >= MPU_BAD_STEP * MPU_DEAD_READS) fail(fc, MPU_FAIL_DEAD);
         return; /* the last good sample stays */
     }
-    m->bad_reads = 0;
+    if (m->bad_reads) m->bad_reads--;
     int16_t raw[7];
     for (uint8_t k = 0; k < 7; k++) raw[k] = (int16_t)(((uint16_t)b[2 * k] << 8) | b[2 * k + 1]);
     if (m->samples && memcmp(raw, m->raw, sizeof raw) == 0) {
@@ -160,6 +161,11 @@ void mpu6000_step(fc_t *fc)
     }
 }
 
-uint8_t mpu6000_ready(const fc_t *fc) { return fc->mpu.state == MPU_RUN && fc->mpu.samples; }
+/* a fresh sample: configured, sampling, and no dead or frozen burst lately */
+uint8_t mpu6000_ready(const fc_t *fc)
+{
+    const mpu_state_t *m = &fc->mpu;
+    return m->state == MPU_RUN && m->samples && m->bad_reads == 0 && m->same_reads == 0;
+}
 uint8_t mpu6000_failed(const fc_t *fc) { return fc->mpu.state == MPU_FAILED; }
 #endif

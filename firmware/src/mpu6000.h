@@ -19,7 +19,11 @@
  * why; fw_config.h gives the registers' bytes (FW_MPU_SMPLRT_DIV, _CONFIG, _GYRO_CONFIG,
  * _ACCEL_CONFIG, _PWR_MGMT_1) and the LSB sizes (FW_MPU_GYRO_LSB_PER_DPS_X10, _ACCEL_LSB_PER_G). */
 #define MPU_FROZEN_READS 40   /* 100 ms of bursts all alike: the noise alone never does that */
+/* Dead bursts (all 0x00 or all 0xFF) counted leakily: +MPU_BAD_STEP each, -1 for a good one; the
+ * part has failed at MPU_BAD_STEP x MPU_DEAD_READS (8 in a row, or a part dead most of the time:
+ * one that comes back between its dead bursts is no better). Ready needs the count at 0. */
 #define MPU_DEAD_READS 8
+#define MPU_BAD_STEP 4
 
 enum { MPU_FAIL_NONE, MPU_FAIL_WHOAMI, MPU_FAIL_CONFIG, MPU_FAIL_DEAD, MPU_FAIL_FROZEN };
 

@@ -93,10 +93,11 @@ static void cycle(fc_t *fc)
     command(was_d2 ? FW_BARO_CMD_D1 : FW_BARO_CMD_D2);
     b->state = was_d2 ? BARO_D1 : BARO_D2;
     if (d == 0 || d == 0xFFFFFFUL) {
-        if (++b->zero_reads >= BARO_DEAD_READS) fail(fc, BARO_FAIL_DEAD);
+        b->zero_reads = (uint8_t)(b->zero_reads + BARO_BAD_STEP);
+        if (b->zero_reads >= BARO_BAD_STEP * BARO_DEAD_READS) fail(fc, BARO_FAIL_DEAD);
         return;
     }
-    b->zero_reads = 0;
+    if (b->zero_reads) b->zero_reads--;
     if (was_d2) {
         b->temp_cdeg = ms5611_temperature(b->prom, d, &b->off, &b->sens);
         b->have_t = 1;
@@ -121,6 +122,7 @@ void ms5611_task(fc_t *fc)
     }
 }
 
-uint8_t ms5611_ready(const fc_t *fc) { return fc->baro.samples != 0; }
+/* a fresh pressure: computed, and no zero read lately */
+uint8_t ms5611_ready(const fc_t *fc) { return fc->baro.samples != 0 && fc->baro.zero_reads == 0; }
 uint8_t ms5611_failed(const fc_t *fc) { return fc->baro.state == BARO_FAILED; }
 #endif

@@ -19,7 +19,10 @@
 
 #if FW_BOARD_HAS_MS5611
 #define BARO_RESETS 3
+/* zero reads counted leakily as the MPU-6000's dead bursts (mpu6000.h): +BARO_BAD_STEP each, -1 a
+ * good one, failed at BARO_BAD_STEP x BARO_DEAD_READS; ready needs the count at 0 */
 #define BARO_DEAD_READS 5
+#define BARO_BAD_STEP 4
 
 enum { BARO_FAIL_NONE, BARO_FAIL_PROM, BARO_FAIL_CRC, BARO_FAIL_DEAD };
 

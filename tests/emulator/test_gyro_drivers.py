@@ -69,7 +69,8 @@ def test_whoami_accepted_and_the_imu_healthy(gyro):
     assert s.onboard_control_sensors_health & (GYRO | ACCEL | BARO) == GYRO | ACCEL | BARO
     imu = last(gyro, "RAW_IMU", UP_S)
     # at rest on the ground: about 1 g on the sensor's z (4096 LSB/g at +-8 g), little rotation
-    assert 3500 < abs(imu.zacc) < 4700 and abs(imu.xacc) < 600 and abs(imu.yacc) < 600
+    # its z points up (sil/airframe/boards/gyro.toml): +1 g at rest, as a real MPU-6000 on top reads
+    assert 3500 < imu.zacc < 4700 and abs(imu.xacc) < 600 and abs(imu.yacc) < 600
     assert max(abs(imu.xgyro), abs(imu.ygyro), abs(imu.zgyro)) < 16.4 * 25  # the offsets' limit, +-20 deg/s
     assert imu.temperature != 0
 
@@ -130,3 +131,52 @@ def test_a_part_that_fails_after_its_bring_up_is_reported_and_not_flown(fault, s
     acks = unlock_acks(g)
     assert acks and all(a == 2 for a in acks)
     assert last(g, "HEARTBEAT").base_mode & 128 == 0
+
+
+STANDBY_US = 1144
+
+
+@pytest.mark.parametrize("fault, said", [("SIM_GYR_FAIL_MSK", "MPU6000: no data"), ("SIM_BARO_DISABLE", "MS5611: no data")])
+@pytest.mark.parametrize("seed", SEEDS[:2])
+def test_a_part_that_fails_in_flight_is_reported_and_the_motors_keep_running(fault, said, seed):
+    """DESIGN.md's safety rule: nothing but the pilot's lock, a touchdown or a crash stops the
+    motors in flight. A part that dies while the craft flies (on the lab seat, the balance law
+    running) is reported and shown unhealthy; the craft flies on."""
+    g = ScriptedGcs()
+    g.unlock(UNLOCK_S)
+    g.hold({7}, 3.5, 0.05)                  # the takeoff: flying on the seat from here
+    settings = dict(pacing=0.0, backend="avr", board="gyro", mount="seat", world="realistic", seed=seed, **FAULTS)
+    with Sim(SimConfig.of(**settings), g) as sim:
+        sim.observers.append(lambda s: None)
+        sim.run(4.5)
+        assert last(g, "HEXSIL_STATE").phase == 4          # FLYING before the fault
+        sim.set_sim_param(fault, 1.0)
+        sim.run(2.5)
+    t_fail = 4.5e9
+    assert said in [m.text for t, m in g.messages if m.get_type() == "STATUSTEXT" and t > t_fail], texts(g)
+    after = [m for t, m in g.messages if m.get_type() == "HEXSIL_STATE" and t > t_fail]
+    assert len(after) > 8 and all(m.phase == 4 for m in after)          # still flying, to the end
+    rotors = [m for t, m in g.messages if m.get_type() == "HEXSIL_ROTORS" and t > t_fail + 0.5e9]
+    assert rotors and all(min(m.pulse_us) > STANDBY_US for m in rotors)  # every motor over standby
+    assert all(m.base_mode & 128 for t, m in g.messages if m.get_type() == "HEARTBEAT" and t > t_fail)
+    s = last(g, "SYS_STATUS", 5.5)
+    bit = GYRO if fault == "SIM_GYR_FAIL_MSK" else BARO
+    assert s.onboard_control_sensors_health & bit == 0
+
+
+@pytest.mark.parametrize("seed", SEEDS[:2])
+def test_a_part_that_fails_during_the_level_calibration_denies_the_unlock(seed):
+    """The unlock was taken (IN_PROGRESS), then the MPU-6000 dies before the level is found:
+    the final answer is DENIED and the motors never reach standby."""
+    g = ScriptedGcs()
+    g.unlock(UNLOCK_S)
+    settings = dict(pacing=0.0, backend="avr", board="gyro", mount="free", world="realistic", seed=seed, **FAULTS)
+    with Sim(SimConfig.of(**settings), g) as sim:
+        sim.observers.append(lambda s: None)
+        sim.run(UNLOCK_S + 0.3)
+        sim.set_sim_param("SIM_GYR_FAIL_MSK", 1.0)
+        sim.run(2.2)
+    acks = unlock_acks(g)
+    assert acks[0] == 5 and acks[-1] == 2              # IN_PROGRESS, then DENIED
+    assert all(m.phase <= 1 for _, m in g.messages if m.get_type() == "HEXSIL_STATE")   # never standby
+    assert last(g, "HEXSIL_STATE").phase == 0          # locked again

@@ -44,3 +44,34 @@ def test_every_backend_flies_the_gyro_board_alike(name):
     assert len(imu) > 10
     # at rest on the seat before the unlock: the MPU-6000's accelerometer reads about 1 g on z (its own units)
     assert any(abs(m.zacc) > 1000 for m in imu)
+
+
+def _reset_flight(backend: str, seed: int) -> tuple[list, bytes, list]:
+    """The gyro board reset by the SIL (the plant home, the firmware rebooted; the parts keep
+    their state, as a real board's would) and its drivers' bring-up again."""
+    from hexsil.sil.runner import Sim, SimConfig
+    from hexsil.sil.runner.scripted_gcs import ScriptedGcs
+    from tests.support.golden_trace import mask_measured
+    pulses, tx, states = [], [], []
+
+    def observe(sim) -> None:
+        pulses.append(sim.last_reply.pulse_halfus)
+        tx.append(sim.last_reply.tx)
+        states.append(sim.plant.state_vector().tobytes())
+    g = ScriptedGcs()
+    with Sim(SimConfig.of(backend=backend, board="gyro", mount="free", world="realistic", seed=seed), g) as sim:
+        sim.observers.append(observe)
+        sim.run(1.0)
+        assert sim.reset().result == 0
+        sim.run(1.5)
+    return pulses, mask_measured(b"".join(tx)), states
+
+
+@pytest.mark.parametrize("seed", (1, 2))
+def test_a_reset_on_the_gyro_board_flies_alike_on_the_host_and_the_avr(seed):
+    host, avr = _reset_flight("inproc", seed), _reset_flight("avr", seed)
+    assert avr[0] == host[0]
+    assert avr[1] == host[1], "telemetry bytes differ"
+    assert avr[2] == host[2], "plant state differs"
+    press = _messages(host[1], "SCALED_PRESSURE")
+    assert len(press) > 8                    # the barometer came back after the reboot

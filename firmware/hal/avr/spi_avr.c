@@ -78,6 +78,7 @@ uint8_t hal_spi_transfer(uint8_t out)
 
 void hal_spi_read(uint8_t *in, uint8_t n)
 {
+    if (!n) return;
     SPDR = 0;
     while (--n) {
         while (!(SPSR & _BV(SPIF))) {

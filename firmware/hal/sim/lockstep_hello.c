@@ -1,5 +1,7 @@
 #include "hal/sim/lockstep_hello.h"
 #include "generated/fw_config.h"
+#include "generated/fw_boards.h"
+#include "protocol/lockstep.h"
 #include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,11 +34,12 @@ static int hex_groups(const char *h, size_t digits, unsigned group, uint32_t *ou
 const char *lockstep_hello_parse(lockstep_hello_t *h, const uint8_t *p, uint16_t n)
 {
     static const char *const frames[2] = {"x", "plus"}, *const verts[2] = {"rate", "paper"};
-    char text[1024];
+    static const fw_board_entry_t boards[FW_BOARD_COUNT] = FW_BOARD_TABLE; /* sil/airframe/boards */
+    char text[LOCKSTEP_MAX_BYTES + 1];
     uint32_t v[LOCKSTEP_PARAMS_MAX];
-    size_t len = n < sizeof text - 1 ? n : sizeof text - 1;
-    memcpy(text, p, len);
-    text[len] = 0;
+    if (n >= sizeof text) return "HELLO: longer than a frame's payload";
+    memcpy(text, p, n);
+    text[n] = 0;
     memset(h, 0, sizeof *h);
     h->baud = FW_DEFAULT_BAUD;
     h->frame_mode = FW_DEFAULT_FRAME_MODE;
@@ -51,6 +54,9 @@ const char *lockstep_hello_parse(lockstep_hello_t *h, const uint8_t *p, uint16_t
             char *end;
             long id = strtol(tok + 6, &end, 10);
             if (end == tok + 6 || *end || id < 0 || id > 3) return "HELLO: board= wants a board id 0..3";
+            int known = 0;
+            for (int i = 0; i < FW_BOARD_COUNT; i++) known |= boards[i].id == id;
+            if (!known) return "HELLO: board= names no board (sil/airframe/boards)";
             h->board_id = (uint8_t)id;
         } else if (strncmp(tok, "params=", 7) == 0) {
             size_t digits = strlen(tok + 7);
