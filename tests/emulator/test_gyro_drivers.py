@@ -180,3 +180,38 @@ def test_a_part_that_fails_during_the_level_calibration_denies_the_unlock(seed):
     assert acks[0] == 5 and acks[-1] == 2              # IN_PROGRESS, then DENIED
     assert all(m.phase <= 1 for _, m in g.messages if m.get_type() == "HEXSIL_STATE")   # never standby
     assert last(g, "HEXSIL_STATE").phase == 0          # locked again
+
+
+@pytest.mark.parametrize("backend", ["process", "avr"])
+def test_a_prom_with_a_bad_crc_is_reported_and_unlock_refused(backend):
+    """The MS5611's PROM as the part holds it, one bit of C3 flipped after its CRC-4 was made: the
+    driver resets the part and reads it again, then says so and refuses the unlock, on the host
+    build and on the real ELF alike."""
+    from hexsil.protocol.frame_mode import FrameMode
+    from hexsil.sil.backends import open_backend
+    from hexsil.sil.backends.lockstep import sense_block
+    from hexsil.sil.plant.ms5611 import prom_words
+
+    prom = list(prom_words([40127, 36924, 23317, 23282, 33464, 28312], serial=0x0D))
+    prom[3] ^= 0x0040                                   # the CRC no longer fits
+    fw = open_backend(backend, baud=57600, frame=FrameMode.X, firmware_board="gyro", board_id=1, prom=prom)
+    g = ScriptedGcs()
+    g.unlock(2.0)
+    try:
+        while fw.wake_us < 3_000_000:       # the SIL's own stepping, without a plant: every wake-up
+            t = fw.wake_us
+            noise = (t // 2500) % 5                     # at rest, z up; a live part's samples differ
+            sense = sense_block(adc=[512, 512, 410], imu=[noise, -noise, 4096 + noise, 0, noise, 0, -noise],
+                                baro=[9085466, 8569150], parts=3)
+            g.feed(fw.step(t, sense, g.poll(t * 1000)).tx, t * 1000)
+    finally:
+        fw.close()
+    msgs = [m for _, m in g.messages]
+    said = [m.text for m in msgs if m.get_type() == "STATUSTEXT"]
+    assert "MS5611: PROM CRC bad" in said, said
+    assert not any(t.startswith("MPU6000") for t in said), said
+    acks = [m.result for m in msgs if m.get_type() == "COMMAND_ACK" and m.command == 400]
+    assert acks == [2]                                   # DENIED
+    status = [m for m in msgs if m.get_type() == "SYS_STATUS"][-1]
+    assert status.onboard_control_sensors_health & BARO == 0
+    assert status.onboard_control_sensors_health & (GYRO | ACCEL) == GYRO | ACCEL
