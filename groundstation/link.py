@@ -367,6 +367,7 @@ class RadioLink:
                 s.board = None
         elif kind == "SYS_STATUS":
             s.sensors_present, s.sensors_health = m.onboard_control_sensors_present, m.onboard_control_sensors_health
+            s.sensors_enabled = m.onboard_control_sensors_enabled
         elif kind == "SCALED_PRESSURE":
             s.press_hpa, s.baro_temp_c = m.press_abs, m.temperature / 100
         elif kind == "RAW_IMU":

@@ -72,6 +72,7 @@ class Snapshot:
     board: int | None = None             # HEXSIL_STATE.board (BOARDS); None: a firmware without it
     sensors_present: int = 0             # SYS_STATUS onboard_control_sensors_present / _health
     sensors_health: int = 0
+    sensors_enabled: int = 0             # ...enabled: in use (a part still coming up is present, not enabled)
     press_hpa: float | None = None       # SCALED_PRESSURE: the MS5611's, hPa and degC
     baro_temp_c: float | None = None
     gyro_dps: tuple[float, float, float] | None = None   # RAW_IMU on the gyro board: the MPU-6000's, sensor axes

@@ -161,6 +161,8 @@ void mpu6000_step(fc_t *fc)
     }
 }
 
+uint8_t mpu6000_starting(const fc_t *fc) { return fc->mpu.state < MPU_RUN; }
+
 /* a fresh sample: configured, sampling, and no dead or frozen burst lately */
 uint8_t mpu6000_ready(const fc_t *fc)
 {

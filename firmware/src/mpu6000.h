@@ -31,6 +31,8 @@ void mpu6000_init(fc_t *fc);   /* app_init: the state only, no bus */
 void mpu6000_step(fc_t *fc);   /* the fast loop: a bring-up step, or the burst */
 uint8_t mpu6000_ready(const fc_t *fc);   /* configured, a good sample in fc->mpu.raw */
 uint8_t mpu6000_failed(const fc_t *fc);
+/* still coming up (the start-up waits, the probe, the configuration): not yet in use */
+uint8_t mpu6000_starting(const fc_t *fc);
 #endif
 
 #endif

@@ -122,6 +122,8 @@ void ms5611_task(fc_t *fc)
     }
 }
 
+uint8_t ms5611_starting(const fc_t *fc) { return fc->baro.samples == 0 && !ms5611_failed(fc); }
+
 /* a fresh pressure: computed, and no zero read lately */
 uint8_t ms5611_ready(const fc_t *fc) { return fc->baro.samples != 0 && fc->baro.zero_reads == 0; }
 uint8_t ms5611_failed(const fc_t *fc) { return fc->baro.state == BARO_FAILED; }

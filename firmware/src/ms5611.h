@@ -30,6 +30,8 @@ void ms5611_init(fc_t *fc);         /* app_init: the state only, no bus */
 void ms5611_task(fc_t *fc);         /* the scheduler's task */
 uint8_t ms5611_ready(const fc_t *fc);
 uint8_t ms5611_failed(const fc_t *fc);
+/* still coming up (the reset, the PROM, the first pressure): not yet in use */
+uint8_t ms5611_starting(const fc_t *fc);
 #endif
 
 #endif

@@ -45,17 +45,22 @@ void sensors_fast(fc_t *fc)
 void sensors_sys_status(const fc_t *fc, uint32_t *present, uint32_t *enabled, uint32_t *health)
 {
     (void)fc;
-    uint32_t p = MAV_SYS_STATUS_SENSOR_3D_ACCEL2, h = MAV_SYS_STATUS_SENSOR_3D_ACCEL2;
+    /* present: on the board; enabled: in use (not while it comes up, so a station can tell
+     * starting from failed); health: a fresh sample now */
+    uint32_t p = MAV_SYS_STATUS_SENSOR_3D_ACCEL2, e = p, h = p;
 #if FW_BOARD_HAS_MPU6000
-    p |= MAV_SYS_STATUS_SENSOR_3D_GYRO | MAV_SYS_STATUS_SENSOR_3D_ACCEL;
-    if (mpu6000_ready(fc)) h |= MAV_SYS_STATUS_SENSOR_3D_GYRO | MAV_SYS_STATUS_SENSOR_3D_ACCEL;
+    const uint32_t imu = MAV_SYS_STATUS_SENSOR_3D_GYRO | MAV_SYS_STATUS_SENSOR_3D_ACCEL;
+    p |= imu;
+    if (!mpu6000_starting(fc)) e |= imu;
+    if (mpu6000_ready(fc)) h |= imu;
 #endif
 #if FW_BOARD_HAS_MS5611
     p |= MAV_SYS_STATUS_SENSOR_ABSOLUTE_PRESSURE;
+    if (!ms5611_starting(fc)) e |= MAV_SYS_STATUS_SENSOR_ABSOLUTE_PRESSURE;
     if (ms5611_ready(fc) && !ms5611_failed(fc)) h |= MAV_SYS_STATUS_SENSOR_ABSOLUTE_PRESSURE;
 #endif
     *present = p;
-    *enabled = p;
+    *enabled = e;
     *health = h;
 }
 #endif

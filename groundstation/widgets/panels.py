@@ -101,12 +101,15 @@ class Panel(RowWidget):
 
 
 def part_state(s: Snapshot, name: str, bits: int) -> str | None:
-    """A part as SYS_STATUS gives it: None while healthy, else why in bold red (absent: the firmware
-    does not find it; failed: found but unhealthy); '--' before the first SYS_STATUS."""
+    """A part as SYS_STATUS gives it: None while healthy, else why (absent, in bold red: the firmware
+    does not find it; starting: present, not yet in use; failed, in bold red: in use but unhealthy);
+    '--' before the first SYS_STATUS."""
     if s.age("SYS_STATUS") is None:
         return f"{name} --"
     if s.sensors_present & bits != bits:
         return aged(s, "SYS_STATUS", f"[b red]{name} ABSENT[/]")
+    if s.sensors_enabled & bits != bits:
+        return aged(s, "SYS_STATUS", f"[yellow]{name} starting[/]")
     if s.sensors_health & bits != bits:
         return aged(s, "SYS_STATUS", f"[b red]{name} FAILED[/]")
     return None

@@ -64,8 +64,9 @@ async def test_a_failed_mpu6000_is_shown_failed(tmp_path):
         # past the bring-up: the driver has said why (STATUSTEXT) and the baro reads
         assert await wait_for(pilot, lambda: "craft: MPU6000: " in text(app, LinkPanel)
                               and BARO.search(text(app, StatusPanel)), timeout=30), text(app, LinkPanel)
-        assert await wait_for(pilot, lambda: app.link.snapshot().ages.get("SYS_STATUS", 9) < 1.0)
-        assert "board gyro  [b red]IMU FAILED[/]" in app.query_one(StatusPanel)._shown
+        # the next SYS_STATUS (1 Hz) after the failure: in use, unhealthy (before it: starting)
+        assert await wait_for(pilot, lambda: "board gyro  [b red]IMU FAILED[/]" in app.query_one(StatusPanel)._shown,
+                              timeout=30), app.query_one(StatusPanel)._shown
         assert not GYRO.search(text(app, StatusPanel))        # no rates from a failed part
         app.save_screenshot(filename="gs_gyro_failed.svg", path=str(tmp_path))
     _png(tmp_path / "gs_gyro_failed.svg")
@@ -86,8 +87,12 @@ def test_stale_and_absent_parts():
     """A late SCALED_PRESSURE greyed with the others; a part the firmware does not find in bold red."""
     from hexsil.groundstation.widgets.panels import board_lines
     ages = {"HEXSIL_STATE": 0.1, "SYS_STATUS": 0.2, "SCALED_PRESSURE": 4.0}
-    s = Snapshot(connected=True, board=1, ages=ages, sensors_present=11, sensors_health=11, press_hpa=1013.2,
-                 baro_temp_c=24.3)
+    s = Snapshot(connected=True, board=1, ages=ages, sensors_present=11, sensors_enabled=11, sensors_health=11,
+                 press_hpa=1013.2, baro_temp_c=24.3)
     assert board_lines(s) == ["board gyro  IMU ok  [grey50]baro 1013.2 hPa 24.3 degC[/]"]
-    s.sensors_present = s.sensors_health = 8
+    s.sensors_enabled, s.sensors_health = 8, 8                  # the MPU-6000 still coming up: not a failure
+    assert board_lines(s)[0].startswith("board gyro  [yellow]IMU starting[/]")
+    s.sensors_enabled = 11                                      # in use, unhealthy: failed
+    assert board_lines(s)[0].startswith("board gyro  [b red]IMU FAILED[/]")
+    s.sensors_present = s.sensors_enabled = s.sensors_health = 8
     assert board_lines(s)[0].startswith("board gyro  [b red]IMU ABSENT[/]  [grey50]baro 1013.2")

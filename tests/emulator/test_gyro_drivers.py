@@ -66,7 +66,11 @@ def gyro(request):
 def test_whoami_accepted_and_the_imu_healthy(gyro):
     s = last(gyro, "SYS_STATUS", UP_S)
     assert s.onboard_control_sensors_present & (GYRO | ACCEL | BARO) == GYRO | ACCEL | BARO
+    assert s.onboard_control_sensors_enabled & (GYRO | ACCEL | BARO) == GYRO | ACCEL | BARO
     assert s.onboard_control_sensors_health & (GYRO | ACCEL | BARO) == GYRO | ACCEL | BARO
+    # while the MPU-6000 came up (its 100 ms waits): present, not yet in use, not a failure
+    first = [m for _, m in gyro.messages if m.get_type() == "SYS_STATUS"][0]
+    assert first.onboard_control_sensors_present & GYRO and not first.onboard_control_sensors_enabled & GYRO
     imu = last(gyro, "RAW_IMU", UP_S)
     # at rest on the ground: about 1 g on the sensor's z (4096 LSB/g at +-8 g), little rotation
     # its z points up (sil/airframe/boards/gyro.toml): +1 g at rest, as a real MPU-6000 on top reads
@@ -127,6 +131,7 @@ def test_a_part_that_fails_after_its_bring_up_is_reported_and_not_flown(fault, s
     assert any(t.startswith(said) for t in texts(g)), texts(g)
     s = last(g, "SYS_STATUS", UNLOCK_S)
     assert s.onboard_control_sensors_present & sensor == sensor
+    assert s.onboard_control_sensors_enabled & sensor == sensor       # in use, and failed
     assert s.onboard_control_sensors_health & sensor == 0
     acks = unlock_acks(g)
     assert acks and all(a == 2 for a in acks)
