@@ -19,7 +19,10 @@
 
 #if FW_BOARD_HAS_MS5611
 #define BARO_RESETS 3
+/* zero reads counted leakily as the MPU-6000's dead bursts (mpu6000.h): +BARO_BAD_STEP each, -1 a
+ * good one, failed at BARO_BAD_STEP x BARO_DEAD_READS; ready needs the count at 0 */
 #define BARO_DEAD_READS 5
+#define BARO_BAD_STEP 4
 
 enum { BARO_FAIL_NONE, BARO_FAIL_PROM, BARO_FAIL_CRC, BARO_FAIL_DEAD };
 
@@ -27,6 +30,8 @@ void ms5611_init(fc_t *fc);         /* app_init: the state only, no bus */
 void ms5611_task(fc_t *fc);         /* the scheduler's task */
 uint8_t ms5611_ready(const fc_t *fc);
 uint8_t ms5611_failed(const fc_t *fc);
+/* still coming up (the reset, the PROM, the first pressure): not yet in use */
+uint8_t ms5611_starting(const fc_t *fc);
 #endif
 
 #endif
