@@ -69,6 +69,8 @@ typedef struct {
     uint8_t state;        /* BARO_* (ms5611.c) */
     uint8_t tries;        /* resets tried for a good PROM */
     uint8_t zero_reads;   /* ADC reads of 0 (no conversion) or 0xFFFFFF, counted leakily (ms5611.h) */
+    uint8_t same_d1;      /* D1 reads in a row equal to the one before (ms5611.h: BARO_FROZEN_READS) */
+    uint32_t last_d1;
     uint8_t fail;         /* BARO_FAIL_*: why it failed (0: it has not) */
     uint8_t have_t;       /* a D2 compensated: a D1 can be */
     uint8_t samples;      /* pressures computed (saturating): ready at 1 */

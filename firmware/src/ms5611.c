@@ -16,6 +16,7 @@ _Static_assert(FW_BARO_EVERY_TICKS * FW_CONTROL_DT_US >= FW_BARO_CONV_MAX_US + 9
 _Static_assert(FW_BARO_EVERY_TICKS * FW_CONTROL_DT_US >= FW_BARO_RESET_US + 900U, "the reset's PROM reload in a call period");
 
 _Static_assert(EV_BARO_DEAD - EV_BARO_PROM == BARO_FAIL_DEAD - BARO_FAIL_PROM, "the events in BARO_FAIL_* order");
+_Static_assert(EV_BARO_FROZEN - EV_BARO_PROM == BARO_FAIL_FROZEN - BARO_FAIL_PROM, "the events in BARO_FAIL_* order");
 
 /* the PROM read and its check in two calls: the CRC-4 alone takes ~1,800 cycles on the AVR */
 enum { BARO_RESET, BARO_PROM, BARO_CHECK, BARO_D2, BARO_D1, BARO_FAILED };
@@ -98,6 +99,14 @@ static void cycle(fc_t *fc)
         return;
     }
     if (b->zero_reads) b->zero_reads--;
+    if (!was_d2) { /* a part that answers with the same pressure, read after read, has stopped */
+        b->same_d1 = d == b->last_d1 ? (uint8_t)(b->same_d1 + 1) : 0;
+        b->last_d1 = d;
+        if (b->same_d1 >= BARO_FROZEN_READS) {
+            fail(fc, BARO_FAIL_FROZEN);
+            return;
+        }
+    }
     if (was_d2) {
         b->temp_cdeg = ms5611_temperature(b->prom, d, &b->off, &b->sens);
         b->have_t = 1;
@@ -124,7 +133,10 @@ void ms5611_task(fc_t *fc)
 
 uint8_t ms5611_starting(const fc_t *fc) { return fc->baro.samples == 0 && !ms5611_failed(fc); }
 
-/* a fresh pressure: computed, and no zero read lately */
-uint8_t ms5611_ready(const fc_t *fc) { return fc->baro.samples != 0 && fc->baro.zero_reads == 0; }
+/* a fresh pressure: computed, no zero read lately, and not the same count as the read before */
+uint8_t ms5611_ready(const fc_t *fc)
+{
+    return fc->baro.samples != 0 && fc->baro.zero_reads == 0 && fc->baro.same_d1 == 0;
+}
 uint8_t ms5611_failed(const fc_t *fc) { return fc->baro.state == BARO_FAILED; }
 #endif

@@ -24,7 +24,10 @@
 #define BARO_DEAD_READS 5
 #define BARO_BAD_STEP 4
 
-enum { BARO_FAIL_NONE, BARO_FAIL_PROM, BARO_FAIL_CRC, BARO_FAIL_DEAD };
+enum { BARO_FAIL_NONE, BARO_FAIL_PROM, BARO_FAIL_CRC, BARO_FAIL_DEAD, BARO_FAIL_FROZEN };
+/* D1 (the pressure's raw count) the same this many reads in a row: a frozen part. A live one's
+ * noise at OSR 4096 (about 1.2 Pa rms, some 60 counts) never repeats a count for long. */
+#define BARO_FROZEN_READS 25
 
 void ms5611_init(fc_t *fc);         /* app_init: the state only, no bus */
 void ms5611_task(fc_t *fc);         /* the scheduler's task */

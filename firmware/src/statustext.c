@@ -39,6 +39,7 @@ static const char texts[] ROM_TABLE =
     T(2, "MS5611: not found")          /* EV_BARO_PROM */
     T(2, "MS5611: PROM CRC bad")       /* EV_BARO_CRC */
     T(2, "MS5611: no data")            /* EV_BARO_DEAD */
+    T(2, "MS5611: frozen")             /* EV_BARO_FROZEN */
 #endif
     ;
 #undef T

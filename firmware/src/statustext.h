@@ -38,6 +38,7 @@ enum {
     EV_BARO_PROM,         /* in BARO_FAIL_* order (ms5611.h): a PROM of all 0 or all 1, no part */
     EV_BARO_CRC,          /* the PROM's CRC-4 is wrong */
     EV_BARO_DEAD,         /* no conversion results */
+    EV_BARO_FROZEN,       /* the same pressure count, read after read */
 #endif
     EV_COUNT
 };

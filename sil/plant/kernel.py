@@ -114,6 +114,7 @@ P_FIELDS = (
     # the gyro board's parts (sil/plant/parts.py): all 0 on the paper board
     ("PARTS", 1),                                   # parts fitted: bit 0 MPU-6000, bit 1 MS5611
     ("PART_FAIL", 1),                               # SIM_GYR_FAIL_MSK / SIM_BARO_DISABLE: bit as PARTS
+    ("BARO_FREEZE", 1),                             # SIM_BARO_FREEZE: the MS5611's results stop changing
     ("TB_AMBIENT", 1), ("TB_HEAT", 1),              # board temperature: ambient (degC), self-heating (K)
     ("TB_K", 1), ("TB_DRIFT_A", 1), ("TB_DRIFT_B", 1),  # ...per step: heating's 1 - exp(-dt/tau), the drift's pole and kick
     ("PART_CFG", 8),                                # the last reply's part_cfg (the spec's byte order)

@@ -25,7 +25,7 @@ import numpy as np
 from hexsil.sil.plant import mpu6000, ms5611
 from hexsil.sil.plant.jit import kernel_jit
 from hexsil.sil.plant.kernel import (A_ALIVE, A_BARO_D, A_BOARD_DRIFT, A_BOARD_HEAT, A_BOARD_T, A_MPU_REG,
-                                     P_DT_NS, P_PART_CFG, P_PART_FAIL, P_PARTS, P_TB_AMBIENT, P_TB_DRIFT_A,
+                                     P_BARO_FREEZE, P_DT_NS, P_PART_CFG, P_PART_FAIL, P_PARTS, P_TB_AMBIENT, P_TB_DRIFT_A,
                                      P_TB_DRIFT_B, P_TB_HEAT, P_TB_K, RNG_BOARD_T)
 from hexsil.sil.plant.rng import gauss
 
@@ -170,6 +170,6 @@ def step(k, X, AUX, RNG, P):
     if fitted & MPU6000:
         mpu6000.sample(k, X, AUX, RNG, P)
     dt_ns = int(P[P_DT_NS])
-    if fitted & MS5611 and (k * dt_ns) // 1_000_000 != ((k - 1) * dt_ns) // 1_000_000:
-        ms5611.raw(X, AUX, RNG, P)          # at 1 kHz: plenty, a conversion takes 0.6-9 ms
+    if fitted & MS5611 and (k * dt_ns) // 1_000_000 != ((k - 1) * dt_ns) // 1_000_000 and P[P_BARO_FREEZE] == 0.0:
+        ms5611.raw(X, AUX, RNG, P)          # at 1 kHz: plenty, a conversion takes 0.6-9 ms (frozen: the last)
     AUX[A_ALIVE] = alive(P)

@@ -216,6 +216,7 @@ class Plant:
         P[K.P_STUCK_MASK] = sp.SIM_ACC1_STUCK
         P[K.P_PART_FAIL] = ((parts.MPU6000 if sp.SIM_GYR_FAIL_MSK & 1 else 0)
                             | (parts.MS5611 if sp.SIM_BARO_DISABLE else 0))
+        P[K.P_BARO_FREEZE] = float(sp.SIM_BARO_FREEZE)
 
     def check_params(self, sp: SimParams) -> None:
         """ValueError if this plant cannot fly these parameters (wind in the ideal world)."""

@@ -36,6 +36,8 @@ class SimParams:
                                "failed gyros: bit 0 = the MPU-6000 (gyro board), which stops answering on the bus",
                                board="gyro")
     SIM_BARO_DISABLE: int = _p(0, 0, 1, "0/1", "1: the MS5611 (gyro board) stops answering on the bus", board="gyro")
+    SIM_BARO_FREEZE: int = _p(0, 0, 1, "0/1", "1: the MS5611 (gyro board) freezes: it answers, with the same D1 and D2 "
+                              "conversion after conversion", board="gyro")
 
     @classmethod
     def names(cls) -> list[str]:

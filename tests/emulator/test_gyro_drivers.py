@@ -122,7 +122,8 @@ def test_the_paper_elf_on_the_gyro_board_refuses_the_unlock(seed):
 
 
 @pytest.mark.parametrize("fault, sensor, said", [("SIM_GYR_FAIL_MSK=1", GYRO | ACCEL, "MPU6000: "),
-                                                 ("SIM_BARO_DISABLE=1", BARO, "MS5611: ")])
+                                                 ("SIM_BARO_DISABLE=1", BARO, "MS5611: "),
+                                                 ("SIM_BARO_FREEZE=1", BARO, "MS5611: frozen")])
 @pytest.mark.parametrize("seed", SEEDS[:2])
 def test_a_part_that_fails_after_its_bring_up_is_reported_and_not_flown(fault, sensor, said, seed):
     """A part that stops answering (the plant's fault) once the drivers had it: the firmware says
@@ -141,7 +142,8 @@ def test_a_part_that_fails_after_its_bring_up_is_reported_and_not_flown(fault, s
 STANDBY_US = 1144
 
 
-@pytest.mark.parametrize("fault, said", [("SIM_GYR_FAIL_MSK", "MPU6000: no data"), ("SIM_BARO_DISABLE", "MS5611: no data")])
+@pytest.mark.parametrize("fault, said", [("SIM_GYR_FAIL_MSK", "MPU6000: no data"), ("SIM_BARO_DISABLE", "MS5611: no data"),
+                                         ("SIM_BARO_FREEZE", "MS5611: frozen")])
 @pytest.mark.parametrize("seed", SEEDS[:2])
 def test_a_part_that_fails_in_flight_is_reported_and_the_motors_keep_running(fault, said, seed):
     """DESIGN.md's safety rule: nothing but the pilot's lock, a touchdown or a crash stops the
