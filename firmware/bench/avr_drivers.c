@@ -79,7 +79,10 @@ static uint8_t baro_byte(uint8_t out)
         return nbyte == 1 ? (uint8_t)(w >> 8) : (uint8_t)w;
     }
     if (addr == 0x00) { /* the conversion the command before started: D1 or D2 of the example */
-        uint32_t d = cmd_last == 0x48 ? 9085466UL : 8569150UL;
+        static uint32_t d1 = 9085466UL;
+        if (nbyte == 1 && cmd_last == 0x48) d1 ^= 1; /* a live part's noise: D1 changes read to read
+                                                         (the driver fails one that does not) */
+        uint32_t d = cmd_last == 0x48 ? d1 : 8569150UL;
         return (uint8_t)(d >> (8 * (3 - nbyte)));
     }
     return 0;
