@@ -18,8 +18,11 @@ GYRO, ACCEL, BARO = 1, 2, 8            # MAV_SYS_STATUS_SENSOR_3D_GYRO, _3D_ACCE
 UP_S = 1.0                             # the drivers' bring-up: ~0.43 s for the MPU-6000 (mpu6000.c), 20 ms the baro
 UNLOCK_S = 1.5
 SEEDS = (1, 2, 3)
-# beside the parts' own faults: a late link and wind (the craft stands on the ground; a lost unlock would test the link)
-FAULTS = dict(latency_ms=20.0, params=["SIM_WIND_SPD=4"])
+# beside the parts' own faults: a late link, wind, a motor 5% weak and an accelerometer bias. No byte
+# loss: the STATUSTEXTs and answers these tests read are sent once (as ArduPilot's), so a lost one
+# would test the link, not the drivers (the link's own tests lose bytes)
+FAULTS = dict(latency_ms=20.0,
+              params=["SIM_WIND_SPD=4", "SIM_ENGINE_FAIL=1", "SIM_ENGINE_MUL=0.95", "SIM_ACC1_BIAS_X=0.3"])
 
 
 def fly(board: str, firmware_board: str | None = None, seconds: float = 4.0, unlock: bool = False, seed: int = 1,
@@ -90,6 +93,7 @@ def test_prom_crc_good_and_the_pressure_at_sea_level(gyro):
 def test_the_unlock_goes_through_on_its_own_board(gyro):
     acks = unlock_acks(gyro)
     assert acks and acks[-1] == 0  # MAV_RESULT_ACCEPTED after the level calibration
+    assert last(gyro, "HEXSIL_STATE").phase == 2          # and standby reached
 
 
 def test_state_and_version_name_the_board(gyro):
@@ -153,6 +157,7 @@ def test_a_part_that_fails_in_flight_is_reported_and_the_motors_keep_running(fau
     g.unlock(UNLOCK_S)
     g.hold({7}, 3.5, 0.05)                  # the takeoff: flying on the seat from here
     settings = dict(pacing=0.0, backend="avr", board="gyro", mount="seat", world="realistic", seed=seed, **FAULTS)
+    settings["params"] = list(FAULTS["params"])
     with Sim(SimConfig.of(**settings), g) as sim:
         sim.observers.append(lambda s: None)
         sim.run(4.5)
@@ -178,6 +183,7 @@ def test_a_part_that_fails_during_the_level_calibration_denies_the_unlock(seed):
     g = ScriptedGcs()
     g.unlock(UNLOCK_S)
     settings = dict(pacing=0.0, backend="avr", board="gyro", mount="free", world="realistic", seed=seed, **FAULTS)
+    settings["params"] = list(FAULTS["params"])
     with Sim(SimConfig.of(**settings), g) as sim:
         sim.observers.append(lambda s: None)
         sim.run(UNLOCK_S + 0.3)
