@@ -375,6 +375,84 @@ def _gyro_board_c(g: dict) -> dict:
             "FW_BARO_EVERY_TICKS": g["baro_every_ticks"]}
 
 
+
+# --- the gyro board's flight ([gyro_flight] in firmware/config.toml): src/ahrs.c, stabilize.c, height.c --
+def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
+    """The gyro board's estimate, control and height filter: their constants in the fixed point the C
+    uses (each line says which). The gains a person tunes are parameters (params.c turns them)."""
+    gf = cfg.get("gyro_flight")
+    if not isinstance(gf, dict):
+        raise ValueError(f"{config}: section [gyro_flight] is missing")
+
+    def num(key, lo, hi):
+        v = gf.get(key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo <= v <= hi:
+            raise ValueError(f"{config}: [gyro_flight] {key} = {v!r}: a number in [{lo}, {hi}]")
+        return float(v)
+
+    def three(key, lo, hi):
+        v = gf.get(key)
+        if not (isinstance(v, list) and len(v) == 3 and all(isinstance(x, (int, float)) and lo <= x <= hi for x in v)):
+            raise ValueError(f"{config}: [gyro_flight] {key} = {v!r}: three numbers in [{lo}, {hi}] (roll, pitch, yaw)")
+        return [float(x) for x in v]
+    G = math.radians(1.0) / g["gyro_lsb_per_dps"]      # rad/s a gyro count
+    A = g["accel_lsb_per_g"]                           # accelerometer counts a g
+    h_per_m = (1 << (24 - VERT_H_SHIFT)) / dt
+    n = gf.get("gyro_cal_samples")
+    if not (isinstance(n, int) and 16 <= n <= 4096 and n & (n - 1) == 0):
+        raise ValueError(f"{config}: [gyro_flight] gyro_cal_samples = {n!r}: a power of two, 16..4096")
+    d = {"FW_GF_CAL_LOG2": n.bit_length() - 1,
+         "FW_GF_CAL_SPREAD": round(num("gyro_cal_spread_dps", 0.1, 10) * g["gyro_lsb_per_dps"]),
+         # |f|^2 in counts^2 within ((1 -+ gate) g)^2
+         "FW_GF_ACC_GATE_LO": f"{round(((1 - num('acc_gate_g', 0.01, 0.5)) * A) ** 2)}UL",
+         "FW_GF_ACC_GATE_HI": f"{round(((1 + gf['acc_gate_g']) * A) ** 2)}UL",
+         # the cross product's error, counts x Q14 = Q26 of sin(error) (the counts taken as Q12 of 1 g)
+         "FW_GF_ACC_E_MAX": round(math.sin(math.radians(num("acc_error_max_deg", 0.5, 30))) * (1 << 26)),
+         "FW_GF_ACC_QUIET_TICKS": round(num("acc_quiet_after_stick_s", 0, 10) / dt),
+         # Mahony's Ki: bias (counts Q16) -= e (Q26) x this >> 24
+         "FW_GF_BIAS_KI_Q24": round(num("gyro_bias_i", 0, 0.2) * dt * 16384 / G),
+         "FW_GF_SETTLED_E": round(math.sin(math.radians(num("settled_deg", 0.2, 10))) * (1 << 26)),
+         "FW_GF_SETTLED_TICKS": round(num("settled_s", 0, 10) / dt),
+         # the attitude's step: v (Q30) x w (Q2 counts) >> 16, then x this >> 16: Q30 of rad a tick
+         "FW_GF_DTHETA_K": round(G * dt * (1 << 30)),
+         # the heading: w . v (Q2 counts x Q14) x this >> 24: Q24 rad a tick
+         "FW_GF_HEADING_K": round(G * dt * (1 << 32)),
+         # body rate, Q24 rad/s, from Q2 counts
+         "FW_GF_RATE_K": round(G * (1 << 22)),
+         "FW_GF_RATE_MAX_Q24": "{ " + ", ".join(str(round(math.radians(x) * Q24)) for x in three("rate_max_dps", 10, 720)) + " }",
+         "FW_GF_OUT_MAX": "{ " + ", ".join(str(round(x)) for x in three("out_max_rpm", 50, 3000)) + " }",
+         "FW_GF_INTEG_MAX": "{ " + ", ".join(str(round(x)) for x in three("integral_max_rpm", 0, 2000)) + " }",
+         "FW_GF_D_K_Q16": round((1 - math.exp(-2 * math.pi * num("d_filter_hz", 1, 200) * dt)) * 65536),
+         # a_up, Q24 m/s^2 = counts Q14 x (this / the calibrated 1 g's counts) >> 16
+         "FW_GF_G_Q26": f"{round(9.80665 * (1 << 26))}UL",
+         "FW_GF_ACC_LSB_PER_G": round(A),
+         # params.c: the parameters into the fixed point (the largest in range fit: ATC_RAT_*_P 40 x ~700 rpm
+         # per rad/s^2 < 2^15, _I 40 x 700 x dt x 128 < 2^15, _D 0.3 x 700 / dt / 4 < 2^15, ATC_ANG_*_P 10 x 2^12
+         # < 2^16, HX_GYR_ACC_P 1 x 64 / G < 2^16)
+         "FW_GF_ACC_KP_PER_P": _f32lit(64 / G),          # e (Q26) x this >> 24: counts Q8
+         "FW_GF_KI_PER_I": _f32lit(dt * 128),             # rpm Q20 a tick per Q13 rad/s
+         "FW_GF_KD_PER_D": _f32lit(1 / dt / 4),           # rpm per Q11 rad/s of change a tick
+         }
+    tau = num("height_time_constant_s", 0.5, 20)
+    d["FW_GF_H_K1_Q24"] = round(3 / tau * dt * (1 << 24))                       # h (units) += e (units) x this >> 24
+    d["FW_GF_H_K2_Q20"] = round(3 / tau ** 2 * dt * (Q24 / h_per_m) * (1 << 20))  # vz (Q24 m/s) += e x this >> 20
+    d["FW_GF_H_K3_Q24"] = round(1 / tau ** 3 * dt * (Q24 / h_per_m) * (1 << 24))  # bias (Q24 m/s^2) += e x this >> 24
+    for k in ("FW_GF_H_K1_Q24", "FW_GF_H_K2_Q20", "FW_GF_H_K3_Q24", "FW_GF_BIAS_KI_Q24", "FW_GF_DTHETA_K", "FW_GF_HEADING_K",
+              "FW_GF_RATE_K"):
+        if not 0 < d[k] < 65536:
+            raise ValueError(f"{config}: [gyro_flight]: {k} = {d[k]} is no 16-bit factor")
+    # the pressure's height: h = S dp (1 + (1 - n) / 2 dp / p0), S = (R / g) T0 / p0 (the standard atmosphere's,
+    # T0 at the reference's pressure altitude); S in h units a Pa = (N / p0) x T0 (K Q6) >> 12
+    d["FW_GF_BARO_N"] = f"{round(287.053 / 9.80665 * h_per_m * 64)}UL"
+    d["FW_GF_T0_Q6_REF"] = round(288.15 * 64)
+    d["FW_GF_T0_Q6_PER_PA_Q16"] = round(0.190263 * 288.15 * 64 / 101325 * 65536)
+    d["FW_GF_P_REF"] = "101325L"
+    d["FW_GF_BARO_N2"] = f"{round((1 - 0.190263) / 2 * 2 ** 32)}UL"
+    every_s = 2 * g["baro_every_ticks"] * dt                                       # a pressure every other call
+    d["FW_GF_BARO_REF_K_Q16"] = round((1 - math.exp(-every_s / num("baro_ref_time_constant_s", 0.01, 10))) * 65536)
+    return d
+
+
 def gen_gyro_board_py(out: Path, config: Path = FW_CONFIG) -> None:
     g = _gyro_board(tomllib.loads(config.read_text()), config)
     part_cfg = (g["smplrt_div"], g["config"], g["gyro_config"], g["accel_config"], g["pwr_mgmt_1"],
@@ -554,6 +632,7 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     if not fs["touchdown_ms"] <= fs["ground_ms"] <= 1000:
         raise ValueError(f"{config}: [failsafe] ground_ms = {fs['ground_ms']}: want touchdown_ms..1000 (landed within 1 s)")
     d.update(_gyro_board_c(_gyro_board(cfg, config)))
+    d.update(_gyro_flight_c(cfg, config, dt, _gyro_board(cfg, config)))
     board = cfg["board"]
     d["FW_F_CPU"] = f"{board['f_cpu']}UL"
     d["FW_UART_U2X"] = int(bool(board["u2x"]))
@@ -595,7 +674,7 @@ PARAMS_ADDR = 16            # in the EEPROM: after the settings block (hal/board
 PARAMS_MAGIC = b"HP"
 PARAMS_MAX = 62             # the block within 255 bytes (params.c wr_pos) and the HELLO's 256 (lockstep_endpoint.h)
 PARAM_KEYS = {"default", "min", "max", "units", "integer", "doc"}
-PARAM_OPTIONAL = {"values", "title"}
+PARAM_OPTIONAL = {"values", "title", "board_defaults"}
 
 
 def _params(cfg: dict, config: Path) -> dict:
@@ -628,7 +707,14 @@ def _params(cfg: dict, config: Path) -> dict:
                 raise ValueError(f"{config}: [params.{name}] values: whole numbers within a range inside 0..15, the "
                                  f"default among them, each with its meaning")
             values = {int(k): str(t) for k, t in sorted(values.items(), key=lambda kv: int(kv[0]))}
-        out[name] = {"default": float(dflt), "min": float(lo), "max": float(hi), "units": str(p["units"]),
+        # another default on a board that flies another law (ArduPilot's per-board defaults.parm)
+        bd = p.get("board_defaults", {})
+        from hexsil.sil.airframe.board import list_boards
+        if not (isinstance(bd, dict) and all(b in list_boards() and _number(v) and lo <= v <= hi for b, v in bd.items())):
+            raise ValueError(f"{config}: [params.{name}] board_defaults: {{board = value}} with boards of "
+                             f"sil/airframe/boards and values within [min, max]")
+        out_bd = {b: float(v) for b, v in sorted(bd.items())}
+        out[name] = {"board_defaults": out_bd, "default": float(dflt), "min": float(lo), "max": float(hi), "units": str(p["units"]),
                      "integer": p["integer"], "doc": str(p["doc"]), "values": values,
                      "title": str(p.get("title", name))}
     return out
@@ -657,9 +743,22 @@ def _params_c(params: dict, src: str) -> str:
               "/* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max (float32, exact), integer,",
               " * values (bit v: v may be set; 0: any in the range) */",
               "#define FW_PARAM_TABLE { \\"]
+    from hexsil.sil.airframe.board import load_board
+    pre = []
+    for name, p in params.items():
+        if not p["board_defaults"]:
+            continue
+        for i, (b, v) in enumerate(p["board_defaults"].items()):
+            pre += [f"#{'if' if i == 0 else 'elif'} FW_BOARD_ID == {load_board(b).id} /* {b} */",
+                    f"#define FW_PARAM_DEF_{name} {_f32lit(v)}"]
+        pre += ["#else", f"#define FW_PARAM_DEF_{name} {_f32lit(p['default'])}", "#endif"]
+    if pre:
+        at = lines.index("#define FW_PARAM_TABLE { \\")
+        lines[at:at] = ["/* the defaults another board takes (board_defaults) */", '#include "fw_board.h"'] + pre + [""]
     for name, p in params.items():
         mask = sum(1 << c for c in p["values"])
-        lines.append(f'    {{"{name}", {_f32lit(p["default"])}, {_f32lit(p["min"])}, {_f32lit(p["max"])}, '
+        d_expr = f"FW_PARAM_DEF_{name}" if p["board_defaults"] else _f32lit(p["default"])
+        lines.append(f'    {{"{name}", {d_expr}, {_f32lit(p["min"])}, {_f32lit(p["max"])}, '
                      f'{int(p["integer"])}, 0x{mask:04X}u}}, /* {p["default"]:g} {p["units"]} */ \\')
     lines += ["}", "", "#endif", ""]
     return "\n".join(lines)
@@ -680,12 +779,15 @@ def gen_params_py(out: Path, config: Path = FW_CONFIG) -> None:
              "class ParamSpec(NamedTuple):",
              "    name: str", "    default: float", "    min: float", "    max: float", "    units: str",
              "    integer: bool", "    doc: str", "    values: tuple = ()   # (code, meaning): the only values a set takes",
-             "    title: str = \"\"", "", "",
+             "    title: str = \"\"",
+             "    board_defaults: tuple = ()   # (board, default): the default on that board (else `default`)", "",
+             "    def default_on(self, board: str) -> float:",
+             "        return dict(self.board_defaults).get(board, self.default)", "", "",
              "PARAMS = ("]
     for name, p in params.items():
         lines.append(f"    ParamSpec({name!r}, {p['default']!r}, {p['min']!r}, {p['max']!r}, {p['units']!r}, "
                      f"{p['integer']!r},\n              {p['doc']!r},\n              "
-                     f"{tuple(p['values'].items())!r}, {p['title']!r}),")
+                     f"{tuple(p['values'].items())!r}, {p['title']!r}, {tuple(p['board_defaults'].items())!r}),")
     lines += [")", f"ADDR = {PARAMS_ADDR}", f"MAGIC = {PARAMS_MAGIC!r}", f"TABLE_ID = 0x{_params_table_id(params):04X}",
               f"BLOCK_BYTES = {6 + 4 * len(params)}", f"CONTROL_TICK_NS = {int(tick_ns)}", ""]
     path = out / "protocol" / "generated" / "params.py"
@@ -965,6 +1067,10 @@ def gen_boards(out: Path) -> None:
             if b.has(n):
                 port, bit = _port_bit(b.part(n).cs)
                 lines += [f"#define FW_BOARD_{n.upper()}_CS_PORT {port}", f"#define FW_BOARD_{n.upper()}_CS_BIT {bit}"]
+        if b.has("mpu6000"):   # its axes against body FRD (src/ahrs.c): body = sign x sensor
+            sx, sy, sz = b.part("mpu6000").axis_signs
+            lines += [f"#define FW_BOARD_MPU6000_SIGN_X {sx}", f"#define FW_BOARD_MPU6000_SIGN_Y {sy}",
+                      f"#define FW_BOARD_MPU6000_SIGN_Z {sz}"]
         for i, pin in enumerate(b.strap_pins):
             port, bit = _port_bit(pin)
             lines += [f"#define FW_BOARD_STRAP{i}_PORT {port}", f"#define FW_BOARD_STRAP{i}_BIT {bit}"]

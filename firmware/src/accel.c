@@ -27,7 +27,9 @@ static void convert(fc_t *f)
     f->acc_x16[0] = (int32_t)body_x16(f, 0) - f->acc_offset_x16[0];
     f->acc_x16[1] = (int32_t)body_x16(f, 1) - f->acc_offset_x16[1];
     f->acc_x16[2] = (int32_t)body_x16(f, 2) - f->acc_offset_x16[2];
+#if !FW_BOARD_HAS_MPU6000 /* the gyro board's estimate needs no tilt from the ADXL335 (ahrs.h) */
     attitude_from_accel(f->acc_x16, &f->roll_acc_q24, &f->pitch_acc_q24);
+#endif
 }
 
 void accel_read(fc_t *f)

@@ -1,5 +1,8 @@
 #include "app.h"
 #include "accel.h"
+#include "ahrs.h"
+#include "height.h"
+#include "stabilize.h"
 #include "arming.h"
 #include "attitude.h"
 #include "crash.h"
@@ -55,6 +58,35 @@ static void set_all(fc_t *f, uint16_t halfus, uint16_t rpm)
     }
 }
 
+/* On the ground, before a flight: the estimate and the law from zero (the paper board's attitude
+ * follows its accelerometer; the gyro board's estimate runs on, its control's integrals emptied, its
+ * barometer's reference following the reading) */
+static void ground_reset(fc_t *f)
+{
+#if FW_BOARD_HAS_MPU6000
+    stabilize_reset(f);
+#else
+    attitude_reset(f);
+#endif
+#if FW_BOARD_HAS_MS5611
+    height_ground(f);
+#endif
+    vertical_reset(f);
+}
+
+#if FW_BOARD_HAS_MPU6000
+/* the gyro board's airborne estimate: the trim learns (vertical.h), the height filter runs (height.h) */
+static void airborne_estimate(fc_t *f)
+{
+#if FW_BOARD_HAS_MS5611
+    vertical_learn(f);
+    height_step(f);
+#else
+    vertical_estimate(f);
+#endif
+}
+#endif
+
 /* The fast loop: first in every tick (scheduler.h). The inputs first: the UART's bytes there now
  * (parsed by the parser task after this loop: a frame acts from the next tick), the keys' hold
  * and the keypad's runs, the accelerometer. */
@@ -72,6 +104,9 @@ void app_control_tick(fc_t *f)
     case PHASE_ESC_START: /* the motors stand still: the time to find the sensor's level */
         switch (accel_level_step(f)) { /* it posts its outcome */
         case LEVEL_DONE: {
+#if FW_BOARD_HAS_MPU6000
+            ahrs_level_sample(f);
+#endif
 #if FW_BOARD_HAS_SPI
             uint8_t why = sensors_unlock_refusal(f); /* a part that failed while the level was found */
             if (why) {                               /* no standby on it: the motors still stand */
@@ -81,10 +116,19 @@ void app_control_tick(fc_t *f)
                 break;
             }
 #endif
+#if FW_BOARD_HAS_MPU6000
+            ahrs_level_done(f);
+#else
             attitude_level(f);
+#endif
             arming_level_decided(f, 1); /* the unlock's final answer: ACCEPTED */
             break;
         }
+#if FW_BOARD_HAS_MPU6000
+        case LEVEL_RUNNING:
+            ahrs_level_sample(f);
+            break;
+#endif
         case LEVEL_FAILED:
             arming_level_decided(f, 0); /* ...DENIED */
             arming_lock(f);
@@ -95,34 +139,53 @@ void app_control_tick(fc_t *f)
     case PHASE_LOCKED:
         f->collective_rpm = 0;
         set_all(f, FW_PULSE_START_HALFUS, 0);
-        attitude_reset(f);
-        vertical_reset(f);
+        ground_reset(f);
         f->held = 1; /* standing */
         break;
     case PHASE_STANDBY:
         f->collective_rpm = FW_IDLE_RPM;
         set_all(f, FW_PULSE_STANDBY_HALFUS, FW_IDLE_RPM);
-        attitude_reset(f);
-        vertical_reset(f);
+        ground_reset(f);
         f->held = 1; /* standing: until the takeoff shows otherwise */
         break;
     case PHASE_TAKEOFF:
         f->collective_rpm = FW_HOVER_RPM;
         set_all(f, FW_PULSE_TAKEOFF_HALFUS, FW_TAKEOFF_RPM);
+#if FW_BOARD_HAS_MPU6000
+        stabilize_reset(f);
+        attitude_watch_takeoff(f);
+        if (!f->held) airborne_estimate(f); /* held: nothing climbs */
+#else
         attitude_reset(f);
         attitude_watch_takeoff(f);
         if (!f->held) vertical_estimate(f); /* held: nothing climbs */
+#endif
         break;
     default: /* flying */
         /* the motors reach their takeoff speed as the phase ends: watch the climb a while more */
         if (f->now_us - f->phase_since_us < FW_TAKEOFF_WATCH_MS * 1000UL) attitude_watch_takeoff(f);
+#if FW_BOARD_HAS_MPU6000
+        if (!f->held) airborne_estimate(f);
+        f->collective_rpm = vertical_flying_collective(f);
+        if (f->landed) {
+            stabilize_reset(f); /* on the ground at idle: nothing to integrate */
+#if FW_BOARD_HAS_MS5611
+            height_ground(f);
+#endif
+        } else {
+            stabilize_step(f);
+        }
+#else
         if (!f->held) vertical_estimate(f);
         f->collective_rpm = vertical_flying_collective(f);
         attitude_control(f);
+#endif
         int16_t u[3] = {f->att[AX_ROLL].u_rpm, f->att[AX_PITCH].u_rpm, f->att[AX_YAW].u_rpm};
         mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
         mixer_pulses(f->rpm_cmd, f->pulse_halfus);
+#if !FW_BOARD_HAS_MPU6000
         attitude_propagate(f);
+#endif
         break;
     }
     vertical_follow(f, f->phase == PHASE_TAKEOFF ? FW_TAKEOFF_RPM : f->collective_rpm);

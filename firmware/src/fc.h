@@ -74,7 +74,62 @@ typedef struct {
     uint8_t fail;         /* BARO_FAIL_*: why it failed (0: it has not) */
     uint8_t have_t;       /* a D2 compensated: a D1 can be */
     uint8_t samples;      /* pressures computed (saturating): ready at 1 */
+    uint8_t seq;          /* pressures computed (wrapping): the height filter's "a new one" */
 } baro_state_t;
+#endif
+
+#if FW_BOARD_HAS_MPU6000
+/* The gyro board's attitude estimate (ahrs.h) */
+typedef struct {
+    int32_t v[3];          /* world-down in body axes, Q30: a unit vector, the roll and pitch */
+    int32_t heading_q24;   /* the gyro's yaw about the vertical, rad (+-pi), from where the unlock levelled it */
+    int32_t bias_q16[3];   /* the gyro's bias, body axes, counts Q16 */
+    int16_t w_q2[3];       /* this tick's body rate, less the bias, with the accelerometer's pull: counts Q2 */
+    uint8_t resid[3];      /* ...what the Q2 left of the Q8 sum, carried to the next tick (exact on average) */
+    int16_t acc[3];        /* the MPU-6000's accelerometer, body axes, less the level's offsets on x, y (counts) */
+    int16_t acc_off[2];    /* ...those offsets (the last level calibration) */
+    int16_t g_counts;      /* ...and its -f_z there: what 1 g reads */
+    uint16_t a_frac;       /* counts Q14 -> Q24 m/s^2: a_int + a_frac / 2^16 (from g_counts) */
+    uint8_t a_int;
+    uint8_t cal_done;      /* the boot calibration of the gyro's bias is done */
+    uint8_t running;       /* the estimate runs (begun from the accelerometer after the calibration) */
+    uint16_t cal_n;        /* still samples so far (boot calibration, or the level's) */
+    int32_t cal_sum[3];
+    int16_t cal_min[3], cal_max[3];
+    int32_t lvl_acc[3];    /* the level calibration's sums (ESC start), beside the ADXL335's */
+    uint16_t settled_ticks; /* the accelerometer agrees with the estimate, ticks in a row */
+    uint16_t quiet_ticks;  /* ticks since a tilt key was last held (saturating) */
+    int32_t e[2];          /* the accelerometer's error (x, y), Q26 of sin: SYS_STATUS, pre-arm */
+} ahrs_t;
+
+/* The gyro board's control (stabilize.h): the rate loop's state */
+typedef struct {
+    int32_t integ_q20[3];  /* rpm Q20 */
+    int32_t last_rate_q24[3];
+    int32_t d_q24[3];      /* the rate's change a tick, low-passed */
+    int32_t yaw_hold_q24;  /* the heading held while the yaw keys are released */
+    int32_t rate_t_q24[3]; /* the rates asked this tick (telemetry) */
+} stab_t;
+
+/* ...its gains, from the parameters (params.c) */
+typedef struct {
+    int16_t kp[3], ki[3], kd[3]; /* rpm per Q13 rad/s; rpm Q20 a tick per Q13 rad/s; rpm per Q11 rad/s a tick */
+    uint16_t ang_q12[3];    /* ATC_ANG_RLL_P, _PIT_P, _YAW_P x 2^12 */
+    uint16_t acc_kp_q24;    /* HX_GYR_ACC_P: counts Q8 per Q26 of error, x 2^24 */
+} gyro_gains_t;
+#endif
+#if FW_BOARD_HAS_MS5611
+/* The gyro board's height filter (height.h) */
+typedef struct {
+    int32_t p0_q8;         /* the reference pressure (where the flight began), Pa Q8 */
+    uint32_t s_u;          /* h units a Pa there */
+    uint16_t k2;           /* the standard atmosphere's second order: (1 - n) / 2 / p0, x 2^32 */
+    uint8_t seq;           /* the barometer's pressures seen (ms5611's seq) */
+    uint8_t ref_ok;        /* a reference taken */
+    int32_t h_baro_u;      /* the last pressure's height over the reference, h units */
+    int32_t e_u;           /* ...less the estimate's then: the filter's correction */
+    int32_t bias_q24;      /* the accelerometer's vertical bias, m/s^2 Q24 (the filter's third state) */
+} height_t;
 #endif
 
 typedef struct {
@@ -205,6 +260,12 @@ typedef struct {
 #endif
 #if FW_BOARD_HAS_MS5611
     baro_state_t baro;
+    height_t height;
+#endif
+#if FW_BOARD_HAS_MPU6000
+    ahrs_t ahrs;
+    stab_t stab;
+    gyro_gains_t gyro_gains;
 #endif
 } fc_t;
 

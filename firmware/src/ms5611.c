@@ -113,6 +113,7 @@ static void cycle(fc_t *fc)
     } else if (b->have_t) {
         b->press_pa = ms5611_pressure(d, b->off, b->sens);
         if (b->samples < 0xFF) b->samples++;
+        b->seq++;
     }
 }
 

@@ -37,15 +37,9 @@ static uint8_t valid(const param_spec_t *s, float v)
 static int16_t round_s16(float x) { return (int16_t)(x + 0.5f); }
 static uint16_t round_u16(float x) { return (uint16_t)(x + 0.5f); }
 
-void params_derive(const float *v, uint8_t frame_mode, tune_t *t)
+/* rpm per rad/s^2 of each axis in this frame mode (the geometry over the inertia) */
+static void axis_per_acc(uint8_t frame_mode, float per_acc[3])
 {
-    static const uint8_t bw[3] ROM_TABLE = {PARAM_HX_RAT_RLL_BW, PARAM_HX_RAT_PIT_BW, PARAM_HX_RAT_YAW_BW};
-    static const uint8_t ang_p[2] ROM_TABLE = {PARAM_ATC_ANG_RLL_P, PARAM_ATC_ANG_PIT_P};
-    static const uint8_t ang_i[2] ROM_TABLE = {PARAM_HX_ANG_RLL_I, PARAM_HX_ANG_PIT_I};
-    static const int16_t dmax[3] ROM_TABLE = {FW_DELTA_MAX_ROLL, FW_DELTA_MAX_PITCH, FW_DELTA_MAX_YAW};
-    static const int16_t imax[3] ROM_TABLE = {FW_INTEGRAL_MAX_ROLL, FW_INTEGRAL_MAX_PITCH, 0};
-    /* rpm per rad/s^2 of each axis in this frame mode (the geometry over the inertia) */
-    float per_acc[3];
     if (frame_mode) {
         per_acc[0] = FW_PLUS_RPM_PER_ACC_ROLL;
         per_acc[1] = FW_PLUS_RPM_PER_ACC_PITCH;
@@ -55,6 +49,17 @@ void params_derive(const float *v, uint8_t frame_mode, tune_t *t)
         per_acc[1] = FW_X_RPM_PER_ACC_PITCH;
         per_acc[2] = FW_X_RPM_PER_ACC_YAW;
     }
+}
+
+void params_derive(const float *v, uint8_t frame_mode, tune_t *t)
+{
+    static const uint8_t bw[3] ROM_TABLE = {PARAM_HX_RAT_RLL_BW, PARAM_HX_RAT_PIT_BW, PARAM_HX_RAT_YAW_BW};
+    static const uint8_t ang_p[2] ROM_TABLE = {PARAM_ATC_ANG_RLL_P, PARAM_ATC_ANG_PIT_P};
+    static const uint8_t ang_i[2] ROM_TABLE = {PARAM_HX_ANG_RLL_I, PARAM_HX_ANG_PIT_I};
+    static const int16_t dmax[3] ROM_TABLE = {FW_DELTA_MAX_ROLL, FW_DELTA_MAX_PITCH, FW_DELTA_MAX_YAW};
+    static const int16_t imax[3] ROM_TABLE = {FW_INTEGRAL_MAX_ROLL, FW_INTEGRAL_MAX_PITCH, 0};
+    float per_acc[3];
+    axis_per_acc(frame_mode, per_acc);
     for (uint8_t a = 0; a < 3; a++) {
         axis_gains_t *g = &t->gains[a];
         /* kd = the rate loop's bandwidth x rpm per rad/s^2; kp = kd x the angle P; ki = kp x I x dt 2^3.
@@ -87,6 +92,28 @@ void params_derive(const float *v, uint8_t frame_mode, tune_t *t)
     t->fs_action = v[PARAM_FS_GCS_ENABLE] != 0.0f; /* 1, 5: land; 0: nothing in flight */
 }
 
+#if FW_BOARD_HAS_MPU6000
+/* The gyro board's gains (stabilize.h, ahrs.h): physical units (angular acceleration per rad/s of
+ * rate error) times the axis's rpm per rad/s^2, into the rate loop's fixed point (fw_config.h
+ * FW_GF_*: generate.py checks that the largest in range fit) */
+static void gyro_derive(const float *v, uint8_t frame_mode, gyro_gains_t *g)
+{
+    static const uint8_t rat[3][3] ROM_TABLE = {{PARAM_ATC_RAT_RLL_P, PARAM_ATC_RAT_RLL_I, PARAM_ATC_RAT_RLL_D},
+                                                {PARAM_ATC_RAT_PIT_P, PARAM_ATC_RAT_PIT_I, PARAM_ATC_RAT_PIT_D},
+                                                {PARAM_ATC_RAT_YAW_P, PARAM_ATC_RAT_YAW_I, PARAM_ATC_RAT_YAW_D}};
+    static const uint8_t ang[3] ROM_TABLE = {PARAM_ATC_ANG_RLL_P, PARAM_ATC_ANG_PIT_P, PARAM_ATC_ANG_YAW_P};
+    float per_acc[3];
+    axis_per_acc(frame_mode, per_acc);
+    for (uint8_t a = 0; a < 3; a++) {
+        g->kp[a] = round_s16(v[ROM_U8(&rat[a][0])] * per_acc[a]);
+        g->ki[a] = round_s16(v[ROM_U8(&rat[a][1])] * per_acc[a] * FW_GF_KI_PER_I);
+        g->kd[a] = round_s16(v[ROM_U8(&rat[a][2])] * per_acc[a] * FW_GF_KD_PER_D);
+        g->ang_q12[a] = round_u16(v[ROM_U8(&ang[a])] * 4096.0f);
+    }
+    g->acc_kp_q24 = round_u16(v[PARAM_HX_GYR_ACC_P] * FW_GF_ACC_KP_PER_P);
+}
+#endif
+
 static void apply(fc_t *fc)
 {
     fc->fs_timeout_us = (uint32_t)(val[PARAM_FS_GCS_TIMEOUT] * 1e6f);
@@ -95,6 +122,9 @@ static void apply(fc_t *fc)
     fc->yaw_per_unit = (int16_t)(val[PARAM_PILOT_Y_RATE] * FW_YAW_PER_UNIT_PER_DPS);
     fc->gcs_bound = (uint8_t)val[PARAM_SYSID_MYGCS]; /* 1..255, whole */
     params_derive(val, fc->frame_mode, &fc->tune);
+#if FW_BOARD_HAS_MPU6000
+    gyro_derive(val, fc->frame_mode, &fc->gyro_gains);
+#endif
 }
 
 /* The block's byte k: magic "HP", the table id, the values (float32, little-endian on both

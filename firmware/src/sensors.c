@@ -1,6 +1,8 @@
 /* The board's sensors (sensors.h). */
 #include "sensors.h"
 #include "hal/hal.h"
+#include "ahrs.h"
+#include "height.h"
 #include "mavlink_cfg.h"
 #include "mpu6000.h"
 #include "ms5611.h"
@@ -13,9 +15,11 @@ void sensors_init(fc_t *fc)
     if (!fc->board_ok) status_post(fc, EV_BOARD_MISMATCH, 0);
 #if FW_BOARD_HAS_MPU6000
     mpu6000_init(fc);
+    ahrs_init(fc);
 #endif
 #if FW_BOARD_HAS_MS5611
     ms5611_init(fc);
+    height_init(fc);
 #endif
 }
 
@@ -26,7 +30,11 @@ uint8_t sensors_unlock_refusal(const fc_t *fc)
     if (!mpu6000_ready(fc)) return EV_UNLOCK_SENSORS; /* failed, or still coming up */
 #endif
 #if FW_BOARD_HAS_MS5611
-    if (!ms5611_ready(fc) || ms5611_failed(fc)) return EV_UNLOCK_SENSORS;
+    if (!ms5611_ready(fc) || ms5611_failed(fc) || !height_usable(fc)) return EV_UNLOCK_SENSORS;
+#endif
+#if FW_BOARD_HAS_MPU6000
+    uint8_t why = ahrs_unlock_refusal(fc); /* ArduPilot's pre-arm checks: the gyro calibrated, the estimate settled */
+    if (why) return why;
 #endif
     return 0;
 }
@@ -36,6 +44,7 @@ void sensors_fast(fc_t *fc)
 {
 #if FW_BOARD_HAS_MPU6000
     mpu6000_step(fc);
+    ahrs_step(fc);
 #else
     (void)fc;
 #endif

@@ -34,6 +34,8 @@ static const char texts[] ROM_TABLE =
     T(2, "MPU6000: config failed")     /* EV_MPU_CONFIG */
     T(2, "MPU6000: no data")           /* EV_MPU_DEAD */
     T(2, "MPU6000: frozen")            /* EV_MPU_FROZEN */
+    T(4, "PreArm: Gyros not calibrated") /* EV_PREARM_GYRO_CAL, ArduPilot's words */
+    T(4, "PreArm: AHRS not settled")   /* EV_PREARM_AHRS */
 #endif
 #if FW_BOARD_HAS_MS5611
     T(2, "MS5611: not found")          /* EV_BARO_PROM */

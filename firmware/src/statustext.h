@@ -33,6 +33,8 @@ enum {
     EV_MPU_CONFIG,        /* a configuration register did not read back */
     EV_MPU_DEAD,          /* bursts of all 0x00 or 0xFF */
     EV_MPU_FROZEN,        /* the same sample, read after read */
+    EV_PREARM_GYRO_CAL,   /* unlock refused: the gyro's boot calibration is not done (keep the craft still; ahrs.h) */
+    EV_PREARM_AHRS,       /* unlock refused: the attitude estimate has not settled */
 #endif
 #if FW_BOARD_HAS_MS5611
     EV_BARO_PROM,         /* in BARO_FAIL_* order (ms5611.h): a PROM of all 0 or all 1, no part */

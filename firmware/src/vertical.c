@@ -1,6 +1,7 @@
 #include "vertical.h"
 
 #include "fixmath.h"
+#include "height.h"
 #include <hexsil_keys.h>
 
 _Static_assert((uint64_t)FW_MAX_RPM * FW_THRUST_COUNTS_X16_Q32 < (1ULL << 32), "c K fits 32 bits");
@@ -103,7 +104,9 @@ static uint8_t learning(const fc_t *fc)
     return lag < FW_VERT_STEADY_RPM * 256L && lag > -FW_VERT_STEADY_RPM * 256L;
 }
 
-void vertical_estimate(fc_t *fc)
+/* The trim learns from the ADXL335's |f_z| against the thrust model's; the |f_z| to integrate
+ * (the model's where the part clips) */
+__attribute__((always_inline)) static inline int32_t learn_trim(fc_t *fc)
 {
     int32_t fz = -fc->acc_x16[2]; /* thrust up: positive */
     int32_t predicted = vertical_predicted_x16(fc);
@@ -114,6 +117,16 @@ void vertical_estimate(fc_t *fc)
         fc->trim_q20 = fix_clamp(fc->trim_q20 + fix_mul_su(d, FW_VERT_TRIM_K_Q20), -FW_VERT_TRIM_MAX_Q20,
                                  FW_VERT_TRIM_MAX_Q20);
     }
+    return fz;
+}
+
+#if FW_BOARD_HAS_MS5611
+void vertical_learn(fc_t *fc) { (void)learn_trim(fc); }
+#endif
+
+void vertical_estimate(fc_t *fc)
+{
+    int32_t fz = learn_trim(fc);
     /* cos(roll) cos(pitch) ~ 1 - (roll^2 + pitch^2) / 2, Q15 (within 0.3% to 30 degrees) */
     int16_t r = (int16_t)fix_asr32(fc->att[AX_ROLL].angle_q24, 12), p = (int16_t)fix_asr32(fc->att[AX_PITCH].angle_q24, 12);
     uint32_t sq = (uint32_t)fix_mul_ss(r, r) + (uint32_t)fix_mul_ss(p, p); /* Q24 */
@@ -248,8 +261,13 @@ uint16_t vertical_collective(fc_t *fc)
         fc->descent_i_q20 = fix_clamp(fc->descent_i_q20 + fix_mul_su(e, FW_VERT_DESCENT_KI_Q20),
                                       -((int32_t)FW_VERT_P_MAX_RPM << 20), 0);
         c += fix_asr32(fc->descent_i_q20, 20);
-        hi = fallback_cap(fc);
-        fallback_follow(fc);
+#if FW_BOARD_HAS_MS5611
+        if (!height_usable(fc)) /* the barometer's estimate needs no fallback while it answers (height.h) */
+#endif
+        {
+            hi = fallback_cap(fc);
+            fallback_follow(fc);
+        }
     }
     return (uint16_t)fix_clamp(c, FW_IDLE_RPM, hi);
 }

@@ -38,6 +38,10 @@ enum { VS_BRAKE, VS_HOLD, VS_CLIMB, VS_DESCENT, VS_LANDED };
 void vertical_reset(fc_t *fc);
 /* Every airborne tick (takeoff and flying), after the accelerometer's read. */
 void vertical_estimate(fc_t *fc);
+#if FW_BOARD_HAS_MS5611
+/* The gyro board's airborne tick: the trim's learning alone (the estimate is height.h's) */
+void vertical_learn(fc_t *fc);
+#endif
 /* A flying, free craft: the collective, rpm. */
 uint16_t vertical_collective(fc_t *fc);
 /* A free craft flown by the paper's collective this tick (vert_mode paper, no failsafe): the law's

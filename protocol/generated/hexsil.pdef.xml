@@ -109,6 +109,12 @@
         <field name="UnitText">radians per second</field>
         <field name="Default">5</field>
       </param>
+      <param humanName="Gyro board: accelerometer's pull" name="hexsil:HX_GYR_ACC_P" documentation="gyro board: how fast the accelerometer corrects the gyro's roll and pitch (Mahony's Kp, rad/s per rad), within acc_gate_g of 1 g and acc_error_max_deg (firmware/config.toml [gyro_flight])" user="Standard">
+        <field name="Range">0 1</field>
+        <field name="Units">1/s</field>
+        <field name="UnitText">per second</field>
+        <field name="Default">0.1</field>
+      </param>
     </parameters>
   </vehicles>
   <libraries>
@@ -124,6 +130,66 @@
         <field name="Units">1/s</field>
         <field name="UnitText">per second</field>
         <field name="Default">2.22222</field>
+      </param>
+      <param humanName="Roll axis rate controller P gain" name="ATC_RAT_RLL_P" documentation="gyro board: the roll angular acceleration asked per rad/s of roll rate error (ArduPilot's rate P, in physical units: the airframe's inertia and geometry turn it into rpm, so it means the same in X and +)" user="Standard">
+        <field name="Range">1 40</field>
+        <field name="Units">1/s</field>
+        <field name="UnitText">per second</field>
+        <field name="Default">12</field>
+      </param>
+      <param humanName="Roll axis rate controller I gain" name="ATC_RAT_RLL_I" documentation="gyro board: the roll rate error's integral's angular acceleration per rad of integrated error (a weak motor, an offset centre of mass)" user="Standard">
+        <field name="Range">0 40</field>
+        <field name="Units">1/s^2</field>
+        <field name="UnitText">1/s^2</field>
+        <field name="Default">6</field>
+      </param>
+      <param humanName="Roll axis rate controller D gain" name="ATC_RAT_RLL_D" documentation="gyro board: the angular acceleration asked against the roll rate's change (per rad/s^2)" user="Standard">
+        <field name="Range">0 0.3</field>
+        <field name="Units">s</field>
+        <field name="UnitText">seconds</field>
+        <field name="Default">0.08</field>
+      </param>
+      <param humanName="Pitch axis rate controller P gain" name="ATC_RAT_PIT_P" documentation="gyro board: as ATC_RAT_RLL_P, for pitch" user="Standard">
+        <field name="Range">1 40</field>
+        <field name="Units">1/s</field>
+        <field name="UnitText">per second</field>
+        <field name="Default">12</field>
+      </param>
+      <param humanName="Pitch axis rate controller I gain" name="ATC_RAT_PIT_I" documentation="gyro board: as ATC_RAT_RLL_I, for pitch" user="Standard">
+        <field name="Range">0 40</field>
+        <field name="Units">1/s^2</field>
+        <field name="UnitText">1/s^2</field>
+        <field name="Default">6</field>
+      </param>
+      <param humanName="Pitch axis rate controller D gain" name="ATC_RAT_PIT_D" documentation="gyro board: as ATC_RAT_RLL_D, for pitch" user="Standard">
+        <field name="Range">0 0.3</field>
+        <field name="Units">s</field>
+        <field name="UnitText">seconds</field>
+        <field name="Default">0.08</field>
+      </param>
+      <param humanName="Yaw axis rate controller P gain" name="ATC_RAT_YAW_P" documentation="gyro board: as ATC_RAT_RLL_P, for yaw (the rotors' drag torque)" user="Standard">
+        <field name="Range">1 40</field>
+        <field name="Units">1/s</field>
+        <field name="UnitText">per second</field>
+        <field name="Default">6</field>
+      </param>
+      <param humanName="Yaw axis rate controller I gain" name="ATC_RAT_YAW_I" documentation="gyro board: as ATC_RAT_RLL_I, for yaw" user="Standard">
+        <field name="Range">0 40</field>
+        <field name="Units">1/s^2</field>
+        <field name="UnitText">1/s^2</field>
+        <field name="Default">2</field>
+      </param>
+      <param humanName="Yaw axis rate controller D gain" name="ATC_RAT_YAW_D" documentation="gyro board: as ATC_RAT_RLL_D, for yaw" user="Standard">
+        <field name="Range">0 0.3</field>
+        <field name="Units">s</field>
+        <field name="UnitText">seconds</field>
+        <field name="Default">0</field>
+      </param>
+      <param humanName="Yaw axis angle controller P gain" name="ATC_ANG_YAW_P" documentation="gyro board: the yaw rate asked per rad of heading error, the yaw keys released (the heading held)" user="Standard">
+        <field name="Range">0.5 10</field>
+        <field name="Units">1/s</field>
+        <field name="UnitText">per second</field>
+        <field name="Default">4.5</field>
       </param>
     </parameters>
     <parameters name="AHRS_">

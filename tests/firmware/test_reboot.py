@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import pytest
 
+from hexsil.protocol import params as P
 from hexsil.protocol.mav import mavlink
 from tests.support.fw_harness import CONTROL_DT_US
 
@@ -75,7 +76,7 @@ def test_the_eeprom_outlives_a_reboot(harness):
     h.send(mavlink.MAVLink_param_set_message(1, 1, b"FS_GCS_TIMEOUT", 7.5, mavlink.MAV_PARAM_TYPE_REAL32))
     h.idle(0.3)
     assert [m.param_value for m in h.messages("PARAM_VALUE")] == [7.5]
-    h.idle(0.8)                                      # the block's 82 bytes written (8.5 ms each on the part)
+    h.idle(P.BLOCK_BYTES * 0.0085 + 0.2)             # the whole block written (8.5 ms a byte on the part)
     reboot(h)
     t = h.t_us
     h.send(mavlink.MAVLink_param_request_read_message(1, 1, b"FS_GCS_TIMEOUT", -1))

@@ -6,13 +6,13 @@
 #ifndef FW_PARAMS_H
 #define FW_PARAMS_H
 
-#define FW_PARAM_COUNT 19
-#define FW_PARAM_PENDING_BYTES 3
+#define FW_PARAM_COUNT 30
+#define FW_PARAM_PENDING_BYTES 4
 #define FW_PARAMS_ADDR 16
 #define FW_PARAMS_MAGIC0 'H'
 #define FW_PARAMS_MAGIC1 'P'
-#define FW_PARAMS_TABLE_ID 0x00A4u
-#define FW_PARAMS_BYTES 82
+#define FW_PARAMS_TABLE_ID 0x2567u
+#define FW_PARAMS_BYTES 126
 
 enum {
     PARAM_FS_GCS_TIMEOUT,
@@ -34,10 +34,34 @@ enum {
     PARAM_HX_ANG_PIT_I,
     PARAM_HX_OBS_BW,
     PARAM_AHRS_RP_P,
+    PARAM_ATC_RAT_RLL_P,
+    PARAM_ATC_RAT_RLL_I,
+    PARAM_ATC_RAT_RLL_D,
+    PARAM_ATC_RAT_PIT_P,
+    PARAM_ATC_RAT_PIT_I,
+    PARAM_ATC_RAT_PIT_D,
+    PARAM_ATC_RAT_YAW_P,
+    PARAM_ATC_RAT_YAW_I,
+    PARAM_ATC_RAT_YAW_D,
+    PARAM_ATC_ANG_YAW_P,
+    PARAM_HX_GYR_ACC_P,
 };
 
 /* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max (float32, exact), integer,
  * values (bit v: v may be set; 0: any in the range) */
+/* the defaults another board takes (board_defaults) */
+#include "fw_board.h"
+#if FW_BOARD_ID == 1 /* gyro */
+#define FW_PARAM_DEF_ATC_ANG_RLL_P 4.5f
+#else
+#define FW_PARAM_DEF_ATC_ANG_RLL_P 2.222222089767456f
+#endif
+#if FW_BOARD_ID == 1 /* gyro */
+#define FW_PARAM_DEF_ATC_ANG_PIT_P 4.5f
+#else
+#define FW_PARAM_DEF_ATC_ANG_PIT_P 2.222222089767456f
+#endif
+
 #define FW_PARAM_TABLE { \
     {"FS_GCS_TIMEOUT", 5.0f, 1.0f, 60.0f, 0, 0x0000u}, /* 5 s */ \
     {"RC_OVERRIDE_TIME", 3.0f, 0.20000000298023224f, 10.0f, 0, 0x0000u}, /* 3 s */ \
@@ -49,8 +73,8 @@ enum {
     {"PILOT_SPEED_DN", 100.0f, 10.0f, 300.0f, 1, 0x0000u}, /* 100 cm/s */ \
     {"LAND_SPEED", 40.0f, 20.0f, 100.0f, 1, 0x0000u}, /* 40 cm/s */ \
     {"LAND_SPEED_HIGH", 70.0f, 20.0f, 300.0f, 1, 0x0000u}, /* 70 cm/s */ \
-    {"ATC_ANG_RLL_P", 2.222222089767456f, 0.5f, 6.0f, 0, 0x0000u}, /* 2.22222 1/s */ \
-    {"ATC_ANG_PIT_P", 2.222222089767456f, 0.5f, 6.0f, 0, 0x0000u}, /* 2.22222 1/s */ \
+    {"ATC_ANG_RLL_P", FW_PARAM_DEF_ATC_ANG_RLL_P, 0.5f, 6.0f, 0, 0x0000u}, /* 2.22222 1/s */ \
+    {"ATC_ANG_PIT_P", FW_PARAM_DEF_ATC_ANG_PIT_P, 0.5f, 6.0f, 0, 0x0000u}, /* 2.22222 1/s */ \
     {"HX_RAT_RLL_BW", 7.199999809265137f, 1.0f, 20.0f, 0, 0x0000u}, /* 7.2 1/s */ \
     {"HX_RAT_PIT_BW", 7.199999809265137f, 1.0f, 20.0f, 0, 0x0000u}, /* 7.2 1/s */ \
     {"HX_RAT_YAW_BW", 7.199999809265137f, 1.0f, 20.0f, 0, 0x0000u}, /* 7.2 1/s */ \
@@ -58,6 +82,17 @@ enum {
     {"HX_ANG_PIT_I", 0.800000011920929f, 0.0f, 3.0f, 0, 0x0000u}, /* 0.8 1/s */ \
     {"HX_OBS_BW", 5.0f, 1.0f, 8.0f, 0, 0x0000u}, /* 5 rad/s */ \
     {"AHRS_RP_P", 0.5f, 0.05000000074505806f, 5.0f, 0, 0x0000u}, /* 0.5 1/s */ \
+    {"ATC_RAT_RLL_P", 12.0f, 1.0f, 40.0f, 0, 0x0000u}, /* 12 1/s */ \
+    {"ATC_RAT_RLL_I", 6.0f, 0.0f, 40.0f, 0, 0x0000u}, /* 6 1/s^2 */ \
+    {"ATC_RAT_RLL_D", 0.07999999821186066f, 0.0f, 0.30000001192092896f, 0, 0x0000u}, /* 0.08 s */ \
+    {"ATC_RAT_PIT_P", 12.0f, 1.0f, 40.0f, 0, 0x0000u}, /* 12 1/s */ \
+    {"ATC_RAT_PIT_I", 6.0f, 0.0f, 40.0f, 0, 0x0000u}, /* 6 1/s^2 */ \
+    {"ATC_RAT_PIT_D", 0.07999999821186066f, 0.0f, 0.30000001192092896f, 0, 0x0000u}, /* 0.08 s */ \
+    {"ATC_RAT_YAW_P", 6.0f, 1.0f, 40.0f, 0, 0x0000u}, /* 6 1/s */ \
+    {"ATC_RAT_YAW_I", 2.0f, 0.0f, 40.0f, 0, 0x0000u}, /* 2 1/s^2 */ \
+    {"ATC_RAT_YAW_D", 0.0f, 0.0f, 0.30000001192092896f, 0, 0x0000u}, /* 0 s */ \
+    {"ATC_ANG_YAW_P", 4.5f, 0.5f, 10.0f, 0, 0x0000u}, /* 4.5 1/s */ \
+    {"HX_GYR_ACC_P", 0.10000000149011612f, 0.0f, 1.0f, 0, 0x0000u}, /* 0.1 1/s */ \
 }
 
 #endif

@@ -1,0 +1,255 @@
+/* The gyro board's attitude estimate (ahrs.h). */
+#include "ahrs.h"
+
+#if FW_BOARD_HAS_MPU6000
+#include "mpu6000.h"
+#include "statustext.h"
+
+#define CAL_N (1U << FW_GF_CAL_LOG2)
+#define ONE_Q30 (1L << 30)
+#define PI_Q24 52707179L
+#define LEVEL_N (1U << FW_LEVEL_SAMPLES_LOG2)
+_Static_assert(FW_GF_CAL_LOG2 <= 16 && FW_LEVEL_SAMPLES_LOG2 <= 16, "the sums of 16-bit samples fit 32 bits");
+_Static_assert((FW_BOARD_MPU6000_SIGN_X) == 1, "a mounting keeps the sensor's x forward");
+
+/* the part's axes into body FRD (the board file's axis_signs: body = sign x sensor) */
+static int16_t body(int16_t s, int8_t sign) { return sign < 0 ? (int16_t)(s == INT16_MIN ? INT16_MAX : -s) : s; }
+
+static void gyro_body(const fc_t *fc, int16_t g[3])
+{
+    g[0] = fc->mpu.raw[4];
+    g[1] = body(fc->mpu.raw[5], FW_BOARD_MPU6000_SIGN_Y);
+    g[2] = body(fc->mpu.raw[6], FW_BOARD_MPU6000_SIGN_Z);
+}
+
+static void cal_restart(ahrs_t *a)
+{
+    a->cal_n = 0;
+    for (uint8_t i = 0; i < 3; i++) {
+        a->cal_sum[i] = 0;
+        a->cal_min[i] = INT16_MAX;
+        a->cal_max[i] = INT16_MIN;
+    }
+}
+
+/* one still sample into the sums; 0 if the spread says the craft moved */
+static uint8_t cal_add(ahrs_t *a, const int16_t g[3])
+{
+    for (uint8_t i = 0; i < 3; i++) {
+        a->cal_sum[i] += g[i];
+        if (g[i] < a->cal_min[i]) a->cal_min[i] = g[i];
+        if (g[i] > a->cal_max[i]) a->cal_max[i] = g[i];
+        if ((int32_t)a->cal_max[i] - a->cal_min[i] > FW_GF_CAL_SPREAD) return 0;
+    }
+    a->cal_n++;
+    return 1;
+}
+
+void ahrs_init(fc_t *fc)
+{
+    ahrs_t *a = &fc->ahrs;
+    cal_restart(a);
+    a->cal_done = 0;
+    a->running = 0;
+    a->g_counts = FW_GF_ACC_LSB_PER_G;
+    a->quiet_ticks = UINT16_MAX; /* no tilt key held since the boot */
+    a->a_int = (uint8_t)(FW_GF_G_Q26 / FW_GF_ACC_LSB_PER_G >> 16);
+    a->a_frac = (uint16_t)(FW_GF_G_Q26 / FW_GF_ACC_LSB_PER_G);
+}
+
+/* v from the accelerometer's down alone, normalised (once, after the calibration: a 32-bit
+ * divide and a square root) */
+static void begin_from_accel(ahrs_t *a)
+{
+    int16_t d[3] = {(int16_t)-a->acc[0], (int16_t)-a->acc[1], (int16_t)-a->acc[2]};
+    uint32_t n2 = 0;
+    for (uint8_t i = 0; i < 3; i++) n2 += (uint32_t)fix_mul_ss(d[i], d[i]);
+    uint32_t n = fix_isqrt(n2);
+    if (n < FW_GF_ACC_LSB_PER_G / 4) return; /* free fall, or no data: wait */
+    uint32_t r = fix_udiv(ONE_Q30, n);       /* d_i r <= 2^30: |d_i| <= n */
+    for (uint8_t i = 0; i < 3; i++) a->v[i] = (int32_t)d[i] * (int32_t)r;
+    a->heading_q24 = 0;
+    a->running = 1;
+    a->settled_ticks = 0;
+}
+
+static int32_t wrap_pi(int32_t x)
+{
+    if (x > PI_Q24) return x - 2 * PI_Q24;
+    if (x < -PI_Q24) return x + 2 * PI_Q24;
+    return x;
+}
+
+/* roll and pitch from v, for telemetry only (fc->att[*].angle_q24): atan2 on v's Q14 */
+static void euler(fc_t *fc)
+{
+    int16_t x = ahrs_v14(fc, 0), y = ahrs_v14(fc, 1), z = ahrs_v14(fc, 2);
+    fc->att[AX_ROLL].angle_q24 = fix_atan2_s16(y, z);
+    uint16_t yz = (uint16_t)fix_isqrt((uint32_t)fix_mul_ss(y, y) + (uint32_t)fix_mul_ss(z, z));
+    fc->att[AX_PITCH].angle_q24 = fix_atan2_s16((int16_t)-x, (int16_t)yz);
+}
+
+/* The accelerometer's pull: e = d x v (Q26 of sin of the angle between them, d's counts taken as
+ * Q12 of a g), or none where it cannot be trusted. */
+static uint8_t accel_error(fc_t *fc, int32_t e[3])
+{
+    ahrs_t *a = &fc->ahrs;
+    int16_t d[3] = {(int16_t)-a->acc[0], (int16_t)-a->acc[1], (int16_t)-a->acc[2]};
+    uint32_t n2 = 0;
+    for (uint8_t i = 0; i < 3; i++) n2 += (uint32_t)fix_mul_ss(d[i], d[i]);
+    int16_t v0 = ahrs_v14(fc, 0), v1 = ahrs_v14(fc, 1), v2 = ahrs_v14(fc, 2);
+    e[0] = fix_mul_ss(d[1], v2) - fix_mul_ss(d[2], v1);
+    e[1] = fix_mul_ss(d[2], v0) - fix_mul_ss(d[0], v2);
+    e[2] = fix_mul_ss(d[0], v1) - fix_mul_ss(d[1], v0);
+    a->e[0] = e[0];
+    a->e[1] = e[1];
+    if (n2 < FW_GF_ACC_GATE_LO || n2 > FW_GF_ACC_GATE_HI) return 0;
+    for (uint8_t i = 0; i < 3; i++) e[i] = fix_clamp(e[i], -FW_GF_ACC_E_MAX, FW_GF_ACC_E_MAX);
+    return 1;
+}
+
+static void settle(fc_t *fc, uint8_t trusted)
+{
+    ahrs_t *a = &fc->ahrs;
+    int32_t ex = a->e[0] < 0 ? -a->e[0] : a->e[0], ey = a->e[1] < 0 ? -a->e[1] : a->e[1];
+    if (trusted && ex < FW_GF_SETTLED_E && ey < FW_GF_SETTLED_E) {
+        if (a->settled_ticks < UINT16_MAX) a->settled_ticks++;
+    } else {
+        a->settled_ticks = 0;
+    }
+}
+
+static void read_accel(fc_t *fc)
+{
+    ahrs_t *a = &fc->ahrs;
+    a->acc[0] = (int16_t)(fc->mpu.raw[0] - a->acc_off[0]);
+    a->acc[1] = (int16_t)(body(fc->mpu.raw[1], FW_BOARD_MPU6000_SIGN_Y) - a->acc_off[1]);
+    a->acc[2] = body(fc->mpu.raw[2], FW_BOARD_MPU6000_SIGN_Z);
+}
+
+/* v += v x (w G dt), w in Q2 counts: the cross product's terms v (Q30) x w >> 16, then G dt in */
+static void turn(ahrs_t *a)
+{
+    int32_t c0 = ahrs_mul_s32s16(a->v[1], a->w_q2[2], 16) - ahrs_mul_s32s16(a->v[2], a->w_q2[1], 16);
+    int32_t c1 = ahrs_mul_s32s16(a->v[2], a->w_q2[0], 16) - ahrs_mul_s32s16(a->v[0], a->w_q2[2], 16);
+    int32_t c2 = ahrs_mul_s32s16(a->v[0], a->w_q2[1], 16) - ahrs_mul_s32s16(a->v[1], a->w_q2[0], 16);
+    a->v[0] += fix_mul_u16(c0, FW_GF_DTHETA_K, 16);
+    a->v[1] += fix_mul_u16(c1, FW_GF_DTHETA_K, 16);
+    a->v[2] += fix_mul_u16(c2, FW_GF_DTHETA_K, 16);
+    /* back to unit length: v (3 - |v|^2) / 2 to first order, |v|^2 from the Q14 parts */
+    int16_t x = (int16_t)(a->v[0] >> 16), y = (int16_t)(a->v[1] >> 16), z = (int16_t)(a->v[2] >> 16);
+    int32_t n2 = fix_mul_ss(x, x) + fix_mul_ss(y, y) + fix_mul_ss(z, z); /* Q28 (a floor: the parts truncated) */
+    int16_t err = (int16_t)fix_clamp(((1L << 28) - n2) >> 8, -32767, 32767); /* Q20 */
+    for (uint8_t i = 0; i < 3; i++) a->v[i] += ahrs_mul_s32s16(a->v[i], err, 21); /* v err / 2 */
+}
+
+void ahrs_step(fc_t *fc)
+{
+    ahrs_t *a = &fc->ahrs;
+    if (!mpu6000_ready(fc)) {
+        if (!a->cal_done) cal_restart(a);
+        return; /* the last estimate stays: a part that fails in flight is reported, not flown on */
+    }
+    int16_t g[3];
+    gyro_body(fc, g);
+    read_accel(fc);
+    if (!a->cal_done) { /* boot: the craft still, as ArduPilot's gyro calibration */
+        if (!cal_add(a, g)) {
+            cal_restart(a);
+            return;
+        }
+        if (a->cal_n < CAL_N) return;
+        for (uint8_t i = 0; i < 3; i++) a->bias_q16[i] = a->cal_sum[i] * (1L << (16 - FW_GF_CAL_LOG2));
+        a->cal_done = 1;
+        return;
+    }
+    if (!a->running) {
+        begin_from_accel(a);
+        return;
+    }
+    int32_t e[3];
+    if (fc->in_axis[IN_X] || fc->in_axis[IN_Y]) a->quiet_ticks = 0;
+    else if (a->quiet_ticks < UINT16_MAX) a->quiet_ticks++;
+    uint8_t trusted = accel_error(fc, e) && a->quiet_ticks >= FW_GF_ACC_QUIET_TICKS;
+    settle(fc, trusted);
+    for (uint8_t i = 0; i < 3; i++) {
+        int32_t w_q8 = (int32_t)g[i] * 256 - fix_asr32(a->bias_q16[i] + 128, 8);
+        if (trusted) {
+            w_q8 += fix_mul_u16(e[i], fc->gyro_gains.acc_kp_q24, 24);
+            a->bias_q16[i] -= fix_mul_u16(e[i], FW_GF_BIAS_KI_Q24, 24);
+        }
+        /* into Q2 with the remainder carried: the estimate turns by the Q8 sum on average */
+        int32_t t = w_q8 + a->resid[i];
+        int32_t q = fix_asr32(t, 6);
+        a->resid[i] = (uint8_t)(t - q * 64);
+        a->w_q2[i] = (int16_t)fix_clamp(q, -32767, 32767); /* +-8192 counts, 500 deg/s: past it, a crash */
+        fc->att[i].rate_q24 = fix_mul_su(a->w_q2[i], FW_GF_RATE_K);
+    }
+    turn(a);
+    /* the heading: the rate about the vertical, w . v */
+    int32_t up = fix_mul_ss(a->w_q2[0], ahrs_v14(fc, 0)) + fix_mul_ss(a->w_q2[1], ahrs_v14(fc, 1)) +
+                 fix_mul_ss(a->w_q2[2], ahrs_v14(fc, 2));
+    a->heading_q24 = wrap_pi(a->heading_q24 + fix_mul_u16(up, FW_GF_HEADING_K, 24));
+    fc->att[AX_YAW].angle_q24 = a->heading_q24;
+    if ((fc->ticks & 7U) == 0) euler(fc);
+}
+
+void ahrs_level_sample(fc_t *fc)
+{
+    ahrs_t *a = &fc->ahrs;
+    if (!mpu6000_ready(fc)) return;
+    if (fc->level_n == 1) { /* the level calibration's first sample (accel.c counted it just now) */
+        cal_restart(a);
+        for (uint8_t i = 0; i < 3; i++) a->lvl_acc[i] = 0;
+    }
+    int16_t g[3];
+    gyro_body(fc, g);
+    if (a->cal_n != 0xFFFFU && !cal_add(a, g)) a->cal_n = 0xFFFFU; /* moved: the boot's bias stays */
+    a->lvl_acc[0] += fc->mpu.raw[0];
+    a->lvl_acc[1] += body(fc->mpu.raw[1], FW_BOARD_MPU6000_SIGN_Y);
+    a->lvl_acc[2] += body(fc->mpu.raw[2], FW_BOARD_MPU6000_SIGN_Z);
+}
+
+void ahrs_level_done(fc_t *fc)
+{
+    ahrs_t *a = &fc->ahrs;
+    /* the offsets, and 1 g as the part reads it: the means of the ESC start's samples */
+    a->acc_off[0] = (int16_t)fix_asr32(a->lvl_acc[0] + (int32_t)(LEVEL_N / 2), FW_LEVEL_SAMPLES_LOG2);
+    a->acc_off[1] = (int16_t)fix_asr32(a->lvl_acc[1] + (int32_t)(LEVEL_N / 2), FW_LEVEL_SAMPLES_LOG2);
+    int32_t gz = -fix_asr32(a->lvl_acc[2] + (int32_t)(LEVEL_N / 2), FW_LEVEL_SAMPLES_LOG2);
+    if (gz > FW_GF_ACC_LSB_PER_G / 2 && gz < 2 * FW_GF_ACC_LSB_PER_G) {
+        a->g_counts = (int16_t)gz;
+        uint32_t k = fix_udiv(FW_GF_G_Q26, (uint32_t)gz); /* 9.80665 2^26 / 1 g's counts: counts Q14 -> Q24 */
+        a->a_int = (uint8_t)(k >> 16);
+        a->a_frac = (uint16_t)k;
+    }
+    if (a->cal_n == LEVEL_N) /* still through the ESC start: the freshest bias */
+        for (uint8_t i = 0; i < 3; i++) a->bias_q16[i] = a->cal_sum[i] * (1L << (16 - FW_LEVEL_SAMPLES_LOG2));
+    a->cal_n = 0;
+    /* level, by definition, as the ADXL335's calibration defines it */
+    a->v[0] = 0;
+    a->v[1] = 0;
+    a->v[2] = ONE_Q30;
+    a->heading_q24 = 0;
+    for (uint8_t i = 0; i < 3; i++) a->resid[i] = 0;
+    read_accel(fc);
+}
+
+uint8_t ahrs_unlock_refusal(const fc_t *fc)
+{
+    const ahrs_t *a = &fc->ahrs;
+    if (!a->cal_done) return EV_PREARM_GYRO_CAL;
+    if (!a->running || a->settled_ticks < FW_GF_SETTLED_TICKS) return EV_PREARM_AHRS;
+    return 0;
+}
+
+int32_t ahrs_accel_up_q24(const fc_t *fc)
+{
+    const ahrs_t *a = &fc->ahrs;
+    /* f . v: the specific force along world-down (counts x Q14); at rest -1 g */
+    int32_t f_down = fix_mul_ss(a->acc[0], ahrs_v14(fc, 0)) + fix_mul_ss(a->acc[1], ahrs_v14(fc, 1)) +
+                     fix_mul_ss(a->acc[2], ahrs_v14(fc, 2));
+    int32_t up = -f_down - (int32_t)a->g_counts * 16384L; /* counts Q14, up positive */
+    return up * a->a_int + fix_mul_u16(up, a->a_frac, 16);
+}
+#endif

@@ -1,0 +1,112 @@
+/* The gyro board's control (stabilize.h). */
+#include "stabilize.h"
+
+#if FW_BOARD_HAS_MPU6000
+#include "ahrs.h"
+#include "fixmath.h"
+
+#define PI_Q24 52707179L
+static const int32_t rate_max[3] = FW_GF_RATE_MAX_Q24;
+static const int16_t out_max[3] = FW_GF_OUT_MAX;
+static const int16_t integ_max[3] = FW_GF_INTEG_MAX;
+_Static_assert(2047L << 20 < 0x7FFFFFFFL, "the integral's bound, Q20, fits 32 bits");
+
+void stabilize_reset(fc_t *fc)
+{
+    stab_t *s = &fc->stab;
+    for (uint8_t i = 0; i < 3; i++) {
+        s->integ_q20[i] = 0;
+        s->last_rate_q24[i] = fc->att[i].rate_q24;
+        s->d_q24[i] = 0;
+        s->rate_t_q24[i] = 0;
+        fc->att[i].u_rpm = 0;
+    }
+    s->yaw_hold_q24 = fc->ahrs.heading_q24;
+}
+
+static int16_t sat16(int32_t x) { return (int16_t)fix_clamp(x, -32767, 32767); }
+
+/* sin and cos of x (Q24 rad, |x| < 0.5), Q14: their series to x^5 and x^4 */
+static void sincos14(int32_t x, int16_t *s, int16_t *c)
+{
+    int16_t x14 = (int16_t)fix_asr32(x, 10);
+    int16_t x2 = (int16_t)fix_asr32(fix_mul_ss(x14, x14), 14);
+    int16_t x3 = (int16_t)fix_asr32(fix_mul_ss(x14, x2), 14);
+    int16_t x4 = (int16_t)fix_asr32(fix_mul_ss(x2, x2), 14);
+    int16_t x5 = (int16_t)fix_asr32(fix_mul_ss(x3, x2), 14);
+    *s = (int16_t)(x14 - (int16_t)fix_asr32(fix_mul_ss(x3, 2731), 14) + (int16_t)fix_asr32(fix_mul_ss(x5, 137), 14));
+    *c = (int16_t)(16384 - x2 / 2 + (int16_t)fix_asr32(fix_mul_ss(x4, 683), 14));
+}
+_Static_assert(FW_TILT_PER_UNIT_PER_CDEG * 2500.0f * 1000.0f < 0.5f * 16777216.0f, "ANGLE_MAX's largest tilt is within sincos14's range");
+
+static int32_t wrap_pi(int32_t x)
+{
+    if (x > PI_Q24) return x - 2 * PI_Q24;
+    if (x < -PI_Q24) return x + 2 * PI_Q24;
+    return x;
+}
+
+/* the angle loop: the body rates asked, Q24 rad/s */
+static void angle_loop(fc_t *fc, int32_t rt[3])
+{
+    const gyro_gains_t *g = &fc->gyro_gains;
+    stab_t *s = &fc->stab;
+    int32_t roll_t = fix_mul_ss(fc->tilt_per_unit, fc->in_axis[IN_Y]);
+    int32_t pitch_t = fix_mul_ss((int16_t)-fc->tilt_per_unit, fc->in_axis[IN_X]); /* forward: nose down */
+    int16_t vt[3] = {0, 0, 16384};
+    if (roll_t || pitch_t) { /* down as seen by a body rolled, then pitched, so */
+        int16_t sr, cr, sp, cp;
+        sincos14(roll_t, &sr, &cr);
+        sincos14(pitch_t, &sp, &cp);
+        vt[0] = (int16_t)-sp;
+        vt[1] = (int16_t)fix_asr32(fix_mul_ss(sr, cp), 14);
+        vt[2] = (int16_t)fix_asr32(fix_mul_ss(cr, cp), 14);
+    }
+    int16_t v0 = ahrs_v14(fc, 0), v1 = ahrs_v14(fc, 1), v2 = ahrs_v14(fc, 2);
+    /* v_t x v: the body rotation that takes v to v_t, Q28 */
+    int32_t ex = fix_mul_ss(vt[1], v2) - fix_mul_ss(vt[2], v1);
+    int32_t ey = fix_mul_ss(vt[2], v0) - fix_mul_ss(vt[0], v2);
+    rt[0] = fix_mul_u16(ex, g->ang_q12[0], 16);
+    rt[1] = fix_mul_u16(ey, g->ang_q12[1], 16);
+    /* the rate about the vertical: the pilot's, or the heading's hold */
+    int32_t up;
+    if (fc->in_axis[IN_R]) {
+        up = fix_mul_ss(fc->yaw_per_unit, fc->in_axis[IN_R]);
+        s->yaw_hold_q24 = fc->ahrs.heading_q24;
+    } else {
+        up = fix_mul_u16(wrap_pi(s->yaw_hold_q24 - fc->ahrs.heading_q24), g->ang_q12[2], 16) * 16;
+    }
+    up = fix_clamp(up, -rate_max[2], rate_max[2]);
+    rt[0] += ahrs_mul_s32s16(up, v0, 16) * 4; /* along v: Q24 x Q14 >> 14 */
+    rt[1] += ahrs_mul_s32s16(up, v1, 16) * 4;
+    rt[2] = ahrs_mul_s32s16(up, v2, 16) * 4;
+    for (uint8_t i = 0; i < 3; i++) rt[i] = fix_clamp(rt[i], -rate_max[i], rate_max[i]);
+}
+
+static int16_t q13(int32_t q24) { return sat16(fix_asr32(q24, 11)); } /* +-4 rad/s */
+
+void stabilize_step(fc_t *fc)
+{
+    const gyro_gains_t *g = &fc->gyro_gains;
+    stab_t *s = &fc->stab;
+    int32_t rt[3];
+    angle_loop(fc, rt);
+    for (uint8_t i = 0; i < 3; i++) {
+        int32_t rate = fc->att[i].rate_q24;
+        int16_t e = q13(rt[i] - rate);
+        s->d_q24[i] += fix_mul_u16(rate - s->last_rate_q24[i] - s->d_q24[i], FW_GF_D_K_Q16, 16);
+        s->last_rate_q24[i] = rate;
+        int32_t u = fix_asr32(fix_mul_ss(g->kp[i], e), 13) - fix_asr32(fix_mul_ss(g->kd[i], sat16(fix_asr32(s->d_q24[i], 13))), 9) +
+                    fix_asr32(s->integ_q20[i], 20);
+        uint8_t high = u >= out_max[i], low = u <= -out_max[i];
+        if (high) u = out_max[i];
+        if (low) u = -out_max[i];
+        if (!(high && e > 0) && !(low && e < 0)) {
+            int32_t lim = (int32_t)integ_max[i] << 20;
+            s->integ_q20[i] = fix_clamp(s->integ_q20[i] + fix_mul_ss(g->ki[i], e), -lim, lim);
+        }
+        fc->att[i].u_rpm = (int16_t)u;
+        s->rate_t_q24[i] = rt[i];
+    }
+}
+#endif
