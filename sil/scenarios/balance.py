@@ -13,6 +13,7 @@ import numpy as np
 from hexsil.sil.runner import SimConfig
 from hexsil.sil.scenarios.run import run_scenario
 from hexsil.sil.scenarios.scenario import Event, Scenario
+from hexsil.sil.scenarios.vertical import tilt_deg
 
 UNLOCK_S = 0.5
 TAKEOFF_S = 2.5            # the ascend key: after the ESC start and its level calibration
@@ -33,11 +34,7 @@ class Flight:
 def _fly(name: str, duration_s: float, events: list[Event], sim: dict, backend: str) -> Flight:
     sc = Scenario(name, duration_s, tuple(events), (), {"backend": backend, **sim})
     r = run_scenario(sc, SimConfig(pacing=0.0), sample_dt=SAMPLE_S)
-    t = np.array([s["t"] for s in r.samples])
-    roll = np.radians([s["roll_deg"] for s in r.samples])
-    pitch = np.radians([s["pitch_deg"] for s in r.samples])
-    tilt = np.degrees(np.arccos(np.clip(np.cos(roll) * np.cos(pitch), -1.0, 1.0)))
-    return Flight(t, tilt, r.samples)
+    return Flight(np.array([s["t"] for s in r.samples]), tilt_deg(r.samples), r.samples)
 
 
 def bias_drift(magnitude_mps2: float, heading_deg: float) -> tuple[str, ...]:

@@ -67,7 +67,11 @@ def names(sim: Sim, gcs: ScriptedGcs) -> dict:
              phase=st.phase if st else -1, failsafe=st.failsafe if st else -1, landed=st.landed if st else -1,
              crash=st.crash if st else -1,
              armed=int(bool(hb.base_mode & 128)) if hb else 0,
-             boot_ms=st.time_boot_ms if st else -1, resets=sim.resets)
+             boot_ms=st.time_boot_ms if st else -1, resets=sim.resets,
+             # the firmware's own view beside the truth (nan before its first HEXSIL_STATE)
+             height_est=st.height_est_dm / 10.0 if st else math.nan, climb_est=st.climb_est_cms / 100.0 if st else math.nan,
+             roll_est_deg=st.roll_est_cdeg / 100.0 if st else math.nan,
+             pitch_est_deg=st.pitch_est_cdeg / 100.0 if st else math.nan)
     for i, w in enumerate(tr.rpm):
         d[f"rpm{i + 1}"] = w
     return d

@@ -34,8 +34,8 @@ rpm1..rpm6, on_ground, touchdowns (how many contacts), first_touchdown_speed, wo
 last_touchdown_speed (m/s down; after a bounce the last is the soft one, so check the first or
 the worst), worst_touchdown_decel (m/s^2, the worst speed's v^2 over twice the gear's stroke),
 crashed, and from telemetry phase, failsafe, landed (the firmware's touchdown), crash (its
-crash check's cause), armed, boot_ms (HEXSIL_STATE's time since boot), and resets (the SIL's resets
-so far); with
+crash check's cause), armed, boot_ms (HEXSIL_STATE's time since boot), height_est (m), climb_est
+(m/s up), roll_est_deg and pitch_est_deg (its estimates), and resets (the SIL's resets so far); with
 abs, min, max. Nothing else
 can be evaluated.
 """

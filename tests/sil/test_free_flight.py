@@ -1,0 +1,109 @@
+"""Issue 30's goals for free flight, each over seeds 1-8: the gyro board in the realistic world
+(the craft and the parts' offsets drawn from the seed), turbulence 1.5 m/s, one motor 5% weak
+(the seed's), through the firmware in the SIL (sil/scenarios/free_flight.py; the figures:
+bench/bench_free_flight.py). Each test asserts the study's figures against the goal and prints
+the record when one is missed.
+
+Until the gyro board's firmware flies it (its attitude from the gyro, the rate and angle loops,
+the height from the barometer), the goals' tests fail: the board flies the paper's law, which
+cannot see the tilt, and the craft tips over within seconds of the takeoff. The harness's own
+tests at the end pass today: on the paper board where it flies (the ideal world, the mast)."""
+import pytest
+
+from hexsil.sil.scenarios.free_flight import (ANGLE_MAX_DEG, FAILSAFE_HEIGHTS_M, GIVE_UP_S, TILT_KEYS, Hover,
+                                              conditions, failsafe, hands_off, landing, tilt_step)
+
+SEEDS = range(1, 9)
+
+
+def assert_met(r) -> None:
+    missed = r.failed()
+    assert not missed, f"missed: {'; '.join(map(str, missed))}\n{r.report()}"
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_hands_off_two_minutes_level_and_at_the_height_held(seed):
+    """Goal 1: from 10 s after the release of 7 at 5 m, 110 s: the true tilt's peak <= 2 deg and
+    the true height within +-0.5 m of the height held."""
+    assert_met(hands_off(seed))
+
+
+KEYS = [(k, s) for k in TILT_KEYS for s in SEEDS]
+
+
+@pytest.mark.parametrize("key, seed", KEYS, ids=[f"key{k}-{s}" for k, s in KEYS])
+def test_a_tilt_key_released_levels_within_a_second(key, seed):
+    """Goal 2: the key held 2 s tilts the craft (ANGLE_MAX asked); released, the true tilt is
+    under 1 deg within 1 s, and never more than 2 deg past level the other way."""
+    assert_met(tilt_step(key, seed))
+
+
+FAILSAFES = [(h, s) for h in FAILSAFE_HEIGHTS_M for s in SEEDS]
+
+
+@pytest.mark.parametrize("height, seed", FAILSAFES, ids=[f"{h:g}m-{s}" for h, s in FAILSAFES])
+def test_the_failsafe_lands_softly_from_a_height(height, seed):
+    """Goal 3: the link lost at 10, 50, 100 m: the first touchdown <= 1 m/s, one contact, the
+    motors stopped only on the ground, and locked there."""
+    r = failsafe(height, seed)
+    assert_met(r)
+    assert r.from_height_m > 0.8 * height, f"the climb on 7 reached {r.from_height_m:.1f} m\n{r.report()}"
+    assert r.locked_on_ground, r.report()
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_ten_minute_hover_holds_the_height(seed):
+    """Goal 4: hands off 10 minutes: the true height within +-1 m of the height held (the
+    barometer's drift, not the accelerometer's)."""
+    assert_met(hands_off(seed, Hover))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_landing_on_8_touches_down_softly(seed):
+    """Goal 5: 8 held down from 5 m: the first touchdown <= 0.5 m/s."""
+    assert_met(landing(seed))
+
+
+# --- the harness itself, where the craft flies today: the paper board ---------------------
+
+CALM_IDEAL = dict(board="paper", world="ideal", turbulence_mps=0.0, weak_mul=1.0)
+MAST = dict(board="paper", mount="mast")
+
+
+@pytest.mark.parametrize("seed", (1, 6))
+def test_the_harness_passes_a_failsafe_that_meets_the_goal(seed):
+    """On the mast (it climbs and lands, cannot tilt), in the goals' turbulence with the weak
+    motor, the paper board's failsafe from 10 m meets goal 3 on these seeds (0.42 and 0.25 m/s;
+    its accelerometer's estimate drifts, 1.89 m/s on seed 2): the figures can pass."""
+    r = failsafe(10.0, seed, sim=conditions(seed, **MAST))
+    assert_met(r)
+    assert r.locked_on_ground and r.contact_after_s > 5.0 and 8.0 < r.from_height_m < 12.0
+
+
+@pytest.mark.parametrize("key", TILT_KEYS)
+def test_the_harness_measures_a_tilt_step(key):
+    """In the ideal world, calm, the paper board's model flies the key's ANGLE_MAX (10 deg) and
+    levels without overshoot, 1.15-1.3 s after the key's release (0.3 s of it the key's hold
+    timeout): the figures see the key's side and the level."""
+    r = tilt_step(key, 2, sim=conditions(2, **CALM_IDEAL))
+    assert ANGLE_MAX_DEG * 0.9 < r.held_deg < ANGLE_MAX_DEG * 1.1, r.report()
+    assert 0.5 < r.level_after_s < 2.0 and r.overshoot_deg < 0.5, r.report()
+
+
+def test_the_harness_holds_a_fall_to_no_height_held():
+    """The paper board in the realistic world tips and falls within seconds: no height is held
+    (inf, not the 0 m error of a craft lying where it fell), the tilt's peak is the fall's."""
+    r = hands_off(1, sim=conditions(1, board="paper"))
+    assert r.height_error_m == float("inf") and r.tilt_peak_deg > 45.0 and r.contacts >= 1
+    assert {g.figure for g in r.failed()} == {"height_error_m", "tilt_peak_deg"}
+
+
+def test_the_harness_presses_unlock_again_and_says_why_it_never_flew():
+    """The gyro board's firmware on the paper board refuses every unlock: the pilot presses 9
+    each second, gives up at GIVE_UP_S, and the record fails every goal with the firmware's reasons."""
+    sim = dict(conditions(1, **MAST), firmware_board="gyro")
+    r = hands_off(1, sim=sim)
+    assert r.takeoff_s == float("inf") and r.flight.t[-1] >= GIVE_UP_S - 0.1
+    assert len(r.failed()) == len(r.GOALS)
+    assert r.flight.texts.count("Board mismatch: built for gyro") > GIVE_UP_S / 2, "one refusal per press"
+    assert "MPU6000: not found" in r.flight.texts and "never took off" in r.report()
