@@ -448,6 +448,7 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
     d["FW_GF_T0_Q6_PER_PA_Q16"] = round(0.190263 * 288.15 * 64 / 101325 * 65536)
     d["FW_GF_P_REF"] = "101325L"
     d["FW_GF_BARO_N2"] = f"{round((1 - 0.190263) / 2 * 2 ** 32)}UL"
+    d["FW_GF_LAND_VZ_MAX_MMS"] = round(num("land_climb_max_mps", 0.05, 2) * 1000)     # mm/s (x 16777: Q24)
     every_s = 2 * g["baro_every_ticks"] * dt                                       # a pressure every other call
     d["FW_GF_BARO_REF_K_Q16"] = round((1 - math.exp(-every_s / num("baro_ref_time_constant_s", 0.01, 10))) * 65536)
     return d

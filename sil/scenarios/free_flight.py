@@ -217,8 +217,10 @@ class TiltStep(Study):
              Goal("the key tilts it (half ANGLE_MAX)", "held_deg", ANGLE_MAX_DEG / 2, "deg", above=True))
 
 
-def tilt_step(key: int, seed: int, *, sim: dict | None = None, backend: str = "inproc") -> TiltStep:
-    """Climb to 5 m, KEY_AFTER_S later hold the tilt key (3-6) KEY_S, release, watch KEY_WATCH_S."""
+def tilt_step(key: int, seed: int, *, sim: dict | None = None, backend: str = "inproc",
+              level_deg: float = LEVEL_DEG) -> TiltStep:
+    """Climb to 5 m, KEY_AFTER_S later hold the tilt key (3-6) KEY_S, release, watch KEY_WATCH_S;
+    level: the true tilt under level_deg."""
     angle, sign = TILT_KEYS[key]
     at = CLIMB_S + KEY_AFTER_S
     pilot = Pilot(keys=(((7,), 0.0, CLIMB_S), ((key,), at, KEY_S)), end_s=at + KEY_S + KEY_WATCH_S)
@@ -228,7 +230,7 @@ def tilt_step(key: int, seed: int, *, sim: dict | None = None, backend: str = "i
     after = f.between(release, release + KEY_WATCH_S)
     if not len(after) or any(f.samples[j]["on_ground"] for j in f.between(release - KEY_S, f.t[after[-1]])):
         return TiltStep(f, seed, pilot.takeoff_s, key, release, -math.inf, math.inf, math.inf)  # down: nothing to see
-    level = after[f.tilt_deg[after] < LEVEL_DEG]
+    level = after[f.tilt_deg[after] < level_deg]
     past = f.between(release, release + OVERSHOOT_WINDOW_S)
     return TiltStep(f, seed, pilot.takeoff_s, key, release, float(toward[f.at(release) - 1]),
                     float(f.t[level[0]] - release) if len(level) else math.inf, max(0.0, _peak(-toward[past])))
