@@ -56,7 +56,7 @@ PMS: list = []
 
 def run(backend: str, avr: AvrOptions = AvrOptions()) -> tuple[float, dict, int]:
     os.environ["HEXSIL_AVR_STATS"] = "1"
-    g = script()
+    g = script(BOARD)
     with Sim(SimConfig.of(backend=backend, avr=avr, world=WORLD, **BOARD_SETTING), g) as sim:
         t0 = time.perf_counter()
         sim.run(SIM_S)

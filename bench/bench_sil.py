@@ -22,12 +22,17 @@ SIM_S = 20.0
 WORLD = "ideal"
 
 
-def script() -> ScriptedGcs:
-    g = ScriptedGcs()
-    g.unlock(0.5)
-    g.hold({7}, 2.5, 0.05)
-    g.hold({5}, 6.0, 2.0)
-    g.hold({2}, 12.0, 2.0)
+# the gyro board refuses an unlock until its gyro is calibrated and its estimate settled (~1 s after
+# boot, firmware/src/ahrs.h): its flight starts this much later
+PREARM_S = {"gyro": 1.5}
+
+
+def script(board: str = "paper") -> ScriptedGcs:
+    g, d = ScriptedGcs(), PREARM_S.get(board, 0.0)
+    g.unlock(0.5 + d)
+    g.hold({7}, 2.5 + d, 0.05)
+    g.hold({5}, 6.0 + d, 2.0)
+    g.hold({2}, 12.0 + d, 2.0)
     return g
 
 

@@ -377,6 +377,9 @@ def _gyro_board_c(g: dict) -> dict:
 
 
 # --- the gyro board's flight ([gyro_flight] in firmware/config.toml): src/ahrs.c, stabilize.c, height.c --
+CORRECT_EVERY = 4
+
+
 def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
     """The gyro board's estimate, control and height filter: their constants in the fixed point the C
     uses (each line says which). The gains a person tunes are parameters (params.c turns them)."""
@@ -409,8 +412,10 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
          # the cross product's error, counts x Q14 = Q26 of sin(error) (the counts taken as Q12 of 1 g)
          "FW_GF_ACC_E_MAX": round(math.sin(math.radians(num("acc_error_max_deg", 0.5, 30))) * (1 << 26)),
          "FW_GF_ACC_QUIET_TICKS": round(num("acc_quiet_after_stick_s", 0, 10) / dt),
-         # Mahony's Ki: bias (counts Q16) -= e (Q26) x this >> 24
-         "FW_GF_BIAS_KI_Q24": round(num("gyro_bias_i", 0, 0.2) * dt * 16384 / G),
+         # the accelerometer's pull every this many ticks (a power of two): its rate is slow (HX_GYR_ACC_P)
+         "FW_GF_CORRECT_EVERY": CORRECT_EVERY,
+         # Mahony's Ki: bias (counts Q20) -= e (Q26) x this >> 20, every CORRECT_EVERY ticks
+         "FW_GF_BIAS_KI": round(num("gyro_bias_i", 0, 0.2) * CORRECT_EVERY * dt * 16384 / G),
          "FW_GF_SETTLED_E": round(math.sin(math.radians(num("settled_deg", 0.2, 10))) * (1 << 26)),
          "FW_GF_SETTLED_TICKS": round(num("settled_s", 0, 10) / dt),
          # the attitude's step: v (Q30) x w (Q2 counts) >> 16, then x this >> 16: Q30 of rad a tick
@@ -437,7 +442,7 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
     d["FW_GF_H_K1_Q24"] = round(3 / tau * dt * (1 << 24))                       # h (units) += e (units) x this >> 24
     d["FW_GF_H_K2_Q20"] = round(3 / tau ** 2 * dt * (Q24 / h_per_m) * (1 << 20))  # vz (Q24 m/s) += e x this >> 20
     d["FW_GF_H_K3_Q24"] = round(1 / tau ** 3 * dt * (Q24 / h_per_m) * (1 << 24))  # bias (Q24 m/s^2) += e x this >> 24
-    for k in ("FW_GF_H_K1_Q24", "FW_GF_H_K2_Q20", "FW_GF_H_K3_Q24", "FW_GF_BIAS_KI_Q24", "FW_GF_DTHETA_K", "FW_GF_HEADING_K",
+    for k in ("FW_GF_H_K1_Q24", "FW_GF_H_K2_Q20", "FW_GF_H_K3_Q24", "FW_GF_BIAS_KI", "FW_GF_DTHETA_K", "FW_GF_HEADING_K",
               "FW_GF_RATE_K"):
         if not 0 < d[k] < 65536:
             raise ValueError(f"{config}: [gyro_flight]: {k} = {d[k]} is no 16-bit factor")

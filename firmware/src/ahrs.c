@@ -45,6 +45,15 @@ static uint8_t cal_add(ahrs_t *a, const int16_t g[3])
     return 1;
 }
 
+/* the calibration's means: the bias */
+static void cal_take(ahrs_t *a, uint8_t log2n)
+{
+    for (uint8_t i = 0; i < 3; i++) {
+        a->bias_q20[i] = a->cal_sum[i] * (1L << (20 - log2n));
+        a->bias_q8[i] = fix_asr32(a->bias_q20[i] + 2048, 12);
+    }
+}
+
 void ahrs_init(fc_t *fc)
 {
     ahrs_t *a = &fc->ahrs;
@@ -101,17 +110,16 @@ static uint8_t accel_error(fc_t *fc, int32_t e[3])
     e[0] = fix_mul_ss(d[1], v2) - fix_mul_ss(d[2], v1);
     e[1] = fix_mul_ss(d[2], v0) - fix_mul_ss(d[0], v2);
     e[2] = fix_mul_ss(d[0], v1) - fix_mul_ss(d[1], v0);
-    a->e[0] = e[0];
-    a->e[1] = e[1];
     if (n2 < FW_GF_ACC_GATE_LO || n2 > FW_GF_ACC_GATE_HI) return 0;
     for (uint8_t i = 0; i < 3; i++) e[i] = fix_clamp(e[i], -FW_GF_ACC_E_MAX, FW_GF_ACC_E_MAX);
     return 1;
 }
 
-static void settle(fc_t *fc, uint8_t trusted)
+/* the pre-arm's "settled": the accelerometer agrees (e: its error, before the gate's clamp) */
+static void settle(fc_t *fc, const int32_t e[3], uint8_t trusted)
 {
     ahrs_t *a = &fc->ahrs;
-    int32_t ex = a->e[0] < 0 ? -a->e[0] : a->e[0], ey = a->e[1] < 0 ? -a->e[1] : a->e[1];
+    int32_t ex = e[0] < 0 ? -e[0] : e[0], ey = e[1] < 0 ? -e[1] : e[1];
     if (trusted && ex < FW_GF_SETTLED_E && ey < FW_GF_SETTLED_E) {
         if (a->settled_ticks < UINT16_MAX) a->settled_ticks++;
     } else {
@@ -127,20 +135,58 @@ static void read_accel(fc_t *fc)
     a->acc[2] = body(fc->mpu.raw[2], FW_BOARD_MPU6000_SIGN_Z);
 }
 
-/* v += v x (w G dt), w in Q2 counts: the cross product's terms v (Q30) x w >> 16, then G dt in */
-static void turn(ahrs_t *a)
+/* v += v x (w G dt), w in Q2 counts: the cross product of v's Q14 and w (16x16 products: v's
+ * rounding moves only the tick's small increment, by 6e-5 of it), then G dt in */
+static void turn(ahrs_t *a, const int16_t v14[3])
 {
-    int32_t c0 = ahrs_mul_s32s16(a->v[1], a->w_q2[2], 16) - ahrs_mul_s32s16(a->v[2], a->w_q2[1], 16);
-    int32_t c1 = ahrs_mul_s32s16(a->v[2], a->w_q2[0], 16) - ahrs_mul_s32s16(a->v[0], a->w_q2[2], 16);
-    int32_t c2 = ahrs_mul_s32s16(a->v[0], a->w_q2[1], 16) - ahrs_mul_s32s16(a->v[1], a->w_q2[0], 16);
+    int32_t c0 = fix_mul_ss(v14[1], a->w_q2[2]) - fix_mul_ss(v14[2], a->w_q2[1]);
+    int32_t c1 = fix_mul_ss(v14[2], a->w_q2[0]) - fix_mul_ss(v14[0], a->w_q2[2]);
+    int32_t c2 = fix_mul_ss(v14[0], a->w_q2[1]) - fix_mul_ss(v14[1], a->w_q2[0]);
     a->v[0] += fix_mul_u16(c0, FW_GF_DTHETA_K, 16);
     a->v[1] += fix_mul_u16(c1, FW_GF_DTHETA_K, 16);
     a->v[2] += fix_mul_u16(c2, FW_GF_DTHETA_K, 16);
-    /* back to unit length: v (3 - |v|^2) / 2 to first order, |v|^2 from the Q14 parts */
+}
+
+/* back to unit length: v (3 - |v|^2) / 2 to first order, |v|^2 from the Q14 parts (every
+ * correction: a tick's step changes |v| by ~1e-9) */
+static void normalise(ahrs_t *a)
+{
     int16_t x = (int16_t)(a->v[0] >> 16), y = (int16_t)(a->v[1] >> 16), z = (int16_t)(a->v[2] >> 16);
     int32_t n2 = fix_mul_ss(x, x) + fix_mul_ss(y, y) + fix_mul_ss(z, z); /* Q28 (a floor: the parts truncated) */
     int16_t err = (int16_t)fix_clamp(((1L << 28) - n2) >> 8, -32767, 32767); /* Q20 */
     for (uint8_t i = 0; i < 3; i++) a->v[i] += ahrs_mul_s32s16(a->v[i], err, 21); /* v err / 2 */
+}
+
+/* The accelerometer's pull, every FW_GF_CORRECT_EVERY ticks: its rate held between, the bias's
+ * step that many ticks' */
+static void correct(fc_t *fc)
+{
+    ahrs_t *a = &fc->ahrs;
+    int32_t e[3];
+    uint8_t trusted = accel_error(fc, e) && a->quiet_ticks >= FW_GF_ACC_QUIET_TICKS;
+    settle(fc, e, trusted);
+    for (uint8_t i = 0; i < 3; i++) {
+        a->corr_q8[i] = 0;
+        if (trusted) {
+            a->corr_q8[i] = (int16_t)fix_mul_u16(e[i], fc->gyro_gains.acc_kp_q24, 24);
+            /* Q20: the floor's half-LSB a step stays far under the bias's own noise (Q16's would not) */
+            a->bias_q20[i] -= fix_mul_u16(e[i], FW_GF_BIAS_KI, 20);
+        }
+        a->bias_q8[i] = fix_asr32(a->bias_q20[i] + 2048, 12);
+    }
+    normalise(a);
+}
+
+/* an axis's rate this tick, counts Q8 into Q2 with the remainder carried (the estimate turns by
+ * the Q8 sum on average), and in Q24 rad/s; inlined for each axis */
+__attribute__((always_inline)) static inline void rate_of(fc_t *fc, const int16_t g[3], uint8_t i)
+{
+    ahrs_t *a = &fc->ahrs;
+    int32_t t = (int32_t)g[i] * 256 - a->bias_q8[i] + a->corr_q8[i] + a->resid[i];
+    int32_t q = fix_asr32(t, 6);
+    a->resid[i] = (uint8_t)(t - q * 64);
+    a->w_q2[i] = (int16_t)fix_clamp(q, -32767, 32767); /* +-8192 counts, 500 deg/s: past it, a crash */
+    fc->att[i].rate_q24 = fix_mul_su(a->w_q2[i], FW_GF_RATE_K);
 }
 
 void ahrs_step(fc_t *fc)
@@ -159,7 +205,7 @@ void ahrs_step(fc_t *fc)
             return;
         }
         if (a->cal_n < CAL_N) return;
-        for (uint8_t i = 0; i < 3; i++) a->bias_q16[i] = a->cal_sum[i] * (1L << (16 - FW_GF_CAL_LOG2));
+        cal_take(a, FW_GF_CAL_LOG2);
         a->cal_done = 1;
         return;
     }
@@ -167,31 +213,21 @@ void ahrs_step(fc_t *fc)
         begin_from_accel(a);
         return;
     }
-    int32_t e[3];
     if (fc->in_axis[IN_X] || fc->in_axis[IN_Y]) a->quiet_ticks = 0;
     else if (a->quiet_ticks < UINT16_MAX) a->quiet_ticks++;
-    uint8_t trusted = accel_error(fc, e) && a->quiet_ticks >= FW_GF_ACC_QUIET_TICKS;
-    settle(fc, trusted);
-    for (uint8_t i = 0; i < 3; i++) {
-        int32_t w_q8 = (int32_t)g[i] * 256 - fix_asr32(a->bias_q16[i] + 128, 8);
-        if (trusted) {
-            w_q8 += fix_mul_u16(e[i], fc->gyro_gains.acc_kp_q24, 24);
-            a->bias_q16[i] -= fix_mul_u16(e[i], FW_GF_BIAS_KI_Q24, 24);
-        }
-        /* into Q2 with the remainder carried: the estimate turns by the Q8 sum on average */
-        int32_t t = w_q8 + a->resid[i];
-        int32_t q = fix_asr32(t, 6);
-        a->resid[i] = (uint8_t)(t - q * 64);
-        a->w_q2[i] = (int16_t)fix_clamp(q, -32767, 32767); /* +-8192 counts, 500 deg/s: past it, a crash */
-        fc->att[i].rate_q24 = fix_mul_su(a->w_q2[i], FW_GF_RATE_K);
-    }
-    turn(a);
+    /* the slower work on ticks apart (the angle loop runs on the even ones, stabilize.c), so that
+     * no tick carries two: the correction on ticks 1 mod 4, roll and pitch for telemetry 3 mod 8 */
+    if ((fc->ticks & (FW_GF_CORRECT_EVERY - 1U)) == 1) correct(fc);
+    rate_of(fc, g, 0);
+    rate_of(fc, g, 1);
+    rate_of(fc, g, 2);
+    int16_t v14[3] = {ahrs_v14(fc, 0), ahrs_v14(fc, 1), ahrs_v14(fc, 2)};
+    turn(a, v14);
     /* the heading: the rate about the vertical, w . v */
-    int32_t up = fix_mul_ss(a->w_q2[0], ahrs_v14(fc, 0)) + fix_mul_ss(a->w_q2[1], ahrs_v14(fc, 1)) +
-                 fix_mul_ss(a->w_q2[2], ahrs_v14(fc, 2));
+    int32_t up = fix_mul_ss(a->w_q2[0], v14[0]) + fix_mul_ss(a->w_q2[1], v14[1]) + fix_mul_ss(a->w_q2[2], v14[2]);
     a->heading_q24 = wrap_pi(a->heading_q24 + fix_mul_u16(up, FW_GF_HEADING_K, 24));
     fc->att[AX_YAW].angle_q24 = a->heading_q24;
-    if ((fc->ticks & 7U) == 0) euler(fc);
+    if ((fc->ticks & 7U) == 3) euler(fc);
 }
 
 void ahrs_level_sample(fc_t *fc)
@@ -223,8 +259,7 @@ void ahrs_level_done(fc_t *fc)
         a->a_int = (uint8_t)(k >> 16);
         a->a_frac = (uint16_t)k;
     }
-    if (a->cal_n == LEVEL_N) /* still through the ESC start: the freshest bias */
-        for (uint8_t i = 0; i < 3; i++) a->bias_q16[i] = a->cal_sum[i] * (1L << (16 - FW_LEVEL_SAMPLES_LOG2));
+    if (a->cal_n == LEVEL_N) cal_take(a, FW_LEVEL_SAMPLES_LOG2); /* still through the ESC start: the freshest bias */
     a->cal_n = 0;
     /* level, by definition, as the ADXL335's calibration defines it */
     a->v[0] = 0;
@@ -239,7 +274,7 @@ uint8_t ahrs_unlock_refusal(const fc_t *fc)
 {
     const ahrs_t *a = &fc->ahrs;
     if (!a->cal_done) return EV_PREARM_GYRO_CAL;
-    if (!a->running || a->settled_ticks < FW_GF_SETTLED_TICKS) return EV_PREARM_AHRS;
+    if (!a->running || a->settled_ticks < FW_GF_SETTLED_TICKS / FW_GF_CORRECT_EVERY) return EV_PREARM_AHRS;
     return 0;
 }
 

@@ -83,8 +83,10 @@ typedef struct {
 typedef struct {
     int32_t v[3];          /* world-down in body axes, Q30: a unit vector, the roll and pitch */
     int32_t heading_q24;   /* the gyro's yaw about the vertical, rad (+-pi), from where the unlock levelled it */
-    int32_t bias_q16[3];   /* the gyro's bias, body axes, counts Q16 */
+    int32_t bias_q20[3];   /* the gyro's bias, body axes, counts Q20 */
     int16_t w_q2[3];       /* this tick's body rate, less the bias, with the accelerometer's pull: counts Q2 */
+    int32_t bias_q8[3];    /* the bias, counts Q8, as the rates take it (from bias_q20 at each correction) */
+    int16_t corr_q8[3];    /* the accelerometer's pull, counts Q8 (every FW_GF_CORRECT_EVERY ticks, held between) */
     uint8_t resid[3];      /* ...what the Q2 left of the Q8 sum, carried to the next tick (exact on average) */
     int16_t acc[3];        /* the MPU-6000's accelerometer, body axes, less the level's offsets on x, y (counts) */
     int16_t acc_off[2];    /* ...those offsets (the last level calibration) */
@@ -99,7 +101,6 @@ typedef struct {
     int32_t lvl_acc[3];    /* the level calibration's sums (ESC start), beside the ADXL335's */
     uint16_t settled_ticks; /* the accelerometer agrees with the estimate, ticks in a row */
     uint16_t quiet_ticks;  /* ticks since a tilt key was last held (saturating) */
-    int32_t e[2];          /* the accelerometer's error (x, y), Q26 of sin: SYS_STATUS, pre-arm */
 } ahrs_t;
 
 /* The gyro board's control (stabilize.h): the rate loop's state */

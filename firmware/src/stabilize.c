@@ -6,9 +6,10 @@
 #include "fixmath.h"
 
 #define PI_Q24 52707179L
-static const int32_t rate_max[3] = FW_GF_RATE_MAX_Q24;
-static const int16_t out_max[3] = FW_GF_OUT_MAX;
-static const int16_t integ_max[3] = FW_GF_INTEG_MAX;
+/* the bounds, for an axis known at compile time (each call below): folded to immediates, no table */
+#define RATE_MAX(i) (((const int32_t[3])FW_GF_RATE_MAX_Q24)[i])
+#define OUT_MAX(i) (((const int16_t[3])FW_GF_OUT_MAX)[i])
+#define INTEG_MAX(i) (((const int16_t[3])FW_GF_INTEG_MAX)[i])
 _Static_assert(2047L << 20 < 0x7FFFFFFFL, "the integral's bound, Q20, fits 32 bits");
 
 void stabilize_reset(fc_t *fc)
@@ -76,37 +77,44 @@ static void angle_loop(fc_t *fc, int32_t rt[3])
     } else {
         up = fix_mul_u16(wrap_pi(s->yaw_hold_q24 - fc->ahrs.heading_q24), g->ang_q12[2], 16) * 16;
     }
-    up = fix_clamp(up, -rate_max[2], rate_max[2]);
+    up = fix_clamp(up, -RATE_MAX(2), RATE_MAX(2));
     rt[0] += ahrs_mul_s32s16(up, v0, 16) * 4; /* along v: Q24 x Q14 >> 14 */
     rt[1] += ahrs_mul_s32s16(up, v1, 16) * 4;
     rt[2] = ahrs_mul_s32s16(up, v2, 16) * 4;
-    for (uint8_t i = 0; i < 3; i++) rt[i] = fix_clamp(rt[i], -rate_max[i], rate_max[i]);
+    rt[0] = fix_clamp(rt[0], -RATE_MAX(0), RATE_MAX(0));
+    rt[1] = fix_clamp(rt[1], -RATE_MAX(1), RATE_MAX(1));
+    rt[2] = fix_clamp(rt[2], -RATE_MAX(2), RATE_MAX(2));
 }
 
 static int16_t q13(int32_t q24) { return sat16(fix_asr32(q24, 11)); } /* +-4 rad/s */
 
-void stabilize_step(fc_t *fc)
+/* one axis's rate PID, inlined for each axis (its index and bounds constants) */
+__attribute__((always_inline)) static inline void rate_pid(fc_t *fc, uint8_t i, int16_t out_max, int16_t integ_max)
 {
     const gyro_gains_t *g = &fc->gyro_gains;
     stab_t *s = &fc->stab;
-    int32_t rt[3];
-    angle_loop(fc, rt);
-    for (uint8_t i = 0; i < 3; i++) {
-        int32_t rate = fc->att[i].rate_q24;
-        int16_t e = q13(rt[i] - rate);
-        s->d_q24[i] += fix_mul_u16(rate - s->last_rate_q24[i] - s->d_q24[i], FW_GF_D_K_Q16, 16);
-        s->last_rate_q24[i] = rate;
-        int32_t u = fix_asr32(fix_mul_ss(g->kp[i], e), 13) - fix_asr32(fix_mul_ss(g->kd[i], sat16(fix_asr32(s->d_q24[i], 13))), 9) +
-                    fix_asr32(s->integ_q20[i], 20);
-        uint8_t high = u >= out_max[i], low = u <= -out_max[i];
-        if (high) u = out_max[i];
-        if (low) u = -out_max[i];
-        if (!(high && e > 0) && !(low && e < 0)) {
-            int32_t lim = (int32_t)integ_max[i] << 20;
-            s->integ_q20[i] = fix_clamp(s->integ_q20[i] + fix_mul_ss(g->ki[i], e), -lim, lim);
-        }
-        fc->att[i].u_rpm = (int16_t)u;
-        s->rate_t_q24[i] = rt[i];
+    int32_t rate = fc->att[i].rate_q24;
+    int16_t e = q13(s->rate_t_q24[i] - rate);
+    s->d_q24[i] += fix_mul_u16(rate - s->last_rate_q24[i] - s->d_q24[i], FW_GF_D_K_Q16, 16);
+    s->last_rate_q24[i] = rate;
+    int32_t u = fix_asr32(fix_mul_ss(g->kp[i], e), 13) - fix_asr32(fix_mul_ss(g->kd[i], sat16(fix_asr32(s->d_q24[i], 13))), 9) +
+                fix_asr32(s->integ_q20[i], 20);
+    uint8_t high = u >= out_max, low = u <= -out_max;
+    if (high) u = out_max;
+    if (low) u = -out_max;
+    if (!(high && e > 0) && !(low && e < 0)) {
+        int32_t lim = (int32_t)integ_max << 20;
+        s->integ_q20[i] = fix_clamp(s->integ_q20[i] + fix_mul_ss(g->ki[i], e), -lim, lim);
     }
+    fc->att[i].u_rpm = (int16_t)u;
+}
+
+void stabilize_step(fc_t *fc)
+{
+    /* the angle loop at half the rate (200 Hz, ten times its bandwidth): its targets held between */
+    if (!(fc->ticks & 1U)) angle_loop(fc, fc->stab.rate_t_q24);
+    rate_pid(fc, 0, OUT_MAX(0), INTEG_MAX(0));
+    rate_pid(fc, 1, OUT_MAX(1), INTEG_MAX(1));
+    rate_pid(fc, 2, OUT_MAX(2), INTEG_MAX(2));
 }
 #endif

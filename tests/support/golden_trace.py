@@ -1,7 +1,7 @@
 """Golden traces: every bundled scenario on every backend, recorded exchange by exchange, so a
 change that must not change behaviour (a refactoring) is proven not to, bit for bit.
 
-    .venv/bin/python -m tests.support.golden_trace          # (re)write tests/golden/*.npz
+    .venv/bin/python -m tests.support.golden_trace [NAME...] # (re)write tests/golden/*.npz (the named ones)
 
 A trace holds, for each firmware exchange: its time, the six pulses and the bytes the firmware
 sent (all telemetry); the plant's full state vector every 20th exchange, and a SHA-256 over the
@@ -88,9 +88,10 @@ def path_for(name: str, backend: str) -> Path:
     return GOLDEN_DIR / f"{name}.{backend}.npz"
 
 
-def main() -> int:
+def main(names: list[str]) -> int:
+    """(Re)write the traces of the named scenarios (none: every bundled one)."""
     GOLDEN_DIR.mkdir(exist_ok=True)
-    for name in scenarios():
+    for name in names or scenarios():
         for backend in BACKENDS:
             trace = record(name, backend)
             np.savez_compressed(path_for(name, backend), **trace)
@@ -99,4 +100,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))
