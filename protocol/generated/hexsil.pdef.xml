@@ -113,7 +113,7 @@
         <field name="Range">0 1</field>
         <field name="Units">1/s</field>
         <field name="UnitText">per second</field>
-        <field name="Default">0.1</field>
+        <field name="Default">0.08</field>
       </param>
     </parameters>
   </vehicles>

@@ -110,7 +110,7 @@ PARAMS = (
     ParamSpec('ATC_ANG_YAW_P', 4.5, 0.5, 10.0, '1/s', False,
               'gyro board: the yaw rate asked per rad of heading error, the yaw keys released (the heading held)',
               (), 'Yaw axis angle controller P gain', ()),
-    ParamSpec('HX_GYR_ACC_P', 0.1, 0.0, 1.0, '1/s', False,
+    ParamSpec('HX_GYR_ACC_P', 0.08, 0.0, 1.0, '1/s', False,
               "gyro board: how fast the accelerometer corrects the gyro's roll and pitch (Mahony's Kp, rad/s per rad), within acc_gate_g of 1 g and acc_error_max_deg (firmware/config.toml [gyro_flight])",
               (), "Gyro board: accelerometer's pull", ()),
 )

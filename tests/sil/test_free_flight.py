@@ -17,11 +17,11 @@ SEEDS = range(1, 9)
 
 # Open (issue 30, docs/firmware.md "Free flight on the gyro board"): the attitude estimate's error
 # in turbulence. Gusts change the rotors' drag, which the accelerometer reads as tilt, and a tilt
-# error shows only through that drag: the hands-off tilt peaks at 1.3-2.6 deg over these seeds
+# error shows only through that drag: the hands-off tilt peaks at 1.2-2.1 deg over these seeds
 # (goal 2 deg), and a released key levels to the estimate's error (up to ~1.3 deg, goal 1 deg).
 # Measured against the envelope reached, so that a regression fails; the goal's own figure is in
 # the record (and the bench) and the issue stays open until a drag-aware estimate meets it.
-OPEN_TILT_PEAK_DEG = 3.0
+OPEN_TILT_PEAK_DEG = 2.5
 OPEN_LEVEL_DEG = 1.5
 
 
