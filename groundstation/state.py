@@ -247,7 +247,9 @@ class PilotTelemetry:
             self.heard[kind] = now
             if kind == "HEXSIL_STATE":
                 self.state = m
-                free = m.phase == 4 and not m.held and not m.landed and m.clock_hz != 0
+                # the clock runs on a board that cannot see its tilt (the paper's): the gyro board's does
+                free = (m.phase == 4 and not m.held and not m.landed and m.clock_hz != 0 and
+                        getattr(m, "board", 0) != GYRO_BOARD)
                 if free:
                     if self._free_from_ms is None:
                         self._free_from_ms = m.time_boot_ms

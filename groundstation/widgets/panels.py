@@ -192,6 +192,8 @@ class StatusPanel(Panel):
             tilt = "[b red]unlock refused: tilted, or the sensor past its limits[/]"
         elif s.held or s.phase_name != "FLYING":
             tilt = "measured (sees gravity)"
+        elif s.board == GYRO_BOARD:   # the gyro's, its bias pulled by the accelerometer (docs/firmware.md)
+            tilt = "gyro (free flight)"
         else:   # free flight on the paper's board: the tilt is the model's (docs/firmware.md)
             tilt = "[b yellow]model only (free flight)[/]"
         self.put("\n".join([*warn, head, *table, aged(s, st, f"failsafe {fs}  {clock}{trim}"),

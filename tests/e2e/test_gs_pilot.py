@@ -30,10 +30,10 @@ def shown(app, sel) -> str:
     return str(app.query_one(sel).render())
 
 
-def state_msg(phase=0, held=1, landed=1, keys=0, climb_cms=0, height_dm=0, time_ms=0, failsafe=0, crash=0):
+def state_msg(phase=0, held=1, landed=1, keys=0, climb_cms=0, height_dm=0, time_ms=0, failsafe=0, crash=0, board=0):
     return mavlink.MAVLink_hexsil_state_message(
         time_ms, 0, 0, 0, 0, 0, keys, 0, 0, 0, 0, 0, landed, 0, phase, failsafe, 0, 16_000_000, 1, held, 0,
-        1, climb_cms, height_dm, 1, 0, crash=crash, crash_count=0)
+        1, climb_cms, height_dm, 1, 0, crash=crash, crash_count=0, board=board)
 
 
 def offline_gs(tmp_path) -> GroundStation:
@@ -262,6 +262,10 @@ def test_free_flight_warns_as_it_nears_and_passes_the_measured_time_to_5_degrees
     assert seen[5] == ("free flight 15.0 s > 14.3 s to 5° (ideal, first)", True)
     pt.feed(state_msg(phase=4, held=1, landed=0, time_ms=17000), 17.0)         # on the seat: measured
     assert tilt_warning(pt.fill(Snapshot(connected=True), 17.0)) is None
+    gyro = PilotTelemetry()                                                    # the gyro board sees its tilt
+    for ms in (1000, 3000, 20000):
+        gyro.feed(state_msg(phase=4, held=0, landed=0, time_ms=ms, board=1), ms / 1000)
+        assert tilt_warning(gyro.fill(Snapshot(connected=True), ms / 1000)) is None
 
 
 def test_the_status_panel_shows_the_warnings_first():
