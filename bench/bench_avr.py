@@ -48,7 +48,7 @@ GOAL_RTF, GOAL_MEAN, GOAL_WORST, GOAL_TICK = 20.0, 8_000, 12_000, 24_000
 # emulated parts, once the SIL takes `board=`; its table puts the barometer first (tasks.c)
 BOARD = sys.argv[sys.argv.index("--board") + 1] if "--board" in sys.argv else "paper"
 TASKS = (("baro",) if BOARD == "gyro" else ()) + ("parser", "telemetry", "parameters", "statistics")   # tasks.c's table
-BOARD_SETTING = {} if BOARD == "paper" else {"board": BOARD}
+BOARD_SETTING = {"board": BOARD, "mount": "free"}      # named: the default board is the gyro board
 
 
 PMS: list = []
@@ -72,7 +72,8 @@ def run(backend: str, avr: AvrOptions = AvrOptions()) -> tuple[float, dict, int]
 
 
 def plant_s() -> float:
-    p = Plant(load_airframe(), PlantConfig(world=WORLD))
+    p = Plant(load_airframe(), PlantConfig(world=WORLD, board="paper", mount="free"))   # (the paper board's kernel,
+                                                                                      # on either board: as measured)
     p.advance(0.01)                   # compiled (numba's cache)
     t0 = time.perf_counter()
     p.advance(SIM_S)

@@ -25,7 +25,7 @@ from textual import events  # noqa: E402
 
 from hexsil.groundstation.app import GroundStation  # noqa: E402
 from hexsil.groundstation.config import GsConfig  # noqa: E402
-from tests.support.sil_process import SilProcess  # noqa: E402
+from tests.support.sil_process import PAPER_FREE, SilProcess  # noqa: E402
 
 PACING = 5.0
 WINDOWS, WINDOW_S = 5, 3.0
@@ -47,7 +47,8 @@ def key(app, k: str) -> None:
 async def unlocked_gs(size: tuple[int, int], pacing: float):
     """The SIL (ideal world) and the app under run_test, unlocked and in standby: (app, pilot, tmp)."""
     with tempfile.TemporaryDirectory() as tmp:
-        sil = SilProcess(Path(tmp), "--backend", "process", "--world", "ideal", pacing=pacing, listen_truth=False)
+        sil = SilProcess(Path(tmp), *PAPER_FREE, "--backend", "process", "--world", "ideal", pacing=pacing,
+                         listen_truth=False)
         try:
             app = GroundStation(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, tlog=Path(tmp) / "b.tlog"))
             async with app.run_test(size=size) as pilot:

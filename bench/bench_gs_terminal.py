@@ -21,7 +21,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from tests.support.sil_process import SilProcess  # noqa: E402
+from tests.support.sil_process import PAPER_FREE, SilProcess  # noqa: E402
 
 PACING = 5.0
 WINDOWS, WINDOW_S = 5, 3.0
@@ -49,7 +49,8 @@ def wait_pane(session: str, text: str, timeout: float) -> None:
 def measure(size: tuple[int, int]) -> float:
     session = f"hexsil-bench-{os.getpid()}"
     with tempfile.TemporaryDirectory() as tmp:
-        sil = SilProcess(Path(tmp), "--backend", "process", "--world", "ideal", pacing=PACING, listen_truth=False)
+        sil = SilProcess(Path(tmp), *PAPER_FREE, "--backend", "process", "--world", "ideal", pacing=PACING,
+                         listen_truth=False)
         gs = [str(ROOT / ".venv/bin/hexsil"), "gs", "--port", str(sil.pty), "--truth-port", str(sil.truth_port),
               "--tlog", str(Path(tmp) / "b.tlog")]
         try:

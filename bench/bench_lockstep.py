@@ -48,7 +48,8 @@ def step_us(transport: str) -> float:
 
 def paced_firmware_cpu() -> float:
     sim = subprocess.Popen([sys.executable, "-m", "hexsil", "sim", "--no-pty", "--truth-port", "0", "--pacing", "1",
-                            "--duration", "8"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            "--duration", "8", "--board", "paper", "--mount", "free"],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                            cwd=Path(__file__).resolve().parents[1])
     time.sleep(4.0)
     kids = subprocess.run(["pgrep", "-P", str(sim.pid)], capture_output=True, text=True).stdout.split()

@@ -26,7 +26,8 @@ BOARD = sys.argv[sys.argv.index("--board") + 1] if "--board" in sys.argv else "p
 
 
 def make() -> Plant:
-    p = Plant(load_airframe(), PlantConfig(seed=1, board=BOARD, params=SimParams(SIM_WIND_SPD=3.0, SIM_WIND_TURB=1.0)))
+    p = Plant(load_airframe(), PlantConfig(seed=1, board=BOARD, mount="free",
+                                           params=SimParams(SIM_WIND_SPD=3.0, SIM_WIND_TURB=1.0)))
     if BOARD != "paper":
         p.set_part_config(bytes((0, 3, 0x18, 0x10, 0x00, 4, 4, 0)))   # as a driver leaves it: awake, 42 Hz
     p.set_pulses([940] * 6)

@@ -20,6 +20,7 @@ SIM_S = 20.0
 # the ideal world: in the realistic one the paper's board tips within seconds (docs/firmware.md),
 # the crash check locks it, and the rest of the run would time a craft lying on the ground
 WORLD = "ideal"
+BOARD = {"board": "paper", "mount": "free"}     # the board its figures were measured on (not the default gyro board)
 
 
 def script() -> ScriptedGcs:
@@ -34,7 +35,7 @@ def script() -> ScriptedGcs:
 def rtf(backend: str, runs: int = 5) -> float:
     walls = []
     for _ in range(runs):
-        with Sim(SimConfig.of(backend=backend, world=WORLD), script()) as sim:
+        with Sim(SimConfig.of(backend=backend, world=WORLD, **BOARD), script()) as sim:
             t0 = time.perf_counter()
             sim.run(SIM_S)
             walls.append(time.perf_counter() - t0)
@@ -56,7 +57,7 @@ def latency_ms(baud: int, trials: int = 20) -> tuple[float, float, float]:
             p = sim.last_reply.pulse_halfus
             if "t" not in seen and sim.t_ns >= t_key * 1e9 and p[2] > p[0]:
                 seen["t"] = sim.t_ns / 1e9
-        with Sim(SimConfig.of(backend="inproc", link=LinkConfig(baud=baud)), g) as sim:
+        with Sim(SimConfig.of(backend="inproc", link=LinkConfig(baud=baud), **BOARD), g) as sim:
             sim.observers.append(watch)
             sim.run(t_key + 0.5)
         lat.append((seen["t"] - t_key) * 1e3)

@@ -19,6 +19,7 @@ IN_PROGRESS = 5          # MAV_RESULT_IN_PROGRESS: an unlock the level calibrati
 SIM_COMMANDS = {1: "reset", 2: "param", 3: "keys"}      # HEXSIL_SIM_CMD (protocol/sim_control.py)
 BOARDS = {b.id: b.name for b in map(load_board, list_boards())}   # HEXSIL_STATE.board (sil/airframe/boards)
 GYRO_BOARD = load_board("gyro").id   # its RAW_IMU carries the MPU-6000
+PAPER_BOARD = load_board("paper").id  # the accelerometer alone: blind to its tilt in free flight
 # SYS_STATUS's sensor bits (MAV_SYS_STATUS_SENSOR_*): the gyro board's MPU-6000 and MS5611
 SENSOR_GYRO, SENSOR_ACCEL, SENSOR_BARO = 1, 2, 8
 SENSOR_IMU = SENSOR_GYRO | SENSOR_ACCEL
@@ -211,9 +212,11 @@ def descent_warning(s: Snapshot) -> str | None:
 
 def tilt_warning(s: Snapshot) -> tuple[str, bool] | None:
     """Free flight on the paper's board (held 0): the tilt is unseen, and the measured time to 5
-    degrees runs out. (text, past): yellow from WARN_SHARE of the first figure, red once past one."""
+    degrees runs out. (text, past): yellow from WARN_SHARE of the first figure, red once past one.
+    Not on another board (the gyro board sees its tilt; the figures are the paper board's); a
+    firmware that does not say its board (board None) is taken for the paper's, as before."""
     t = s.free_flight_s
-    if t is None:
+    if t is None or s.board not in (None, PAPER_BOARD):
         return None
     passed = [(limit, what) for limit, what in TIME_TO_5DEG_S if t >= limit]
     if passed:

@@ -87,20 +87,29 @@ def _udp_out(text: str) -> str:
     return f"{host}:{port}"
 
 
-def add_plant_options(p: argparse.ArgumentParser) -> None:
+OPEN_LOOP_MOUNT = "free"     # `hexsil fly`'s mount unless told: a schedule is a free flight, whatever the board
+
+
+def add_plant_options(p: argparse.ArgumentParser, open_loop: bool = False) -> None:
+    """open_loop: `hexsil fly`, the plant alone: no board's firmware flies, so no board's home
+    applies (its mount is OPEN_LOOP_MOUNT unless told; plant_setup)."""
     from hexsil.sil.airframe import list_airframes
-    from hexsil.sil.airframe.board import list_boards
+    from hexsil.sil.airframe.board import list_boards, load_board
     from hexsil.sil.plant import MOUNTS, WORLDS, SimParams
     from hexsil.sil.runner.sim import setting_default
     _setting(p, "--airframe", "airframe",
              help=f"bundled name ({', '.join(list_airframes())}) or a .toml path (default: {{default}})")
     _setting(p, "--frame", "frame", choices=SHORT_NAMES,
              help="quasi-* (x) or * (plus) (default: {default}: the airframe's)")
+    homes = "; ".join(f"{b}: {load_board(b).home}" for b in list_boards())
     _setting(p, "--mount", "mount", choices=list(MOUNTS),
-             help="free flight, the paper's lab seat (Fig. 16), or a one-axis rig (default: {default})")
+             help="free flight, the paper's lab seat (Fig. 16), a one-axis rig or the mast (default: "
+                  + (f"{OPEN_LOOP_MOUNT}, whatever the board: a schedule is a free flight" if open_loop else
+                     f"the board's home ({homes}), where its firmware can fly") + ")")
     _setting(p, "--board", "board", choices=list_boards(),
-             help="the flight controller board (sil/airframe/boards): paper, the paper's ADXL335 alone; gyro, with an "
-                  "MPU-6000 and an MS5611 on SPI as on APM 2.x (default: {default})")
+             help="the flight controller board (sil/airframe/boards): gyro, the paper's ADXL335 with an MPU-6000 "
+                  "and an MS5611 on SPI as on APM 2.x; paper, the paper's ADXL335 alone, which cannot see its tilt "
+                  "in free flight (default: {default})")
     _setting(p, "--world", "world", choices=WORLDS,
              help="realistic: motor spread, drag, sensor offsets, light turbulence drawn from the seed; "
                   "ideal: the paper's (default: {default})")
@@ -116,14 +125,16 @@ def add_plant_options(p: argparse.ArgumentParser) -> None:
 
 
 def plant_setup(args: argparse.Namespace):
-    """The airframe (with the frame option applied) and the plant's configuration."""
+    """The airframe (with the frame option applied) and the open-loop plant's configuration
+    (`hexsil fly`, and `hexsil run`'s headless replay): free flight unless --mount says (no
+    board's home: no firmware flies)."""
     from hexsil.sil.airframe import load_airframe
     from hexsil.sil.plant import PlantConfig, SimParams
     from hexsil.sil.plant.world import check_wind, in_world
     af = load_airframe(_value(args, "airframe"))
     if args.frame:
         af = af.with_geometry(args.frame)
-    cfg = PlantConfig(dt=_value(args, "dt"), mount=_value(args, "mount"), seed=_value(args, "seed"),
+    cfg = PlantConfig(dt=_value(args, "dt"), mount=_value(args, "mount") or OPEN_LOOP_MOUNT, seed=_value(args, "seed"),
                       params=SimParams().with_pairs(_value(args, "param")), world=_value(args, "world"),
                       board=_value(args, "board"))
     check_wind(in_world(af, cfg.world), cfg.world, cfg.params)      # now, not in the SIL's child process

@@ -12,7 +12,7 @@ HELP = "headless open-loop flight of the plant from a schedule"
 
 def add_options(p: argparse.ArgumentParser) -> None:
     from hexsil.sil.openloop import BUILTIN
-    add_plant_options(p)
+    add_plant_options(p, open_loop=True)
     p.add_argument("--schedule", default="paper-5.1", help=f"built-in ({', '.join(BUILTIN)}) or a .toml file")
     p.add_argument("--out", default="out/fly", help="output folder for CSV and PNG")
     p.add_argument("--plot", action="store_true", help="also write fly.png")

@@ -37,7 +37,8 @@ def _headless(args: argparse.Namespace) -> int:
                          f"sends as 255); run it in a terminal, or `{defaults.hexsil_command()} gs --sysid N`")
     print("hexsil run: no terminal here (CI or a pipe), so no ground station window: running headless.",
           flush=True)
-    print("  1) the paper's sec. 5.1 takeoff, flown by the real firmware over the XBee link model:", flush=True)
+    print("  1) the paper's sec. 5.1 takeoff on the paper's board, flown by the real firmware over the XBee link "
+          "model:", flush=True)
     cfg = replace(sim_config(args), pacing=0.0, pty_link=None, udp_out=(), truth_port=None, control_port=None)
     told = {k: v for k, v in explicit_settings(args).items() if k not in HEADLESS}
     result = run_scenario(load_scenario(args.scenario or "paper_5_1_takeoff"), base=cfg, overrides=told)

@@ -1,6 +1,8 @@
 """Boards are data: the TOML files in boards/ (beside the airframes), loaded into frozen
 dataclasses and checked with clear errors. A board names its MCU, its board id (the strap the
-firmware reads at boot), and its parts with their bus, pins, chip selects and mounting.
+firmware reads at boot), its parts with their bus, pins, chip selects and mounting, and its home:
+the mount its craft takes unless one is given (the paper's board: the lab seat; the gyro board,
+the default: free flight).
 
     board = load_board("gyro")
     board.has("mpu6000")          # True
@@ -18,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 BOARD_DIR = Path(__file__).parent / "boards"
-DEFAULT_BOARD = "paper"
+DEFAULT_BOARD = "gyro"      # what `hexsil run`, `sim`, `fly` and SimConfig fly unless told: the board that flies free
 PART_KINDS = {"adxl335": ("accelerometer", "adc"), "mpu6000": ("imu", "spi"), "ms5611": ("barometer", "spi")}
 PIN = re.compile(r"P[A-G][0-7]")
 BOARD_NAME = re.compile(r"[a-z][a-z0-9_]{0,7}")    # also AUTOPILOT_VERSION's os_custom_version (8 chars)
@@ -51,6 +53,8 @@ class Board:
     parts: tuple[Part, ...]
     spi_pins: tuple[str, ...] = ()
     spi_ss: str = ""
+    home: str = "free"                         # the mount the craft takes unless one is given (PlantConfig.mount
+                                               # ""): where this board's firmware can fly (the paper's: the seat)
 
     def has(self, name: str) -> bool:
         return any(p.name == name for p in self.parts)
@@ -101,7 +105,7 @@ def _pin(v, where: str) -> str:
 
 def _board(d: dict, path: Path) -> Board:
     where = str(path)
-    known = {"name", "id", "mcu", "f_cpu_hz", "description", "strap", "spi", "part"}
+    known = {"name", "id", "mcu", "f_cpu_hz", "description", "home", "strap", "spi", "part"}
     if extra := set(d) - known:
         raise BoardError(f"{where}: unknown keys {', '.join(sorted(extra))}")
     name = _need(d, "name", str, where)
@@ -114,6 +118,9 @@ def _board(d: dict, path: Path) -> Board:
     if mcu != "at90can128":
         raise BoardError(f"{where}: mcu {mcu!r}: only the at90can128 is supported")
     f_cpu = _need(d, "f_cpu_hz", int, where)
+    home = d.get("home", "free")
+    if not isinstance(home, str) or not home:
+        raise BoardError(f"{where}: home = {home!r} is not a mount's name")     # (which mounts: the plant's)
     strap = tuple(_pin(p, where + " [strap]") for p in _need(_need(d, "strap", dict, where), "pins", list, where))
     if len(strap) != 2:
         raise BoardError(f"{where}: [strap] pins must be two pins")
@@ -149,4 +156,5 @@ def _board(d: dict, path: Path) -> Board:
     if "adxl335" not in names:
         raise BoardError(f"{where}: every board carries the paper's ADXL335")
     return Board(name=name, id=bid, mcu=mcu, f_cpu_hz=f_cpu, description=str(d.get("description", "")),
-                 strap_pins=strap, parts=tuple(parts), spi_pins=spi_pins, spi_ss=str(spi.get("ss", "")))
+                 strap_pins=strap, parts=tuple(parts), spi_pins=spi_pins, spi_ss=str(spi.get("ss", "")),
+                 home=home)

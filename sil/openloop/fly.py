@@ -138,6 +138,6 @@ def fly_with_paper_compat(af: Airframe, cfg: PlantConfig, sched: Schedule, out: 
     lines = [summary(results, sched)] + [f"wrote {path}" for *_, path in runs]
     if plot_png:
         png = out / "fly.png"
-        plot(results, png, f"hexsil fly: {sched.name} on {af.name} ({af.frame.geometry}, mount {cfg.mount})")
+        plot(results, png, f"hexsil fly: {sched.name} on {af.name} ({af.frame.geometry}, mount {cfg.effective_mount})")
         lines.append(f"wrote {png}")
     return "\n".join(lines)

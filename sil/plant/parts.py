@@ -120,7 +120,9 @@ def set_up(P: np.ndarray, fitted: int, table: PartsTable, draw, axis_signs, dt_s
         ad = mpu6000.dlpf_delay_samples(t.dlpf_accel_hz[cfg], t.dlpf_accel_delay_ms[cfg] * 1e-3,
                                         mpu6000.SLOW_NS * 1e-9)
         if gd > 1 or ad > 1:
-            raise ValueError(f"DLPF_CFG {cfg}: a delay of {gd}, {ad} samples; the model holds one")
+            raise ValueError(f"dt = {dt_s:g} s: the MPU-6000's DLPF_CFG {cfg} is a delay of {gd}, {ad} samples at "
+                             f"this physics step, and its model holds one: a board with an MPU-6000 (the gyro "
+                             f"board) takes a step of 0.00025 s or longer; the paper's board (--board paper) any")
         P[K.P_MPU_GDLY + cfg], P[K.P_MPU_ADLY + cfg] = gd, ad
     P[K.P_MS_C:K.P_MS_C + 6] = draw.prom_c
     P[K.P_MS_PSIG:K.P_MS_PSIG + 5] = [100.0 * v for v in t.pressure_rms_mbar]

@@ -21,7 +21,7 @@ from typing import Sequence
 import numpy as np
 
 from hexsil.sil.airframe import Airframe
-from hexsil.sil.airframe.board import load_board
+from hexsil.sil.airframe.board import DEFAULT_BOARD, load_board
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
 from hexsil.sil.plant import adxl335, kernel as K, ms5611, parts, rigid_body, world as worlds
 from hexsil.sil.plant.simparams import SimParams
@@ -36,7 +36,8 @@ FLYING_MOUNTS = ("free", "mast")     # the ones that climb and touch down
 class PlantConfig:
     dt: float = 0.0005                 # physics step, s (2 kHz): it divides the firmware's 2.5 ms tick, so
                                        # every wake-up falls on a step and each board ticks on the same state
-    mount: str = "free"                # free | seat (paper Fig. 16) | rig-roll | rig-pitch | rig-yaw | mast
+    mount: str = ""                    # free | seat (paper Fig. 16) | rig-roll | rig-pitch | rig-yaw | mast;
+                                       # "": the board's home (effective_mount: the gyro board's free, the paper's seat)
     seed: int = 0
     params: SimParams = field(default_factory=SimParams)
     initial_position_ned: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -46,7 +47,7 @@ class PlantConfig:
     initial_rpm: tuple[float, ...] = (0.0,) * 6
     ideal_motors: bool = False         # with set_rpm: rotor speeds jump to the command (paper's model)
     world: str = worlds.DEFAULT_WORLD   # realistic | ideal (the paper's): sil/plant/world.py
-    board: str = "paper"               # paper | gyro (sil/airframe/boards): which parts the plant models
+    board: str = DEFAULT_BOARD         # gyro | paper (sil/airframe/boards): which parts the plant models
     ambient_c: float = 20.0            # air temperature at the board, degC (the board runs warmer)
     home_alt_m: float = 0.0            # home's height above mean sea level, m (the MS5611's pressure)
     qnh_hpa: float = 1013.25           # sea-level pressure, hPa (ISA's by default)
@@ -54,12 +55,19 @@ class PlantConfig:
     def __post_init__(self) -> None:
         worlds.check_world(self.world)
         load_board(self.board)                          # BoardError (a ValueError) naming the boards
-        if self.mount not in MOUNTS:
-            raise ValueError(f"mount {self.mount!r} unknown; choose one of {', '.join(MOUNTS)}")
+        if self.effective_mount not in MOUNTS:
+            raise ValueError(f"mount {self.effective_mount!r} unknown; choose one of {', '.join(MOUNTS)}")
         if not (1e-6 <= self.dt <= 0.01):
             raise ValueError(f"dt = {self.dt} s is out of range [1e-06, 0.01]")
         if round(self.dt * 1e9) != self.dt * 1e9 and abs(round(self.dt * 1e9) - self.dt * 1e9) > 1e-6:
             raise ValueError(f"dt = {self.dt} s must be a whole number of nanoseconds")
+
+    @property
+    def effective_mount(self) -> str:
+        """The mount flown: the one given, else the board's home (its TOML's `home`), so that a
+        board chosen anywhere (the command line, a scenario's [sim], here) brings its home along
+        unless a mount is given too, at any level: the precedence is the mount's own."""
+        return self.mount or load_board(self.board).home
 
 
 @dataclass(frozen=True)
@@ -111,6 +119,7 @@ class Plant:
     def __init__(self, airframe: Airframe, config: PlantConfig = PlantConfig()) -> None:
         self.airframe = airframe
         self.config = config
+        self.mount = config.effective_mount             # the one given, else the board's home
         af, sp = worlds.in_world(airframe, config.world), config.params      # ideal: no drag, calm air
         self._af = af
         worlds.check_wind(af, config.world, sp)
@@ -142,7 +151,7 @@ class Plant:
         P[K.P_DRAG_LIN:K.P_DRAG_LIN + 3] = af.aero.drag_linear_N_per_mps
         P[K.P_DRAG_QUAD:K.P_DRAG_QUAD + 3] = af.aero.drag_quadratic_N_per_mps2
         P[K.P_ROTOR_DRAG] = af.aero.rotor_drag_N_per_mps_per_rpm
-        P[K.P_MOUNT] = MOUNTS[config.mount]
+        P[K.P_MOUNT] = MOUNTS[self.mount]
         P[K.P_CRASH_SPEED] = af.landing.crash_speed_mps
         P[K.P_TIP_COS] = math.cos(math.radians(af.landing.tip_angle_deg))
         P[K.P_GEAR_STROKE] = af.landing.gear_stroke_m
@@ -181,7 +190,7 @@ class Plant:
         self._AUX = np.zeros(K.A_LEN)
         self._AUX[K.A_FRAME_IDX] = -1.0
         self._AUX[K.A_STUCK:K.A_STUCK + 3] = -1.0                      # no axis held
-        self._AUX[K.A_ON_GROUND] = 1.0 if (config.mount in FLYING_MOUNTS and self._X[K.X_POS + 2] >= 0.0) else 0.0
+        self._AUX[K.A_ON_GROUND] = 1.0 if (self.mount in FLYING_MOUNTS and self._X[K.X_POS + 2] >= 0.0) else 0.0
         self._STEP = np.zeros(1, dtype=np.int64)
         self._RNG = np.array([c.generate_state(1, dtype=np.uint64)[0] for c in streams], dtype=np.uint64)
         self._inputs = np.zeros(6)
@@ -366,10 +375,10 @@ class Plant:
         q = self._X[K.X_QUAT:K.X_QUAT + 4]
         R = np.empty((3, 3))
         rigid_body.rotation(q, R)
-        if self.config.mount in FLYING_MOUNTS and not self._AUX[K.A_ON_GROUND]:
+        if self.mount in FLYING_MOUNTS and not self._AUX[K.A_ON_GROUND]:
             F = np.empty(3)                          # in the air: thrust and drag over mass
             rigid_body.body_force(self._X, self._P, self._POS, self._P[K.P_WIND:K.P_WIND + 3], R, F)
-            if self.config.mount == "mast":          # the rod takes the horizontal force
+            if self.mount == "mast":                 # the rod takes the horizontal force
                 F = R[2, :] * (R[2, :] @ F)
             sf = F / self.airframe.body.mass_kg
         else:                                        # at rest: a = 0, so f = R^T (0, 0, -g)

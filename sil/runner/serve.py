@@ -42,7 +42,8 @@ def serve(cfg: SimConfig, duration_s: float = 0.0, say=_say) -> None:
         with Sim(cfg) as sim:
             where = sim.pty.path if sim.pty else "(no pty)"
             say(f"hexsil sim: {sim.airframe.name} ({sim.airframe.frame.geometry}, vert {cfg.vert_mode.short}), "
-                f"mount {cfg.plant.mount}, backend {cfg.backend}, {cfg.link.baud} baud, pacing {cfg.pacing:g}")
+                f"board {cfg.plant.board}, mount {cfg.plant.effective_mount}, backend {cfg.backend}, "
+                f"{cfg.link.baud} baud, pacing {cfg.pacing:g}")
             for line in sim.plant.world_draw.summary().splitlines():
                 say(line)
             if sim.link.rate_warning:

@@ -478,7 +478,8 @@ class Sim:
 
     def _log_header(self) -> str:
         c = self.cfg
-        return (f"run: backend {c.backend}, airframe {c.airframe}, mount {c.plant.mount}, world {c.plant.world}, "
+        return (f"run: backend {c.backend}, airframe {c.airframe}, board {c.plant.board}, "
+                f"mount {c.plant.effective_mount}, world {c.plant.world}, "
                 f"seed {c.seed}, dt {c.plant.dt:g} s, vert {c.vert_mode.short}, baud {c.link.baud}")
 
 

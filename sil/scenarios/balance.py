@@ -1,8 +1,9 @@
 """The balance studies the tests and the benchmark share (tests/sil/test_balance.py,
 bench/bench_balance.py): the paper's lab seat (Fig. 16) with one motor weak or strong and the
 accelerometer's bias drifting after the level calibration, and free flight, hands off, until
-the craft tips past 5 degrees. Both fly the firmware in the SIL, in the default world unless
-told otherwise, and measure the truth's tilt (the angle between body z and the vertical)."""
+the craft tips past 5 degrees. Both fly the firmware in the SIL on the paper's board (its
+accelerometer-only balance is what they study; `sim` may say another), in the default world
+unless told otherwise, and measure the truth's tilt (the angle between body z and the vertical)."""
 from __future__ import annotations
 
 import math
@@ -18,6 +19,7 @@ UNLOCK_S = 0.5
 TAKEOFF_S = 2.5            # the ascend key: after the ESC start and its level calibration
 SETTLED_AFTER_S = 10.0     # the seat's figures count from this long after takeoff
 SAMPLE_S = 0.05
+BOARD = {"board": "paper"}  # the studies' board, named: not the default (the gyro board)
 
 
 @dataclass(frozen=True)
@@ -31,7 +33,7 @@ class Flight:
 
 
 def _fly(name: str, duration_s: float, events: list[Event], sim: dict, backend: str) -> Flight:
-    sc = Scenario(name, duration_s, tuple(events), (), {"backend": backend, **sim})
+    sc = Scenario(name, duration_s, tuple(events), (), {"backend": backend, **BOARD, **sim})
     r = run_scenario(sc, SimConfig(pacing=0.0), sample_dt=SAMPLE_S)
     t = np.array([s["t"] for s in r.samples])
     roll = np.radians([s["roll_deg"] for s in r.samples])
@@ -62,7 +64,7 @@ def seat_flight(motor: int, factor: float, seed: int, *, duration_s: float = 25.
 def free_flight(seed: int, *, duration_s: float = 60.0, sim: dict | None = None, backend: str = "inproc") -> Flight:
     """Take off and let go: no key after the ascend."""
     events = [Event(UNLOCK_S, "unlock"), Event(TAKEOFF_S, "hold", keys=(7,), for_s=0.05)]
-    return _fly("free-flight-study", duration_s, events, {"seed": seed, **(sim or {})}, backend)
+    return _fly("free-flight-study", duration_s, events, {"mount": "free", "seed": seed, **(sim or {})}, backend)
 
 
 def time_to_tilt(f: Flight, limit_deg: float = 5.0) -> float:

@@ -3,9 +3,10 @@ plant faults at simulated times and asserts on the flight.
 
     name = "paper-5.2-pitch"
     duration_s = 12.0
-    [sim]                      # optional: any SimConfig field (mount, frame, seed, baud, world, ...);
-    mount = "free"             # an option given on the command line wins over its field here
-                               # (run.scenario_config); params = ["SIM_WIND_SPD=3"] per parameter
+    [sim]                      # optional: any SimConfig field (board, mount, frame, seed, baud, world, ...);
+    board = "paper"            # gyro (the default) | paper; an option given on the command line wins
+    mount = "free"             # over its field here (run.scenario_config); no mount anywhere: the
+                               # board's home (the paper's: the seat); params = ["SIM_WIND_SPD=3"]
     world = "ideal"            # realistic (the default) | ideal: the paper's world
     vert_mode = "paper"        # rate (the default): keys 7/8 a climb rate | paper: its collective
     [[event]]

@@ -1,7 +1,9 @@
 """The vertical studies the tests and the benchmark share (tests/sil/test_vertical.py,
 bench/bench_vertical.py): a climb, a hold and a descent on the keys, and the failsafe's descent
-from a height, flown through the firmware in the SIL. Each returns the truth sampled every
-SAMPLE_S, and the firmware's own view (HEXSIL_STATE) beside it."""
+from a height, flown through the firmware in the SIL, in free flight on the paper's board unless
+`sim` says otherwise (BOARD: the board their figures were measured on, not the default gyro
+board). Each returns the truth sampled every SAMPLE_S, and the firmware's own view
+(HEXSIL_STATE) beside it."""
 from __future__ import annotations
 
 import math
@@ -17,6 +19,7 @@ from hexsil.sil.scenarios.scenario import Event, Scenario
 UNLOCK_S = 0.5
 TAKEOFF_S = 2.5            # the ascend key: after the ESC start and its level calibration
 SAMPLE_S = 0.05
+BOARD = {"board": "paper", "mount": "free"}     # the studies' board, in free flight (not its home, the seat)
 TAKEOFF_CLIMB_M = 0.5      # what the takeoff pulse's coast adds to a climb at 1 m/s (measured)
 LINK_TIMEOUT_S = BY_NAME["FS_GCS_TIMEOUT"].default   # the firmware parameter's default (firmware/config.toml [params])
 
@@ -48,7 +51,7 @@ class Flight:
 
 
 def fly(name: str, duration_s: float, events: list[Event], sim: dict, backend: str = "inproc") -> Flight:
-    sc = Scenario(name, duration_s, tuple(events), (), {"backend": backend, **sim})
+    sc = Scenario(name, duration_s, tuple(events), (), {"backend": backend, **BOARD, **sim})
     r = run_scenario(sc, SimConfig(pacing=0.0), sample_dt=SAMPLE_S)
     t = np.array([s["t"] for s in r.samples])
     alt = np.array([s["alt"] for s in r.samples])
@@ -96,7 +99,8 @@ def piloted(seed: int, *, fly_s: float, maneuvers: list[tuple[tuple[int, ...], f
     from hexsil.sil.runner import Sim
     from hexsil.sil.runner.scripted_gcs import ScriptedGcs
     from hexsil.sil.scenarios.run import names, scenario_config
-    sc = Scenario("piloted", fly_s + land_within_s, (), (), {"backend": backend, "seed": seed, **(sim or {})})
+    sc = Scenario("piloted", fly_s + land_within_s, (), (), {"backend": backend, **BOARD, "seed": seed,
+                                                             **(sim or {})})
     cfg = scenario_config(sc, SimConfig(pacing=0.0))
     gcs = ScriptedGcs(api_mode=cfg.link.ground_api)
     gcs.unlock(UNLOCK_S)

@@ -13,9 +13,10 @@ def pytest_collection_modifyitems(items):
 
 WARM = """
 from hexsil.sil.runner import Sim, SimConfig
-for backend in ("process", "inproc"):
-    with Sim(SimConfig.of(backend=backend)) as sim:
-        sim.run(0.05)
+for board in ("gyro", "paper"):          # the default board, and the paper's the older tests name
+    for backend in ("process", "inproc"):
+        with Sim(SimConfig.of(backend=backend, board=board)) as sim:
+            sim.run(0.05)
 print("warm")
 """
 

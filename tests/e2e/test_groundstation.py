@@ -14,7 +14,7 @@ from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.link import RadioLink
 from hexsil.groundstation.widgets.panels import LinkPanel, RotorPanel, StatusPanel
 from hexsil.groundstation.widgets.view3d import CraftView
-from tests.support.sil_process import SilProcess
+from tests.support.sil_process import PAPER_FREE, SilProcess
 
 PACING = 2.0
 
@@ -39,9 +39,9 @@ async def wait_for(pilot, cond, timeout: float = 10.0, step: float = 0.1):
 
 @pytest.fixture
 def sil(tmp_path):
-    # free flight with the paper's keys: the ideal world (the realistic one tips the paper's
-    # accelerometer-only board within a second of takeoff, docs/firmware.md)
-    s = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", pacing=PACING, listen_truth=False)
+    # free flight with the paper's keys on its board: the ideal world (the realistic one tips the
+    # paper's accelerometer-only board within a second of takeoff, docs/firmware.md)
+    s = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--world", "ideal", pacing=PACING, listen_truth=False)
     yield s
     s.stop()
 
@@ -70,10 +70,11 @@ class SimHold:
     link.press) until the station's truth channel shows sim_s more, then link.release. A thread
     of its own watches, since the UI's event loop may be busy (under load a press alone can take
     a second of wall time: Textual waits for the app to go idle), and records (sim time, height,
-    climb rate up) from the truth every 5 ms of wall time."""
+    climb rate up) from the truth every 5 ms of wall time. `until` (a condition on the link's
+    snapshot) releases it sooner: 8 held until the craft has landed."""
 
-    def __init__(self, link, code: int, sim_s: float) -> None:
-        self.link, self.code, self.sim_s = link, code, sim_s
+    def __init__(self, link, code: int, sim_s: float, until=None) -> None:
+        self.link, self.code, self.sim_s, self.until = link, code, sim_s, until
         self.samples: list = []
         self.start: float | None = None         # the SIL's time (the station's view) at the press
         self.released: float | None = None      # ...and at the release
@@ -96,7 +97,8 @@ class SimHold:
         try:
             while time.monotonic() < deadline:
                 self.samples.append(self._sample())
-                if self.samples[-1][0] >= self.start + self.sim_s:
+                if self.samples[-1][0] >= self.start + self.sim_s or \
+                        self.until is not None and self.until(RadioLink.snapshot(self.link)):
                     self.released = self.samples[-1][0]
                     break
                 time.sleep(0.005)

@@ -15,7 +15,7 @@ from hexsil.groundstation.widgets.panels import KeysBar, LinkPanel, PlotPanel, R
 from hexsil.groundstation.widgets.view3d import PALETTE, CraftView, Pose, scene
 from hexsil.protocol.generated import hexsil_mavlink as mavlink
 from tests.e2e.test_groundstation import FIRST_CONTACT_S, wait_for
-from tests.support.sil_process import SilProcess
+from tests.support.sil_process import PAPER_FREE, SilProcess
 
 SIZES = [(80, 24), (200, 50)]
 PANELS = ("#view3d", "#status", "#rotors", "#plot", "#link", "#keys")
@@ -42,7 +42,7 @@ def offline_gs(tmp_path) -> GroundStation:
 
 @pytest.fixture
 def sil(tmp_path):
-    s = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", pacing=2.0, listen_truth=False)
+    s = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--world", "ideal", pacing=2.0, listen_truth=False)
     yield s
     s.stop()
 
@@ -146,7 +146,8 @@ def test_the_scene_draws_the_craft_at_its_position_not_the_origin():
 async def test_stale_values_go_grey_with_their_age_when_the_pty_vanishes(tmp_path):
     """The SIL stops (its pty vanishes): the link says so, the attitude, rotors and state turn
     grey with their age shown, darker as it grows, and the quality is marked as when last heard."""
-    first = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", pacing=1.0, listen_truth=False)
+    first = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--world", "ideal", pacing=1.0,
+                       listen_truth=False)
     app = GroundStation(GsConfig(port=str(first.pty), truth_port=first.truth_port, tlog=tmp_path / "r.tlog"))
     try:
         async with app.run_test(size=(80, 24)) as pilot:
@@ -260,6 +261,8 @@ def test_free_flight_warns_as_it_nears_and_passes_the_measured_time_to_5_degrees
     assert seen[3] == ("free flight 0.7 s > 0.6 s to 5° (realistic, earliest)", True)
     assert seen[4] == ("free flight 1.1 s > 1 s to 5° (realistic, median)", True)
     assert seen[5] == ("free flight 15.0 s > 14.3 s to 5° (ideal, first)", True)
+    assert tilt_warning(pt.fill(Snapshot(connected=True, board=0), 16.0)) == seen[5]   # said to be the paper's
+    assert tilt_warning(pt.fill(Snapshot(connected=True, board=1), 16.0)) is None      # the gyro board sees its tilt
     pt.feed(state_msg(phase=4, held=1, landed=0, time_ms=17000), 17.0)         # on the seat: measured
     assert tilt_warning(pt.fill(Snapshot(connected=True), 17.0)) is None
 

@@ -12,7 +12,7 @@ from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.widgets.panels import HelpPanel, LinkPanel, StatusPanel
 from hexsil.protocol.sim_control import SimControlClient
 from tests.e2e.test_groundstation import FIRST_CONTACT_S, text, wait_for
-from tests.support.sil_process import SilProcess, free_udp_port
+from tests.support.sil_process import PAPER_FREE, SilProcess, free_udp_port
 
 
 def log_lines(app) -> list[str]:
@@ -28,8 +28,8 @@ async def test_r_resets_a_crashed_craft_and_it_flies_again(tmp_path):
     control = free_udp_port()
     # the ideal world, as tests/e2e/test_groundstation.py flies the paper's keys (the realistic one tips
     # the paper's accelerometer-only board within a second of a takeoff, before it is a metre up)
-    sil = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", "--control-port", str(control), pacing=3.0,
-                     listen_truth=False)
+    sil = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--world", "ideal", "--control-port", str(control),
+                     pacing=3.0, listen_truth=False)
     app = GroundStation(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, control_port=control,
                                  tlog=tmp_path / "run.tlog"))
     try:

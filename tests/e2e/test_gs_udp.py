@@ -13,7 +13,7 @@ import pytest
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.link import RadioLink
 from tests.support.pipes import LineReader
-from tests.support.sil_process import HEXSIL, SilProcess, end_process, free_udp_port
+from tests.support.sil_process import HEXSIL, PAPER_FREE, SilProcess, end_process, free_udp_port
 
 FIRST_CONTACT_S = 90.0           # the SIL's first telemetry may wait for numba to compile (a fresh cache)
 MAVLOGDUMP = Path(sys.executable).parent / "mavlogdump.py"
@@ -32,7 +32,7 @@ def wait_for(cond, timeout: float, step: float = 0.05) -> bool:
 def sil_udp(tmp_path):
     port = free_udp_port()
     # the ideal world: a short climb on the paper's board stays upright (docs/firmware.md)
-    sil = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", "--udp-out", f"127.0.0.1:{port}",
+    sil = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--world", "ideal", "--udp-out", f"127.0.0.1:{port}",
                      pacing=2.0, listen_truth=False)
     yield sil, port
     status, out = sil.stop()
@@ -138,7 +138,7 @@ def test_an_api_mode_dongle_with_udp_beside_it(tmp_path):
     port = free_udp_port()
     udp = mavutil.mavlink_connection(f"udpin:127.0.0.1:{port}", dialect="hexsil", source_system=255,
                                      source_component=190)
-    sil = SilProcess(tmp_path, "--backend", "process", "--ground-api", "2", "--udp-out", f"127.0.0.1:{port}",
+    sil = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--ground-api", "2", "--udp-out", f"127.0.0.1:{port}",
                      pacing=2.0, listen_truth=False)
     link = RadioLink(GsConfig(port=str(sil.pty), api_mode=2, truth_port=sil.truth_port, tlog=tmp_path / "api.tlog"))
     link.start()

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from hexsil.protocol import params as P
 from tests.support.pipes import LineReader
-from tests.support.sil_process import SilProcess, end_process
+from tests.support.sil_process import PAPER_FREE, SilProcess, end_process
 
 TOP = Path(__file__).resolve().parents[2]
 
@@ -15,7 +15,7 @@ TOP = Path(__file__).resolve().parents[2]
 def test_mavproxy_arms_the_craft(tmp_path):
     mavproxy = Path(sys.executable).parent / "mavproxy.py"
     assert mavproxy.exists(), "MAVProxy is a test dependency (pyproject [test])"
-    sil = SilProcess(tmp_path, "--backend", "process", pacing=1.0)
+    sil = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", pacing=1.0)
     mp = subprocess.Popen([sys.executable, "-u", str(mavproxy), f"--master={sil.pty}", "--baudrate", "57600", "--nodtr",
                            "--mav20", "--non-interactive", "--cmd=arm throttle"], cwd=tmp_path,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -98,7 +98,7 @@ class MavProxy:
 def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
     """param fetch / show / set (and a refused set), the mode by its ArduCopter name, STATUSTEXT
     as "AP:" lines, and `rc 3 1900` (RC_CHANNELS_OVERRIDE) taking off and climbing (ideal world)."""
-    sil = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", pacing=1.0)
+    sil = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--world", "ideal", pacing=1.0)
     mp = MavProxy(tmp_path, str(sil.pty))
     try:
         mp.expect(r"Detected vehicle 1:1 on link 0")

@@ -13,7 +13,7 @@ import pytest
 from hexsil.protocol import keys as K
 from hexsil.protocol.mav import mavlink
 from tests.e2e.test_udp_endpoint import PACING, Ear, connect, sim_time, wait_until
-from tests.support.sil_process import SilProcess, free_udp_port
+from tests.support.sil_process import PAPER, PAPER_FREE, SilProcess, free_udp_port
 
 OTHER = 66
 ARM = mavlink.MAV_CMD_COMPONENT_ARM_DISARM
@@ -33,7 +33,7 @@ def acks(ear: Ear, to: int, since: int = 0) -> list[int]:
 def test_a_second_station_on_the_pty_and_over_udp_is_not_obeyed(tmp_path, seed):
     port = free_udp_port()
     udp = Ear(connect(f"udpin:127.0.0.1:{port}", sysid=OTHER))
-    sil = SilProcess(tmp_path, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", "--mount", "mast",
+    sil = SilProcess(tmp_path, *PAPER, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", "--mount", "mast",
                      "--seed", str(seed), pacing=PACING)
     pilot = Ear(connect(str(sil.pty)))                                  # 255: the bound station
     on_pty = mavlink.MAVLink(pilot.c, srcSystem=OTHER, srcComponent=190)  # 66's frames on the same line
@@ -151,7 +151,7 @@ def test_the_ground_station_flies_with_another_id_once_the_craft_is_bound_to_it(
     params.write_text("SYSID_MYGCS 66\n")
     port = free_udp_port()
     udp = Ear(connect(f"udpin:127.0.0.1:{port}"))                        # 255: now a stranger
-    sil = SilProcess(tmp_path, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", "--params", str(params),
+    sil = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", "--params", str(params),
                      pacing=PACING, listen_truth=False)
     link = RadioLink(GsConfig(port=str(sil.pty), truth_port=sil.truth_port, tlog=tmp_path / "g.tlog", sysid=OTHER))
     link.start()

@@ -10,7 +10,7 @@ import pytest
 
 from hexsil.protocol import keys as K
 from hexsil.protocol.mav import install_dialect
-from tests.support.sil_process import HEXSIL, SilProcess
+from tests.support.sil_process import HEXSIL, PAPER_FREE, SilProcess
 
 PACING = 2.0   # simulated seconds per wall second
 
@@ -86,7 +86,8 @@ def sil(tmp_path):
     # the paper's manoeuvres in free flight, as its sec. 5 scenarios fly them: the ideal world (in
     # the realistic one the accelerometer-only board tips within a second, docs/firmware.md) and
     # the paper's open-loop collective (vert_mode paper: 8 slows a climb, a tilt loses height)
-    s = SilProcess(tmp_path, "--backend", "process", "--world", "ideal", "--vert-mode", "paper", pacing=PACING)
+    s = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--world", "ideal", "--vert-mode", "paper",
+                   pacing=PACING)
     yield s
     status, out = s.stop()
     assert status == 0, out

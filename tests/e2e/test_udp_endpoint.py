@@ -18,7 +18,7 @@ import pytest
 from hexsil.protocol import keys as K
 from hexsil.protocol.mav import Decoder, install_dialect
 from tests.support.pipes import LineReader
-from tests.support.sil_process import BANNER_S, HEXSIL, SilProcess, end_process, free_udp_port
+from tests.support.sil_process import BANNER_S, HEXSIL, PAPER_FREE, SilProcess, end_process, free_udp_port
 
 install_dialect()
 from pymavlink import mavutil  # noqa: E402
@@ -91,7 +91,7 @@ def heartbeat(conn):
 def udp_and_pty(tmp_path):
     port = free_udp_port()
     udp = Ear(connect(f"udpin:127.0.0.1:{port}"))
-    sil = SilProcess(tmp_path, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", pacing=PACING)
+    sil = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", pacing=PACING)
     pty = Ear(connect(str(sil.pty)))           # the same station id (255, SYSID_MYGCS) on both: both obeyed
     yield sil, udp, pty, port
     udp.c.close()
@@ -184,7 +184,7 @@ def test_mavproxy_watches_over_udp_while_the_pty_flies(udp_and_pty, tmp_path):
 def test_a_vanished_udp_peer_does_not_stop_the_sim(tmp_path):
     port = free_udp_port()
     first = Ear(connect(f"udpin:127.0.0.1:{port}"))
-    sil = SilProcess(tmp_path, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", pacing=PACING)
+    sil = SilProcess(tmp_path, *PAPER_FREE, "--backend", "process", "--udp-out", f"127.0.0.1:{port}", pacing=PACING)
     pty = Ear(connect(str(sil.pty)))
     try:
         wait_until(sil, lambda: first.count["HEARTBEAT"] >= 1, (first, pty), first_contact=True)
@@ -224,7 +224,9 @@ def test_two_instances_side_by_side(tmp_path):
             ears[n] = Ear(connect(f"udpin:127.0.0.1:{14550 + 10 * n}"))
             truths[n] = _bind_udp(14660 + 10 * n)
         for n in inst:
-            procs[n] = subprocess.Popen(HEXSIL + ["sim", "--instance", str(n), "--backend", "process",
+            # the paper's board, as measured: it unlocks at once (the gyro board refuses an unlock
+            # until its sensors are up, "Unlock refused: sensors", later than the first heartbeat)
+            procs[n] = subprocess.Popen(HEXSIL + ["sim", "--instance", str(n), "--backend", "process", *PAPER_FREE,
                                                   "--pacing", str(PACING)],
                                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                         cwd=Path(__file__).resolve().parents[2])

@@ -145,7 +145,8 @@ def test_at_8_mhz_statustext_says_the_clock_is_wrong(board):
     g = ScriptedGcs()
     g.unlock(1.0)
     tx = []
-    with Sim(SimConfig.of(pacing=0.0, backend="avr", avr=AvrOptions(f_cpu=8_000_000)), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free",
+                          pacing=0.0, backend="avr", avr=AvrOptions(f_cpu=8_000_000)), g) as sim:
         sim.observers.append(lambda s: tx.append(s.last_reply.tx))
         sim.run(3.0)
     texts = [(m.severity, m.text) for m in Decoder().feed(b"".join(tx)) if m.get_type() == "STATUSTEXT"]

@@ -26,7 +26,7 @@ def script() -> ScriptedGcs:           # bench/bench_sil.py's kind of flight, in
 def flight(backend: str) -> tuple:
     os.environ["HEXSIL_AVR_STATS"] = "1"
     g = script()
-    with Sim(SimConfig.of(backend=backend, world="ideal"), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend=backend, world="ideal"), g) as sim:
         sim.run(SIM_S)
         fw = sim.fw
     pms = [m for _, m in g.messages if m.get_type() == "HEXSIL_PM"]

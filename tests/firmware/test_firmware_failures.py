@@ -16,7 +16,7 @@ from hexsil.sil.runner import Sim, SimConfig
 def test_a_killed_firmware_is_reported_with_its_status():
     g = ScriptedGcs()
     g.unlock(0.5)
-    with Sim(SimConfig.of(backend="process"), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="process"), g) as sim:
         sim.run(1.0)
         os.kill(sim.fw.proc.pid, signal.SIGKILL)
         with pytest.raises(L.FirmwareError, match=r"firmware process died \(exit status -9\)"):

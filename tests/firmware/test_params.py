@@ -228,7 +228,8 @@ def test_a_sil_run_takes_its_parameters_from_a_file_and_starts_from_the_defaults
         g = ScriptedGcs()
         g.raw(0.5, Encoder().pack(mavlink.MAVLink_param_request_list_message(1, 1)))
         tx = []
-        with Sim(SimConfig.of(pacing=0.0, backend=backend, fw_params=tuple(dict(given).items())), g) as sim:
+        with Sim(SimConfig.of(board="paper", mount="free",
+                              pacing=0.0, backend=backend, fw_params=tuple(dict(given).items())), g) as sim:
             sim.observers.append(lambda s: tx.append(s.last_reply.tx))
             sim.run(1.5)
         got = {m.param_id: m.param_value for m in Decoder().feed(b"".join(tx)) if m.get_type() == "PARAM_VALUE"}

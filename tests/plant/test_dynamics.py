@@ -6,7 +6,7 @@ import pytest
 
 from hexsil.sil.airframe.geometry import hover_rpm
 from hexsil.sil.plant import Plant, PlantConfig
-from tests.support.helpers import BASE_RPM, airborne, angular_momentum_world
+from tests.support.helpers import BARE, BASE_RPM, airborne, angular_momentum_world
 
 
 def test_free_fall_matches_half_g_t_squared(airframe):
@@ -31,7 +31,7 @@ def test_hover_holds_within_1_mm_for_10_s(airframe):
 def _tumble(af, dt):
     rpm = (5200, 4800, 5100, 4900, 5050, 4950)
     p = Plant(af, PlantConfig(dt=dt, initial_position_ned=(0, 0, -500.0), initial_rpm=rpm,
-                              initial_rates=(2.0, -1.5, 3.0), world="ideal"))
+                              initial_rates=(2.0, -1.5, 3.0), world="ideal", **BARE))   # (dt below the gyro board's)
     p.set_rpm(rpm)
     p.advance(1.0)
     return p.state_vector()

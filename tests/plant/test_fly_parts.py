@@ -58,5 +58,16 @@ def test_the_gyro_board_records_its_parts_at_rest_and_in_a_climb(tmp_path, world
 
 
 def test_the_paper_board_keeps_the_columns(tmp_path):
-    header, _ = _fly(tmp_path, "--world", "ideal")
+    header, _ = _fly(tmp_path, "--board", "paper", "--world", "ideal")
     assert header == COLUMNS
+
+
+def test_fly_records_the_default_boards_parts_and_flies_free_whatever_the_board(tmp_path):
+    """The default board is the gyro board, so `hexsil fly` records its parts; the open loop
+    flies its schedule free on either board (no board's home: the paper's seat is where its
+    firmware flies, and no firmware flies here)."""
+    header, r = _fly(tmp_path, "--world", "ideal")
+    assert header == COLUMNS + list(PART_COLUMNS)
+    header, paper = _fly(tmp_path, "--board", "paper", "--world", "ideal")
+    assert header == COLUMNS
+    assert paper["alt"][-1] > 40 and paper["alt"][-1] == pytest.approx(r["alt"][-1], abs=1e-9)

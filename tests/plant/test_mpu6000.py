@@ -205,7 +205,7 @@ def test_the_temperature_register(airframe):
 
 
 def test_alive_mask_board_and_faults(airframe):
-    paper = Plant(airframe, PlantConfig())
+    paper = Plant(airframe, PlantConfig(board="paper", mount="free"))
     assert paper.part_words() == ((0,) * 7, (0, 0), 0)
     p = Plant(airframe, PlantConfig(board="gyro"))
     assert p.part_words()[2] == 3

@@ -122,7 +122,7 @@ def test_the_plants_prom_ideal_and_realistic(airframe):
         for c, e in zip(w[1:7], EXAMPLE_C):
             assert abs(c - e) <= math.ceil(T.prom_coefficient_limit * e)
     with pytest.raises(ValueError, match="no MS5611"):
-        Plant(airframe, PlantConfig()).ms5611_prom()
+        Plant(airframe, PlantConfig(board="paper", mount="free")).ms5611_prom()
 
 
 def test_a_realistic_part_reads_within_its_accuracy(airframe):

@@ -43,7 +43,7 @@ def test_the_paper_board_is_unchanged(airframe):
     they were all (SeedSequence children (0,), (1,), (2,)), the world's draw of the airframe the
     same whichever board, the parts' P fields all zero (their sub-step never runs), and a flight
     the same state as the same craft's on the gyro board (the parts read the state, never write it)."""
-    paper = Plant(airframe, PlantConfig(seed=9))
+    paper = Plant(airframe, PlantConfig(seed=9, board="paper", mount="free"))
     gyro = Plant(airframe, PlantConfig(seed=9, board="gyro"))
     assert paper.parts_draw is None and paper.world_draw == gyro.world_draw
     old = [c.generate_state(1, dtype=np.uint64)[0] for c in np.random.SeedSequence(9).spawn(3)]
@@ -60,6 +60,29 @@ def test_the_paper_board_is_unchanged(airframe):
 def test_an_unknown_board_names_the_boards():
     with pytest.raises(ValueError, match="gyro, paper"):
         PlantConfig(board="moon")
+
+
+def test_each_board_has_a_home_mount_and_a_mount_given_wins(airframe, tmp_path):
+    """A board's `home` (its TOML): the mount unless one is given. The gyro board, the default,
+    flies free; the paper's sits on its lab seat, where its accelerometer sees the tilt."""
+    from hexsil.sil.airframe.board import DEFAULT_BOARD, BoardError, list_boards, load_board
+    from hexsil.sil.plant import MOUNTS
+    assert DEFAULT_BOARD == "gyro" and PlantConfig().board == "gyro"
+    assert {b: load_board(b).home for b in list_boards()} == {"gyro": "free", "paper": "seat"}
+    assert all(load_board(b).home in MOUNTS for b in list_boards())
+    assert PlantConfig().mount == "" and PlantConfig().effective_mount == "free"
+    assert PlantConfig(board="paper").effective_mount == "seat"
+    assert Plant(airframe, PlantConfig(board="paper", world="ideal")).mount == "seat"
+    assert PlantConfig(board="paper", mount="free").effective_mount == "free"
+    bad = tmp_path / "b.toml"
+    bad.write_text('name = "b"\nid = 2\nmcu = "at90can128"\nf_cpu_hz = 16000000\nhome = 3\n'
+                   '[strap]\npins = ["PA0", "PA1"]\n[[part]]\nname = "adxl335"\n')
+    with pytest.raises(BoardError, match="home = 3 is not a mount's name"):
+        load_board(bad)
+    bad.write_text(bad.read_text().replace("home = 3", 'home = "roof"'))
+    assert load_board(bad).home == "roof"
+    with pytest.raises(ValueError, match="mount 'roof' unknown; choose one of free, seat"):
+        PlantConfig(board=str(bad))
 
 
 def test_the_parts_configure_cheaply_and_from_the_next_sample(airframe):

@@ -8,7 +8,7 @@ import pytest
 
 from hexsil import defaults
 from hexsil.cli import build_parser, main
-from hexsil.cli.common import PERSON_DEFAULTS, SETTING_OPTIONS, _shown, plant_setup, sim_config
+from hexsil.cli.common import OPEN_LOOP_MOUNT, PERSON_DEFAULTS, SETTING_OPTIONS, _shown, plant_setup, sim_config
 from hexsil.cli.gs import gs_config
 from hexsil.groundstation.config import GsConfig
 from hexsil.protocol.params import CONTROL_TICK_NS
@@ -61,7 +61,8 @@ def test_the_command_lines_configuration_is_the_dataclasses():
         else:
             assert getattr(got, f.name) == getattr(want, f.name), f.name
     _, pcfg = plant_setup(build_parser().parse_args(["fly"]))
-    assert pcfg == PlantConfig()
+    assert pcfg == PlantConfig(mount=OPEN_LOOP_MOUNT)       # the open loop: free, not a board's home (below)
+    assert pcfg.effective_mount == PlantConfig().effective_mount == "free"      # (the default board's home too)
 
 
 def test_the_ground_stations_options_default_to_gsconfig():
@@ -109,3 +110,42 @@ def test_linkconfig_and_plantconfig_defaults_are_what_the_help_shows():
     assert f"default: {PlantConfig.dt:g}" in helps["dt"]
     assert f"default: {LinkConfig.latency_ms:g}" in helps["link_latency_ms"]
     assert f"default: {LinkConfig.baud}" in helps["baud"]
+
+
+@pytest.mark.parametrize("cmd", ["run", "sim"])
+def test_the_default_flies_the_gyro_board_free_in_the_realistic_world(cmd):
+    """Issue 30, the default: `./dev run` (and `hexsil sim`, and SimConfig(), one default) fly the
+    gyro board, which sees its tilt, in free flight in the realistic world."""
+    for cfg in (sim_config(build_parser().parse_args([cmd])), SimConfig()):
+        assert (cfg.plant.board, cfg.plant.effective_mount, cfg.plant.world) == ("gyro", "free", "realistic")
+        assert cfg.firmware_board == ""                     # the firmware built for the craft's board
+    helps = {a.dest: a.help for a in _parser(cmd)._actions}
+    assert "(default: gyro)" in helps["board"]
+    assert "default: the board's home (gyro: free; paper: seat)" in helps["mount"]
+
+
+@pytest.mark.parametrize("cmd", ["run", "sim"])
+def test_the_papers_board_goes_to_its_home_the_seat_unless_a_mount_is_given(cmd):
+    """`--board paper` alone: the lab seat (paper Fig. 16), where its accelerometer sees the tilt
+    (in free flight it cannot: docs/firmware.md, the limits); a mount given wins, the ideal world
+    too keeps the seat unless --mount free says otherwise."""
+    def flown(*argv):
+        p = sim_config(build_parser().parse_args([cmd, *argv])).plant
+        return p.board, p.effective_mount, p.world
+    assert flown("--board", "paper") == ("paper", "seat", "realistic")
+    assert flown("--board", "paper", "--world", "ideal") == ("paper", "seat", "ideal")
+    assert flown("--board", "paper", "--mount", "free") == ("paper", "free", "realistic")
+    assert flown("--board", "paper", "--mount", "mast") == ("paper", "mast", "realistic")
+    assert flown("--board", "gyro", "--mount", "seat") == ("gyro", "seat", "realistic")
+    assert flown("--mount", "seat") == ("gyro", "seat", "realistic")
+    assert SimConfig.of(board="paper").plant.effective_mount == "seat"          # the same rule below the CLI
+
+
+def test_fly_flies_free_whatever_the_board():
+    """`hexsil fly` is the plant alone: no firmware flies, so no board's home; its schedules are
+    free flights on either board unless --mount says."""
+    for argv, want in ((["fly"], ("gyro", "free")), (["fly", "--board", "paper"], ("paper", "free")),
+                       (["fly", "--board", "paper", "--mount", "seat"], ("paper", "seat"))):
+        _, pcfg = plant_setup(build_parser().parse_args(argv))
+        assert (pcfg.board, pcfg.effective_mount) == want, argv
+    assert "default: free, whatever the board" in {a.dest: a.help for a in _parser("fly")._actions}["mount"]

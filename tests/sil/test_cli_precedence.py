@@ -15,7 +15,8 @@ from hexsil.sil.scenarios import load_scenario, scenario_config
 
 # (setting, its [sim] TOML, the command line's option, what to read, the default, the scenario's, the CLI's)
 ROWS = [
-    ("mount", 'mount = "seat"', ["--mount", "rig-roll"], lambda c: c.plant.mount, "free", "seat", "rig-roll"),
+    ("mount", 'mount = "seat"', ["--mount", "rig-roll"], lambda c: c.plant.effective_mount, "free", "seat", "rig-roll"),
+    ("board", 'board = "paper"', ["--board", "gyro"], lambda c: c.plant.board, "gyro", "paper", "gyro"),
     ("seed", "seed = 2", ["--seed", "7"], lambda c: c.plant.seed, 0, 2, 7),
     ("world", 'world = "ideal"', ["--world", "realistic"], lambda c: c.plant.world, "realistic", "ideal", "realistic"),
     ("dt", "dt = 0.00025", ["--dt", "0.00125"], lambda c: c.plant.dt, PlantConfig().dt, 0.00025, 0.00125),
@@ -98,7 +99,25 @@ def test_every_setting_option_shows_its_default_in_its_help(cmd):
     for action in told:
         assert action.default is None, action.dest                    # given or not: argparse knows
         assert "default" in action.help, action.dest                  # and the user still reads it
-    assert "default: free" in sub.format_help()
+    mount = next(a.help for a in told if a.dest == "mount")
+    assert ("default: free" if cmd == "fly" else "default: the board's home (gyro: free") in mount, mount
+    assert "default: gyro" in sub.format_help()
+
+
+def test_a_board_brings_its_home_unless_a_mount_is_given_at_any_level(tmp_path):
+    """The mount not given anywhere is the flown board's home (the paper's: the seat), whichever
+    level gave the board; a mount given at any level wins over the home, by the mount's own
+    precedence (the command line's over the scenario's)."""
+    def mount(sim_toml, cli):
+        return flown(tmp_path, sim_toml, cli).plant.effective_mount
+    assert mount("", []) == "free"                                             # the gyro board's home
+    assert mount('board = "paper"', []) == "seat"                              # the scenario's board: its home
+    assert mount("", ["--board", "paper"]) == "seat"                           # the command line's board: the same
+    assert mount('board = "paper"\nmount = "free"', []) == "free"              # the scenario's mount
+    assert mount('mount = "free"', ["--board", "paper"]) == "free"             # ...over the CLI's board's home
+    assert mount('board = "paper"', ["--mount", "mast"]) == "mast"             # the CLI's mount over the home
+    assert mount('board = "paper"\nmount = "free"', ["--mount", "seat"]) == "seat"
+    assert mount('board = "paper"', ["--board", "gyro"]) == "free"             # the CLI's board: its home
 
 
 def test_hexsil_sim_flies_the_mount_it_is_told_over_the_scenarios(tmp_path, capsys):

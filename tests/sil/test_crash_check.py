@@ -33,7 +33,8 @@ def test_a_craft_lying_where_it_fell_is_locked_a_second_later(backend):
             seen["locked_ns"] = sim.t_ns
         assert not (seen["took_off"] and pulses == LOCKED and not tr.crashed), "locked in the air"
 
-    with Sim(SimConfig.of(backend=backend, pacing=0.0), g) as sim:       # the realistic world, seed 0
+    with Sim(SimConfig.of(board="paper", mount="free",
+                          backend=backend, pacing=0.0), g) as sim:       # the realistic world, seed 0
         sim.observers.append(watch)
         sim.run(15.0)
         st = g.last["HEXSIL_STATE"]

@@ -41,7 +41,7 @@ def fly(seed: int):
     g.unlock(0.5)
     g.hold({7}, TAKEOFF_S, CLIMB_S)
     g.silence(SILENT_S, MAX_S)
-    cfg = SimConfig.of(backend="inproc", seed=seed, mount="mast", params=FAULTS, link=LINK)
+    cfg = SimConfig.of(board="paper", backend="inproc", seed=seed, mount="mast", params=FAULTS, link=LINK)
     assert cfg.plant.world == "realistic"
     rows = []
     with Sim(cfg, g) as sim:

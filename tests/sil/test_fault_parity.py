@@ -78,7 +78,7 @@ def flight(backend: str, fast: bool, sets: dict[float, list[str]]) -> dict:
     feed = g.feed
     g.feed = lambda data, t: (down.append(bytes(data)), feed(data, t))[1]
     states, pulses = [], []
-    with Sim(SimConfig.of(backend=backend, fast=fast, seed=SEED, pacing=0.0), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend=backend, fast=fast, seed=SEED, pacing=0.0), g) as sim:
         assert (sim._fast is not None) == fast                      # the loop asked for is the loop flown
         for k in range(round(END_S / CHUNK_S)):
             sim.run(CHUNK_S)

@@ -18,7 +18,7 @@ def _flight(backend: str, frame: str) -> tuple[list, list]:
     for k, key in enumerate((5, 3, 6, 4, 1, 2)):
         g.hold({key}, 4.0 + 1.2 * k, 0.8)
     states, pulses = [], []
-    with Sim(SimConfig.of(backend=backend, frame=frame, mount="seat", seed=3), g) as sim:
+    with Sim(SimConfig.of(board="paper", backend=backend, frame=frame, mount="seat", seed=3), g) as sim:
         for _ in range(round(SIM_S / CHUNK_S)):
             sim.run(CHUNK_S)
             states.append(sim.plant.state_vector().tobytes())

@@ -26,10 +26,9 @@ def test_a_landed_craft_left_by_its_station_is_locked_with_the_failsafe_disabled
     g.unlock(0.5)
     g.hold({7}, 2.5, 2.0)                     # up (on the seat: the takeoff, then the hover)
     g.hold({8}, 6.0, 14.0)                    # down, held until the touchdown is seen
-    kw = {"mount": mount} if mount else {}
-    if faults:
-        kw.update(params=FAULTS, link=LINK)
-    cfg = SimConfig.of(backend="inproc", world=world, seed=seed, fw_params={"FS_GCS_ENABLE": 0}, **kw)
+    kw = {"params": FAULTS, "link": LINK} if faults else {}
+    cfg = SimConfig.of(board="paper", mount=mount or "free", backend="inproc", world=world, seed=seed,
+                       fw_params={"FS_GCS_ENABLE": 0}, **kw)
     with Sim(cfg, g) as sim:
         while True:
             sim.run(0.05)

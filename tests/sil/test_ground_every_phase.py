@@ -36,7 +36,7 @@ def test_a_hands_off_hold_that_sinks_is_seen_landed_and_can_be_locked(seed):
     g = ScriptedGcs()
     g.unlock(0.5)
     g.hold({7}, 3.0, 7.0)                     # to ~8 m, then hands off
-    with Sim(SimConfig.of(backend="inproc", world="ideal", seed=seed), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", world="ideal", seed=seed), g) as sim:
         contact = None
         while contact is None:
             sim.run(0.05)
@@ -68,7 +68,7 @@ def test_a_hands_off_sink_that_meets_the_ground_hard_is_stopped_by_the_crash_che
     g = ScriptedGcs()
     g.unlock(0.5)
     g.hold({7}, 3.0, 7.0)
-    with Sim(SimConfig.of(backend="inproc", world="ideal", seed=2), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", world="ideal", seed=2), g) as sim:
         while not sim.truth_state().touchdowns:
             sim.run(0.05)
             assert sim.truth_state().t < 300, "it never came down"
@@ -86,7 +86,7 @@ def test_a_failsafe_landing_from_50_m_on_the_mast_touches_down_once(seed):
     g.unlock(0.5)
     g.hold({7}, 3.0, 50.0)
     g.silence(55.0, 1000.0)                   # the station falls silent at ~50 m: the failsafe lands it
-    with Sim(SimConfig.of(backend="inproc", seed=seed, mount="mast"), g) as sim:
+    with Sim(SimConfig.of(board="paper", backend="inproc", seed=seed, mount="mast"), g) as sim:
         sim.run(55.0)
         assert -sim.truth_state().position_ned[2] > 40.0        # the estimate's climb: 43-52 m
         first = None
@@ -116,7 +116,7 @@ def test_a_turbulent_hold_with_faults_is_never_landed_in_the_air(seed):
     g.hold({7}, 3.0, 10.0)
     g.hold({8}, 75.0, 3.0)
     params = SimParams(SIM_WIND_SPD=5.0, SIM_WIND_TURB=2.0, SIM_ENGINE_FAIL=2, SIM_ENGINE_MUL=0.95)
-    with Sim(SimConfig.of(backend="inproc", seed=seed, mount="mast", params=params), g) as sim:
+    with Sim(SimConfig.of(board="paper", backend="inproc", seed=seed, mount="mast", params=params), g) as sim:
         sim.run(14.0)
         airborne_checked = 0
         while sim.truth_state().t < 85.0:
@@ -144,7 +144,7 @@ def test_in_the_paper_mode_a_landed_craft_stays_down_until_7():
     the ground until the touchdown is seen; released, the hover collective would lift it again."""
     g = ScriptedGcs()
     g.unlock(0.5)
-    with Sim(SimConfig.of(backend="inproc", world="ideal", vert_mode="paper"), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", world="ideal", vert_mode="paper"), g) as sim:
         sim.run(3.0)
         _pilot(g, sim, 4.0, 0.5)
         assert -sim.truth_state().position_ned[2] > 1.0

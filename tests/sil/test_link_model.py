@@ -58,7 +58,7 @@ def test_api_mode_on_the_ground_side_flies(mode):
     """The ground station wraps its frames in 0x10 requests and reads 0x90 packets."""
     g = ScriptedGcs(api_mode=mode)
     g.unlock(0.5)
-    with Sim(SimConfig.of(backend="inproc", link=LinkConfig(ground_api=mode)), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", link=LinkConfig(ground_api=mode)), g) as sim:
         sim.run(2.0)
         assert g.last["COMMAND_ACK"].result == 0
         assert g.last["HEARTBEAT"].base_mode & 128
@@ -87,7 +87,8 @@ def test_corrupted_and_lost_bytes_are_counted_and_crash_nothing():
     # 1 byte in 500 lost and 1 in 200 damaged: a 44-byte frame gets through 3 times in 4. The
     # ideal world: in the realistic one the paper's board tips over in free flight within
     # seconds (docs/firmware.md, the limits), and its crash check stops it on the ground
-    cfg = SimConfig.of(backend="inproc", world="ideal", link=LinkConfig(loss=0.002, corrupt=0.005, seed=3))
+    cfg = SimConfig.of(board="paper", mount="free",
+                       backend="inproc", world="ideal", link=LinkConfig(loss=0.002, corrupt=0.005, seed=3))
     with Sim(cfg, g) as sim:
         sim.run(20.0)
         st = g.last["HEXSIL_STATE"]

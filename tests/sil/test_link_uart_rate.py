@@ -95,7 +95,7 @@ def test_a_sil_run_with_a_broken_rate_hears_nothing():
     """Through the whole SIL (a flat setting, as a scenario's [sim] table gives it)."""
     g = ScriptedGcs()
     g.unlock(0.5)
-    with Sim(SimConfig.of(backend="inproc", uart_error_pct=-6.0), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", uart_error_pct=-6.0), g) as sim:
         sim.run(2.0)
         assert "HEARTBEAT" not in g.last
         assert sim.link.down.stats.framing_errors > 100 and sim.link.up.stats.framing_errors > 0

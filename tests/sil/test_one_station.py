@@ -67,7 +67,7 @@ def script() -> tuple[ScriptedGcs, ScriptedGcs, int]:
 def fly(seed: int) -> dict:
     pilot, other, sent = script()
     samples = []
-    cfg = SimConfig.of(backend="inproc", pacing=0.0, seed=seed, mount="mast", **FAULTS)
+    cfg = SimConfig.of(board="paper", backend="inproc", pacing=0.0, seed=seed, mount="mast", **FAULTS)
     with Sim(cfg, GroundStations(pilot, other)) as sim:
         while sim.t_ns < END_S * 1e9:
             sim.run(SAMPLE_S)

@@ -18,7 +18,7 @@ BOUND_S = {57600: 0.5, 9600: 3.5}
 def fetch_time(baud: int, backend: str = "inproc") -> float:
     g = ScriptedGcs()
     g.raw(ASK_S, Encoder().pack(mavlink.MAVLink_param_request_list_message(1, 1)))
-    with Sim(SimConfig.of(pacing=0.0, backend=backend, baud=baud), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", pacing=0.0, backend=backend, baud=baud), g) as sim:
         # an observer: every exchange in Python, so what the link delivers reaches the station at
         # its exchange (2.5 ms), not at the station's next own event (its 1 Hz heartbeat)
         sim.observers.append(lambda s: None)

@@ -46,7 +46,7 @@ def crash_and_reset(backend: str, **sim):
         Check(19.5, "phase == 4 and alt > 0.5 and crash == 0"),
     )
     sc = Scenario("crash-and-reset", 20.0, CRASH + (Event(RESET_S, "reset"),) + AGAIN, checks, dict(sim))
-    return run_scenario(sc, base=SimConfig.of(backend=backend, pacing=0.0))
+    return run_scenario(sc, base=SimConfig.of(board="paper", mount="free", backend=backend, pacing=0.0))
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
@@ -71,7 +71,7 @@ def test_every_backend_flies_the_same_reset():
 def test_the_python_api_resets_and_refuses_while_unlocked():
     g = ScriptedGcs()
     g.unlock(0.5)
-    with Sim(SimConfig.of(backend="process"), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="process"), g) as sim:
         sim.run(2.5)                                        # standby: the motors idle
         assert g.last["HEXSIL_STATE"].phase == 2
         refused = sim.reset()
@@ -94,7 +94,8 @@ def test_the_python_api_resets_and_refuses_while_unlocked():
 def test_a_scenario_forces_a_reset_in_flight():
     events = CRASH + (Event(3.5, "reset"), Event(4.0, "reset", force=True))
     checks = (Check(3.6, "resets == 0 and phase == 4"), Check(4.5, "resets == 1 and phase == 0 and alt == 0"))
-    r = run_scenario(Scenario("forced", 5.0, events, checks), base=SimConfig.of(backend="inproc"))
+    r = run_scenario(Scenario("forced", 5.0, events, checks), base=SimConfig.of(board="paper", mount="free",
+                                                                                backend="inproc"))
     assert r.passed, r.report()
     assert [(c.ok, c.request.force) for c in r.controls] == [(False, False), (True, True)]
 
@@ -107,7 +108,7 @@ def test_a_sim_param_mid_flight_takes_effect_and_is_logged(tmp_path):
         g = ScriptedGcs()
         g.unlock(0.5)
         g.hold({7}, 2.5, 0.15)
-        with Sim(SimConfig.of(backend="inproc", control_log=log), g) as sim:
+        with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", control_log=log), g) as sim:
             sim.run(3.0)
             res = sim.set_sim_param("SIM_WIND_SPD", 8.0) if wind else None
             sim.run(1.0)
@@ -124,13 +125,13 @@ def test_a_sim_param_mid_flight_takes_effect_and_is_logged(tmp_path):
 
 
 def test_bad_parameters_are_refused_with_the_reason_and_change_nothing():
-    with Sim(SimConfig.of(backend="inproc")) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc")) as sim:
         with pytest.raises(ValueError, match="unknown parameter"):
             sim.set_sim_param("SIM_WIND_SPEED", 3)
         with pytest.raises(ValueError, match=r"out of range \[0, 50\]"):
             sim.set_sim_param("SIM_WIND_SPD", 99)
         assert sim.plant.params.SIM_WIND_SPD == 0.0 and sim.control_results == []
-    with Sim(SimConfig.of(backend="inproc", world="ideal")) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", world="ideal")) as sim:
         with pytest.raises(ValueError, match="ideal world"):
             sim.set_sim_param("SIM_WIND_SPD", 3)
 
@@ -162,7 +163,8 @@ def test_the_same_control_inputs_replayed_fly_the_same_flight(tmp_path):
     live: list = []
     th = threading.Thread(target=tool)
     th.start()
-    base = SimConfig.of(backend="inproc", pacing=6.0, control_port=port, control_log=str(log))
+    base = SimConfig.of(board="paper", mount="free",
+                        backend="inproc", pacing=6.0, control_port=port, control_log=str(log))
     run_scenario(sc, base=base, observers=[state_digest(live)])
     th.join()
     assert [r.result for r in replies] == [mavlink.MAV_RESULT_ACCEPTED] * 3, replies
@@ -171,14 +173,15 @@ def test_the_same_control_inputs_replayed_fly_the_same_flight(tmp_path):
     assert [round(e.t * NS) for e in events] == [r.time_usec * 1000 for r in replies]
     again: list = []
     replay = Scenario("replay", 12.0, sc.events + events, sc.checks)
-    run_scenario(replay, base=SimConfig.of(backend="inproc"), observers=[state_digest(again)])
+    run_scenario(replay, base=SimConfig.of(board="paper", mount="free",
+                                           backend="inproc"), observers=[state_digest(again)])
     assert len(again) == len(live) > 4000
     assert hashlib.sha256(b"".join(again)).digest() == hashlib.sha256(b"".join(live)).digest()
 
 
 def test_the_channel_answers_bad_input_and_ignores_noise():
     port = free_udp_port()
-    with Sim(SimConfig.of(backend="inproc", control_port=port)) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", control_port=port)) as sim:
         s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         s.bind(("127.0.0.1", 0))
         s.settimeout(0)
@@ -212,7 +215,7 @@ def test_a_taken_or_clashing_port_is_a_clear_error():
     holder.bind(("127.0.0.1", port))
     try:
         with pytest.raises(ValueError, match=f"control port {port}: taken"):
-            Sim(SimConfig.of(backend="inproc", control_port=port))
+            Sim(SimConfig.of(board="paper", mount="free", backend="inproc", control_port=port))
     finally:
         holder.close()
 
@@ -237,7 +240,7 @@ def test_refused_requests_are_logged_as_comments(tmp_path):
     log = tmp_path / "r.control.toml"
     g = ScriptedGcs()
     g.unlock(0.5)
-    with Sim(SimConfig.of(backend="inproc", control_log=str(log)), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend="inproc", control_log=str(log)), g) as sim:
         sim.run(2.0)
         assert not sim.reset().ok
     text = log.read_text()
@@ -260,7 +263,7 @@ def test_a_commanded_reboot_in_the_sil_is_the_same_on_every_backend():
 
         def observe(sim, seen=seen):
             seen.append((sim.t_ns, sim.last_reply.pulse_halfus, sim.plant.state_vector().tobytes()))
-        with Sim(SimConfig.of(backend=backend), g) as sim:
+        with Sim(SimConfig.of(board="paper", mount="free", backend=backend), g) as sim:
             sim.observers.append(observe)
             sim.run(2.0)
         acks = [(t, m.result) for t, m in g.messages if m.get_type() == "COMMAND_ACK"]

@@ -16,6 +16,21 @@ def test_the_papers_sequences_are_all_there():
             "failsafe_outage", "seat_balance"} <= set(SCENARIOS)
 
 
+PAPERS = ("paper_5_1_takeoff", "paper_5_2_pitch", "paper_5_3_roll", "paper_5_4_yaw", "failsafe_outage", "seat_balance")
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_every_bundled_scenario_names_its_board_mount_and_world(name):
+    """A bundled scenario flies what it was written for whatever the defaults (the default board
+    became the gyro board, issue 30): its [sim] says the board, the mount and the world. The
+    paper's (its secs. 5.1-5.4, the failsafe, the lab seat) say the paper's board."""
+    sim = load_scenario(name).sim
+    assert {"board", "mount", "world"} <= set(sim), (name, sim)
+    if name in PAPERS:
+        assert sim["board"] == "paper"
+        assert sim["mount"] == ("seat" if name == "seat_balance" else "free")
+
+
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_scenario_passes_on_the_process_backend(name):
     result = run_scenario(load_scenario(name), base=SimConfig.of(backend="process", pacing=0.0))

@@ -10,7 +10,7 @@ from hexsil.sil.plant.simparams import SimParams
 from hexsil.sil.link.xbee import LinkConfig
 
 # noise, turbulence and a lossy, corrupting link: everything random is seeded
-NOISY = dict(seed=7, params=SimParams(SIM_WIND_SPD=2.0, SIM_WIND_TURB=0.5),
+NOISY = dict(board="paper", mount="free", seed=7, params=SimParams(SIM_WIND_SPD=2.0, SIM_WIND_TURB=0.5),
              link=LinkConfig(loss=0.002, corrupt=0.002))
 
 

@@ -20,7 +20,7 @@ def test_a_minute_of_flight_runs_every_task_at_its_rate(backend):
     for k in range(5):                 # keys through the minute: forward, then yaw, every 10 s
         g.hold({5}, 6.0 + 10 * k, 2.0)
         g.hold({2}, 11.0 + 10 * k, 2.0)
-    with Sim(SimConfig.of(backend=backend, world="ideal"), g) as sim:
+    with Sim(SimConfig.of(board="paper", mount="free", backend=backend, world="ideal"), g) as sim:
         sim.run(SIM_S)
     msgs = g.messages
     # by the firmware's own time (the ground script is fed in batches of simulated time)

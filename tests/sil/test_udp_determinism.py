@@ -12,7 +12,8 @@ def fly(seed: int = 3):
     peer = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     peer.bind(("127.0.0.1", 0))
     peer.settimeout(10.0)
-    cfg = SimConfig.of(backend="inproc", pacing=0.0, seed=seed, udp_out=[f"127.0.0.1:{peer.getsockname()[1]}"])
+    cfg = SimConfig.of(board="paper", mount="free",
+                       backend="inproc", pacing=0.0, seed=seed, udp_out=[f"127.0.0.1:{peer.getsockname()[1]}"])
     down = bytearray()
     try:
         with Sim(cfg) as sim:

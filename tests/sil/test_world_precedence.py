@@ -10,13 +10,13 @@ from hexsil.sil.scenarios import SCENARIO_DIR, load_scenario, scenario_config
 PAPER = sorted(p.stem for p in SCENARIO_DIR.glob("paper_5_*.toml"))
 
 
-def test_the_papers_sec_5_scenarios_pin_the_ideal_world_and_the_seat_does_not():
+def test_the_papers_sec_5_scenarios_pin_the_ideal_world_and_the_seat_the_realistic_one():
     assert PAPER == ["paper_5_1_takeoff", "paper_5_2_pitch", "paper_5_3_roll", "paper_5_4_yaw"]
     # the failsafe's free flight too: the accelerometer-only board cannot fly free in the
     # realistic world (docs/firmware.md); the seat, the paper's own experiment, flies in it
     for name in PAPER + ["failsafe_outage"]:
         assert scenario_config(load_scenario(name)).plant.world == "ideal", name
-    assert "world" not in load_scenario("seat_balance").sim
+    assert load_scenario("seat_balance").sim["world"] == "realistic"        # said, not left to the default
     assert scenario_config(load_scenario("seat_balance")).plant.world == "realistic"
 
 

@@ -13,15 +13,16 @@ FAULTS = dict(params=SimParams(SIM_ENGINE_FAIL=1, SIM_ENGINE_MUL=0.97, SIM_ACC1_
 
 def record_flight(gcs, seconds: float, **settings) -> dict:
     """Fly `gcs`'s script for `seconds` with the faults on (and `settings`, SimConfig.of's flat
-    names): every exchange's pulses and bytes and whether the craft lay crashed then (the plant's
-    truth), the link's hop statistics, the final plant state."""
+    names; the paper's board in free flight unless they say, as these tests were written): every
+    exchange's pulses and bytes and whether the craft lay crashed then (the plant's truth), the
+    link's hop statistics, the final plant state."""
     out = {"pwm": [], "tx": [], "crashed": []}
 
     def watch(sim):
         out["pwm"].append(sim.last_reply.pulse_halfus)
         out["tx"].append(sim.last_reply.tx)
         out["crashed"].append(sim.plant.truth().crashed)
-    with Sim(SimConfig.of(pacing=0.0, **FAULTS, **settings), gcs) as sim:
+    with Sim(SimConfig.of(**{"pacing": 0.0, "board": "paper", "mount": "free", **FAULTS, **settings}), gcs) as sim:
         sim.observers.append(watch)
         sim.run(seconds)
         out["plant"] = sim.plant.state_vector().copy()

@@ -8,13 +8,17 @@ import numpy as np
 from hexsil.sil.plant import Plant, PlantConfig
 
 BASE_RPM = 9340.0  # the paper's base speed for secs. 5.2-5.4
+# the bare plant the physics tests fly: the paper's board (the ADXL335 alone, no parts' sub-step,
+# so any physics step: the gyro board's MPU-6000 model takes 0.25 ms or longer), in free flight
+BARE = {"board": "paper", "mount": "free"}
 
 
 def airborne(af, rpm, *, alt=50.0, **cfg) -> Plant:
     """A plant in free flight at `alt` with its rotors already at `rpm` (direct rpm command);
-    PlantConfig's fields in cfg (world=... included: the default world unless told)."""
+    PlantConfig's fields in cfg (world=... included: the default world unless told; the board
+    BARE's unless told)."""
     rpm = tuple(rpm) if hasattr(rpm, "__len__") else (rpm,) * 6
-    p = Plant(af, PlantConfig(initial_position_ned=(0.0, 0.0, -alt), initial_rpm=rpm, **cfg))
+    p = Plant(af, PlantConfig(initial_position_ned=(0.0, 0.0, -alt), initial_rpm=rpm, **{**BARE, **cfg}))
     p.set_rpm(rpm)
     return p
 
@@ -31,7 +35,7 @@ def exact_calm(af):
 def torque_from_plant(af, rpm, **cfg) -> np.ndarray:
     """Body torque the plant applies at these rotor speeds: I * (dw/dt) at rest, on the seat;
     in the ideal world (identical motors) unless cfg says otherwise."""
-    p = Plant(af, PlantConfig(mount="seat", initial_rpm=tuple(rpm), dt=1e-5, **{"world": "ideal", **cfg}))
+    p = Plant(af, PlantConfig(initial_rpm=tuple(rpm), dt=1e-5, **{**BARE, "mount": "seat", "world": "ideal", **cfg}))
     p.set_rpm(rpm)
     p.advance_steps(1)
     rates = np.array(p.truth().rates_body)

@@ -13,6 +13,10 @@ from hexsil.protocol.mav import Decoder
 from tests.support.pipes import LineReader
 
 HEXSIL = [sys.executable, "-m", "hexsil"]
+# the paper's board in free flight (not its home, the seat): what a test measured on that board
+# before the gyro board became the default names (a test of the default names none)
+PAPER_FREE = ("--board", "paper", "--mount", "free")
+PAPER = PAPER_FREE[:2]           # the paper's board, the test naming its own mount
 BANNER_S = 60.0           # `hexsil sim` prints its banner before any simulating (and any numba compile)
 
 
