@@ -37,17 +37,25 @@ def _headless(args: argparse.Namespace) -> int:
                          f"sends as 255); run it in a terminal, or `{defaults.hexsil_command()} gs --sysid N`")
     print("hexsil run: no terminal here (CI or a pipe), so no ground station window: running headless.",
           flush=True)
-    print("  1) the paper's sec. 5.1 takeoff on the paper's board, flown by the real firmware over the XBee link "
-          "model:", flush=True)
     cfg = replace(sim_config(args), pacing=0.0, pty_link=None, udp_out=(), truth_port=None, control_port=None)
     told = {k: v for k, v in explicit_settings(args).items() if k not in HEADLESS}
-    result = run_scenario(load_scenario(args.scenario or "paper_5_1_takeoff"), base=cfg, overrides=told)
-    print(result.report(), flush=True)
-    print("  2) the plant alone, the paper's sec. 5.1 schedule (Table 1 mass and the paper's 12.25 kg):",
+    # the default board's hover in the realistic world's gusts, then the paper's sec. 5.1 on its board
+    flights = ((args.scenario, "the scenario"),) if args.scenario else (
+        ("gyro_hover", "the gyro board (the default) hovering hands off in the realistic world's gusts"),
+        ("paper_5_1_takeoff", "the paper's sec. 5.1 takeoff on the paper's board"))
+    if not args.scenario and "board" in told:     # --board: that board's flight alone
+        flights = tuple(f for f in flights if load_scenario(f[0]).sim.get("board") == told["board"])
+    passed = True
+    for n, (name, what) in enumerate(flights, 1):
+        print(f"  {n}) {what}, flown by the real firmware over the XBee link model:", flush=True)
+        result = run_scenario(load_scenario(name), base=cfg, overrides=told)
+        print(result.report(), flush=True)
+        passed = passed and result.passed
+    print(f"  {len(flights) + 1}) the plant alone, the paper's sec. 5.1 schedule (Table 1 mass and the paper's 12.25 kg):",
           flush=True)
     af, pcfg = plant_setup(args)
     print(fly_with_paper_compat(af, pcfg, load_schedule("paper-5.1"), Path("out/fly"), plot_png=True), flush=True)
-    return 0 if result.passed else 1
+    return 0 if passed else 1
 
 
 def log_tail(path: Path, lines: int = 12) -> str:
