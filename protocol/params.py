@@ -25,8 +25,9 @@ def _f32(v: float) -> float:
     return struct.unpack("<f", struct.pack("<f", v))[0]
 
 
-def defaults() -> dict[str, float]:
-    return {p.name: _f32(p.default) for p in PARAMS}
+def defaults(board: str = "paper") -> dict[str, float]:
+    """The firmware's defaults as the board's build has them (a parameter's board_defaults)."""
+    return {p.name: _f32(p.default_on(board)) for p in PARAMS}
 
 
 def checked(name: str, value: float) -> float:
@@ -70,9 +71,9 @@ def load_file(path: str | Path) -> dict[str, float]:
     return out
 
 
-def block(values: dict[str, float] | None = None) -> bytes:
-    """The EEPROM block (at ADDR) holding these values, the defaults for the rest."""
-    v = defaults()
+def block(values: dict[str, float] | None = None, board: str = "paper") -> bytes:
+    """The EEPROM block (at ADDR) holding these values, the board's defaults for the rest."""
+    v = defaults(board)
     for name, value in (values or {}).items():
         v[name] = checked(name, value)
     head = MAGIC + struct.pack("<H", TABLE_ID) + b"".join(struct.pack("<f", v[p.name]) for p in PARAMS)
@@ -81,15 +82,15 @@ def block(values: dict[str, float] | None = None) -> bytes:
     return out
 
 
-def block_of(pairs) -> bytes:
-    """A run's block: (NAME, VALUE) pairs (or a dict) over the defaults; none given, no block (b""):
-    the board's EEPROM stays erased and the firmware starts from its defaults."""
-    return block(dict(pairs)) if pairs else b""
+def block_of(pairs, board: str = "paper") -> bytes:
+    """A run's block: (NAME, VALUE) pairs (or a dict) over the board's defaults; none given, no block
+    (b""): the board's EEPROM stays erased and the firmware starts from its defaults."""
+    return block(dict(pairs), board) if pairs else b""
 
 
-def unpack_block(data: bytes) -> dict[str, float] | None:
+def unpack_block(data: bytes, board: str = "paper") -> dict[str, float] | None:
     """The values of a block as the firmware reads it at start; None where it takes the defaults
-    (a bad magic, table id or CRC). A value out of its range reads as its default."""
+    (a bad magic, table id or CRC). A value out of its range reads as its default (the board's)."""
     data = bytes(data[:BLOCK_BYTES])
     if len(data) < BLOCK_BYTES or data[:2] != MAGIC or struct.unpack_from("<H", data, 2)[0] != TABLE_ID or \
             struct.unpack_from("<H", data, BLOCK_BYTES - 2)[0] != crc16(data[:-2]):
@@ -100,5 +101,5 @@ def unpack_block(data: bytes) -> dict[str, float] | None:
         try:
             out[p.name] = checked(p.name, v)
         except ValueError:
-            out[p.name] = _f32(p.default)
+            out[p.name] = _f32(p.default_on(board))
     return out

@@ -442,6 +442,10 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
     d["FW_GF_H_K1_Q24"] = round(3 / tau * dt * (1 << 24))                       # h (units) += e (units) x this >> 24
     d["FW_GF_H_K2_Q20"] = round(3 / tau ** 2 * dt * (Q24 / h_per_m) * (1 << 20))  # vz (Q24 m/s) += e x this >> 20
     d["FW_GF_H_K3_Q24"] = round(1 / tau ** 3 * dt * (Q24 / h_per_m) * (1 << 24))  # bias (Q24 m/s^2) += e x this >> 24
+    # the accelerometer's pull at its largest (HX_GYR_ACC_P's max, the clamped error) fits corr_q8's int16
+    prm = _params(cfg, config)
+    if d["FW_GF_ACC_E_MAX"] * prm["HX_GYR_ACC_P"]["max"] * 64 / G / (1 << 24) >= 32768:
+        raise ValueError(f"{config}: [gyro_flight] acc_error_max_deg: with HX_GYR_ACC_P's max the pull overflows 16 bits")
     for k in ("FW_GF_H_K1_Q24", "FW_GF_H_K2_Q20", "FW_GF_H_K3_Q24", "FW_GF_BIAS_KI", "FW_GF_DTHETA_K", "FW_GF_HEADING_K",
               "FW_GF_RATE_K"):
         if not 0 < d[k] < 65536:
@@ -573,6 +577,12 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
             _check_attitude_gains(prm, axis, 1.0 / b, dt, config, f"{mode.name} {axis}")
             pat_rows.append("{" + ", ".join(str(v) for v in pattern) + "}")
         blocks.append(f"#define FW_{tag}_PATTERN {{ {', '.join(pat_rows)} }}")
+        # the gyro board's rate loop: its gains at their parameters' largest fit int16 (params.c gyro_derive)
+        for axis, name in zip(AXES, ("RLL", "PIT", "YAW")):
+            per = float(d[f"FW_{tag}_RPM_PER_ACC_{axis.upper()}"].rstrip("f"))
+            for term, f in (("P", 1.0), ("I", dt * 128), ("D", 1 / dt / 4)):
+                if prm[f"ATC_RAT_{name}_{term}"]["max"] * per * f >= 32767:
+                    raise ValueError(f"{config}: [params.ATC_RAT_{name}_{term}] max: {mode.name} {axis}'s gain overflows int16")
         # the attitude model's torque table: rate change per tick (Q24 rad/s, scaled 2^20)
         # per (collective rpm x differential rpm) of each motor: 2 A_ai / I_a * dt
         A = mixing_matrix(afg)
@@ -719,6 +729,8 @@ def _params(cfg: dict, config: Path) -> dict:
         if not (isinstance(bd, dict) and all(b in list_boards() and _number(v) and lo <= v <= hi for b, v in bd.items())):
             raise ValueError(f"{config}: [params.{name}] board_defaults: {{board = value}} with boards of "
                              f"sil/airframe/boards and values within [min, max]")
+        if any((p["integer"] and not float(v).is_integer()) or (values and int(v) not in values) for v in bd.values()):
+            raise ValueError(f"{config}: [params.{name}] board_defaults: whole numbers for an integer, one of its values")
         out_bd = {b: float(v) for b, v in sorted(bd.items())}
         out[name] = {"board_defaults": out_bd, "default": float(dflt), "min": float(lo), "max": float(hi), "units": str(p["units"]),
                      "integer": p["integer"], "doc": str(p["doc"]), "values": values,

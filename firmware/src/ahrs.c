@@ -9,6 +9,7 @@
 #define ONE_Q30 (1L << 30)
 #define PI_Q24 52707179L
 #define LEVEL_N (1U << FW_LEVEL_SAMPLES_LOG2)
+#define BIAS_MAX_Q20 (512L << 20) /* the learnt bias within 512 counts (31 deg/s: the part's +-20 and its drift) */
 _Static_assert(FW_GF_CAL_LOG2 <= 16 && FW_LEVEL_SAMPLES_LOG2 <= 16, "the sums of 16-bit samples fit 32 bits");
 _Static_assert((FW_BOARD_MPU6000_SIGN_X) == 1, "a mounting keeps the sensor's x forward");
 
@@ -130,8 +131,8 @@ static void settle(fc_t *fc, const int32_t e[3], uint8_t trusted)
 static void read_accel(fc_t *fc)
 {
     ahrs_t *a = &fc->ahrs;
-    a->acc[0] = (int16_t)(fc->mpu.raw[0] - a->acc_off[0]);
-    a->acc[1] = (int16_t)(body(fc->mpu.raw[1], FW_BOARD_MPU6000_SIGN_Y) - a->acc_off[1]);
+    a->acc[0] = (int16_t)fix_clamp((int32_t)fc->mpu.raw[0] - a->acc_off[0], -32767, 32767); /* full scale stays full */
+    a->acc[1] = (int16_t)fix_clamp((int32_t)body(fc->mpu.raw[1], FW_BOARD_MPU6000_SIGN_Y) - a->acc_off[1], -32767, 32767);
     a->acc[2] = body(fc->mpu.raw[2], FW_BOARD_MPU6000_SIGN_Z);
 }
 
@@ -170,7 +171,7 @@ static void correct(fc_t *fc)
         if (trusted) {
             a->corr_q8[i] = (int16_t)fix_mul_u16(e[i], fc->gyro_gains.acc_kp_q24, 24);
             /* Q20: the floor's half-LSB a step stays far under the bias's own noise (Q16's would not) */
-            a->bias_q20[i] -= fix_mul_u16(e[i], FW_GF_BIAS_KI, 20);
+            a->bias_q20[i] = fix_clamp(a->bias_q20[i] - fix_mul_u16(e[i], FW_GF_BIAS_KI, 20), -BIAS_MAX_Q20, BIAS_MAX_Q20);
         }
         a->bias_q8[i] = fix_asr32(a->bias_q20[i] + 2048, 12);
     }
@@ -194,7 +195,13 @@ void ahrs_step(fc_t *fc)
     ahrs_t *a = &fc->ahrs;
     if (!mpu6000_ready(fc)) {
         if (!a->cal_done) cal_restart(a);
-        return; /* the last estimate stays: a part that fails in flight is reported, not flown on */
+        /* the last attitude stays (a part that fails in flight is reported, not flown on), but no
+         * rate: the rate loop must not hold against a phantom one */
+        for (uint8_t i = 0; i < 3; i++) {
+            a->w_q2[i] = 0;
+            fc->att[i].rate_q24 = 0;
+        }
+        return;
     }
     int16_t g[3];
     gyro_body(fc, g);
@@ -233,11 +240,16 @@ void ahrs_step(fc_t *fc)
 void ahrs_level_sample(fc_t *fc)
 {
     ahrs_t *a = &fc->ahrs;
-    if (!mpu6000_ready(fc)) return;
+    if (!mpu6000_ready(fc)) {
+        a->lvl_n = 0; /* a sample missed: this calibration is no good (ahrs_level_done) */
+        return;
+    }
     if (fc->level_n == 1) { /* the level calibration's first sample (accel.c counted it just now) */
         cal_restart(a);
         for (uint8_t i = 0; i < 3; i++) a->lvl_acc[i] = 0;
+        a->lvl_n = 0;
     }
+    a->lvl_n++;
     int16_t g[3];
     gyro_body(fc, g);
     if (a->cal_n != 0xFFFFU && !cal_add(a, g)) a->cal_n = 0xFFFFU; /* moved: the boot's bias stays */
@@ -246,9 +258,14 @@ void ahrs_level_sample(fc_t *fc)
     a->lvl_acc[2] += body(fc->mpu.raw[2], FW_BOARD_MPU6000_SIGN_Z);
 }
 
-void ahrs_level_done(fc_t *fc)
+uint8_t ahrs_level_done(fc_t *fc)
 {
     ahrs_t *a = &fc->ahrs;
+    /* every sample of the ESC start, the craft still through them (the gyro's spread) */
+    if (a->lvl_n != LEVEL_N || a->cal_n != LEVEL_N) {
+        a->cal_n = 0;
+        return 0;
+    }
     /* the offsets, and 1 g as the part reads it: the means of the ESC start's samples */
     a->acc_off[0] = (int16_t)fix_asr32(a->lvl_acc[0] + (int32_t)(LEVEL_N / 2), FW_LEVEL_SAMPLES_LOG2);
     a->acc_off[1] = (int16_t)fix_asr32(a->lvl_acc[1] + (int32_t)(LEVEL_N / 2), FW_LEVEL_SAMPLES_LOG2);
@@ -259,7 +276,7 @@ void ahrs_level_done(fc_t *fc)
         a->a_int = (uint8_t)(k >> 16);
         a->a_frac = (uint16_t)k;
     }
-    if (a->cal_n == LEVEL_N) cal_take(a, FW_LEVEL_SAMPLES_LOG2); /* still through the ESC start: the freshest bias */
+    cal_take(a, FW_LEVEL_SAMPLES_LOG2); /* still through the ESC start: the freshest bias */
     a->cal_n = 0;
     /* level, by definition, as the ADXL335's calibration defines it */
     a->v[0] = 0;
@@ -268,6 +285,7 @@ void ahrs_level_done(fc_t *fc)
     a->heading_q24 = 0;
     for (uint8_t i = 0; i < 3; i++) a->resid[i] = 0;
     read_accel(fc);
+    return 1;
 }
 
 uint8_t ahrs_unlock_refusal(const fc_t *fc)
@@ -284,7 +302,9 @@ int32_t ahrs_accel_up_q24(const fc_t *fc)
     /* f . v: the specific force along world-down (counts x Q14); at rest -1 g */
     int32_t f_down = fix_mul_ss(a->acc[0], ahrs_v14(fc, 0)) + fix_mul_ss(a->acc[1], ahrs_v14(fc, 1)) +
                      fix_mul_ss(a->acc[2], ahrs_v14(fc, 2));
-    int32_t up = -f_down - (int32_t)a->g_counts * 16384L; /* counts Q14, up positive */
+    /* counts Q14, up positive; within +-2^28 (16 g: the part's full scale is 8) so that a_int (<= 4:
+     * 1 g reads at least half its nominal counts) times it fits */
+    int32_t up = fix_clamp(-f_down - (int32_t)a->g_counts * 16384L, -(1L << 28), 1L << 28);
     return up * a->a_int + fix_mul_u16(up, a->a_frac, 16);
 }
 #endif

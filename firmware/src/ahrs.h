@@ -31,7 +31,7 @@ void ahrs_init(fc_t *fc);
 void ahrs_step(fc_t *fc);
 /* the ESC start's samples (a tick each), and the level calibration's end: level is v = down */
 void ahrs_level_sample(fc_t *fc);
-void ahrs_level_done(fc_t *fc);
+uint8_t ahrs_level_done(fc_t *fc); /* 0: a sample missed, or the craft moved: the unlock is refused */
 /* 0: ready for an unlock; else the STATUSTEXT event that says why not */
 uint8_t ahrs_unlock_refusal(const fc_t *fc);
 /* a_up, Q24 m/s^2: the vertical acceleration (specific force along v, less the calibrated 1 g) */

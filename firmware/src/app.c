@@ -117,7 +117,13 @@ void app_control_tick(fc_t *f)
             }
 #endif
 #if FW_BOARD_HAS_MPU6000
-            ahrs_level_done(f);
+            if (!ahrs_level_done(f)) { /* the MPU-6000 missed samples, or the gyro saw the craft move */
+                status_post(f, EV_LEVEL_REFUSED, 0);
+                if (f->level_refusals < UINT16_MAX) f->level_refusals++;
+                arming_level_decided(f, 0); /* ...DENIED */
+                arming_lock(f);
+                break;
+            }
 #else
             attitude_level(f);
 #endif
@@ -165,7 +171,7 @@ void app_control_tick(fc_t *f)
         /* the motors reach their takeoff speed as the phase ends: watch the climb a while more */
         if (f->now_us - f->phase_since_us < FW_TAKEOFF_WATCH_MS * 1000UL) attitude_watch_takeoff(f);
 #if FW_BOARD_HAS_MPU6000
-        if (!f->held) airborne_estimate(f);
+        if (!f->held && !f->landed) airborne_estimate(f); /* landed: the barometer's reference follows (below) */
         f->collective_rpm = vertical_flying_collective(f);
         if (f->landed) {
             stabilize_reset(f); /* on the ground at idle: nothing to integrate */

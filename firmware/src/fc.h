@@ -99,6 +99,7 @@ typedef struct {
     int32_t cal_sum[3];
     int16_t cal_min[3], cal_max[3];
     int32_t lvl_acc[3];    /* the level calibration's sums (ESC start), beside the ADXL335's */
+    uint16_t lvl_n;        /* ...its samples (every one needed) */
     uint16_t settled_ticks; /* the accelerometer agrees with the estimate, ticks in a row */
     uint16_t quiet_ticks;  /* ticks since a tilt key was last held (saturating) */
 } ahrs_t;
@@ -130,6 +131,8 @@ typedef struct {
     int32_t h_baro_u;      /* the last pressure's height over the reference, h units */
     int32_t e_u;           /* ...less the estimate's then: the filter's correction */
     int32_t bias_q24;      /* the accelerometer's vertical bias, m/s^2 Q24 (the filter's third state) */
+    uint8_t usable_last;   /* the barometer was usable the tick before */
+    uint8_t lost;          /* ...and is not this tick */
 } height_t;
 #endif
 

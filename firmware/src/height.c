@@ -5,6 +5,7 @@
 #include "ahrs.h"
 #include "fixmath.h"
 #include "ms5611.h"
+#include "vertical.h"
 
 #define DT_Q24 ((int32_t)(((int64_t)FW_CONTROL_DT_US << 24) / 1000000))
 #define DP_MAX_Q8 (7000L << 8)          /* +-7000 Pa: some 600 m, past any height flown here */
@@ -48,6 +49,9 @@ void height_ground(fc_t *fc)
     height_t *h = &fc->height;
     h->e_u = 0;
     h->h_baro_u = 0;
+    /* before a flight the accelerometer's 1 g is measured again (ahrs.h): its bias from zero */
+    if (fc->phase != PHASE_FLYING) h->bias_q24 = 0;
+    h->usable_last = height_usable(fc);
     if (!fresh(fc)) return;
     int32_t p_q8 = fc->baro.press_pa * 256L;
     if (!h->ref_ok) {
@@ -71,11 +75,15 @@ static int32_t baro_height(const fc_t *fc)
 void height_step(fc_t *fc)
 {
     height_t *h = &fc->height;
-    if (height_usable(fc) && fresh(fc)) {
+    uint8_t usable = height_usable(fc);
+    h->lost = h->usable_last && !usable; /* this tick: the vertical law's fallback begins afresh (vertical.c) */
+    h->usable_last = usable;
+    if (usable && fresh(fc)) {
         h->h_baro_u = baro_height(fc);
         h->e_u = h->h_baro_u - fc->h_u;
-    } else if (!height_usable(fc)) {
+    } else if (!usable) {
         h->e_u = 0; /* the accelerometer alone */
+        vertical_drift(fc); /* ...and the fallback's bounds on its drift grow, as the paper board's */
     }
     int32_t e = fix_clamp(h->e_u, -H_MAX_U / 8, H_MAX_U / 8);
     h->bias_q24 = fix_clamp(h->bias_q24 + fix_mul_u16(e, FW_GF_H_K3_Q24, 24), -BIAS_MAX_Q24, BIAS_MAX_Q24);

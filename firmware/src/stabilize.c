@@ -4,6 +4,7 @@
 #if FW_BOARD_HAS_MPU6000
 #include "ahrs.h"
 #include "fixmath.h"
+#include <hexsil_keys.h>
 
 #define PI_Q24 52707179L
 /* the bounds, for an axis known at compile time (each call below): folded to immediates, no table */
@@ -54,6 +55,16 @@ static void angle_loop(fc_t *fc, int32_t rt[3])
     stab_t *s = &fc->stab;
     int32_t roll_t = fix_mul_ss(fc->tilt_per_unit, fc->in_axis[IN_Y]);
     int32_t pitch_t = fix_mul_ss((int16_t)-fc->tilt_per_unit, fc->in_axis[IN_X]); /* forward: nose down */
+    if (roll_t && pitch_t) { /* both keys: the lean, not each axis, within ANGLE_MAX (as ArduPilot) */
+        int16_t r14 = (int16_t)fix_asr32(roll_t, 10), p14 = (int16_t)fix_asr32(pitch_t, 10);
+        int32_t max14 = fix_asr32(fix_mul_ss(fc->tilt_per_unit, KEY_AXIS_FULL_SCALE), 10);
+        uint32_t n2 = (uint32_t)fix_mul_ss(r14, r14) + (uint32_t)fix_mul_ss(p14, p14);
+        if (n2 > (uint32_t)(max14 * max14)) {
+            uint16_t k = (uint16_t)fix_udiv((uint32_t)max14 << 15, fix_isqrt(n2)); /* Q15, < 1 */
+            roll_t = fix_mul_u16(roll_t, k, 15 + 1) * 2;
+            pitch_t = fix_mul_u16(pitch_t, k, 15 + 1) * 2;
+        }
+    }
     int16_t vt[3] = {0, 0, 16384};
     if (roll_t || pitch_t) { /* down as seen by a body rolled, then pitched, so */
         int16_t sr, cr, sp, cp;

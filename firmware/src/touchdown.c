@@ -3,16 +3,17 @@
 #include "vertical.h"
 
 #if FW_BOARD_HAS_MS5611
-#include "height.h"
 #define STILL_Q24 (FW_GF_LAND_VZ_MAX_MMS * 16777L) /* the height filter's |climb| under this: stopped */
 #endif
 
 static uint8_t more_than_thrust(fc_t *fc)
 {
 #if FW_BOARD_HAS_MS5611
-    /* the barometer's land detector beside it (ArduPilot's: no climb or descent): a gust in a descent
-     * can read as the ground for 300 ms; a craft still descending by the barometer is not down */
-    if (height_usable(fc) && (fc->vz_q24 > STILL_Q24 || fc->vz_q24 < -STILL_Q24)) return 0;
+    /* the height filter's land detector beside it (ArduPilot's: no climb or descent): a gust in a
+     * descent can read as the ground for 300 ms; a craft still descending by the barometer is not down.
+     * A barometer lost in flight leaves the accelerometer's filter, its bias learnt: still the better
+     * judge (a fallback's probe push read as the ground stopped the motors at 26 m) */
+    if (fc->vz_q24 > STILL_Q24 || fc->vz_q24 < -STILL_Q24) return 0;
 #endif
     return -fc->acc_x16[2] > vertical_predicted_x16(fc) + FW_TOUCHDOWN_MARGIN_X16;
 }

@@ -124,6 +124,23 @@ __attribute__((always_inline)) static inline int32_t learn_trim(fc_t *fc)
 void vertical_learn(fc_t *fc) { (void)learn_trim(fc); }
 #endif
 
+/* how far the estimate may be off by now, at the worst bias since the takeoff (where the craft
+ * stood still): the fallback starts from it */
+/* capped: the bound's width grows with the flight's time, and after a long one the honest
+ * start alone would push the craft down faster than its drag lets the touchdown check tell
+ * a descent from the ground (past ~4.7 m/s); past the caps the escalation under the ground
+ * answers for what is left */
+__attribute__((always_inline)) static inline void drift(fc_t *fc)
+{
+    fc->drift_v_q24 = fix_clamp(fc->drift_v_q24 + FW_FB_BIAS_Q24, 0, FW_FB_DRIFT_V_MAX_Q24);
+    fc->drift_h_u = fix_clamp(fc->drift_h_u + fix_asr32(fc->drift_v_q24 + (1L << (FW_VERT_H_SHIFT - 1)), FW_VERT_H_SHIFT), 0,
+                              FW_FB_DRIFT_H_MAX_U);
+}
+
+#if FW_BOARD_HAS_MS5611
+void vertical_drift(fc_t *fc) { drift(fc); }
+#endif
+
 void vertical_estimate(fc_t *fc)
 {
     int32_t fz = learn_trim(fc);
@@ -136,15 +153,7 @@ void vertical_estimate(fc_t *fc)
     fc->vz_q24 = fix_clamp(fc->vz_q24 + (fix_mul_su((int16_t)up, FW_VZ_PER_X16_Q8) >> 8) + fc->vz_fix_q24, -VZ_MAX_Q24,
                            VZ_MAX_Q24);
     fc->h_u = fix_clamp(fc->h_u + fix_asr32(fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1)), FW_VERT_H_SHIFT), -H_MAX_U, H_MAX_U);
-    /* how far the estimate may be off by now, at the worst bias since the takeoff (where the craft
-     * stood still): the fallback starts from it */
-    /* capped: the bound's width grows with the flight's time, and after a long one the honest
-     * start alone would push the craft down faster than its drag lets the touchdown check tell
-     * a descent from the ground (past ~4.7 m/s); past the caps the escalation under the ground
-     * answers for what is left */
-    fc->drift_v_q24 = fix_clamp(fc->drift_v_q24 + FW_FB_BIAS_Q24, 0, FW_FB_DRIFT_V_MAX_Q24);
-    fc->drift_h_u = fix_clamp(fc->drift_h_u + fix_asr32(fc->drift_v_q24 + (1L << (FW_VERT_H_SHIFT - 1)), FW_VERT_H_SHIFT), 0,
-                              FW_FB_DRIFT_H_MAX_U);
+    drift(fc);
 }
 
 static void fallback_begin(fc_t *fc)
@@ -262,12 +271,13 @@ uint16_t vertical_collective(fc_t *fc)
                                       -((int32_t)FW_VERT_P_MAX_RPM << 20), 0);
         c += fix_asr32(fc->descent_i_q20, 20);
 #if FW_BOARD_HAS_MS5611
-        if (!height_usable(fc)) /* the barometer's estimate needs no fallback while it answers (height.h) */
+        /* the barometer's estimate needs no fallback while it answers (height.h); lost in the descent,
+         * the fallback begins again from the estimate now, its drift bounds growing from the loss */
+        if (fc->height.lost) fallback_begin(fc);
+        if (!height_usable(fc))
 #endif
-        {
             hi = fallback_cap(fc);
-            fallback_follow(fc);
-        }
+        fallback_follow(fc); /* every descent: a barometer lost in it finds the model's state current */
     }
     return (uint16_t)fix_clamp(c, FW_IDLE_RPM, hi);
 }

@@ -41,6 +41,8 @@ void vertical_estimate(fc_t *fc);
 #if FW_BOARD_HAS_MS5611
 /* The gyro board's airborne tick: the trim's learning alone (the estimate is height.h's) */
 void vertical_learn(fc_t *fc);
+/* ...and, the barometer lost, the fallback's bounds on the estimate's drift grow (vertical_estimate's) */
+void vertical_drift(fc_t *fc);
 #endif
 /* A flying, free craft: the collective, rpm. */
 uint16_t vertical_collective(fc_t *fc);

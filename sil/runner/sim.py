@@ -194,7 +194,8 @@ class Sim:
         self._serial = 0
         board = self.plant.board
         self.fw = open_backend(cfg.backend, baud=cfg.link.baud, frame=af.frame_mode, vert_mode=cfg.vert_mode,
-                               asan=cfg.asan, avr=cfg.avr, params=fw_param_block(cfg.fw_params),
+                               asan=cfg.asan, avr=cfg.avr,
+                               params=fw_param_block(cfg.fw_params, cfg.firmware_board or board.name),
                                firmware_board=cfg.firmware_board or board.name, board_id=board.id,
                                prom=self.plant.ms5611_prom() if board.has("ms5611") else None)
         if cfg.pacing > 0:

@@ -244,3 +244,12 @@ def test_the_command_line_refuses_a_bad_parameter_file(tmp_path):
     r = subprocess.run([sys.executable, "-m", "hexsil", "run", "--params", str(f), "--duration", "1"],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "bad.parm:1: FS_GCS_TIMEOUT = 0.1: out of its range 1..60 s" in r.stderr, r.stderr
+
+
+def test_a_boards_own_defaults_are_in_its_block():
+    """board_defaults (firmware/config.toml): the gyro board's angle loop defaults to ArduPilot's 4.5,
+    the paper's law keeps its 2.22; the block a run writes (a --fw-param) keeps each board's own."""
+    assert P.defaults("gyro")["ATC_ANG_RLL_P"] == 4.5 and P.defaults("gyro")["ATC_ANG_PIT_P"] == 4.5
+    assert abs(P.defaults("paper")["ATC_ANG_RLL_P"] - 2.2222222) < 1e-6
+    assert P.unpack_block(P.block({"FS_GCS_TIMEOUT": 3.0}, "gyro"), "gyro")["ATC_ANG_RLL_P"] == 4.5
+    assert abs(P.unpack_block(P.block({"FS_GCS_TIMEOUT": 3.0}))["ATC_ANG_RLL_P"] - 2.2222222) < 1e-6

@@ -119,3 +119,30 @@ def test_the_harness_presses_unlock_again_and_says_why_it_never_flew():
     assert len(r.failed()) == len(r.GOALS)
     assert r.flight.texts.count("Board mismatch: built for gyro") > GIVE_UP_S / 2, "one refusal per press"
     assert "MPU6000: not found" in r.flight.texts and "never took off" in r.report()
+
+
+# --- the barometer lost in flight: a degraded mode, its safety held --------------------------
+
+@pytest.mark.parametrize("seed", (1, 2, 4))
+def test_a_barometer_lost_in_flight_never_stops_the_motors_in_the_air(seed):
+    """SIM_BARO_DISABLE at ~28 m in a hover, the link silent 20 s later: the height filter runs on the
+    accelerometer alone, the failsafe's descent takes the thrust model's fallback again (vertical.c),
+    and the touchdown needs the filter's climb rate still (touchdown.c; without it a probe push read as
+    the ground stopped the motors at 26 m, seed 1). Wherever the craft is at the end, its motors have
+    not stopped above the ground, and it has not crashed."""
+    from hexsil.sil.scenarios.run import run_scenario
+    from hexsil.sil.scenarios.scenario import Event, Scenario
+    from hexsil.sil.runner import SimConfig
+    events = (Event(1.5, "unlock"), Event(3.5, "hold", keys=(7,), for_s=28.0),
+              Event(40.0, "param", params=("SIM_BARO_DISABLE=1",)), Event(60.0, "silence", for_s=200.0))
+    sim = {"backend": "inproc", "seed": seed, "board": "gyro", "world": "realistic", "mount": "free",
+           "params": ["SIM_WIND_TURB=1.5", f"SIM_ENGINE_FAIL={1 << (seed - 1) % 6}", "SIM_ENGINE_MUL=0.95"]}
+    r = run_scenario(Scenario("baro-lost", 200.0, events, (), sim), SimConfig(pacing=0.0), sample_dt=0.1)
+    s = r.samples
+    at_loss = next(x for x in s if x["t"] >= 40.0)
+    assert at_loss["alt"] > 20.0, f"the climb reached {at_loss['alt']:.1f} m"
+    in_air_stopped = [x["t"] for x in s if x["t"] > 40.0 and x["alt"] > 0.3 and max(x[f"rpm{i}"] for i in range(1, 7)) < 100]
+    assert not in_air_stopped, f"motors stopped at {in_air_stopped[0]:.1f} s in the air"
+    assert s[-1]["crashed"] == 0
+    if s[-1]["touchdowns"]:
+        assert s[-1]["first_touchdown_speed"] < 1.5, f"touchdown {s[-1]['first_touchdown_speed']:.2f} m/s"
