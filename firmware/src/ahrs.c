@@ -7,7 +7,6 @@
 
 #define CAL_N (1U << FW_GF_CAL_LOG2)
 #define ONE_Q30 (1L << 30)
-#define PI_Q24 52707179L
 #define LEVEL_N (1U << FW_LEVEL_SAMPLES_LOG2)
 #define BIAS_MAX_Q20 (512L << 20) /* the learnt bias within 512 counts (31 deg/s: the part's +-20 and its drift) */
 _Static_assert(FW_GF_CAL_LOG2 <= 16 && FW_LEVEL_SAMPLES_LOG2 <= 16, "the sums of 16-bit samples fit 32 bits");
@@ -81,13 +80,6 @@ static void begin_from_accel(ahrs_t *a)
     a->heading_q24 = 0;
     a->running = 1;
     a->settled_ticks = 0;
-}
-
-static int32_t wrap_pi(int32_t x)
-{
-    if (x > PI_Q24) return x - 2 * PI_Q24;
-    if (x < -PI_Q24) return x + 2 * PI_Q24;
-    return x;
 }
 
 /* roll and pitch from v, for telemetry only (fc->att[*].angle_q24): atan2 on v's Q14 */
@@ -232,7 +224,7 @@ void ahrs_step(fc_t *fc)
     turn(a, v14);
     /* the heading: the rate about the vertical, w . v */
     int32_t up = fix_mul_ss(a->w_q2[0], v14[0]) + fix_mul_ss(a->w_q2[1], v14[1]) + fix_mul_ss(a->w_q2[2], v14[2]);
-    a->heading_q24 = wrap_pi(a->heading_q24 + fix_mul_u16(up, FW_GF_HEADING_K, 24));
+    a->heading_q24 = fix_wrap_pi(a->heading_q24 + fix_mul_u16(up, FW_GF_HEADING_K, 24));
     fc->att[AX_YAW].angle_q24 = a->heading_q24;
     if ((fc->ticks & 7U) == 3) euler(fc);
 }

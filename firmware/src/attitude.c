@@ -3,16 +3,8 @@
 #include "mixer.h"
 
 #define DT_Q24 ((int32_t)(((int64_t)FW_CONTROL_DT_US << 24) / 1000000))
-#define PI_Q24 52707179L            /* pi, Q24 */
 #define RATE_MAX_Q24 (50L << 24)    /* 50 rad/s: past any rate a craft lives through */
 
-/* an angle within (-2 pi, 2 pi) back into [-pi, pi]: the short way round */
-static int32_t wrap_pi(int32_t a)
-{
-    if (a > PI_Q24) return a - 2 * PI_Q24;
-    if (a < -PI_Q24) return a + 2 * PI_Q24;
-    return a;
-}
 
 /* PD gains in whole rpm per rad (per rad/s): 16-bit factors, so the law needs two 16x32 products
  * instead of 64-bit ones. They are the parameters' (axis_gains_t, fc->tune.gains: params.h, for
@@ -138,7 +130,7 @@ void attitude_watch_takeoff(fc_t *fc)
  * no disturbance and no integral. */
 static void resync(axis_state_t *st, int32_t acc_q24)
 {
-    int32_t moved = wrap_pi(acc_q24 - st->outside_from_q24); /* roll reads the whole circle */
+    int32_t moved = fix_wrap_pi(acc_q24 - st->outside_from_q24); /* roll reads the whole circle */
     st->angle_q24 = acc_q24;
     st->rate_q24 = fix_mul_u16(moved, FW_RESYNC_RATE_K, 16) * (1L << FW_RESYNC_RATE_SHL); /* / the excursion's time */
     st->dist_q24 = 0;
@@ -245,7 +237,7 @@ void attitude_propagate(fc_t *fc)
         /* the estimate stays an attitude whatever the inputs (the fuzzer's ADC and timing): a
          * rate within +-RATE_MAX and an angle within +-pi, so every sum with it fits 32 bits */
         st->rate_q24 = fix_clamp(st->rate_q24 + fix_mul_u16(s, c, 24) + st->dist_q24, -RATE_MAX_Q24, RATE_MAX_Q24);
-        st->angle_q24 = wrap_pi(st->angle_q24 + fix_mul_u16(st->rate_q24, DT_Q24, 24));
+        st->angle_q24 = fix_wrap_pi(st->angle_q24 + fix_mul_u16(st->rate_q24, DT_Q24, 24));
     }
     /* the accelerometer's view corrects the model where it can see gravity */
     correct(&fc->tune, &fc->att[AX_ROLL], fc->roll_acc_q24, fc->held);

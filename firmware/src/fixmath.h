@@ -294,6 +294,14 @@ int32_t fix_atan2(int32_t y, int32_t x);
 int32_t fix_atan2_s16(int16_t y, int16_t x);
 /* floor(sqrt(v)) */
 uint32_t fix_isqrt(uint32_t v);
+#define FIX_PI_Q24 52707179L /* pi, Q24 rad */
+/* an angle within (-2 pi, 2 pi) back into [-pi, pi]: the short way round */
+static inline int32_t fix_wrap_pi(int32_t a)
+{
+    if (a > FIX_PI_Q24) return a - 2 * FIX_PI_Q24;
+    if (a < -FIX_PI_Q24) return a + 2 * FIX_PI_Q24;
+    return a;
+}
 static inline int32_t fix_clamp(int32_t v, int32_t lo, int32_t hi)
 {
     return v < lo ? lo : (v > hi ? hi : v);

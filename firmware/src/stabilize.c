@@ -6,7 +6,6 @@
 #include "fixmath.h"
 #include <hexsil_keys.h>
 
-#define PI_Q24 52707179L
 /* the bounds, for an axis known at compile time (each call below): folded to immediates, no table */
 #define RATE_MAX(i) (((const int32_t[3])FW_GF_RATE_MAX_Q24)[i])
 #define OUT_MAX(i) (((const int16_t[3])FW_GF_OUT_MAX)[i])
@@ -40,13 +39,6 @@ static void sincos14(int32_t x, int16_t *s, int16_t *c)
     *c = (int16_t)(16384 - x2 / 2 + (int16_t)fix_asr32(fix_mul_ss(x4, 683), 14));
 }
 _Static_assert(FW_TILT_PER_UNIT_PER_CDEG * 2500.0f * 1000.0f < 0.5f * 16777216.0f, "ANGLE_MAX's largest tilt is within sincos14's range");
-
-static int32_t wrap_pi(int32_t x)
-{
-    if (x > PI_Q24) return x - 2 * PI_Q24;
-    if (x < -PI_Q24) return x + 2 * PI_Q24;
-    return x;
-}
 
 /* the angle loop: the body rates asked, Q24 rad/s */
 static void angle_loop(fc_t *fc, int32_t rt[3])
@@ -86,7 +78,7 @@ static void angle_loop(fc_t *fc, int32_t rt[3])
         up = fix_mul_ss(fc->yaw_per_unit, fc->in_axis[IN_R]);
         s->yaw_hold_q24 = fc->ahrs.heading_q24;
     } else {
-        up = fix_mul_u16(wrap_pi(s->yaw_hold_q24 - fc->ahrs.heading_q24), g->ang_q12[2], 16) * 16;
+        up = fix_mul_u16(fix_wrap_pi(s->yaw_hold_q24 - fc->ahrs.heading_q24), g->ang_q12[2], 16) * 16;
     }
     up = fix_clamp(up, -RATE_MAX(2), RATE_MAX(2));
     rt[0] += ahrs_mul_s32s16(up, v0, 16) * 4; /* along v: Q24 x Q14 >> 14 */
