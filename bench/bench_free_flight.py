@@ -6,7 +6,7 @@ tests/sil/test_free_flight.py). inf: nothing to measure (no height held, never l
 down during the tilt key's window; -inf the tilt toward the key, likewise):
 
 - hands off 120 s after a climb to 5 m: the true tilt's peak, the true height's peak error from
-  the height held, from 10 s after the release;
+  the height held, from 10 s after the release (and the heading's drift: the gyro's bias left);
 - a tilt key (3, 4, 5, 6) held 2 s, released: the time to level (under 1 deg), the overshoot;
 - the failsafe from 10, 50 and 100 m: the first touchdown's speed, the contacts, the motors
   stopping in the air;
@@ -26,18 +26,22 @@ from hexsil.sil.scenarios.free_flight import (FAILSAFE_HEIGHTS_M, TILT_KEYS, Hov
 
 def summarize(title: str, records) -> None:
     """records: flown one at a time, each kept only for its figures (a flight's samples are large)."""
-    goals, figures, met, crashed = (), [], [], 0
+    goals, figures, met, crashed, also = (), [], [], 0, {}
     for r in records:
         goals = r.GOALS
         figures.append([getattr(r, g.figure) for g in goals])
         met.append([g.met(r) for g in goals])
         crashed += r.flight.last()["crashed"]
+        for what, name, unit in getattr(r, "ALSO", ()):
+            also.setdefault((what, unit), []).append(abs(getattr(r, name)))
     print(f"{title}, {len(figures)} flights, {crashed} crashed:")
     for i, g in enumerate(goals):
         values = [f[i] for f in figures]
         unit = f" {g.unit}" if g.unit else ""
         print(f"  {g.what}: median {statistics.median(values):.2f}{unit}, worst {g.worst(values):.2f}{unit} "
               f"(goal {'>=' if g.above else '<='} {g.limit:g}); {sum(m[i] for m in met)} of {len(met)} met")
+    for (what, unit), values in also.items():   # figures beside the goals (their magnitudes)
+        print(f"  {what}: median {statistics.median(values):.2f} {unit}, worst {max(values):.2f} {unit}")
 
 
 def main() -> int:

@@ -168,6 +168,8 @@ class HandsOff(Study):
     tilt_peak_deg: float      # the true tilt's peak in the window
     estimate_error_m: float   # the firmware's height estimate's peak error in the window (its own zero: takeoff)
     contacts: int             # touchdowns since the takeoff (0: it stayed up)
+    heading_drift_dps: float  # the true heading's mean rate in the window, no yaw key held (the gyro's bias left)
+    ALSO: ClassVar[tuple] = (("heading drift, no goal", "heading_drift_dps", "deg/s"),)   # measured beside the goals
 
 
 @dataclass(frozen=True)
@@ -197,8 +199,10 @@ def hands_off(seed: int, kind: type[HandsOff] = Hold, *, sim: dict | None = None
     up = len(first) > 0 and not any(f.samples[i]["on_ground"] for i in first)
     held = float(f.alt[first].mean()) if up else math.nan    # on the ground is no height held (a crash lies at 0)
     est = np.array([f.samples[i]["height_est"] - f.alt[i] for i in w])
+    yaw = np.unwrap(np.radians([f.samples[i]["yaw_deg"] for i in w]))
+    drift = float(np.degrees(yaw[-1] - yaw[0]) / (f.t[w[-1]] - f.t[w[0]])) if len(w) > 1 else math.nan
     return kind(f, seed, pilot.takeoff_s, release, t0, t1, held, _peak(np.abs(f.alt[w] - held)) if up else math.inf,
-                _peak(f.tilt_deg[w]), _peak(np.abs(est)), f.last()["touchdowns"])
+                _peak(f.tilt_deg[w]), _peak(np.abs(est)), f.last()["touchdowns"], drift)
 
 
 @dataclass(frozen=True)
