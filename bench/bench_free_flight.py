@@ -11,17 +11,20 @@ down during the tilt key's window; -inf the tilt toward the key, likewise):
 - the failsafe from 10, 50 and 100 m: the first touchdown's speed, the contacts, the motors
   stopping in the air;
 - a 10-minute hover: the true height's peak error;
-- 8 held from 5 m: the first touchdown's speed.
+- 8 held from 5 m: the first touchdown's speed;
+- the gyro's temperature calibration learnt on the ground (the goals' board has it, once per
+  seed: free_flight.calibrated): the slopes' error against the part's, the time it took; and the
+  hands-off flight again on the uncalibrated board, for comparison.
 
-    .venv/bin/python bench/bench_free_flight.py [--seeds N] [--board B --world W --mount M]
+    .venv/bin/python bench/bench_free_flight.py [--seeds N] [--board B --world W --mount M] [--uncalibrated]
 """
 from __future__ import annotations
 
 import argparse
 import statistics
 
-from hexsil.sil.scenarios.free_flight import (FAILSAFE_HEIGHTS_M, TILT_KEYS, Hover, conditions, failsafe,
-                                              hands_off, landing, tilt_step)
+from hexsil.sil.scenarios.free_flight import (FAILSAFE_HEIGHTS_M, TILT_KEYS, Hover, calibrated, conditions, failsafe,
+                                              hands_off, landing, learnt_calibration, tilt_step)
 
 
 def summarize(title: str, records) -> None:
@@ -50,14 +53,23 @@ def main() -> int:
     ap.add_argument("--board", default="gyro")
     ap.add_argument("--world", default="realistic", help="ideal: no turbulence (no drag to carry it)")
     ap.add_argument("--mount", default="free")
+    ap.add_argument("--uncalibrated", action="store_true", help="the goals without the gyro's temperature calibration")
     a = ap.parse_args()
     seeds = range(1, a.seeds + 1)
+    tcal = a.board == "gyro" and a.world == "realistic" and not a.uncalibrated
 
-    def sim(seed: int) -> dict:
+    def uncalibrated(seed: int) -> dict:
         return conditions(seed, board=a.board, world=a.world, mount=a.mount,
                           **({"turbulence_mps": 0.0} if a.world == "ideal" else {}))
 
+    def sim(seed: int) -> dict:
+        return calibrated(seed, uncalibrated(seed)) if tcal else uncalibrated(seed)
+
     where = f"{a.board} board, {a.world} world" + ("" if a.mount == "free" else f", {a.mount}")
+    if tcal:
+        summarize("gyro temperature calibration, on the ground", (learnt_calibration(s) for s in seeds))
+        summarize(f"hands off 120 s, {where}, uncalibrated", (hands_off(s, sim=uncalibrated(s)) for s in seeds))
+        where += ", temperature-calibrated"
     summarize(f"hands off 120 s, {where}", (hands_off(s, sim=sim(s)) for s in seeds))
     summarize(f"tilt keys 3-6, {where}", (tilt_step(k, s, sim=sim(s)) for s in seeds for k in TILT_KEYS))
     for h in FAILSAFE_HEIGHTS_M:

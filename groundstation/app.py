@@ -79,6 +79,13 @@ class ConfirmReset(Confirm):
     }
 
 
+class ConfirmTcal(Confirm):
+    """t: the gyro's temperature calibration (MAV_CMD_PREFLIGHT_CALIBRATION param1 3), asked first:
+    the craft must stay locked and still for minutes."""
+    TEXT = {False: "[b]Learn the gyro's temperature calibration?[/b]\nBest from a cold power-on. Leave the "
+                   "craft locked and still\nwhile the board warms (~10 min); unlocks are refused meanwhile."}
+
+
 class SilFailed(ModalScreen[None]):
     """The SIL under `hexsil run` stopped: its exit status and the last lines of its log."""
     BINDINGS = [Binding("q,escape,enter", "dismiss_it", "close")]
@@ -141,6 +148,10 @@ class PilotLink(RadioLink):
         super().arm(unlock, force)
         self.pilot.sent(time.monotonic(), "9 " + ("unlock" if unlock else "FORCED lock" if force else "lock"))
 
+    def gyro_tcal(self) -> None:
+        super().gyro_tcal()
+        self.pilot.sent(time.monotonic(), "t gyro temperature calibration")
+
     def sim_reset(self, force: bool = False) -> bool:
         sent = super().sim_reset(force)
         self.pilot.sent(time.monotonic(), ("r FORCED reset (SIL)" if force else "r reset (SIL)") if sent
@@ -161,7 +172,8 @@ class GroundStation(App):
     CSS_PATH = "gs.tcss"
     TITLE = "hexsil ground station"
     BINDINGS = [Binding("q", "quit_checked", "quit"), Binding("ctrl+c", "quit_checked", "quit", priority=True),
-                Binding("question_mark", "toggle_help", "help"), Binding("r", "sim_reset", "reset the SIL")]
+                Binding("question_mark", "toggle_help", "help"), Binding("r", "sim_reset", "reset the SIL"),
+                Binding("t", "gyro_tcal", "gyro temperature calibration")]
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (120, "-wide")]
     VERTICAL_BREAKPOINTS = [(0, "-short"), (34, "-tall")]
 
@@ -268,7 +280,7 @@ class GroundStation(App):
 
     def on_key(self, event) -> None:
         code = KEY_ALIASES.get(event.key)
-        if code is None or isinstance(self.screen, (ConfirmQuit, ConfirmLock, ConfirmReset, SilFailed)):
+        if code is None or isinstance(self.screen, (ConfirmQuit, ConfirmLock, ConfirmReset, ConfirmTcal, SilFailed)):
             return
         event.stop()
         s = self.link.snapshot()
@@ -314,6 +326,17 @@ class GroundStation(App):
     def _force_reset_confirmed(self, yes: bool) -> None:
         if yes:
             self.link.sim_reset(force=True)
+            self._command_sent()
+
+    def action_gyro_tcal(self) -> None:
+        """t: the gyro's temperature calibration, asked first; the craft answers (COMMAND_ACK, the
+        log) and says how it went (STATUSTEXT "TCAL: ...")."""
+        if not isinstance(self.screen, ModalScreen):
+            self.push_screen(ConfirmTcal(), self._tcal_confirmed)
+
+    def _tcal_confirmed(self, yes: bool) -> None:
+        if yes:
+            self.link.gyro_tcal()
             self._command_sent()
 
     def action_toggle_help(self) -> None:

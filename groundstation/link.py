@@ -202,6 +202,10 @@ class RadioLink:
         note = f"9 {what}: COMMAND_LONG 400 param1={int(unlock)}" + (f" param2={K.FORCE_CODE}" if force else "")
         self._queue(K.arm_command(unlock, force=force), note)
 
+    def gyro_tcal(self) -> None:
+        """COMMAND_LONG 241 param1 3: learn the gyro's temperature calibration (the gyro board, locked)."""
+        self._queue(K.gyro_tcal_command(), "t gyro temperature calibration: COMMAND_LONG 241 param1=3")
+
     def sim_reset(self, force: bool = False) -> bool:
         """Ask the SIL for a reset (its control channel: the craft home, level, at rest, the
         firmware rebooted); force: even while the craft is unlocked. False, and nothing sent,

@@ -55,6 +55,13 @@ def raw_run(key: int, duration_s: float, gap_s: float = 0.05) -> list[tuple[floa
 FORCE_CODE = 21196     # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight (ArduPilot's)
 
 
+def gyro_tcal_command(target: int = FC_SYSID):
+    """MAV_CMD_PREFLIGHT_CALIBRATION param1 3: learn the gyro's temperature calibration
+    (INS_TCAL1_GYR1_*) as the cold board warms, locked and still (firmware/src/gyro_tcal.h)."""
+    return mavlink.MAVLink_command_long_message(target, FC_COMPID, mavlink.MAV_CMD_PREFLIGHT_CALIBRATION, 0,
+                                               3.0, 0, 0, 0, 0, 0, 0)
+
+
 def arm_command(unlock: bool, target: int = FC_SYSID, force: bool = False):
     """Unlock (param1 1) or lock (0); a lock in flight is refused unless `force`d."""
     return mavlink.MAVLink_command_long_message(target, FC_COMPID, mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 0,

@@ -14,10 +14,14 @@ from pathlib import Path
 from .crc16 import crc16
 from .generated.params import ADDR, BLOCK_BYTES, CONTROL_TICK_NS, MAGIC, PARAMS, TABLE_ID, ParamSpec
 
-__all__ = ["ADDR", "BLOCK_BYTES", "CONTROL_TICK_NS", "PARAMS", "BY_NAME", "ParamSpec", "crc16", "defaults", "checked", "load_file", "block",
-           "unpack_block"]
+__all__ = ["ADDR", "BLOCK_BYTES", "CONTROL_TICK_NS", "PARAMS", "BY_NAME", "ParamSpec", "WRITE_S_PER_BYTE", "crc16",
+           "defaults", "checked", "load_file", "block", "unpack_block"]
 
 BY_NAME = {p.name: p for p in PARAMS}
+# The write-back's pace (params.h): a byte a control tick while the EEPROM is ready, and the part
+# takes 8.5 ms to program one (AT90CAN128 datasheet, EEPROM write time): a byte every 4th tick
+EEPROM_WRITE_S = 0.0085
+WRITE_S_PER_BYTE = math.ceil(EEPROM_WRITE_S / (CONTROL_TICK_NS * 1e-9)) * CONTROL_TICK_NS * 1e-9
 
 
 def _f32(v: float) -> float:

@@ -380,6 +380,9 @@ def _gyro_board_c(g: dict) -> dict:
 CORRECT_EVERY = 4
 
 
+HEIGHT_EVERY = 2            # the gyro board's height filter every other tick (height.c): 200 Hz, half its cycles
+
+
 def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
     """The gyro board's estimate, control and height filter: their constants in the fixed point the C
     uses (each line says which). The gains a person tunes are parameters (params.c turns them)."""
@@ -418,13 +421,14 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
          "FW_GF_BIAS_KI": round(num("gyro_bias_i", 0, 0.2) * CORRECT_EVERY * dt * 16384 / G),
          "FW_GF_SETTLED_E": round(math.sin(math.radians(num("settled_deg", 0.2, 10))) * (1 << 26)),
          "FW_GF_SETTLED_TICKS": round(num("settled_s", 0, 10) / dt),
-         # the attitude's step: v (Q30) x w (Q2 counts) >> 16, then x this >> 16: Q30 of rad a tick
-         "FW_GF_DTHETA_K": round(G * dt * (1 << 30)),
-         # the heading: w . v (Q2 counts x Q14) x this >> 24: Q24 rad a tick
-         "FW_GF_HEADING_K": round(G * dt * (1 << 32)),
+         # the attitude's step, every other tick (ahrs.c: the pair's mean rate, two ticks long):
+         # v (Q30) x w (Q2 counts) >> 16, then x this >> 16: Q30 of rad
+         "FW_GF_DTHETA_K": round(G * 2 * dt * (1 << 30)),
+         # the heading, likewise: w . v (Q2 counts x Q14) x this >> 24: Q24 rad
+         "FW_GF_HEADING_K": round(G * 2 * dt * (1 << 32)),
          # body rate, Q24 rad/s, from Q2 counts
          "FW_GF_RATE_K": round(G * (1 << 22)),
-         "FW_GF_RATE_MAX_Q24": "{ " + ", ".join(str(round(math.radians(x) * Q24)) for x in three("rate_max_dps", 10, 720)) + " }",
+         "FW_GF_RATE_MAX_Q24": "{ " + ", ".join(str(round(math.radians(x) * Q24)) for x in three("rate_max_dps", 10, 229)) + " }",   # Q13 rad/s (+-4) in the rate loop
          "FW_GF_OUT_MAX": "{ " + ", ".join(str(round(x)) for x in three("out_max_rpm", 50, 3000)) + " }",
          "FW_GF_INTEG_MAX": "{ " + ", ".join(str(round(x)) for x in three("integral_max_rpm", 0, 2000)) + " }",
          "FW_GF_D_K_Q16": round((1 - math.exp(-2 * math.pi * num("d_filter_hz", 1, 200) * dt)) * 65536),
@@ -439,14 +443,34 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
          "FW_GF_KD_PER_D": _f32lit(1 / dt / 4),           # rpm per Q11 rad/s of change a tick
          }
     tau = num("height_time_constant_s", 0.5, 20)
-    d["FW_GF_H_K1_Q24"] = round(3 / tau * dt * (1 << 24))                       # h (units) += e (units) x this >> 24
-    d["FW_GF_H_K2_Q20"] = round(3 / tau ** 2 * dt * (Q24 / h_per_m) * (1 << 20))  # vz (Q24 m/s) += e x this >> 20
-    d["FW_GF_H_K3_Q24"] = round(1 / tau ** 3 * dt * (Q24 / h_per_m) * (1 << 24))  # bias (Q24 m/s^2) += e x this >> 24
+    # the filter runs every FW_GF_H_EVERY ticks (the odd ones: the angle loop has the even), its step dh that long
+    dh = HEIGHT_EVERY * dt
+    d["FW_GF_H_EVERY"] = HEIGHT_EVERY
+    d["FW_GF_H_K1_Q23"] = round(3 / tau * dh * (1 << 23))                       # h (units) += e (units) x this >> 23
+    d["FW_GF_H_K2_Q20"] = round(3 / tau ** 2 * dh * (Q24 / h_per_m) * (1 << 20))  # vz (Q24 m/s) += e x this >> 20
+    d["FW_GF_H_K3_Q24"] = round(1 / tau ** 3 * dh * (Q24 / h_per_m) * (1 << 24))  # bias (Q24 m/s^2) += e x this >> 24
+    d["FW_GF_H_DT_Q23"] = round(dh * (1 << 23))                                   # vz (Q24 m/s) += a (Q24 m/s^2) x this >> 23
     # the accelerometer's pull at its largest (HX_GYR_ACC_P's max, the clamped error) fits corr_q8's int16
     prm = _params(cfg, config)
     if d["FW_GF_ACC_E_MAX"] * prm["HX_GYR_ACC_P"]["max"] * 64 / G / (1 << 24) >= 32768:
         raise ValueError(f"{config}: [gyro_flight] acc_error_max_deg: with HX_GYR_ACC_P's max the pull overflows 16 bits")
-    for k in ("FW_GF_H_K1_Q24", "FW_GF_H_K2_Q20", "FW_GF_H_K3_Q24", "FW_GF_BIAS_KI", "FW_GF_DTHETA_K", "FW_GF_HEADING_K",
+    # the gyro's temperature calibration (ahrs.c): INS_TCAL1_GYR1_* (deg/s per degC) x this: the bias's counts Q20
+    # a TEMP_OUT LSB (an int16 at the parameters' bounds); learnt over windows of 2^FW_GF_TCAL_LOG2 still samples,
+    # done at a rise of FW_GF_TCAL_RISE LSB, given up FW_GF_TCAL_GIVE_UP_TICKS after the command
+    tcal_per = g["gyro_lsb_per_dps"] * (1 << 20) / g["temp_lsb_per_c"]
+    for axis in "XYZ":
+        lo, hi = prm[f"INS_TCAL1_GYR1_{axis}"]["min"], prm[f"INS_TCAL1_GYR1_{axis}"]["max"]
+        if max(abs(lo), abs(hi)) * tcal_per >= 32767:
+            raise ValueError(f"{config}: [params.INS_TCAL1_GYR1_{axis}]: its bounds overflow the 16-bit slope (x {tcal_per:.0f})")
+    d["FW_GF_TCAL_PER_DPSK"] = _f32lit(tcal_per)
+    d["FW_GF_TCAL_DPSK_PER"] = _f32lit(1 / tcal_per)       # ...and back (a learnt slope into its parameter)
+    nw = gf.get("tcal_window_samples")
+    if not (isinstance(nw, int) and 64 <= nw <= 65536 // 64 and nw & (nw - 1) == 0):
+        raise ValueError(f"{config}: [gyro_flight] tcal_window_samples = {nw!r}: a power of two, 64..1024")
+    d["FW_GF_TCAL_LOG2"] = nw.bit_length() - 1
+    d["FW_GF_TCAL_RISE"] = round(num("tcal_learn_rise_c", 1, 40) * g["temp_lsb_per_c"])
+    d["FW_GF_TCAL_GIVE_UP_TICKS"] = f"{round(num('tcal_give_up_s', 60, 3600) / dt)}UL"
+    for k in ("FW_GF_H_K1_Q23", "FW_GF_H_K2_Q20", "FW_GF_H_K3_Q24", "FW_GF_H_DT_Q23", "FW_GF_BIAS_KI", "FW_GF_DTHETA_K", "FW_GF_HEADING_K",
               "FW_GF_RATE_K"):
         if not 0 < d[k] < 65536:
             raise ValueError(f"{config}: [gyro_flight]: {k} = {d[k]} is no 16-bit factor")

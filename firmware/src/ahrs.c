@@ -3,12 +3,12 @@
 
 #if FW_BOARD_HAS_MPU6000
 #include "mpu6000.h"
+#include "gyro_tcal.h"
 #include "statustext.h"
 
 #define CAL_N (1U << FW_GF_CAL_LOG2)
 #define ONE_Q30 (1L << 30)
 #define LEVEL_N (1U << FW_LEVEL_SAMPLES_LOG2)
-#define BIAS_MAX_Q20 (512L << 20) /* the learnt bias within 512 counts (31 deg/s: the part's +-20 and its drift) */
 _Static_assert(FW_GF_CAL_LOG2 <= 16 && FW_LEVEL_SAMPLES_LOG2 <= 16, "the sums of 16-bit samples fit 32 bits");
 _Static_assert((FW_BOARD_MPU6000_SIGN_X) == 1, "a mounting keeps the sensor's x forward");
 
@@ -22,7 +22,7 @@ static void gyro_body(const fc_t *fc, int16_t g[3])
     g[2] = body(fc->mpu.raw[6], FW_BOARD_MPU6000_SIGN_Z);
 }
 
-static void cal_restart(ahrs_t *a)
+void ahrs_cal_restart(ahrs_t *a)
 {
     a->cal_n = 0;
     for (uint8_t i = 0; i < 3; i++) {
@@ -32,8 +32,7 @@ static void cal_restart(ahrs_t *a)
     }
 }
 
-/* one still sample into the sums; 0 if the spread says the craft moved */
-static uint8_t cal_add(ahrs_t *a, const int16_t g[3])
+uint8_t ahrs_cal_add(ahrs_t *a, const int16_t g[3])
 {
     for (uint8_t i = 0; i < 3; i++) {
         a->cal_sum[i] += g[i];
@@ -45,19 +44,20 @@ static uint8_t cal_add(ahrs_t *a, const int16_t g[3])
     return 1;
 }
 
-/* the calibration's means: the bias */
-static void cal_take(ahrs_t *a, uint8_t log2n)
+void ahrs_cal_take(fc_t *fc, uint8_t log2n)
 {
+    ahrs_t *a = &fc->ahrs;
     for (uint8_t i = 0; i < 3; i++) {
         a->bias_q20[i] = a->cal_sum[i] * (1L << (20 - log2n));
         a->bias_q8[i] = fix_asr32(a->bias_q20[i] + 2048, 12);
     }
+    a->tc_temp = fc->mpu.raw[3]; /* the bias as it is at this temperature (gyro_tcal_step) */
 }
 
 void ahrs_init(fc_t *fc)
 {
     ahrs_t *a = &fc->ahrs;
-    cal_restart(a);
+    ahrs_cal_restart(a);
     a->cal_done = 0;
     a->running = 0;
     a->g_counts = FW_GF_ACC_LSB_PER_G;
@@ -128,13 +128,21 @@ static void read_accel(fc_t *fc)
     a->acc[2] = body(fc->mpu.raw[2], FW_BOARD_MPU6000_SIGN_Z);
 }
 
-/* v += v x (w G dt), w in Q2 counts: the cross product of v's Q14 and w (16x16 products: v's
- * rounding moves only the tick's small increment, by 6e-5 of it), then G dt in */
-static void turn(ahrs_t *a, const int16_t v14[3])
+/* the mean of the even tick's rate and this one's, counts Q2, its odd bit carried (inlined for each axis) */
+__attribute__((always_inline)) static inline void pair_mean(ahrs_t *a, int16_t w[3], uint8_t i)
 {
-    int32_t c0 = fix_mul_ss(v14[1], a->w_q2[2]) - fix_mul_ss(v14[2], a->w_q2[1]);
-    int32_t c1 = fix_mul_ss(v14[2], a->w_q2[0]) - fix_mul_ss(v14[0], a->w_q2[2]);
-    int32_t c2 = fix_mul_ss(v14[0], a->w_q2[1]) - fix_mul_ss(v14[1], a->w_q2[0]);
+    int32_t t = (int32_t)a->w_even_q2[i] + a->w_q2[i] + ((a->pair_carry >> i) & 1U);
+    w[i] = (int16_t)fix_asr32(t, 1);
+    a->pair_carry = (uint8_t)((a->pair_carry & ~(1U << i)) | ((uint8_t)t & 1U) << i);
+}
+
+/* v += v x (w G 2 dt), w the pair's mean in Q2 counts: the cross product of v's Q14 and w (16x16 products: v's
+ * rounding moves only the tick's small increment, by 6e-5 of it), then G dt in */
+static void turn(ahrs_t *a, const int16_t v14[3], const int16_t w[3])
+{
+    int32_t c0 = fix_mul_ss(v14[1], w[2]) - fix_mul_ss(v14[2], w[1]);
+    int32_t c1 = fix_mul_ss(v14[2], w[0]) - fix_mul_ss(v14[0], w[2]);
+    int32_t c2 = fix_mul_ss(v14[0], w[1]) - fix_mul_ss(v14[1], w[0]);
     a->v[0] += fix_mul_u16(c0, FW_GF_DTHETA_K, 16);
     a->v[1] += fix_mul_u16(c1, FW_GF_DTHETA_K, 16);
     a->v[2] += fix_mul_u16(c2, FW_GF_DTHETA_K, 16);
@@ -163,7 +171,7 @@ static void correct(fc_t *fc)
         if (trusted) {
             a->corr_q8[i] = (int16_t)fix_mul_u16(e[i], fc->gyro_gains.acc_kp_q24, 24);
             /* Q20: the floor's half-LSB a step stays far under the bias's own noise (Q16's would not) */
-            a->bias_q20[i] = fix_clamp(a->bias_q20[i] - fix_mul_u16(e[i], FW_GF_BIAS_KI, 20), -BIAS_MAX_Q20, BIAS_MAX_Q20);
+            a->bias_q20[i] = fix_clamp(a->bias_q20[i] - fix_mul_u16(e[i], FW_GF_BIAS_KI, 20), -AHRS_BIAS_MAX_Q20, AHRS_BIAS_MAX_Q20);
         }
         a->bias_q8[i] = fix_asr32(a->bias_q20[i] + 2048, 12);
     }
@@ -186,7 +194,7 @@ void ahrs_step(fc_t *fc)
 {
     ahrs_t *a = &fc->ahrs;
     if (!mpu6000_ready(fc)) {
-        if (!a->cal_done) cal_restart(a);
+        if (!a->cal_done) ahrs_cal_restart(a);
         /* the last attitude stays (a part that fails in flight is reported, not flown on), but no
          * rate: the rate loop must not hold against a phantom one */
         for (uint8_t i = 0; i < 3; i++) {
@@ -197,17 +205,21 @@ void ahrs_step(fc_t *fc)
     }
     int16_t g[3];
     gyro_body(fc, g);
-    read_accel(fc);
+    /* the accelerometer where it is read: the correction (ticks 1 mod 4) and the height filter
+     * (odd ticks: height.c); every tick until the estimate runs */
+    if ((fc->ticks & 1U) || !a->running) read_accel(fc);
     if (!a->cal_done) { /* boot: the craft still, as ArduPilot's gyro calibration */
-        if (!cal_add(a, g)) {
-            cal_restart(a);
+        if (!ahrs_cal_add(a, g)) {
+            ahrs_cal_restart(a);
             return;
         }
         if (a->cal_n < CAL_N) return;
-        cal_take(a, FW_GF_CAL_LOG2);
+        ahrs_cal_take(fc, FW_GF_CAL_LOG2);
+        ahrs_cal_restart(a); /* the temperature calibration's windows start from nothing */
         a->cal_done = 1;
         return;
     }
+    if (a->tcal) gyro_tcal_sample(fc, g);
     if (!a->running) {
         begin_from_accel(a);
         return;
@@ -220,13 +232,24 @@ void ahrs_step(fc_t *fc)
     rate_of(fc, g, 0);
     rate_of(fc, g, 1);
     rate_of(fc, g, 2);
-    int16_t v14[3] = {ahrs_v14(fc, 0), ahrs_v14(fc, 1), ahrs_v14(fc, 2)};
-    turn(a, v14);
-    /* the heading: the rate about the vertical, w . v */
-    int32_t up = fix_mul_ss(a->w_q2[0], v14[0]) + fix_mul_ss(a->w_q2[1], v14[1]) + fix_mul_ss(a->w_q2[2], v14[2]);
-    a->heading_q24 = fix_wrap_pi(a->heading_q24 + fix_mul_u16(up, FW_GF_HEADING_K, 24));
-    fc->att[AX_YAW].angle_q24 = a->heading_q24;
+    /* the estimate turns every other tick (half its cycles; the angle loop reads it at 200 Hz), by
+     * the pair's mean rate (its odd bit carried: it turns by the exact sum) over two ticks */
+    if (!(fc->ticks & 1U)) {
+        for (uint8_t i = 0; i < 3; i++) a->w_even_q2[i] = a->w_q2[i];
+    } else {
+        int16_t w[3];
+        pair_mean(a, w, 0);
+        pair_mean(a, w, 1);
+        pair_mean(a, w, 2);
+        int16_t v14[3] = {ahrs_v14(fc, 0), ahrs_v14(fc, 1), ahrs_v14(fc, 2)};
+        turn(a, v14, w);
+        /* the heading: the rate about the vertical, w . v */
+        int32_t up = fix_mul_ss(w[0], v14[0]) + fix_mul_ss(w[1], v14[1]) + fix_mul_ss(w[2], v14[2]);
+        a->heading_q24 = fix_wrap_pi(a->heading_q24 + fix_mul_u16(up, FW_GF_HEADING_K, 24));
+        fc->att[AX_YAW].angle_q24 = a->heading_q24;
+    }
     if ((fc->ticks & 7U) == 3) euler(fc);
+    else if ((fc->ticks & 63U) == 7) gyro_tcal_step(fc);
 }
 
 void ahrs_level_sample(fc_t *fc)
@@ -237,14 +260,14 @@ void ahrs_level_sample(fc_t *fc)
         return;
     }
     if (fc->level_n == 1) { /* the level calibration's first sample (accel.c counted it just now) */
-        cal_restart(a);
+        ahrs_cal_restart(a);
         for (uint8_t i = 0; i < 3; i++) a->lvl_acc[i] = 0;
         a->lvl_n = 0;
     }
     a->lvl_n++;
     int16_t g[3];
     gyro_body(fc, g);
-    if (a->cal_n != 0xFFFFU && !cal_add(a, g)) a->cal_n = 0xFFFFU; /* moved: the boot's bias stays */
+    if (a->cal_n != 0xFFFFU && !ahrs_cal_add(a, g)) a->cal_n = 0xFFFFU; /* moved: the boot's bias stays */
     a->lvl_acc[0] += fc->mpu.raw[0];
     a->lvl_acc[1] += body(fc->mpu.raw[1], FW_BOARD_MPU6000_SIGN_Y);
     a->lvl_acc[2] += body(fc->mpu.raw[2], FW_BOARD_MPU6000_SIGN_Z);
@@ -268,7 +291,7 @@ uint8_t ahrs_level_done(fc_t *fc)
         a->a_int = (uint8_t)(k >> 16);
         a->a_frac = (uint16_t)k;
     }
-    cal_take(a, FW_LEVEL_SAMPLES_LOG2); /* still through the ESC start: the freshest bias */
+    ahrs_cal_take(fc, FW_LEVEL_SAMPLES_LOG2); /* still through the ESC start: the freshest bias */
     a->cal_n = 0;
     /* level, by definition, as the ADXL335's calibration defines it */
     a->v[0] = 0;
@@ -276,6 +299,7 @@ uint8_t ahrs_level_done(fc_t *fc)
     a->v[2] = ONE_Q30;
     a->heading_q24 = 0;
     for (uint8_t i = 0; i < 3; i++) a->resid[i] = 0;
+    a->pair_carry = 0;
     read_accel(fc);
     return 1;
 }
@@ -284,6 +308,7 @@ uint8_t ahrs_unlock_refusal(const fc_t *fc)
 {
     const ahrs_t *a = &fc->ahrs;
     if (!a->cal_done) return EV_PREARM_GYRO_CAL;
+    if (a->tcal) return EV_PREARM_TCAL; /* gyro_tcal.h */
     if (!a->running || a->settled_ticks < FW_GF_SETTLED_TICKS / FW_GF_CORRECT_EVERY) return EV_PREARM_AHRS;
     return 0;
 }

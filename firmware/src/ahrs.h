@@ -18,7 +18,9 @@
  * and it starts again), then the estimate begun from the accelerometer; settled once the
  * accelerometer agrees within settled_deg for settled_s. An unlock is refused before (sensors.c).
  * At each unlock the level calibration (accel.h) also takes the MPU-6000's x, y offsets and its
- * 1 g, and the gyro's bias again (the motors stand still for the ESC start). */
+ * 1 g, and the gyro's bias again (the motors stand still for the ESC start).
+
+ * The bias follows the die temperature between calibrations: gyro_tcal.h. */
 #ifndef AHRS_H
 #define AHRS_H
 
@@ -34,6 +36,13 @@ void ahrs_level_sample(fc_t *fc);
 uint8_t ahrs_level_done(fc_t *fc); /* 0: a sample missed, or the craft moved: the unlock is refused */
 /* 0: ready for an unlock; else the STATUSTEXT event that says why not */
 uint8_t ahrs_unlock_refusal(const fc_t *fc);
+/* The still-sample calibrations' sums (the boot's, the ESC start's, gyro_tcal's windows): start
+ * again; one sample in (0: the spread says the craft moved); their means the bias (2^log2n
+ * samples), as it is at this TEMP_OUT */
+void ahrs_cal_restart(ahrs_t *a);
+uint8_t ahrs_cal_add(ahrs_t *a, const int16_t g[3]);
+void ahrs_cal_take(fc_t *fc, uint8_t log2n);
+#define AHRS_BIAS_MAX_Q20 (512L << 20) /* the learnt bias within 512 counts (31 deg/s: the part's +-20 and its drift) */
 /* a_up, Q24 m/s^2: the vertical acceleration (specific force along v, less the calibrated 1 g) */
 int32_t ahrs_accel_up_q24(const fc_t *fc);
 /* v's components, Q14 (rounded) */

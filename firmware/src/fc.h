@@ -85,6 +85,8 @@ typedef struct {
     int32_t heading_q24;   /* the gyro's yaw about the vertical, rad (+-pi), from where the unlock levelled it */
     int32_t bias_q20[3];   /* the gyro's bias, body axes, counts Q20 */
     int16_t w_q2[3];       /* this tick's body rate, less the bias, with the accelerometer's pull: counts Q2 */
+    int16_t w_even_q2[3];  /* ...the even tick's, for the turn on the odd one after it (ahrs.c) */
+    uint8_t pair_carry;    /* ...what the pairs' mean left (a bit an axis), carried to the next */
     int32_t bias_q8[3];    /* the bias, counts Q8, as the rates take it (from bias_q20 at each correction) */
     int16_t corr_q8[3];    /* the accelerometer's pull, counts Q8 (every FW_GF_CORRECT_EVERY ticks, held between) */
     uint8_t resid[3];      /* ...what the Q2 left of the Q8 sum, carried to the next tick (exact on average) */
@@ -98,7 +100,16 @@ typedef struct {
     uint16_t cal_n;        /* still samples so far (boot calibration, or the level's) */
     int32_t cal_sum[3];
     int16_t cal_min[3], cal_max[3];
-    int32_t lvl_acc[3];    /* the level calibration's sums (ESC start), beside the ADXL335's */
+    union {                /* never both: an unlock is refused while the temperature calibration learns */
+        int32_t lvl_acc[3];/* the level calibration's sums (ESC start), beside the ADXL335's */
+        struct {           /* the temperature calibration's first still window: */
+            int16_t b0_q4[3];  /* ...its mean rate, counts Q4 */
+            int16_t t0;        /* ...its TEMP_OUT */
+            uint32_t began;    /* fc->ticks at the command (it gives up FW_GF_TCAL_GIVE_UP_TICKS later) */
+        } tl;
+    };
+    int16_t tc_temp;       /* the TEMP_OUT the bias was last moved to (INS_TCAL1_GYR1_*: ahrs.h) */
+    uint8_t tcal;          /* the temperature calibration: 0 not learning, TCAL_FIRST, TCAL_WARMING (ahrs.c) */
     uint16_t lvl_n;        /* ...its samples (every one needed) */
     uint16_t settled_ticks; /* the accelerometer agrees with the estimate, ticks in a row */
     uint16_t quiet_ticks;  /* ticks since a tilt key was last held (saturating) */
@@ -110,7 +121,7 @@ typedef struct {
     int32_t last_rate_q24[3];
     int32_t d_q24[3];      /* the rate's change a tick, low-passed */
     int32_t yaw_hold_q24;  /* the heading held while the yaw keys are released */
-    int32_t rate_t_q24[3]; /* the rates asked this tick (telemetry) */
+    int16_t rate_t_q13[3]; /* the rates the angle loop asks, Q13 rad/s (+-4), held between its runs */
 } stab_t;
 
 /* ...its gains, from the parameters (params.c) */
@@ -118,6 +129,7 @@ typedef struct {
     int16_t kp[3], ki[3], kd[3]; /* rpm per Q13 rad/s; rpm Q20 a tick per Q13 rad/s; rpm per Q11 rad/s a tick */
     uint16_t ang_q12[3];    /* ATC_ANG_RLL_P, _PIT_P, _YAW_P x 2^12 */
     uint16_t acc_kp_q24;    /* HX_GYR_ACC_P: counts Q8 per Q26 of error, x 2^24 */
+    int16_t tc_q20[3];      /* INS_TCAL1_GYR1_*: the bias's counts Q20 a TEMP_OUT LSB */
 } gyro_gains_t;
 #endif
 #if FW_BOARD_HAS_MS5611

@@ -7,12 +7,11 @@
 #include "ms5611.h"
 #include "vertical.h"
 
-#define DT_Q24 ((int32_t)(((int64_t)FW_CONTROL_DT_US << 24) / 1000000))
 #define DP_MAX_Q8 (7000L << 8)          /* +-7000 Pa: some 600 m, past any height flown here */
 #define BIAS_MAX_Q24 (1L << 24)         /* the accelerometer's vertical bias within 1 m/s^2 */
 #define VZ_MAX_Q24 (100L << 24)
 #define H_MAX_U (1L << 30)
-_Static_assert(DT_Q24 < 65536, "a 16-bit factor");
+_Static_assert(FW_GF_H_EVERY == 2 && FW_VERT_H_SHIFT >= 2, "the filter on odd ticks: a step of two ticks' h");
 
 void height_init(fc_t *fc)
 {
@@ -85,12 +84,16 @@ void height_step(fc_t *fc)
         h->e_u = 0; /* the accelerometer alone */
         vertical_drift(fc); /* ...and the fallback's bounds on its drift grow, as the paper board's */
     }
+    /* the filter itself at 200 Hz, a step of two ticks (its time constant is 3 s; the vertical law
+     * reads the last estimate between): on odd ticks, where the angle loop is not (stabilize.c) */
+    if (!(fc->ticks & 1U)) return;
     int32_t e = fix_clamp(h->e_u, -H_MAX_U / 8, H_MAX_U / 8);
     h->bias_q24 = fix_clamp(h->bias_q24 + fix_mul_u16(e, FW_GF_H_K3_Q24, 24), -BIAS_MAX_Q24, BIAS_MAX_Q24);
     int32_t a = ahrs_accel_up_q24(fc) + h->bias_q24;
-    fc->vz_q24 = fix_clamp(fc->vz_q24 + fix_mul_u16(a, DT_Q24, 24) + fix_mul_u16(e, FW_GF_H_K2_Q20, 20), -VZ_MAX_Q24, VZ_MAX_Q24);
-    fc->h_u = fix_clamp(fc->h_u + fix_asr32(fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 1)), FW_VERT_H_SHIFT) +
-                            fix_mul_u16(e, FW_GF_H_K1_Q24, 24),
+    fc->vz_q24 = fix_clamp(fc->vz_q24 + fix_mul_u16(a, FW_GF_H_DT_Q23, 23) + fix_mul_u16(e, FW_GF_H_K2_Q20, 20),
+                           -VZ_MAX_Q24, VZ_MAX_Q24);
+    fc->h_u = fix_clamp(fc->h_u + fix_asr32(fc->vz_q24 + (1L << (FW_VERT_H_SHIFT - 2)), FW_VERT_H_SHIFT - 1) +
+                            fix_mul_u16(e, FW_GF_H_K1_Q23, 23),
                         -H_MAX_U, H_MAX_U);
 }
 #endif

@@ -1,4 +1,5 @@
 #include "link.h"
+#include "gyro_tcal.h"
 #include "arming.h"
 #include "input.h"
 #include "mavlink_cfg.h"
@@ -102,6 +103,14 @@ static void on_command_long(fc_t *fc, const mavlink_message_t *msg)
             params_reset(fc);
             result = MAV_RESULT_ACCEPTED;
         }
+        break;
+    case MAV_CMD_PREFLIGHT_CALIBRATION:
+        /* param1 3: the gyro's temperature calibration (ahrs.h), locked only; nothing else is built */
+#if FW_BOARD_HAS_MPU6000
+        if (cmd.param1 == 3.0f && cmd.param2 == 0.0f && cmd.param3 == 0.0f && cmd.param4 == 0.0f &&
+            cmd.param5 == 0.0f && cmd.param6 == 0.0f && cmd.param7 == 0.0f)
+            result = gyro_tcal_start(fc) ? MAV_RESULT_ACCEPTED : MAV_RESULT_DENIED;
+#endif
         break;
     case MAV_CMD_SET_MESSAGE_INTERVAL:
         result = cmd.param1 >= 0.0f && cmd.param1 < 16777216.0f && cmd.param2 == cmd.param2

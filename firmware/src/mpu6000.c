@@ -1,11 +1,11 @@
 /* The MPU-6000 driver (mpu6000.h says what and why). */
 #include "mpu6000.h"
+#include <string.h>
 
 #if FW_BOARD_HAS_MPU6000
 #include "hal/hal.h"
 #include "rom.h"
 #include "statustext.h"
-#include <string.h>
 
 #define REG_SMPLRT_DIV 0x19
 #define REG_CONFIG 0x1A
@@ -88,25 +88,26 @@ static void burst(fc_t *fc)
     hal_spi_transfer(REG_ACCEL_XOUT_H | READ);
     hal_spi_read(b, sizeof b);
     hal_spi_end();
-    for (uint8_t i = 0; i < sizeof b; i++) {
-        all_or |= b[i];
-        all_and &= b[i];
-    }
     mpu_state_t *m = &fc->mpu;
+    uint16_t changed = 0; /* one pass: the dead bytes' test and the frozen sample's */
+    for (uint8_t k = 0; k < 7; k++) {
+        uint8_t hi = b[2 * k], lo = b[2 * k + 1];
+        all_or |= (uint8_t)(hi | lo);
+        all_and &= (uint8_t)(hi & lo);
+        changed |= (uint16_t)((((uint16_t)hi << 8) | lo) ^ (uint16_t)m->raw[k]);
+    }
     if (all_or == 0 || all_and == 0xFF) {
         m->bad_reads = (uint8_t)(m->bad_reads + MPU_BAD_STEP);
         if (m->bad_reads >= MPU_BAD_STEP * MPU_DEAD_READS) fail(fc, MPU_FAIL_DEAD);
         return; /* the last good sample stays */
     }
     if (m->bad_reads) m->bad_reads--;
-    int16_t raw[7];
-    for (uint8_t k = 0; k < 7; k++) raw[k] = (int16_t)(((uint16_t)b[2 * k] << 8) | b[2 * k + 1]);
-    if (m->samples && memcmp(raw, m->raw, sizeof raw) == 0) {
+    if (m->samples && !changed) {
         if (++m->same_reads >= MPU_FROZEN_READS) fail(fc, MPU_FAIL_FROZEN);
         return;
     }
     m->same_reads = 0;
-    memcpy(m->raw, raw, sizeof raw);
+    for (uint8_t k = 0; k < 7; k++) m->raw[k] = (int16_t)(((uint16_t)b[2 * k] << 8) | b[2 * k + 1]);
     if (m->samples < 0xFF) m->samples++;
 }
 

@@ -111,6 +111,11 @@ static void gyro_derive(const float *v, uint8_t frame_mode, gyro_gains_t *g)
         g->ang_q12[a] = round_u16(v[ROM_U8(&ang[a])] * 4096.0f);
     }
     g->acc_kp_q24 = round_u16(v[PARAM_HX_GYR_ACC_P] * FW_GF_ACC_KP_PER_P);
+    static const uint8_t tcal[3] ROM_TABLE = {PARAM_INS_TCAL1_GYR1_X, PARAM_INS_TCAL1_GYR1_Y, PARAM_INS_TCAL1_GYR1_Z};
+    for (uint8_t a = 0; a < 3; a++) { /* signed: the nearest, half away from 0 */
+        float k = v[ROM_U8(&tcal[a])] * FW_GF_TCAL_PER_DPSK;
+        g->tc_q20[a] = k < 0.0f ? (int16_t)-round_s16(-k) : round_s16(k);
+    }
 }
 #endif
 

@@ -19,7 +19,7 @@ void stabilize_reset(fc_t *fc)
         s->integ_q20[i] = 0;
         s->last_rate_q24[i] = fc->att[i].rate_q24;
         s->d_q24[i] = 0;
-        s->rate_t_q24[i] = 0;
+        s->rate_t_q13[i] = 0;
         fc->att[i].u_rpm = 0;
     }
     s->yaw_hold_q24 = fc->ahrs.heading_q24;
@@ -40,9 +40,12 @@ static void sincos14(int32_t x, int16_t *s, int16_t *c)
 }
 _Static_assert(FW_TILT_PER_UNIT_PER_CDEG * 2500.0f * 1000.0f < 0.5f * 16777216.0f, "ANGLE_MAX's largest tilt is within sincos14's range");
 
-/* the angle loop: the body rates asked, Q24 rad/s */
-static void angle_loop(fc_t *fc, int32_t rt[3])
+static int16_t q13(int32_t q24) { return sat16(fix_asr32(q24, 11)); } /* +-4 rad/s */
+
+/* the angle loop: the body rates asked, Q13 rad/s */
+static void angle_loop(fc_t *fc, int16_t rt13[3])
 {
+    int32_t rt[3];
     const gyro_gains_t *g = &fc->gyro_gains;
     stab_t *s = &fc->stab;
     int32_t roll_t = fix_mul_ss(fc->tilt_per_unit, fc->in_axis[IN_Y]);
@@ -87,9 +90,8 @@ static void angle_loop(fc_t *fc, int32_t rt[3])
     rt[0] = fix_clamp(rt[0], -RATE_MAX(0), RATE_MAX(0));
     rt[1] = fix_clamp(rt[1], -RATE_MAX(1), RATE_MAX(1));
     rt[2] = fix_clamp(rt[2], -RATE_MAX(2), RATE_MAX(2));
+    for (uint8_t i = 0; i < 3; i++) rt13[i] = q13(rt[i]);
 }
-
-static int16_t q13(int32_t q24) { return sat16(fix_asr32(q24, 11)); } /* +-4 rad/s */
 
 /* one axis's rate PID, inlined for each axis (its index and bounds constants) */
 __attribute__((always_inline)) static inline void rate_pid(fc_t *fc, uint8_t i, int16_t out_max, int16_t integ_max)
@@ -97,11 +99,15 @@ __attribute__((always_inline)) static inline void rate_pid(fc_t *fc, uint8_t i, 
     const gyro_gains_t *g = &fc->gyro_gains;
     stab_t *s = &fc->stab;
     int32_t rate = fc->att[i].rate_q24;
-    int16_t e = q13(s->rate_t_q24[i] - rate);
-    s->d_q24[i] += fix_mul_u16(rate - s->last_rate_q24[i] - s->d_q24[i], FW_GF_D_K_Q16, 16);
+    int16_t e = sat16((int32_t)s->rate_t_q13[i] - q13(rate));
+    int32_t u = fix_asr32(fix_mul_ss(g->kp[i], e), 13) + fix_asr32(s->integ_q20[i], 20);
+    if (g->kd[i]) { /* the D term's filter runs while it has a gain (yaw's is 0 by default); set later, from rest */
+        s->d_q24[i] += fix_mul_u16(rate - s->last_rate_q24[i] - s->d_q24[i], FW_GF_D_K_Q16, 16);
+        u -= fix_asr32(fix_mul_ss(g->kd[i], sat16(fix_asr32(s->d_q24[i], 13))), 9);
+    } else {
+        s->d_q24[i] = 0;
+    }
     s->last_rate_q24[i] = rate;
-    int32_t u = fix_asr32(fix_mul_ss(g->kp[i], e), 13) - fix_asr32(fix_mul_ss(g->kd[i], sat16(fix_asr32(s->d_q24[i], 13))), 9) +
-                fix_asr32(s->integ_q20[i], 20);
     uint8_t high = u >= out_max, low = u <= -out_max;
     if (high) u = out_max;
     if (low) u = -out_max;
@@ -115,7 +121,7 @@ __attribute__((always_inline)) static inline void rate_pid(fc_t *fc, uint8_t i, 
 void stabilize_step(fc_t *fc)
 {
     /* the angle loop at half the rate (200 Hz, ten times its bandwidth): its targets held between */
-    if (!(fc->ticks & 1U)) angle_loop(fc, fc->stab.rate_t_q24);
+    if (!(fc->ticks & 1U)) angle_loop(fc, fc->stab.rate_t_q13);
     rate_pid(fc, 0, OUT_MAX(0), INTEG_MAX(0));
     rate_pid(fc, 1, OUT_MAX(1), INTEG_MAX(1));
     rate_pid(fc, 2, OUT_MAX(2), INTEG_MAX(2));

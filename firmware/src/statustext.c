@@ -36,6 +36,10 @@ static const char texts[] ROM_TABLE =
     T(2, "MPU6000: frozen")            /* EV_MPU_FROZEN */
     T(4, "PreArm: Gyros not calibrated") /* EV_PREARM_GYRO_CAL, ArduPilot's words */
     T(4, "PreArm: AHRS not settled")   /* EV_PREARM_AHRS */
+    T(4, "PreArm: temperature cal running") /* EV_PREARM_TCAL, ArduPilot's words */
+    T(5, "TCAL: learning, keep still as it warms") /* EV_TCAL_START */
+    T(5, "TCAL: learnt, INS_TCAL1_GYR1 saved") /* EV_TCAL_DONE */
+    T(3, "TCAL: failed, not warm enough or out of range") /* EV_TCAL_FAILED */
 #endif
 #if FW_BOARD_HAS_MS5611
     T(2, "MS5611: not found")          /* EV_BARO_PROM */

@@ -35,6 +35,10 @@ enum {
     EV_MPU_FROZEN,        /* the same sample, read after read */
     EV_PREARM_GYRO_CAL,   /* unlock refused: the gyro's boot calibration is not done (keep the craft still; ahrs.h) */
     EV_PREARM_AHRS,       /* unlock refused: the attitude estimate has not settled */
+    EV_PREARM_TCAL,       /* unlock refused: the gyro's temperature calibration is learning */
+    EV_TCAL_START,        /* MAV_CMD_PREFLIGHT_CALIBRATION param1 3 accepted: learning as the board warms */
+    EV_TCAL_DONE,         /* ...learnt: INS_TCAL1_GYR1_* set and stored */
+    EV_TCAL_FAILED,       /* ...given up: the board did not warm enough, or the slope is out of range */
 #endif
 #if FW_BOARD_HAS_MS5611
     EV_BARO_PROM,         /* in BARO_FAIL_* order (ms5611.h): a PROM of all 0 or all 1, no part */

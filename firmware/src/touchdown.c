@@ -18,8 +18,15 @@ static uint8_t more_than_thrust(fc_t *fc)
     return -fc->acc_x16[2] > vertical_predicted_x16(fc) + FW_TOUCHDOWN_MARGIN_X16;
 }
 
-/* ticks * DT < T  <=>  ticks < ceil(T / DT): a compare with a constant, no product */
-#define TICKS_FOR(ms) ((uint16_t)(((ms) * 1000UL + FW_CONTROL_DT_US - 1UL) / FW_CONTROL_DT_US))
+/* The gyro board judges every other tick (the even ones: its height filter has the odd, and the
+ * climb it reads moves at 200 Hz), the paper board every tick */
+#if FW_BOARD_HAS_MS5611
+#define JUDGE_EVERY 2U
+#else
+#define JUDGE_EVERY 1U
+#endif
+/* judgements * EVERY * DT < T  <=>  judgements < ceil(T / (EVERY DT)): a compare with a constant, no product */
+#define TICKS_FOR(ms) ((uint16_t)(((ms) * 1000UL + JUDGE_EVERY * FW_CONTROL_DT_US - 1UL) / (JUDGE_EVERY * FW_CONTROL_DT_US)))
 #define TOUCHDOWN_TICKS TICKS_FOR(FW_TOUCHDOWN_MS)
 #define GROUND_TICKS TICKS_FOR(FW_GROUND_MS)
 _Static_assert(FW_TOUCHDOWN_MS <= FW_GROUND_MS && GROUND_TICKS < 65535UL, "touchdown_ticks counts up to GROUND_TICKS");
@@ -36,6 +43,7 @@ void touchdown_step(fc_t *fc)
         fc->landed = 0;
         return;
     }
+    if (JUDGE_EVERY > 1U && (fc->ticks & (JUDGE_EVERY - 1U))) return;
     if (more_than_thrust(fc)) {
         if (fc->touchdown_ticks < GROUND_TICKS) fc->touchdown_ticks++;
     } else {

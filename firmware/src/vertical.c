@@ -106,7 +106,7 @@ static uint8_t learning(const fc_t *fc)
 
 /* The trim learns from the ADXL335's |f_z| against the thrust model's; the |f_z| to integrate
  * (the model's where the part clips) */
-__attribute__((always_inline)) static inline int32_t learn_trim(fc_t *fc)
+__attribute__((always_inline)) static inline int32_t learn_trim(fc_t *fc, uint16_t k_q20)
 {
     int32_t fz = -fc->acc_x16[2]; /* thrust up: positive */
     int32_t predicted = vertical_predicted_x16(fc);
@@ -114,14 +114,20 @@ __attribute__((always_inline)) static inline int32_t learn_trim(fc_t *fc)
         fz = predicted; /* clipped: the model's (the takeoff pulse) */
     } else if (learning(fc)) {
         int16_t d = (int16_t)fix_clamp(predicted - fz, -32767, 32767);
-        fc->trim_q20 = fix_clamp(fc->trim_q20 + fix_mul_su(d, FW_VERT_TRIM_K_Q20), -FW_VERT_TRIM_MAX_Q20,
+        fc->trim_q20 = fix_clamp(fc->trim_q20 + fix_mul_su(d, k_q20), -FW_VERT_TRIM_MAX_Q20,
                                  FW_VERT_TRIM_MAX_Q20);
     }
     return fz;
 }
 
 #if FW_BOARD_HAS_MS5611
-void vertical_learn(fc_t *fc) { (void)learn_trim(fc); }
+/* the gyro board's: every other tick (the even ones; the height filter has the odd), twice the gain:
+ * the trim's time constant is a second */
+void vertical_learn(fc_t *fc)
+{
+    if (!(fc->ticks & 1U)) (void)learn_trim(fc, 2 * FW_VERT_TRIM_K_Q20);
+}
+_Static_assert(2L * FW_VERT_TRIM_K_Q20 < 65536L, "a 16-bit gain at twice the step");
 #endif
 
 /* how far the estimate may be off by now, at the worst bias since the takeoff (where the craft
@@ -143,7 +149,7 @@ void vertical_drift(fc_t *fc) { drift(fc); }
 
 void vertical_estimate(fc_t *fc)
 {
-    int32_t fz = learn_trim(fc);
+    int32_t fz = learn_trim(fc, FW_VERT_TRIM_K_Q20);
     /* cos(roll) cos(pitch) ~ 1 - (roll^2 + pitch^2) / 2, Q15 (within 0.3% to 30 degrees) */
     int16_t r = (int16_t)fix_asr32(fc->att[AX_ROLL].angle_q24, 12), p = (int16_t)fix_asr32(fc->att[AX_PITCH].angle_q24, 12);
     uint32_t sq = (uint32_t)fix_mul_ss(r, r) + (uint32_t)fix_mul_ss(p, p); /* Q24 */

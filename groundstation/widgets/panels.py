@@ -312,6 +312,8 @@ HELP = """[b]Keys [/b](the paper's keypad; aliases)
 9 unlock / lock (asks in flight)
 r reset the SIL: home, level, at rest, firmware
   rebooted (asks first; a SIL only)
+t learn the gyro's temperature calibration
+  (asks first; locked and still ~10 min)
 q or ctrl+c quit      ? this help
 A motion key stays active 0.6 s after a press;
 hold it (key repeat) to keep it active."""

@@ -113,7 +113,25 @@
         <field name="Range">0 1</field>
         <field name="Units">1/s</field>
         <field name="UnitText">per second</field>
-        <field name="Default">0.08</field>
+        <field name="Default">0.05</field>
+      </param>
+      <param humanName="Gyro board: gyro X bias temperature coefficient" name="hexsil:INS_TCAL1_GYR1_X" documentation="gyro board: how much the gyro's bias about body x grows a degC of the MPU-6000's die temperature (ArduPilot's first-order coefficient, body axes). 0: none. Learnt by MAV_CMD_PREFLIGHT_CALIBRATION param1 3 on a cold, still board (firmware/src/ahrs.h)" user="Standard">
+        <field name="Range">-0.6 0.6</field>
+        <field name="Units">deg/s/degC</field>
+        <field name="UnitText">deg/s/degC</field>
+        <field name="Default">0</field>
+      </param>
+      <param humanName="Gyro board: gyro Y bias temperature coefficient" name="hexsil:INS_TCAL1_GYR1_Y" documentation="gyro board: as INS_TCAL1_GYR1_X, about body y" user="Standard">
+        <field name="Range">-0.6 0.6</field>
+        <field name="Units">deg/s/degC</field>
+        <field name="UnitText">deg/s/degC</field>
+        <field name="Default">0</field>
+      </param>
+      <param humanName="Gyro board: gyro Z bias temperature coefficient" name="hexsil:INS_TCAL1_GYR1_Z" documentation="gyro board: as INS_TCAL1_GYR1_X, about body z" user="Standard">
+        <field name="Range">-0.6 0.6</field>
+        <field name="Units">deg/s/degC</field>
+        <field name="UnitText">deg/s/degC</field>
+        <field name="Default">0</field>
       </param>
     </parameters>
   </vehicles>

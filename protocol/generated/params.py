@@ -110,12 +110,21 @@ PARAMS = (
     ParamSpec('ATC_ANG_YAW_P', 4.5, 0.5, 10.0, '1/s', False,
               'gyro board: the yaw rate asked per rad of heading error, the yaw keys released (the heading held)',
               (), 'Yaw axis angle controller P gain', ()),
-    ParamSpec('HX_GYR_ACC_P', 0.08, 0.0, 1.0, '1/s', False,
+    ParamSpec('HX_GYR_ACC_P', 0.05, 0.0, 1.0, '1/s', False,
               "gyro board: how fast the accelerometer corrects the gyro's roll and pitch (Mahony's Kp, rad/s per rad), within acc_gate_g of 1 g and acc_error_max_deg (firmware/config.toml [gyro_flight])",
               (), "Gyro board: accelerometer's pull", ()),
+    ParamSpec('INS_TCAL1_GYR1_X', 0.0, -0.6, 0.6, 'deg/s/degC', False,
+              "gyro board: how much the gyro's bias about body x grows a degC of the MPU-6000's die temperature (ArduPilot's first-order coefficient, body axes). 0: none. Learnt by MAV_CMD_PREFLIGHT_CALIBRATION param1 3 on a cold, still board (firmware/src/ahrs.h)",
+              (), 'Gyro board: gyro X bias temperature coefficient', ()),
+    ParamSpec('INS_TCAL1_GYR1_Y', 0.0, -0.6, 0.6, 'deg/s/degC', False,
+              'gyro board: as INS_TCAL1_GYR1_X, about body y',
+              (), 'Gyro board: gyro Y bias temperature coefficient', ()),
+    ParamSpec('INS_TCAL1_GYR1_Z', 0.0, -0.6, 0.6, 'deg/s/degC', False,
+              'gyro board: as INS_TCAL1_GYR1_X, about body z',
+              (), 'Gyro board: gyro Z bias temperature coefficient', ()),
 )
 ADDR = 16
 MAGIC = b'HP'
-TABLE_ID = 0x2567
-BLOCK_BYTES = 126
+TABLE_ID = 0xA5D9
+BLOCK_BYTES = 138
 CONTROL_TICK_NS = 2500000

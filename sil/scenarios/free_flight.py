@@ -20,12 +20,14 @@ that takeoff. For one study (hold, keys, failsafe, hover, land) and one seed, to
 from __future__ import annotations
 
 import argparse
+import functools
 import math
 from dataclasses import dataclass, field, fields
 from typing import ClassVar
 
 import numpy as np
 
+from hexsil.protocol import keys as K
 from hexsil.protocol.mav import mavlink
 from hexsil.protocol.params import BY_NAME
 from hexsil.sil.scenarios.vertical import SAMPLE_S, TAKEOFF_CLIMB_M, TAKEOFF_S, UNLOCK_S, FailsafePlan, Flight, fly_live
@@ -305,12 +307,103 @@ def landing(seed: int, *, sim: dict | None = None, backend: str = "inproc") -> L
     return _descent(Landing, f, seed, pilot.takeoff_s, pilot.takeoff_s + at)
 
 
+TCAL_PARAMS = tuple(f"INS_TCAL1_GYR1_{a}" for a in "XYZ")
+TCAL_COMMAND_S = 1.0       # the command this long after power-on: the board still cold (it warms ~8 K in 10 min)
+TCAL_WITHIN_S = 900.0      # firmware/config.toml [gyro_flight] tcal_give_up_s: it has said by then
+TCAL_TEXTS = ("TCAL: learnt", "TCAL: failed")
+
+
+@dataclass
+class TcalPilot:
+    """The temperature calibration's person: MAV_CMD_PREFLIGHT_CALIBRATION param1 3 at
+    TCAL_COMMAND_S, the craft left locked and still; ends once the firmware has said how it went
+    and sent the three parameters (PARAM_VALUE), or a second after it failed."""
+    said_s: float = math.inf
+    said: str = ""
+    slopes: dict = field(default_factory=dict)
+    _seen: int = field(default=0, init=False, repr=False)
+
+    def __call__(self, t: float, now: dict, gcs) -> bool:
+        if t == 0.0:
+            gcs.at(TCAL_COMMAND_S, "send", K.gyro_tcal_command())
+        messages = gcs.messages
+        for _, m in messages[self._seen:]:
+            if m.get_type() == "STATUSTEXT" and m.text.startswith(TCAL_TEXTS) and not self.said:
+                self.said, self.said_s = m.text, t
+            elif m.get_type() == "PARAM_VALUE" and m.param_id in TCAL_PARAMS:
+                self.slopes[m.param_id] = float(m.param_value)
+        self._seen = len(messages)
+        done = len(self.slopes) == len(TCAL_PARAMS) or (self.said.startswith(TCAL_TEXTS[1]) and t > self.said_s + 1.0)
+        return not (self.said and done) and t < TCAL_COMMAND_S + TCAL_WITHIN_S + 5.0
+
+
+def true_gyro_tempco(seed: int, world: str = "realistic") -> tuple[float, float, float]:
+    """The seed's MPU-6000 bias tempco as the plant drew it, in body axes (the firmware's), deg/s per degC."""
+    from hexsil.sil.airframe.board import load_board
+    from hexsil.sil.plant import parts, world as worlds
+    draw = worlds.draw_parts(parts.load_table(), world, worlds.parts_seed(seed))
+    signs = load_board("gyro").part("mpu6000").axis_signs
+    return tuple(float(sg * tc) for sg, tc in zip(signs, draw.gyro_offset_tempco_dps_per_c))
+
+
+@dataclass(frozen=True)
+class TempCal(Study):
+    """The gyro's temperature calibration learnt by the firmware on the ground (gyro_tcal.h): the
+    slopes it stored against the part's own (the plant's draw)."""
+    said: str                 # the firmware's last word on it ("TCAL: learnt ...")
+    learnt_after_s: float     # from the command to that word (inf: never)
+    slopes: tuple             # INS_TCAL1_GYR1_X, _Y, _Z as the firmware sent them (nan: not sent)
+    true_slopes: tuple        # the part's, body axes
+    slope_error: float        # the largest |learnt - true|, deg/s per degC
+
+    GOALS = (Goal("learnt", "learnt_after_s", TCAL_WITHIN_S, "s"),
+             Goal("slopes within 0.01 deg/s/degC of the part's", "slope_error", 0.01, "deg/s/degC"))
+
+    @property
+    def fw_params(self) -> tuple[tuple[str, float], ...]:
+        """The learnt calibration, as a board keeps it in its EEPROM (a [sim]'s fw_params)."""
+        return tuple(zip(TCAL_PARAMS, self.slopes))
+
+
+def temperature_calibration(seed: int, *, sim: dict | None = None, backend: str = "inproc") -> TempCal:
+    """Power on cold, send the temperature calibration's command, leave the craft locked and still
+    until the firmware says it has learnt (or failed)."""
+    pilot = TcalPilot()
+    f = fly_live("gyro-temperature-calibration", TCAL_COMMAND_S + TCAL_WITHIN_S + 5.0, sim or conditions(seed),
+                 pilot, backend)
+    slopes = tuple(pilot.slopes.get(n, math.nan) for n in TCAL_PARAMS)
+    true = true_gyro_tempco(seed, (sim or {}).get("world", "realistic"))
+    err = max(abs(a - b) for a, b in zip(slopes, true))
+    ok = pilot.said.startswith(TCAL_TEXTS[0])
+    return TempCal(f, seed, math.inf, pilot.said, pilot.said_s - TCAL_COMMAND_S if ok else math.inf, slopes, true,
+                   err if err == err else math.inf)
+
+
+@functools.lru_cache(maxsize=None)
+def learnt_calibration(seed: int, backend: str = "inproc") -> TempCal:
+    """temperature_calibration(seed) in the goals' conditions, once per seed and backend in a process."""
+    return temperature_calibration(seed, backend=backend)
+
+
+def calibrated(seed: int, sim: dict | None = None, backend: str = "inproc") -> dict:
+    """A [sim] (default: conditions(seed)) whose board has its gyro's temperature calibration, learnt
+    once per seed by its own firmware on the ground (as an owner does once per board) and kept
+    in its EEPROM: the goals' board."""
+    r = learnt_calibration(seed, backend)
+    if r.failed():
+        raise AssertionError(f"seed {seed}: the temperature calibration did not learn\n{r.report()}")
+    sim = dict(sim or conditions(seed))
+    sim["fw_params"] = tuple((dict(sim.get("fw_params", ())) | dict(r.fw_params)).items())
+    return sim
+
+
 STUDIES = {
     "hold": lambda seed, a, sim: hands_off(seed, sim=sim, backend=a.backend),
     "hover": lambda seed, a, sim: hands_off(seed, Hover, sim=sim, backend=a.backend),
     "keys": lambda seed, a, sim: tilt_step(a.key, seed, sim=sim, backend=a.backend),
     "failsafe": lambda seed, a, sim: failsafe(a.height, seed, sim=sim, backend=a.backend),
     "land": lambda seed, a, sim: landing(seed, sim=sim, backend=a.backend),
+    "tcal": lambda seed, a, sim: temperature_calibration(seed, sim=sim, backend=a.backend),
 }
 TRACE = ("t", "phase", "alt", "height_est", "climb", "tilt", "roll_deg", "roll_est_deg", "pitch_deg",
          "pitch_est_deg", "touchdowns")
@@ -339,6 +432,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--param", action="append", default=[], metavar="SIM_NAME=VALUE", help="a plant parameter more")
     ap.add_argument("--fw-param", action="append", default=[], metavar="NAME=VALUE",
                     help="a firmware parameter (its EEPROM), e.g. ATC_ANG_RLL_P=3")
+    ap.add_argument("--uncalibrated", action="store_true",
+                    help="fly without the gyro's temperature calibration (the goals' board has it: calibrated())")
     ap.add_argument("--backend", default="inproc")
     ap.add_argument("--trace", type=float, default=0.0, metavar="S", help="print the flight every S seconds")
     a = ap.parse_args(argv)
@@ -349,6 +444,8 @@ def main(argv: list[str] | None = None) -> int:
     if a.fw_param:
         sim["fw_params"] = tuple((n, float(v)) for n, _, v in (p.partition("=") for p in a.fw_param))
     try:
+        if a.study != "tcal" and a.board == "gyro" and not a.uncalibrated:
+            sim = calibrated(a.seed, sim, a.backend)
         r = STUDIES[a.study](a.seed, a, sim)
     except ValueError as exc:            # a setting or parameter refused (ScenarioError is one)
         ap.error(str(exc))

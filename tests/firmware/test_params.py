@@ -40,7 +40,7 @@ def test_the_list_gives_every_parameter_with_its_default(harness):
         {"FS_GCS_TIMEOUT": 5.0, "RC_OVERRIDE_TIME": 3.0, "ANGLE_MAX": 1000.0, "PILOT_Y_RATE": 30.0,
          "SYSID_MYGCS": 255.0, "FS_GCS_ENABLE": 1.0, "PILOT_SPEED_UP": 100.0, "PILOT_SPEED_DN": 100.0,
          "LAND_SPEED": 40.0, "LAND_SPEED_HIGH": 70.0, "HX_OBS_BW": 5.0}
-    assert len(got) == len(P.PARAMS) == 30
+    assert len(got) == len(P.PARAMS) == 33
     # one by name, one by index; a name it does not have: no answer (as ArduPilot)
     t0 = h.t_us
     h.send(mavlink.MAVLink_param_request_read_message(1, 1, b"ANGLE_MAX", -1))
@@ -134,7 +134,7 @@ def test_a_set_survives_a_reset_in_the_eeprom_image(fw_binary, tmp_path):
         param_set(h, "FS_GCS_TIMEOUT", 7.5)
         param_set(h, "PILOT_Y_RATE", 45.0)
         param_set(h, "ANGLE_MAX", 9999)                                 # refused: not written
-        h.idle(P.BLOCK_BYTES * 0.0085 + 0.2)                            # the write-back: 8.5 ms a byte on the part
+        h.idle(P.BLOCK_BYTES * P.WRITE_S_PER_BYTE + 0.2)                  # the whole write-back
     finally:
         assert h.close() == 0
     data = image.read_bytes()

@@ -34,15 +34,17 @@ def no_pulse_frames(h, since_us: int) -> list[int]:
     return sorted({t // CONTROL_DT_US * CONTROL_DT_US for t, p in h.pulses if t > since_us and p == (0,) * 6})
 
 
-def reboot(h, command=None) -> tuple[int, int]:
-    """Send the command, run 0.4 s; (the time the harness heard its ACK, the boot's first frame)."""
+def reboot(h, command=None, gap_frames: int = 1) -> tuple[int, int]:
+    """Send the command, run 0.4 s; (the time the harness heard its ACK, the boot's first frame).
+    gap_frames: the frames in a row without a pulse, the new boot's first (and, with a stored
+    parameter block, the next: its check, the CRC and 33 ranges, outlasts a frame on the AVR)."""
     t0 = h.t_us
     h.send(command or reboot_command())
     h.idle(0.4)
     got = acks(h, t0)
     assert [r for _, r in got] == [ACCEPTED], got
     boots = no_pulse_frames(h, t0)
-    assert len(boots) == 1, boots                # one frame without a pulse: the new boot's first
+    assert 1 <= len(boots) <= gap_frames and boots == [boots[0] + k * CONTROL_DT_US for k in range(len(boots))], boots
     return got[0][0], boots[0]
 
 
@@ -76,8 +78,8 @@ def test_the_eeprom_outlives_a_reboot(harness):
     h.send(mavlink.MAVLink_param_set_message(1, 1, b"FS_GCS_TIMEOUT", 7.5, mavlink.MAV_PARAM_TYPE_REAL32))
     h.idle(0.3)
     assert [m.param_value for m in h.messages("PARAM_VALUE")] == [7.5]
-    h.idle(P.BLOCK_BYTES * 0.0085 + 0.2)             # the whole block written (8.5 ms a byte on the part)
-    reboot(h)
+    h.idle(P.BLOCK_BYTES * P.WRITE_S_PER_BYTE + 0.2)   # the whole block written
+    reboot(h, gap_frames=2)
     t = h.t_us
     h.send(mavlink.MAVLink_param_request_read_message(1, 1, b"FS_GCS_TIMEOUT", -1))
     h.idle(0.3)

@@ -4,31 +4,29 @@
 bench/bench_free_flight.py). Each test asserts the study's figures against the goal and prints
 the record when one is missed.
 
-The gyro board flies its own law (firmware/src/ahrs.h, stabilize.h, height.h); two figures are
-held to the envelope reached rather than the goal (OPEN_* below). The harness's own tests at the
-end fly the paper board where it flies (the ideal world, the mast)."""
+The goals' board has its gyro's temperature calibration (INS_TCAL1_GYR1_*), learnt once per seed
+by its own firmware on the ground (free_flight.calibrated; tests/sil/test_gyro_tcal.py), as an
+owner calibrates a board once. Uncalibrated, the bias drifts as the board warms and the hands-off
+tilt is held to the envelope it reaches (UNCALIBRATED_TILT_PEAK_DEG). The harness's own tests at
+the end fly the paper board where it flies (the ideal world, the mast)."""
 import pytest
 
 from hexsil.sil.scenarios.free_flight import (ANGLE_MAX_DEG, FAILSAFE_HEIGHTS_M, GIVE_UP_S, TILT_KEYS, Hover,
-                                              conditions, failsafe, hands_off, landing, tilt_step)
+                                              calibrated, conditions, failsafe, hands_off, landing, tilt_step)
 
 SEEDS = range(1, 9)
 
-
-# Open (issue 30, docs/firmware.md "Free flight on the gyro board"): the attitude estimate's error
-# in turbulence. Gusts change the rotors' drag, which the accelerometer reads as tilt, and a tilt
-# error shows only through that drag: the hands-off tilt peaks at 1.2-2.1 deg over these seeds
-# (goal 2 deg), and a released key levels to the estimate's error (up to ~1.3 deg, goal 1 deg).
-# Measured against the envelope reached, so that a regression fails; the goal's own figure is in
-# the record (and the bench) and the issue stays open until a drag-aware estimate meets it.
-OPEN_TILT_PEAK_DEG = 2.5
-OPEN_LEVEL_DEG = 1.5
+# Without the temperature calibration the gyro's bias follows the warming board (8 K, tau 300 s,
+# up to 0.31 deg/s per K) faster than the accelerometer can show it: the hands-off tilt peaks at
+# 1.2-2.2 deg over these seeds (goal 2 deg, met calibrated). Held to that envelope so that a
+# regression of the uncalibrated board fails too.
+UNCALIBRATED_TILT_PEAK_DEG = 2.6
 
 
 def assert_met(r, *, open_figures: dict[str, float] | None = None) -> None:
     """Every goal met; a figure in open_figures against its envelope instead of the goal's limit."""
     missed = [g for g in r.failed() if g.figure not in (open_figures or {})]
-    missed += [f"{k} <= {v:g} (the envelope reached; the goal is open)" for k, v in (open_figures or {}).items()
+    missed += [f"{k} <= {v:g} (the envelope reached)" for k, v in (open_figures or {}).items()
                if not getattr(r, k) <= v]
     assert not missed, f"missed: {'; '.join(map(str, missed))}\n{r.report()}"
 
@@ -37,7 +35,14 @@ def assert_met(r, *, open_figures: dict[str, float] | None = None) -> None:
 def test_hands_off_two_minutes_level_and_at_the_height_held(seed):
     """Goal 1: from 10 s after the release of 7 at 5 m, 110 s: the true tilt's peak <= 2 deg and
     the true height within +-0.5 m of the height held."""
-    assert_met(hands_off(seed), open_figures={"tilt_peak_deg": OPEN_TILT_PEAK_DEG})
+    assert_met(hands_off(seed, sim=calibrated(seed)))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_hands_off_uncalibrated_stays_within_its_envelope(seed):
+    """Goal 1 on a board never temperature-calibrated (INS_TCAL1_GYR1_* 0): the height as the
+    goal; the tilt within the envelope the bias's warming drift leaves."""
+    assert_met(hands_off(seed), open_figures={"tilt_peak_deg": UNCALIBRATED_TILT_PEAK_DEG})
 
 
 KEYS = [(k, s) for k in TILT_KEYS for s in SEEDS]
@@ -47,7 +52,7 @@ KEYS = [(k, s) for k in TILT_KEYS for s in SEEDS]
 def test_a_tilt_key_released_levels_within_a_second(key, seed):
     """Goal 2: the key held 2 s tilts the craft (ANGLE_MAX asked); released, the true tilt is
     under 1 deg within 1 s, and never more than 2 deg past level the other way."""
-    assert_met(tilt_step(key, seed, level_deg=OPEN_LEVEL_DEG))
+    assert_met(tilt_step(key, seed, sim=calibrated(seed)))
 
 
 FAILSAFES = [(h, s) for h in FAILSAFE_HEIGHTS_M for s in SEEDS]
@@ -57,7 +62,7 @@ FAILSAFES = [(h, s) for h in FAILSAFE_HEIGHTS_M for s in SEEDS]
 def test_the_failsafe_lands_softly_from_a_height(height, seed):
     """Goal 3: the link lost at 10, 50, 100 m: the first touchdown <= 1 m/s, one contact, the
     motors stopped only on the ground, and locked there."""
-    r = failsafe(height, seed)
+    r = failsafe(height, seed, sim=calibrated(seed))
     assert_met(r)
     assert r.from_height_m > 0.8 * height, f"the climb on 7 reached {r.from_height_m:.1f} m\n{r.report()}"
     assert r.locked_on_ground, r.report()
@@ -67,13 +72,13 @@ def test_the_failsafe_lands_softly_from_a_height(height, seed):
 def test_a_ten_minute_hover_holds_the_height(seed):
     """Goal 4: hands off 10 minutes: the true height within +-1 m of the height held (the
     barometer's drift, not the accelerometer's)."""
-    assert_met(hands_off(seed, Hover))
+    assert_met(hands_off(seed, Hover, sim=calibrated(seed)))
 
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_landing_on_8_touches_down_softly(seed):
     """Goal 5: 8 held down from 5 m: the first touchdown <= 0.5 m/s."""
-    assert_met(landing(seed))
+    assert_met(landing(seed, sim=calibrated(seed)))
 
 
 # --- the harness itself, where the craft flies today: the paper board ---------------------
@@ -136,7 +141,8 @@ def test_a_barometer_lost_in_flight_never_stops_the_motors_in_the_air(seed):
     events = (Event(1.5, "unlock"), Event(3.5, "hold", keys=(7,), for_s=28.0),
               Event(40.0, "param", params=("SIM_BARO_DISABLE=1",)), Event(60.0, "silence", for_s=200.0))
     sim = {"backend": "inproc", "seed": seed, "board": "gyro", "world": "realistic", "mount": "free",
-           "params": ["SIM_WIND_TURB=1.5", f"SIM_ENGINE_FAIL={1 << (seed - 1) % 6}", "SIM_ENGINE_MUL=0.95"]}
+           "params": ["SIM_WIND_TURB=1.5", f"SIM_ENGINE_FAIL={1 << (seed - 1) % 6}", "SIM_ENGINE_MUL=0.95"],
+           "fw_params": calibrated(seed)["fw_params"]}                # the goals' board (temperature-calibrated)
     r = run_scenario(Scenario("baro-lost", 200.0, events, (), sim), SimConfig(pacing=0.0), sample_dt=0.1)
     s = r.samples
     at_loss = next(x for x in s if x["t"] >= 40.0)

@@ -6,13 +6,13 @@
 #ifndef FW_PARAMS_H
 #define FW_PARAMS_H
 
-#define FW_PARAM_COUNT 30
-#define FW_PARAM_PENDING_BYTES 4
+#define FW_PARAM_COUNT 33
+#define FW_PARAM_PENDING_BYTES 5
 #define FW_PARAMS_ADDR 16
 #define FW_PARAMS_MAGIC0 'H'
 #define FW_PARAMS_MAGIC1 'P'
-#define FW_PARAMS_TABLE_ID 0x2567u
-#define FW_PARAMS_BYTES 126
+#define FW_PARAMS_TABLE_ID 0xA5D9u
+#define FW_PARAMS_BYTES 138
 
 enum {
     PARAM_FS_GCS_TIMEOUT,
@@ -45,6 +45,9 @@ enum {
     PARAM_ATC_RAT_YAW_D,
     PARAM_ATC_ANG_YAW_P,
     PARAM_HX_GYR_ACC_P,
+    PARAM_INS_TCAL1_GYR1_X,
+    PARAM_INS_TCAL1_GYR1_Y,
+    PARAM_INS_TCAL1_GYR1_Z,
 };
 
 /* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max (float32, exact), integer,
@@ -92,7 +95,10 @@ enum {
     {"ATC_RAT_YAW_I", 2.0f, 0.0f, 40.0f, 0, 0x0000u}, /* 2 1/s^2 */ \
     {"ATC_RAT_YAW_D", 0.0f, 0.0f, 0.30000001192092896f, 0, 0x0000u}, /* 0 s */ \
     {"ATC_ANG_YAW_P", 4.5f, 0.5f, 10.0f, 0, 0x0000u}, /* 4.5 1/s */ \
-    {"HX_GYR_ACC_P", 0.07999999821186066f, 0.0f, 1.0f, 0, 0x0000u}, /* 0.08 1/s */ \
+    {"HX_GYR_ACC_P", 0.05000000074505806f, 0.0f, 1.0f, 0, 0x0000u}, /* 0.05 1/s */ \
+    {"INS_TCAL1_GYR1_X", 0.0f, -0.6000000238418579f, 0.6000000238418579f, 0, 0x0000u}, /* 0 deg/s/degC */ \
+    {"INS_TCAL1_GYR1_Y", 0.0f, -0.6000000238418579f, 0.6000000238418579f, 0, 0x0000u}, /* 0 deg/s/degC */ \
+    {"INS_TCAL1_GYR1_Z", 0.0f, -0.6000000238418579f, 0.6000000238418579f, 0, 0x0000u}, /* 0 deg/s/degC */ \
 }
 
 #endif
