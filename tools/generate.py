@@ -464,9 +464,12 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
             raise ValueError(f"{config}: [params.INS_TCAL1_GYR1_{axis}]: its bounds overflow the 16-bit slope (x {tcal_per:.0f})")
     d["FW_GF_TCAL_PER_DPSK"] = _f32lit(tcal_per)
     d["FW_GF_TCAL_DPSK_PER"] = _f32lit(1 / tcal_per)       # ...and back (a learnt slope into its parameter)
+    # a learnt slope within every axis's range (so that its parameter takes it), counts Q20 a LSB
+    d["FW_GF_TCAL_K_MAX"] = math.floor(min(min(abs(prm[f"INS_TCAL1_GYR1_{a}"]["min"]), prm[f"INS_TCAL1_GYR1_{a}"]["max"])
+                                           for a in "XYZ") * tcal_per * (1 - 1e-6))
     nw = gf.get("tcal_window_samples")
-    if not (isinstance(nw, int) and 64 <= nw <= 65536 // 64 and nw & (nw - 1) == 0):
-        raise ValueError(f"{config}: [gyro_flight] tcal_window_samples = {nw!r}: a power of two, 64..1024")
+    if not (isinstance(nw, int) and 256 <= nw <= 1024 and nw & (nw - 1) == 0):
+        raise ValueError(f"{config}: [gyro_flight] tcal_window_samples = {nw!r}: a power of two, 256..1024")
     d["FW_GF_TCAL_LOG2"] = nw.bit_length() - 1
     d["FW_GF_TCAL_RISE"] = round(num("tcal_learn_rise_c", 1, 40) * g["temp_lsb_per_c"])
     d["FW_GF_TCAL_GIVE_UP_TICKS"] = f"{round(num('tcal_give_up_s', 60, 3600) / dt)}UL"

@@ -131,7 +131,7 @@ static void read_accel(fc_t *fc)
 /* the mean of the even tick's rate and this one's, counts Q2, its odd bit carried (inlined for each axis) */
 __attribute__((always_inline)) static inline void pair_mean(ahrs_t *a, int16_t w[3], uint8_t i)
 {
-    int32_t t = (int32_t)a->w_even_q2[i] + a->w_q2[i] + ((a->pair_carry >> i) & 1U);
+    int32_t t = (int32_t)a->w_even_q2[i] + a->w_q2[i] + (int32_t)((a->pair_carry >> i) & 1U);
     w[i] = (int16_t)fix_asr32(t, 1);
     a->pair_carry = (uint8_t)((a->pair_carry & ~(1U << i)) | ((uint8_t)t & 1U) << i);
 }

@@ -103,13 +103,16 @@ typedef struct {
     union {                /* never both: an unlock is refused while the temperature calibration learns */
         int32_t lvl_acc[3];/* the level calibration's sums (ESC start), beside the ADXL335's */
         struct {           /* the temperature calibration's first still window: */
-            int16_t b0_q4[3];  /* ...its mean rate, counts Q4 */
+            union {
+                int16_t b0_q4[3];  /* ...its mean rate, counts Q4 */
+                int16_t k_q20[3];  /* ...then the slopes learnt, counts Q20 a TEMP_OUT LSB, to be saved */
+            };
             int16_t t0;        /* ...its TEMP_OUT */
             uint32_t began;    /* fc->ticks at the command (it gives up FW_GF_TCAL_GIVE_UP_TICKS later) */
         } tl;
     };
     int16_t tc_temp;       /* the TEMP_OUT the bias was last moved to (INS_TCAL1_GYR1_*: ahrs.h) */
-    uint8_t tcal;          /* the temperature calibration: 0 not learning, TCAL_FIRST, TCAL_WARMING (ahrs.c) */
+    uint8_t tcal;          /* the temperature calibration: 0 not learning, TCAL_FIRST, _WARMING, _SAVING (gyro_tcal.c) */
     uint16_t lvl_n;        /* ...its samples (every one needed) */
     uint16_t settled_ticks; /* the accelerometer agrees with the estimate, ticks in a row */
     uint16_t quiet_ticks;  /* ticks since a tilt key was last held (saturating) */

@@ -5,11 +5,11 @@
 #if FW_BOARD_HAS_MPU6000
 #include "ahrs.h"
 #include "params.h"
-#include "rom.h"
 #include "statustext.h"
 
 #define TCAL_FIRST 1     /* learning: waiting for the first still window */
 #define TCAL_WARMING 2   /* ...has it, waiting for a window FW_GF_TCAL_RISE warmer */
+#define TCAL_SAVING 3    /* ...learnt: the parameters set outside the fast loop (gyro_tcal_save) */
 #define TCAL_DT_MAX 2048 /* TEMP_OUT LSB (6 K) a step at most: x the slope's int16 within 2^27 */
 _Static_assert(FW_GF_TCAL_LOG2 >= 8 && FW_GF_TCAL_LOG2 <= 10,
                "a window's mean in Q4, its change in Q8; its sums within 32 bits, its count in cal_n's 16");
@@ -33,31 +33,49 @@ static void window(fc_t *fc)
 {
     ahrs_t *a = &fc->ahrs;
     int16_t t = fc->mpu.raw[3];
-    if (a->tcal == TCAL_FIRST) {
-        for (uint8_t i = 0; i < 3; i++) a->tl.b0_q4[i] = (int16_t)fix_asr32(a->cal_sum[i], FW_GF_TCAL_LOG2 - 4);
+    if (a->tcal == TCAL_FIRST) { /* the mean, rounded */
+        for (uint8_t i = 0; i < 3; i++)
+            a->tl.b0_q4[i] = (int16_t)fix_asr32(a->cal_sum[i] + (1L << (FW_GF_TCAL_LOG2 - 5)), FW_GF_TCAL_LOG2 - 4);
         a->tl.t0 = t;
         a->tcal = TCAL_WARMING;
         return;
     }
     int16_t rise = (int16_t)fix_clamp((int32_t)t - a->tl.t0, -TCAL_DT_MAX * 8, TCAL_DT_MAX * 8);
     if (rise < FW_GF_TCAL_RISE) return;
-    static const uint8_t param[3] ROM_TABLE = {PARAM_INS_TCAL1_GYR1_X, PARAM_INS_TCAL1_GYR1_Y, PARAM_INS_TCAL1_GYR1_Z};
     uint8_t ok = 1;
-    for (uint8_t i = 0; i < 3; i++) {
-        /* the change, counts Q8 (within 2^20: 512 counts), x 2^12 / the rise: counts Q20 a LSB */
+    for (uint8_t i = 0; i < 3; i++) { /* each axis's slope in its own first window's place */
+        /* the change, counts Q8 (within 2^19: 512 counts), x 2^12 / the rise: counts Q20 a LSB */
         int32_t d = fix_asr32(a->cal_sum[i], FW_GF_TCAL_LOG2 - 8) - (int32_t)a->tl.b0_q4[i] * 16;
-        int32_t k = fix_clamp(d, -(1L << 19), 1L << 19) * 4096L / rise;
-        ok &= params_set(fc, ROM_U8(&param[i]), (float)k * FW_GF_TCAL_DPSK_PER);
-        params_mark(fc, ROM_U8(&param[i]));
+        int32_t k = fix_clamp(d, -(1L << 19) + 1, (1L << 19) - 1) * 4096L / rise;
+        if (k > FW_GF_TCAL_K_MAX || k < -FW_GF_TCAL_K_MAX) ok = 0; /* outside the parameters' range */
+        a->tl.k_q20[i] = (int16_t)fix_clamp(k, -FW_GF_TCAL_K_MAX, FW_GF_TCAL_K_MAX);
     }
+    /* all three, or none: saved by the parser's task (a parameter's set is its work, not a tick's) */
+    a->tcal = ok ? TCAL_SAVING : 0;
+    if (!ok) status_post(fc, EV_TCAL_FAILED, 0);
+    ahrs_cal_take(fc, FW_GF_TCAL_LOG2); /* the freshest bias, at this temperature */
+}
+
+void gyro_tcal_save(fc_t *fc)
+{
+    ahrs_t *a = &fc->ahrs;
+    if (a->tcal != TCAL_SAVING) return;
+    uint8_t idx[3]; /* (stored one by one: an initialised array would keep its copy in RAM) */
+    idx[0] = PARAM_INS_TCAL1_GYR1_X;
+    idx[1] = PARAM_INS_TCAL1_GYR1_Y;
+    idx[2] = PARAM_INS_TCAL1_GYR1_Z;
+    float v[3];
+    for (uint8_t i = 0; i < 3; i++) v[i] = (float)a->tl.k_q20[i] * FW_GF_TCAL_DPSK_PER;
+    uint8_t ok = params_set_all(fc, idx, v, 3);
+    for (uint8_t i = 0; i < 3; i++) params_mark(fc, idx[i]);
     a->tcal = 0;
     status_post(fc, ok ? EV_TCAL_DONE : EV_TCAL_FAILED, 0);
-    ahrs_cal_take(fc, FW_GF_TCAL_LOG2); /* the freshest bias, at this temperature */
 }
 
 void gyro_tcal_sample(fc_t *fc, const int16_t g[3])
 {
     ahrs_t *a = &fc->ahrs;
+    if (a->tcal == TCAL_SAVING) return;
     if (fc->ticks - a->tl.began >= FW_GF_TCAL_GIVE_UP_TICKS) {
         a->tcal = 0;
         status_post(fc, EV_TCAL_FAILED, 0);

@@ -10,8 +10,8 @@
  *  - Learning them: MAV_CMD_PREFLIGHT_CALIBRATION param1 3 (MAVLink's gyro temperature
  *    calibration), locked, on a cold board left still as it warms. The means of windows of
  *    tcal_window_samples still samples: the first, then the first tcal_learn_rise_c warmer; the
- *    slope between them per axis is set and stored (EEPROM), and that window's mean becomes the
- *    bias. "TCAL: learnt" then, or "TCAL: failed" after tcal_give_up_s (the board never warmed
+ *    slope between them per axis, all three within the parameters' range or none, is set and
+ *    stored (EEPROM) by the parser's task, and that window's mean becomes the bias. "TCAL: learnt" then, or "TCAL: failed" after tcal_give_up_s (the board never warmed
  *    that much) or for a slope outside the parameters' range. A window the craft moved in counts
  *    for nothing. An unlock is refused while it learns ("PreArm: temperature cal running", as
  *    ArduPilot's); a reboot abandons it. */
@@ -27,6 +27,9 @@ uint8_t gyro_tcal_start(fc_t *fc);
 void gyro_tcal_sample(fc_t *fc, const int16_t g[3]);
 /* the bias moved to the die temperature now */
 void gyro_tcal_step(fc_t *fc);
+/* the slopes learnt into INS_TCAL1_GYR1_* (set, sent, stored), from the parser's task: a set's
+ * derivation is float work no control tick carries */
+void gyro_tcal_save(fc_t *fc);
 #endif
 
 #endif

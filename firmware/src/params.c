@@ -200,6 +200,19 @@ uint8_t params_set(fc_t *fc, uint8_t i, float v)
     return 1;
 }
 
+uint8_t params_set_all(fc_t *fc, const uint8_t *idx, const float *v, uint8_t n)
+{
+    for (uint8_t k = 0; k < n; k++) {
+        param_spec_t s;
+        spec_of(idx[k], &s);
+        if (!valid(&s, v[k])) return 0;
+    }
+    for (uint8_t k = 0; k < n; k++) val[idx[k]] = v[k];
+    apply(fc);
+    write_back();
+    return 1;
+}
+
 void params_reset(fc_t *fc)
 {
     for (uint8_t i = 0; i < FW_PARAM_COUNT; i++) ROM_COPY(&val[i], &spec[i].def, sizeof val[i]);

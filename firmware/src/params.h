@@ -35,6 +35,8 @@ float params_get(uint8_t i);
 void params_name(uint8_t i, char out[PARAM_ID_LEN]);
 /* 1: set and applied; 0: refused (out of range, NaN, a fraction for an integer), unchanged. */
 uint8_t params_set(fc_t *fc, uint8_t i, float v);
+/* n of them (indices idx) together, applied once: all set, or (any refused) none. */
+uint8_t params_set_all(fc_t *fc, const uint8_t *idx, const float *v, uint8_t n);
 /* Every parameter to its default, applied and written back (MAV_CMD_PREFLIGHT_STORAGE param1 2);
  * all of them then sent (PARAM_VALUE), so a ground station's copy follows. */
 void params_reset(fc_t *fc);

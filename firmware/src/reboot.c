@@ -1,6 +1,7 @@
 #include "reboot.h"
 #include "hal/hal.h"
 #include "mavlink_cfg.h"
+#include "params.h"
 #include "statustext.h"
 
 /* What the UART may still hold when the ACK has been handed to it: the 255-byte TX ring and the
@@ -29,6 +30,7 @@ uint8_t reboot_request(fc_t *fc, float action, float conditions, uint8_t target_
 uint8_t reboot_due(fc_t *fc)
 {
     if (!fc->reboot_pending || fc->ack_pending) return 0; /* the ACK goes out first */
+    if (params_writing()) return 0; /* ...and a set's write-back ends (a torn block would lose every parameter) */
     if (fc->reboot_wait) {
         fc->reboot_wait--;
         return 0;

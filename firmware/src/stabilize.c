@@ -99,7 +99,7 @@ __attribute__((always_inline)) static inline void rate_pid(fc_t *fc, uint8_t i, 
     const gyro_gains_t *g = &fc->gyro_gains;
     stab_t *s = &fc->stab;
     int32_t rate = fc->att[i].rate_q24;
-    int16_t e = sat16((int32_t)s->rate_t_q13[i] - q13(rate));
+    int16_t e = sat16((int32_t)s->rate_t_q13[i] - fix_asr32(rate, 11)); /* the rate unsaturated: past 4 rad/s too */
     int32_t u = fix_asr32(fix_mul_ss(g->kp[i], e), 13) + fix_asr32(s->integ_q20[i], 20);
     if (g->kd[i]) { /* the D term's filter runs while it has a gain (yaw's is 0 by default); set later, from rest */
         s->d_q24[i] += fix_mul_u16(rate - s->last_rate_q24[i] - s->d_q24[i], FW_GF_D_K_Q16, 16);

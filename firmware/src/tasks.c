@@ -5,6 +5,7 @@
  * with the fast loop's (30,630) fits SCHED_TICK_BUDGET, so every task that is due runs in its
  * tick: the rule decides only when a table is over-subscribed (or a budget grows). */
 #include "tasks.h"
+#include "gyro_tcal.h"
 #include "hal/hal.h"
 #include "link.h"
 #include "ms5611.h"
@@ -30,6 +31,9 @@ static void parser_task(fc_t *fc)
     rx_left = (uint16_t)(rx_left - n);
     if (fc->reboot_pending) return;
     for (uint16_t i = 0; i < n; i++) link_rx_byte(fc, buf[i]);
+#if FW_BOARD_HAS_MPU6000
+    if (!n) gyro_tcal_save(fc); /* a learnt calibration's set, in a call that parsed nothing (one set a call) */
+#endif
 }
 
 /* the parameters' EEPROM write-back, a byte a call when the part is ready */

@@ -373,10 +373,9 @@ def temperature_calibration(seed: int, *, sim: dict | None = None, backend: str 
                  pilot, backend)
     slopes = tuple(pilot.slopes.get(n, math.nan) for n in TCAL_PARAMS)
     true = true_gyro_tempco(seed, (sim or {}).get("world", "realistic"))
-    err = max(abs(a - b) for a, b in zip(slopes, true))
+    err = math.inf if any(math.isnan(x) for x in slopes) else max(abs(a - b) for a, b in zip(slopes, true))
     ok = pilot.said.startswith(TCAL_TEXTS[0])
-    return TempCal(f, seed, math.inf, pilot.said, pilot.said_s - TCAL_COMMAND_S if ok else math.inf, slopes, true,
-                   err if err == err else math.inf)
+    return TempCal(f, seed, math.inf, pilot.said, pilot.said_s - TCAL_COMMAND_S if ok else math.inf, slopes, true, err)
 
 
 @functools.lru_cache(maxsize=None)
@@ -393,7 +392,7 @@ def calibrated(seed: int, sim: dict | None = None, backend: str = "inproc") -> d
     if r.failed():
         raise AssertionError(f"seed {seed}: the temperature calibration did not learn\n{r.report()}")
     sim = dict(sim or conditions(seed))
-    sim["fw_params"] = tuple((dict(sim.get("fw_params", ())) | dict(r.fw_params)).items())
+    sim["fw_params"] = tuple((dict(r.fw_params) | dict(sim.get("fw_params", ()))).items())   # the sim's own win
     return sim
 
 
@@ -444,7 +443,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.fw_param:
         sim["fw_params"] = tuple((n, float(v)) for n, _, v in (p.partition("=") for p in a.fw_param))
     try:
-        if a.study != "tcal" and a.board == "gyro" and not a.uncalibrated:
+        if a.study != "tcal" and a.board == "gyro" and a.world == "realistic" and not a.uncalibrated:
             sim = calibrated(a.seed, sim, a.backend)
         r = STUDIES[a.study](a.seed, a, sim)
     except ValueError as exc:            # a setting or parameter refused (ScenarioError is one)

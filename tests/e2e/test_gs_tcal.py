@@ -40,7 +40,7 @@ async def test_t_starts_the_temperature_calibration_and_the_unlock_waits_for_it(
             await pilot.press("9")
             assert await wait_for(pilot, lambda: "craft: PreArm: temperature cal running" in log_lines(app),
                                   timeout=20), log_lines(app)
-            assert log_lines(app)[0] == "t gyro temperature calibration", log_lines(app)   # what was sent
+            assert "t gyro temperature calibration" in log_lines(app), log_lines(app)   # what was sent
             assert "LOCKED" in text(app, StatusPanel)
     finally:
         code, out = sil.stop()

@@ -86,6 +86,27 @@ def test_the_eeprom_outlives_a_reboot(harness):
     assert [m.param_value for m in h.messages("PARAM_VALUE", since_us=t)] == [7.5]
 
 
+def test_a_reboot_waits_for_the_parameters_write_back(harness):
+    """A set, then a reboot at once: the reboot comes only once the block is written (a reset in
+    the middle of it would tear the block, and every parameter would fall back to its default)."""
+    h = harness
+    h.idle(0.3)
+    h.send(mavlink.MAVLink_param_set_message(1, 1, b"FS_GCS_TIMEOUT", 7.5, mavlink.MAV_PARAM_TYPE_REAL32))
+    h.idle(0.05)
+    t0 = h.t_us
+    h.send(reboot_command())
+    h.idle(P.BLOCK_BYTES * P.WRITE_S_PER_BYTE + 0.6)
+    assert [r for _, r in acks(h, t0)] == [ACCEPTED]
+    boots = no_pulse_frames(h, t0)
+    # after the write-back: a byte a tick at the fastest (the host's EEPROM is always ready; the
+    # AVR's takes 8.5 ms a byte), where an immediate reboot comes ~70 ms after the command
+    assert boots and boots[0] - t0 > P.BLOCK_BYTES * P.CONTROL_TICK_NS / 1e3, boots
+    t = h.t_us
+    h.send(mavlink.MAVLink_param_request_read_message(1, 1, b"FS_GCS_TIMEOUT", -1))
+    h.idle(0.3)
+    assert [m.param_value for m in h.messages("PARAM_VALUE", since_us=t)] == [7.5]
+
+
 def test_refused_while_unlocked_and_nothing_stops(harness):
     h = harness
     h.idle(0.5)

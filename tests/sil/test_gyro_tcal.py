@@ -182,6 +182,8 @@ def test_the_truth_the_tests_compare_against_is_the_plants_draw():
 
 
 def test_calibrated_adds_the_learnt_parameters_to_any_sim():
-    sim = calibrated(1, {"seed": 1, "fw_params": (("ATC_ANG_RLL_P", 3.0),)})
+    """...and a value the sim sets itself wins over the learnt one (a person's --fw-param)."""
+    sim = calibrated(1, {"seed": 1, "fw_params": (("ATC_ANG_RLL_P", 3.0), ("INS_TCAL1_GYR1_Z", 0.0))})
     p = dict(sim["fw_params"])
-    assert p["ATC_ANG_RLL_P"] == 3.0 and all(not math.isnan(p[n]) and p[n] != 0.0 for n in TCAL_PARAMS)
+    assert p["ATC_ANG_RLL_P"] == 3.0 and p["INS_TCAL1_GYR1_Z"] == 0.0
+    assert all(not math.isnan(p[n]) and p[n] != 0.0 for n in TCAL_PARAMS[:2])
