@@ -50,7 +50,7 @@ AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL $(AVR_OPT) -gdwarf-2 -gstrict-d
              $(WARN) $(INCLUDES)
 # The fast loop's files (sensors, estimate, control, mixer) at -O2, without the prologues' calls:
 # ~950 cycles a flying tick for ~1.8 KB of flash (README). Only the speed changes: the C is the same.
-FAST_SRC  := src/fixmath.c src/attitude.c src/mixer.c src/vertical.c src/accel.c src/crash.c src/touchdown.c \
+FAST_SRC  := src/motor_loss.c src/fixmath.c src/attitude.c src/mixer.c src/vertical.c src/accel.c src/crash.c src/touchdown.c \
              src/app.c src/failsafe.c src/arming.c src/input.c src/scheduler.c src/mpu6000.c \
              src/ahrs.c src/stabilize.c src/height.c src/sensors.c
 AVR_FAST_OPT := -O2 -mrelax

@@ -473,6 +473,8 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
     d["FW_GF_TCAL_LOG2"] = nw.bit_length() - 1
     d["FW_GF_TCAL_RISE"] = round(num("tcal_learn_rise_c", 1, 40) * g["temp_lsb_per_c"])
     d["FW_GF_TCAL_GIVE_UP_TICKS"] = f"{round(num('tcal_give_up_s', 60, 3600) / dt)}UL"
+    d["FW_ML_EXCESS_RPM"] = round(num("motor_loss_excess_rpm", 100, 5000))
+    d["FW_ML_DECIDE_JUDGEMENTS"] = round(num("motor_loss_decide_s", 0.02, 2.4) / (4 * dt))   # judged every 4th tick
     for k in ("FW_GF_H_K1_Q23", "FW_GF_H_K2_Q20", "FW_GF_H_K3_Q24", "FW_GF_H_DT_Q23", "FW_GF_BIAS_KI", "FW_GF_DTHETA_K", "FW_GF_HEADING_K",
               "FW_GF_RATE_K"):
         if not 0 < d[k] < 65536:

@@ -227,7 +227,7 @@ void ahrs_step(fc_t *fc)
     if (fc->in_axis[IN_X] || fc->in_axis[IN_Y]) a->quiet_ticks = 0;
     else if (a->quiet_ticks < UINT16_MAX) a->quiet_ticks++;
     /* the slower work on ticks apart (the angle loop runs on the even ones, stabilize.c), so that
-     * no tick carries two: the correction on ticks 1 mod 4, roll and pitch for telemetry 3 mod 8 */
+     * no tick carries two: the correction on ticks 1 mod 4, roll and pitch for telemetry 3 mod 16 */
     if ((fc->ticks & (FW_GF_CORRECT_EVERY - 1U)) == 1) correct(fc);
     rate_of(fc, g, 0);
     rate_of(fc, g, 1);
@@ -248,7 +248,7 @@ void ahrs_step(fc_t *fc)
         a->heading_q24 = fix_wrap_pi(a->heading_q24 + fix_mul_u16(up, FW_GF_HEADING_K, 24));
         fc->att[AX_YAW].angle_q24 = a->heading_q24;
     }
-    if ((fc->ticks & 7U) == 3) euler(fc);
+    if ((fc->ticks & 15U) == 3) euler(fc); /* 25 Hz: ATTITUDE goes at 10 (telemetry.c) */
     else if ((fc->ticks & 63U) == 7) gyro_tcal_step(fc);
 }
 

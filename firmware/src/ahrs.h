@@ -4,7 +4,7 @@
  * The state is world-down seen in body axes, v (a unit vector): it turns against the body's rate,
  * dv/dt = v x w, each tick. No Euler angles in the loop (the paper board's two atan2 a tick):
  * the control works on v (stabilize.c), and roll and pitch are worked out for telemetry only,
- * every 8th tick. The accelerometer's down, d = -f, pulls v toward itself by a rate
+ * every 16th tick. The accelerometer's down, d = -f, pulls v toward itself by a rate
  * Kp (d x v) (HX_GYR_ACC_P) and the bias by Ki (d x v) (gyro_bias_i), while |f| is within
  * acc_gate_g of 1 g and no tilt key has been held for acc_quiet_after_stick_s: a craft that
  * accelerates reads its thrust along its own z, and a tilted one would read "level". On average a

@@ -3,6 +3,7 @@
 #include "ahrs.h"
 #include "height.h"
 #include "stabilize.h"
+#include "motor_loss.h"
 #include "arming.h"
 #include "attitude.h"
 #include "crash.h"
@@ -65,6 +66,7 @@ static void ground_reset(fc_t *f)
 {
 #if FW_BOARD_HAS_MPU6000
     stabilize_reset(f);
+    motor_loss_reset(f);
 #else
     attitude_reset(f);
 #endif
@@ -189,7 +191,10 @@ void app_control_tick(fc_t *f)
         int16_t u[3] = {f->att[AX_ROLL].u_rpm, f->att[AX_PITCH].u_rpm, f->att[AX_YAW].u_rpm};
         mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
         mixer_pulses(f->rpm_cmd, f->pulse_halfus);
-#if !FW_BOARD_HAS_MPU6000
+#if FW_BOARD_HAS_MPU6000
+        if (f->landed) motor_loss_reset(f);
+        else if (MOTOR_LOSS_TICK(f->ticks)) motor_loss_step(f);
+#else
         attitude_propagate(f);
 #endif
         break;

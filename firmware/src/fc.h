@@ -285,6 +285,9 @@ typedef struct {
     ahrs_t ahrs;
     stab_t stab;
     gyro_gains_t gyro_gains;
+    uint8_t ml_cand;    /* motor_loss.h: the motor on top (0..5) */
+    uint8_t ml_count;   /* ...judgements it has stayed there, far above the rest */
+    uint8_t ml_lost;    /* ...the motor named lost (1..6), 0: none this flight */
 #endif
 } fc_t;
 

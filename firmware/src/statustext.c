@@ -40,6 +40,7 @@ static const char texts[] ROM_TABLE =
     T(5, "TCAL: learning, keep still as it warms") /* EV_TCAL_START */
     T(5, "TCAL: learnt, INS_TCAL1_GYR1 saved") /* EV_TCAL_DONE */
     T(3, "TCAL: failed, not warm enough or out of range") /* EV_TCAL_FAILED */
+    T(0, "Potential Thrust Loss (")    /* EV_THRUST_LOSS, EMERGENCY, ArduCopter's words; then N) */
 #endif
 #if FW_BOARD_HAS_MS5611
     T(2, "MS5611: not found")          /* EV_BARO_PROM */
@@ -49,7 +50,7 @@ static const char texts[] ROM_TABLE =
 #endif
     ;
 #undef T
-_Static_assert(MAV_SEVERITY_CRITICAL == 2 && MAV_SEVERITY_ERROR == 3 && MAV_SEVERITY_WARNING == 4 &&
+_Static_assert(MAV_SEVERITY_EMERGENCY == 0 && MAV_SEVERITY_CRITICAL == 2 && MAV_SEVERITY_ERROR == 3 && MAV_SEVERITY_WARNING == 4 &&
                    MAV_SEVERITY_NOTICE == 5 && MAV_SEVERITY_INFO == 6, "the severity digits above");
 _Static_assert(sizeof "Out of range: " - 1 + PARAM_ID_LEN <= 50, "the text and a name fit STATUSTEXT's 50 chars");
 
@@ -73,6 +74,12 @@ uint8_t status_peek(const fc_t *fc, uint8_t *severity, char text[50])
     uint8_t n = 0;
     for (char c; (c = (char)ROM_U8(p)) != 0 && n < 50; p++) text[n++] = c;
     if (ev == EV_PARAM_RANGE) params_name(fc->ev_arg[fc->ev_head], text + n);
+#if FW_BOARD_HAS_MPU6000
+    if (ev == EV_THRUST_LOSS) { /* the motor, one digit */
+        text[n++] = (char)('0' + fc->ev_arg[fc->ev_head] % 10);
+        text[n] = ')';
+    }
+#endif
     return 1;
 }
 

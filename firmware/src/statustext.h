@@ -39,6 +39,7 @@ enum {
     EV_TCAL_START,        /* MAV_CMD_PREFLIGHT_CALIBRATION param1 3 accepted: learning as the board warms */
     EV_TCAL_DONE,         /* ...learnt: INS_TCAL1_GYR1_* set and stored */
     EV_TCAL_FAILED,       /* ...given up: the board did not warm enough, or the slope is out of range */
+    EV_THRUST_LOSS,       /* a motor lost (motor_loss.h; arg: the motor, 1..6) */
 #endif
 #if FW_BOARD_HAS_MS5611
     EV_BARO_PROM,         /* in BARO_FAIL_* order (ms5611.h): a PROM of all 0 or all 1, no part */

@@ -29,6 +29,8 @@ def assert_met(r, *, open_figures: dict[str, float] | None = None) -> None:
     missed += [f"{k} <= {v:g} (the envelope reached)" for k, v in (open_figures or {}).items()
                if not getattr(r, k) <= v]
     assert not missed, f"missed: {'; '.join(map(str, missed))}\n{r.report()}"
+    lost = [t for t in r.flight.texts if t.startswith("Potential Thrust Loss")]
+    assert not lost, f"a motor named lost with all six working: {lost}\n{r.report()}"   # motor_loss.h
 
 
 @pytest.mark.parametrize("seed", SEEDS)

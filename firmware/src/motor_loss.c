@@ -1,0 +1,45 @@
+/* A lost motor detected (motor_loss.h). */
+#include "motor_loss.h"
+
+#if FW_BOARD_HAS_MPU6000
+#include "statustext.h"
+#include <hexsil_keys.h>
+
+_Static_assert(FW_ML_DECIDE_JUDGEMENTS >= 2 && FW_ML_DECIDE_JUDGEMENTS < 255, "ml_count counts to it");
+
+void motor_loss_reset(fc_t *fc)
+{
+    fc->ml_count = 0;
+    fc->ml_lost = 0;
+}
+
+void motor_loss_step(fc_t *fc)
+{
+    if (fc->ml_lost) return;
+    if (fc->in_axis[IN_X] || fc->in_axis[IN_Y] || fc->in_axis[IN_R] || fc->ahrs.quiet_ticks < FW_GF_ACC_QUIET_TICKS) {
+        fc->ml_count = 0; /* a key's own commands: not a motor's loss */
+        return;
+    }
+    uint8_t top = 0;
+    uint16_t first = 0, second = 0;
+    for (uint8_t i = 0; i < 6; i++) {
+        uint16_t w = fc->rpm_cmd[i];
+        if (w > first) {
+            second = first;
+            first = w;
+            top = i;
+        } else if (w > second) {
+            second = w;
+        }
+    }
+    if (first - second > FW_ML_EXCESS_RPM && (top == fc->ml_cand || fc->ml_count == 0)) {
+        fc->ml_cand = top;
+        if (++fc->ml_count >= FW_ML_DECIDE_JUDGEMENTS) {
+            fc->ml_lost = (uint8_t)(top + 1);
+            status_post(fc, EV_THRUST_LOSS, fc->ml_lost);
+        }
+    } else {
+        fc->ml_count = fc->ml_count > 2 ? (uint8_t)(fc->ml_count - 2) : 0;
+    }
+}
+#endif
