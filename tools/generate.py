@@ -383,6 +383,44 @@ CORRECT_EVERY = 4
 HEIGHT_EVERY = 2            # the gyro board's height filter every other tick (height.c): 200 Hz, half its cycles
 
 
+def _lost_patterns(afg, config: Path) -> list[str]:
+    """The X frame flown on four motors once one is lost (motor_loss.h, mixer.h): the lost motor and
+    its opposite stopped (with the opposite stopped, level flight leaves no yaw torque to fight:
+    the three opposite pairs' thrust differences are then equal, and yaw is theirs), roll and pitch
+    over the other two pairs, each pattern the least-norm one with the original's torques, no
+    thrust change and no cross-axis torque. The rate loop's gains hold unchanged. In halves, as
+    the frame's own; a pattern that is no whole number of halves fails the build."""
+    import numpy as np
+    az = {r.motor: math.radians(r.azimuth_deg) for r in afg.rotors}
+    order = sorted(az)
+    a = np.array([math.sin(az[m]) for m in order])
+    b = np.array([math.cos(az[m]) for m in order])
+    opposite = []
+    for i, m in enumerate(order):
+        j = [k for k, n in enumerate(order) if abs(math.remainder(az[n] - az[m] - math.pi, 2 * math.pi)) < 1e-9]
+        if len(j) != 1:
+            raise ValueError(f"{config}: motor {m} has no one motor opposite it: no flight on the others")
+        opposite.append(j[0])
+    pats = afg.patterns
+    want = [np.array(pats.roll) / 2, np.array(pats.pitch) / 2]
+    rows = []
+    for i in range(len(order)):
+        keep = [k for k in range(len(order)) if k not in (i, opposite[i])]
+        A = np.vstack([a[keep], b[keep], np.ones(len(keep))])
+        axes = []
+        for w in want:
+            x = np.zeros(len(order))
+            x[keep] = np.linalg.pinv(A) @ np.array([a @ w, b @ w, 0.0])
+            halves = np.round(2 * x)
+            if np.max(np.abs(2 * x - halves)) > 1e-9 or np.max(np.abs(halves)) > 4:
+                raise ValueError(f"{config}: motor {order[i]} lost: the four-motor pattern {2 * x} is no whole halves within 4")
+            axes.append("{" + ", ".join(str(int(v)) for v in halves) + "}")
+        rows.append("{" + ", ".join(axes) + "}")
+    return [f"#define FW_X_OPPOSITE {{ {', '.join(str(j) for j in opposite)} }}",
+            f"#define FW_X_LOST_PATTERN {{ {', '.join(rows)} }}",
+            f"#define FW_LOST_RPM_K_Q14 {round(math.sqrt(len(order) / (len(order) - 2)) * 16384)}"]
+
+
 def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
     """The gyro board's estimate, control and height filter: their constants in the fixed point the C
     uses (each line says which). The gains a person tunes are parameters (params.c turns them)."""
@@ -606,6 +644,8 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
             _check_attitude_gains(prm, axis, 1.0 / b, dt, config, f"{mode.name} {axis}")
             pat_rows.append("{" + ", ".join(str(v) for v in pattern) + "}")
         blocks.append(f"#define FW_{tag}_PATTERN {{ {', '.join(pat_rows)} }}")
+        if tag == "X":
+            blocks += _lost_patterns(afg, config)
         # the gyro board's rate loop: its gains at their parameters' largest fit int16 (params.c gyro_derive)
         for axis, name in zip(AXES, ("RLL", "PIT", "YAW")):
             per = float(d[f"FW_{tag}_RPM_PER_ACC_{axis.upper()}"].rstrip("f"))

@@ -96,6 +96,11 @@ void app_control_tick(fc_t *f)
 {
     tasks_rx_snapshot();
     input_poll(f);
+#if FW_BOARD_HAS_MPU6000
+    /* a motor lost (motor_loss.h): down, as 8 held, unless the pilot holds 7 (the landing's law,
+     * the touchdown's and its lock as a pilot's) */
+    if (f->ml_lost && f->in_axis[IN_Z] <= 0) f->in_axis[IN_Z] = -KEY_AXIS_FULL_SCALE;
+#endif
     accel_read(f);
     sensors_fast(f);
     crash_step(f); /* first: a crash's lock writes stopped pulses in this very tick */
@@ -189,7 +194,11 @@ void app_control_tick(fc_t *f)
         attitude_control(f);
 #endif
         int16_t u[3] = {f->att[AX_ROLL].u_rpm, f->att[AX_PITCH].u_rpm, f->att[AX_YAW].u_rpm};
-        mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
+#if FW_BOARD_HAS_MPU6000
+        if (f->ml_lost && !f->frame_mode) mixer_mix_lost(f->ml_lost, f->collective_rpm, u, f->rpm_cmd); /* on four */
+        else
+#endif
+            mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
         mixer_pulses(f->rpm_cmd, f->pulse_halfus);
 #if FW_BOARD_HAS_MPU6000
         if (f->landed) motor_loss_reset(f);

@@ -56,6 +56,33 @@ void mixer_mix(uint8_t frame_mode, uint16_t collective, const int16_t u[3], uint
     }
 }
 
+/* On four motors (mixer.h): the lost one and its opposite stopped, the others at the collective
+ * that gives the same thrust (x sqrt(6/4)) plus the four-motor patterns' roll and pitch; no yaw. */
+static const int8_t lost_patterns[6][2][6] ROM_TABLE = FW_X_LOST_PATTERN;
+static const uint8_t opposite[6] ROM_TABLE = FW_X_OPPOSITE;
+
+void mixer_mix_lost(uint8_t lost, uint16_t collective, const int16_t u[3], uint16_t rpm[6])
+{
+    uint8_t l = (uint8_t)(lost - 1), o = ROM_U8(&opposite[l]);
+    int16_t d[6];
+    int32_t sum_d2 = 0;
+    for (uint8_t i = 0; i < 6; i++) {
+        /* |p| <= 4 halves, |u| <= 1200: within 16 bits */
+        int16_t d2 = (int16_t)((int8_t)ROM_U8(&lost_patterns[l][0][i]) * u[0] + (int8_t)ROM_U8(&lost_patterns[l][1][i]) * u[1]);
+        d[i] = (int16_t)(d2 >> 1);
+        sum_d2 += fix_mul_ss(d[i], d[i]);
+    }
+    int32_t c = (int32_t)fix_mul_uu(collective, FW_LOST_RPM_K_Q14) >> 14;
+    if (c > 0) c -= (int32_t)fix_udiv((uint32_t)(sum_d2 + 4 * c), (uint32_t)(8 * c)); /* four motors' squares */
+    for (uint8_t i = 0; i < 6; i++) {
+        int32_t w = c + d[i];
+        if (w < FW_IDLE_RPM) w = FW_IDLE_RPM;
+        if (w > FW_MAX_RPM) w = FW_MAX_RPM;
+        rpm[i] = (i == l || i == o) ? 0 : (uint16_t)w;
+    }
+}
+_Static_assert(FW_LOST_RPM_K_Q14 < 32768, "the collective's factor, Q14");
+
 /* Piecewise-linear interpolation with the generator's Q16 slopes, rounded to nearest, clamped:
  * one 16x16 -> 32 product (dx and the slope both fit 16 bits; dx * slope + 2^15 < 2^32), no
  * divide. The segment is the first whose upper end is >= rpm. */

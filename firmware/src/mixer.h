@@ -25,4 +25,9 @@ __attribute__((always_inline)) static inline uint16_t mixer_rpm_for_pulse_inline
 /* The per-motor factors (in halves) of one axis, for tests and telemetry tools. */
 int8_t mixer_pattern(uint8_t frame_mode, uint8_t axis, uint8_t motor);
 
+/* The X frame on four motors, one lost (1..6: motor_loss.h): it and its opposite stopped (0 rpm),
+ * the others holding the thrust (x sqrt(6/4)) and the roll and pitch asked, over the two pairs
+ * left (tools/generate.py _lost_patterns); yaw is given up: level, the pairs leave none. */
+void mixer_mix_lost(uint8_t lost, uint16_t collective, const int16_t u[3], uint16_t rpm[6]);
+
 #endif

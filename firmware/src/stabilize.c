@@ -121,6 +121,7 @@ __attribute__((always_inline)) static inline void rate_pid(fc_t *fc, uint8_t i, 
 void stabilize_step(fc_t *fc)
 {
     /* the angle loop at half the rate (200 Hz, ten times its bandwidth): its targets held between */
+    if (fc->ml_lost) fc->stab.yaw_hold_q24 = fc->ahrs.heading_q24; /* on four motors yaw is given up (mixer.h) */
     if (!(fc->ticks & 1U)) angle_loop(fc, fc->stab.rate_t_q13);
     rate_pid(fc, 0, OUT_MAX(0), INTEG_MAX(0));
     rate_pid(fc, 1, OUT_MAX(1), INTEG_MAX(1));

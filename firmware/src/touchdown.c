@@ -13,7 +13,10 @@ static uint8_t more_than_thrust(fc_t *fc)
      * descent can read as the ground for 300 ms; a craft still descending by the barometer is not down.
      * A barometer lost in flight leaves the accelerometer's filter, its bias learnt: still the better
      * judge (a fallback's probe push read as the ground stopped the motors at 26 m) */
-    if (fc->vz_q24 > STILL_Q24 || fc->vz_q24 < -STILL_Q24) return 0;
+    /* on four motors (motor_loss.h) stiller still: its thrust model (made for six) may be a few
+     * percent off, and a descent held slower than asked, ~0.24 m/s at 2 m, read as the ground */
+    int32_t still = fc->ml_lost ? STILL_Q24 / 2 : STILL_Q24;
+    if (fc->vz_q24 > still || fc->vz_q24 < -still) return 0;
 #endif
     return -fc->acc_x16[2] > vertical_predicted_x16(fc) + FW_TOUCHDOWN_MARGIN_X16;
 }

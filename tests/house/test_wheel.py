@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[2]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())
 VERSION = PYPROJECT["project"]["version"]
 SCENARIOS = {"failsafe_outage", "paper_5_1_takeoff", "paper_5_2_pitch", "paper_5_3_roll", "paper_5_4_yaw",
-             "seat_balance", "gyro_hover", "gyro_keys", "gyro_landing", "gyro_failsafe"}
+             "seat_balance", "gyro_hover", "gyro_keys", "gyro_landing", "gyro_failsafe", "motor_loss"}
 TIMEOUT = 600
 
 
