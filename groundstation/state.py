@@ -3,6 +3,7 @@ warned of (pure functions of a snapshot, so the tests can ask them directly)."""
 from __future__ import annotations
 
 import math
+import re
 import threading
 from collections import deque
 from dataclasses import dataclass, field
@@ -96,6 +97,7 @@ class Snapshot:
     roll_est: float | None = None        # HEXSIL_STATE roll/pitch estimate, rad
     pitch_est: float | None = None
     free_flight_s: float | None = None   # firmware time since free flight began (held 0, flying)
+    motor_lost: int | None = None        # the motor the craft named lost ("Potential Thrust Loss (N)"), this flight
     log: list = field(default_factory=list)    # (wall time, text): the rolling command log
     hb_armed: bool | None = None         # what the last heartbeat said (armed: the fastest source)
     commands: deque = field(default_factory=lambda: deque(maxlen=8))
@@ -195,6 +197,17 @@ def stale_note(s: Snapshot, kind: str) -> str:
     return "never heard" if a is None else f"{a:.0f} s old" if a >= 10 else f"{a:.1f} s old"
 
 
+THRUST_LOSS = re.compile(r"Potential Thrust Loss \((\d)\)")   # firmware/src/statustext.c, ArduCopter's words
+
+
+def motor_lost_warning(s: Snapshot) -> str | None:
+    """A motor the craft named lost: which, and what it does (firmware/src/motor_loss.h)."""
+    if s.motor_lost is None:
+        return None
+    doing = "landing on the other four, yaw given up" if s.armed and not s.landed else "down on the other four"
+    return f"MOTOR m{s.motor_lost} LOST: {doing}"
+
+
 def descent_warning(s: Snapshot) -> str | None:
     """Sinking fast near the ground: the truth when the SIL sends it, else the craft's estimates."""
     if s.truth is not None and not s.stale_truth:
@@ -243,6 +256,7 @@ class PilotTelemetry:
         self._free_ms: int | None = None
         self.log: deque = deque(maxlen=log_len)
         self._truth_obj = None
+        self._motor_lost: int | None = None   # named by the craft (firmware/src/motor_loss.h), until it locks
 
     def feed(self, m, now: float) -> None:
         kind = m.get_type()
@@ -250,6 +264,8 @@ class PilotTelemetry:
             self.heard[kind] = now
             if kind == "HEXSIL_STATE":
                 self.state = m
+                if m.phase == 0:
+                    self._motor_lost = None
                 free = m.phase == 4 and not m.held and not m.landed and m.clock_hz != 0
                 if free:
                     if self._free_from_ms is None:
@@ -267,6 +283,8 @@ class PilotTelemetry:
                 self._add(now, f"SIL {what}: {verdict}: {text_of(m.text)}")
             elif kind == "STATUSTEXT":
                 self._add(now, f"craft: {m.text}")
+                if (lost := THRUST_LOSS.fullmatch(m.text)) is not None:
+                    self._motor_lost = int(lost.group(1))
 
     def _ack(self, now: float, m) -> None:
         """One line per answer; an outcome after IN PROGRESS (the unlock's, once the level
@@ -308,6 +326,7 @@ class PilotTelemetry:
             m = self.state
             free = self._free_ms
             load = self.load
+            s.motor_lost = self._motor_lost
         s.hb_armed = s.armed if "HEARTBEAT" in s.ages else None
         st_age, hb_age = s.ages.get("HEXSIL_STATE"), s.ages.get("HEARTBEAT")
         if m is not None and s.phase is not None and (hb_age is None or st_age <= hb_age):

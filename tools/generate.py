@@ -512,6 +512,11 @@ def _gyro_flight_c(cfg: dict, config: Path, dt: float, g: dict) -> dict:
     d["FW_GF_TCAL_RISE"] = round(num("tcal_learn_rise_c", 1, 40) * g["temp_lsb_per_c"])
     d["FW_GF_TCAL_GIVE_UP_TICKS"] = f"{round(num('tcal_give_up_s', 60, 3600) / dt)}UL"
     d["FW_ML_EXCESS_RPM"] = round(num("motor_loss_excess_rpm", 100, 5000))
+    if d["FW_ML_EXCESS_RPM"] <= max(three("integral_max_rpm", 0, 2000)[:2]):
+        raise ValueError(f"{config}: [gyro_flight] motor_loss_excess_rpm: at most the roll integral's bound, a trim reads as a loss")
+    # the four-motor mix (mixer.c mixer_mix_lost): |p_roll| + |p_pitch| (halves, <= 8) x the largest differential in 16 bits
+    if 8 * max(three("out_max_rpm", 50, 3000)[:2]) >= 32768:
+        raise ValueError(f"{config}: [gyro_flight] out_max_rpm: the four-motor mix overflows 16 bits")
     d["FW_ML_DECIDE_JUDGEMENTS"] = round(num("motor_loss_decide_s", 0.02, 2.4) / (4 * dt))   # judged every 4th tick
     for k in ("FW_GF_H_K1_Q23", "FW_GF_H_K2_Q20", "FW_GF_H_K3_Q24", "FW_GF_H_DT_Q23", "FW_GF_BIAS_KI", "FW_GF_DTHETA_K", "FW_GF_HEADING_K",
               "FW_GF_RATE_K"):

@@ -201,8 +201,8 @@ void app_control_tick(fc_t *f)
             mixer_mix(f->frame_mode, f->collective_rpm, u, f->rpm_cmd);
         mixer_pulses(f->rpm_cmd, f->pulse_halfus);
 #if FW_BOARD_HAS_MPU6000
-        if (f->landed) motor_loss_reset(f);
-        else if (MOTOR_LOSS_TICK(f->ticks)) motor_loss_step(f);
+        if (f->landed) f->ml_count = 0; /* down: nothing judged; a motor named stays named (ground_reset clears it) */
+        else if (!f->frame_mode && MOTOR_LOSS_TICK(f->ticks)) motor_loss_step(f);
 #else
         attitude_propagate(f);
 #endif

@@ -16,8 +16,12 @@ void motor_loss_reset(fc_t *fc)
 void motor_loss_step(fc_t *fc)
 {
     if (fc->ml_lost) return;
-    if (fc->in_axis[IN_X] || fc->in_axis[IN_Y] || fc->in_axis[IN_R] || fc->ahrs.quiet_ticks < FW_GF_ACC_QUIET_TICKS) {
-        fc->ml_count = 0; /* a key's own commands: not a motor's loss */
+    /* not a motor's loss: a key's own commands (and a tilt key's after), the takeoff's watch (a
+     * lift-off from a slope levels as a key's start does), the ground under a leg (a touchdown
+     * being judged), a rig that holds the craft (its integrators wind up against it) */
+    if (fc->in_axis[IN_X] || fc->in_axis[IN_Y] || fc->in_axis[IN_R] || fc->ahrs.quiet_ticks < FW_GF_ACC_QUIET_TICKS ||
+        fc->now_us - fc->phase_since_us < FW_TAKEOFF_WATCH_MS * 1000UL || fc->touchdown_ticks || fc->held) {
+        fc->ml_count = 0;
         return;
     }
     uint8_t top = 0;

@@ -9,10 +9,15 @@
  * weak motor stays under 50, and the pure yaw and pitch patterns raise motors in twos and
  * threes (no excess). A roll command raises one motor above the rest (~800 rpm at a full tilt
  * key's start): while a key is held, and for the accelerometer's quiet time after a tilt key
- * (ahrs.h), nothing is counted. Judged every 4th tick (100 Hz, ticks 2 mod 4): a count that rises
- * while the same motor stays on top by more than motor_loss_excess_rpm and falls twice as fast
- * otherwise; at motor_loss_decide_s, the motor is named, once a flight (latched until on the
- * ground). Reported only: the flight on the other five is the issue's next part. */
+ * (ahrs.h), nothing is counted; nor in the takeoff's watch, while a touchdown is being judged,
+ * or held by a rig. A steady roll trim within the rate loop's integral (integral_max_rpm, 400)
+ * stays under motor_loss_excess_rpm (650); past it the craft cannot hold level anyway. Judged
+ * every 4th tick (100 Hz, ticks 2 mod 4): a count that rises while the same motor stays on top by
+ * more than the excess and falls twice as fast otherwise; at motor_loss_decide_s' worth of
+ * judgements the motor is named, once, and stays named until the craft is locked or at standby
+ * (ground_reset): the mixer then flies on four (mixer.h) and the craft descends (app.c). The X
+ * frame only: in + mode nothing is judged (no four-motor patterns for it yet). A second motor
+ * lost after the first is neither seen nor flown. */
 #ifndef MOTOR_LOSS_H
 #define MOTOR_LOSS_H
 

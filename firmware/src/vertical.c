@@ -297,7 +297,12 @@ uint16_t vertical_collective(fc_t *fc)
 _Static_assert(KEY_AXIS_FULL_SCALE <= 1000 && FW_CLIMB_DELTA_RPM < 4096, "CLIMB_PER_UNIT_Q20 is exact");
 uint16_t vertical_flying_collective(fc_t *f)
 {
-    if (!f->held && (f->vert_mode == VERT_RATE || f->failsafe == FS_DESCENDING)) return vertical_collective(f);
+#if FW_BOARD_HAS_MPU6000
+    uint8_t lost = f->ml_lost != 0; /* a motor lost: its descent the law's, in either mode (motor_loss.h) */
+#else
+    const uint8_t lost = 0;
+#endif
+    if (!f->held && (f->vert_mode == VERT_RATE || f->failsafe == FS_DESCENDING || lost)) return vertical_collective(f);
     vertical_leave(f);
     if (f->landed) return FW_IDLE_RPM; /* down, in every mode: nothing lifts it but the pilot's ascend */
     if (f->failsafe == FS_DESCENDING) return FW_HOVER_RPM - FW_DESCENT_DELTA_RPM;

@@ -16,7 +16,7 @@ from textual.widgets import Static
 from textual_plotext import PlotextPlot
 
 from hexsil.groundstation.state import (FAILSAFES, GYRO_BOARD, SENSOR_BARO, SENSOR_IMU, VERT_STATES, Snapshot,
-                                        age_style, descent_warning, stale_note, tilt_warning)
+                                        age_style, descent_warning, motor_lost_warning, stale_note, tilt_warning)
 from hexsil.groundstation.widgets.rows import RowWidget, refresh_rows, text_segments
 
 BAR = "█"
@@ -134,7 +134,7 @@ def board_lines(s: Snapshot) -> list[str]:
 
 
 class StatusPanel(Panel):
-    """Warnings first (crash, descent, failsafe, free-flight tilt), then lock and phase, the
+    """Warnings first (crash, a lost motor, descent, failsafe, free-flight tilt), then lock and phase, the
     estimated and true values side by side, failsafe and clock, where the tilt comes from, the
     board and its parts."""
 
@@ -145,6 +145,8 @@ class StatusPanel(Panel):
         if s.crash_name:
             hint = "  r: reset the SIL" if s.flies_sil else ""
             warn.append(f"[b white on red] CRASHED: {s.crash_name}{hint} [/]")
+        if (lost := motor_lost_warning(s)) is not None:
+            warn.append(f"[b white on red] {lost} [/]")
         if (d := descent_warning(s)) is not None:
             warn.append(f"[b white on red] {d} [/]")
         if s.failsafe:

@@ -41,6 +41,7 @@ class MotorLoss:
     contacts: int           # touchdowns since the takeoff
     crashed: int
     tilt_end_deg: float     # at the end, on the ground: upright
+    stopped: tuple          # the motors under 300 rpm 1 s after the naming (the lost one and its opposite)
 
     def report(self) -> str:
         return "\n".join(f"  {k:18s} {v}" for k, v in vars(self).items())
@@ -52,11 +53,11 @@ def tilt_deg(x: dict) -> float:
 
 
 def lost_motor(motor: int, mul: float, seed: int, *, backend: str = "inproc", fail_s: float = FAIL_S,
-               down_s: float = DOWN_S) -> MotorLoss:
-    events = (Event(UNLOCK_S, "unlock"), Event(TAKEOFF_S, "hold", keys=(7,), for_s=CLIMB_S),
+               down_s: float = DOWN_S, sim: dict | None = None, climb_s: float = CLIMB_S) -> MotorLoss:
+    events = (Event(UNLOCK_S, "unlock"), Event(TAKEOFF_S, "hold", keys=(7,), for_s=climb_s),
               Event(fail_s, "param", params=(f"SIM_ENGINE_FAIL={1 << (motor - 1)}", f"SIM_ENGINE_MUL={mul}")))
     sim = {"backend": backend, "seed": seed, "board": "gyro", "world": "realistic", "mount": "free",
-           "params": [f"SIM_WIND_TURB={TURBULENCE_MPS}"]}
+           "params": [f"SIM_WIND_TURB={TURBULENCE_MPS}"], **(sim or {})}
     r = run_scenario(Scenario("motor-loss", fail_s + down_s, events, (), sim), SimConfig(pacing=0.0),
                      sample_dt=SAMPLE_S)
     after = [x for x in r.samples if x["t"] >= fail_s]
@@ -64,11 +65,13 @@ def lost_motor(motor: int, mul: float, seed: int, *, backend: str = "inproc", fa
     names = [(t / 1e9, m.text) for t, m in r.gcs.messages if m.get_type() == "STATUSTEXT" and "Thrust Loss" in m.text]
     down = next((x for x in after if x["touchdowns"] > after[0]["touchdowns"]), None)
     last = r.samples[-1]
+    then = next((x for x in after if names and x["t"] >= names[0][0] + 1.0), None)
+    stopped = tuple(i for i in range(1, 7) if then is not None and then[f"rpm{i}"] < 300.0)
     return MotorLoss(motor, mul, seed, after[0]["alt"], tuple(int(t.rsplit("(", 1)[1].rstrip(")")) for _, t in names),
                      names[0][0] - fail_s if names else math.inf, max(map(tilt_deg, air)),
                      max(abs(x["r"]) for x in air) * 180.0 / math.pi,
                      down["first_touchdown_speed"] if down and after[0]["touchdowns"] == 0 else math.inf,
-                     last["touchdowns"], last["crashed"], tilt_deg(last))
+                     last["touchdowns"], last["crashed"], tilt_deg(last), stopped)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -15,6 +15,7 @@ import pytest
 from hexsil.sil.scenarios.motor_loss import lost_motor
 
 SEEDS = range(1, 5)
+OPPOSITE = {1: 6, 6: 1, 2: 5, 5: 2, 3: 4, 4: 3}     # across the hub (DESIGN.md's azimuths)
 CASES = [(m, mul, s) for mul in (0.0, 0.5) for m in range(1, 7) for s in SEEDS]
 
 
@@ -26,6 +27,7 @@ def test_a_lost_motor_is_named_and_the_craft_lands_on_the_other_four(motor, mul,
     r = lost_motor(motor, mul, seed)
     assert r.alt_at_loss_m > 17.0, r.report()
     assert r.named == (motor,), r.report()
+    assert r.stopped == tuple(sorted((motor, OPPOSITE[motor]))), r.report()       # it and its opposite
     assert 0.0 < r.named_after_s <= (0.5 if mul == 0.0 else 1.0), r.report()
     assert r.tilt_peak_deg <= 30.0 and r.yaw_rate_peak_dps <= 60.0, r.report()
     assert r.touchdown_mps <= 2.0 and r.contacts == 1 and not r.crashed and r.tilt_end_deg < 5.0, r.report()
@@ -33,5 +35,18 @@ def test_a_lost_motor_is_named_and_the_craft_lands_on_the_other_four(motor, mul,
 
 @pytest.mark.parametrize("motor", (1, 4))
 def test_the_avr_build_flies_it_as_the_host_does(motor):
-    """The real ELF, the same loss: the same record, bit for bit (the same floats from the same plant)."""
-    assert lost_motor(motor, 0.0, 1, backend="avr") == lost_motor(motor, 0.0, 1)
+    """The real ELF, the same loss: the same flight, bit for bit (the plant's state is the same
+    floats); the naming's arrival may fall an exchange apart (the AVR's bytes leave at its cycles)."""
+    avr, host = lost_motor(motor, 0.0, 1, backend="avr"), lost_motor(motor, 0.0, 1)
+    assert abs(avr.named_after_s - host.named_after_s) <= 0.05
+    assert {**vars(avr), "named_after_s": 0} == {**vars(host), "named_after_s": 0}
+
+
+@pytest.mark.parametrize("motor", (2, 6))
+def test_in_the_papers_vertical_mode_too_the_descent_is_the_laws(motor):
+    """vert_mode paper (7 and 8 the paper's open-loop collective): the descent after a loss is
+    still the climb-rate law's, as the failsafe's (else a fixed collective under hover sinks
+    faster all the way down). 7 held 0.5 s: the open-loop collective coasts it up to ~20 m."""
+    r = lost_motor(motor, 0.0, 1, sim={"vert_mode": "paper"}, climb_s=0.5, fail_s=12.0, down_s=120.0)
+    assert r.alt_at_loss_m > 10.0, r.report()
+    assert r.named == (motor,) and r.touchdown_mps <= 2.0 and not r.crashed and r.tilt_end_deg < 5.0, r.report()
