@@ -86,6 +86,20 @@ class ConfirmTcal(Confirm):
                    "craft locked and still\nwhile the board warms (~10 min); unlocks are refused meanwhile."}
 
 
+class AskMotor(ModalScreen[int | None]):
+    """f: which motor the SIL fails (a test of the craft's motor-loss handling: firmware/src/motor_loss.h),
+    or 0 to give them all back."""
+    BINDINGS = [Binding("escape,n", "pick(None)", "cancel")] + [Binding(str(k), f"pick({k})", f"m{k}") for k in range(7)]
+
+    def compose(self) -> ComposeResult:
+        with Vertical(id="confirm-box"):
+            yield Static("[b]Fail a motor in the SIL?[/b]\n[b]1[/b]-[b]6[/b] the motor (its thrust to nothing), "
+                         "[b]0[/b] all back, [b]n[/b] cancel")
+
+    def action_pick(self, motor: int | None) -> None:
+        self.dismiss(motor)
+
+
 class SilFailed(ModalScreen[None]):
     """The SIL under `hexsil run` stopped: its exit status and the last lines of its log."""
     BINDINGS = [Binding("q,escape,enter", "dismiss_it", "close")]
@@ -148,6 +162,12 @@ class PilotLink(RadioLink):
         super().arm(unlock, force)
         self.pilot.sent(time.monotonic(), "9 " + ("unlock" if unlock else "FORCED lock" if force else "lock"))
 
+    def sim_fail_motor(self, motor: int) -> bool:
+        sent = super().sim_fail_motor(motor)
+        self.pilot.sent(time.monotonic(), (f"f motor m{motor} failed (SIL)" if motor else "f motors back (SIL)") if sent
+                        else "f: no control channel (--control-port 0)")
+        return sent
+
     def gyro_tcal(self) -> None:
         super().gyro_tcal()
         self.pilot.sent(time.monotonic(), "t gyro temperature calibration")
@@ -173,7 +193,8 @@ class GroundStation(App):
     TITLE = "hexsil ground station"
     BINDINGS = [Binding("q", "quit_checked", "quit"), Binding("ctrl+c", "quit_checked", "quit", priority=True),
                 Binding("question_mark", "toggle_help", "help"), Binding("r", "sim_reset", "reset the SIL"),
-                Binding("t", "gyro_tcal", "gyro temperature calibration")]
+                Binding("t", "gyro_tcal", "gyro temperature calibration"),
+                Binding("f", "sim_fail_motor", "fail a motor (SIL)")]
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (120, "-wide")]
     VERTICAL_BREAKPOINTS = [(0, "-short"), (34, "-tall")]
 
@@ -280,7 +301,7 @@ class GroundStation(App):
 
     def on_key(self, event) -> None:
         code = KEY_ALIASES.get(event.key)
-        if code is None or isinstance(self.screen, (ConfirmQuit, ConfirmLock, ConfirmReset, ConfirmTcal, SilFailed)):
+        if code is None or isinstance(self.screen, (ConfirmQuit, ConfirmLock, ConfirmReset, ConfirmTcal, AskMotor, SilFailed)):
             return
         event.stop()
         s = self.link.snapshot()
@@ -326,6 +347,23 @@ class GroundStation(App):
     def _force_reset_confirmed(self, yes: bool) -> None:
         if yes:
             self.link.sim_reset(force=True)
+            self._command_sent()
+
+    def action_sim_fail_motor(self) -> None:
+        """f: fail a motor in the SIL (its control channel), asked which first; only flying a SIL."""
+        if isinstance(self.screen, ModalScreen):
+            return
+        if not self.link.snapshot().flies_sil:
+            pilot = getattr(self.link, "pilot", None)
+            if pilot is not None:
+                pilot.sent(time.monotonic(), "f: no SIL heard (no truth channel): a real craft's motors are its own")
+            self._command_sent()
+            return
+        self.push_screen(AskMotor(), self._motor_picked)
+
+    def _motor_picked(self, motor: int | None) -> None:
+        if motor is not None:
+            self.link.sim_fail_motor(motor)
             self._command_sent()
 
     def action_gyro_tcal(self) -> None:

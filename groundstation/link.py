@@ -220,6 +220,21 @@ class RadioLink:
         self._wake()
         return True
 
+    def sim_fail_motor(self, motor: int) -> bool:
+        """Ask the SIL to fail a motor (its control channel: SIM_ENGINE_MUL 0 on SIM_ENGINE_FAIL's
+        bit, 1..6), or with 0 to give every motor back. False, and nothing sent, without a control
+        channel."""
+        if self._control_sock is None:
+            return False
+        with self._lock:
+            for name, value in (("SIM_ENGINE_MUL", 0.0), ("SIM_ENGINE_FAIL", float(1 << (motor - 1) if motor else 0))):
+                self._control_id += 1
+                self._control_out.append(sim_control.param_request(self._control_id, name, value))
+            self._snap.commands.append(f"f {'motor m%d failed' % motor if motor else 'motors back'}: SIM_ENGINE_FAIL to the "
+                                       f"SIL (udp 127.0.0.1:{self.cfg.control_port})")
+        self._wake()
+        return True
+
     def active_keys(self) -> set[int]:
         now = time.monotonic()
         with self._lock:

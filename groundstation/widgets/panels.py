@@ -316,6 +316,7 @@ r reset the SIL: home, level, at rest, firmware
   rebooted (asks first; a SIL only)
 t learn the gyro's temperature calibration
   (asks first; locked and still ~10 min)
+f fail a motor in the SIL (asks which; 0 all back)
 q or ctrl+c quit      ? this help
 A motion key stays active 0.6 s after a press;
 hold it (key repeat) to keep it active."""
