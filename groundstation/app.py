@@ -326,17 +326,23 @@ class GroundStation(App):
             self.link.arm(False, force=True)
             self._command_sent()
 
-    def action_sim_reset(self) -> None:
-        """r: the SIL's reset (its control channel), asked first; only when flying a SIL."""
+    def _ask_sil(self, screen: ModalScreen, answered, refusal: str) -> None:
+        """A SIL-only key (its control channel): its question, or, flying no SIL (no truth channel
+        heard), nothing sent and why in the command log."""
         if isinstance(self.screen, ModalScreen):
             return
-        if not self.link.snapshot().flies_sil:
-            pilot = getattr(self.link, "pilot", None)
-            if pilot is not None:
-                pilot.sent(time.monotonic(), "r: no SIL heard (no truth channel): a real craft has no reset")
-            self._command_sent()
+        if self.link.snapshot().flies_sil:
+            self.push_screen(screen, answered)
             return
-        self.push_screen(ConfirmReset(force=False), self._reset_confirmed)
+        pilot = getattr(self.link, "pilot", None)
+        if pilot is not None:
+            pilot.sent(time.monotonic(), refusal)
+        self._command_sent()
+
+    def action_sim_reset(self) -> None:
+        """r: the SIL's reset (its control channel), asked first; only when flying a SIL."""
+        self._ask_sil(ConfirmReset(force=False), self._reset_confirmed,
+                      "r: no SIL heard (no truth channel): a real craft has no reset")
 
     def _reset_confirmed(self, yes: bool) -> None:
         if yes:
@@ -351,15 +357,7 @@ class GroundStation(App):
 
     def action_sim_fail_motor(self) -> None:
         """f: fail a motor in the SIL (its control channel), asked which first; only flying a SIL."""
-        if isinstance(self.screen, ModalScreen):
-            return
-        if not self.link.snapshot().flies_sil:
-            pilot = getattr(self.link, "pilot", None)
-            if pilot is not None:
-                pilot.sent(time.monotonic(), "f: no SIL heard (no truth channel): a real craft's motors are its own")
-            self._command_sent()
-            return
-        self.push_screen(AskMotor(), self._motor_picked)
+        self._ask_sil(AskMotor(), self._motor_picked, "f: no SIL heard (no truth channel): a real craft's motors are its own")
 
     def _motor_picked(self, motor: int | None) -> None:
         if motor is not None:

@@ -210,13 +210,18 @@ class RadioLink:
         """Ask the SIL for a reset (its control channel: the craft home, level, at rest, the
         firmware rebooted); force: even while the craft is unlocked. False, and nothing sent,
         without a control channel."""
+        return self._to_sil([lambda i: sim_control.reset_request(i, force)], f"r {'FORCED ' if force else ''}reset")
+
+    def _to_sil(self, requests, what: str) -> bool:
+        """Requests (each made from its id) on the SIL's control channel, and the command log's line;
+        False, and nothing sent, without a control channel."""
         if self._control_sock is None:
             return False
         with self._lock:
-            self._control_id += 1
-            self._control_out.append(sim_control.reset_request(self._control_id, force))
-            self._snap.commands.append(f"r {'FORCED ' if force else ''}reset: HEXSIL_SIM_COMMAND to the SIL "
-                                       f"(udp 127.0.0.1:{self.cfg.control_port})")
+            for make in requests:
+                self._control_id += 1
+                self._control_out.append(make(self._control_id))
+            self._snap.commands.append(f"{what}: HEXSIL_SIM_COMMAND to the SIL (udp 127.0.0.1:{self.cfg.control_port})")
         self._wake()
         return True
 
@@ -224,16 +229,9 @@ class RadioLink:
         """Ask the SIL to fail a motor (its control channel: SIM_ENGINE_MUL 0 on SIM_ENGINE_FAIL's
         bit, 1..6), or with 0 to give every motor back. False, and nothing sent, without a control
         channel."""
-        if self._control_sock is None:
-            return False
-        with self._lock:
-            for name, value in (("SIM_ENGINE_MUL", 0.0), ("SIM_ENGINE_FAIL", float(1 << (motor - 1) if motor else 0))):
-                self._control_id += 1
-                self._control_out.append(sim_control.param_request(self._control_id, name, value))
-            self._snap.commands.append(f"f {'motor m%d failed' % motor if motor else 'motors back'}: SIM_ENGINE_FAIL to the "
-                                       f"SIL (udp 127.0.0.1:{self.cfg.control_port})")
-        self._wake()
-        return True
+        sets = (("SIM_ENGINE_MUL", 0.0), ("SIM_ENGINE_FAIL", float(1 << (motor - 1) if motor else 0)))
+        return self._to_sil([lambda i, n=n, v=v: sim_control.param_request(i, n, v) for n, v in sets],
+                            f"f {'motor m%d failed' % motor if motor else 'motors back'}")
 
     def active_keys(self) -> set[int]:
         now = time.monotonic()
