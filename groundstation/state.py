@@ -3,7 +3,6 @@ warned of (pure functions of a snapshot, so the tests can ask them directly)."""
 from __future__ import annotations
 
 import math
-import re
 import threading
 from collections import deque
 from dataclasses import dataclass, field
@@ -97,7 +96,8 @@ class Snapshot:
     roll_est: float | None = None        # HEXSIL_STATE roll/pitch estimate, rad
     pitch_est: float | None = None
     free_flight_s: float | None = None   # firmware time since free flight began (held 0, flying)
-    motor_lost: int | None = None        # the motor the craft named lost ("Potential Thrust Loss (N)"), this flight
+    motor_lost: int | None = None        # HEXSIL_STATE.motor_lost: the motor the craft named lost, this flight
+    motor_loss_ms: int | None = None     # ...and how long it took to name it (firmware/src/motor_loss.h)
     log: list = field(default_factory=list)    # (wall time, text): the rolling command log
     hb_armed: bool | None = None         # what the last heartbeat said (armed: the fastest source)
     commands: deque = field(default_factory=lambda: deque(maxlen=8))
@@ -197,15 +197,19 @@ def stale_note(s: Snapshot, kind: str) -> str:
     return "never heard" if a is None else f"{a:.0f} s old" if a >= 10 else f"{a:.1f} s old"
 
 
-THRUST_LOSS = re.compile(r"Potential Thrust Loss \((\d)\)")   # firmware/src/statustext.c, ArduCopter's words
-
-
 def motor_lost_warning(s: Snapshot) -> str | None:
-    """A motor the craft named lost: which, and what it does (firmware/src/motor_loss.h)."""
+    """A motor the craft named lost: which, how soon, and what it does about it, from what its
+    vertical law is doing (firmware/src/motor_loss.h; HX_ML_ACTION 0 lands, 1 holds)."""
     if s.motor_lost is None:
         return None
-    doing = "landing on the other four, yaw given up" if s.armed and not s.landed else "down on the other four"
-    return f"MOTOR m{s.motor_lost} LOST: {doing}"
+    if not s.armed or s.landed or s.vert_state == 4:
+        doing = "down on the other four"
+    elif s.vert_state == 3:
+        doing = "landing on the other four, yaw given up"
+    else:
+        doing = "holding on the other four, yaw given up: 8 lands"
+    named = f" (named in {s.motor_loss_ms / 1000:.2f} s)" if s.motor_loss_ms else ""
+    return f"MOTOR m{s.motor_lost} LOST{named}: {doing}"
 
 
 def descent_warning(s: Snapshot) -> str | None:
@@ -256,7 +260,6 @@ class PilotTelemetry:
         self._free_ms: int | None = None
         self.log: deque = deque(maxlen=log_len)
         self._truth_obj = None
-        self._motor_lost: int | None = None   # named by the craft (firmware/src/motor_loss.h), until it locks
 
     def feed(self, m, now: float) -> None:
         kind = m.get_type()
@@ -264,8 +267,6 @@ class PilotTelemetry:
             self.heard[kind] = now
             if kind == "HEXSIL_STATE":
                 self.state = m
-                if m.phase == 0:
-                    self._motor_lost = None
                 free = m.phase == 4 and not m.held and not m.landed and m.clock_hz != 0
                 if free:
                     if self._free_from_ms is None:
@@ -283,8 +284,6 @@ class PilotTelemetry:
                 self._add(now, f"SIL {what}: {verdict}: {text_of(m.text)}")
             elif kind == "STATUSTEXT":
                 self._add(now, f"craft: {m.text}")
-                if (lost := THRUST_LOSS.fullmatch(m.text)) is not None:
-                    self._motor_lost = int(lost.group(1))
 
     def _ack(self, now: float, m) -> None:
         """One line per answer; an outcome after IN PROGRESS (the unlock's, once the level
@@ -326,7 +325,6 @@ class PilotTelemetry:
             m = self.state
             free = self._free_ms
             load = self.load
-            s.motor_lost = self._motor_lost
         s.hb_armed = s.armed if "HEARTBEAT" in s.ages else None
         st_age, hb_age = s.ages.get("HEXSIL_STATE"), s.ages.get("HEARTBEAT")
         if m is not None and s.phase is not None and (hb_age is None or st_age <= hb_age):
@@ -337,6 +335,8 @@ class PilotTelemetry:
             if m.clock_hz:                   # the extensions are there
                 s.climb_est, s.height_est = m.climb_est_cms / 100, m.height_est_dm / 10
                 s.vert_state, s.vert_mode, s.trim_rpm = m.vert_state, m.vert_mode, m.trim_rpm
+            if lost := getattr(m, "motor_lost", 0):     # a firmware from before the field: none
+                s.motor_lost, s.motor_loss_ms = lost, m.motor_loss_ms
         s.free_flight_s = None if free is None else free / 1000
         s.load_pct = None if load is None else load / 10
         return s

@@ -1567,7 +1567,9 @@
       <field type="uint16_t" name="crash_count">Crashes detected since start.</field>
       <field type="uint32_t" name="rx_unknown">Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.</field>
       <field type="uint16_t" name="ignored_commands">Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.</field>
-      <field type="uint8_t" name="board">The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes.</field>
+      <field type="uint8_t" name="board">The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes.</field>
+      <field type="uint8_t" name="motor_lost">The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state.</field>
+      <field type="uint16_t" name="motor_loss_ms" units="ms">How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named.</field>
     </message>
     <message id="42902" name="HEXSIL_TRUTH">
       <description>Simulator truth (never on the radio link): the plant's true state, for the 3D view and analysis.</description>

@@ -98,8 +98,8 @@ void app_control_tick(fc_t *f)
     input_poll(f);
 #if FW_BOARD_HAS_MPU6000
     /* a motor lost (motor_loss.h): down, as 8 held, unless the pilot holds 7 (the landing's law,
-     * the touchdown's and its lock as a pilot's) */
-    if (f->ml_lost && f->in_axis[IN_Z] <= 0) f->in_axis[IN_Z] = -KEY_AXIS_FULL_SCALE;
+     * the touchdown's and its lock as a pilot's); HX_ML_ACTION 1: the pilot's keys alone */
+    if (f->ml_lost && !f->tune.ml_hold && f->in_axis[IN_Z] <= 0) f->in_axis[IN_Z] = -KEY_AXIS_FULL_SCALE;
 #endif
     accel_read(f);
     sensors_fast(f);

@@ -44,6 +44,7 @@ typedef struct {
     int32_t descent_q24;            /* LAND_SPEED_HIGH: the failsafe's descent, Q24 m/s */
     int32_t landing_q24;            /* LAND_SPEED: every descent below the landing height */
     uint8_t fs_action;              /* FS_GCS_ENABLE: 1 the failsafe lands in flight, 0 it does nothing there */
+    uint8_t ml_hold;                /* HX_ML_ACTION: 1 a lost motor's craft holds (the pilot flies on), 0 it lands */
 } tune_t;
 
 #if FW_BOARD_HAS_MPU6000
@@ -288,6 +289,7 @@ typedef struct {
     uint8_t ml_cand;    /* motor_loss.h: the motor on top (0..5) */
     uint8_t ml_count;   /* ...judgements it has stayed there, far above the rest */
     uint8_t ml_lost;    /* ...the motor named lost (1..6), 0: none this flight */
+    uint16_t ml_ms;     /* ...how long the count has run (ms); once named, the time it took */
 #endif
 } fc_t;
 

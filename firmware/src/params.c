@@ -90,6 +90,7 @@ void params_derive(const float *v, uint8_t frame_mode, tune_t *t)
     t->descent_q24 = (int32_t)(((uint32_t)(uint16_t)v[PARAM_LAND_SPEED_HIGH] * 4194304UL + 12UL) / 25UL);
     t->landing_q24 = (int32_t)(((uint32_t)(uint16_t)v[PARAM_LAND_SPEED] * 4194304UL + 12UL) / 25UL);
     t->fs_action = v[PARAM_FS_GCS_ENABLE] != 0.0f; /* 1, 5: land; 0: nothing in flight */
+    t->ml_hold = v[PARAM_HX_ML_ACTION] != 0.0f;
 }
 
 #if FW_BOARD_HAS_MPU6000

@@ -19,9 +19,18 @@ enum {
 #endif
     T_COUNT
 };
-/* HEXSIL_STATE's last field is the board (an extension): the paper board's 0 is truncated on the
- * wire, so its frame is one byte shorter, as it was before the field, and the rates it fits stay */
-#define STATE_WIRE_LEN (MAVLINK_MSG_ID_HEXSIL_STATE_LEN - (FW_BOARD_ID == 0 ? 1 : 0))
+/* HEXSIL_STATE's last fields are the board and a lost motor's (extensions): the paper board's
+ * zeros there (4 B) are truncated on the wire, so its frame is as long as it was before them, and
+ * the rates it fits stay */
+#define STATE_WIRE_LEN (MAVLINK_MSG_ID_HEXSIL_STATE_LEN - (FW_BOARD_ID == 0 ? 4 : 0))
+
+#if FW_BOARD_HAS_MPU6000
+#define MOTOR_LOST(fc) ((fc)->ml_lost)
+#define MOTOR_LOSS_MS(fc) ((fc)->ml_lost ? (fc)->ml_ms : 0U)
+#else
+#define MOTOR_LOST(fc) 0U
+#define MOTOR_LOSS_MS(fc) 0U
+#endif
 
 #define TICKS_PER_S (1000000UL / FW_CONTROL_DT_US)
 _Static_assert(FW_CONTROL_DT_US % 500 == 0, "a tick is a whole number of half milliseconds");
@@ -274,7 +283,8 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
             fc->failsafe, fc->frame_mode, fc->clock_hz, fc->clock_ok, fc->held, fc->level_refusals, fc->vert_mode,
             /* |climb| <= 100 m/s (vertical.c) and |height| < 2^31 units (1,310 m): both fit 16 bits */
             scaled(fc->vz_q24, 100, 24), scaled(fc->h_u, H_DM_K, 33), fc->vert_state,
-            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count, fc->rx_unknown, fc->ignored_commands, FW_BOARD_ID);
+            (int16_t)(fc->trim_q20 >> 20), fc->crash, fc->crash_count, fc->rx_unknown, fc->ignored_commands, FW_BOARD_ID,
+            MOTOR_LOST(fc), MOTOR_LOSS_MS(fc));
         break;
     }
     case T_VFR_HUD: {

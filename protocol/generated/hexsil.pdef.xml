@@ -133,6 +133,15 @@
         <field name="UnitText">deg/s/degC</field>
         <field name="Default">0</field>
       </param>
+      <param humanName="Gyro board: after a lost motor" name="hexsil:HX_ML_ACTION" documentation="gyro board: what the craft does once it has named a lost motor and flies on the other four, yaw given up (firmware/src/motor_loss.h): 0 it lands under control, as 8 held (7 held holds it off); 1 it holds its height, and the keys fly it as before (the link-loss failsafe still lands it)" user="Standard">
+        <field name="Range">0 1</field>
+        <field name="Increment">1</field>
+        <field name="Default">0</field>
+        <values>
+          <value code="0">Land: down at LAND_SPEED_HIGH, then LAND_SPEED, unless 7 is held</value>
+          <value code="1">Hold: the height holds and the pilot flies on (8 to land)</value>
+        </values>
+      </param>
     </parameters>
   </vehicles>
   <libraries>

@@ -2602,22 +2602,22 @@ class MAVLink_hexsil_state_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_HEXSIL_STATE
     msgname = "HEXSIL_STATE"
-    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands", "board"]
-    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands", "board"]
-    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "int16_t", "int16_t", "uint8_t", "int16_t", "uint8_t", "uint16_t", "uint32_t", "uint16_t", "uint8_t"]
+    fieldnames = ["time_boot_ms", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "parse_errors", "rx_noise", "rx_frames", "lock_refusals", "landed", "tx_dropped", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands", "board", "motor_lost", "motor_loss_ms"]
+    ordered_fieldnames = ["time_boot_ms", "parse_errors", "rx_noise", "rx_frames", "collective_rpm", "roll_est_cdeg", "pitch_est_cdeg", "roll_acc_cdeg", "pitch_acc_cdeg", "keys", "link_age_ms", "lock_refusals", "tx_dropped", "landed", "phase", "failsafe", "frame_mode", "clock_hz", "clock_ok", "held", "level_refusals", "vert_mode", "climb_est_cms", "height_est_dm", "vert_state", "trim_rpm", "crash", "crash_count", "rx_unknown", "ignored_commands", "board", "motor_lost", "motor_loss_ms"]
+    fieldtypes = ["uint32_t", "uint16_t", "int16_t", "int16_t", "int16_t", "int16_t", "uint16_t", "uint16_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t", "uint8_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint32_t", "uint8_t", "uint8_t", "uint16_t", "uint8_t", "int16_t", "int16_t", "uint8_t", "int16_t", "uint8_t", "uint16_t", "uint32_t", "uint16_t", "uint8_t", "uint8_t", "uint16_t"]
     fielddisplays_by_name: Dict[str, str] = {}
     fieldenums_by_name: Dict[str, str] = {"phase": "HEXSIL_PHASE", "failsafe": "HEXSIL_FAILSAFE", "vert_state": "HEXSIL_VERT_STATE", "crash": "HEXSIL_CRASH"}
-    fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "collective_rpm": "rpm", "roll_est_cdeg": "cdeg", "pitch_est_cdeg": "cdeg", "roll_acc_cdeg": "cdeg", "pitch_acc_cdeg": "cdeg", "link_age_ms": "ms", "clock_hz": "Hz", "climb_est_cms": "cm/s", "height_est_dm": "dm", "trim_rpm": "rpm"}
-    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIHB")
-    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    fieldunits_by_name: Dict[str, str] = {"time_boot_ms": "ms", "collective_rpm": "rpm", "roll_est_cdeg": "cdeg", "pitch_est_cdeg": "cdeg", "roll_acc_cdeg": "cdeg", "pitch_acc_cdeg": "cdeg", "link_age_ms": "ms", "clock_hz": "Hz", "climb_est_cms": "cm/s", "height_est_dm": "dm", "trim_rpm": "rpm", "motor_loss_ms": "ms"}
+    native_format = bytearray(b"<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIHBBH")
+    orders = [0, 4, 5, 6, 7, 8, 9, 10, 1, 2, 3, 11, 13, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
     crc_extra = 102
-    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIHB")
+    unpacker = struct.Struct("<IIIIHhhhhHHHHBBBBIBBHBhhBhBHIHBBH")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0):
+    def __init__(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0, motor_lost: int = 0, motor_loss_ms: int = 0):
         MAVLink_message.__init__(self, MAVLink_hexsil_state_message.id, MAVLink_hexsil_state_message.msgname)
         self._fieldnames = MAVLink_hexsil_state_message.fieldnames
         self._instance_field = MAVLink_hexsil_state_message.instance_field
@@ -2653,9 +2653,11 @@ class MAVLink_hexsil_state_message(MAVLink_message):
         self.rx_unknown = rx_unknown
         self.ignored_commands = ignored_commands
         self.board = board
+        self.motor_lost = motor_lost
+        self.motor_loss_ms = motor_loss_ms
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.vert_mode, self.climb_est_cms, self.height_est_dm, self.vert_state, self.trim_rpm, self.crash, self.crash_count, self.rx_unknown, self.ignored_commands, self.board), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_boot_ms, self.parse_errors, self.rx_noise, self.rx_frames, self.collective_rpm, self.roll_est_cdeg, self.pitch_est_cdeg, self.roll_acc_cdeg, self.pitch_acc_cdeg, self.keys, self.link_age_ms, self.lock_refusals, self.tx_dropped, self.landed, self.phase, self.failsafe, self.frame_mode, self.clock_hz, self.clock_ok, self.held, self.level_refusals, self.vert_mode, self.climb_est_cms, self.height_est_dm, self.vert_state, self.trim_rpm, self.crash, self.crash_count, self.rx_unknown, self.ignored_commands, self.board, self.motor_lost, self.motor_loss_ms), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -4234,7 +4236,7 @@ class MAVLink(object):
         """
         self.send(self.hexsil_rotors_encode(time_boot_ms, rpm_cmd, pulse_us), force_mavlink1=force_mavlink1)
 
-    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0) -> MAVLink_hexsil_state_message:
+    def hexsil_state_encode(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0, motor_lost: int = 0, motor_loss_ms: int = 0) -> MAVLink_hexsil_state_message:
         """
         Flight state of the firmware.
 
@@ -4268,12 +4270,14 @@ class MAVLink(object):
         crash_count               : Crashes detected since start. (type:uint16_t)
         rx_unknown                : Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1. (type:uint32_t)
         ignored_commands          : Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535. (type:uint16_t)
-        board                     : The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes. (type:uint8_t)
+        board                     : The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes. (type:uint8_t)
+        motor_lost                : The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state. (type:uint8_t)
+        motor_loss_ms             : How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named. [ms] (type:uint16_t)
 
         """
-        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands, board)
+        return MAVLink_hexsil_state_message(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands, board, motor_lost, motor_loss_ms)
 
-    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0, force_mavlink1: bool = False) -> None:
+    def hexsil_state_send(self, time_boot_ms: int, collective_rpm: int, roll_est_cdeg: int, pitch_est_cdeg: int, roll_acc_cdeg: int, pitch_acc_cdeg: int, keys: int, link_age_ms: int, parse_errors: int, rx_noise: int, rx_frames: int, lock_refusals: int, landed: int, tx_dropped: int, phase: int, failsafe: int, frame_mode: int, clock_hz: int = 0, clock_ok: int = 0, held: int = 0, level_refusals: int = 0, vert_mode: int = 0, climb_est_cms: int = 0, height_est_dm: int = 0, vert_state: int = 0, trim_rpm: int = 0, crash: int = 0, crash_count: int = 0, rx_unknown: int = 0, ignored_commands: int = 0, board: int = 0, motor_lost: int = 0, motor_loss_ms: int = 0, force_mavlink1: bool = False) -> None:
         """
         Flight state of the firmware.
 
@@ -4307,10 +4311,12 @@ class MAVLink(object):
         crash_count               : Crashes detected since start. (type:uint16_t)
         rx_unknown                : Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1. (type:uint32_t)
         ignored_commands          : Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535. (type:uint16_t)
-        board                     : The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes. (type:uint8_t)
+        board                     : The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes. (type:uint8_t)
+        motor_lost                : The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state. (type:uint8_t)
+        motor_loss_ms             : How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named. [ms] (type:uint16_t)
 
         """
-        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands, board), force_mavlink1=force_mavlink1)
+        self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands, board, motor_lost, motor_loss_ms), force_mavlink1=force_mavlink1)
 
     def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int) -> MAVLink_hexsil_truth_message:
         """

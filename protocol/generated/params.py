@@ -122,9 +122,12 @@ PARAMS = (
     ParamSpec('INS_TCAL1_GYR1_Z', 0.0, -0.6, 0.6, 'deg/s/degC', False,
               'gyro board: as INS_TCAL1_GYR1_X, about body z',
               (), 'Gyro board: gyro Z bias temperature coefficient', ()),
+    ParamSpec('HX_ML_ACTION', 0.0, 0.0, 1.0, '', True,
+              'gyro board: what the craft does once it has named a lost motor and flies on the other four, yaw given up (firmware/src/motor_loss.h): 0 it lands under control, as 8 held (7 held holds it off); 1 it holds its height, and the keys fly it as before (the link-loss failsafe still lands it)',
+              ((0, 'Land: down at LAND_SPEED_HIGH, then LAND_SPEED, unless 7 is held'), (1, 'Hold: the height holds and the pilot flies on (8 to land)')), 'Gyro board: after a lost motor', ()),
 )
 ADDR = 16
 MAGIC = b'HP'
-TABLE_ID = 0xA5D9
-BLOCK_BYTES = 138
+TABLE_ID = 0xB8B1
+BLOCK_BYTES = 142
 CONTROL_TICK_NS = 2500000

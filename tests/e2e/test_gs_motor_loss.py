@@ -4,12 +4,16 @@ motor and 3 fails it (the SIL's control channel: SIM_ENGINE_FAIL bit 2, SIM_ENGI
 names it, the station's status shows which motor and what the craft does about it, and the craft
 lands on the other four, upright; f 0 gives the motors back, 9 locks it and the warning goes. The goals over seeds are the SIL's
 (tests/sil/test_motor_loss.py)."""
+import re
+
 from hexsil.groundstation.app import AskMotor, GroundStation
 from hexsil.groundstation.config import GsConfig
 from hexsil.groundstation.widgets.panels import HelpPanel, LinkPanel, StatusPanel
 from tests.e2e.test_gs_free_flight import CLIMB_S, LAND_MAX_S, Recorder, unlock
 from tests.e2e.test_groundstation import FIRST_CONTACT_S, KEYS_HELD_S, PACING, SimHold, text, wait_for
 from tests.support.sil_process import SilProcess, free_udp_port
+
+NAMED = re.compile(r"MOTOR m3 LOST \(named in (\d\.\d\d) s\): landing on the other four")
 
 
 async def test_a_lost_motor_is_shown_and_the_craft_lands_on_four(tmp_path):
@@ -38,8 +42,10 @@ async def test_a_lost_motor_is_shown_and_the_craft_lands_on_four(tmp_path):
             await pilot.press("3")
             assert await wait_for(pilot, lambda: not isinstance(app.screen, AskMotor))
             t_fail = rec.now()
-            assert await wait_for(pilot, lambda: "MOTOR m3 LOST: landing on the other four" in text(app, StatusPanel),
-                                  timeout=30), (text(app, StatusPanel), [e[3] for e in app.link.snapshot().log])
+            assert await wait_for(pilot, lambda: NAMED.search(text(app, StatusPanel)), timeout=30), \
+                (text(app, StatusPanel), [e[3] for e in app.link.snapshot().log])
+            named_s = float(NAMED.search(text(app, StatusPanel))[1])
+            assert 0.2 <= named_s <= 0.5, text(app, StatusPanel)        # the firmware's own count (HEXSIL_STATE)
             assert await wait_for(pilot, lambda: app.link.snapshot().landed and app.link.snapshot().truth.on_ground,
                                   timeout=LAND_MAX_S * 3), text(app, StatusPanel)
             await pilot.press("f")

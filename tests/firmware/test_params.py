@@ -40,7 +40,7 @@ def test_the_list_gives_every_parameter_with_its_default(harness):
         {"FS_GCS_TIMEOUT": 5.0, "RC_OVERRIDE_TIME": 3.0, "ANGLE_MAX": 1000.0, "PILOT_Y_RATE": 30.0,
          "SYSID_MYGCS": 255.0, "FS_GCS_ENABLE": 1.0, "PILOT_SPEED_UP": 100.0, "PILOT_SPEED_DN": 100.0,
          "LAND_SPEED": 40.0, "LAND_SPEED_HIGH": 70.0, "HX_OBS_BW": 5.0}
-    assert len(got) == len(P.PARAMS) == 33
+    assert len(got) == len(P.PARAMS) == 34
     # one by name, one by index; a name it does not have: no answer (as ArduPilot)
     t0 = h.t_us
     h.send(mavlink.MAVLink_param_request_read_message(1, 1, b"ANGLE_MAX", -1))

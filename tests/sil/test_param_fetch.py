@@ -10,7 +10,7 @@ from hexsil.sil.runner import Sim, SimConfig
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
 
 ASK_S = 1.0
-# the stated bounds (docs/firmware.md, Parameters: measured 0.60 s and 5.40 s for 33 parameters, the
+# the stated bounds (docs/firmware.md, Parameters: measured 0.61 s and 5.51 s for 34 parameters, the
 # periodic telemetry flowing beside them; from the request's send to the last PARAM_VALUE's arrival)
 BOUND_S = {57600: 0.75, 9600: 6.5}
 

@@ -6,13 +6,13 @@
 #ifndef FW_PARAMS_H
 #define FW_PARAMS_H
 
-#define FW_PARAM_COUNT 33
+#define FW_PARAM_COUNT 34
 #define FW_PARAM_PENDING_BYTES 5
 #define FW_PARAMS_ADDR 16
 #define FW_PARAMS_MAGIC0 'H'
 #define FW_PARAMS_MAGIC1 'P'
-#define FW_PARAMS_TABLE_ID 0xA5D9u
-#define FW_PARAMS_BYTES 138
+#define FW_PARAMS_TABLE_ID 0xB8B1u
+#define FW_PARAMS_BYTES 142
 
 enum {
     PARAM_FS_GCS_TIMEOUT,
@@ -48,6 +48,7 @@ enum {
     PARAM_INS_TCAL1_GYR1_X,
     PARAM_INS_TCAL1_GYR1_Y,
     PARAM_INS_TCAL1_GYR1_Z,
+    PARAM_HX_ML_ACTION,
 };
 
 /* name (MAVLink's param_id: 16 chars, NUL-padded), default, min, max (float32, exact), integer,
@@ -99,6 +100,7 @@ enum {
     {"INS_TCAL1_GYR1_X", 0.0f, -0.6000000238418579f, 0.6000000238418579f, 0, 0x0000u}, /* 0 deg/s/degC */ \
     {"INS_TCAL1_GYR1_Y", 0.0f, -0.6000000238418579f, 0.6000000238418579f, 0, 0x0000u}, /* 0 deg/s/degC */ \
     {"INS_TCAL1_GYR1_Z", 0.0f, -0.6000000238418579f, 0.6000000238418579f, 0, 0x0000u}, /* 0 deg/s/degC */ \
+    {"HX_ML_ACTION", 0.0f, 0.0f, 1.0f, 1, 0x0003u}, /* 0  */ \
 }
 
 #endif

@@ -37,12 +37,14 @@ typedef struct __mavlink_hexsil_state_t {
  uint16_t crash_count; /*<  Crashes detected since start.*/
  uint32_t rx_unknown; /*<  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.*/
  uint16_t ignored_commands; /*<  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.*/
- uint8_t board; /*<  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes.*/
+ uint8_t board; /*<  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes.*/
+ uint8_t motor_lost; /*<  The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state.*/
+ uint16_t motor_loss_ms; /*< [ms] How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named.*/
 }) mavlink_hexsil_state_t;
 
-#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 64
+#define MAVLINK_MSG_ID_HEXSIL_STATE_LEN 67
 #define MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN 38
-#define MAVLINK_MSG_ID_42901_LEN 64
+#define MAVLINK_MSG_ID_42901_LEN 67
 #define MAVLINK_MSG_ID_42901_MIN_LEN 38
 
 #define MAVLINK_MSG_ID_HEXSIL_STATE_CRC 102
@@ -54,7 +56,7 @@ typedef struct __mavlink_hexsil_state_t {
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     42901, \
     "HEXSIL_STATE", \
-    31, \
+    33, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -86,12 +88,14 @@ typedef struct __mavlink_hexsil_state_t {
          { "rx_unknown", NULL, MAVLINK_TYPE_UINT32_T, 0, 57, offsetof(mavlink_hexsil_state_t, rx_unknown) }, \
          { "ignored_commands", NULL, MAVLINK_TYPE_UINT16_T, 0, 61, offsetof(mavlink_hexsil_state_t, ignored_commands) }, \
          { "board", NULL, MAVLINK_TYPE_UINT8_T, 0, 63, offsetof(mavlink_hexsil_state_t, board) }, \
+         { "motor_lost", NULL, MAVLINK_TYPE_UINT8_T, 0, 64, offsetof(mavlink_hexsil_state_t, motor_lost) }, \
+         { "motor_loss_ms", NULL, MAVLINK_TYPE_UINT16_T, 0, 65, offsetof(mavlink_hexsil_state_t, motor_loss_ms) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_HEXSIL_STATE { \
     "HEXSIL_STATE", \
-    31, \
+    33, \
     {  { "time_boot_ms", NULL, MAVLINK_TYPE_UINT32_T, 0, 0, offsetof(mavlink_hexsil_state_t, time_boot_ms) }, \
          { "collective_rpm", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_hexsil_state_t, collective_rpm) }, \
          { "roll_est_cdeg", NULL, MAVLINK_TYPE_INT16_T, 0, 18, offsetof(mavlink_hexsil_state_t, roll_est_cdeg) }, \
@@ -123,6 +127,8 @@ typedef struct __mavlink_hexsil_state_t {
          { "rx_unknown", NULL, MAVLINK_TYPE_UINT32_T, 0, 57, offsetof(mavlink_hexsil_state_t, rx_unknown) }, \
          { "ignored_commands", NULL, MAVLINK_TYPE_UINT16_T, 0, 61, offsetof(mavlink_hexsil_state_t, ignored_commands) }, \
          { "board", NULL, MAVLINK_TYPE_UINT8_T, 0, 63, offsetof(mavlink_hexsil_state_t, board) }, \
+         { "motor_lost", NULL, MAVLINK_TYPE_UINT8_T, 0, 64, offsetof(mavlink_hexsil_state_t, motor_lost) }, \
+         { "motor_loss_ms", NULL, MAVLINK_TYPE_UINT16_T, 0, 65, offsetof(mavlink_hexsil_state_t, motor_loss_ms) }, \
          } \
 }
 #endif
@@ -163,11 +169,13 @@ typedef struct __mavlink_hexsil_state_t {
  * @param crash_count  Crashes detected since start.
  * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
  * @param ignored_commands  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
- * @param board  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes.
+ * @param board  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes.
+ * @param motor_lost  The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state.
+ * @param motor_loss_ms [ms] How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands, uint8_t board)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands, uint8_t board, uint8_t motor_lost, uint16_t motor_loss_ms)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -202,6 +210,8 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     _mav_put_uint32_t(buf, 57, rx_unknown);
     _mav_put_uint16_t(buf, 61, ignored_commands);
     _mav_put_uint8_t(buf, 63, board);
+    _mav_put_uint8_t(buf, 64, motor_lost);
+    _mav_put_uint16_t(buf, 65, motor_loss_ms);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -237,6 +247,8 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
     packet.rx_unknown = rx_unknown;
     packet.ignored_commands = ignored_commands;
     packet.board = board;
+    packet.motor_lost = motor_lost;
+    packet.motor_loss_ms = motor_loss_ms;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -282,11 +294,13 @@ static inline uint16_t mavlink_msg_hexsil_state_pack(uint8_t system_id, uint8_t 
  * @param crash_count  Crashes detected since start.
  * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
  * @param ignored_commands  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
- * @param board  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes.
+ * @param board  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes.
+ * @param motor_lost  The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state.
+ * @param motor_loss_ms [ms] How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands, uint8_t board)
+                               uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands, uint8_t board, uint8_t motor_lost, uint16_t motor_loss_ms)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -321,6 +335,8 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     _mav_put_uint32_t(buf, 57, rx_unknown);
     _mav_put_uint16_t(buf, 61, ignored_commands);
     _mav_put_uint8_t(buf, 63, board);
+    _mav_put_uint8_t(buf, 64, motor_lost);
+    _mav_put_uint16_t(buf, 65, motor_loss_ms);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -356,6 +372,8 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
     packet.rx_unknown = rx_unknown;
     packet.ignored_commands = ignored_commands;
     packet.board = board;
+    packet.motor_lost = motor_lost;
+    packet.motor_loss_ms = motor_loss_ms;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -404,12 +422,14 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_status(uint8_t system_id, u
  * @param crash_count  Crashes detected since start.
  * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
  * @param ignored_commands  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
- * @param board  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes.
+ * @param board  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes.
+ * @param motor_lost  The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state.
+ * @param motor_loss_ms [ms] How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state,int16_t trim_rpm,uint8_t crash,uint16_t crash_count,uint32_t rx_unknown,uint16_t ignored_commands,uint8_t board)
+                                   uint32_t time_boot_ms,uint16_t collective_rpm,int16_t roll_est_cdeg,int16_t pitch_est_cdeg,int16_t roll_acc_cdeg,int16_t pitch_acc_cdeg,uint16_t keys,uint16_t link_age_ms,uint32_t parse_errors,uint32_t rx_noise,uint32_t rx_frames,uint16_t lock_refusals,uint8_t landed,uint16_t tx_dropped,uint8_t phase,uint8_t failsafe,uint8_t frame_mode,uint32_t clock_hz,uint8_t clock_ok,uint8_t held,uint16_t level_refusals,uint8_t vert_mode,int16_t climb_est_cms,int16_t height_est_dm,uint8_t vert_state,int16_t trim_rpm,uint8_t crash,uint16_t crash_count,uint32_t rx_unknown,uint16_t ignored_commands,uint8_t board,uint8_t motor_lost,uint16_t motor_loss_ms)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -444,6 +464,8 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     _mav_put_uint32_t(buf, 57, rx_unknown);
     _mav_put_uint16_t(buf, 61, ignored_commands);
     _mav_put_uint8_t(buf, 63, board);
+    _mav_put_uint8_t(buf, 64, motor_lost);
+    _mav_put_uint16_t(buf, 65, motor_loss_ms);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #else
@@ -479,6 +501,8 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
     packet.rx_unknown = rx_unknown;
     packet.ignored_commands = ignored_commands;
     packet.board = board;
+    packet.motor_lost = motor_lost;
+    packet.motor_loss_ms = motor_loss_ms;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);
 #endif
@@ -497,7 +521,7 @@ static inline uint16_t mavlink_msg_hexsil_state_pack_chan(uint8_t system_id, uin
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands, hexsil_state->board);
+    return mavlink_msg_hexsil_state_pack(system_id, component_id, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands, hexsil_state->board, hexsil_state->motor_lost, hexsil_state->motor_loss_ms);
 }
 
 /**
@@ -511,7 +535,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode(uint8_t system_id, uint8_
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands, hexsil_state->board);
+    return mavlink_msg_hexsil_state_pack_chan(system_id, component_id, chan, msg, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands, hexsil_state->board, hexsil_state->motor_lost, hexsil_state->motor_loss_ms);
 }
 
 /**
@@ -525,7 +549,7 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_chan(uint8_t system_id, u
  */
 static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_hexsil_state_t* hexsil_state)
 {
-    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands, hexsil_state->board);
+    return mavlink_msg_hexsil_state_pack_status(system_id, component_id, _status, msg,  hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands, hexsil_state->board, hexsil_state->motor_lost, hexsil_state->motor_loss_ms);
 }
 
 /**
@@ -562,11 +586,13 @@ static inline uint16_t mavlink_msg_hexsil_state_encode_status(uint8_t system_id,
  * @param crash_count  Crashes detected since start.
  * @param rx_unknown  Frames of messages outside this dialect (a tool's request the firmware has no use for): well framed, but their CRC cannot be checked here, or longer than any message here. Counted apart from parse_errors; also SYS_STATUS.errors_count1.
  * @param ignored_commands  Frames from a station other than the bound one (the parameter SYSID_MYGCS) that would command this craft, not obeyed: COMMAND_LONG (answered DENIED) but the requests of a message, PARAM_SET, MANUAL_CONTROL, RC_CHANNELS_OVERRIDE, addressed to this craft or to every system. A watching station's heartbeats and reads are not counted. Stops at 65535.
- * @param board  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes.
+ * @param board  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes.
+ * @param motor_lost  The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state.
+ * @param motor_loss_ms [ms] How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands, uint8_t board)
+static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands, uint8_t board, uint8_t motor_lost, uint16_t motor_loss_ms)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_STATE_LEN];
@@ -601,6 +627,8 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     _mav_put_uint32_t(buf, 57, rx_unknown);
     _mav_put_uint16_t(buf, 61, ignored_commands);
     _mav_put_uint8_t(buf, 63, board);
+    _mav_put_uint8_t(buf, 64, motor_lost);
+    _mav_put_uint16_t(buf, 65, motor_loss_ms);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -636,6 +664,8 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
     packet.rx_unknown = rx_unknown;
     packet.ignored_commands = ignored_commands;
     packet.board = board;
+    packet.motor_lost = motor_lost;
+    packet.motor_loss_ms = motor_loss_ms;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)&packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -649,7 +679,7 @@ static inline void mavlink_msg_hexsil_state_send(mavlink_channel_t chan, uint32_
 static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, const mavlink_hexsil_state_t* hexsil_state)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands, hexsil_state->board);
+    mavlink_msg_hexsil_state_send(chan, hexsil_state->time_boot_ms, hexsil_state->collective_rpm, hexsil_state->roll_est_cdeg, hexsil_state->pitch_est_cdeg, hexsil_state->roll_acc_cdeg, hexsil_state->pitch_acc_cdeg, hexsil_state->keys, hexsil_state->link_age_ms, hexsil_state->parse_errors, hexsil_state->rx_noise, hexsil_state->rx_frames, hexsil_state->lock_refusals, hexsil_state->landed, hexsil_state->tx_dropped, hexsil_state->phase, hexsil_state->failsafe, hexsil_state->frame_mode, hexsil_state->clock_hz, hexsil_state->clock_ok, hexsil_state->held, hexsil_state->level_refusals, hexsil_state->vert_mode, hexsil_state->climb_est_cms, hexsil_state->height_est_dm, hexsil_state->vert_state, hexsil_state->trim_rpm, hexsil_state->crash, hexsil_state->crash_count, hexsil_state->rx_unknown, hexsil_state->ignored_commands, hexsil_state->board, hexsil_state->motor_lost, hexsil_state->motor_loss_ms);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)hexsil_state, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -663,7 +693,7 @@ static inline void mavlink_msg_hexsil_state_send_struct(mavlink_channel_t chan, 
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands, uint8_t board)
+static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint32_t time_boot_ms, uint16_t collective_rpm, int16_t roll_est_cdeg, int16_t pitch_est_cdeg, int16_t roll_acc_cdeg, int16_t pitch_acc_cdeg, uint16_t keys, uint16_t link_age_ms, uint32_t parse_errors, uint32_t rx_noise, uint32_t rx_frames, uint16_t lock_refusals, uint8_t landed, uint16_t tx_dropped, uint8_t phase, uint8_t failsafe, uint8_t frame_mode, uint32_t clock_hz, uint8_t clock_ok, uint8_t held, uint16_t level_refusals, uint8_t vert_mode, int16_t climb_est_cms, int16_t height_est_dm, uint8_t vert_state, int16_t trim_rpm, uint8_t crash, uint16_t crash_count, uint32_t rx_unknown, uint16_t ignored_commands, uint8_t board, uint8_t motor_lost, uint16_t motor_loss_ms)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
@@ -698,6 +728,8 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     _mav_put_uint32_t(buf, 57, rx_unknown);
     _mav_put_uint16_t(buf, 61, ignored_commands);
     _mav_put_uint8_t(buf, 63, board);
+    _mav_put_uint8_t(buf, 64, motor_lost);
+    _mav_put_uint16_t(buf, 65, motor_loss_ms);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, buf, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #else
@@ -733,6 +765,8 @@ static inline void mavlink_msg_hexsil_state_send_buf(mavlink_message_t *msgbuf, 
     packet->rx_unknown = rx_unknown;
     packet->ignored_commands = ignored_commands;
     packet->board = board;
+    packet->motor_lost = motor_lost;
+    packet->motor_loss_ms = motor_loss_ms;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_STATE, (const char *)packet, MAVLINK_MSG_ID_HEXSIL_STATE_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_LEN, MAVLINK_MSG_ID_HEXSIL_STATE_CRC);
 #endif
@@ -1047,11 +1081,31 @@ static inline uint16_t mavlink_msg_hexsil_state_get_ignored_commands(const mavli
 /**
  * @brief Get field board from hexsil_state message
  *
- * @return  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. The last field, so that the paper board's 0 is truncated (MAVLink 2) and its frames keep their bytes.
+ * @return  The board the firmware was built for (sil/airframe/boards/*.toml id): 0 paper, 1 gyro. With the fields after it (0 on the paper's board), last, so that the paper board's zeros are truncated (MAVLink 2) and its frames keep their bytes.
  */
 static inline uint8_t mavlink_msg_hexsil_state_get_board(const mavlink_message_t* msg)
 {
     return _MAV_RETURN_uint8_t(msg,  63);
+}
+
+/**
+ * @brief Get field motor_lost from hexsil_state message
+ *
+ * @return  The motor the firmware found lost this flight (1-6, firmware/src/motor_loss.h: the gyro board), flown on the other four with yaw given up until it is locked; 0: none. STATUSTEXT says it once ("Potential Thrust Loss (N)"); this says it at every state.
+ */
+static inline uint8_t mavlink_msg_hexsil_state_get_motor_lost(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  64);
+}
+
+/**
+ * @brief Get field motor_loss_ms from hexsil_state message
+ *
+ * @return [ms] How long the firmware took to name it: from the first judgement the motor stood out (its command far above every other's) to the naming. What the fault's start to that first judgement took, the firmware cannot know. 0 while none is named.
+ */
+static inline uint16_t mavlink_msg_hexsil_state_get_motor_loss_ms(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint16_t(msg,  65);
 }
 
 /**
@@ -1094,6 +1148,8 @@ static inline void mavlink_msg_hexsil_state_decode(const mavlink_message_t* msg,
     hexsil_state->rx_unknown = mavlink_msg_hexsil_state_get_rx_unknown(msg);
     hexsil_state->ignored_commands = mavlink_msg_hexsil_state_get_ignored_commands(msg);
     hexsil_state->board = mavlink_msg_hexsil_state_get_board(msg);
+    hexsil_state->motor_lost = mavlink_msg_hexsil_state_get_motor_lost(msg);
+    hexsil_state->motor_loss_ms = mavlink_msg_hexsil_state_get_motor_loss_ms(msg);
 #else
         uint8_t len = msg->len < MAVLINK_MSG_ID_HEXSIL_STATE_LEN? msg->len : MAVLINK_MSG_ID_HEXSIL_STATE_LEN;
         memset(hexsil_state, 0, MAVLINK_MSG_ID_HEXSIL_STATE_LEN);

@@ -1616,7 +1616,7 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
         uint16_t i;
     mavlink_hexsil_state_t packet_in = {
-        963497464,963497672,963497880,963498088,18067,18171,18275,18379,18483,18587,18691,18795,18899,235,46,113,180,963499440,3,70,19523,15,19679,19783,94,19939,39,20095,963500428,20407,130
+        963497464,963497672,963497880,963498088,18067,18171,18275,18379,18483,18587,18691,18795,18899,235,46,113,180,963499440,3,70,19523,15,19679,19783,94,19939,39,20095,963500428,20407,130,197,20615
     };
     mavlink_hexsil_state_t packet1, packet2;
         memset(&packet1, 0, sizeof(packet1));
@@ -1651,6 +1651,8 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         packet1.rx_unknown = packet_in.rx_unknown;
         packet1.ignored_commands = packet_in.ignored_commands;
         packet1.board = packet_in.board;
+        packet1.motor_lost = packet_in.motor_lost;
+        packet1.motor_loss_ms = packet_in.motor_loss_ms;
         
         
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -1665,12 +1667,12 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board );
+    mavlink_msg_hexsil_state_pack(system_id, component_id, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board , packet1.motor_lost , packet1.motor_loss_ms );
     mavlink_msg_hexsil_state_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board );
+    mavlink_msg_hexsil_state_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board , packet1.motor_lost , packet1.motor_loss_ms );
     mavlink_msg_hexsil_state_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
@@ -1683,7 +1685,7 @@ static void mavlink_test_hexsil_state(uint8_t system_id, uint8_t component_id, m
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
         
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_hexsil_state_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board );
+    mavlink_msg_hexsil_state_send(MAVLINK_COMM_1 , packet1.time_boot_ms , packet1.collective_rpm , packet1.roll_est_cdeg , packet1.pitch_est_cdeg , packet1.roll_acc_cdeg , packet1.pitch_acc_cdeg , packet1.keys , packet1.link_age_ms , packet1.parse_errors , packet1.rx_noise , packet1.rx_frames , packet1.lock_refusals , packet1.landed , packet1.tx_dropped , packet1.phase , packet1.failsafe , packet1.frame_mode , packet1.clock_hz , packet1.clock_ok , packet1.held , packet1.level_refusals , packet1.vert_mode , packet1.climb_est_cms , packet1.height_est_dm , packet1.vert_state , packet1.trim_rpm , packet1.crash , packet1.crash_count , packet1.rx_unknown , packet1.ignored_commands , packet1.board , packet1.motor_lost , packet1.motor_loss_ms );
     mavlink_msg_hexsil_state_decode(last_msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
