@@ -9,13 +9,15 @@
 #   make fuses-show                                    the same bytes, decoded (hal/avr/fuses.c)
 # Warnings are errors on both compilers. No dynamic allocation: the link fails the check.
 
-# 48 KB: a tripwire on growth, well under 64 KB, past which PROGMEM data would need ELPM (far
-# pointers). It was 32 KB until issue 16's parameters and MAVLink services (+3.7 KB) met issue 15's law.
-# The gyro board's drivers and messages have their own tripwire, still under the 64 KB line.
+# 48 KB: a tripwire on growth. It was 32 KB until issue 16's parameters and MAVLink services (+3.7 KB)
+# met issue 15's law. The gyro board's drivers and messages have their own: 72 KB since its GPS
+# (issue 32). Past 64 KB the code is fine (calls and jumps reach 128 KB; function pointers are word
+# addresses) but PROGMEM data read with LPM (src/rom.h) must stay below it: the linker script puts
+# every .progmem section first, after the vectors, and `size` checks where they end (__ctors_start).
 BOARD        ?= paper
 BOARD_HDR    := common/generated/fw_board_$(BOARD).h
 $(if $(wildcard $(BOARD_HDR)),,$(error BOARD=$(BOARD): no $(BOARD_HDR); boards are sil/airframe/boards/*.toml, run ./dev generate))
-FLASH_BUDGET_gyro := 61440
+FLASH_BUDGET_gyro := 73728
 ifneq ($(FLASH_BUDGET_$(BOARD)),)
 FLASH_BUDGET ?= $(FLASH_BUDGET_$(BOARD))
 endif
@@ -41,8 +43,9 @@ HASH_STAMP := $(B)/build_hash
 $(shell mkdir -p $(B) && { [ "$$(cat $(HASH_STAMP) 2>/dev/null)" = "$(BUILD_HASH)" ] || echo "$(BUILD_HASH)" > $(HASH_STAMP); })
 SRC      := $(wildcard src/*.c)
 AVR_SRC  := $(SRC) $(wildcard hal/avr/*.c)
-# the gyro board's SPI parts, modelled once for the host build and the emulator (hal/sim/spi_parts.h)
-PARTS_SRC := hal/sim/spi_parts.c hal/sim/mpu6000_model.c hal/sim/ms5611_model.c
+# the gyro board's SPI parts and its GPS, modelled once for the host build and the emulator
+# (hal/sim/spi_parts.h, hal/sim/ublox_model.h)
+PARTS_SRC := hal/sim/spi_parts.c hal/sim/mpu6000_model.c hal/sim/ms5611_model.c hal/sim/ublox_model.c
 HOST_SRC := $(SRC) $(wildcard hal/host/*.c) hal/sim/lockstep_endpoint.c hal/sim/lockstep_hello.c $(PARTS_SRC)
 HDRS     := $(wildcard src/*.h common/*.h common/generated/*.h hal/*.h hal/*/*.h ../protocol/*.h ../protocol/generated/c/*.h ../protocol/generated/c/hexsil/*.h) $(HASH_STAMP)
 
@@ -59,7 +62,7 @@ AVR_FLAGS := -mmcu=at90can128 -DF_CPU=16000000UL $(AVR_OPT) -gdwarf-2 -gstrict-d
 # ~950 cycles a flying tick for ~1.8 KB of flash (README). Only the speed changes: the C is the same.
 FAST_SRC  := src/motor_loss.c src/fixmath.c src/attitude.c src/mixer.c src/vertical.c src/accel.c src/crash.c src/touchdown.c \
              src/app.c src/failsafe.c src/arming.c src/input.c src/scheduler.c src/mpu6000.c \
-             src/ahrs.c src/stabilize.c src/height.c src/sensors.c
+             src/ahrs.c src/stabilize.c src/height.c src/sensors.c src/gps.c
 AVR_FAST_OPT := -O2 -mrelax
 AVR_FAST_OBJ := $(patsubst src/%.c,$(B)/avr/fast/%.o,$(FAST_SRC))
 HOST_CC    ?= cc
@@ -94,19 +97,21 @@ size: $(B)/avr/hexsil.elf
 	 echo "board $(BOARD): flash $$flash B of $(FLASH_BUDGET) budget (128 KB part); static RAM $$ram B of $(RAM_BUDGET) budget (4 KB part)"; \
 	 echo "flash=$$flash ram=$$ram" > $(B)/avr/budget.txt; \
 	 if [ $$flash -gt $(FLASH_BUDGET) ]; then echo "error: flash over budget" >&2; exit 1; fi; \
-	 if [ $$ram -gt $(RAM_BUDGET) ]; then echo "error: static RAM over budget" >&2; exit 1; fi
+	 if [ $$ram -gt $(RAM_BUDGET) ]; then echo "error: static RAM over budget" >&2; exit 1; fi; \
+	 low=$$(avr-nm $< | awk '$$3=="__ctors_start"{print $$1}'); \
+	 if [ $$((0x$$low)) -ge 65536 ]; then echo "error: PROGMEM data past 64 KB (ends at 0x$$low): LPM cannot read it" >&2; exit 1; fi
 
 host: $(B)/host/hexsil-fw
 host-asan: $(B)/host-asan/hexsil-fw
 
 $(B)/host/hexsil-fw: $(HOST_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	$(HOST_CC) $(HOST_FLAGS) -o $@ $(HOST_SRC)
+	$(HOST_CC) $(HOST_FLAGS) -o $@ $(HOST_SRC) -lm
 	@if nm -u $@ | grep -qwE 'malloc|calloc|realloc'; then echo "error: dynamic allocation linked in" >&2; rm -f $@; exit 1; fi
 
 $(B)/host-asan/hexsil-fw: $(HOST_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	$(HOST_CC) $(ASAN_FLAGS) -o $@ $(HOST_SRC)
+	$(HOST_CC) $(ASAN_FLAGS) -o $@ $(HOST_SRC) -lm
 
 # Test builds only: the scheduler's task OVR_TASK runs OVR_CYCLES past its budget every OVR_EVERY
 # ticks (src/scheduler.c, SCHED_TEST_OVERRUN_*), to show that the overrun is counted and what it
@@ -124,7 +129,7 @@ $(OVR_DIR)/hexsil.elf: $(AVR_SRC) $(HDRS) Makefile
 	$(AVR_CC) $(AVR_FLAGS) $(OVR_DEFS) -Wl,--gc-sections -o $@ $(AVR_SRC)
 $(OVR_DIR)/hexsil-fw: $(HOST_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	$(HOST_CC) $(HOST_FLAGS) $(OVR_DEFS) -o $@ $(HOST_SRC)
+	$(HOST_CC) $(HOST_FLAGS) $(OVR_DEFS) -o $@ $(HOST_SRC) -lm
 
 flash: $(B)/avr/hexsil.hex
 	avrdude -p c128 -c $(PROGRAMMER) -P $(PORT) -U flash:w:$<:i
@@ -145,12 +150,12 @@ clean:
 	rm -rf $(B)
 
 # The whole firmware as a shared library: the SIL's fast in-process backend (ctypes).
-INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/host/spi_host.c hal/lib/hal_lib.c hal/sim/lockstep_hello.c \
+INPROC_SRC := $(filter-out src/main.c,$(SRC)) hal/host/host_board.c hal/host/spi_host.c hal/host/gps_host.c hal/lib/hal_lib.c hal/sim/lockstep_hello.c \
               $(PARTS_SRC)
 inproc: $(B)/lib/libhexsil_fw.so
 $(B)/lib/libhexsil_fw.so: $(INPROC_SRC) $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(INPROC_SRC)
+	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(INPROC_SRC) -lm
 .PHONY: inproc
 
 # The plant's side of the shared-memory lockstep transport (ctypes, and the compiled loop).
@@ -163,9 +168,9 @@ $(B)/lib/libhexsil_plantside.so: hal/sim/shm_plant.c $(HDRS) Makefile
 # The parts' register models behind the host board's SPI door, for ctypes tests
 # (tests/firmware/test_parts_models.py): the models, spi_host.c and the host board's clock.
 partslib: $(B)/lib/libhexsil_parts.so
-$(B)/lib/libhexsil_parts.so: $(PARTS_SRC) hal/host/spi_host.c hal/host/host_board.c hal/sim/lockstep_hello.c $(HDRS) Makefile
+$(B)/lib/libhexsil_parts.so: $(PARTS_SRC) hal/host/spi_host.c hal/host/gps_host.c hal/host/host_board.c hal/sim/lockstep_hello.c $(HDRS) Makefile
 	@mkdir -p $(dir $@)
-	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(PARTS_SRC) hal/host/spi_host.c hal/host/host_board.c hal/sim/lockstep_hello.c
+	$(HOST_CC) $(HOST_FLAGS) -shared -fPIC -o $@ $(PARTS_SRC) hal/host/spi_host.c hal/host/gps_host.c hal/host/host_board.c hal/sim/lockstep_hello.c -lm
 .PHONY: partslib
 
 # The portable pieces with no HAL calls, as a shared library for ctypes tests.

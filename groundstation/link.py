@@ -387,6 +387,8 @@ class RadioLink:
             s.sensors_enabled = m.onboard_control_sensors_enabled
         elif kind == "SCALED_PRESSURE":
             s.press_hpa, s.baro_temp_c = m.press_abs, m.temperature / 100
+        elif kind == "GPS_RAW_INT":
+            s.gps = m
         elif kind == "RAW_IMU":
             # the gyro board's MPU-6000; on the paper's the ADXL335's counts (its accel only)
             s.gyro_dps = gyro_dps(m) if s.board == GYRO_BOARD else None

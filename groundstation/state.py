@@ -75,6 +75,7 @@ class Snapshot:
     sensors_health: int = 0
     sensors_enabled: int = 0             # ...enabled: in use (a part still coming up is present, not enabled)
     press_hpa: float | None = None       # SCALED_PRESSURE: the MS5611's, hPa and degC
+    gps: object | None = None            # GPS_RAW_INT, the last (the gyro board's u-blox: gps_line)
     baro_temp_c: float | None = None
     gyro_dps: tuple[float, float, float] | None = None   # RAW_IMU on the gyro board: the MPU-6000's, sensor axes
     roll: float = 0.0                    # rad, telemetry
@@ -195,6 +196,21 @@ def age_style(age: float | None) -> str:
 def stale_note(s: Snapshot, kind: str) -> str:
     a = s.ages.get(kind)
     return "never heard" if a is None else f"{a:.0f} s old" if a >= 10 else f"{a:.1f} s old"
+
+
+GPS_FIXES = {0: "no GPS", 1: "no fix", 2: "2D fix", 3: "3D fix"}   # GPS_FIX_TYPE, as the firmware reports it
+
+
+def gps_lines(s: Snapshot) -> list[str]:
+    """The GPS as GPS_RAW_INT says: the fix, satellites, HDOP and accuracy; then where it is."""
+    g = s.gps
+    if g is None:
+        return []
+    fix = GPS_FIXES.get(g.fix_type, f"fix {g.fix_type}")
+    if g.fix_type < 3:
+        return [f"GPS    {fix}"]
+    return [f"GPS    {fix} {g.satellites_visible} sats hdop {g.eph / 100:.1f} +-{g.h_acc / 1000:.1f} m",
+            f"       {g.lat * 1e-7:.7f} {g.lon * 1e-7:.7f} {g.alt / 1000:.1f} m"]
 
 
 def motor_lost_warning(s: Snapshot) -> str | None:

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 import re
 import shutil
+import struct
 import sys
 import tempfile
 import tomllib
@@ -376,6 +377,33 @@ def _gyro_board_c(g: dict) -> dict:
 
 
 
+def _gps_c(cfg: dict, config: Path) -> dict:
+    """[gps]: the u-blox driver's rate and timings (src/gps.h), and the configuration it sends, as
+    whole frames: CFG-PRT (port 1, 8N1 at the rate, UBX in and out), then CFG-RATE and CFG-MSG
+    for NAV-POSLLH, NAV-SOL, NAV-VELNED once an epoch."""
+    g = cfg.get("gps")
+    if not isinstance(g, dict):
+        raise ValueError(f"{config}: section [gps] is missing")
+    part = tomllib.loads(BOARD_PARTS.read_text())["neo6m"]
+    period = round(1000 / part["gps_nav_rate_hz"])
+    if g["baud"] not in (9600, 19200, 38400, 57600, 115200) or g["nav_period_ms"] % period:
+        raise ValueError(f"{config}: [gps] baud {g['baud']}, nav_period_ms {g['nav_period_ms']}: a u-blox rate, a "
+                         f"multiple of the part's {period} ms")
+    # NAV-POSLLH 36 B, NAV-SOL 60, NAV-VELNED 44 a period: they must fit the line with a third to spare
+    if (36 + 60 + 44) * 1000 / g["nav_period_ms"] * 10 > 0.67 * g["baud"]:
+        raise ValueError(f"{config}: [gps] {g['baud']} baud cannot carry the NAV messages every {g['nav_period_ms']} ms")
+    from hexsil.protocol import ubx
+    prt = ubx.frame(0x06, 0x00, struct.pack("<BBHIIHHHH", 1, 0, 0, 0x000008D0, g["baud"], 1, 1, 0, 0))
+    nav = ubx.frame(0x06, 0x08, struct.pack("<HHH", g["nav_period_ms"], 1, 1)) + b"".join(
+        ubx.frame(0x06, 0x01, bytes((0x01, m, 1))) for m in (0x02, 0x06, 0x12))
+    def arr(b: bytes) -> str:
+        return "{" + ", ".join(f"0x{x:02X}" for x in b) + "}"
+    ticks = lambda s: round(s * 100)                       # noqa: E731  (the driver's calls: 100 Hz)
+    return {"FW_GPS_BAUD": f"{g['baud']}UL", "FW_GPS_LISTEN_CALLS": ticks(g["listen_s"]),
+            "FW_GPS_LOST_CALLS": ticks(g["lost_s"]), "FW_GPS_CFG_PRT_LEN": len(prt), "FW_GPS_CFG_PRT": arr(prt),
+            "FW_GPS_CFG_NAV_LEN": len(nav), "FW_GPS_CFG_NAV": arr(nav)}
+
+
 # --- the gyro board's flight ([gyro_flight] in firmware/config.toml): src/ahrs.c, stabilize.c, height.c --
 CORRECT_EVERY = 4
 
@@ -722,6 +750,7 @@ def gen_fw_config(out: Path, config: Path = FW_CONFIG) -> None:
     if not fs["touchdown_ms"] <= fs["ground_ms"] <= 1000:
         raise ValueError(f"{config}: [failsafe] ground_ms = {fs['ground_ms']}: want touchdown_ms..1000 (landed within 1 s)")
     d.update(_gyro_board_c(_gyro_board(cfg, config)))
+    d.update(_gps_c(cfg, config))
     d.update(_gyro_flight_c(cfg, config, dt, _gyro_board(cfg, config)))
     board = cfg["board"]
     d["FW_F_CPU"] = f"{board['f_cpu']}UL"
@@ -1019,7 +1048,8 @@ def _c_header_codec(tag: str, cname: str, fields: list[dict], size: str | None =
 
 def gen_lockstep(out: Path) -> None:
     spec = tomllib.loads((TOP / "protocol" / "lockstep.toml").read_text())
-    sizes = ("adc_channels", "imu_words", "baro_words", "pwm_channels", "part_cfg_bytes", "max_bytes")
+    sizes = ("adc_channels", "imu_words", "baro_words", "pwm_channels", "part_cfg_bytes", "gps_pos_words",
+             "gps_vel_words", "gps_acc_words", "gps_fix_bytes", "max_bytes")
     counts = {k: (spec[k], f"LOCKSTEP_{k.upper()}") for k in sizes}
     req = _lockstep_fields(spec["request"], counts)
     rep = _lockstep_fields(spec["reply"], counts)
@@ -1153,7 +1183,7 @@ def gen_boards(out: Path) -> None:
         guard = f"FW_BOARD_{b.name.upper()}_H"
         lines = [HEADER.format(src=src), f"#ifndef {guard}", f"#define {guard}", "",
                  f"#define FW_BOARD_ID {b.id}", f'#define FW_BOARD_NAME "{b.name}"']
-        for n in spi_names:
+        for n in (*spi_names, "neo6m"):
             lines.append(f"#define FW_BOARD_HAS_{n.upper()} {1 if b.has(n) else 0}")
         for n in spi_names:
             if b.has(n):
@@ -1163,6 +1193,10 @@ def gen_boards(out: Path) -> None:
             sx, sy, sz = b.part("mpu6000").axis_signs
             lines += [f"#define FW_BOARD_MPU6000_SIGN_X {sx}", f"#define FW_BOARD_MPU6000_SIGN_Y {sy}",
                       f"#define FW_BOARD_MPU6000_SIGN_Z {sz}"]
+        if b.has("neo6m"):     # the part's factory rate, where its driver first listens (src/gps.c)
+            gps_t = tomllib.loads(BOARD_PARTS.read_text())["neo6m"]
+            lines += [f"#define FW_BOARD_NEO6M_FACTORY_BAUD {gps_t['gps_factory_baud']}UL",
+                      f"#define FW_BOARD_NEO6M_NAV_PERIOD_MS {round(1000 / gps_t['gps_nav_rate_hz'])}U"]
         for i, pin in enumerate(b.strap_pins):
             port, bit = _port_bit(pin)
             lines += [f"#define FW_BOARD_STRAP{i}_PORT {port}", f"#define FW_BOARD_STRAP{i}_BIT {bit}"]
@@ -1174,13 +1208,21 @@ def gen_boards(out: Path) -> None:
              "typedef struct {", "    unsigned char id;", "    const char *name;",
              "    unsigned char has_mpu6000, has_ms5611;", "    char mpu6000_cs_port, ms5611_cs_port;",
              "    unsigned char mpu6000_cs_bit, ms5611_cs_bit;", "    char strap_port[2];",
-             "    unsigned char strap_bit[2];", "} fw_board_entry_t;", "",
+             "    unsigned char strap_bit[2];", "    unsigned char has_neo6m; /* the u-blox on USART1 */",
+             "} fw_board_entry_t;", "",
              f"#define FW_BOARD_COUNT {len(boards)}", "#define FW_BOARD_TABLE { \\"]
     ms = tomllib.loads(BOARD_PARTS.read_text())["ms5611"]
     parts_lines = ["", "/* The MS5611's model (hal/sim/ms5611_model.c): the datasheet's maximum conversion time for",
                    " * OSR 256..4096 and the reset's PROM reload, ns (sil/airframe/board_parts.toml) */",
                    "#define FW_MS5611_CONV_MAX_NS { " + ", ".join(f"{round(v * 1e6)}ULL" for v in ms["conversion_max_ms"]) + " }",
                    f"#define FW_MS5611_RESET_NS {round(ms['reset_ms'] * 1e6)}ULL"]
+    gps = tomllib.loads(BOARD_PARTS.read_text())["neo6m"]
+    if 1000 % round(1000 / gps["gps_nav_rate_hz"]):
+        raise ValueError("board_parts.toml [neo6m]: gps_nav_rate_hz must give a whole number of ms dividing 1 s")
+    parts_lines += ["", "/* The u-blox's model (hal/sim/ublox_model.c): its navigation period, its factory baud rate",
+                    " * (sil/airframe/board_parts.toml [neo6m]) */",
+                    f"#define FW_NEO6M_NAV_PERIOD_MS {round(1000 / gps['gps_nav_rate_hz'])}U",
+                    f"#define FW_NEO6M_FACTORY_BAUD {gps['gps_factory_baud']}UL"]
     for b in sorted(boards, key=lambda b: b.id):
         cs = {n: _port_bit(b.part(n).cs) if b.has(n) else None for n in spi_names}
         def port(n):
@@ -1190,7 +1232,7 @@ def gen_boards(out: Path) -> None:
         strap = [_port_bit(p) for p in b.strap_pins]
         lines.append(f'    {{{b.id}, "{b.name}", {int(b.has("mpu6000"))}, {int(b.has("ms5611"))}, '
                      f'{port("mpu6000")}, {port("ms5611")}, {bit("mpu6000")}, {bit("ms5611")}, '
-                     f"{{'{strap[0][0]}', '{strap[1][0]}'}}, {{{strap[0][1]}, {strap[1][1]}}}}}, \\")
+                     f"{{'{strap[0][0]}', '{strap[1][0]}'}}, {{{strap[0][1]}, {strap[1][1]}}}, {int(b.has('neo6m'))}}}, \\")
     lines += ["}", *parts_lines, "", "#endif", ""]
     (gdir / "fw_boards.h").write_text("\n".join(lines))
 

@@ -22,6 +22,12 @@ uint16_t hal_uart_read(uint8_t *buf, uint16_t max) { (void)buf; (void)max; retur
 uint16_t hal_uart_write(const uint8_t *buf, uint16_t len) { (void)buf; return len; }
 uint16_t hal_uart_tx_free(void) { return 255; }
 uint16_t hal_uart_available(void) { return 0; }
+/* the GPS's UART: no receiver on the bench */
+void hal_gps_uart_begin(uint32_t baud) { (void)baud; }
+uint16_t hal_gps_uart_read(uint8_t *buf, uint16_t max) { (void)buf; (void)max; return 0; }
+uint16_t hal_gps_uart_available(void) { return 0; }
+uint16_t hal_gps_uart_write(const uint8_t *buf, uint16_t len) { (void)buf; return len; }
+uint16_t hal_gps_uart_tx_free(void) { return HAL_GPS_TX_RING; }
 uint32_t hal_uart_baud(void) { return 57600; }
 uint8_t hal_frame_mode(void) { return 0; }
 uint8_t hal_vert_mode(void) { return 0; }

@@ -48,6 +48,7 @@
 #include "hal/hal.h"
 #include "hal/sim/lockstep_endpoint.h"
 #include "hal/sim/spi_parts.h"
+#include "hal/sim/ublox_model.h"
 #include "spi_bus.h"
 #include "hal/sim/uart_timing.h"
 #include "hal/uart_rate.h"
@@ -114,6 +115,16 @@ static int reboot_marked;
 static uint32_t reboots;
 static uint64_t rx_last_done_ns; /* the last received byte's stop bit (uart_timing.h) */
 
+/* USART1 and the gyro board's u-blox (hal/sim/ublox_model.h), fed as the host board feeds it
+ * (hal/host/gps_host.c): the firmware's bytes with the cycle their stop bit ends and their rate */
+#define GPS_TX_QUEUE 4096
+static int gps_present;
+static uint8_t gps_tx_byte[GPS_TX_QUEUE];
+static uint64_t gps_tx_done[GPS_TX_QUEUE];
+static uint32_t gps_tx_baud[GPS_TX_QUEUE];
+static uint32_t gps_tx_head, gps_tx_tail;
+static uint64_t gps_rx_last_done_ns;
+
 /* the bench: the pins as a VCD, the control step's profile */
 static vcd_t *vcd;
 static const char *vcd_path;
@@ -144,9 +155,25 @@ static void on_pwm(void *ctx, int ch, int level, uint64_t cycle)
     }
 }
 
+/* USART1's rate now, from its registers (0: not set up) */
+static uint32_t usart1_baud(void)
+{
+    uint32_t frame = emu_uart_frame_cycles(emu, 1);
+    return frame ? (uint32_t)((10ULL * emu_f_cpu(emu) + frame / 2) / frame) : 0;
+}
+
 static void on_tx(void *ctx, int uart, uint8_t byte, uint64_t done_cycle)
 {
     (void)ctx;
+    if (uart == 1) {
+        if (gps_tx_head - gps_tx_tail < GPS_TX_QUEUE) {
+            gps_tx_byte[gps_tx_head % GPS_TX_QUEUE] = byte;
+            gps_tx_done[gps_tx_head % GPS_TX_QUEUE] = done_cycle;
+            gps_tx_baud[gps_tx_head % GPS_TX_QUEUE] = usart1_baud();
+            gps_tx_head++;
+        }
+        return;
+    }
     if (uart != 0) return;
     if (vcd) {
         uint32_t frame = emu_uart_frame_cycles(emu, 0);
@@ -320,6 +347,9 @@ static void uart_reset(uint64_t cycle, int all)
 {
     emu_uart_rx_flush(emu, 0);
     rx_last_done_ns = 0;
+    emu_uart_rx_flush(emu, 1); /* and USART1's: the receiver keeps its state, the lines are lost */
+    gps_tx_head = gps_tx_tail = 0;
+    gps_rx_last_done_ns = 0;
     while (tx_head != tx_tail && (all || tx_done[(tx_head - 1) % TX_QUEUE] > cycle)) tx_head--;
 }
 
@@ -422,6 +452,36 @@ static void attach_parts(const lockstep_hello_t *h)
     if (spi_bus_attach(emu, cs, strap, h->board_id) != 0) lockstep_fail(LOCKSTEP_EXIT_LOAD, "the core has no SPI for the board's parts");
     spi_parts_attach(h->board_id, h->prom_given ? h->prom : no_prom);
     spi_bus_set_clock(parts_clock, NULL);
+    gps_present = b->has_neo6m;
+    if (gps_present) ublox_power_on(0);
+}
+
+/* The u-blox at a request (t_us), as gps_host_input: the firmware's bytes done by a lockstep
+ * period ago to it, its new solution, its bytes onto USART1's line (if the rates agree) */
+static void gps_step(const lockstep_sense_t *s, uint64_t t_us)
+{
+    if (!gps_present) return;
+    uint64_t t_ns = t_us * 1000ULL;
+    while (gps_tx_tail != gps_tx_head) {
+        uint64_t c = gps_tx_done[gps_tx_tail % GPS_TX_QUEUE];
+        uint64_t done_ns = c > c0 ? (c - c0) * 1000ULL / cyc_per_us : 0;
+        if (done_ns + UBLOX_RX_LAG_NS > t_ns) break;
+        ublox_rx(gps_tx_byte[gps_tx_tail % GPS_TX_QUEUE], gps_tx_baud[gps_tx_tail % GPS_TX_QUEUE]);
+        gps_tx_tail++;
+    }
+    ublox_sense(t_ns, s);
+    uint8_t buf[256];
+    uint16_t n;
+    uint64_t frame = UBLOX_FRAME_NS(ublox_baud());
+    uint32_t fw_baud = usart1_baud();
+    int heard = fw_baud && ublox_heard_at(fw_baud);
+    uint64_t avr_frame_ns = (uint64_t)emu_uart_frame_cycles(emu, 1) * 1000ULL / cyc_per_us;
+    while ((n = ublox_tx(buf, sizeof buf)) > 0) {
+        for (uint16_t i = 0; i < n; i++) {
+            gps_rx_last_done_ns = uart_rx_done_ns(gps_rx_last_done_ns, t_ns, frame);
+            if (heard) emu_uart_inject(emu, 1, buf[i], cycle_of_ns(gps_rx_last_done_ns - avr_frame_ns));
+        }
+    }
 }
 
 /* A reply: its pulses (NULL: none), the parts' configuration */
@@ -562,6 +622,7 @@ int main(int argc, char **argv)
             continue;
         }
         set_sense(&in.sense, in.time_us);
+        gps_step(&in.sense, in.time_us);
         receive(in.data, in.n, in.time_us);
         /* to LEAD_US past the start of the frame that holds t: the next tick's conversions then
          * sample the next request's inputs, however the plant's steps fall */

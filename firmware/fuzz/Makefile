@@ -29,7 +29,7 @@ SRC_CMP   := $(filter $(addprefix $(FW)/src/,$(addsuffix .c,$(CMP_NAMES))),$(SRC
 SRC_PLAIN := $(filter-out $(SRC_CMP),$(SRC_ALL))
 OBJ_CMP   := $(patsubst $(FW)/src/%.c,$(O)/src_%.o,$(SRC_CMP))
 OBJ_PLAIN := $(patsubst $(FW)/src/%.c,$(O)/src_%.o,$(SRC_PLAIN)) $(O)/host_board.o $(O)/hal_lib.o $(O)/lockstep_hello.o \
-             $(O)/spi_host.o $(O)/spi_parts.o $(O)/mpu6000_model.o $(O)/ms5611_model.o
+             $(O)/spi_host.o $(O)/gps_host.o $(O)/spi_parts.o $(O)/mpu6000_model.o $(O)/ms5611_model.o $(O)/ublox_model.o
 FW_OBJ    := $(OBJ_CMP) $(OBJ_PLAIN)
 
 HDRS := $(wildcard $(FW)/src/*.h $(FW)/common/*.h $(FW)/common/generated/*.h $(FW)/hal/*.h $(FW)/hal/*/*.h \
@@ -42,9 +42,15 @@ SAN      := -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-o
 CFLAGS_FUZZ := -O1 -g -std=c11 -D_GNU_SOURCE $(SAN) $(WARN) $(INCLUDES)
 NO_CMP   := -fno-sanitize-coverage=trace-cmp
 
-.PHONY: all selftest corpus clean
-all: $(B)/fuzz_input
+.PHONY: all selftest corpus clean gps
+all: $(B)/fuzz_input $(B)/fuzz_gps
 selftest: $(B)/fuzz_input_selftest
+gps: $(B)/fuzz_gps
+
+# The GPS's input path (fuzz_gps.c): the gyro board's driver alone, with its HAL in the harness
+$(B)/fuzz_gps: fuzz_gps.c $(FW)/src/gps.c $(HDRS) Makefile
+	@mkdir -p $(B)
+	$(CLANG) $(CFLAGS_FUZZ) -DFW_BOARD_HEADER='"generated/fw_board_gyro.h"' -o $@ fuzz_gps.c $(FW)/src/gps.c
 
 $(OBJ_CMP): $(O)/src_%.o: $(FW)/src/%.c $(HDRS) Makefile
 	@mkdir -p $(O)
@@ -58,11 +64,11 @@ $(O)/host_board.o: $(FW)/hal/host/host_board.c $(HDRS) Makefile
 	@mkdir -p $(O)
 	$(CLANG) $(CFLAGS_FUZZ) $(NO_CMP) -c -o $@ $<
 
-$(O)/lockstep_hello.o $(O)/spi_parts.o $(O)/mpu6000_model.o $(O)/ms5611_model.o: $(O)/%.o: $(FW)/hal/sim/%.c $(HDRS) Makefile
+$(O)/lockstep_hello.o $(O)/spi_parts.o $(O)/mpu6000_model.o $(O)/ms5611_model.o $(O)/ublox_model.o: $(O)/%.o: $(FW)/hal/sim/%.c $(HDRS) Makefile
 	@mkdir -p $(O)
 	$(CLANG) $(CFLAGS_FUZZ) $(NO_CMP) -c -o $@ $<
 
-$(O)/spi_host.o: $(FW)/hal/host/spi_host.c $(HDRS) Makefile
+$(O)/spi_host.o $(O)/gps_host.o: $(O)/%.o: $(FW)/hal/host/%.c $(HDRS) Makefile
 	@mkdir -p $(O)
 	$(CLANG) $(CFLAGS_FUZZ) $(NO_CMP) -c -o $@ $<
 
@@ -72,10 +78,10 @@ $(O)/hal_lib.o: $(FW)/hal/lib/hal_lib.c $(HDRS) Makefile
 
 # the harness is rebuilt whenever EXTRA might have changed: it is one file, a second
 $(B)/fuzz_input: fuzz_input.c $(FW_OBJ) $(HDRS) Makefile
-	$(CLANG) $(CFLAGS_FUZZ) $(EXTRA) -o $@ fuzz_input.c $(FW_OBJ)
+	$(CLANG) $(CFLAGS_FUZZ) $(EXTRA) -o $@ fuzz_input.c $(FW_OBJ) -lm
 
 $(B)/fuzz_input_selftest: fuzz_input.c $(FW_OBJ) $(HDRS) Makefile
-	$(CLANG) $(CFLAGS_FUZZ) $(EXTRA) -DHEXSIL_FUZZ_SELFTEST -o $@ fuzz_input.c $(FW_OBJ)
+	$(CLANG) $(CFLAGS_FUZZ) $(EXTRA) -DHEXSIL_FUZZ_SELFTEST -o $@ fuzz_input.c $(FW_OBJ) -lm
 
 corpus:
 	$(PYTHON) make_corpus.py

@@ -30,6 +30,19 @@ uint32_t hal_uart_baud(void);
  * runs, which the host board's tick never sees (src/app.c, hal/sim/uart_timing.h). */
 uint16_t hal_uart_available(void);
 
+/* The GPS's UART (USART1, the gyro board's u-blox; a board without one: nothing either way).
+ * Interrupt-driven rings as the radio's, smaller (HAL_GPS_RX_RING, HAL_GPS_TX_RING bytes): the
+ * driver reads every few ticks and writes only its configuration. begin sets the rate (8N1) and
+ * empties both rings; until it is called nothing is received. available counts the bytes there
+ * at the start of the tick (called first thing in it, as hal_uart_available). */
+#define HAL_GPS_RX_RING 63
+#define HAL_GPS_TX_RING 31
+void hal_gps_uart_begin(uint32_t baud);
+uint16_t hal_gps_uart_read(uint8_t *buf, uint16_t max);
+uint16_t hal_gps_uart_available(void);
+uint16_t hal_gps_uart_write(const uint8_t *buf, uint16_t len);
+uint16_t hal_gps_uart_tx_free(void);
+
 /* CPU cycles since start, wrapping at 2^32; compare differences. For the loop statistics
  * (src/scheduler.h) only: nothing decides on it. The AT90CAN128 reads Timer1 (8-cycle steps).
  * The host boards have no CPU to count and model it: the current tick's time (in cycles of

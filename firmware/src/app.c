@@ -1,4 +1,5 @@
 #include "app.h"
+#include "gps.h"
 #include "accel.h"
 #include "ahrs.h"
 #include "height.h"
@@ -36,6 +37,10 @@ void app_init(void)
      * period, with sensors that have had time to convert */
     fc.now_us = hal_micros() / FW_CONTROL_DT_US * FW_CONTROL_DT_US;
     fc.next_tick_us = fc.now_us + FW_CONTROL_DT_US;
+    /* the ESCs' start pulse first: on the AVR the rest of the start (the parameters' check, the
+     * drivers' state) can outlast the first PWM frame, which then carries it all the same */
+    for (uint8_t i = 0; i < 6; i++) fc.pulse_halfus[i] = FW_PULSE_START_HALFUS;
+    hal_pwm_write(fc.pulse_halfus);
     fc.frame_mode = hal_frame_mode();
     fc.vert_mode = hal_vert_mode();
     fc.clock_hz = hal_clock_hz();
@@ -47,8 +52,6 @@ void app_init(void)
     link_init(&fc);
     telemetry_init(&fc, hal_uart_baud());
     sched_init();
-    for (uint8_t i = 0; i < 6; i++) fc.pulse_halfus[i] = FW_PULSE_START_HALFUS;
-    hal_pwm_write(fc.pulse_halfus);
 }
 
 static void set_all(fc_t *f, uint16_t halfus, uint16_t rpm)
@@ -95,6 +98,9 @@ static void airborne_estimate(fc_t *f)
 void app_control_tick(fc_t *f)
 {
     tasks_rx_snapshot();
+#if FW_BOARD_HAS_NEO6M
+    gps_rx_snapshot();
+#endif
     input_poll(f);
 #if FW_BOARD_HAS_MPU6000
     /* a motor lost (motor_loss.h): down, as 8 held, unless the pilot holds 7 (the landing's law,

@@ -152,6 +152,36 @@ typedef struct {
 } height_t;
 #endif
 
+#if FW_BOARD_HAS_NEO6M
+/* The GPS (gps.h): the last epoch's solution, as its NAV messages give it */
+typedef struct {
+    int32_t lat, lon;        /* 1e-7 deg */
+    int32_t alt_mm;          /* above mean sea level */
+    int16_t vel_cms[3];      /* north, east, down */
+    uint16_t gspeed_cms;     /* ground speed */
+    uint32_t cog_e5;         /* course over ground, 1e-5 deg */
+    uint16_t hacc_mm, vacc_mm, sacc_cms; /* its accuracy estimates (65535: that or worse) */
+    uint16_t pdop;           /* 0.01 */
+    uint8_t fix, sats;       /* NAV-SOL's gpsFix (3: 3D, with gpsFixOK), numSV */
+    uint32_t itow;           /* GPS time of week of the epoch, ms */
+    uint32_t at_us;          /* the firmware's time its last message came */
+} gps_fix_t;
+
+#define GPS_PAYLOAD_KEPT 36  /* the longest payload kept (NAV-VELNED's; NAV-SOL's needed bytes fold in) */
+typedef struct {
+    gps_fix_t f;
+    uint8_t have;            /* the NAV messages of f.itow come so far (bits), all three: an epoch */
+    uint16_t epochs;         /* epochs complete since boot (wraps) */
+    uint8_t st, cls, id, ck_a, ck_b; /* the parser */
+    uint16_t len, pos;
+    uint8_t buf[GPS_PAYLOAD_KEPT];
+    uint8_t state;           /* the bring-up (gps.c) */
+    uint8_t heard;           /* ...what it heard this call: bit 0 a UBX frame, 1 a NAV one, 2 an NMEA line */
+    uint16_t wait;           /* ...calls left in this state */
+    uint8_t send_at;         /* ...the next byte of its configuration to send */
+} gps_t;
+#endif
+
 typedef struct {
     /* time */
     uint32_t now_us;
@@ -290,6 +320,9 @@ typedef struct {
     uint8_t ml_count;   /* ...judgements it has stayed there, far above the rest */
     uint8_t ml_lost;    /* ...the motor named lost (1..6), 0: none this flight */
     uint16_t ml_ms;     /* ...how long the count has run (ms); once named, the time it took */
+#endif
+#if FW_BOARD_HAS_NEO6M
+    gps_t gps;
 #endif
 } fc_t;
 

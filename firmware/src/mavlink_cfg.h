@@ -6,10 +6,11 @@
 #define MAVLINK_COMM_NUM_BUFFERS 1
 #define MAVLINK_NO_SIGN_PACKET
 #define MAVLINK_NO_SIGNATURE_CHECK
-/* The largest message this dialect carries has a 64 B payload or less; longer frames (a
- * ground station's FILE_TRANSFER_PROTOCOL, say) are rejected by the parser as errors.
- * This shrinks each message buffer from 291 B to about 100 B. */
-#define MAVLINK_MAX_PAYLOAD_LEN 64
+/* The largest message this dialect carries has a 68 B payload or less (HEXSIL_STATE's 67 since
+ * issue 31's lost-motor fields); longer frames (a ground station's FILE_TRANSFER_PROTOCOL, say) are
+ * rejected by the parser as errors. This shrinks each message buffer from 291 B to about 100 B;
+ * 68 keeps the payload's 8-byte words at the 9 of 64 (mavlink_types.h: payload + CRC, rounded up). */
+#define MAVLINK_MAX_PAYLOAD_LEN 68
 
 /* On the AVR, avr-libc's CRC-CCITT step: the same CRC-16/MCRF4XX update as MAVLink's C
  * (avr-libc documents that C as its equivalent), in ~1/3 of the cycles a byte */
@@ -61,6 +62,9 @@ static inline const mavlink_msg_entry_t *mavlink_get_msg_entry(uint32_t msgid)
 _Static_assert(MAVLINK_MSG_ID_SYS_STATUS_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");
 _Static_assert(MAVLINK_MSG_ID_SERVO_OUTPUT_RAW_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");
 _Static_assert(MAVLINK_MSG_ID_COMMAND_LONG_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");
+_Static_assert(MAVLINK_MSG_ID_HEXSIL_STATE_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");
+_Static_assert(MAVLINK_MSG_ID_GPS_RAW_INT_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "payload limit too small");
+_Static_assert((MAVLINK_MAX_PAYLOAD_LEN + 2 + 7) / 8 == (64 + 2 + 7) / 8, "the message buffers keep their size");
 
 #define FC_SYSID 1
 #define FC_COMPID MAV_COMP_ID_AUTOPILOT1

@@ -1,5 +1,6 @@
 /* The board's sensors (sensors.h). */
 #include "sensors.h"
+#include "gps.h"
 #include "hal/hal.h"
 #include "ahrs.h"
 #include "height.h"
@@ -20,6 +21,9 @@ void sensors_init(fc_t *fc)
 #if FW_BOARD_HAS_MS5611
     ms5611_init(fc);
     height_init(fc);
+#endif
+#if FW_BOARD_HAS_NEO6M
+    gps_init(fc); /* USART1 listening: the receiver is met in the sensors task */
 #endif
 }
 

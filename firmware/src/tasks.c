@@ -5,6 +5,7 @@
  * with the fast loop's (30,630) fits SCHED_TICK_BUDGET, so every task that is due runs in its
  * tick: the rule decides only when a table is over-subscribed (or a budget grows). */
 #include "tasks.h"
+#include "gps.h"
 #include "gyro_tcal.h"
 #include "hal/hal.h"
 #include "link.h"
@@ -36,12 +37,31 @@ static void parser_task(fc_t *fc)
 #endif
 }
 
+#if FW_BOARD_HAS_NEO6M
+/* The barometer's cycle and the GPS's driver by turns, each at 100 Hz in its own ticks: the
+ * baro's first, in the ticks it had (a task that is first after the fast loop always fits) */
+static uint8_t slow_turn;
+static void slow_sensors_task(fc_t *fc)
+{
+    slow_turn ^= 1U;
+    if (slow_turn) ms5611_task(fc);
+    else gps_task(fc);
+}
+_Static_assert(FW_BOARD_HAS_MS5611, "the GPS takes its turns beside the barometer");
+#endif
+
 /* the parameters' EEPROM write-back, a byte a call when the part is ready */
 static void params_task(fc_t *fc)
 {
     (void)fc;
     params_tick();
 }
+
+#if FW_BOARD_HAS_NEO6M
+#define SLOW_BUDGET 3100U
+#else
+#define SLOW_BUDGET 2700U
+#endif
 
 /*                                       task                rate Hz  budget cycles */
 const sched_task_t sched_tasks[] ROM_TABLE = {
@@ -52,7 +72,14 @@ const sched_task_t sched_tasks[] ROM_TABLE = {
      * second order), a D1 ~1,320, the PROM ~750; to confirm on the emulated part (bench_avr.py
      * --board gyro). At most 3,200 keeps the parser and telemetry in its ticks; over the 1,370
      * left of the tick's budget it moves params_task, and at times the statistics, to the next tick */
-    SCHED_TASK(ms5611_task, SCHED_TICKS_PER_S / FW_BARO_EVERY_TICKS, 2700), /* the barometer's D1/D2 cycle */
+#if FW_BOARD_HAS_NEO6M
+    /* and the GPS's bytes in the ticks between (gps.h): the baro's every other call, as before.
+     * The GPS's call is the dearer: a call's 40 bytes with two NAV frames' ends, ~2,720 measured
+     * (bench_avr.py --board gyro, the emulator's markers; ~2,900 with the scheduler's checks) */
+    SCHED_TASK(slow_sensors_task, 2 * SCHED_TICKS_PER_S / FW_BARO_EVERY_TICKS, SLOW_BUDGET),
+#else
+    SCHED_TASK(ms5611_task, SCHED_TICKS_PER_S / FW_BARO_EVERY_TICKS, SLOW_BUDGET), /* the barometer's D1/D2 cycle */
+#endif
 #endif
     SCHED_TASK(parser_task,          400, 8400), /* the MAVLink parser and the keypad bytes */
     SCHED_TASK(telemetry_tick,       400, 8400), /* one frame a call: an ACK, periodic, or on demand */
@@ -64,5 +91,5 @@ _Static_assert(sizeof sched_tasks / sizeof sched_tasks[0] <= SCHED_MAX_TASKS, "H
 #if FW_BOARD_HAS_MS5611
 /* the parser's and telemetry's budgets still fit beside the barometer's: telemetry counts its
  * periods in calls, so it must run in every tick */
-_Static_assert(2700U + 8400U + 8400U <= SCHED_TICK_BUDGET - SCHED_FAST_BUDGET, "the baro leaves room for the parser and telemetry");
+_Static_assert(SLOW_BUDGET + 8400U + 8400U <= SCHED_TICK_BUDGET - SCHED_FAST_BUDGET, "the baro leaves room for the parser and telemetry");
 #endif

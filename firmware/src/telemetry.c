@@ -8,6 +8,7 @@
 #include "params.h"
 #include "scheduler.h"
 #include "sensors.h"
+#include "gps.h"
 #include "statustext.h"
 #include "vertical.h"
 
@@ -16,6 +17,9 @@ enum {
     T_HEARTBEAT, T_ATTITUDE, T_ROTORS, T_STATE, T_VFR_HUD, T_SYS_STATUS, T_RAW_IMU, T_SERVO, T_PM,
 #if FW_BOARD_HAS_SPI
     T_SCALED_IMU2, T_SCALED_PRESSURE,
+#endif
+#if FW_BOARD_HAS_NEO6M
+    T_GPS_RAW_INT,
 #endif
     T_COUNT
 };
@@ -49,6 +53,9 @@ static const uint16_t base_period[T_COUNT] = {
      * 72 + 140 B/s more, ~2,030 of the 3,456 B/s that 60% of 57600 baud gives; cut at 9600 */
     TICKS_PER_S / 2, TICKS_PER_S / 5,
 #endif
+#if FW_BOARD_HAS_NEO6M
+    TICKS_PER_S / 2, /* the GPS at 2 Hz (ArduPilot's default for its stream): 128 B/s at most */
+#endif
 };
 /* their message ids, for MAV_CMD_SET_MESSAGE_INTERVAL and MAV_CMD_REQUEST_MESSAGE */
 static const uint16_t msg_id[T_COUNT] = {MAVLINK_MSG_ID_HEARTBEAT, MAVLINK_MSG_ID_ATTITUDE, MAVLINK_MSG_ID_HEXSIL_ROTORS,
@@ -56,6 +63,9 @@ static const uint16_t msg_id[T_COUNT] = {MAVLINK_MSG_ID_HEARTBEAT, MAVLINK_MSG_I
     MAVLINK_MSG_ID_SERVO_OUTPUT_RAW, MAVLINK_MSG_ID_HEXSIL_PM,
 #if FW_BOARD_HAS_SPI
     MAVLINK_MSG_ID_SCALED_IMU2, MAVLINK_MSG_ID_SCALED_PRESSURE,
+#endif
+#if FW_BOARD_HAS_NEO6M
+    MAVLINK_MSG_ID_GPS_RAW_INT,
 #endif
 };
 /* a message longer than the burst could never be sent, and would block those after it */
@@ -75,6 +85,7 @@ FITS(MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN);
 FITS(MAVLINK_MSG_ID_HEXSIL_PM_LEN);
 FITS(MAVLINK_MSG_ID_SCALED_IMU2_LEN);
 FITS(MAVLINK_MSG_ID_SCALED_PRESSURE_LEN);
+FITS(MAVLINK_MSG_ID_GPS_RAW_INT_LEN);
 _Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "HEXSIL_PM fits the firmware's payload buffer");
 _Static_assert(sizeof(((mavlink_hexsil_pm_t *)0)->task_mean) / sizeof(uint16_t) == SCHED_MAX_TASKS, "HEXSIL_PM has a slot a task");
 #undef FITS
@@ -96,6 +107,9 @@ static const uint8_t frame_len[T_COUNT] = {
     MAVLINK_MSG_ID_SCALED_IMU2_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
     MAVLINK_MSG_ID_SCALED_PRESSURE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
 #endif
+#if FW_BOARD_HAS_NEO6M
+    MAVLINK_MSG_ID_GPS_RAW_INT_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+#endif
 };
 
 /* What is sent on demand (STATUSTEXT, PARAM_VALUE, AUTOPILOT_VERSION) goes only when nothing
@@ -103,7 +117,8 @@ static const uint8_t frame_len[T_COUNT] = {
  * takes only the budget's spare and never delays the rates above (COMMAND_ACK, short and
  * awaited, goes first) */
 #define ON_DEMAND_RESERVE (STATE_WIRE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES)
-_Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= STATE_WIRE_LEN && MAVLINK_MSG_ID_SCALED_IMU2_LEN <= STATE_WIRE_LEN,
+_Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= STATE_WIRE_LEN && MAVLINK_MSG_ID_SCALED_IMU2_LEN <= STATE_WIRE_LEN &&
+                   MAVLINK_MSG_ID_GPS_RAW_INT_LEN <= STATE_WIRE_LEN,
                "HEXSIL_STATE is the longest periodic frame");
 _Static_assert(ON_DEMAND_RESERVE + MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES <= TX_BURST_MAX,
                "an on-demand frame can be sent under the credit's cap");
@@ -338,6 +353,18 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
                                          fc->baro.temp_cdeg, 0);
 #endif
         break;
+#endif
+#if FW_BOARD_HAS_NEO6M
+    case T_GPS_RAW_INT: { /* the receiver's last epoch, as it gave it (gps.h); pDOP for HDOP, as ArduPilot
+                           * takes NAV-SOL's when it has no NAV-DOP */
+        const gps_fix_t *g = &fc->gps.f;
+        uint8_t fix = gps_fix_type(fc), ok = fix == 3;
+        mavlink_msg_gps_raw_int_pack(FC_SYSID, FC_COMPID, m, (uint64_t)ms * 1000U, fix, g->lat, g->lon, g->alt_mm,
+                                     ok ? g->pdop : UINT16_MAX, UINT16_MAX, ok ? g->gspeed_cms : UINT16_MAX,
+                                     ok ? (uint16_t)(g->cog_e5 / 1000U) : UINT16_MAX, ok ? g->sats : UINT8_MAX, g->alt_mm, g->hacc_mm,
+                                     g->vacc_mm, (uint32_t)g->sacc_cms * 10U, 0, 0);
+        break;
+    }
 #endif
     case T_PM: { /* the loop statistics (scheduler.h), as ArduPilot's PM log */
         uint16_t mean[SCHED_MAX_TASKS], max[SCHED_MAX_TASKS], runs[SCHED_MAX_TASKS], over[SCHED_MAX_TASKS];

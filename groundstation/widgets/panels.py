@@ -16,7 +16,8 @@ from textual.widgets import Static
 from textual_plotext import PlotextPlot
 
 from hexsil.groundstation.state import (FAILSAFES, GYRO_BOARD, SENSOR_BARO, SENSOR_IMU, VERT_STATES, Snapshot,
-                                        age_style, descent_warning, motor_lost_warning, stale_note, tilt_warning)
+                                        age_style, descent_warning, gps_lines, motor_lost_warning, stale_note,
+                                        tilt_warning)
 from hexsil.groundstation.widgets.rows import RowWidget, refresh_rows, text_segments
 
 BAR = "█"
@@ -130,6 +131,7 @@ def board_lines(s: Snapshot) -> list[str]:
     lines = [f"{head}  {imu_bad or aged(s, 'SYS_STATUS', 'IMU ok')}  {baro}"]
     if s.gyro_dps is not None and imu_bad is None:
         lines.append(aged(s, "RAW_IMU", "gyro   " + " ".join(f"{v:+.1f}" for v in s.gyro_dps) + " deg/s"))
+    lines += [aged(s, "GPS_RAW_INT", line) for line in gps_lines(s)]
     return lines
 
 

@@ -37,6 +37,8 @@ def _shown(value) -> str:
         return "on" if value else "off"
     if value in ((), [], None):
         return "none"
+    if isinstance(value, tuple) and all(isinstance(v, float) for v in value):
+        return ",".join(f"{v:.10g}" for v in value)
     return f"{value:g}" if isinstance(value, float) else str(getattr(value, "short", value))
 
 
@@ -119,9 +121,21 @@ def add_plant_options(p: argparse.ArgumentParser, open_loop: bool = False) -> No
     _setting(p, "--dt", "dt", type=_physics_step, metavar="S",
              help=f"physics step, s; it must divide the firmware's 2.5 ms control tick (default: {{default}} = "
                   f"{hz / 1000:g} kHz)")
+    _setting(p, "--home", "home", type=_home, metavar="LAT,LON,ALT,HEADING",
+             help="where the craft starts, as ArduPilot's sim_vehicle.py -L: degrees, metres above mean sea level, "
+                  "its heading in degrees from north (the GPS's and the truth's latitude and longitude; default: "
+                  "{default}: ArduPilot's CMAC at sea level, facing north)")
     _setting(p, "--param", "params", action="append", metavar="NAME=VALUE",
              help=f"environment/fault parameter, e.g. SIM_WIND_SPD=3 ({len(SimParams.names())} known; "
                   f"repeatable; default: {{default}})")
+
+
+def _home(text: str) -> tuple[float, float, float, float]:
+    from hexsil.sil.plant.gps import parse_home
+    try:
+        return parse_home(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def plant_setup(args: argparse.Namespace):
@@ -136,7 +150,7 @@ def plant_setup(args: argparse.Namespace):
         af = af.with_geometry(args.frame)
     cfg = PlantConfig(dt=_value(args, "dt"), mount=_value(args, "mount") or OPEN_LOOP_MOUNT, seed=_value(args, "seed"),
                       params=SimParams().with_pairs(_value(args, "param")), world=_value(args, "world"),
-                      board=_value(args, "board"))
+                      board=_value(args, "board"), home=_value(args, "home"))
     check_wind(in_world(af, cfg.world), cfg.world, cfg.params)      # now, not in the SIL's child process
     return af, cfg
 

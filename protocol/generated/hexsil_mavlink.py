@@ -374,6 +374,30 @@ enums["HEXSIL_VERT_STATE"][4] = EnumEntry("HEXSIL_VERT_LANDED", """On the ground
 HEXSIL_VERT_STATE_ENUM_END = 5
 enums["HEXSIL_VERT_STATE"][5] = EnumEntry("HEXSIL_VERT_STATE_ENUM_END", """""")
 
+# GPS_FIX_TYPE
+enums["GPS_FIX_TYPE"] = Enum()
+enums["GPS_FIX_TYPE"].bitmask = False
+GPS_FIX_TYPE_NO_GPS = 0
+enums["GPS_FIX_TYPE"][0] = EnumEntry("GPS_FIX_TYPE_NO_GPS", """No GPS connected""")
+GPS_FIX_TYPE_NO_FIX = 1
+enums["GPS_FIX_TYPE"][1] = EnumEntry("GPS_FIX_TYPE_NO_FIX", """No position information, GPS is connected""")
+GPS_FIX_TYPE_2D_FIX = 2
+enums["GPS_FIX_TYPE"][2] = EnumEntry("GPS_FIX_TYPE_2D_FIX", """2D position""")
+GPS_FIX_TYPE_3D_FIX = 3
+enums["GPS_FIX_TYPE"][3] = EnumEntry("GPS_FIX_TYPE_3D_FIX", """3D position""")
+GPS_FIX_TYPE_DGPS = 4
+enums["GPS_FIX_TYPE"][4] = EnumEntry("GPS_FIX_TYPE_DGPS", """DGPS/SBAS aided 3D position""")
+GPS_FIX_TYPE_RTK_FLOAT = 5
+enums["GPS_FIX_TYPE"][5] = EnumEntry("GPS_FIX_TYPE_RTK_FLOAT", """RTK float, 3D position""")
+GPS_FIX_TYPE_RTK_FIXED = 6
+enums["GPS_FIX_TYPE"][6] = EnumEntry("GPS_FIX_TYPE_RTK_FIXED", """RTK Fixed, 3D position""")
+GPS_FIX_TYPE_STATIC = 7
+enums["GPS_FIX_TYPE"][7] = EnumEntry("GPS_FIX_TYPE_STATIC", """Static fixed, typically used for base stations""")
+GPS_FIX_TYPE_PPP = 8
+enums["GPS_FIX_TYPE"][8] = EnumEntry("GPS_FIX_TYPE_PPP", """PPP, 3D position.""")
+GPS_FIX_TYPE_ENUM_END = 9
+enums["GPS_FIX_TYPE"][9] = EnumEntry("GPS_FIX_TYPE_ENUM_END", """""")
+
 # MAV_TYPE
 enums["MAV_TYPE"] = Enum()
 enums["MAV_TYPE"].bitmask = False
@@ -1405,6 +1429,7 @@ MAVLINK_MSG_ID_PARAM_REQUEST_READ = 20
 MAVLINK_MSG_ID_PARAM_REQUEST_LIST = 21
 MAVLINK_MSG_ID_PARAM_VALUE = 22
 MAVLINK_MSG_ID_PARAM_SET = 23
+MAVLINK_MSG_ID_GPS_RAW_INT = 24
 MAVLINK_MSG_ID_RAW_IMU = 27
 MAVLINK_MSG_ID_SCALED_PRESSURE = 29
 MAVLINK_MSG_ID_ATTITUDE = 30
@@ -1764,6 +1789,62 @@ class MAVLink_param_set_message(MAVLink_message):
 # Define name on the class for backwards compatibility (it is now msgname).
 # Done with setattr to hide the class variable from mypy.
 setattr(MAVLink_param_set_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_gps_raw_int_message(MAVLink_message):
+    """
+    The global position, as returned by the Global Positioning System
+    (GPS). This is                 NOT the global position estimate of
+    the system, but rather a RAW sensor value. See message
+    GLOBAL_POSITION_INT for the global position estimate.
+    """
+
+    id = MAVLINK_MSG_ID_GPS_RAW_INT
+    msgname = "GPS_RAW_INT"
+    fieldnames = ["time_usec", "fix_type", "lat", "lon", "alt", "eph", "epv", "vel", "cog", "satellites_visible", "alt_ellipsoid", "h_acc", "v_acc", "vel_acc", "hdg_acc", "yaw"]
+    ordered_fieldnames = ["time_usec", "lat", "lon", "alt", "eph", "epv", "vel", "cog", "fix_type", "satellites_visible", "alt_ellipsoid", "h_acc", "v_acc", "vel_acc", "hdg_acc", "yaw"]
+    fieldtypes = ["uint64_t", "uint8_t", "int32_t", "int32_t", "int32_t", "uint16_t", "uint16_t", "uint16_t", "uint16_t", "uint8_t", "int32_t", "uint32_t", "uint32_t", "uint32_t", "uint32_t", "uint16_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {"fix_type": "GPS_FIX_TYPE"}
+    fieldunits_by_name: Dict[str, str] = {"time_usec": "us", "lat": "degE7", "lon": "degE7", "alt": "mm", "vel": "cm/s", "cog": "cdeg", "alt_ellipsoid": "mm", "h_acc": "mm", "v_acc": "mm", "vel_acc": "mm/s", "hdg_acc": "degE5", "yaw": "cdeg"}
+    native_format = bytearray(b"<QiiiHHHHBBiIIIIH")
+    orders = [0, 8, 1, 2, 3, 4, 5, 6, 7, 9, 10, 11, 12, 13, 14, 15]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    crc_extra = 24
+    unpacker = struct.Struct("<QiiiHHHHBBiIIIIH")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, time_usec: int, fix_type: int, lat: int, lon: int, alt: int, eph: int, epv: int, vel: int, cog: int, satellites_visible: int, alt_ellipsoid: int = 0, h_acc: int = 0, v_acc: int = 0, vel_acc: int = 0, hdg_acc: int = 0, yaw: int = 0):
+        MAVLink_message.__init__(self, MAVLink_gps_raw_int_message.id, MAVLink_gps_raw_int_message.msgname)
+        self._fieldnames = MAVLink_gps_raw_int_message.fieldnames
+        self._instance_field = MAVLink_gps_raw_int_message.instance_field
+        self._instance_offset = MAVLink_gps_raw_int_message.instance_offset
+        self.time_usec = time_usec
+        self.fix_type = fix_type
+        self.lat = lat
+        self.lon = lon
+        self.alt = alt
+        self.eph = eph
+        self.epv = epv
+        self.vel = vel
+        self.cog = cog
+        self.satellites_visible = satellites_visible
+        self.alt_ellipsoid = alt_ellipsoid
+        self.h_acc = h_acc
+        self.v_acc = v_acc
+        self.vel_acc = vel_acc
+        self.hdg_acc = hdg_acc
+        self.yaw = yaw
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_usec, self.lat, self.lon, self.alt, self.eph, self.epv, self.vel, self.cog, self.fix_type, self.satellites_visible, self.alt_ellipsoid, self.h_acc, self.v_acc, self.vel_acc, self.hdg_acc, self.yaw), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_gps_raw_int_message, "name", mavlink_msg_deprecated_name_property())
 
 
 class MAVLink_raw_imu_message(MAVLink_message):
@@ -2673,22 +2754,22 @@ class MAVLink_hexsil_truth_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_HEXSIL_TRUTH
     msgname = "HEXSIL_TRUTH"
-    fieldnames = ["time_usec", "q", "x", "y", "z", "vx", "vy", "vz", "rollspeed", "pitchspeed", "yawspeed", "rpm", "on_ground"]
-    ordered_fieldnames = ["time_usec", "q", "x", "y", "z", "vx", "vy", "vz", "rollspeed", "pitchspeed", "yawspeed", "rpm", "on_ground"]
-    fieldtypes = ["uint64_t", "float", "float", "float", "float", "float", "float", "float", "float", "float", "float", "uint16_t", "uint8_t"]
+    fieldnames = ["time_usec", "q", "x", "y", "z", "vx", "vy", "vz", "rollspeed", "pitchspeed", "yawspeed", "rpm", "on_ground", "lat", "lon", "alt"]
+    ordered_fieldnames = ["time_usec", "q", "x", "y", "z", "vx", "vy", "vz", "rollspeed", "pitchspeed", "yawspeed", "rpm", "on_ground", "lat", "lon", "alt"]
+    fieldtypes = ["uint64_t", "float", "float", "float", "float", "float", "float", "float", "float", "float", "float", "uint16_t", "uint8_t", "int32_t", "int32_t", "int32_t"]
     fielddisplays_by_name: Dict[str, str] = {}
     fieldenums_by_name: Dict[str, str] = {}
-    fieldunits_by_name: Dict[str, str] = {"time_usec": "us", "x": "m", "y": "m", "z": "m", "vx": "m/s", "vy": "m/s", "vz": "m/s", "rollspeed": "rad/s", "pitchspeed": "rad/s", "yawspeed": "rad/s", "rpm": "rpm"}
-    native_format = bytearray(b"<QffffffffffHB")
-    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
-    lengths = [1, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 6, 1]
-    array_lengths = [0, 4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 6, 0]
+    fieldunits_by_name: Dict[str, str] = {"time_usec": "us", "x": "m", "y": "m", "z": "m", "vx": "m/s", "vy": "m/s", "vz": "m/s", "rollspeed": "rad/s", "pitchspeed": "rad/s", "yawspeed": "rad/s", "rpm": "rpm", "lat": "degE7", "lon": "degE7", "alt": "mm"}
+    native_format = bytearray(b"<QffffffffffHBiii")
+    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]
+    lengths = [1, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 6, 1, 1, 1, 1]
+    array_lengths = [0, 4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 6, 0, 0, 0, 0]
     crc_extra = 250
-    unpacker = struct.Struct("<Q4ffffffffff6HB")
+    unpacker = struct.Struct("<Q4ffffffffff6HBiii")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int):
+    def __init__(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int, lat: int = 0, lon: int = 0, alt: int = 0):
         MAVLink_message.__init__(self, MAVLink_hexsil_truth_message.id, MAVLink_hexsil_truth_message.msgname)
         self._fieldnames = MAVLink_hexsil_truth_message.fieldnames
         self._instance_field = MAVLink_hexsil_truth_message.instance_field
@@ -2706,9 +2787,12 @@ class MAVLink_hexsil_truth_message(MAVLink_message):
         self.yawspeed = yawspeed
         self.rpm = rpm
         self.on_ground = on_ground
+        self.lat = lat
+        self.lon = lon
+        self.alt = alt
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_usec, self.q[0], self.q[1], self.q[2], self.q[3], self.x, self.y, self.z, self.vx, self.vy, self.vz, self.rollspeed, self.pitchspeed, self.yawspeed, self.rpm[0], self.rpm[1], self.rpm[2], self.rpm[3], self.rpm[4], self.rpm[5], self.on_ground), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_usec, self.q[0], self.q[1], self.q[2], self.q[3], self.x, self.y, self.z, self.vx, self.vy, self.vz, self.rollspeed, self.pitchspeed, self.yawspeed, self.rpm[0], self.rpm[1], self.rpm[2], self.rpm[3], self.rpm[4], self.rpm[5], self.on_ground, self.lat, self.lon, self.alt), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -2876,6 +2960,7 @@ mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_PARAM_REQUEST_LIST: MAVLink_param_request_list_message,
     MAVLINK_MSG_ID_PARAM_VALUE: MAVLink_param_value_message,
     MAVLINK_MSG_ID_PARAM_SET: MAVLink_param_set_message,
+    MAVLINK_MSG_ID_GPS_RAW_INT: MAVLink_gps_raw_int_message,
     MAVLINK_MSG_ID_RAW_IMU: MAVLink_raw_imu_message,
     MAVLINK_MSG_ID_SCALED_PRESSURE: MAVLink_scaled_pressure_message,
     MAVLINK_MSG_ID_ATTITUDE: MAVLink_attitude_message,
@@ -3559,6 +3644,60 @@ class MAVLink(object):
 
         """
         self.send(self.param_set_encode(target_system, target_component, param_id, param_value, param_type), force_mavlink1=force_mavlink1)
+
+    def gps_raw_int_encode(self, time_usec: int, fix_type: int, lat: int, lon: int, alt: int, eph: int, epv: int, vel: int, cog: int, satellites_visible: int, alt_ellipsoid: int = 0, h_acc: int = 0, v_acc: int = 0, vel_acc: int = 0, hdg_acc: int = 0, yaw: int = 0) -> MAVLink_gps_raw_int_message:
+        """
+        The global position, as returned by the Global Positioning System
+        (GPS). This is                 NOT the global position
+        estimate of the system, but rather a RAW sensor value. See
+        message GLOBAL_POSITION_INT for the global position estimate.
+
+        time_usec                 : Timestamp (UNIX Epoch time or time since system boot). The receiving end can infer timestamp format (since 1.1.1970 or since system boot) by checking for the magnitude of the number. [us] (type:uint64_t)
+        fix_type                  : GPS fix type. (type:uint8_t, values:GPS_FIX_TYPE)
+        lat                       : Latitude (WGS84, EGM96 ellipsoid) [degE7] (type:int32_t)
+        lon                       : Longitude (WGS84, EGM96 ellipsoid) [degE7] (type:int32_t)
+        alt                       : Altitude (MSL). Positive for up. Note that virtually all GPS modules provide the MSL altitude in addition to the WGS84 altitude. [mm] (type:int32_t)
+        eph                       : GPS HDOP horizontal dilution of position (unitless * 100). If unknown, set to: UINT16_MAX (type:uint16_t)
+        epv                       : GPS VDOP vertical dilution of position (unitless * 100). If unknown, set to: UINT16_MAX (type:uint16_t)
+        vel                       : GPS ground speed. If unknown, set to: UINT16_MAX [cm/s] (type:uint16_t)
+        cog                       : Course over ground (NOT heading, but direction of movement) in degrees * 100, 0.0..359.99 degrees. If unknown, set to: UINT16_MAX [cdeg] (type:uint16_t)
+        satellites_visible        : Number of satellites visible. If unknown, set to UINT8_MAX (type:uint8_t)
+        alt_ellipsoid             : Altitude (above WGS84, EGM96 ellipsoid). Positive for up. [mm] (type:int32_t)
+        h_acc                     : Position uncertainty. [mm] (type:uint32_t)
+        v_acc                     : Altitude uncertainty. [mm] (type:uint32_t)
+        vel_acc                   : Speed uncertainty. [mm/s] (type:uint32_t)
+        hdg_acc                   : Heading / track uncertainty [degE5] (type:uint32_t)
+        yaw                       : Yaw in earth frame from north. Use 0 if this GPS does not provide yaw. Use UINT16_MAX if this GPS is configured to provide yaw and is currently unable to provide it. Use 36000 for north. [cdeg] (type:uint16_t)
+
+        """
+        return MAVLink_gps_raw_int_message(time_usec, fix_type, lat, lon, alt, eph, epv, vel, cog, satellites_visible, alt_ellipsoid, h_acc, v_acc, vel_acc, hdg_acc, yaw)
+
+    def gps_raw_int_send(self, time_usec: int, fix_type: int, lat: int, lon: int, alt: int, eph: int, epv: int, vel: int, cog: int, satellites_visible: int, alt_ellipsoid: int = 0, h_acc: int = 0, v_acc: int = 0, vel_acc: int = 0, hdg_acc: int = 0, yaw: int = 0, force_mavlink1: bool = False) -> None:
+        """
+        The global position, as returned by the Global Positioning System
+        (GPS). This is                 NOT the global position
+        estimate of the system, but rather a RAW sensor value. See
+        message GLOBAL_POSITION_INT for the global position estimate.
+
+        time_usec                 : Timestamp (UNIX Epoch time or time since system boot). The receiving end can infer timestamp format (since 1.1.1970 or since system boot) by checking for the magnitude of the number. [us] (type:uint64_t)
+        fix_type                  : GPS fix type. (type:uint8_t, values:GPS_FIX_TYPE)
+        lat                       : Latitude (WGS84, EGM96 ellipsoid) [degE7] (type:int32_t)
+        lon                       : Longitude (WGS84, EGM96 ellipsoid) [degE7] (type:int32_t)
+        alt                       : Altitude (MSL). Positive for up. Note that virtually all GPS modules provide the MSL altitude in addition to the WGS84 altitude. [mm] (type:int32_t)
+        eph                       : GPS HDOP horizontal dilution of position (unitless * 100). If unknown, set to: UINT16_MAX (type:uint16_t)
+        epv                       : GPS VDOP vertical dilution of position (unitless * 100). If unknown, set to: UINT16_MAX (type:uint16_t)
+        vel                       : GPS ground speed. If unknown, set to: UINT16_MAX [cm/s] (type:uint16_t)
+        cog                       : Course over ground (NOT heading, but direction of movement) in degrees * 100, 0.0..359.99 degrees. If unknown, set to: UINT16_MAX [cdeg] (type:uint16_t)
+        satellites_visible        : Number of satellites visible. If unknown, set to UINT8_MAX (type:uint8_t)
+        alt_ellipsoid             : Altitude (above WGS84, EGM96 ellipsoid). Positive for up. [mm] (type:int32_t)
+        h_acc                     : Position uncertainty. [mm] (type:uint32_t)
+        v_acc                     : Altitude uncertainty. [mm] (type:uint32_t)
+        vel_acc                   : Speed uncertainty. [mm/s] (type:uint32_t)
+        hdg_acc                   : Heading / track uncertainty [degE5] (type:uint32_t)
+        yaw                       : Yaw in earth frame from north. Use 0 if this GPS does not provide yaw. Use UINT16_MAX if this GPS is configured to provide yaw and is currently unable to provide it. Use 36000 for north. [cdeg] (type:uint16_t)
+
+        """
+        self.send(self.gps_raw_int_encode(time_usec, fix_type, lat, lon, alt, eph, epv, vel, cog, satellites_visible, alt_ellipsoid, h_acc, v_acc, vel_acc, hdg_acc, yaw), force_mavlink1=force_mavlink1)
 
     def raw_imu_encode(self, time_usec: int, xacc: int, yacc: int, zacc: int, xgyro: int, ygyro: int, zgyro: int, xmag: int, ymag: int, zmag: int, id: int = 0, temperature: int = 0) -> MAVLink_raw_imu_message:
         """
@@ -4318,7 +4457,7 @@ class MAVLink(object):
         """
         self.send(self.hexsil_state_encode(time_boot_ms, collective_rpm, roll_est_cdeg, pitch_est_cdeg, roll_acc_cdeg, pitch_acc_cdeg, keys, link_age_ms, parse_errors, rx_noise, rx_frames, lock_refusals, landed, tx_dropped, phase, failsafe, frame_mode, clock_hz, clock_ok, held, level_refusals, vert_mode, climb_est_cms, height_est_dm, vert_state, trim_rpm, crash, crash_count, rx_unknown, ignored_commands, board, motor_lost, motor_loss_ms), force_mavlink1=force_mavlink1)
 
-    def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int) -> MAVLink_hexsil_truth_message:
+    def hexsil_truth_encode(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int, lat: int = 0, lon: int = 0, alt: int = 0) -> MAVLink_hexsil_truth_message:
         """
         Simulator truth (never on the radio link): the plant's true state, for
         the 3D view and analysis.
@@ -4336,11 +4475,14 @@ class MAVLink(object):
         yawspeed                  : Body rate r. [rad/s] (type:float)
         rpm                       : True rotor speeds m1..m6. [rpm] (type:uint16_t)
         on_ground                 : 1 while resting on the ground. (type:uint8_t)
+        lat                       : Latitude of the position (x, y from home: the SIL's --home; sil/plant/gps.py geodetic). [degE7] (type:int32_t)
+        lon                       : Longitude. [degE7] (type:int32_t)
+        alt                       : Altitude above mean sea level. [mm] (type:int32_t)
 
         """
-        return MAVLink_hexsil_truth_message(time_usec, q, x, y, z, vx, vy, vz, rollspeed, pitchspeed, yawspeed, rpm, on_ground)
+        return MAVLink_hexsil_truth_message(time_usec, q, x, y, z, vx, vy, vz, rollspeed, pitchspeed, yawspeed, rpm, on_ground, lat, lon, alt)
 
-    def hexsil_truth_send(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int, force_mavlink1: bool = False) -> None:
+    def hexsil_truth_send(self, time_usec: int, q: Sequence[float], x: float, y: float, z: float, vx: float, vy: float, vz: float, rollspeed: float, pitchspeed: float, yawspeed: float, rpm: Sequence[int], on_ground: int, lat: int = 0, lon: int = 0, alt: int = 0, force_mavlink1: bool = False) -> None:
         """
         Simulator truth (never on the radio link): the plant's true state, for
         the 3D view and analysis.
@@ -4358,9 +4500,12 @@ class MAVLink(object):
         yawspeed                  : Body rate r. [rad/s] (type:float)
         rpm                       : True rotor speeds m1..m6. [rpm] (type:uint16_t)
         on_ground                 : 1 while resting on the ground. (type:uint8_t)
+        lat                       : Latitude of the position (x, y from home: the SIL's --home; sil/plant/gps.py geodetic). [degE7] (type:int32_t)
+        lon                       : Longitude. [degE7] (type:int32_t)
+        alt                       : Altitude above mean sea level. [mm] (type:int32_t)
 
         """
-        self.send(self.hexsil_truth_encode(time_usec, q, x, y, z, vx, vy, vz, rollspeed, pitchspeed, yawspeed, rpm, on_ground), force_mavlink1=force_mavlink1)
+        self.send(self.hexsil_truth_encode(time_usec, q, x, y, z, vx, vy, vz, rollspeed, pitchspeed, yawspeed, rpm, on_ground, lat, lon, alt), force_mavlink1=force_mavlink1)
 
     def hexsil_pm_encode(self, time_boot_ms: int, load: int, fast_mean: int, fast_max: int, fast_runs: int, tick_mean: int, tick_max: int, late_ticks: int, late_max_us: int, task_mean: Sequence[int], task_max: Sequence[int], task_runs: Sequence[int], task_overruns: Sequence[int], n_tasks: int) -> MAVLink_hexsil_pm_message:
         """

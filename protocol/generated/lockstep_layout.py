@@ -6,12 +6,16 @@ struct code, count), in order. The C side is protocol/generated/c/lockstep_layou
 import struct
 
 MAGIC = 0x534C5848
-VERSION = 2
+VERSION = 3
 ADC_CHANNELS = 8
 IMU_WORDS = 7
 BARO_WORDS = 2
 PWM_CHANNELS = 6
 PART_CFG_BYTES = 8
+GPS_POS_WORDS = 3
+GPS_VEL_WORDS = 3
+GPS_ACC_WORDS = 3
+GPS_FIX_BYTES = 6
 MAX_BYTES = 1024
 
 HELLO = 1
@@ -39,11 +43,16 @@ REQ_FIELDS = (
     ('baro', 36, 'I', 2),
     ('imu', 44, 'H', 7),
     ('parts', 58, 'H', 1),
-    ('n', 60, 'H', 1),
+    ('gps_pos', 60, 'I', 3),
+    ('gps_vel', 72, 'I', 3),
+    ('gps_epoch_ms', 84, 'I', 1),
+    ('gps_acc', 88, 'H', 3),
+    ('gps_fix', 94, 'B', 6),
+    ('n', 100, 'H', 1),
 )
-REQ_FORMAT = '<IHHIQ8H2I7HHH'
+REQ_FORMAT = '<IHHIQ8H2I7HH3I3II3H6BH'
 REQ = struct.Struct(REQ_FORMAT)
-REQ_HEADER = 62
+REQ_HEADER = 102
 REQ_FRAME = REQ_HEADER + MAX_BYTES
 REQ_OFFSET = {name: offset for name, offset, _, _ in REQ_FIELDS}
 
@@ -66,12 +75,17 @@ REPLY_OFFSET = {name: offset for name, offset, _, _ in REPLY_FIELDS}
 
 # the request's sense block and the reply's out block (offsets from the block's start)
 SENSE_AT = 20
-SENSE_BYTES = 40
+SENSE_BYTES = 80
 SENSE_FIELDS = (
     ('adc', 0, 'H', 8),
     ('baro', 16, 'I', 2),
     ('imu', 24, 'H', 7),
     ('parts', 38, 'H', 1),
+    ('gps_pos', 40, 'I', 3),
+    ('gps_vel', 52, 'I', 3),
+    ('gps_epoch_ms', 64, 'I', 1),
+    ('gps_acc', 68, 'H', 3),
+    ('gps_fix', 74, 'B', 6),
 )
 SENSE_OFFSET = {name: offset for name, offset, _, _ in SENSE_FIELDS}
 OUT_AT = 28
@@ -88,7 +102,7 @@ MAILBOX_ENV = 'HEXSIL_LOCKSTEP_SHM_FD'
 MAILBOX_MAP_BYTES = 8192
 MAILBOX_PLANT_SPIN = 20000
 MAILBOX_FW_SPIN_FLAT_OUT = 400000
-MAILBOX_SIZE = 2224
+MAILBOX_SIZE = 2264
 MAILBOX_FIELDS = (
     ('req_seq', 0, 'I', 1),
     ('rep_seq', 4, 'I', 1),
@@ -98,8 +112,8 @@ MAILBOX_FIELDS = (
     ('rep_len', 20, 'I', 1),
     ('fw_spin', 24, 'I', 1),
     ('pad', 28, 'B', 36),
-    ('req', 64, 'B', 1086),
-    ('rep', 1150, 'B', 1074),
+    ('req', 64, 'B', 1126),
+    ('rep', 1190, 'B', 1074),
 )
 MAILBOX_OFFSET = {name: offset for name, offset, _, _ in MAILBOX_FIELDS}
 

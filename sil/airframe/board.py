@@ -21,7 +21,9 @@ from pathlib import Path
 
 BOARD_DIR = Path(__file__).parent / "boards"
 DEFAULT_BOARD = "gyro"      # what `hexsil run`, `sim`, `fly` and SimConfig fly unless told: the board that flies free
-PART_KINDS = {"adxl335": ("accelerometer", "adc"), "mpu6000": ("imu", "spi"), "ms5611": ("barometer", "spi")}
+PART_KINDS = {"adxl335": ("accelerometer", "adc"), "mpu6000": ("imu", "spi"), "ms5611": ("barometer", "spi"),
+              "neo6m": ("gps", "usart1")}
+USART1_PINS = ("PD2", "PD3")    # the AT90CAN128's RXD1, TXD1: a usart1 part's pins, in that order
 PIN = re.compile(r"P[A-G][0-7]")
 BOARD_NAME = re.compile(r"[a-z][a-z0-9_]{0,7}")    # also AUTOPILOT_VERSION's os_custom_version (8 chars)
 
@@ -34,8 +36,8 @@ class BoardError(ValueError):
 class Part:
     name: str                                  # one of PART_KINDS
     kind: str
-    bus: str                                   # adc | spi
-    pins: tuple[str, ...] = ()                 # the ADC channels (adc)
+    bus: str                                   # adc | spi | usart1
+    pins: tuple[str, ...] = ()                 # the ADC channels (adc), RXD1 and TXD1 (usart1)
     cs: str = ""                               # the chip select pin (spi)
     axis_signs: tuple[int, int, int] = (1, 1, 1)   # sensor axis a = axis_signs[a] * body axis a
     max_sck_hz: int = 0                        # spi: the fastest SCK the part takes (its data registers)
@@ -147,6 +149,14 @@ def _board(d: dict, path: Path) -> Board:
             if cs in used:
                 raise BoardError(f"{pw}: chip select {cs} already used by {used[cs]}")
             used[cs] = pname
+        if bus == "usart1":
+            pins = tuple(_pin(x, pw) for x in p.get("pins", ()))
+            if pins != USART1_PINS:
+                raise BoardError(f"{pw}: a part on usart1 takes pins {list(USART1_PINS)} (RXD1, TXD1), got {list(pins)}")
+            for x in pins:
+                if x in used:
+                    raise BoardError(f"{pw}: pin {x} already used by {used[x]}")
+                used[x] = pname
         sck = p.get("max_sck_hz", p.get("max_sck_data_hz", 0))
         parts.append(Part(name=pname, kind=kind, bus=bus, pins=tuple(p.get("pins", ())), cs=cs,
                           axis_signs=signs, max_sck_hz=int(sck), max_sck_config_hz=int(p.get("max_sck_config_hz", 0))))

@@ -48,10 +48,14 @@ _SENSE_VALUES = sum(count for _, _, _, count in SENSE_FIELDS)     # the block's 
 Sense = Union[bytes, bytearray, memoryview, Sequence[int]]
 
 
+GPS_WORDS = 13      # sil/plant/gps.py sense(): lat, lon, alt, vN, vE, vD, epoch, hAcc, vAcc, sAcc, fix, sats, pDOP x 10
+
+
 def sense_block(adc: Sequence[int] = (), imu: Sequence[int] = (0,) * IMU_WORDS, baro: Sequence[int] = (0,) * BARO_WORDS,
-                parts: int = 0) -> bytes:
+                parts: int = 0, gps: Sequence[int] = (0,) * GPS_WORDS) -> bytes:
     """The request's sense block: ADC counts (channels 0.., the rest 0), the MPU-6000's seven
-    words (int16 values or their u16 forms), the MS5611's D1 and D2, the parts-alive bits."""
+    words (int16 values or their u16 forms), the MS5611's D1 and D2, the parts-alive bits, the
+    GPS's solution (gps.sense's thirteen words: signed ones as they are)."""
     adc8 = (list(adc) + [0] * ADC_CHANNELS)[:ADC_CHANNELS]
     if len(imu) != IMU_WORDS or len(baro) != BARO_WORDS:
         raise ValueError(f"imu takes {IMU_WORDS} words and baro {BARO_WORDS}")
@@ -60,6 +64,13 @@ def sense_block(adc: Sequence[int] = (), imu: Sequence[int] = (0,) * IMU_WORDS, 
     struct.pack_into(f"<{BARO_WORDS}I", out, SENSE_OFFSET["baro"], *baro)
     struct.pack_into(f"<{IMU_WORDS}H", out, SENSE_OFFSET["imu"], *(int(v) & 0xFFFF for v in imu))
     struct.pack_into("<H", out, SENSE_OFFSET["parts"], parts)
+    if len(gps) != GPS_WORDS:
+        raise ValueError(f"gps takes {GPS_WORDS} words")
+    struct.pack_into("<3I", out, SENSE_OFFSET["gps_pos"], *(int(v) & 0xFFFFFFFF for v in gps[0:3]))
+    struct.pack_into("<3I", out, SENSE_OFFSET["gps_vel"], *(int(v) & 0xFFFFFFFF for v in gps[3:6]))
+    struct.pack_into("<I", out, SENSE_OFFSET["gps_epoch_ms"], gps[6])
+    struct.pack_into("<3H", out, SENSE_OFFSET["gps_acc"], *gps[7:10])
+    struct.pack_into("<3B", out, SENSE_OFFSET["gps_fix"], *gps[10:13])
     return bytes(out)
 
 

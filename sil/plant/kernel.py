@@ -8,7 +8,8 @@ compiled code takes, and `run_with`, which steps the models in order:
     adxl335.py     the ADXL335: specific force (and that pulse), noise, RC filter, the AVR's ADC counts (with
                    the SIM_ACC1_RND read noise and SIM_ACC1_STUCK held axes)
     parts.py       the gyro board's parts, only on a board with them: the board temperature,
-                   mpu6000.py (gyro and accelerometer registers), ms5611.py (raw D1, D2)
+                   mpu6000.py (gyro and accelerometer registers), ms5611.py (raw D1, D2),
+                   gps.py (the u-blox's navigation solution at its epochs)
     (rng.py        the splitmix64 streams the models draw from, one per model)
 
 Why numba: one RK4 step of this model is a few hundred flops. As plain numpy it costs
@@ -85,7 +86,12 @@ A_FIELDS = (
     ("MPU_APREV", 3),
     ("MPU_REG", 7),       # the data registers 0x3B-0x48: accel x y z, temp, gyro x y z (int16 values)
     ("BARO_D", 2),        # MS5611 D1, D2: what a conversion started now would return
-    ("ALIVE", 1),         # bit 0 the MPU-6000 answers, bit 1 the MS5611 (fitted and not failed)
+    ("ALIVE", 1),         # bit 0 the MPU-6000 answers, bit 1 the MS5611, bit 2 the GPS (fitted and not failed)
+    # the gyro board's GPS (sil/plant/gps.py): a solution is measured at each epoch, published after the latency
+    ("GPS_ERR", 3),       # the position error, NED, m (first-order Gauss-Markov)
+    ("GPS_PEND", 8),      # the last epoch's solution (gps.SOL_*), waiting for its latency
+    ("GPS_PEND_AT", 1),   # ...when it is out, ns (-1: none waiting)
+    ("GPS_SOL", 8),       # the solution the receiver puts out now (gps.SOL_*; all 0 before the first)
 )
 # --- parameters (float64[P_LEN]) ------------------------------------------------------------------
 P_FIELDS = (
@@ -111,9 +117,10 @@ P_FIELDS = (
     ("STUCK_MASK", 1),                              # SIM_ACC1_STUCK: held axes, bit 0 = x
     ("G0", 1),                                      # standard gravity, for the sensor's "g"
     ("VS", 1), ("VREF", 1), ("ADC_FULL", 1),        # supply, ADC reference (V), 2^bits
+    ("HOME", 3), ("HOME_RAD", 2),                   # home lat, lon (deg), alt (m); m per rad of lat, of lon (gps.py)
     # the gyro board's parts (sil/plant/parts.py): all 0 on the paper board
-    ("PARTS", 1),                                   # parts fitted: bit 0 MPU-6000, bit 1 MS5611
-    ("PART_FAIL", 1),                               # SIM_GYR_FAIL_MSK / SIM_BARO_DISABLE: bit as PARTS
+    ("PARTS", 1),                                   # parts fitted: bit 0 MPU-6000, bit 1 MS5611, bit 2 GPS
+    ("PART_FAIL", 1),                               # SIM_GYR_FAIL_MSK / SIM_BARO_DISABLE / SIM_GPS_DISABLE: bit as PARTS
     ("BARO_FREEZE", 1),                             # SIM_BARO_FREEZE: the MS5611's results stop changing
     ("TB_AMBIENT", 1), ("TB_HEAT", 1),              # board temperature: ambient (degC), self-heating (K)
     ("TB_K", 1), ("TB_DRIFT_A", 1), ("TB_DRIFT_B", 1),  # ...per step: heating's 1 - exp(-dt/tau), the drift's pole and kick
@@ -131,6 +138,13 @@ P_FIELDS = (
     ("MS_PSIG", 5), ("MS_TSIG", 5),                 # RMS noise per OSR index: Pa, K
     ("MS_POFF", 1), ("MS_TOFF", 1),                 # the part's errors: Pa, K (realistic world)
     ("HOME_ALT", 1), ("QNH", 1),                    # home altitude above mean sea level (m), QNH (Pa)
+    # the GPS (sil/plant/gps.py)
+    ("GPS_PERIOD_NS", 1), ("GPS_LATENCY_NS", 1),    # its navigation epochs' period; a solution's latency
+    ("GPS_GM_A", 3), ("GPS_GM_B", 3),               # the position error's pole and kick per epoch, NED
+    ("GPS_VSIG", 3),                                # the velocity's white noise per epoch, NED, m/s
+    ("GPS_TTFF_NS", 1),                             # the first fix's time after power-on
+    ("GPS_SATS", 1), ("GPS_GLITCH", 3),             # SIM_GPS_NUMSATS; SIM_GPS_GLITCH_* in NED metres
+    ("GPS_ACC", 3),                                 # its accuracy estimates with a fix: hAcc, vAcc (m), sAcc (m/s)
 )
 
 # --- random streams (uint64[RNG_LEN]): one splitmix64 state per model ----------------------------
@@ -142,6 +156,7 @@ RNG_FIELDS = (
     ("ACCEL", 1),         # ...its accelerometer noise
     ("BARO", 1),          # the MS5611's noise
     ("BOARD_T", 1),       # the board temperature's drift
+    ("GPS", 1),           # the GPS's position error and velocity noise
 )
 
 LAYOUT: dict[str, int] = {**_layout("X_", X_FIELDS), **_layout("E_", E_FIELDS),

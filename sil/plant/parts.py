@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hexsil.sil.plant import mpu6000, ms5611
+from hexsil.sil.plant import gps, mpu6000, ms5611
 from hexsil.sil.plant.jit import kernel_jit
 from hexsil.sil.plant.kernel import (A_ALIVE, A_BARO_D, A_BOARD_DRIFT, A_BOARD_HEAT, A_BOARD_T, A_MPU_REG,
                                      P_BARO_FREEZE, P_DT_NS, P_PART_CFG, P_PART_FAIL, P_PARTS, P_TB_AMBIENT, P_TB_DRIFT_A,
@@ -30,7 +30,7 @@ from hexsil.sil.plant.kernel import (A_ALIVE, A_BARO_D, A_BOARD_DRIFT, A_BOARD_H
 from hexsil.sil.plant.rng import gauss
 
 TABLE_PATH = Path(__file__).resolve().parents[1] / "airframe" / "board_parts.toml"
-MPU6000, MS5611 = 1, 2                       # bits of P_PARTS, P_PART_FAIL and the alive mask
+MPU6000, MS5611, GPS = 1, 2, 4               # bits of P_PARTS, P_PART_FAIL and the alive mask
 # part_cfg after the parts' power-on (the spec's byte order): PWR_MGMT_1 0x40 (asleep), no conversion yet
 POWER_ON_CFG = bytes((0, 0, 0, 0, 0x40, ms5611.NO_COMMAND, ms5611.NO_COMMAND, 0))
 
@@ -64,6 +64,14 @@ class PartsTable:
     pressure_offset_limit_mbar: float
     temperature_offset_limit_c: float
     prom_coefficient_limit: float
+    gps_nav_rate_hz: float
+    gps_factory_baud: int
+    gps_cold_start_s: float
+    gps_hot_start_s: float
+    gps_position_sigma_m: tuple[float, ...]
+    gps_position_tau_s: float
+    gps_velocity_sigma_mps: tuple[float, ...]
+    gps_latency_s: float
     self_heating_c: float
     time_constant_s: float
     drift_rms_c: float
@@ -74,7 +82,7 @@ class PartsTable:
 def load_table(path: Path = TABLE_PATH) -> PartsTable:
     data = tomllib.loads(path.read_text())
     flat = {}
-    for section in ("mpu6000", "ms5611", "board_temperature"):
+    for section in ("mpu6000", "ms5611", "neo6m", "board_temperature"):
         for key, v in data[section].items():
             if isinstance(v, dict):                      # the [*.tolerances] sub-table
                 flat.update(v)
@@ -87,12 +95,16 @@ def load_table(path: Path = TABLE_PATH) -> PartsTable:
 
 
 def set_up(P: np.ndarray, fitted: int, table: PartsTable, draw, axis_signs, dt_s: float,
-           ambient_c: float, home_alt_m: float, qnh_pa: float, world: str) -> None:
-    """The parts' P fields for a board with `fitted` (MPU6000 | MS5611 bits) from the table and
-    the world's draw (world.PartsDraw); then the power-on registers (configure)."""
+           ambient_c: float, home: tuple[float, float, float], qnh_pa: float, world: str) -> None:
+    """The parts' P fields for a board with `fitted` (MPU6000 | MS5611 | GPS bits) from the table
+    and the world's draw (world.PartsDraw), home (lat, lon in degrees, altitude above mean sea
+    level in m); then the power-on registers (configure)."""
     from hexsil.sil.plant import kernel as K
     t = table
+    home_alt_m = home[2]
     P[K.P_PARTS] = fitted
+    if fitted & GPS:
+        gps.set_up(P, table, world)
     P[K.P_TB_AMBIENT], P[K.P_TB_HEAT] = ambient_c, t.self_heating_c
     P[K.P_TB_K] = 1.0 - math.exp(-dt_s / t.time_constant_s)
     if world == "realistic":                                     # the drift: realistic world only
@@ -174,4 +186,6 @@ def step(k, X, AUX, RNG, P):
     dt_ns = int(P[P_DT_NS])
     if fitted & MS5611 and (k * dt_ns) // 1_000_000 != ((k - 1) * dt_ns) // 1_000_000 and P[P_BARO_FREEZE] == 0.0:
         ms5611.raw(X, AUX, RNG, P)          # at 1 kHz: plenty, a conversion takes 0.6-9 ms (frozen: the last)
+    if fitted & GPS:
+        gps.step(k, X, AUX, RNG, P)
     AUX[A_ALIVE] = alive(P)

@@ -23,7 +23,8 @@ import numpy as np
 from hexsil.sil.airframe import Airframe
 from hexsil.sil.airframe.board import DEFAULT_BOARD, load_board
 from hexsil.sil.airframe.geometry import rotor_positions, spin_signs
-from hexsil.sil.plant import adxl335, kernel as K, ms5611, parts, rigid_body, world as worlds
+from hexsil.sil.plant import adxl335, gps, kernel as K, ms5611, parts, rigid_body, world as worlds
+from hexsil.sil.plant.gps import DEFAULT_HOME, check_home_items, parse_home
 from hexsil.sil.plant.simparams import SimParams
 from hexsil.sil.plant.world import PartsDraw, WorldDraw
 
@@ -49,7 +50,11 @@ class PlantConfig:
     world: str = worlds.DEFAULT_WORLD   # realistic | ideal (the paper's): sil/plant/world.py
     board: str = DEFAULT_BOARD         # gyro | paper (sil/airframe/boards): which parts the plant models
     ambient_c: float = 20.0            # air temperature at the board, degC (the board runs warmer)
-    home_alt_m: float = 0.0            # home's height above mean sea level, m (the MS5611's pressure)
+    # home: latitude, longitude (deg), altitude above mean sea level (m: the MS5611's pressure, the GPS's
+    # height), the craft's heading at the start (deg from north; initial_euler_deg's yaw adds), as ArduPilot's
+    # -L LAT,LON,ALT,HEADING (--home; a string "LAT,LON,ALT,HEADING" is taken too). DEFAULT_HOME: ArduPilot
+    # SITL's own site (CMAC, Canberra), but at sea level and facing north, as every flight began before it
+    home: tuple[float, float, float, float] = DEFAULT_HOME
     qnh_hpa: float = 1013.25           # sea-level pressure, hPa (ISA's by default)
 
     def __post_init__(self) -> None:
@@ -61,6 +66,12 @@ class PlantConfig:
             raise ValueError(f"dt = {self.dt} s is out of range [1e-06, 0.01]")
         if round(self.dt * 1e9) != self.dt * 1e9 and abs(round(self.dt * 1e9) - self.dt * 1e9) > 1e-6:
             raise ValueError(f"dt = {self.dt} s must be a whole number of nanoseconds")
+        object.__setattr__(self, "home", parse_home(self.home) if isinstance(self.home, str) else
+                           tuple(float(v) for v in check_home_items(self.home)))
+
+    @property
+    def home_alt_m(self) -> float:
+        return self.home[2]
 
     @property
     def effective_mount(self) -> str:
@@ -90,6 +101,8 @@ class Truth:
     worst_touchdown_speed: float                   # the fastest touchdown's, m/s
     crashed: bool                                  # a touchdown was a crash (airframe [landing])
     esc_armed: tuple[bool, ...]
+    geodetic: tuple[float, float, float]           # latitude, longitude (deg), altitude above mean sea level (m):
+                                                   # position_ned from home, as the GPS converts it (gps.geodetic)
 
     @property
     def altitude(self) -> float:
@@ -161,9 +174,11 @@ class Plant:
         P[K.P_SENS_FS] = s.full_scale_g
         P[K.P_G0] = adxl335.STANDARD_G
         P[K.P_VS], P[K.P_VREF], P[K.P_ADC_FULL] = s.supply_v, s.adc_vref_v, float(1 << s.adc_bits)
+        gps.set_home(P, config.home[:3])
         self._P = P
         self.board = board = load_board(config.board)     # what the craft carries (sil/airframe/boards)
-        fitted = (parts.MPU6000 if board.has("mpu6000") else 0) | (parts.MS5611 if board.has("ms5611") else 0)
+        fitted = ((parts.MPU6000 if board.has("mpu6000") else 0) | (parts.MS5611 if board.has("ms5611") else 0)
+                  | (parts.GPS if board.has("neo6m") else 0))
         # the parts' own draw (its own stream): None on a board without them, which draws nothing new
         self.parts_draw: PartsDraw | None = None
         if fitted:
@@ -171,7 +186,8 @@ class Plant:
             self.parts_draw = worlds.draw_parts(table, config.world, worlds.parts_seed(config.seed))
             signs = board.part("mpu6000").axis_signs if board.has("mpu6000") else (1, 1, 1)
             parts.set_up(P, fitted, table, self.parts_draw, signs, P[K.P_DT], config.ambient_c,
-                         config.home_alt_m, 100.0 * config.qnh_hpa, config.world)
+                         config.home[:3], 100.0 * config.qnh_hpa,
+                         config.world)
         self._POS = rotor_positions(af)
         self._SPIN = spin_signs(af)
         self._CURVE_US = np.array(af.esc.curve_us, dtype=float)
@@ -183,7 +199,9 @@ class Plant:
         self._X = np.zeros(K.X_LEN)
         self._X[K.X_POS:K.X_POS + 3] = config.initial_position_ned
         self._X[K.X_VEL:K.X_VEL + 3] = config.initial_velocity_ned
-        self._X[K.X_QUAT:K.X_QUAT + 4] = quaternion_from_euler(*(math.radians(a) for a in config.initial_euler_deg))
+        roll, pitch, yaw = config.initial_euler_deg
+        self._X[K.X_QUAT:K.X_QUAT + 4] = quaternion_from_euler(*(math.radians(a) for a in
+                                                                 (roll, pitch, yaw + config.home[3])))
         self._X[K.X_RATE:K.X_RATE + 3] = config.initial_rates
         self._X[K.X_RPM:K.X_RPM + 6] = config.initial_rpm
         self._ESC = np.zeros((6, K.E_LEN))
@@ -224,7 +242,9 @@ class Plant:
         P[K.P_READ_SIGMA] = sp.SIM_ACC1_RND / g0
         P[K.P_STUCK_MASK] = sp.SIM_ACC1_STUCK
         P[K.P_PART_FAIL] = ((parts.MPU6000 if sp.SIM_GYR_FAIL_MSK & 1 else 0)
-                            | (parts.MS5611 if sp.SIM_BARO_DISABLE else 0))
+                            | (parts.MS5611 if sp.SIM_BARO_DISABLE else 0) | (parts.GPS if sp.SIM_GPS_DISABLE else 0))
+        if int(P[K.P_PARTS]) & parts.GPS:
+            gps.set_faults(P, sp)
         P[K.P_BARO_FREEZE] = float(sp.SIM_BARO_FREEZE)
 
     def check_params(self, sp: SimParams) -> None:
@@ -347,6 +367,7 @@ class Plant:
             worst_touchdown_speed=float(A[K.A_TOUCH_WORST]),
             crashed=bool(A[K.A_CRASHED]),
             esc_armed=tuple(bool(v) for v in self._ESC[:, K.E_ARMED]),
+            geodetic=gps.geodetic(self._P, X[K.X_POS], X[K.X_POS + 1], X[K.X_POS + 2]),
         )
 
     def state_vector(self) -> np.ndarray:
@@ -368,6 +389,8 @@ class Plant:
         A[K.A_MPU_A:K.A_MPU_A + 3] = A[K.A_MPU_APREV:K.A_MPU_APREV + 3] = a
         if int(P[K.P_PARTS]) & parts.MS5611:
             ms5611.raw(self._X, A, self._RNG, P)
+        if int(P[K.P_PARTS]) & parts.GPS:
+            gps.power_on(A, self._RNG, P)
         A[K.A_ALIVE] = parts.alive(P)
 
     def _initial_specific_force(self) -> np.ndarray:

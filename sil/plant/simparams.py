@@ -38,6 +38,13 @@ class SimParams:
     SIM_BARO_DISABLE: int = _p(0, 0, 1, "0/1", "1: the MS5611 (gyro board) stops answering on the bus", board="gyro")
     SIM_BARO_FREEZE: int = _p(0, 0, 1, "0/1", "1: the MS5611 (gyro board) freezes: it answers, with the same D1 and D2 "
                               "conversion after conversion", board="gyro")
+    SIM_GPS_DISABLE: int = _p(0, 0, 1, "0/1", "1: the GPS (gyro board) falls silent: no byte on its UART", board="gyro")
+    SIM_GPS_GLITCH_X: float = _p(0.0, -1.0, 1.0, "deg", "an offset added to the GPS's latitude (ArduPilot's: degrees)",
+                                 board="gyro")
+    SIM_GPS_GLITCH_Y: float = _p(0.0, -1.0, 1.0, "deg", "an offset added to the GPS's longitude", board="gyro")
+    SIM_GPS_GLITCH_Z: float = _p(0.0, -1000.0, 1000.0, "m", "an offset added to the GPS's altitude", board="gyro")
+    SIM_GPS_NUMSATS: int = _p(10, 0, 24, "satellites", "the satellites the GPS uses; under 4 it has no fix",
+                              board="gyro")
 
     @classmethod
     def names(cls) -> list[str]:

@@ -26,7 +26,8 @@ class TruthPublisher:
     def publish(self, tr: Truth) -> None:
         m = mavlink.MAVLink_hexsil_truth_message(
             round(tr.t * 1e6), list(tr.quaternion), *tr.position_ned, *tr.velocity_ned, *tr.rates_body,
-            [max(0, min(65535, round(w))) for w in tr.rpm], int(tr.on_ground))
+            [max(0, min(65535, round(w))) for w in tr.rpm], int(tr.on_ground),
+            round(tr.geodetic[0] * 1e7), round(tr.geodetic[1] * 1e7), round(tr.geodetic[2] * 1000.0))
         try:
             self.sock.sendto(m.pack(self.mav), self.addr)
             self.sent += 1

@@ -9,10 +9,12 @@ import numpy as np
 
 from hexsil.protocol.generated.lockstep_layout import (OUT_BYTES, OUT_OFFSET, PART_CFG_BYTES, PWM_CHANNELS,
                                                        SENSE_BYTES, SENSE_OFFSET)
-from hexsil.sil.plant import kernel as K, parts
+from hexsil.sil.plant import gps, kernel as K, parts
 from hexsil.sil.plant.jit import kernel_jit
 
 SENSE_ADC, SENSE_IMU, SENSE_BARO, SENSE_PARTS = (SENSE_OFFSET[k] for k in ("adc", "imu", "baro", "parts"))
+SENSE_GPS_POS, SENSE_GPS_VEL, SENSE_GPS_EPOCH, SENSE_GPS_ACC, SENSE_GPS_FIX = (
+    SENSE_OFFSET[k] for k in ("gps_pos", "gps_vel", "gps_epoch_ms", "gps_acc", "gps_fix"))
 OUT_PULSE, OUT_PART_CFG = OUT_OFFSET["pulse"], OUT_OFFSET["part_cfg"]
 
 
@@ -29,10 +31,16 @@ def _put16(buf, at, v):
 
 
 @kernel_jit
+def _put32(buf, at, v):
+    _put16(buf, at, v & 0xFFFF)
+    _put16(buf, at + 2, (v >> 16) & 0xFFFF)
+
+
+@kernel_jit
 def fill_sense(S, sense):
     """The sense block from the plant S (a KernelState) now: the ADXL335's counts on ADC0-2
     (the other channels 0); on a board with SPI parts, their words and which of them answer
-    (sil/plant/parts.py; on the paper's board these bytes stay 0)."""
+    (sil/plant/parts.py), with a GPS its solution (gps.py; on the paper's board these bytes stay 0)."""
     AUX, P = S.AUX, S.P
     for a in range(3):
         _put16(sense, SENSE_ADC + 2 * a, np.uint16(AUX[K.A_COUNTS + a]))
@@ -45,6 +53,16 @@ def fill_sense(S, sense):
             _put16(sense, SENSE_BARO + 4 * i, baro[i] & 0xFFFF)
             _put16(sense, SENSE_BARO + 4 * i + 2, (baro[i] >> 16) & 0xFFFF)
         _put16(sense, SENSE_PARTS, alive)
+        if int(P[K.P_PARTS]) & parts.GPS:
+            g = np.empty(13, np.int64)
+            gps.sense(AUX, P, g)
+            for i in range(3):
+                _put32(sense, SENSE_GPS_POS + 4 * i, g[i] & 0xFFFFFFFF)
+                _put32(sense, SENSE_GPS_VEL + 4 * i, g[3 + i] & 0xFFFFFFFF)
+                _put16(sense, SENSE_GPS_ACC + 2 * i, g[7 + i])
+            _put32(sense, SENSE_GPS_EPOCH, g[6])
+            for i in range(3):
+                sense[SENSE_GPS_FIX + i] = g[10 + i]
 
 
 @kernel_jit

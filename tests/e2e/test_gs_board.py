@@ -57,6 +57,23 @@ async def test_the_gyro_board_shows_its_imu_ok_and_the_pressure_at_sea_level(tmp
     _png(tmp_path / "gs_gyro.svg")
 
 
+GPS = re.compile(r"GPS +3D fix (\d+) sats hdop (\d+\.\d) \+-(\d+\.\d) m\n +(-?\d+\.\d{7}) (-?\d+\.\d{7}) (-?\d+\.\d) m")
+
+
+async def test_the_gyro_board_shows_its_gps_fix_at_home(tmp_path):
+    """The u-blox (ideal world: a hot start, no error) brought up by the driver and heard: the 3D
+    fix with ten satellites at home, the default's latitude and longitude (ArduPilot's CMAC), at
+    sea level; "no fix" (the receiver heard, no solution yet) before it."""
+    async with _gyro_station(tmp_path) as (app, pilot):
+        assert await wait_for(pilot, lambda: GPS.search(text(app, StatusPanel)), timeout=30), text(app, StatusPanel)
+        sats, hdop, acc, lat, lon, alt = GPS.search(text(app, StatusPanel)).groups()
+        assert (int(sats), float(hdop)) == (10, 1.2)
+        assert abs(float(lat) + 35.363261) < 2e-7 and abs(float(lon) - 149.165230) < 2e-7 and float(alt) == 0.0
+        assert float(acc) == 0.0                     # the ideal world's receiver: no error, none estimated
+        app.save_screenshot(filename="gs_gps.svg", path=str(tmp_path))
+    _png(tmp_path / "gs_gps.svg")
+
+
 async def test_a_failed_mpu6000_is_shown_failed(tmp_path):
     """SIM_GYR_FAIL_MSK=1 from power-on: WHO_AM_I reads 0xFF, the firmware says so and reports the
     IMU present but unhealthy; the barometer keeps working beside it."""

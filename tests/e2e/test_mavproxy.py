@@ -143,3 +143,20 @@ def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
         mp.close()
         status, out = sil.stop()
     assert status == 0, out
+
+
+def test_mavproxy_sees_the_gps_fix_of_the_gyro_board(tmp_path):
+    """The gyro board's u-blox, brought up by its driver (ideal world: a hot start), in MAVProxy's
+    own decoding: GPS_RAW_INT with a 3D fix, ten satellites, at home (ArduPilot's CMAC, the default)."""
+    sil = SilProcess(tmp_path, "--backend", "process", "--board", "gyro", "--world", "ideal", pacing=1.0,
+                     listen_truth=False)
+    mp = MavProxy(tmp_path, str(sil.pty))
+    try:
+        m = mp.until("status GPS_RAW_INT", r"GPS_RAW_INT \{.*fix_type : 3, lat : (-?\d+), lon : (-?\d+),.*"
+                     r"satellites_visible : (\d+)", 60.0)
+        lat, lon, sats = (int(v) for v in m.groups())
+        assert abs(lat + 353632610) <= 2 and abs(lon - 1491652300) <= 2 and sats == 10
+    finally:
+        mp.close()
+        status, out = sil.stop()
+    assert status == 0, out

@@ -152,7 +152,7 @@ def test_lockstep_layout_is_one_definition_for_c_and_python(tmp_path):
     src += [f'    printf("MAILBOX.{n} %zu\\n", offsetof(lockstep_mailbox_t, {n}));' for n, *_ in Y.MAILBOX_FIELDS]
     src += ['    printf("MAILBOX.sizeof %zu\\n", sizeof(lockstep_mailbox_t));',
             '    printf("MAILBOX.env %s\\n", LOCKSTEP_MAILBOX_ENV);',
-            "    lockstep_request_t q; lockstep_reply_t r; uint8_t buf[64];",
+            "    lockstep_request_t q; lockstep_reply_t r; uint8_t buf[LOCKSTEP_REQ_HEADER > LOCKSTEP_REPLY_HEADER ? LOCKSTEP_REQ_HEADER : LOCKSTEP_REPLY_HEADER];",
             c_fill("q", Y.REQ_FIELDS, req_vals), "    lockstep_request_pack(buf, &q);",
             "    printf(\"REQ.bytes \"); hex(buf, LOCKSTEP_REQ_HEADER);",
             c_fill("r", Y.REPLY_FIELDS, rep_vals), "    lockstep_reply_pack(buf, &r);",

@@ -208,13 +208,15 @@ def test_alive_mask_board_and_faults(airframe):
     paper = Plant(airframe, PlantConfig(board="paper", mount="free"))
     assert paper.part_words() == ((0,) * 7, (0, 0), 0)
     p = Plant(airframe, PlantConfig(board="gyro"))
-    assert p.part_words()[2] == 3
+    assert p.part_words()[2] == 7                            # the MPU-6000, the MS5611, the GPS
     p.set_params(SimParams(SIM_GYR_FAIL_MSK=1))
-    assert p.part_words()[2] == 2
+    assert p.part_words()[2] == 6
     p.set_params(SimParams(SIM_BARO_DISABLE=1))
-    assert p.part_words()[2] == 1
+    assert p.part_words()[2] == 5
+    p.set_params(SimParams(SIM_GPS_DISABLE=1))
+    assert p.part_words()[2] == 3
     p.advance_steps(1)
-    assert p._AUX[K.A_ALIVE] == 1
+    assert p._AUX[K.A_ALIVE] == 3
 
 
 def test_realistic_offsets_tempco_and_cross_axis_reach_the_registers(airframe):

@@ -67,7 +67,7 @@ def test_standard_atmosphere_home_altitude_and_qnh(airframe):
     """ISA at sea level is QNH; 1000 m up is 898.75 hPa (ICAO table); home altitude adds to the height."""
     p = plant_at(airframe, 0.0, 20.0)
     assert ms5611.pressure_pa(p._X, p._P) == pytest.approx(101325.0)
-    q = plant_at(airframe, 0.0, 20.0, home_alt_m=1000.0, qnh_hpa=1013.25)
+    q = plant_at(airframe, 0.0, 20.0, home=(-35.363261, 149.165230, 1000.0, 0.0), qnh_hpa=1013.25)
     assert ms5611.pressure_pa(q._X, q._P) == pytest.approx(89875.0, abs=5.0)
 
 

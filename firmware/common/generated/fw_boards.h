@@ -13,17 +13,23 @@ typedef struct {
     unsigned char mpu6000_cs_bit, ms5611_cs_bit;
     char strap_port[2];
     unsigned char strap_bit[2];
+    unsigned char has_neo6m; /* the u-blox on USART1 */
 } fw_board_entry_t;
 
 #define FW_BOARD_COUNT 2
 #define FW_BOARD_TABLE { \
-    {0, "paper", 0, 0, 0, 0, 0, 0, {'A', 'A'}, {0, 1}}, \
-    {1, "gyro", 1, 1, 'B', 'G', 0, 1, {'A', 'A'}, {0, 1}}, \
+    {0, "paper", 0, 0, 0, 0, 0, 0, {'A', 'A'}, {0, 1}, 0}, \
+    {1, "gyro", 1, 1, 'B', 'G', 0, 1, {'A', 'A'}, {0, 1}, 1}, \
 }
 
 /* The MS5611's model (hal/sim/ms5611_model.c): the datasheet's maximum conversion time for
  * OSR 256..4096 and the reset's PROM reload, ns (sil/airframe/board_parts.toml) */
 #define FW_MS5611_CONV_MAX_NS { 600000ULL, 1170000ULL, 2280000ULL, 4540000ULL, 9040000ULL }
 #define FW_MS5611_RESET_NS 2800000ULL
+
+/* The u-blox's model (hal/sim/ublox_model.c): its navigation period, its factory baud rate
+ * (sil/airframe/board_parts.toml [neo6m]) */
+#define FW_NEO6M_NAV_PERIOD_MS 200U
+#define FW_NEO6M_FACTORY_BAUD 9600UL
 
 #endif

@@ -15,6 +15,7 @@
 #include "hal/sim/uart_timing.h"
 #include "hal/sim/spi_parts.h"
 #include "hal/host/spi_host.h"
+#include "hal/host/gps_host.h"
 #include "generated/fw_config.h"
 #include <stdio.h>
 #include <string.h>
@@ -61,6 +62,7 @@ void host_board_configure(const lockstep_hello_t *h)
     static const uint16_t no_prom[LOCKSTEP_PROM_WORDS];
     host_board_set_board(h->board_id);
     spi_parts_attach(h->board_id, h->prom_given ? h->prom : no_prom);
+    gps_host_attach(h->board_id);
     now_us = boot_us = wdt_reset_us = 0;
     model_cycles = 0;
     rx_len = rx_pos = tx_len = 0;
@@ -130,6 +132,7 @@ void host_board_restart(uint64_t time_us)
     model_cycles = 0;
     rx_len = rx_pos = tx_len = 0; /* what the UART held and what was on its lines: lost */
     rx_last_done_ns = tx_last_done_ns = 0;
+    gps_host_restart();
     memset(pwm_written, 0, sizeof pwm_written); /* the pins released: no pulse in this frame */
     memset(pwm_frame, 0, sizeof pwm_frame);
     pwm_frame_index = time_us / PWM_FRAME_US;
@@ -168,6 +171,7 @@ uint16_t host_board_input(uint64_t time_us, const lockstep_sense_t *sense, const
     if (!sense) sense = &none;
     memcpy(adc, sense->adc, sizeof adc);
     spi_parts_sense(time_us * 1000ULL, sense->imu, sense->baro, (uint8_t)sense->parts); /* from now on */
+    gps_host_input(time_us, sense);
     if (rx_pos) { /* drop what the firmware has read */
         memmove(rx, rx + rx_pos, (size_t)(rx_len - rx_pos));
         memmove(rx_done, rx_done + rx_pos, (size_t)(rx_len - rx_pos) * sizeof rx_done[0]);

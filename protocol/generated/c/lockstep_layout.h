@@ -10,12 +10,16 @@
 #include <stdint.h>
 
 #define LOCKSTEP_MAGIC 0x534C5848UL
-#define LOCKSTEP_VERSION 2
+#define LOCKSTEP_VERSION 3
 #define LOCKSTEP_ADC_CHANNELS 8
 #define LOCKSTEP_IMU_WORDS 7
 #define LOCKSTEP_BARO_WORDS 2
 #define LOCKSTEP_PWM_CHANNELS 6
 #define LOCKSTEP_PART_CFG_BYTES 8
+#define LOCKSTEP_GPS_POS_WORDS 3
+#define LOCKSTEP_GPS_VEL_WORDS 3
+#define LOCKSTEP_GPS_ACC_WORDS 3
+#define LOCKSTEP_GPS_FIX_BYTES 6
 #define LOCKSTEP_MAX_BYTES 1024
 
 /* message kinds: requests (plant -> firmware), then replies */
@@ -36,7 +40,7 @@
 #define LOCKSTEP_EXIT_LOAD 6
 
 /* header sizes; a whole frame's largest size */
-#define LOCKSTEP_REQ_HEADER 62
+#define LOCKSTEP_REQ_HEADER 102
 #define LOCKSTEP_REPLY_HEADER 50
 #define LOCKSTEP_REQ_FRAME (LOCKSTEP_REQ_HEADER + LOCKSTEP_MAX_BYTES)
 #define LOCKSTEP_REPLY_FRAME (LOCKSTEP_REPLY_HEADER + LOCKSTEP_MAX_BYTES)
@@ -60,7 +64,12 @@ static inline uint64_t lockstep_get64(const uint8_t *p) { return lockstep_get32(
 #define LOCKSTEP_REQ_BARO_OFFSET 36
 #define LOCKSTEP_REQ_IMU_OFFSET 44
 #define LOCKSTEP_REQ_PARTS_OFFSET 58
-#define LOCKSTEP_REQ_N_OFFSET 60
+#define LOCKSTEP_REQ_GPS_POS_OFFSET 60
+#define LOCKSTEP_REQ_GPS_VEL_OFFSET 72
+#define LOCKSTEP_REQ_GPS_EPOCH_MS_OFFSET 84
+#define LOCKSTEP_REQ_GPS_ACC_OFFSET 88
+#define LOCKSTEP_REQ_GPS_FIX_OFFSET 94
+#define LOCKSTEP_REQ_N_OFFSET 100
 
 typedef struct {
     uint32_t magic;
@@ -71,7 +80,12 @@ typedef struct {
     uint16_t adc[LOCKSTEP_ADC_CHANNELS]; /* ADC counts of channels 0-7 */
     uint32_t baro[LOCKSTEP_BARO_WORDS]; /* the MS5611's raw D1 (pressure) and D2 (temperature) at the OSR of its last D1 and D2 commands */
     uint16_t imu[LOCKSTEP_IMU_WORDS]; /* the MPU-6000's data registers 0x3B-0x48 (accel x y z, temp, gyro x y z), big-endian pairs as words */
-    uint16_t parts; /* bit 0: the MPU-6000 answers, bit 1: the MS5611 (0: not fitted, or failed) */
+    uint16_t parts; /* bit 0: the MPU-6000 answers, bit 1: the MS5611, bit 2: the GPS (0: not fitted, or failed) */
+    uint32_t gps_pos[LOCKSTEP_GPS_POS_WORDS]; /* the GPS's solution out now: latitude, longitude (1e-7 deg), height above mean sea level (mm), int32 as u32 (0 before a fix) */
+    uint32_t gps_vel[LOCKSTEP_GPS_VEL_WORDS]; /* ...its velocity north, east, down (mm/s), int32 as u32 */
+    uint32_t gps_epoch_ms; /* ...its epoch, ms since the plant's start (0: no solution yet; a new value: a new solution) */
+    uint16_t gps_acc[LOCKSTEP_GPS_ACC_WORDS]; /* ...its accuracy estimates: horizontal, vertical (mm), speed (mm/s); 65535 without a fix */
+    uint8_t gps_fix[LOCKSTEP_GPS_FIX_BYTES]; /* ...the fix type (0 none, 3 3D), the satellites used, pDOP x 10, then 0s */
     uint16_t n; /* payload bytes that follow (<= max_bytes) */
 } lockstep_request_t;
 
@@ -86,6 +100,11 @@ static inline void lockstep_request_pack(uint8_t p[LOCKSTEP_REQ_HEADER], const l
     for (int i = 0; i < LOCKSTEP_BARO_WORDS; i++) lockstep_put32(p + LOCKSTEP_REQ_BARO_OFFSET + 4 * i, h->baro[i]);
     for (int i = 0; i < LOCKSTEP_IMU_WORDS; i++) lockstep_put16(p + LOCKSTEP_REQ_IMU_OFFSET + 2 * i, h->imu[i]);
     lockstep_put16(p + LOCKSTEP_REQ_PARTS_OFFSET, h->parts);
+    for (int i = 0; i < LOCKSTEP_GPS_POS_WORDS; i++) lockstep_put32(p + LOCKSTEP_REQ_GPS_POS_OFFSET + 4 * i, h->gps_pos[i]);
+    for (int i = 0; i < LOCKSTEP_GPS_VEL_WORDS; i++) lockstep_put32(p + LOCKSTEP_REQ_GPS_VEL_OFFSET + 4 * i, h->gps_vel[i]);
+    lockstep_put32(p + LOCKSTEP_REQ_GPS_EPOCH_MS_OFFSET, h->gps_epoch_ms);
+    for (int i = 0; i < LOCKSTEP_GPS_ACC_WORDS; i++) lockstep_put16(p + LOCKSTEP_REQ_GPS_ACC_OFFSET + 2 * i, h->gps_acc[i]);
+    for (int i = 0; i < LOCKSTEP_GPS_FIX_BYTES; i++) lockstep_put8(p + LOCKSTEP_REQ_GPS_FIX_OFFSET + 1 * i, h->gps_fix[i]);
     lockstep_put16(p + LOCKSTEP_REQ_N_OFFSET, h->n);
 }
 
@@ -100,6 +119,11 @@ static inline void lockstep_request_unpack(const uint8_t p[LOCKSTEP_REQ_HEADER],
     for (int i = 0; i < LOCKSTEP_BARO_WORDS; i++) h->baro[i] = lockstep_get32(p + LOCKSTEP_REQ_BARO_OFFSET + 4 * i);
     for (int i = 0; i < LOCKSTEP_IMU_WORDS; i++) h->imu[i] = lockstep_get16(p + LOCKSTEP_REQ_IMU_OFFSET + 2 * i);
     h->parts = lockstep_get16(p + LOCKSTEP_REQ_PARTS_OFFSET);
+    for (int i = 0; i < LOCKSTEP_GPS_POS_WORDS; i++) h->gps_pos[i] = lockstep_get32(p + LOCKSTEP_REQ_GPS_POS_OFFSET + 4 * i);
+    for (int i = 0; i < LOCKSTEP_GPS_VEL_WORDS; i++) h->gps_vel[i] = lockstep_get32(p + LOCKSTEP_REQ_GPS_VEL_OFFSET + 4 * i);
+    h->gps_epoch_ms = lockstep_get32(p + LOCKSTEP_REQ_GPS_EPOCH_MS_OFFSET);
+    for (int i = 0; i < LOCKSTEP_GPS_ACC_WORDS; i++) h->gps_acc[i] = lockstep_get16(p + LOCKSTEP_REQ_GPS_ACC_OFFSET + 2 * i);
+    for (int i = 0; i < LOCKSTEP_GPS_FIX_BYTES; i++) h->gps_fix[i] = lockstep_get8(p + LOCKSTEP_REQ_GPS_FIX_OFFSET + 1 * i);
     h->n = lockstep_get16(p + LOCKSTEP_REQ_N_OFFSET);
 }
 
@@ -155,7 +179,7 @@ static inline void lockstep_reply_unpack(const uint8_t p[LOCKSTEP_REPLY_HEADER],
 /* The request's sense block and the reply's out block: what the step functions of the
  * in-process backends take and give (fw_step, shm_step), as bytes in the frame's layout. */
 #define LOCKSTEP_SENSE_AT 20 /* the block's offset in the request */
-#define LOCKSTEP_SENSE_BYTES 40
+#define LOCKSTEP_SENSE_BYTES 80
 #define LOCKSTEP_OUT_AT 28 /* the block's offset in the reply */
 #define LOCKSTEP_OUT_BYTES 20
 
@@ -164,12 +188,22 @@ static inline void lockstep_reply_unpack(const uint8_t p[LOCKSTEP_REPLY_HEADER],
 #define LOCKSTEP_SENSE_BARO_OFFSET 16
 #define LOCKSTEP_SENSE_IMU_OFFSET 24
 #define LOCKSTEP_SENSE_PARTS_OFFSET 38
+#define LOCKSTEP_SENSE_GPS_POS_OFFSET 40
+#define LOCKSTEP_SENSE_GPS_VEL_OFFSET 52
+#define LOCKSTEP_SENSE_GPS_EPOCH_MS_OFFSET 64
+#define LOCKSTEP_SENSE_GPS_ACC_OFFSET 68
+#define LOCKSTEP_SENSE_GPS_FIX_OFFSET 74
 
 typedef struct {
     uint16_t adc[LOCKSTEP_ADC_CHANNELS]; /* ADC counts of channels 0-7 */
     uint32_t baro[LOCKSTEP_BARO_WORDS]; /* the MS5611's raw D1 (pressure) and D2 (temperature) at the OSR of its last D1 and D2 commands */
     uint16_t imu[LOCKSTEP_IMU_WORDS]; /* the MPU-6000's data registers 0x3B-0x48 (accel x y z, temp, gyro x y z), big-endian pairs as words */
-    uint16_t parts; /* bit 0: the MPU-6000 answers, bit 1: the MS5611 (0: not fitted, or failed) */
+    uint16_t parts; /* bit 0: the MPU-6000 answers, bit 1: the MS5611, bit 2: the GPS (0: not fitted, or failed) */
+    uint32_t gps_pos[LOCKSTEP_GPS_POS_WORDS]; /* the GPS's solution out now: latitude, longitude (1e-7 deg), height above mean sea level (mm), int32 as u32 (0 before a fix) */
+    uint32_t gps_vel[LOCKSTEP_GPS_VEL_WORDS]; /* ...its velocity north, east, down (mm/s), int32 as u32 */
+    uint32_t gps_epoch_ms; /* ...its epoch, ms since the plant's start (0: no solution yet; a new value: a new solution) */
+    uint16_t gps_acc[LOCKSTEP_GPS_ACC_WORDS]; /* ...its accuracy estimates: horizontal, vertical (mm), speed (mm/s); 65535 without a fix */
+    uint8_t gps_fix[LOCKSTEP_GPS_FIX_BYTES]; /* ...the fix type (0 none, 3 3D), the satellites used, pDOP x 10, then 0s */
 } lockstep_sense_t;
 
 static inline void lockstep_sense_pack(uint8_t p[LOCKSTEP_SENSE_BYTES], const lockstep_sense_t *h)
@@ -178,6 +212,11 @@ static inline void lockstep_sense_pack(uint8_t p[LOCKSTEP_SENSE_BYTES], const lo
     for (int i = 0; i < LOCKSTEP_BARO_WORDS; i++) lockstep_put32(p + LOCKSTEP_SENSE_BARO_OFFSET + 4 * i, h->baro[i]);
     for (int i = 0; i < LOCKSTEP_IMU_WORDS; i++) lockstep_put16(p + LOCKSTEP_SENSE_IMU_OFFSET + 2 * i, h->imu[i]);
     lockstep_put16(p + LOCKSTEP_SENSE_PARTS_OFFSET, h->parts);
+    for (int i = 0; i < LOCKSTEP_GPS_POS_WORDS; i++) lockstep_put32(p + LOCKSTEP_SENSE_GPS_POS_OFFSET + 4 * i, h->gps_pos[i]);
+    for (int i = 0; i < LOCKSTEP_GPS_VEL_WORDS; i++) lockstep_put32(p + LOCKSTEP_SENSE_GPS_VEL_OFFSET + 4 * i, h->gps_vel[i]);
+    lockstep_put32(p + LOCKSTEP_SENSE_GPS_EPOCH_MS_OFFSET, h->gps_epoch_ms);
+    for (int i = 0; i < LOCKSTEP_GPS_ACC_WORDS; i++) lockstep_put16(p + LOCKSTEP_SENSE_GPS_ACC_OFFSET + 2 * i, h->gps_acc[i]);
+    for (int i = 0; i < LOCKSTEP_GPS_FIX_BYTES; i++) lockstep_put8(p + LOCKSTEP_SENSE_GPS_FIX_OFFSET + 1 * i, h->gps_fix[i]);
 }
 
 static inline void lockstep_sense_unpack(const uint8_t p[LOCKSTEP_SENSE_BYTES], lockstep_sense_t *h)
@@ -186,6 +225,11 @@ static inline void lockstep_sense_unpack(const uint8_t p[LOCKSTEP_SENSE_BYTES], 
     for (int i = 0; i < LOCKSTEP_BARO_WORDS; i++) h->baro[i] = lockstep_get32(p + LOCKSTEP_SENSE_BARO_OFFSET + 4 * i);
     for (int i = 0; i < LOCKSTEP_IMU_WORDS; i++) h->imu[i] = lockstep_get16(p + LOCKSTEP_SENSE_IMU_OFFSET + 2 * i);
     h->parts = lockstep_get16(p + LOCKSTEP_SENSE_PARTS_OFFSET);
+    for (int i = 0; i < LOCKSTEP_GPS_POS_WORDS; i++) h->gps_pos[i] = lockstep_get32(p + LOCKSTEP_SENSE_GPS_POS_OFFSET + 4 * i);
+    for (int i = 0; i < LOCKSTEP_GPS_VEL_WORDS; i++) h->gps_vel[i] = lockstep_get32(p + LOCKSTEP_SENSE_GPS_VEL_OFFSET + 4 * i);
+    h->gps_epoch_ms = lockstep_get32(p + LOCKSTEP_SENSE_GPS_EPOCH_MS_OFFSET);
+    for (int i = 0; i < LOCKSTEP_GPS_ACC_WORDS; i++) h->gps_acc[i] = lockstep_get16(p + LOCKSTEP_SENSE_GPS_ACC_OFFSET + 2 * i);
+    for (int i = 0; i < LOCKSTEP_GPS_FIX_BYTES; i++) h->gps_fix[i] = lockstep_get8(p + LOCKSTEP_SENSE_GPS_FIX_OFFSET + 1 * i);
 }
 
 /* out: field offsets, then the header as a struct and its (un)packing */
@@ -214,7 +258,7 @@ static inline void lockstep_out_unpack(const uint8_t p[LOCKSTEP_OUT_BYTES], lock
 #define LOCKSTEP_MAILBOX_MAP_BYTES 8192
 #define LOCKSTEP_MAILBOX_PLANT_SPIN 20000
 #define LOCKSTEP_MAILBOX_FW_SPIN_FLAT_OUT 400000
-#define LOCKSTEP_MAILBOX_SIZE 2224
+#define LOCKSTEP_MAILBOX_SIZE 2264
 #define LOCKSTEP_MAILBOX_REQ_SEQ_OFFSET 0
 #define LOCKSTEP_MAILBOX_REP_SEQ_OFFSET 4
 #define LOCKSTEP_MAILBOX_FW_SLEEPING_OFFSET 8
@@ -224,7 +268,7 @@ static inline void lockstep_out_unpack(const uint8_t p[LOCKSTEP_OUT_BYTES], lock
 #define LOCKSTEP_MAILBOX_FW_SPIN_OFFSET 24
 #define LOCKSTEP_MAILBOX_PAD_OFFSET 28
 #define LOCKSTEP_MAILBOX_REQ_OFFSET 64
-#define LOCKSTEP_MAILBOX_REP_OFFSET 1150
+#define LOCKSTEP_MAILBOX_REP_OFFSET 1190
 
 typedef struct {
     uint32_t req_seq; /* plant -> firmware: bumped after a request is written */

@@ -5,7 +5,7 @@
 
 #define MAVLINK_MSG_ID_HEXSIL_TRUTH 42902
 
-
+MAVPACKED(
 typedef struct __mavlink_hexsil_truth_t {
  uint64_t time_usec; /*< [us] Simulated time.*/
  float q[4]; /*<  Attitude quaternion w, x, y, z (body FRD to world NED).*/
@@ -20,11 +20,14 @@ typedef struct __mavlink_hexsil_truth_t {
  float yawspeed; /*< [rad/s] Body rate r.*/
  uint16_t rpm[6]; /*< [rpm] True rotor speeds m1..m6.*/
  uint8_t on_ground; /*<  1 while resting on the ground.*/
-} mavlink_hexsil_truth_t;
+ int32_t lat; /*< [degE7] Latitude of the position (x, y from home: the SIL's --home; sil/plant/gps.py geodetic).*/
+ int32_t lon; /*< [degE7] Longitude.*/
+ int32_t alt; /*< [mm] Altitude above mean sea level.*/
+}) mavlink_hexsil_truth_t;
 
-#define MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN 73
+#define MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN 85
 #define MAVLINK_MSG_ID_HEXSIL_TRUTH_MIN_LEN 73
-#define MAVLINK_MSG_ID_42902_LEN 73
+#define MAVLINK_MSG_ID_42902_LEN 85
 #define MAVLINK_MSG_ID_42902_MIN_LEN 73
 
 #define MAVLINK_MSG_ID_HEXSIL_TRUTH_CRC 250
@@ -37,7 +40,7 @@ typedef struct __mavlink_hexsil_truth_t {
 #define MAVLINK_MESSAGE_INFO_HEXSIL_TRUTH { \
     42902, \
     "HEXSIL_TRUTH", \
-    13, \
+    16, \
     {  { "time_usec", NULL, MAVLINK_TYPE_UINT64_T, 0, 0, offsetof(mavlink_hexsil_truth_t, time_usec) }, \
          { "q", NULL, MAVLINK_TYPE_FLOAT, 4, 8, offsetof(mavlink_hexsil_truth_t, q) }, \
          { "x", NULL, MAVLINK_TYPE_FLOAT, 0, 24, offsetof(mavlink_hexsil_truth_t, x) }, \
@@ -51,12 +54,15 @@ typedef struct __mavlink_hexsil_truth_t {
          { "yawspeed", NULL, MAVLINK_TYPE_FLOAT, 0, 56, offsetof(mavlink_hexsil_truth_t, yawspeed) }, \
          { "rpm", NULL, MAVLINK_TYPE_UINT16_T, 6, 60, offsetof(mavlink_hexsil_truth_t, rpm) }, \
          { "on_ground", NULL, MAVLINK_TYPE_UINT8_T, 0, 72, offsetof(mavlink_hexsil_truth_t, on_ground) }, \
+         { "lat", NULL, MAVLINK_TYPE_INT32_T, 0, 73, offsetof(mavlink_hexsil_truth_t, lat) }, \
+         { "lon", NULL, MAVLINK_TYPE_INT32_T, 0, 77, offsetof(mavlink_hexsil_truth_t, lon) }, \
+         { "alt", NULL, MAVLINK_TYPE_INT32_T, 0, 81, offsetof(mavlink_hexsil_truth_t, alt) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_HEXSIL_TRUTH { \
     "HEXSIL_TRUTH", \
-    13, \
+    16, \
     {  { "time_usec", NULL, MAVLINK_TYPE_UINT64_T, 0, 0, offsetof(mavlink_hexsil_truth_t, time_usec) }, \
          { "q", NULL, MAVLINK_TYPE_FLOAT, 4, 8, offsetof(mavlink_hexsil_truth_t, q) }, \
          { "x", NULL, MAVLINK_TYPE_FLOAT, 0, 24, offsetof(mavlink_hexsil_truth_t, x) }, \
@@ -70,6 +76,9 @@ typedef struct __mavlink_hexsil_truth_t {
          { "yawspeed", NULL, MAVLINK_TYPE_FLOAT, 0, 56, offsetof(mavlink_hexsil_truth_t, yawspeed) }, \
          { "rpm", NULL, MAVLINK_TYPE_UINT16_T, 6, 60, offsetof(mavlink_hexsil_truth_t, rpm) }, \
          { "on_ground", NULL, MAVLINK_TYPE_UINT8_T, 0, 72, offsetof(mavlink_hexsil_truth_t, on_ground) }, \
+         { "lat", NULL, MAVLINK_TYPE_INT32_T, 0, 73, offsetof(mavlink_hexsil_truth_t, lat) }, \
+         { "lon", NULL, MAVLINK_TYPE_INT32_T, 0, 77, offsetof(mavlink_hexsil_truth_t, lon) }, \
+         { "alt", NULL, MAVLINK_TYPE_INT32_T, 0, 81, offsetof(mavlink_hexsil_truth_t, alt) }, \
          } \
 }
 #endif
@@ -93,10 +102,13 @@ typedef struct __mavlink_hexsil_truth_t {
  * @param yawspeed [rad/s] Body rate r.
  * @param rpm [rpm] True rotor speeds m1..m6.
  * @param on_ground  1 while resting on the ground.
+ * @param lat [degE7] Latitude of the position (x, y from home: the SIL's --home; sil/plant/gps.py geodetic).
+ * @param lon [degE7] Longitude.
+ * @param alt [mm] Altitude above mean sea level.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_truth_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               uint64_t time_usec, const float *q, float x, float y, float z, float vx, float vy, float vz, float rollspeed, float pitchspeed, float yawspeed, const uint16_t *rpm, uint8_t on_ground)
+                               uint64_t time_usec, const float *q, float x, float y, float z, float vx, float vy, float vz, float rollspeed, float pitchspeed, float yawspeed, const uint16_t *rpm, uint8_t on_ground, int32_t lat, int32_t lon, int32_t alt)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN];
@@ -111,6 +123,9 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack(uint8_t system_id, uint8_t 
     _mav_put_float(buf, 52, pitchspeed);
     _mav_put_float(buf, 56, yawspeed);
     _mav_put_uint8_t(buf, 72, on_ground);
+    _mav_put_int32_t(buf, 73, lat);
+    _mav_put_int32_t(buf, 77, lon);
+    _mav_put_int32_t(buf, 81, alt);
     _mav_put_float_array(buf, 8, q, 4);
     _mav_put_uint16_t_array(buf, 60, rpm, 6);
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN);
@@ -127,6 +142,9 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack(uint8_t system_id, uint8_t 
     packet.pitchspeed = pitchspeed;
     packet.yawspeed = yawspeed;
     packet.on_ground = on_ground;
+    packet.lat = lat;
+    packet.lon = lon;
+    packet.alt = alt;
     mav_array_memcpy(packet.q, q, sizeof(float)*4);
     mav_array_memcpy(packet.rpm, rpm, sizeof(uint16_t)*6);
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN);
@@ -156,10 +174,13 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack(uint8_t system_id, uint8_t 
  * @param yawspeed [rad/s] Body rate r.
  * @param rpm [rpm] True rotor speeds m1..m6.
  * @param on_ground  1 while resting on the ground.
+ * @param lat [degE7] Latitude of the position (x, y from home: the SIL's --home; sil/plant/gps.py geodetic).
+ * @param lon [degE7] Longitude.
+ * @param alt [mm] Altitude above mean sea level.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_truth_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               uint64_t time_usec, const float *q, float x, float y, float z, float vx, float vy, float vz, float rollspeed, float pitchspeed, float yawspeed, const uint16_t *rpm, uint8_t on_ground)
+                               uint64_t time_usec, const float *q, float x, float y, float z, float vx, float vy, float vz, float rollspeed, float pitchspeed, float yawspeed, const uint16_t *rpm, uint8_t on_ground, int32_t lat, int32_t lon, int32_t alt)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN];
@@ -174,6 +195,9 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack_status(uint8_t system_id, u
     _mav_put_float(buf, 52, pitchspeed);
     _mav_put_float(buf, 56, yawspeed);
     _mav_put_uint8_t(buf, 72, on_ground);
+    _mav_put_int32_t(buf, 73, lat);
+    _mav_put_int32_t(buf, 77, lon);
+    _mav_put_int32_t(buf, 81, alt);
     _mav_put_float_array(buf, 8, q, 4);
     _mav_put_uint16_t_array(buf, 60, rpm, 6);
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN);
@@ -190,6 +214,9 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack_status(uint8_t system_id, u
     packet.pitchspeed = pitchspeed;
     packet.yawspeed = yawspeed;
     packet.on_ground = on_ground;
+    packet.lat = lat;
+    packet.lon = lon;
+    packet.alt = alt;
     mav_array_memcpy(packet.q, q, sizeof(float)*4);
     mav_array_memcpy(packet.rpm, rpm, sizeof(uint16_t)*6);
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN);
@@ -222,11 +249,14 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack_status(uint8_t system_id, u
  * @param yawspeed [rad/s] Body rate r.
  * @param rpm [rpm] True rotor speeds m1..m6.
  * @param on_ground  1 while resting on the ground.
+ * @param lat [degE7] Latitude of the position (x, y from home: the SIL's --home; sil/plant/gps.py geodetic).
+ * @param lon [degE7] Longitude.
+ * @param alt [mm] Altitude above mean sea level.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_hexsil_truth_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   uint64_t time_usec,const float *q,float x,float y,float z,float vx,float vy,float vz,float rollspeed,float pitchspeed,float yawspeed,const uint16_t *rpm,uint8_t on_ground)
+                                   uint64_t time_usec,const float *q,float x,float y,float z,float vx,float vy,float vz,float rollspeed,float pitchspeed,float yawspeed,const uint16_t *rpm,uint8_t on_ground,int32_t lat,int32_t lon,int32_t alt)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN];
@@ -241,6 +271,9 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack_chan(uint8_t system_id, uin
     _mav_put_float(buf, 52, pitchspeed);
     _mav_put_float(buf, 56, yawspeed);
     _mav_put_uint8_t(buf, 72, on_ground);
+    _mav_put_int32_t(buf, 73, lat);
+    _mav_put_int32_t(buf, 77, lon);
+    _mav_put_int32_t(buf, 81, alt);
     _mav_put_float_array(buf, 8, q, 4);
     _mav_put_uint16_t_array(buf, 60, rpm, 6);
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN);
@@ -257,6 +290,9 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack_chan(uint8_t system_id, uin
     packet.pitchspeed = pitchspeed;
     packet.yawspeed = yawspeed;
     packet.on_ground = on_ground;
+    packet.lat = lat;
+    packet.lon = lon;
+    packet.alt = alt;
     mav_array_memcpy(packet.q, q, sizeof(float)*4);
     mav_array_memcpy(packet.rpm, rpm, sizeof(uint16_t)*6);
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN);
@@ -276,7 +312,7 @@ static inline uint16_t mavlink_msg_hexsil_truth_pack_chan(uint8_t system_id, uin
  */
 static inline uint16_t mavlink_msg_hexsil_truth_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_hexsil_truth_t* hexsil_truth)
 {
-    return mavlink_msg_hexsil_truth_pack(system_id, component_id, msg, hexsil_truth->time_usec, hexsil_truth->q, hexsil_truth->x, hexsil_truth->y, hexsil_truth->z, hexsil_truth->vx, hexsil_truth->vy, hexsil_truth->vz, hexsil_truth->rollspeed, hexsil_truth->pitchspeed, hexsil_truth->yawspeed, hexsil_truth->rpm, hexsil_truth->on_ground);
+    return mavlink_msg_hexsil_truth_pack(system_id, component_id, msg, hexsil_truth->time_usec, hexsil_truth->q, hexsil_truth->x, hexsil_truth->y, hexsil_truth->z, hexsil_truth->vx, hexsil_truth->vy, hexsil_truth->vz, hexsil_truth->rollspeed, hexsil_truth->pitchspeed, hexsil_truth->yawspeed, hexsil_truth->rpm, hexsil_truth->on_ground, hexsil_truth->lat, hexsil_truth->lon, hexsil_truth->alt);
 }
 
 /**
@@ -290,7 +326,7 @@ static inline uint16_t mavlink_msg_hexsil_truth_encode(uint8_t system_id, uint8_
  */
 static inline uint16_t mavlink_msg_hexsil_truth_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_hexsil_truth_t* hexsil_truth)
 {
-    return mavlink_msg_hexsil_truth_pack_chan(system_id, component_id, chan, msg, hexsil_truth->time_usec, hexsil_truth->q, hexsil_truth->x, hexsil_truth->y, hexsil_truth->z, hexsil_truth->vx, hexsil_truth->vy, hexsil_truth->vz, hexsil_truth->rollspeed, hexsil_truth->pitchspeed, hexsil_truth->yawspeed, hexsil_truth->rpm, hexsil_truth->on_ground);
+    return mavlink_msg_hexsil_truth_pack_chan(system_id, component_id, chan, msg, hexsil_truth->time_usec, hexsil_truth->q, hexsil_truth->x, hexsil_truth->y, hexsil_truth->z, hexsil_truth->vx, hexsil_truth->vy, hexsil_truth->vz, hexsil_truth->rollspeed, hexsil_truth->pitchspeed, hexsil_truth->yawspeed, hexsil_truth->rpm, hexsil_truth->on_ground, hexsil_truth->lat, hexsil_truth->lon, hexsil_truth->alt);
 }
 
 /**
@@ -304,7 +340,7 @@ static inline uint16_t mavlink_msg_hexsil_truth_encode_chan(uint8_t system_id, u
  */
 static inline uint16_t mavlink_msg_hexsil_truth_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_hexsil_truth_t* hexsil_truth)
 {
-    return mavlink_msg_hexsil_truth_pack_status(system_id, component_id, _status, msg,  hexsil_truth->time_usec, hexsil_truth->q, hexsil_truth->x, hexsil_truth->y, hexsil_truth->z, hexsil_truth->vx, hexsil_truth->vy, hexsil_truth->vz, hexsil_truth->rollspeed, hexsil_truth->pitchspeed, hexsil_truth->yawspeed, hexsil_truth->rpm, hexsil_truth->on_ground);
+    return mavlink_msg_hexsil_truth_pack_status(system_id, component_id, _status, msg,  hexsil_truth->time_usec, hexsil_truth->q, hexsil_truth->x, hexsil_truth->y, hexsil_truth->z, hexsil_truth->vx, hexsil_truth->vy, hexsil_truth->vz, hexsil_truth->rollspeed, hexsil_truth->pitchspeed, hexsil_truth->yawspeed, hexsil_truth->rpm, hexsil_truth->on_ground, hexsil_truth->lat, hexsil_truth->lon, hexsil_truth->alt);
 }
 
 /**
@@ -324,10 +360,13 @@ static inline uint16_t mavlink_msg_hexsil_truth_encode_status(uint8_t system_id,
  * @param yawspeed [rad/s] Body rate r.
  * @param rpm [rpm] True rotor speeds m1..m6.
  * @param on_ground  1 while resting on the ground.
+ * @param lat [degE7] Latitude of the position (x, y from home: the SIL's --home; sil/plant/gps.py geodetic).
+ * @param lon [degE7] Longitude.
+ * @param alt [mm] Altitude above mean sea level.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_hexsil_truth_send(mavlink_channel_t chan, uint64_t time_usec, const float *q, float x, float y, float z, float vx, float vy, float vz, float rollspeed, float pitchspeed, float yawspeed, const uint16_t *rpm, uint8_t on_ground)
+static inline void mavlink_msg_hexsil_truth_send(mavlink_channel_t chan, uint64_t time_usec, const float *q, float x, float y, float z, float vx, float vy, float vz, float rollspeed, float pitchspeed, float yawspeed, const uint16_t *rpm, uint8_t on_ground, int32_t lat, int32_t lon, int32_t alt)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN];
@@ -342,6 +381,9 @@ static inline void mavlink_msg_hexsil_truth_send(mavlink_channel_t chan, uint64_
     _mav_put_float(buf, 52, pitchspeed);
     _mav_put_float(buf, 56, yawspeed);
     _mav_put_uint8_t(buf, 72, on_ground);
+    _mav_put_int32_t(buf, 73, lat);
+    _mav_put_int32_t(buf, 77, lon);
+    _mav_put_int32_t(buf, 81, alt);
     _mav_put_float_array(buf, 8, q, 4);
     _mav_put_uint16_t_array(buf, 60, rpm, 6);
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_TRUTH, buf, MAVLINK_MSG_ID_HEXSIL_TRUTH_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_CRC);
@@ -358,6 +400,9 @@ static inline void mavlink_msg_hexsil_truth_send(mavlink_channel_t chan, uint64_
     packet.pitchspeed = pitchspeed;
     packet.yawspeed = yawspeed;
     packet.on_ground = on_ground;
+    packet.lat = lat;
+    packet.lon = lon;
+    packet.alt = alt;
     mav_array_memcpy(packet.q, q, sizeof(float)*4);
     mav_array_memcpy(packet.rpm, rpm, sizeof(uint16_t)*6);
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_TRUTH, (const char *)&packet, MAVLINK_MSG_ID_HEXSIL_TRUTH_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_CRC);
@@ -372,7 +417,7 @@ static inline void mavlink_msg_hexsil_truth_send(mavlink_channel_t chan, uint64_
 static inline void mavlink_msg_hexsil_truth_send_struct(mavlink_channel_t chan, const mavlink_hexsil_truth_t* hexsil_truth)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_hexsil_truth_send(chan, hexsil_truth->time_usec, hexsil_truth->q, hexsil_truth->x, hexsil_truth->y, hexsil_truth->z, hexsil_truth->vx, hexsil_truth->vy, hexsil_truth->vz, hexsil_truth->rollspeed, hexsil_truth->pitchspeed, hexsil_truth->yawspeed, hexsil_truth->rpm, hexsil_truth->on_ground);
+    mavlink_msg_hexsil_truth_send(chan, hexsil_truth->time_usec, hexsil_truth->q, hexsil_truth->x, hexsil_truth->y, hexsil_truth->z, hexsil_truth->vx, hexsil_truth->vy, hexsil_truth->vz, hexsil_truth->rollspeed, hexsil_truth->pitchspeed, hexsil_truth->yawspeed, hexsil_truth->rpm, hexsil_truth->on_ground, hexsil_truth->lat, hexsil_truth->lon, hexsil_truth->alt);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_TRUTH, (const char *)hexsil_truth, MAVLINK_MSG_ID_HEXSIL_TRUTH_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_CRC);
 #endif
@@ -386,7 +431,7 @@ static inline void mavlink_msg_hexsil_truth_send_struct(mavlink_channel_t chan, 
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_hexsil_truth_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint64_t time_usec, const float *q, float x, float y, float z, float vx, float vy, float vz, float rollspeed, float pitchspeed, float yawspeed, const uint16_t *rpm, uint8_t on_ground)
+static inline void mavlink_msg_hexsil_truth_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  uint64_t time_usec, const float *q, float x, float y, float z, float vx, float vy, float vz, float rollspeed, float pitchspeed, float yawspeed, const uint16_t *rpm, uint8_t on_ground, int32_t lat, int32_t lon, int32_t alt)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
@@ -401,6 +446,9 @@ static inline void mavlink_msg_hexsil_truth_send_buf(mavlink_message_t *msgbuf, 
     _mav_put_float(buf, 52, pitchspeed);
     _mav_put_float(buf, 56, yawspeed);
     _mav_put_uint8_t(buf, 72, on_ground);
+    _mav_put_int32_t(buf, 73, lat);
+    _mav_put_int32_t(buf, 77, lon);
+    _mav_put_int32_t(buf, 81, alt);
     _mav_put_float_array(buf, 8, q, 4);
     _mav_put_uint16_t_array(buf, 60, rpm, 6);
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_TRUTH, buf, MAVLINK_MSG_ID_HEXSIL_TRUTH_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_CRC);
@@ -417,6 +465,9 @@ static inline void mavlink_msg_hexsil_truth_send_buf(mavlink_message_t *msgbuf, 
     packet->pitchspeed = pitchspeed;
     packet->yawspeed = yawspeed;
     packet->on_ground = on_ground;
+    packet->lat = lat;
+    packet->lon = lon;
+    packet->alt = alt;
     mav_array_memcpy(packet->q, q, sizeof(float)*4);
     mav_array_memcpy(packet->rpm, rpm, sizeof(uint16_t)*6);
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_HEXSIL_TRUTH, (const char *)packet, MAVLINK_MSG_ID_HEXSIL_TRUTH_MIN_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN, MAVLINK_MSG_ID_HEXSIL_TRUTH_CRC);
@@ -560,6 +611,36 @@ static inline uint8_t mavlink_msg_hexsil_truth_get_on_ground(const mavlink_messa
 }
 
 /**
+ * @brief Get field lat from hexsil_truth message
+ *
+ * @return [degE7] Latitude of the position (x, y from home: the SIL's --home; sil/plant/gps.py geodetic).
+ */
+static inline int32_t mavlink_msg_hexsil_truth_get_lat(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_int32_t(msg,  73);
+}
+
+/**
+ * @brief Get field lon from hexsil_truth message
+ *
+ * @return [degE7] Longitude.
+ */
+static inline int32_t mavlink_msg_hexsil_truth_get_lon(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_int32_t(msg,  77);
+}
+
+/**
+ * @brief Get field alt from hexsil_truth message
+ *
+ * @return [mm] Altitude above mean sea level.
+ */
+static inline int32_t mavlink_msg_hexsil_truth_get_alt(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_int32_t(msg,  81);
+}
+
+/**
  * @brief Decode a hexsil_truth message into a struct
  *
  * @param msg The message to decode
@@ -581,6 +662,9 @@ static inline void mavlink_msg_hexsil_truth_decode(const mavlink_message_t* msg,
     hexsil_truth->yawspeed = mavlink_msg_hexsil_truth_get_yawspeed(msg);
     mavlink_msg_hexsil_truth_get_rpm(msg, hexsil_truth->rpm);
     hexsil_truth->on_ground = mavlink_msg_hexsil_truth_get_on_ground(msg);
+    hexsil_truth->lat = mavlink_msg_hexsil_truth_get_lat(msg);
+    hexsil_truth->lon = mavlink_msg_hexsil_truth_get_lon(msg);
+    hexsil_truth->alt = mavlink_msg_hexsil_truth_get_alt(msg);
 #else
         uint8_t len = msg->len < MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN? msg->len : MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN;
         memset(hexsil_truth, 0, MAVLINK_MSG_ID_HEXSIL_TRUTH_LEN);

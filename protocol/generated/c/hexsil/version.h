@@ -9,6 +9,6 @@
 
 #define MAVLINK_BUILD_DATE "reproducible (tools/generate.py)"
 #define MAVLINK_WIRE_PROTOCOL_VERSION "2.0"
-#define MAVLINK_MAX_DIALECT_PAYLOAD_SIZE 73
+#define MAVLINK_MAX_DIALECT_PAYLOAD_SIZE 85
  
 #endif // MAVLINK_VERSION_H
