@@ -23,9 +23,9 @@ FLASH_BUDGET ?= $(FLASH_BUDGET_$(BOARD))
 endif
 FLASH_BUDGET ?= 49152
 # Static RAM: half the 4 KB part, the rest the stack's. The gyro board's drivers, estimator and
-# calibrations filled it (2,048 B at issue 30); it has 256 B more, still 1,792 B for a stack whose
-# measured peak is 371 B (bench/bench_avr.py --board gyro: 4.8 times over).
-RAM_BUDGET_gyro := 2304
+# calibrations filled it (2,048 B at issue 30); 2,304 at issue 31; 2,560 since its GPS (issue 32),
+# still 1,536 B for a stack whose measured peak is 378 B (bench/bench_avr.py --board gyro: 4 times over).
+RAM_BUDGET_gyro := 2560
 ifneq ($(RAM_BUDGET_$(BOARD)),)
 RAM_BUDGET ?= $(RAM_BUDGET_$(BOARD))
 endif

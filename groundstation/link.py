@@ -389,6 +389,10 @@ class RadioLink:
             s.press_hpa, s.baro_temp_c = m.press_abs, m.temperature / 100
         elif kind == "GPS_RAW_INT":
             s.gps = m
+        elif kind == "HOME_POSITION":
+            s.home = m
+        elif kind == "GLOBAL_POSITION_INT":
+            s.position = m
         elif kind == "RAW_IMU":
             # the gyro board's MPU-6000; on the paper's the ADXL335's counts (its accel only)
             s.gyro_dps = gyro_dps(m) if s.board == GYRO_BOARD else None

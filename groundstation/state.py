@@ -8,6 +8,7 @@ from collections import deque
 from dataclasses import dataclass, field
 
 from hexsil.protocol.generated.gyro_board import GYRO_LSB_PER_DPS
+from hexsil.protocol.geodesy import distance_bearing
 from hexsil.protocol.sim_control import text_of
 from hexsil.sil.airframe.board import list_boards, load_board
 
@@ -75,7 +76,9 @@ class Snapshot:
     sensors_health: int = 0
     sensors_enabled: int = 0             # ...enabled: in use (a part still coming up is present, not enabled)
     press_hpa: float | None = None       # SCALED_PRESSURE: the MS5611's, hPa and degC
-    gps: object | None = None            # GPS_RAW_INT, the last (the gyro board's u-blox: gps_line)
+    gps: object | None = None            # GPS_RAW_INT, the last (the gyro board's u-blox: gps_lines)
+    home: object | None = None           # HOME_POSITION, the last: where the flight began
+    position: object | None = None       # GLOBAL_POSITION_INT, the last
     baro_temp_c: float | None = None
     gyro_dps: tuple[float, float, float] | None = None   # RAW_IMU on the gyro board: the MPU-6000's, sensor axes
     roll: float = 0.0                    # rad, telemetry
@@ -209,8 +212,12 @@ def gps_lines(s: Snapshot) -> list[str]:
     fix = GPS_FIXES.get(g.fix_type, f"fix {g.fix_type}")
     if g.fix_type < 3:
         return [f"GPS    {fix}"]
-    return [f"GPS    {fix} {g.satellites_visible} sats hdop {g.eph / 100:.1f} +-{g.h_acc / 1000:.1f} m",
-            f"       {g.lat * 1e-7:.7f} {g.lon * 1e-7:.7f} {g.alt / 1000:.1f} m"]
+    lines = [f"GPS    {fix} {g.satellites_visible} sats hdop {g.eph / 100:.1f} +-{g.h_acc / 1000:.1f} m",
+             f"       {g.lat * 1e-7:.7f} {g.lon * 1e-7:.7f} {g.alt / 1000:.1f} m"]
+    if s.home is not None and s.position is not None:
+        dist, bearing = distance_bearing(s.home.latitude, s.home.longitude, s.position.lat, s.position.lon)
+        lines.append(f"home   {dist:.1f} m at {bearing:03.0f}\N{DEGREE SIGN}, {s.position.relative_alt / 1000:+.1f} m")
+    return lines
 
 
 def motor_lost_warning(s: Snapshot) -> str | None:

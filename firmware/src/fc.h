@@ -179,6 +179,8 @@ typedef struct {
     uint8_t heard;           /* ...what it heard this call: bit 0 a UBX frame, 1 a NAV one, 2 an NMEA line */
     uint16_t wait;           /* ...calls left in this state */
     uint8_t send_at;         /* ...the next byte of its configuration to send */
+    int32_t home_lat, home_lon, home_alt_mm; /* HOME_POSITION: the last 3D fix while locked */
+    uint8_t home_set;
 } gps_t;
 #endif
 

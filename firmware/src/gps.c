@@ -100,6 +100,14 @@ static void nav(fc_t *fc)
     if (g->have == HAVE_ALL) {
         g->have = 0xFF; /* counted once */
         g->epochs++;
+        /* home: where the craft stands, the first fix on, until it is unlocked (then it stays where
+         * the flight began: ArduPilot sets it at arming) */
+        if (f->fix >= 3 && fc->phase == PHASE_LOCKED) {
+            g->home_lat = f->lat;
+            g->home_lon = f->lon;
+            g->home_alt_mm = f->alt_mm;
+            g->home_set = 1;
+        }
     }
 }
 

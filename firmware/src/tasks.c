@@ -74,8 +74,8 @@ const sched_task_t sched_tasks[] ROM_TABLE = {
      * left of the tick's budget it moves params_task, and at times the statistics, to the next tick */
 #if FW_BOARD_HAS_NEO6M
     /* and the GPS's bytes in the ticks between (gps.h): the baro's every other call, as before.
-     * The GPS's call is the dearer: a call's 40 bytes with two NAV frames' ends, ~2,720 measured
-     * (bench_avr.py --board gyro, the emulator's markers; ~2,900 with the scheduler's checks) */
+     * The GPS's call is the dearer: a call's 40 bytes with two NAV frames' ends, ~2,700 measured
+     * (bench_avr.py --board gyro, the emulator's markers; ~2,950 with the scheduler's checks) */
     SCHED_TASK(slow_sensors_task, 2 * SCHED_TICKS_PER_S / FW_BARO_EVERY_TICKS, SLOW_BUDGET),
 #else
     SCHED_TASK(ms5611_task, SCHED_TICKS_PER_S / FW_BARO_EVERY_TICKS, SLOW_BUDGET), /* the barometer's D1/D2 cycle */

@@ -19,7 +19,7 @@ enum {
     T_SCALED_IMU2, T_SCALED_PRESSURE,
 #endif
 #if FW_BOARD_HAS_NEO6M
-    T_GPS_RAW_INT,
+    T_GPS_RAW_INT, T_GLOBAL_POSITION_INT, T_HOME_POSITION,
 #endif
     T_COUNT
 };
@@ -54,7 +54,9 @@ static const uint16_t base_period[T_COUNT] = {
     TICKS_PER_S / 2, TICKS_PER_S / 5,
 #endif
 #if FW_BOARD_HAS_NEO6M
-    TICKS_PER_S / 2, /* the GPS at 2 Hz (ArduPilot's default for its stream): 128 B/s at most */
+    /* the GPS at 2 Hz (ArduPilot's default for its stream): 128 B/s at most; the position as much
+     * (40 B/s); the home every 5 s once it is set (and on request) */
+    TICKS_PER_S / 2, TICKS_PER_S / 2, TICKS_PER_S * 5,
 #endif
 };
 /* their message ids, for MAV_CMD_SET_MESSAGE_INTERVAL and MAV_CMD_REQUEST_MESSAGE */
@@ -65,7 +67,7 @@ static const uint16_t msg_id[T_COUNT] = {MAVLINK_MSG_ID_HEARTBEAT, MAVLINK_MSG_I
     MAVLINK_MSG_ID_SCALED_IMU2, MAVLINK_MSG_ID_SCALED_PRESSURE,
 #endif
 #if FW_BOARD_HAS_NEO6M
-    MAVLINK_MSG_ID_GPS_RAW_INT,
+    MAVLINK_MSG_ID_GPS_RAW_INT, MAVLINK_MSG_ID_GLOBAL_POSITION_INT, MAVLINK_MSG_ID_HOME_POSITION,
 #endif
 };
 /* a message longer than the burst could never be sent, and would block those after it */
@@ -86,6 +88,8 @@ FITS(MAVLINK_MSG_ID_HEXSIL_PM_LEN);
 FITS(MAVLINK_MSG_ID_SCALED_IMU2_LEN);
 FITS(MAVLINK_MSG_ID_SCALED_PRESSURE_LEN);
 FITS(MAVLINK_MSG_ID_GPS_RAW_INT_LEN);
+FITS(MAVLINK_MSG_ID_GLOBAL_POSITION_INT_LEN);
+FITS(MAVLINK_MSG_ID_HOME_POSITION_LEN);
 _Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= MAVLINK_MAX_PAYLOAD_LEN, "HEXSIL_PM fits the firmware's payload buffer");
 _Static_assert(sizeof(((mavlink_hexsil_pm_t *)0)->task_mean) / sizeof(uint16_t) == SCHED_MAX_TASKS, "HEXSIL_PM has a slot a task");
 #undef FITS
@@ -109,6 +113,8 @@ static const uint8_t frame_len[T_COUNT] = {
 #endif
 #if FW_BOARD_HAS_NEO6M
     MAVLINK_MSG_ID_GPS_RAW_INT_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_GLOBAL_POSITION_INT_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
+    MAVLINK_MSG_ID_HOME_POSITION_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES,
 #endif
 };
 
@@ -118,7 +124,7 @@ static const uint8_t frame_len[T_COUNT] = {
  * awaited, goes first) */
 #define ON_DEMAND_RESERVE (STATE_WIRE_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES)
 _Static_assert(MAVLINK_MSG_ID_HEXSIL_PM_LEN <= STATE_WIRE_LEN && MAVLINK_MSG_ID_SCALED_IMU2_LEN <= STATE_WIRE_LEN &&
-                   MAVLINK_MSG_ID_GPS_RAW_INT_LEN <= STATE_WIRE_LEN,
+                   MAVLINK_MSG_ID_GPS_RAW_INT_LEN <= STATE_WIRE_LEN && MAVLINK_MSG_ID_HOME_POSITION_LEN <= STATE_WIRE_LEN,
                "HEXSIL_STATE is the longest periodic frame");
 _Static_assert(ON_DEMAND_RESERVE + MAVLINK_MSG_ID_AUTOPILOT_VERSION_LEN + MAVLINK_NUM_NON_PAYLOAD_BYTES <= TX_BURST_MAX,
                "an on-demand frame can be sent under the credit's cap");
@@ -363,6 +369,22 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
                                      ok ? g->pdop : UINT16_MAX, UINT16_MAX, ok ? g->gspeed_cms : UINT16_MAX,
                                      ok ? (uint16_t)(g->cog_e5 / 1000U) : UINT16_MAX, ok ? g->sats : UINT8_MAX, g->alt_mm, g->hacc_mm,
                                      g->vacc_mm, (uint32_t)g->sacc_cms * 10U, 0, 0);
+        break;
+    }
+    case T_GLOBAL_POSITION_INT: { /* the GPS's position and velocity as they are (no estimate fuses them
+                                   * yet), the height over home the firmware's (vertical.h); no
+                                   * heading without a compass */
+        const gps_fix_t *g = &fc->gps.f;
+        int32_t rel_mm = (int32_t)scaled(fc->h_u, H_DM_K, 33) * 100;
+        mavlink_msg_global_position_int_pack(FC_SYSID, FC_COMPID, m, ms, g->lat, g->lon, g->alt_mm, rel_mm,
+                                             g->vel_cms[0], g->vel_cms[1], g->vel_cms[2], UINT16_MAX);
+        break;
+    }
+    case T_HOME_POSITION: {
+        const float level[4] = {1.0f, 0.0f, 0.0f, 0.0f}; /* on the stack: a const table is RAM on the AVR */
+        if (!fc->gps.home_set) break;
+        mavlink_msg_home_position_pack(FC_SYSID, FC_COMPID, m, fc->gps.home_lat, fc->gps.home_lon, fc->gps.home_alt_mm,
+                                       0.0f, 0.0f, 0.0f, level, 0.0f, 0.0f, 0.0f, (uint64_t)ms * 1000U);
         break;
     }
 #endif

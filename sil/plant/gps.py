@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 
+from hexsil.protocol.geodesy import radii
 from hexsil.sil.plant.jit import kernel_jit
 from hexsil.sil.plant.kernel import (A_GPS_ERR, A_GPS_PEND, A_GPS_PEND_AT, A_GPS_SOL, P_DT_NS, P_GPS_ACC,
                                      P_GPS_GLITCH, P_GPS_GM_A, P_GPS_GM_B, P_HOME, P_GPS_LATENCY_NS,
@@ -37,9 +38,6 @@ from hexsil.sil.plant.rng import gauss
 SOL_POS, SOL_VEL, SOL_MS, SOL_FIX = 0, 3, 6, 7
 FIX_NONE, FIX_3D = 0, 3
 MIN_SATS_3D = 4
-WGS84_A = 6378137.0
-WGS84_F = 1.0 / 298.257223563
-WGS84_E2 = WGS84_F * (2.0 - WGS84_F)
 WORD_MAX = 65535                             # the frame's accuracy words saturate here (mm, mm/s)
 DEFAULT_HOME = (-35.363261, 149.165230, 0.0, 0.0)    # PlantConfig.home's: CMAC's site, at sea level, north
 PDOP_K = 12.0          # pDOP = PDOP_K / satellites: 1.2 with ten, 3.0 with four (a rule of ours, not the part's)
@@ -76,15 +74,6 @@ def parse_home(text: str) -> tuple[float, float, float, float]:
         raise ValueError(f"home {text!r}: LAT,LON,ALT,HEADING must be numbers") from None
     check_home(*home)
     return home
-
-
-def radii(lat_deg: float, alt_m: float) -> tuple[float, float]:
-    """Metres per radian of latitude and of longitude at this latitude and height (WGS-84)."""
-    s = math.sin(math.radians(lat_deg))
-    w = math.sqrt(1.0 - WGS84_E2 * s * s)
-    meridian = WGS84_A * (1.0 - WGS84_E2) / (w * w * w)
-    prime = WGS84_A / w
-    return meridian + alt_m, (prime + alt_m) * math.cos(math.radians(lat_deg))
 
 
 def set_home(P, home: tuple[float, float, float]) -> None:

@@ -113,3 +113,21 @@ def test_stale_and_absent_parts():
     assert board_lines(s)[0].startswith("board gyro  [b red]IMU FAILED[/]")
     s.sensors_present = s.sensors_enabled = s.sensors_health = 8
     assert board_lines(s)[0].startswith("board gyro  [b red]IMU ABSENT[/]  [grey50]baro 1013.2")
+
+
+def test_the_gps_lines_give_the_fix_and_the_way_home():
+    """GPS_RAW_INT's fix and where it is; with HOME_POSITION and GLOBAL_POSITION_INT, the distance
+    and bearing home and the height over it (11.09 m north and 9.08 m east at CMAC: 14.3 m at 039 deg)."""
+    from hexsil.groundstation.state import gps_lines
+    from hexsil.protocol.mav import mavlink
+    raw = mavlink.MAVLink_gps_raw_int_message(0, 3, -353631610, 1491653300, 12000, 120, 65535, 30, 4000, 10,
+                                              12000, 2121, 3000, 165, 0, 0)
+    home = mavlink.MAVLink_home_position_message(-353632610, 1491652300, 0, 0, 0, 0, [1, 0, 0, 0], 0, 0, 0, 0)
+    pos = mavlink.MAVLink_global_position_int_message(0, -353631610, 1491653300, 12000, 11500, 0, 0, 0, 65535)
+    s = Snapshot(connected=True, board=1, gps=raw)
+    assert gps_lines(s) == ["GPS    3D fix 10 sats hdop 1.2 +-2.1 m", "       -35.3631610 149.1653300 12.0 m"]
+    s.home, s.position = home, pos
+    assert gps_lines(s)[2] == "home   14.3 m at 039\N{DEGREE SIGN}, +11.5 m"
+    raw.fix_type = 1
+    assert gps_lines(s) == ["GPS    no fix"]
+    assert gps_lines(Snapshot(connected=True, board=1)) == []

@@ -145,9 +145,10 @@ def test_mavproxy_fetches_sets_and_shows_parameters_and_flies_with_rc(tmp_path):
     assert status == 0, out
 
 
-def test_mavproxy_sees_the_gps_fix_of_the_gyro_board(tmp_path):
+def test_mavproxy_sees_the_gps_fix_the_home_and_the_position_of_the_gyro_board(tmp_path):
     """The gyro board's u-blox, brought up by its driver (ideal world: a hot start), in MAVProxy's
-    own decoding: GPS_RAW_INT with a 3D fix, ten satellites, at home (ArduPilot's CMAC, the default)."""
+    own decoding: GPS_RAW_INT with a 3D fix, ten satellites, at home (ArduPilot's CMAC, the default);
+    HOME_POSITION there, and GLOBAL_POSITION_INT."""
     sil = SilProcess(tmp_path, "--backend", "process", "--board", "gyro", "--world", "ideal", pacing=1.0,
                      listen_truth=False)
     mp = MavProxy(tmp_path, str(sil.pty))
@@ -156,6 +157,10 @@ def test_mavproxy_sees_the_gps_fix_of_the_gyro_board(tmp_path):
                      r"satellites_visible : (\d+)", 60.0)
         lat, lon, sats = (int(v) for v in m.groups())
         assert abs(lat + 353632610) <= 2 and abs(lon - 1491652300) <= 2 and sats == 10
+        # the home and the position the map draws from
+        m = mp.until("status HOME_POSITION", r"HOME_POSITION \{latitude : (-?\d+), longitude : (-?\d+)", 30.0)
+        assert abs(int(m.group(1)) + 353632610) <= 2 and abs(int(m.group(2)) - 1491652300) <= 2
+        mp.until("status GLOBAL_POSITION_INT", r"GLOBAL_POSITION_INT \{.*lat : -35363261\d, lon : 149165230\d", 30.0)
     finally:
         mp.close()
         status, out = sil.stop()

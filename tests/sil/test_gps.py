@@ -86,3 +86,26 @@ def test_too_few_satellites_is_no_fix():
     _, raw = fly(4, 32.0, (Event(29.0, "param", params=("SIM_GPS_NUMSATS=3",)),))
     late = [m for t, m in raw if t > 30.0]
     assert late and all(m.fix_type == 1 and m.eph == 65535 for m in late)
+
+
+@pytest.mark.parametrize("seed", (1, 2))
+def test_home_is_where_the_flight_began_and_the_position_follows_the_craft(seed):
+    """HOME_POSITION: the last 3D fix while locked, frozen at the unlock (ArduPilot sets it at
+    arming); GLOBAL_POSITION_INT: the GPS's position, which moves as the truth does (the error
+    wanders slowly: the displacement within 2 m of the truth's over ~10 s of flight), and the
+    firmware's height over home within 0.5 m of the truth's."""
+    ev = (Event(29.0, "unlock"), Event(31.0, "hold", keys=(7,), for_s=3.0), Event(34.5, "hold", keys=(5,), for_s=2.0))
+    r, _ = fly(seed, 42.0, ev)
+    msgs = [(t / 1e9, m) for t, m in r.gcs.messages if m.get_type() in ("HOME_POSITION", "GLOBAL_POSITION_INT")]
+    homes = [(t, (m.latitude, m.longitude, m.altitude)) for t, m in msgs if m.get_type() == "HOME_POSITION"]
+    assert homes and len({h for t, h in homes if t > 30.0}) == 1            # frozen once unlocked
+    pos = [(t, m) for t, m in msgs if m.get_type() == "GLOBAL_POSITION_INT"]
+    by_t = {round(x["t"], 1): x for x in r.samples}
+    (t0, p0), (t1, p1) = next((t, m) for t, m in pos if t >= 30.0), pos[-1]
+    north, east = radii(HOME[0], 0.0)
+    moved = (math.radians((p1.lat - p0.lat) * 1e-7) * north, math.radians((p1.lon - p0.lon) * 1e-7) * east)
+    x0, x1 = by_t[round(t0 - 0.1, 1)], by_t[round(t1 - 0.1, 1)]             # the solution's epoch and latency, near enough
+    truth = (x1["x"] - x0["x"], x1["y"] - x0["y"])
+    assert math.hypot(*truth) > 10.0, truth                                  # it flew
+    assert math.hypot(moved[0] - truth[0], moved[1] - truth[1]) < 2.0, (moved, truth)
+    assert abs(p1.relative_alt / 1000 - x1["alt"]) < 0.5, (p1.relative_alt, x1["alt"])
