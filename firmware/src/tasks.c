@@ -39,12 +39,12 @@ static void parser_task(fc_t *fc)
 
 #if FW_BOARD_HAS_NEO6M
 /* The barometer's cycle and the GPS's driver by turns, each at 100 Hz in its own ticks: the
- * baro's first, in the ticks it had (a task that is first after the fast loop always fits) */
-static uint8_t slow_turn;
+ * baro's in the ticks it had, 0 mod 4 (a task first after the fast loop always fits, so it runs
+ * every other tick from the first). The turn is the tick's, not a flag's: a static would outlive
+ * a start of the in-process library, and the next flight would take the turns the other way. */
 static void slow_sensors_task(fc_t *fc)
 {
-    slow_turn ^= 1U;
-    if (slow_turn) ms5611_task(fc);
+    if ((fc->ticks & 2U) == 0) ms5611_task(fc);
     else gps_task(fc);
 }
 _Static_assert(FW_BOARD_HAS_MS5611, "the GPS takes its turns beside the barometer");

@@ -7,11 +7,13 @@ flight; so must each parameter alone (else it is not wired), with the one it act
 it needs one (NEEDS: SIM_WIND_TURB_TC acts only with SIM_WIND_TURB > 0, and so on)."""
 from dataclasses import fields
 
+import numpy as np
 import pytest
 
 from hexsil.sil.airframe import load_airframe
 from hexsil.sil.airframe.geometry import hover_rpm
 from hexsil.sil.backends import BACKENDS
+from hexsil.sil.plant import gps, parts
 from hexsil.sil.plant.simparams import SimParams
 from hexsil.sil.runner import Sim, SimConfig
 from hexsil.sil.runner.scripted_gcs import ScriptedGcs
@@ -65,9 +67,12 @@ def schedule(only: str | None = None) -> dict[float, list[str]]:
 
 def plant_state(plant) -> bytes:
     """The plant's whole state: the rigid body and the motors (state_vector) and the sensor's
-    (filter, held axes, the ADC counts the firmware is handed: AUX). A sensor fault the
-    firmware's gates ignore still changes the latter."""
-    return plant.state_vector().tobytes() + plant._AUX.tobytes()
+    (filter, held axes, the ADC counts the firmware is handed: AUX), and the GPS's words the
+    firmware is handed (its satellites and pDOP come from a parameter, not from AUX). A sensor
+    fault the firmware's gates ignore still changes the latter."""
+    words = np.zeros(13, dtype=np.int64)
+    gps.sense(plant._AUX, plant._P, words)
+    return plant.state_vector().tobytes() + plant._AUX.tobytes() + words.tobytes()
 
 
 def flight(backend: str, fast: bool, sets: dict[float, list[str]]) -> dict:
@@ -145,12 +150,12 @@ def test_what_a_parameter_needs_is_a_parameter_and_needs_nothing_itself():
     assert non_default("SIM_WIND_TURB") > 0 and non_default("SIM_ENGINE_FAIL") != 0
 
 
-def plant_flight(pairs: list[str], board: str = "paper") -> tuple[bytes, bytes]:
+def plant_flight(pairs: list[str], board: str = "paper", lead_s: float = 0.5) -> tuple[bytes, bytes]:
     """The plant alone (no firmware: cheap), in the air at hover speeds in the realistic world:
-    0.5 s, then the pairs set, then 0.5 s more; its whole state at the set and at the end."""
+    lead_s, then the pairs set, then 0.5 s more; its whole state at the set and at the end."""
     af = load_airframe()
     p = airborne(af, hover_rpm(af), seed=SEED, board=board)
-    p.advance(0.5)
+    p.advance(lead_s)
     at_set = plant_state(p)
     p.set_params(SimParams().with_pairs(pairs))
     p.advance(0.5)
@@ -163,7 +168,9 @@ def test_each_parameter_alone_changes_the_flight(name):
     need = NEEDS.get(name)
     base = [f"{need}={non_default(need)}"] if need else []
     board = board_of(name) or "paper"
-    set_ref, end_ref = plant_flight(base, board)
-    set_alone, end_alone = plant_flight(base + [f"{name}={non_default(name)}"], board)
+    # a GPS parameter past the receiver's cold start: its satellites count only in a fix
+    lead = parts.load_table().gps_cold_start_s + 1.0 if name.startswith("SIM_GPS") else 0.5
+    set_ref, end_ref = plant_flight(base, board, lead)
+    set_alone, end_alone = plant_flight(base + [f"{name}={non_default(name)}"], board, lead)
     assert set_alone == set_ref                                        # the same flight until the set...
     assert end_alone != end_ref, f"{name} = {non_default(name)} changed nothing"      # ...then not
