@@ -382,7 +382,7 @@ __attribute__((noinline)) static uint16_t pack(fc_t *fc, uint8_t which, mavlink_
     }
     case T_HOME_POSITION: {
         const float level[4] = {1.0f, 0.0f, 0.0f, 0.0f}; /* on the stack: a const table is RAM on the AVR */
-        if (!fc->gps.home_set) break;
+        if (!fc->gps.home_set) return 0; /* nothing yet: no frame (send takes none as sent) */
         mavlink_msg_home_position_pack(FC_SYSID, FC_COMPID, m, fc->gps.home_lat, fc->gps.home_lon, fc->gps.home_alt_mm,
                                        0.0f, 0.0f, 0.0f, level, 0.0f, 0.0f, 0.0f, (uint64_t)ms * 1000U);
         break;

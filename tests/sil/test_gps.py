@@ -47,6 +47,11 @@ def test_the_driver_brings_the_receiver_up_and_reports_its_fix(seed):
     fixed = [(t, m) for t, m in raw if t >= first]
     assert all(m.fix_type == 3 and m.satellites_visible == 10 and m.eph == 120 for _, m in fixed)
     assert len(fixed) >= (40.0 - first) / REPORT_S - 1
+    assert not [t for t, m in raw if t < first and m.get_type() == "HOME_POSITION"]
+    homes = [t / 1e9 for t, m in r.gcs.messages if m.get_type() == "HOME_POSITION"]
+    assert homes and homes[0] >= first - 0.5                     # no home before a fix: no frame at all
+    seqs = [m.get_seq() for _, m in r.gcs.messages]
+    assert all(b != a for a, b in zip(seqs, seqs[1:]))           # no frame sent twice
     by_t = {round(x["t"], 1): x for x in r.samples}
     for t, m in fixed:
         h, v = error_m(m, by_t[round(t - T.gps_latency_s - 0.05, 1)])     # the solution's epoch, near enough at rest
