@@ -56,7 +56,9 @@ def test_a_solution_comes_out_its_latency_after_its_epoch_from_the_first_fix_on(
     p.advance_steps(1)
     w = words(p)
     assert w[10] == gps.FIX_3D and w[6] == round(1e3 * T.gps_cold_start_s) and w[11] == 10 and w[12] == 12
-    assert w[7:10] == [2121, 3000, 165]                              # hAcc, vAcc (mm), sAcc (mm/s): the model's sigmas
+    sn, se, sd = T.gps_position_sigma_m                              # hAcc, vAcc (mm), sAcc (mm/s): the model's sigmas
+    assert w[7:10] == [round(1000 * math.hypot(sn, se)), round(1000 * sd),
+                       round(1000 * math.sqrt(sum(v * v for v in T.gps_velocity_sigma_mps)))]
 
 
 def test_the_ideal_world_has_a_hot_start_and_no_error(airframe):

@@ -7,8 +7,8 @@ import math
 
 import pytest
 
+from hexsil.protocol.geodesy import radii
 from hexsil.sil.plant import parts
-from hexsil.sil.plant.gps import radii
 from hexsil.sil.runner import SimConfig
 from hexsil.sil.scenarios.run import run_scenario
 from hexsil.sil.scenarios.scenario import Event, Scenario

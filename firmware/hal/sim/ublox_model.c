@@ -98,15 +98,7 @@ void ublox_power_on(uint64_t t_ns)
 
 uint32_t ublox_baud(void) { return baud; }
 uint16_t ublox_meas_ms(void) { return meas_ms; }
-uint8_t ublox_out_proto(void) { return out_proto; }
 const ublox_stats_t *ublox_stats(void) { return &stats; }
-
-uint8_t ublox_msg_rate(uint8_t cls, uint8_t id)
-{
-    for (int m = 0; m < M_COUNT; m++)
-        if (msg_cls[m] == cls && msg_id[m] == id) return rate[m];
-    return 0;
-}
 
 static uint8_t rates_agree(uint32_t a, uint32_t b)
 {

@@ -55,10 +55,7 @@ typedef struct {
     uint32_t dropped;       /* output bytes lost to a full TX buffer (a rate too low for the messages) */
 } ublox_stats_t;
 const ublox_stats_t *ublox_stats(void);
-/* the output rates: the navigation's period (ms), each message's rate in epochs (0: off), the
- * output protocols (bit 0 UBX, bit 1 NMEA) */
+/* the navigation's output period (ms), as CFG-RATE set it */
 uint16_t ublox_meas_ms(void);
-uint8_t ublox_msg_rate(uint8_t cls, uint8_t id);
-uint8_t ublox_out_proto(void);
 
 #endif
